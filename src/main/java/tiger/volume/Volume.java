@@ -1,0 +1,164 @@
+package tiger.volume;
+
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.util.Objects;
+
+/**
+ * A scalar volume: dims, spacing, voxel type and the stored voxels in one direct little-endian buffer,
+ * X fastest, then Y, then Z (RENDER_CONTRACT section 1). Stored values {@code s} become physical values
+ * {@code r = slope·s + intercept} (DICOM rescale, NIfTI scl_slope/scl_inter); {@link #min()} and {@link #max()}
+ * are physical. The object holds no GL handle and is immutable apart from the buffer's contents, which
+ * callers must not change.
+ */
+public final class Volume {
+    private final int nx, ny, nz;
+    private final double sx, sy, sz;
+    private final VoxelType type;
+    private final ByteBuffer data;
+    private final double slope, intercept;
+    private final double min, max;
+
+    private Volume(Builder b, double min, double max) {
+        this.nx = b.nx; this.ny = b.ny; this.nz = b.nz;
+        this.sx = b.sx; this.sy = b.sy; this.sz = b.sz;
+        this.type = b.type;
+        this.data = b.data.duplicate().order(ByteOrder.LITTLE_ENDIAN);
+        this.data.clear();
+        this.slope = b.slope; this.intercept = b.intercept;
+        this.min = min; this.max = max;
+    }
+
+    public int nx() { return nx; }
+    public int ny() { return ny; }
+    public int nz() { return nz; }
+    public double sx() { return sx; }
+    public double sy() { return sy; }
+    public double sz() { return sz; }
+    public VoxelType type() { return type; }
+    public double slope() { return slope; }
+    public double intercept() { return intercept; }
+
+    /** Smallest physical value over all voxels. */
+    public double min() { return min; }
+
+    /** Largest physical value over all voxels. */
+    public double max() { return max; }
+
+    public long voxelCount() { return (long) nx * ny * nz; }
+
+    public long byteCount() { return voxelCount() * type.bytes(); }
+
+    /** A read-only little-endian view of the stored voxels, positioned at 0. */
+    public ByteBuffer data() { return data.asReadOnlyBuffer().order(ByteOrder.LITTLE_ENDIAN); }
+
+    /** Linear index of voxel (i, j, k). */
+    public long index(int i, int j, int k) { return i + (long) nx * (j + (long) ny * k); }
+
+    /** The stored (not rescaled) value of voxel at linear index {@code n}. */
+    public double stored(long n) {
+        int at = Math.toIntExact(n * type.bytes());
+        switch (type) {
+            case UINT8: return data.get(at) & 0xFF;
+            case INT8: return data.get(at);
+            case UINT16: return data.getShort(at) & 0xFFFF;
+            case INT16: return data.getShort(at);
+            case FLOAT32: return data.getFloat(at);
+            default: throw new AssertionError(type);
+        }
+    }
+
+    /** The physical value of voxel (i, j, k). */
+    public double value(int i, int j, int k) { return slope * stored(index(i, j, k)) + intercept; }
+
+    @Override
+    public String toString() {
+        return nx + "x" + ny + "x" + nz + " " + type.label() + " spacing " + sx + "x" + sy + "x" + sz;
+    }
+
+    public static Builder builder(int nx, int ny, int nz, VoxelType type) { return new Builder(nx, ny, nz, type); }
+
+    /** Collects a volume's description; {@link #build} scans the voxels once for their range. */
+    public static final class Builder {
+        private final int nx, ny, nz;
+        private final VoxelType type;
+        private double sx = 1, sy = 1, sz = 1;
+        private double slope = 1, intercept = 0;
+        private ByteBuffer data;
+
+        private Builder(int nx, int ny, int nz, VoxelType type) {
+            if (nx <= 0 || ny <= 0 || nz <= 0) {
+                throw new IllegalArgumentException("dims must be positive, got " + nx + "x" + ny + "x" + nz);
+            }
+            this.nx = nx; this.ny = ny; this.nz = nz;
+            this.type = Objects.requireNonNull(type);
+        }
+
+        public Builder spacing(double sx, double sy, double sz) {
+            if (!(sx > 0 && sy > 0 && sz > 0) || Double.isInfinite(sx) || Double.isInfinite(sy) || Double.isInfinite(sz)) {
+                throw new IllegalArgumentException("spacing must be positive and finite, got " + sx + "x" + sy + "x" + sz);
+            }
+            this.sx = sx; this.sy = sy; this.sz = sz;
+            return this;
+        }
+
+        public Builder rescale(double slope, double intercept) {
+            if (slope == 0 || !Double.isFinite(slope) || !Double.isFinite(intercept)) {
+                throw new IllegalArgumentException("rescale must be finite with a non-zero slope, got " + slope + ", " + intercept);
+            }
+            this.slope = slope; this.intercept = intercept;
+            return this;
+        }
+
+        /** The stored voxels, little-endian, exactly {@code nx·ny·nz·bytes} long; the volume keeps this buffer. */
+        public Builder data(ByteBuffer data) {
+            long need = (long) nx * ny * nz * type.bytes();
+            if (data.capacity() != need) {
+                throw new IllegalArgumentException("data holds " + data.capacity() + " bytes, dims need " + need);
+            }
+            this.data = data;
+            return this;
+        }
+
+        /** Allocates a zeroed direct buffer of the right size for the caller to fill before {@link #build}. */
+        public ByteBuffer allocate() {
+            long need = (long) nx * ny * nz * type.bytes();
+            if (need > Integer.MAX_VALUE) {
+                throw new IllegalArgumentException("volume of " + need + " bytes exceeds the 2 GiB buffer limit");
+            }
+            data = ByteBuffer.allocateDirect((int) need).order(ByteOrder.LITTLE_ENDIAN);
+            return data;
+        }
+
+        /**
+         * Builds the volume, scanning its voxels once for the physical range.
+         * @throws IllegalArgumentException if a float voxel is NaN or infinite (callers report it with the file name)
+         */
+        public Volume build() {
+            if (data == null) throw new IllegalStateException("no voxel data");
+            ByteBuffer d = data.duplicate().order(ByteOrder.LITTLE_ENDIAN);
+            d.clear();
+            double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+            long n = (long) nx * ny * nz;
+            for (long v = 0; v < n; v++) {
+                int at = (int) (v * type.bytes());
+                double s;
+                switch (type) {
+                    case UINT8: s = d.get(at) & 0xFF; break;
+                    case INT8: s = d.get(at); break;
+                    case UINT16: s = d.getShort(at) & 0xFFFF; break;
+                    case INT16: s = d.getShort(at); break;
+                    default:
+                        s = d.getFloat(at);
+                        if (!Double.isFinite(s)) {
+                            throw new IllegalArgumentException("voxel " + v + " is " + s + " (non-finite values need replacement)");
+                        }
+                }
+                if (s < lo) lo = s;
+                if (s > hi) hi = s;
+            }
+            double a = slope * lo + intercept, b = slope * hi + intercept;
+            return new Volume(this, Math.min(a, b), Math.max(a, b));
+        }
+    }
+}
