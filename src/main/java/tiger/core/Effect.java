@@ -1,0 +1,52 @@
+package tiger.core;
+
+import com.jogamp.opengl.GL3ES3;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+
+/**
+ * An ordered list of {@link Pass}es rendered in turn. A pass whose inputs did not change is skipped (see
+ * {@link Pass#render}); {@link #render} reports which ran. In debug mode ({@code -Dtiger.gl.debug=true} or
+ * {@link #setDebug}) GL errors are checked after each pass and reported with the pass's name.
+ */
+public class Effect {
+    /** What one frame ran. */
+    public record FrameReport(List<String> ran, List<String> skipped) {
+        public int passesRun() { return ran.size(); }
+
+        public int passesSkipped() { return skipped.size(); }
+    }
+
+    private final List<Pass> passes = new ArrayList<>();
+    private boolean debug = Boolean.getBoolean("tiger.gl.debug");
+
+    public Effect add(Pass pass) {
+        passes.add(pass);
+        return this;
+    }
+
+    public List<Pass> passes() { return Collections.unmodifiableList(passes); }
+
+    public void setDebug(boolean on) { debug = on; }
+
+    /** Makes every pass draw on the next frame, e.g. after the GL context was recreated. */
+    public void invalidate() {
+        for (Pass p : passes) p.invalidate();
+    }
+
+    /** Renders the passes in order and says which ran. */
+    public FrameReport render(GL3ES3 gl) {
+        List<String> ran = new ArrayList<>(), skipped = new ArrayList<>();
+        for (Pass p : passes) {
+            if (p.render(gl)) {
+                ran.add(p.name());
+                if (debug) GLErrors.check(gl, "pass '" + p.name() + "'");
+            } else {
+                skipped.add(p.name());
+            }
+        }
+        return new FrameReport(List.copyOf(ran), List.copyOf(skipped));
+    }
+}

@@ -1,0 +1,200 @@
+package tiger.core;
+
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL3ES3;
+
+import java.awt.image.BufferedImage;
+import java.nio.ByteBuffer;
+import java.nio.FloatBuffer;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+
+/**
+ * A render target: colour attachments that are {@link Texture2D}s (so later passes can read them) in 8-bit,
+ * half-float or float formats, and an optional depth renderbuffer. Construction checks completeness and frees
+ * whatever it half built when it fails. Readbacks return rows top first, as images are stored.
+ */
+public final class Framebuffer implements GLResource {
+    private final String name;
+    private final List<TextureFormat> formats;
+    private final boolean depth;
+    private final List<Texture2D> colours = new ArrayList<>();
+    private int id, depthId, width, height;
+
+    /** Describes a target; GL storage is made by {@link #resize}. */
+    public Framebuffer(String name, boolean depth, TextureFormat... formats) {
+        if (formats.length == 0) throw new IllegalArgumentException("framebuffer '" + name + "' needs a colour attachment");
+        this.name = name;
+        this.depth = depth;
+        this.formats = List.of(formats);
+    }
+
+    /** Makes (or remakes) the storage at {@code w×h}; a call with the current size does nothing. */
+    public void resize(GL3ES3 gl, int w, int h) {
+        if (w <= 0 || h <= 0) throw new IllegalArgumentException("framebuffer '" + name + "' size must be positive, got " + w + "x" + h);
+        if (id != 0 && w == width && h == height) return;
+        dispose(gl);
+        try {
+            build(gl, w, h);
+        } catch (RuntimeException e) {
+            dispose(gl);
+            throw e;
+        }
+    }
+
+    private void build(GL3ES3 gl, int w, int h) {
+        for (TextureFormat f : formats) {
+            String ext = f.renderExtension();
+            if (gl.isGLES() && ext != null && !gl.isExtensionAvailable(ext)) {
+                throw new UnsupportedOperationException("framebuffer '" + name + "': rendering to " + f + " needs " + ext);
+            }
+        }
+        int[] ids = new int[1];
+        gl.glGenFramebuffers(1, ids, 0);
+        id = ids[0];
+        GLObjectCounter.of(gl).created(GLObjectCounter.Kind.FRAMEBUFFER);
+        width = w;
+        height = h;
+        for (int i = 0; i < formats.size(); i++) {
+            Texture2D t = new Texture2D(name + ".colour" + i);
+            colours.add(t);
+            t.load(gl, w, h, formats.get(i), null);
+            t.setNearestFilter(gl);
+        }
+        gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, id);
+        int[] drawBuffers = new int[colours.size()];
+        for (int i = 0; i < colours.size(); i++) {
+            gl.glFramebufferTexture2D(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0 + i, GL.GL_TEXTURE_2D, colours.get(i).id(), 0);
+            drawBuffers[i] = GL.GL_COLOR_ATTACHMENT0 + i;
+        }
+        gl.glDrawBuffers(drawBuffers.length, drawBuffers, 0);
+        if (depth) {
+            gl.glGenRenderbuffers(1, ids, 0);
+            depthId = ids[0];
+            GLObjectCounter.of(gl).created(GLObjectCounter.Kind.RENDERBUFFER);
+            gl.glBindRenderbuffer(GL.GL_RENDERBUFFER, depthId);
+            gl.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_DEPTH_COMPONENT24, w, h);
+            gl.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_ATTACHMENT, GL.GL_RENDERBUFFER, depthId);
+        }
+        int status = gl.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER);
+        gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0);
+        if (status != GL.GL_FRAMEBUFFER_COMPLETE) {
+            throw new IllegalStateException("framebuffer '" + name + "' " + formats + " " + w + "x" + h + " is incomplete: " + statusName(status));
+        }
+        GLErrors.check(gl, "creation of framebuffer '" + name + "'");
+    }
+
+    private static String statusName(int status) {
+        switch (status) {
+            case GL.GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT: return "incomplete attachment";
+            case GL.GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT: return "missing attachment";
+            case GL.GL_FRAMEBUFFER_UNSUPPORTED: return "format combination unsupported";
+            case GL3ES3.GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE: return "incomplete multisample";
+            default: return "status 0x" + Integer.toHexString(status);
+        }
+    }
+
+    /** Binds for drawing and sets the viewport to the whole target. */
+    public void bind(GL3ES3 gl) {
+        requireBuilt();
+        gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, id);
+        gl.glViewport(0, 0, width, height);
+    }
+
+    /** Marks the attachments as rewritten, after a pass drew into them. */
+    void rendered() {
+        for (Texture2D t : colours) t.touched();
+    }
+
+    /** Colour attachment {@code i}, readable by later passes. */
+    public Texture2D colour(int i) {
+        requireBuilt();
+        return colours.get(i);
+    }
+
+    public List<Texture2D> colours() { return Collections.unmodifiableList(colours); }
+
+    public int width() { return width; }
+
+    public int height() { return height; }
+
+    public String name() { return name; }
+
+    public int id() { return id; }
+
+    /** Reads attachment {@code i} as 8-bit RGB(A), rows top first. */
+    public BufferedImage readImage(GL3ES3 gl, int i, boolean alpha) {
+        requireBuilt();
+        ByteBuffer px = ByteBuffer.allocateDirect(width * height * 4);
+        readInto(gl, i, GL.GL_UNSIGNED_BYTE, px);
+        BufferedImage img = new BufferedImage(width, height, alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
+        int[] row = new int[width];
+        for (int y = 0; y < height; y++) {
+            int base = (height - 1 - y) * width * 4;
+            for (int x = 0; x < width; x++) {
+                int o = base + 4 * x;
+                int a = alpha ? (px.get(o + 3) & 0xFF) : 0xFF;
+                row[x] = a << 24 | (px.get(o) & 0xFF) << 16 | (px.get(o + 1) & 0xFF) << 8 | (px.get(o + 2) & 0xFF);
+            }
+            img.setRGB(0, y, width, 1, row, 0, width);
+        }
+        return img;
+    }
+
+    /**
+     * Reads attachment {@code i} as float RGBA, {@code 4·w·h} values, rows top first. An 8-bit attachment is read
+     * as bytes and divided by 255 (GLES reads normalized targets only as bytes).
+     */
+    public float[] readFloats(GL3ES3 gl, int i) {
+        requireBuilt();
+        if (!formats.get(i).isFloat()) {
+            ByteBuffer px = ByteBuffer.allocateDirect(width * height * 4);
+            readInto(gl, i, GL.GL_UNSIGNED_BYTE, px);
+            float[] out = new float[width * height * 4];
+            for (int y = 0; y < height; y++) {
+                int from = (height - 1 - y) * width * 4;
+                for (int x = 0; x < width * 4; x++) out[y * width * 4 + x] = (px.get(from + x) & 0xFF) / 255f;
+            }
+            return out;
+        }
+        FloatBuffer px = ByteBuffer.allocateDirect(width * height * 16).order(java.nio.ByteOrder.nativeOrder()).asFloatBuffer();
+        readInto(gl, i, GL.GL_FLOAT, px);
+        float[] out = new float[width * height * 4];
+        for (int y = 0; y < height; y++) {
+            px.position((height - 1 - y) * width * 4);
+            px.get(out, y * width * 4, width * 4);
+        }
+        return out;
+    }
+
+    private void readInto(GL3ES3 gl, int i, int type, java.nio.Buffer into) {
+        gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, id);
+        gl.glReadBuffer(GL.GL_COLOR_ATTACHMENT0 + i);
+        gl.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1);
+        gl.glReadPixels(0, 0, width, height, GL.GL_RGBA, type, into);
+        gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0);
+        GLErrors.check(gl, "readback of framebuffer '" + name + "' attachment " + i);
+    }
+
+    private void requireBuilt() {
+        if (id == 0) throw new IllegalStateException("framebuffer '" + name + "' has no storage: call resize first");
+    }
+
+    @Override
+    public void dispose(GL3ES3 gl) {
+        for (Texture2D t : colours) t.dispose(gl);
+        colours.clear();
+        if (depthId != 0) {
+            gl.glDeleteRenderbuffers(1, new int[] {depthId}, 0);
+            GLObjectCounter.of(gl).deleted(GLObjectCounter.Kind.RENDERBUFFER);
+            depthId = 0;
+        }
+        if (id != 0) {
+            gl.glDeleteFramebuffers(1, new int[] {id}, 0);
+            GLObjectCounter.of(gl).deleted(GLObjectCounter.Kind.FRAMEBUFFER);
+            id = 0;
+        }
+        width = height = 0;
+    }
+}

@@ -1,0 +1,43 @@
+package tiger.core;
+
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GLContext;
+
+import java.util.EnumMap;
+import java.util.Map;
+
+/**
+ * Counts the live GL objects the toolkit created in one context, by kind, so that tests can prove a renderer
+ * frees everything it made. The counter travels with the context (attached to it), so nothing is global.
+ */
+public final class GLObjectCounter {
+    /** The kinds of GL object the toolkit creates. */
+    public enum Kind { TEXTURE, FRAMEBUFFER, RENDERBUFFER, PROGRAM, SHADER, BUFFER, VERTEX_ARRAY, QUERY }
+
+    private static final String KEY = GLObjectCounter.class.getName();
+    private final Map<Kind, Integer> live = new EnumMap<>(Kind.class);
+
+    private GLObjectCounter() {}
+
+    /** The counter of the context that {@code gl} belongs to. */
+    public static synchronized GLObjectCounter of(GL gl) {
+        GLContext context = gl.getContext();
+        GLObjectCounter c = (GLObjectCounter) context.getAttachedObject(KEY);
+        if (c == null) {
+            c = new GLObjectCounter();
+            context.attachObject(KEY, c);
+        }
+        return c;
+    }
+
+    synchronized void created(Kind kind) { live.merge(kind, 1, Integer::sum); }
+
+    synchronized void deleted(Kind kind) { live.merge(kind, -1, Integer::sum); }
+
+    public synchronized int live(Kind kind) { return live.getOrDefault(kind, 0); }
+
+    public synchronized int total() { return live.values().stream().mapToInt(Integer::intValue).sum(); }
+
+    @Override
+    public synchronized String toString() { return "live GL objects " + live; }
+}

@@ -1,0 +1,138 @@
+package tiger.core;
+
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL3ES3;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.function.Supplier;
+
+/**
+ * One draw: a program, a geometry, named input textures bound to samplers, {@link Uniforms}, a target framebuffer
+ * and the GL state the draw needs. A pass does not own these; whoever builds the {@link Effect} does.
+ * <p>
+ * {@link #render} skips the draw when nothing it reads changed since it last ran: the same program, geometry,
+ * target and target size, the same uniform values, and every input texture at the revision it had then.
+ */
+public final class Pass {
+    /** Which faces to cull. */
+    public enum Cull { NONE, BACK, FRONT }
+
+    private final String name;
+    private final ShaderProgram program;
+    private final Geometry geometry;
+    private final Framebuffer target;
+    private final Map<String, Supplier<Texture>> inputs = new LinkedHashMap<>();
+    private final Uniforms uniforms = new Uniforms();
+    private Cull cull = Cull.NONE;
+    private boolean blend;
+    private float[] clearColour = {0, 0, 0, 0};
+    private List<Object> lastRun;
+
+    public Pass(String name, ShaderProgram program, Geometry geometry, Framebuffer target) {
+        this.name = Objects.requireNonNull(name);
+        this.program = Objects.requireNonNull(program);
+        this.geometry = Objects.requireNonNull(geometry);
+        this.target = Objects.requireNonNull(target);
+    }
+
+    /** Binds {@code texture} to the sampler uniform {@code sampler}. */
+    public Pass input(String sampler, Texture texture) {
+        Objects.requireNonNull(texture);
+        inputs.put(sampler, () -> texture);
+        return this;
+    }
+
+    /** Binds colour attachment {@code i} of {@code source}, resolved at each render (it may be rebuilt by a resize). */
+    public Pass input(String sampler, Framebuffer source, int i) {
+        inputs.put(sampler, () -> source.colour(i));
+        return this;
+    }
+
+    /** The uniform values this pass sets before drawing. */
+    public Uniforms uniforms() { return uniforms; }
+
+    public Pass cull(Cull c) {
+        cull = Objects.requireNonNull(c);
+        return this;
+    }
+
+    /** Premultiplied "over" blending (ONE, ONE_MINUS_SRC_ALPHA), off by default. */
+    public Pass blend(boolean on) {
+        blend = on;
+        return this;
+    }
+
+    /** The colour the target is cleared to before the draw; null keeps the target's contents. */
+    public Pass clearColour(float[] rgba) {
+        clearColour = rgba == null ? null : rgba.clone();
+        return this;
+    }
+
+    public String name() { return name; }
+
+    public Framebuffer target() { return target; }
+
+    /** Forgets the last run, so the next {@link #render} draws. */
+    public void invalidate() { lastRun = null; }
+
+    /**
+     * Draws into the target unless nothing it reads changed.
+     * @return whether it drew
+     */
+    public boolean render(GL3ES3 gl) {
+        List<Object> state = readState();
+        if (state.equals(lastRun)) return false;
+        target.bind(gl);
+        if (clearColour != null) {
+            gl.glClearColor(clearColour[0], clearColour[1], clearColour[2], clearColour[3]);
+            gl.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT);
+        }
+        program.use(gl);
+        int unit = 0;
+        for (Map.Entry<String, Supplier<Texture>> e : inputs.entrySet()) {
+            e.getValue().get().bind(gl, unit);
+            int loc = program.location(gl, e.getKey());
+            if (loc >= 0) gl.glUniform1i(loc, unit);
+            unit++;
+        }
+        uniforms.apply(gl, program);
+        if (cull != Cull.NONE) {
+            gl.glEnable(GL.GL_CULL_FACE);
+            gl.glCullFace(cull == Cull.BACK ? GL.GL_BACK : GL.GL_FRONT);
+        }
+        if (blend) {
+            gl.glEnable(GL.GL_BLEND);
+            gl.glBlendFunc(GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA);
+        }
+        geometry.draw(gl);
+        gl.glDisable(GL.GL_CULL_FACE); // leave the defaults for the next pass
+        gl.glDisable(GL.GL_BLEND);
+        gl.glUseProgram(0);
+        gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0);
+        target.rendered();
+        // read after the draw: an input that is also the target has a new revision now, and must not re-trigger
+        lastRun = readState();
+        return true;
+    }
+
+    private List<Object> readState() {
+        List<Object> s = new ArrayList<>();
+        s.add(target.id());
+        s.add(target.width());
+        s.add(target.height());
+        s.add(uniforms.revision());
+        s.add(cull);
+        s.add(blend);
+        for (Supplier<Texture> in : inputs.values()) {
+            Texture t = in.get();
+            s.add(t);
+            s.add(t.id());
+            s.add(t.revision());
+        }
+        return s;
+    }
+}

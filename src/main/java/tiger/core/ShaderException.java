@@ -1,0 +1,8 @@
+package tiger.core;
+
+/** A shader that could not be found, compiled or linked; the message names the file, the line and the driver's log. */
+public final class ShaderException extends RuntimeException {
+    private static final long serialVersionUID = 1L;
+
+    public ShaderException(String message) { super(message); }
+}

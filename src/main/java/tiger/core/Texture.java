@@ -1,0 +1,91 @@
+package tiger.core;
+
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL3ES3;
+
+/**
+ * A GL texture object of one target. {@link #init} creates it with linear filtering and clamp-to-edge wrapping
+ * (RENDER_CONTRACT section 1); subclasses load texels. Every load bumps {@link #revision()}, which is how an
+ * {@link Effect} knows that a pass reading this texture must run again.
+ */
+public abstract class Texture implements GLResource {
+    private final int target;
+    private final String name;
+    private int id;
+    private long revision;
+    protected TextureFormat format;
+
+    protected Texture(int target, String name) {
+        this.target = target;
+        this.name = name;
+    }
+
+    /** Creates the texture object; a second call is a no-op. */
+    public void init(GL3ES3 gl) {
+        if (id != 0) return;
+        int[] ids = new int[1];
+        gl.glGenTextures(1, ids, 0);
+        id = ids[0];
+        GLObjectCounter.of(gl).created(GLObjectCounter.Kind.TEXTURE);
+        gl.glBindTexture(target, id);
+        gl.glTexParameteri(target, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR);
+        gl.glTexParameteri(target, GL.GL_TEXTURE_MAG_FILTER, GL.GL_LINEAR);
+        gl.glTexParameteri(target, GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP_TO_EDGE);
+        gl.glTexParameteri(target, GL.GL_TEXTURE_WRAP_T, GL.GL_CLAMP_TO_EDGE);
+        if (target == GL3ES3.GL_TEXTURE_3D) {
+            gl.glTexParameteri(target, GL3ES3.GL_TEXTURE_WRAP_R, GL.GL_CLAMP_TO_EDGE);
+        }
+    }
+
+    /** Binds this texture to texture unit {@code unit}. */
+    public void bind(GL3ES3 gl, int unit) {
+        requireInit();
+        gl.glActiveTexture(GL.GL_TEXTURE0 + unit);
+        gl.glBindTexture(target, id);
+    }
+
+    /** Nearest filtering instead of linear, for lookups that must not interpolate (e.g. occupancy grids). */
+    public void setNearestFilter(GL3ES3 gl) {
+        requireInit();
+        gl.glBindTexture(target, id);
+        gl.glTexParameteri(target, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST);
+        gl.glTexParameteri(target, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST);
+    }
+
+    public int id() { return id; }
+
+    public int target() { return target; }
+
+    public String name() { return name; }
+
+    /** The texel format of the last load, or null before the first. */
+    public TextureFormat format() { return format; }
+
+    /** Counts loads; changes whenever the texels may have changed. */
+    public long revision() { return revision; }
+
+    /** Bytes of texture memory this texture holds. */
+    public abstract long byteSize();
+
+    protected void touched() { revision++; }
+
+    protected void requireInit() {
+        if (id == 0) throw new IllegalStateException("texture '" + name + "' is not initialized or was disposed");
+    }
+
+    /** Checks that the context can sample {@code f} with linear filtering. */
+    protected static void requireSupport(GL3ES3 gl, TextureFormat f) {
+        String ext = f.requiredExtension();
+        if (gl.isGLES() && ext != null && !gl.isExtensionAvailable(ext)) {
+            throw new UnsupportedOperationException("texture format " + f + " needs " + ext + ", which this GLES context lacks");
+        }
+    }
+
+    @Override
+    public void dispose(GL3ES3 gl) {
+        if (id == 0) return;
+        gl.glDeleteTextures(1, new int[] {id}, 0);
+        GLObjectCounter.of(gl).deleted(GLObjectCounter.Kind.TEXTURE);
+        id = 0;
+    }
+}

@@ -1,0 +1,76 @@
+package tiger.core;
+
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL3ES3;
+
+import java.awt.image.BufferedImage;
+import java.nio.Buffer;
+import java.nio.ByteBuffer;
+import java.nio.FloatBuffer;
+
+/**
+ * A 2D texture. Rows are uploaded bottom first, as GL counts them, so texture coordinate {@code t = 0} is the
+ * bottom row of an image (RENDER_CONTRACT section 3 reads 2D transfer functions that way).
+ */
+public final class Texture2D extends Texture {
+    private int width, height;
+
+    public Texture2D(String name) { super(GL.GL_TEXTURE_2D, name); }
+
+    /** Uploads an image of any type as RGBA8, converting grey, RGB and ARGB through its colour model. */
+    public void loadImage(GL3ES3 gl, BufferedImage image) {
+        int w = image.getWidth(), h = image.getHeight();
+        ByteBuffer texels = ByteBuffer.allocateDirect(w * h * 4);
+        int[] row = new int[w];
+        for (int y = h - 1; y >= 0; y--) {
+            image.getRGB(0, y, w, 1, row, 0, w);
+            for (int argb : row) {
+                texels.put((byte) (argb >>> 16)).put((byte) (argb >>> 8)).put((byte) argb).put((byte) (argb >>> 24));
+            }
+        }
+        texels.flip();
+        load(gl, w, h, TextureFormat.RGBA8, texels);
+    }
+
+    /** Uploads float RGBA texels, rows bottom first, {@code 4·w·h} values. */
+    public void loadRgba(GL3ES3 gl, int w, int h, TextureFormat f, float[] rgba) {
+        if (rgba.length != 4 * w * h) throw new IllegalArgumentException("need " + 4 * w * h + " floats, got " + rgba.length);
+        load(gl, w, h, f, FloatBuffer.wrap(rgba));
+    }
+
+    /**
+     * Uploads texels in format {@code f}. A load of the same size and format replaces the texels in place
+     * ({@code glTexSubImage2D}), so a transfer-function edit costs no reallocation.
+     */
+    public void load(GL3ES3 gl, int w, int h, TextureFormat f, Buffer texels) {
+        if (w <= 0 || h <= 0) throw new IllegalArgumentException("texture '" + name() + "' size must be positive, got " + w + "x" + h);
+        requireSupport(gl, f);
+        init(gl);
+        bind(gl, 0);
+        gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1);
+        if (w == width && h == height && f == format) {
+            gl.glTexSubImage2D(GL.GL_TEXTURE_2D, 0, 0, 0, w, h, f.format, f.type, texels);
+        } else {
+            gl.glTexImage2D(GL.GL_TEXTURE_2D, 0, f.internalFormat, w, h, 0, f.format, f.type, texels);
+            width = w;
+            height = h;
+            format = f;
+        }
+        GLErrors.check(gl, "upload of texture '" + name() + "' (" + w + "x" + h + " " + f + ")");
+        touched();
+    }
+
+    public int width() { return width; }
+
+    public int height() { return height; }
+
+    @Override
+    public long byteSize() { return format == null ? 0 : (long) width * height * format.bytesPerTexel(); }
+
+    @Override
+    public void dispose(GL3ES3 gl) {
+        super.dispose(gl);
+        width = height = 0;
+        format = null;
+    }
+}

@@ -1,0 +1,53 @@
+package tiger.core;
+
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL2ES2;
+
+/**
+ * The texel formats the toolkit uploads and renders into: internal format, client format and type, and the
+ * bytes per texel. On GLES the 16-bit normalized formats need {@code GL_EXT_texture_norm16} and linear filtering
+ * of 32-bit float needs {@code GL_OES_texture_float_linear}; {@link #requiredExtension} names them.
+ */
+public enum TextureFormat {
+    R8(GL.GL_R8, GL2ES2.GL_RED, GL.GL_UNSIGNED_BYTE, 1),
+    /** GL_R16 (0x822A, also GL_R16_EXT): 16-bit unsigned normalized, filtered in float. */
+    R16(0x822A, GL2ES2.GL_RED, GL.GL_UNSIGNED_SHORT, 2),
+    R16F(GL.GL_R16F, GL2ES2.GL_RED, GL.GL_HALF_FLOAT, 2),
+    R32F(GL.GL_R32F, GL2ES2.GL_RED, GL.GL_FLOAT, 4),
+    RGBA8(GL.GL_RGBA8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, 4),
+    /** GL_RGBA16 (0x805B, also GL_RGBA16_EXT). */
+    RGBA16(0x805B, GL.GL_RGBA, GL.GL_UNSIGNED_SHORT, 8),
+    RGBA16F(GL.GL_RGBA16F, GL.GL_RGBA, GL.GL_HALF_FLOAT, 8),
+    RGBA32F(GL.GL_RGBA32F, GL.GL_RGBA, GL.GL_FLOAT, 16);
+
+    final int internalFormat;
+    final int format;
+    final int type;
+    final int bytesPerTexel;
+
+    TextureFormat(int internalFormat, int format, int type, int bytesPerTexel) {
+        this.internalFormat = internalFormat;
+        this.format = format;
+        this.type = type;
+        this.bytesPerTexel = bytesPerTexel;
+    }
+
+    public int bytesPerTexel() { return bytesPerTexel; }
+
+    /** Whether reads from this format come back as floats wider than 8 bits. */
+    public boolean isFloat() { return this == R16F || this == R32F || this == RGBA16F || this == RGBA32F; }
+
+    /** The GLES extension this format needs to be sampled with linear filtering, or null. */
+    public String requiredExtension() {
+        switch (this) {
+            case R16: case RGBA16: return "GL_EXT_texture_norm16";
+            case R32F: case RGBA32F: return "GL_OES_texture_float_linear";
+            default: return null;
+        }
+    }
+
+    /** The GLES extension needed to render into this format, or null. */
+    public String renderExtension() {
+        return isFloat() ? "GL_EXT_color_buffer_float" : requiredExtension();
+    }
+}

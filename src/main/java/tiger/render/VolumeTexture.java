@@ -1,0 +1,128 @@
+package tiger.render;
+
+import com.jogamp.opengl.GL3ES3;
+import tiger.core.GLResource;
+import tiger.core.Texture3D;
+import tiger.core.TextureFormat;
+import tiger.volume.ValueRange;
+import tiger.volume.Volume;
+import tiger.volume.VoxelType;
+
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+
+/**
+ * A {@link Volume} uploaded to a {@link Texture3D} without losing precision, and the affine map from a texture
+ * read {@code t} to the contract's normalized value {@code v = clamp(t·scale + offset, 0, 1)}.
+ * <p>
+ * Encodings: 16-bit data as R16; 8-bit data as R16 with each value times 257 by default (exact, and llvmpipe
+ * rounds filtered R8 reads to 8 bits) or as R8 when asked; signed integers shifted to unsigned by flipping the
+ * sign bit, undone in the map; float32 as R32F. Slabs of slices are converted and uploaded in turn, so no second
+ * full copy of the volume is made. GL reads client shorts and floats in native order, which is little-endian on
+ * every platform JOGL's natives here support (linux-amd64), the order a Volume stores.
+ */
+public final class VolumeTexture implements GLResource {
+    private static final int SLAB_BYTES = 8 << 20;
+
+    private final Texture3D texture = new Texture3D("volume");
+    private final Volume volume;
+    private final boolean eightBitAsR8;
+
+    /** A texture for {@code volume}, using R8 for 8-bit data when {@code eightBitAsR8}. Call {@link #upload}. */
+    public VolumeTexture(Volume volume, boolean eightBitAsR8) {
+        this.volume = volume;
+        this.eightBitAsR8 = eightBitAsR8;
+    }
+
+    public VolumeTexture(Volume volume) { this(volume, false); }
+
+    /** The format the volume's type is uploaded as. */
+    public TextureFormat format() {
+        switch (volume.type()) {
+            case UINT8: case INT8: return eightBitAsR8 ? TextureFormat.R8 : TextureFormat.R16;
+            case UINT16: case INT16: return TextureFormat.R16;
+            default: return TextureFormat.R32F;
+        }
+    }
+
+    /** Allocates the texture and uploads the voxels slab by slab. */
+    public void upload(GL3ES3 gl) {
+        TextureFormat f = format();
+        texture.loadData(gl, volume.nx(), volume.ny(), volume.nz(), f);
+        int sliceVoxels = volume.nx() * volume.ny();
+        int sliceBytesOut = sliceVoxels * f.bytesPerTexel();
+        int slab = Math.max(1, Math.min(volume.nz(), SLAB_BYTES / Math.max(1, sliceBytesOut)));
+        ByteBuffer src = volume.data();
+        boolean direct = encodingIsIdentity(f);
+        ByteBuffer converted = direct ? null
+                : ByteBuffer.allocateDirect(slab * sliceBytesOut).order(ByteOrder.nativeOrder());
+        int inBytes = volume.type().bytes();
+        for (int k = 0; k < volume.nz(); k += slab) {
+            int count = Math.min(slab, volume.nz() - k);
+            src.limit((k + count) * sliceVoxels * inBytes).position(k * sliceVoxels * inBytes);
+            ByteBuffer in = src.slice().order(ByteOrder.LITTLE_ENDIAN);
+            if (direct) {
+                texture.loadSlices(gl, k, count, in);
+            } else {
+                converted.clear();
+                encode(in, count * sliceVoxels, converted);
+                converted.flip();
+                texture.loadSlices(gl, k, count, converted);
+            }
+        }
+    }
+
+    private boolean encodingIsIdentity(TextureFormat f) {
+        VoxelType t = volume.type();
+        return t == VoxelType.FLOAT32 || t == VoxelType.UINT16 || (t == VoxelType.UINT8 && f == TextureFormat.R8);
+    }
+
+    private void encode(ByteBuffer in, int voxels, ByteBuffer out) {
+        switch (volume.type()) {
+            case UINT8:
+                for (int i = 0; i < voxels; i++) out.putShort((short) ((in.get(i) & 0xFF) * 257));
+                break;
+            case INT8:
+                if (eightBitAsR8) {
+                    for (int i = 0; i < voxels; i++) out.put((byte) (in.get(i) ^ 0x80));
+                } else {
+                    for (int i = 0; i < voxels; i++) out.putShort((short) (((in.get(i) ^ 0x80) & 0xFF) * 257));
+                }
+                break;
+            case INT16:
+                for (int i = 0; i < voxels; i++) out.putShort((short) (in.getShort(2 * i) ^ 0x8000));
+                break;
+            default:
+                throw new AssertionError(volume.type());
+        }
+    }
+
+    /**
+     * The (scale, offset) that take a texture read to the normalized value for {@code range}: a read {@code t}
+     * stands for the stored value {@code s = a·t + b} of the encoding, the physical value is
+     * {@code slope·s + intercept}, and {@code v = (r − lo)/(hi − lo)}. A constant range maps to 0.
+     */
+    public float[] valueMapping(ValueRange range) {
+        double a, b;
+        switch (volume.type()) {
+            case UINT8: a = 255; b = 0; break;
+            case INT8: a = 255; b = -128; break;
+            case UINT16: a = 65535; b = 0; break;
+            case INT16: a = 65535; b = -32768; break;
+            default: a = 1; b = 0;
+        }
+        if (range.isEmpty()) return new float[] {0, 0};
+        double w = range.hi() - range.lo();
+        return new float[] {(float) (volume.slope() * a / w), (float) ((volume.slope() * b + volume.intercept() - range.lo()) / w)};
+    }
+
+    public Texture3D texture() { return texture; }
+
+    public Volume volume() { return volume; }
+
+    /** Bytes of texture memory held. */
+    public long byteSize() { return texture.byteSize(); }
+
+    @Override
+    public void dispose(GL3ES3 gl) { texture.dispose(gl); }
+}
