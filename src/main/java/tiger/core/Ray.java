@@ -1,0 +1,6 @@
+package tiger.core;
+
+/** A ray {@code origin + t·direction} in world space, with a unit direction (RENDER_CONTRACT section 4). */
+public record Ray(Vec3 origin, Vec3 direction) {
+    public Vec3 at(double t) { return origin.plus(direction.times(t)); }
+}

@@ -1,0 +1,6 @@
+package tiger.core;
+
+/** An opaque colour, channels nominally in [0, 1]: a background or a rendered pixel before quantization. */
+public record Rgb(double r, double g, double b) {
+    public static final Rgb BLACK = new Rgb(0, 0, 0);
+}

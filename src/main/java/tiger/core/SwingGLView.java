@@ -1,0 +1,101 @@
+package tiger.core;
+
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL3ES3;
+import com.jogamp.opengl.GLAutoDrawable;
+import com.jogamp.opengl.GLCapabilities;
+import com.jogamp.opengl.GLEventListener;
+import com.jogamp.opengl.GLProfile;
+import com.jogamp.opengl.awt.GLJPanel;
+
+import javax.swing.JPanel;
+import java.awt.BorderLayout;
+import java.util.Map;
+import java.util.function.Consumer;
+
+/**
+ * A Swing component showing a {@link GLScene}: a {@link GLJPanel} on the desktop GL 3.3 core profile whose frame is
+ * the scene's framebuffer drawn through a full-screen triangle. It draws only when asked ({@link #requestFrame})
+ * or when Swing repaints it, so an idle view costs nothing. Removing it from its window destroys the context
+ * (the scene is disposed); adding it again recreates it and the scene is initialized anew.
+ */
+public final class SwingGLView extends JPanel {
+    private static final long serialVersionUID = 1L;
+
+    private final transient GLScene scene;
+    private final GLJPanel panel;
+    private transient Consumer<Throwable> errorHandler = Throwable::printStackTrace;
+
+    public SwingGLView(GLScene scene) {
+        super(new BorderLayout());
+        this.scene = scene;
+        GLCapabilities caps = new GLCapabilities(GLProfile.get(GLProfile.GL3));
+        panel = new GLJPanel(caps);
+        panel.setAutoSwapBufferMode(true);
+        panel.addGLEventListener(new Presenter());
+        add(panel, BorderLayout.CENTER);
+    }
+
+    /** Where errors thrown on the GL thread go (they are printed by default). */
+    public void setErrorHandler(Consumer<Throwable> handler) { errorHandler = handler; }
+
+    /** Asks for a new frame; cheap to call often, Swing coalesces repaints. */
+    public void requestFrame() { panel.repaint(); }
+
+    /** Runs {@code work} on the GL thread with the context current, before the next frame. */
+    public void invoke(Consumer<GL3ES3> work) {
+        panel.invoke(false, drawable -> {
+            work.accept(drawable.getGL().getGL3ES3());
+            return true;
+        });
+    }
+
+    private final class Presenter implements GLEventListener {
+        private ShaderProgram program;
+        private Geometry triangle;
+
+        @Override
+        public void init(GLAutoDrawable drawable) {
+            GL3ES3 gl = drawable.getGL().getGL3ES3();
+            try {
+                program = ShaderProgram.load(gl, "common/fullscreen.vert", "common/present.frag", Map.of());
+                triangle = Geometry.fullScreenTriangle();
+                scene.init(gl);
+            } catch (RuntimeException e) {
+                errorHandler.accept(e);
+            }
+        }
+
+        @Override
+        public void display(GLAutoDrawable drawable) {
+            GL3ES3 gl = drawable.getGL().getGL3ES3();
+            int w = drawable.getSurfaceWidth(), h = drawable.getSurfaceHeight();
+            if (w <= 0 || h <= 0 || program == null) return;
+            try {
+                Framebuffer frame = scene.render(gl, w, h);
+                gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, gl.getContext().getDefaultDrawFramebuffer());
+                gl.glViewport(0, 0, w, h);
+                program.use(gl);
+                frame.colour(0).bind(gl, 0);
+                gl.glUniform1i(program.location(gl, "image"), 0);
+                triangle.draw(gl);
+                gl.glUseProgram(0);
+            } catch (RuntimeException e) {
+                errorHandler.accept(e);
+            }
+        }
+
+        @Override
+        public void reshape(GLAutoDrawable drawable, int x, int y, int width, int height) {}
+
+        @Override
+        public void dispose(GLAutoDrawable drawable) {
+            GL3ES3 gl = drawable.getGL().getGL3ES3();
+            scene.dispose(gl);
+            if (triangle != null) triangle.dispose(gl);
+            if (program != null) program.dispose(gl);
+            triangle = null;
+            program = null;
+        }
+    }
+}

@@ -1,0 +1,30 @@
+package tiger.render;
+
+import java.util.Locale;
+
+/**
+ * Where a 2D transfer function's gradient comes from on the GPU, with its command-line name. The contract's
+ * definition (RENDER_CONTRACT section 2) is the shader's central difference; a precomputed gradient texture
+ * approximates it, and the CPU reference always evaluates the definition.
+ */
+public enum GradientSource {
+    /** Central differences of the reconstructed value one voxel away per axis, in the fragment shader. */
+    SHADER("shader"),
+    /** A gradient texture computed once when the volume is loaded. */
+    PRECOMPUTED("precomputed");
+
+    private final String cliName;
+
+    GradientSource(String cliName) { this.cliName = cliName; }
+
+    /** The spelling of {@code --gradient}: shader or precomputed. */
+    public String cliName() { return cliName; }
+
+    /** Parses a {@link #cliName()}, ignoring case. */
+    public static GradientSource parse(String name) {
+        for (GradientSource source : values()) {
+            if (source.cliName.equals(name.toLowerCase(Locale.ROOT))) return source;
+        }
+        throw new IllegalArgumentException("unknown gradient source '" + name + "' (expected shader or precomputed)");
+    }
+}

@@ -1,0 +1,50 @@
+package tiger.render;
+
+import java.util.Arrays;
+import java.util.stream.IntStream;
+import tiger.core.Camera;
+import tiger.core.Ray;
+import tiger.core.Rgb;
+import tiger.volume.Volume;
+
+/**
+ * The CPU reference of RENDER_CONTRACT sections 1–5: every pixel's ray integrated in double precision, the ground
+ * truth that the GPU renderer, the tests and the benchmarks measure their error against (section 6). Rows are
+ * rendered in parallel on the common fork–join pool. The volume's box has the identity model matrix.
+ * {@link RenderSettings#gradientSource()} is ignored: the reference always evaluates the gradient's definition.
+ */
+public final class ReferenceRenderer {
+    private final Volume volume;
+    private final VolumeBox box;
+
+    public ReferenceRenderer(Volume volume) {
+        this.volume = volume;
+        this.box = VolumeBox.of(volume);
+    }
+
+    /**
+     * Renders one image. Each call copies the voxels into a float field at the settings' value range (and, with a
+     * 2D TF, scans it once for {@code gmax}) before the rays; calls may run concurrently.
+     */
+    public ReferenceResult render(RenderSettings settings) {
+        int w = settings.width(), h = settings.height();
+        RayIntegrator integrator = new RayIntegrator(settings, box, new VolumeField(volume, settings.rangeFor(volume)));
+        Camera camera = settings.camera();
+        Rgb background = settings.background();
+        double[] rgb = new double[w * h * 3];
+        long[] rowSamples = new long[h];
+        IntStream.range(0, h).parallel().forEach(py -> {
+            for (int px = 0; px < w; px++) {
+                Ray ray = camera.ray(px, py, w, h);
+                double j = settings.jitter() ? JitterHash.offset(px, py, settings.seed()) : 0.5;
+                RayIntegrator.Composite c = integrator.integrate(ray, j);
+                int at = (py * w + px) * 3;
+                rgb[at] = c.r() + (1 - c.alpha()) * background.r();
+                rgb[at + 1] = c.g() + (1 - c.alpha()) * background.g();
+                rgb[at + 2] = c.b() + (1 - c.alpha()) * background.b();
+                rowSamples[py] += c.samples();
+            }
+        });
+        return new ReferenceResult(w, h, rgb, Arrays.stream(rowSamples).sum());
+    }
+}

@@ -1,0 +1,152 @@
+package tiger.render;
+
+import java.util.Objects;
+import tiger.core.Camera;
+import tiger.core.Rgb;
+import tiger.tf.TransferFunctionImage;
+import tiger.volume.ValueRange;
+import tiger.volume.Volume;
+
+/**
+ * Everything that fixes a rendered image besides the volume, shared by the GPU renderer and the CPU reference so
+ * that both render the same thing (RENDER_CONTRACT sections 2–5). Immutable; make one with {@link #builder}.
+ *
+ * @param mode              compositing scheme
+ * @param step              sampling step {@code s} in voxels ({@code Δ = s·δ}), default 0.5
+ * @param ertThreshold      front-to-back stops once the accumulated opacity reaches it; in (0, 1], default 0.99,
+ *                          and 1 disables early termination
+ * @param jitter            whether each pixel offsets its samples by {@link JitterHash#offset} instead of ½
+ * @param seed              the jitter hash's seed
+ * @param background        colour {@code B} under the composite, channels in [0, 1], default black
+ * @param width             image width in pixels
+ * @param height            image height in pixels
+ * @param camera            the orbit camera
+ * @param valueRange        {@code (lo, hi)} of normalization, or null for the volume's own range
+ * @param transferFunction1D value → RGBA, or null
+ * @param transferFunction2D (value, normalized gradient magnitude) → RGBA, or null; at most one TF is set.
+ *                          Front-to-back and back-to-front need one; the projections take no TF (grey) or a 1D one,
+ *                          since the contract defines no gradient for a projected value
+ * @param gradientSource    where the GPU takes a 2D TF's gradient from; the CPU reference always uses the definition
+ */
+public record RenderSettings(CompositingMode mode, double step, double ertThreshold, boolean jitter, int seed,
+                             Rgb background, int width, int height, Camera camera, ValueRange valueRange,
+                             TransferFunctionImage transferFunction1D, TransferFunctionImage transferFunction2D,
+                             GradientSource gradientSource) {
+    public static final double DEFAULT_STEP = 0.5;
+    public static final double DEFAULT_ERT_THRESHOLD = 0.99;
+
+    public RenderSettings {
+        Objects.requireNonNull(mode, "mode");
+        Objects.requireNonNull(background, "background");
+        Objects.requireNonNull(camera, "camera");
+        Objects.requireNonNull(gradientSource, "gradientSource");
+        if (!(step > 0) || Double.isInfinite(step)) {
+            throw new IllegalArgumentException("step must be positive and finite, got " + step);
+        }
+        if (!(ertThreshold > 0 && ertThreshold <= 1)) {
+            throw new IllegalArgumentException("early termination threshold must lie in (0, 1], got " + ertThreshold);
+        }
+        if (!inUnitInterval(background.r()) || !inUnitInterval(background.g()) || !inUnitInterval(background.b())) {
+            throw new IllegalArgumentException("background channels must lie in [0, 1], got " + background);
+        }
+        if (width <= 0 || height <= 0) {
+            throw new IllegalArgumentException("image size must be positive, got " + width + "x" + height);
+        }
+        if (transferFunction1D != null && transferFunction2D != null) {
+            throw new IllegalArgumentException("give a 1D or a 2D transfer function, not both");
+        }
+        if (!mode.isProjection() && transferFunction1D == null && transferFunction2D == null) {
+            throw new IllegalArgumentException(mode.cliName() + " needs a 1D or 2D transfer function");
+        }
+        if (mode.isProjection() && transferFunction2D != null) {
+            throw new IllegalArgumentException(mode.cliName() + " takes no 2D transfer function (none or a 1D one)");
+        }
+    }
+
+    private static boolean inUnitInterval(double c) { return c >= 0 && c <= 1; }
+
+    /** Settings for a {@code width}×{@code height} image with the contract's defaults; set a TF before ftb or btf. */
+    public static Builder builder(int width, int height) { return new Builder(width, height); }
+
+    /** A builder that starts from these settings. */
+    public Builder toBuilder() { return new Builder(this); }
+
+    /** The normalization range for {@code volume}: {@link #valueRange()} or, when that is null, the volume's own. */
+    public ValueRange rangeFor(Volume volume) { return valueRange != null ? valueRange : ValueRange.of(volume); }
+
+    /** Whether samples need the gradient (a 2D TF); otherwise a GPU shader variant without gradient code will do. */
+    public boolean needsGradient() { return transferFunction2D != null; }
+
+    /** Whether front-to-back may stop early: the threshold is below 1. */
+    public boolean earlyTermination() { return ertThreshold < 1; }
+
+    /** Collects settings; {@link #build()} validates them. Setting one transfer function replaces the other. */
+    public static final class Builder {
+        private CompositingMode mode = CompositingMode.FRONT_TO_BACK;
+        private double step = DEFAULT_STEP;
+        private double ertThreshold = DEFAULT_ERT_THRESHOLD;
+        private boolean jitter;
+        private int seed;
+        private Rgb background = Rgb.BLACK;
+        private int width, height;
+        private Camera camera = Camera.defaults();
+        private ValueRange valueRange;
+        private TransferFunctionImage transferFunction1D, transferFunction2D;
+        private GradientSource gradientSource = GradientSource.SHADER;
+
+        private Builder(int width, int height) {
+            this.width = width;
+            this.height = height;
+        }
+
+        private Builder(RenderSettings s) {
+            mode = s.mode; step = s.step; ertThreshold = s.ertThreshold; jitter = s.jitter; seed = s.seed;
+            background = s.background; width = s.width; height = s.height; camera = s.camera;
+            valueRange = s.valueRange; transferFunction1D = s.transferFunction1D;
+            transferFunction2D = s.transferFunction2D; gradientSource = s.gradientSource;
+        }
+
+        public Builder mode(CompositingMode mode) { this.mode = mode; return this; }
+
+        public Builder step(double step) { this.step = step; return this; }
+
+        public Builder ertThreshold(double ertThreshold) { this.ertThreshold = ertThreshold; return this; }
+
+        public Builder jitter(boolean jitter) { this.jitter = jitter; return this; }
+
+        public Builder seed(int seed) { this.seed = seed; return this; }
+
+        public Builder background(Rgb background) { this.background = background; return this; }
+
+        public Builder size(int width, int height) { this.width = width; this.height = height; return this; }
+
+        public Builder camera(Camera camera) { this.camera = camera; return this; }
+
+        /** The normalization range, or null for the volume's own. */
+        public Builder valueRange(ValueRange valueRange) { this.valueRange = valueRange; return this; }
+
+        /** A 1D TF, replacing any TF set before; null for none. */
+        public Builder transferFunction1D(TransferFunctionImage tf) {
+            transferFunction1D = tf;
+            transferFunction2D = null;
+            return this;
+        }
+
+        /** A 2D TF, replacing any TF set before; null for none. */
+        public Builder transferFunction2D(TransferFunctionImage tf) {
+            transferFunction2D = tf;
+            transferFunction1D = null;
+            return this;
+        }
+
+        public Builder gradientSource(GradientSource gradientSource) {
+            this.gradientSource = gradientSource;
+            return this;
+        }
+
+        public RenderSettings build() {
+            return new RenderSettings(mode, step, ertThreshold, jitter, seed, background, width, height, camera,
+                    valueRange, transferFunction1D, transferFunction2D, gradientSource);
+        }
+    }
+}

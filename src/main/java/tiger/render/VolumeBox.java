@@ -1,0 +1,69 @@
+package tiger.render;
+
+import java.util.Optional;
+import tiger.core.Ray;
+import tiger.core.Vec3;
+import tiger.volume.Volume;
+
+/**
+ * A volume's box in world space (RENDER_CONTRACT sections 1 and 4): centred at the origin with half-size
+ * {@code h = e/(2·max e)} for the physical extent {@code e}, so that its largest side is 1, and the reference
+ * step {@code δ}, the world length of one voxel along the finest axis. GL-free, so that the GPU renderer builds
+ * its box geometry and step uniforms from the same numbers as the CPU reference.
+ *
+ * @param halfSize      {@code h}
+ * @param referenceStep {@code δ = min_i(2·h_i/n_i)}
+ */
+public record VolumeBox(Vec3 halfSize, double referenceStep) {
+
+    /** The part {@code [tIn, tOut]} of a ray inside the box, with {@code 0 ≤ tIn < tOut}. */
+    public record Segment(double tIn, double tOut) {
+        public double length() { return tOut - tIn; }
+    }
+
+    public static VolumeBox of(Volume volume) {
+        return of(volume.nx(), volume.ny(), volume.nz(), volume.sx(), volume.sy(), volume.sz());
+    }
+
+    public static VolumeBox of(int nx, int ny, int nz, double sx, double sy, double sz) {
+        double ex = nx * sx, ey = ny * sy, ez = nz * sz;
+        double scale = 2 * Math.max(ex, Math.max(ey, ez));
+        Vec3 h = new Vec3(ex / scale, ey / scale, ez / scale);
+        double delta = Math.min(2 * h.x() / nx, Math.min(2 * h.y() / ny, 2 * h.z() / nz));
+        return new VolumeBox(h, delta);
+    }
+
+    /**
+     * Clips a ray to the box by the slab method. A ray parallel to a face is tested against that slab directly
+     * (no 0/0), a ray whose origin lies inside starts at its origin ({@code tIn = 0}), and a ray that misses or only
+     * grazes the box (a segment no longer than {@link #grazingLength()}: an edge or a corner) gives nothing, so its pixel shows the
+     * background.
+     */
+    public Optional<Segment> clip(Ray ray) {
+        double tIn = 0, tOut = Double.POSITIVE_INFINITY;
+        for (int axis = 0; axis < 3; axis++) {
+            double o = ray.origin().get(axis), d = ray.direction().get(axis), h = halfSize.get(axis);
+            if (d == 0) {
+                if (o < -h || o > h) return Optional.empty();
+                continue;
+            }
+            double t1 = (-h - o) / d, t2 = (h - o) / d;
+            tIn = Math.max(tIn, Math.min(t1, t2));
+            tOut = Math.min(tOut, Math.max(t1, t2));
+        }
+        return tOut - tIn > grazingLength() ? Optional.of(new Segment(tIn, tOut)) : Optional.empty();
+    }
+
+    /**
+     * Segments no longer than this only graze the box (an edge or a corner) and show the background: a thousandth
+     * of {@code δ}, far below anything a sample could see, and far above float32 rounding of the entry and exit
+     * points, so that the GPU and the reference agree about which pixels the box covers.
+     */
+    public double grazingLength() { return 1e-3 * referenceStep; }
+
+    /** The texture coordinate {@code p = x/(2h) + ½} of a world point {@code x}. */
+    public Vec3 toTexture(Vec3 world) {
+        return new Vec3(world.x() / (2 * halfSize.x()) + 0.5, world.y() / (2 * halfSize.y()) + 0.5,
+                world.z() / (2 * halfSize.z()) + 0.5);
+    }
+}

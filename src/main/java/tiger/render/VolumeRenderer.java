@@ -1,0 +1,228 @@
+package tiger.render;
+
+import com.jogamp.opengl.GL3ES3;
+import tiger.core.Camera;
+import tiger.core.Effect;
+import tiger.core.Framebuffer;
+import tiger.core.GLResource;
+import tiger.core.Geometry;
+import tiger.core.Mat4;
+import tiger.core.Pass;
+import tiger.core.ShaderProgram;
+import tiger.core.Texture2D;
+import tiger.core.Texture3D;
+import tiger.core.TextureFormat;
+import tiger.core.Vec3;
+import tiger.tf.TransferFunctionImage;
+import tiger.volume.ValueRange;
+
+import java.awt.image.BufferedImage;
+import java.util.HashMap;
+import java.util.Map;
+
+/**
+ * The GPU ray caster of RENDER_CONTRACT sections 4–5 as a Tiger {@link Effect} of two passes: the box's back faces
+ * into a float target of exit points, which marks the pixels the box covers, and the scheme's ray-casting shader,
+ * which writes the composite over the background and each ray's sample count into float targets.
+ * <p>
+ * The thesis also rasterized the front faces as entry points. Rasterizers snap vertices to a sub-pixel grid
+ * (1/256 pixel on llvmpipe), which moves the silhouette and the interpolated points by about 1e-5 world units:
+ * enough for a projection's silhouette pixel to show a value where the exact ray misses. So the ray pass clips each
+ * covered pixel's exact ray to the box by the slab test, in float, as the reference does in double, and the entry
+ * target would be read by nothing; {@code examples/} still draws both face sets. The exit pass is skipped while the
+ * camera, box and viewport stay the same, and a frame whose settings did not change runs no pass at all.
+ * Everything here runs on the GL thread.
+ */
+public final class VolumeRenderer implements GLResource {
+    /** Near plane of the box passes; the rays themselves start at the eye. */
+    private static final double NEAR = 1e-3;
+
+    private final VolumeTexture volume;
+    private final VolumeBox box;
+    private final Geometry boxGeometry;
+    private final Geometry triangle = Geometry.fullScreenTriangle();
+    private final Framebuffer exit = new Framebuffer("exit", false, TextureFormat.RGBA32F);
+    private final Framebuffer image = new Framebuffer("image", false, TextureFormat.RGBA32F, TextureFormat.RGBA32F);
+    private final Texture2D transferFunction = new Texture2D("transferFunction");
+    private final ShaderProgram boxProgram;
+    private final Pass exitPass;
+    private final Map<RaycastVariant, ShaderProgram> programs = new HashMap<>();
+    private final Map<RaycastVariant, Pass> raycastPasses = new HashMap<>();
+    private final Map<ValueRange, Double> maxGradients = new HashMap<>();
+    private Texture3D gradients;
+    private TransferFunctionImage uploadedTf;
+    private Mat4 model = Mat4.identity();
+    private Effect effect;
+    private RaycastVariant variant;
+    private Pass raycast;
+
+    /** A renderer of {@code volume}, which must be uploaded; call on the GL thread. */
+    public VolumeRenderer(GL3ES3 gl, VolumeTexture volume) {
+        this.volume = volume;
+        this.box = VolumeBox.of(volume.volume());
+        Vec3 h = box.halfSize();
+        boxGeometry = Geometry.box((float) h.x(), (float) h.y(), (float) h.z());
+        boxProgram = ShaderProgram.load(gl, "raycast/box.vert", "raycast/box.frag", Map.of());
+        exitPass = new Pass("exit", boxProgram, boxGeometry, exit).cull(Pass.Cull.FRONT);
+    }
+
+    /** Moves the box (rigidly: lengths are measured in the box's own frame); the default is identity. */
+    public void setModelMatrix(Mat4 model) { this.model = model; }
+
+    /**
+     * Supplies the precomputed gradient texture (RGBA, magnitude over gmax in alpha) that
+     * {@link GradientSource#PRECOMPUTED} reads. The renderer does not own it.
+     */
+    public void setGradientTexture(Texture3D gradients) { this.gradients = gradients; }
+
+    /** Renders {@code s}; passes whose inputs did not change are skipped. */
+    public Effect.FrameReport render(GL3ES3 gl, RenderSettings s) {
+        int w = s.width(), h = s.height();
+        exit.resize(gl, w, h);
+        image.resize(gl, w, h);
+        selectVariant(gl, RaycastVariant.of(s));
+        Camera camera = s.camera();
+        double near = camera.orthographic() ? 0 : NEAR;
+        double far = camera.distance() + 2; // the box fits in the unit sphere
+        Mat4 viewProjection = camera.projection((double) w / h, near, far).times(camera.view());
+        Mat4 mvp = viewProjection.times(model);
+        exitPass.uniforms().setMatrix("modelViewProjection", mvp.toFloatArray());
+
+        double spacing = s.step() * box.referenceStep();
+        Vec3 half = box.halfSize();
+        int maxSamples = (int) Math.ceil(2 * half.length() / spacing) + 1;
+        ValueRange range = s.rangeFor(volume.volume());
+        setRays(camera, (double) w / h);
+        raycast.uniforms()
+                .setFloat("halfSize", (float) half.x(), (float) half.y(), (float) half.z())
+                .setFloat("viewportSize", w, h)
+                .setFloat("sampleSpacing", (float) spacing)
+                .setFloat("referenceStep", (float) box.referenceStep())
+                .setInt("maxSamples", maxSamples)
+                .setFloat("grazingLength", (float) box.grazingLength())
+                .setFloat("valueMapping", volume.valueMapping(range))
+                .setFloat("ertThreshold", (float) s.ertThreshold())
+                .setUint("jitterSeed", s.seed())
+                .setFloat("background", (float) s.background().r(), (float) s.background().g(), (float) s.background().b());
+        if (variant.tf2D() && !variant.precomputedGradient()) {
+            double gmax = maxGradients.computeIfAbsent(range, r -> new VolumeField(volume.volume(), r).maxGradientMagnitude());
+            raycast.uniforms().setFloat("inverseMaxGradient", gmax > 0 ? (float) (1 / gmax) : 0f);
+        }
+        TransferFunctionImage tf = s.transferFunction2D() != null ? s.transferFunction2D() : s.transferFunction1D();
+        if (tf != null && !tf.equals(uploadedTf)) {
+            transferFunction.loadRgba(gl, tf.width(), tf.height(), TextureFormat.RGBA32F, tf.texels());
+            uploadedTf = tf;
+        }
+        return effect.render(gl);
+    }
+
+    /**
+     * The camera's rays in the box's frame as affine functions of the pixel's NDC, the same formulas as
+     * {@link Camera#ray}, computed in double so that the shader's float rays differ from the reference's by
+     * rounding only.
+     */
+    private void setRays(Camera camera, double aspect) {
+        Mat4 toLocal = model.inverse();
+        Vec3 eye = toLocal.transformPoint(camera.eye());
+        Vec3 forward = direction(toLocal, camera.forward()), up = direction(toLocal, camera.up());
+        Vec3 right = direction(toLocal, camera.right());
+        Vec3[] origin, dir;
+        if (camera.orthographic()) {
+            double half = camera.viewHeight() / 2;
+            origin = new Vec3[] {eye, right.times(half * aspect), up.times(half)};
+            dir = new Vec3[] {forward, Vec3.ZERO, Vec3.ZERO};
+        } else {
+            double tanHalf = Math.tan(Math.toRadians(camera.fieldOfView()) / 2);
+            origin = new Vec3[] {eye, Vec3.ZERO, Vec3.ZERO};
+            dir = new Vec3[] {forward, right.times(tanHalf * aspect), up.times(tanHalf)};
+        }
+        for (int i = 0; i < 3; i++) {
+            raycast.uniforms().setFloat("rayOrigin[" + i + "]", (float) origin[i].x(), (float) origin[i].y(), (float) origin[i].z());
+            raycast.uniforms().setFloat("rayDirection[" + i + "]", (float) dir[i].x(), (float) dir[i].y(), (float) dir[i].z());
+        }
+    }
+
+    private static Vec3 direction(Mat4 m, Vec3 v) { return m.transformPoint(v).minus(m.transformPoint(Vec3.ZERO)); }
+
+    private void selectVariant(GL3ES3 gl, RaycastVariant v) {
+        if (v.equals(variant)) return;
+        if (v.precomputedGradient() && gradients == null) {
+            throw new IllegalStateException("precomputed gradients asked for, but no gradient texture was set");
+        }
+        if ((v.tf1D() || v.tf2D()) && transferFunction.id() == 0) transferFunction.init(gl);
+        Pass pass = raycastPasses.get(v);
+        if (pass == null) {
+            ShaderProgram program = ShaderProgram.load(gl, "common/fullscreen.vert", v.fragmentShader(), v.defines());
+            programs.put(v, program);
+            pass = new Pass("raycast " + v.mode().cliName(), program, triangle, image)
+                    .input("exitPoints", exit, 0)
+                    .input("volume", volume.texture());
+            if (v.tf1D() || v.tf2D()) pass.input("transferFunction", transferFunction);
+            if (v.precomputedGradient()) pass.input("gradients", gradients);
+            raycastPasses.put(v, pass);
+        }
+        variant = v;
+        raycast = pass;
+        effect = new Effect().add(exitPass).add(raycast);
+    }
+
+    /** Makes the next {@link #render} run every pass even if nothing changed (to time frames, or after a context loss). */
+    public void invalidate() {
+        if (effect != null) effect.invalidate();
+    }
+
+    /** The last frame's composite as float RGB, {@code 3·w·h} values, rows top first, before quantization. */
+    public float[] rgb(GL3ES3 gl) {
+        float[] rgba = image.readFloats(gl, 0);
+        float[] rgb = new float[rgba.length / 4 * 3];
+        for (int i = 0, o = 0; i < rgba.length; i += 4) {
+            rgb[o++] = rgba[i];
+            rgb[o++] = rgba[i + 1];
+            rgb[o++] = rgba[i + 2];
+        }
+        return rgb;
+    }
+
+    /** The last frame as the contract's 8-bit RGB image. */
+    public BufferedImage image(GL3ES3 gl) {
+        float[] rgb = rgb(gl);
+        BufferedImage img = new BufferedImage(image.width(), image.height(), BufferedImage.TYPE_INT_RGB);
+        int[] row = new int[image.width()];
+        for (int y = 0, i = 0; y < image.height(); y++) {
+            for (int x = 0; x < row.length; x++, i += 3) {
+                row[x] = ReferenceResult.quantize(rgb[i]) << 16 | ReferenceResult.quantize(rgb[i + 1]) << 8
+                        | ReferenceResult.quantize(rgb[i + 2]);
+            }
+            img.setRGB(0, y, row.length, 1, row, 0, row.length);
+        }
+        return img;
+    }
+
+    /** Samples the last frame's rays took, read back from the statistics target. */
+    public long samplesTaken(GL3ES3 gl) {
+        float[] stats = image.readFloats(gl, 1);
+        long n = 0;
+        for (int i = 0; i < stats.length; i += 4) n += (long) stats[i];
+        return n;
+    }
+
+    /** The target holding the composite (attachment 0), for display. */
+    public Framebuffer target() { return image; }
+
+    public VolumeBox box() { return box; }
+
+    @Override
+    public void dispose(GL3ES3 gl) {
+        exit.dispose(gl);
+        image.dispose(gl);
+        transferFunction.dispose(gl);
+        boxGeometry.dispose(gl);
+        triangle.dispose(gl);
+        boxProgram.dispose(gl);
+        for (ShaderProgram p : programs.values()) p.dispose(gl);
+        programs.clear();
+        raycastPasses.clear();
+        variant = null;
+        uploadedTf = null;
+    }
+}

@@ -1,0 +1,34 @@
+package tiger.render;
+
+import java.awt.image.BufferedImage;
+
+/** RMSE and maximum absolute difference of two 8-bit RGB images, in units of 1/255 (RENDER_CONTRACT section 6). */
+record ImageDifference(double rmse, int max, int worstX, int worstY) {
+    static ImageDifference of(BufferedImage a, BufferedImage b) {
+        if (a.getWidth() != b.getWidth() || a.getHeight() != b.getHeight()) {
+            throw new IllegalArgumentException("image sizes differ");
+        }
+        double sum = 0;
+        int max = 0, wx = -1, wy = -1;
+        for (int y = 0; y < a.getHeight(); y++) {
+            for (int x = 0; x < a.getWidth(); x++) {
+                int p = a.getRGB(x, y), q = b.getRGB(x, y);
+                for (int shift = 0; shift <= 16; shift += 8) {
+                    int d = Math.abs(((p >> shift) & 0xFF) - ((q >> shift) & 0xFF));
+                    sum += d * d;
+                    if (d > max) {
+                        max = d;
+                        wx = x;
+                        wy = y;
+                    }
+                }
+            }
+        }
+        return new ImageDifference(Math.sqrt(sum / (3.0 * a.getWidth() * a.getHeight())), max, wx, wy);
+    }
+
+    @Override
+    public String toString() {
+        return String.format("RMSE %.3f/255, max %d/255 at (%d, %d)", rmse, max, worstX, worstY);
+    }
+}

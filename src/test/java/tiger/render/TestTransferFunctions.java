@@ -1,0 +1,40 @@
+package tiger.render;
+
+import tiger.tf.TransferFunctionImage;
+
+/** Transfer functions made in code for the renderer tests. */
+final class TestTransferFunctions {
+    private TestTransferFunctions() {}
+
+    /** A 1D TF: transparent below 0.3, then a colour ramp with opacity rising to 0.6. */
+    static TransferFunctionImage ramp1D() {
+        int w = 256;
+        float[] t = new float[w * 4];
+        for (int k = 0; k < w; k++) {
+            float v = (k + 0.5f) / w;
+            t[4 * k] = v;
+            t[4 * k + 1] = 1 - Math.abs(2 * v - 1);
+            t[4 * k + 2] = 1 - v;
+            t[4 * k + 3] = v < 0.3f ? 0 : Math.min(0.6f, (v - 0.3f) * 1.5f);
+        }
+        return TransferFunctionImage.fromRgba(w, 1, t);
+    }
+
+    /** A 2D TF: opacity rises with gradient magnitude (boundaries), colour with value. */
+    static TransferFunctionImage boundaries2D() {
+        int w = 128, h = 64;
+        float[] t = new float[w * h * 4];
+        for (int row = 0; row < h; row++) {
+            float y = (row + 0.5f) / h;
+            for (int k = 0; k < w; k++) {
+                float v = (k + 0.5f) / w;
+                int at = 4 * (row * w + k);
+                t[at] = 0.9f * v + 0.1f;
+                t[at + 1] = 0.5f;
+                t[at + 2] = 1 - v;
+                t[at + 3] = Math.min(1, 0.8f * y) * (v > 0.2f ? 1 : 0);
+            }
+        }
+        return TransferFunctionImage.fromRgba(w, h, t);
+    }
+}

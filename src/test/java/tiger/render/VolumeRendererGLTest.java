@@ -1,0 +1,73 @@
+package tiger.render;
+
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import tiger.core.GLObjectCounter;
+import tiger.core.GLTestContext;
+import tiger.tf.TransferFunctionImage;
+import tiger.volume.SyntheticVolumes;
+import tiger.volume.Volume;
+
+import java.awt.image.BufferedImage;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+/**
+ * The GPU ray caster against the CPU reference at the same settings on the Marschner–Lobb signal (41³, fM = 6,
+ * α = 0.25). Tolerances: RMSE ≤ 0.5/255 and max ≤ 3/255. They hold because both follow the contract and differ
+ * only by float32 arithmetic (sample positions from rasterized entry points, about 1e-7) and by n = ceil(L/Δ)
+ * flipping by one on a few pixels, which moves every sample of that ray by under half a step.
+ */
+@Tag("gl")
+class VolumeRendererGLTest {
+    private static final int SIZE = 256;
+
+    @Test
+    void everySchemeMatchesTheReference() throws Exception {
+        Volume ml = SyntheticVolumes.marschnerLobb();
+        ReferenceRenderer reference = new ReferenceRenderer(ml);
+        TransferFunctionImage tf1 = TestTransferFunctions.ramp1D(), tf2 = TestTransferFunctions.boundaries2D();
+        StringBuilder report = new StringBuilder();
+        GLTestContext.get().run(gl -> {
+            int before = GLObjectCounter.of(gl).total();
+            VolumeTexture texture = new VolumeTexture(ml);
+            texture.upload(gl);
+            VolumeRenderer renderer = new VolumeRenderer(gl, texture);
+            try {
+                for (CompositingMode mode : CompositingMode.values()) {
+                    TransferFunctionImage[][] tfs = mode.isProjection()
+                            ? new TransferFunctionImage[][] {{null, null}, {tf1, null}}
+                            : new TransferFunctionImage[][] {{tf1, null}, {null, tf2}};
+                    for (TransferFunctionImage[] tf : tfs) {
+                        RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode);
+                        RenderSettings s = (tf[1] != null ? b.transferFunction2D(tf[1]) : b.transferFunction1D(tf[0])).build();
+                        renderer.render(gl, s);
+                        BufferedImage gpu = renderer.image(gl);
+                        BufferedImage cpu = reference.render(s).toImage();
+                        ImageDifference d = ImageDifference.of(gpu, cpu);
+                        String label = mode.cliName() + (tf[0] != null ? " 1D" : tf[1] != null ? " 2D" : " grey");
+                        report.append(label).append(": ").append(d).append('\n');
+                        assertTrue(d.rmse() <= 0.5 && d.max() <= 3, label + ": " + d);
+                        assertTrue(nonBlank(gpu), label + " rendered nothing");
+                    }
+                }
+            } finally {
+                renderer.dispose(gl);
+                texture.dispose(gl);
+            }
+            assertEquals(before, GLObjectCounter.of(gl).total(), "renderer freed every GL object");
+            return null;
+        });
+        System.out.println(report);
+    }
+
+    static boolean nonBlank(BufferedImage img) {
+        for (int y = 0; y < img.getHeight(); y++) {
+            for (int x = 0; x < img.getWidth(); x++) {
+                if ((img.getRGB(x, y) & 0xFFFFFF) != 0) return true;
+            }
+        }
+        return false;
+    }
+}
