@@ -27,11 +27,15 @@ import tiger.volume.Volume;
  *                          Front-to-back and back-to-front need one; the projections take no TF (grey) or a 1D one,
  *                          since the contract defines no gradient for a projected value
  * @param gradientSource    where the GPU takes a 2D TF's gradient from; the CPU reference always uses the definition
+ * @param skipEmptySpace    whether the GPU composite leaps over blocks the TF makes fully transparent (exact: such
+ *                          samples add nothing), default on; the reference ignores it
+ * @param projectionEarlyExit whether MIP (MinIP) rays stop once they reach the largest (smallest) value the data
+ *                          can take (exact), default on; the reference ignores it
  */
 public record RenderSettings(CompositingMode mode, double step, double ertThreshold, boolean jitter, int seed,
                              Rgb background, int width, int height, Camera camera, ValueRange valueRange,
                              TransferFunctionImage transferFunction1D, TransferFunctionImage transferFunction2D,
-                             GradientSource gradientSource) {
+                             GradientSource gradientSource, boolean skipEmptySpace, boolean projectionEarlyExit) {
     public static final double DEFAULT_STEP = 0.5;
     public static final double DEFAULT_ERT_THRESHOLD = 0.99;
 
@@ -93,6 +97,8 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
         private ValueRange valueRange;
         private TransferFunctionImage transferFunction1D, transferFunction2D;
         private GradientSource gradientSource = GradientSource.SHADER;
+        private boolean skipEmptySpace = true;
+        private boolean projectionEarlyExit = true;
 
         private Builder(int width, int height) {
             this.width = width;
@@ -104,6 +110,7 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
             background = s.background; width = s.width; height = s.height; camera = s.camera;
             valueRange = s.valueRange; transferFunction1D = s.transferFunction1D;
             transferFunction2D = s.transferFunction2D; gradientSource = s.gradientSource;
+            skipEmptySpace = s.skipEmptySpace; projectionEarlyExit = s.projectionEarlyExit;
         }
 
         public Builder mode(CompositingMode mode) { this.mode = mode; return this; }
@@ -144,9 +151,19 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
             return this;
         }
 
+        public Builder skipEmptySpace(boolean on) {
+            skipEmptySpace = on;
+            return this;
+        }
+
+        public Builder projectionEarlyExit(boolean on) {
+            projectionEarlyExit = on;
+            return this;
+        }
+
         public RenderSettings build() {
             return new RenderSettings(mode, step, ertThreshold, jitter, seed, background, width, height, camera,
-                    valueRange, transferFunction1D, transferFunction2D, gradientSource);
+                    valueRange, transferFunction1D, transferFunction2D, gradientSource, skipEmptySpace, projectionEarlyExit);
         }
     }
 }

@@ -17,7 +17,9 @@ import tiger.tf.TransferFunctionImage;
 import tiger.volume.ValueRange;
 
 import java.awt.image.BufferedImage;
+import java.nio.ByteBuffer;
 import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 
 /**
@@ -36,6 +38,8 @@ import java.util.Map;
 public final class VolumeRenderer implements GLResource {
     /** Near plane of the box passes; the rays themselves start at the eye. */
     private static final double NEAR = 1e-3;
+    /** Above this occupied fraction, leaping costs more than it saves and the variant without it is used. */
+    private static final double DENSE = 0.9;
 
     private final VolumeTexture volume;
     private final VolumeBox box;
@@ -49,6 +53,10 @@ public final class VolumeRenderer implements GLResource {
     private final Map<RaycastVariant, ShaderProgram> programs = new HashMap<>();
     private final Map<RaycastVariant, Pass> raycastPasses = new HashMap<>();
     private final Map<ValueRange, Double> maxGradients = new HashMap<>();
+    private final Texture3D occupancyTexture = new Texture3D("occupancy");
+    private BlockGrid blocks;
+    private Occupancy occupancy;
+    private Object occupancyKey;
     private Texture3D gradients;
     private TransferFunctionImage uploadedTf;
     private Mat4 model = Mat4.identity();
@@ -75,12 +83,17 @@ public final class VolumeRenderer implements GLResource {
      */
     public void setGradientTexture(Texture3D gradients) { this.gradients = gradients; }
 
-    /** Renders {@code s}; passes whose inputs did not change are skipped. */
-    public Effect.FrameReport render(GL3ES3 gl, RenderSettings s) {
+    /** Renders {@code s}; passes whose inputs did not change are skipped, and the account says what ran. */
+    public FrameAccount render(GL3ES3 gl, RenderSettings s) {
         int w = s.width(), h = s.height();
         exit.resize(gl, w, h);
         image.resize(gl, w, h);
-        selectVariant(gl, RaycastVariant.of(s));
+        ValueRange range = s.rangeFor(volume.volume());
+        TransferFunctionImage tf = s.transferFunction2D() != null ? s.transferFunction2D() : s.transferFunction1D();
+        boolean composite = !s.mode().isProjection();
+        int occupancyUpdates = s.skipEmptySpace() && composite ? updateOccupancy(gl, s, tf, range) : 0;
+        boolean skip = s.skipEmptySpace() && composite && occupancy.fraction() <= DENSE;
+        selectVariant(gl, RaycastVariant.of(s, skip));
         Camera camera = s.camera();
         double near = camera.orthographic() ? 0 : NEAR;
         double far = camera.distance() + 2; // the box fits in the unit sphere
@@ -91,7 +104,6 @@ public final class VolumeRenderer implements GLResource {
         double spacing = s.step() * box.referenceStep();
         Vec3 half = box.halfSize();
         int maxSamples = (int) Math.ceil(2 * half.length() / spacing) + 1;
-        ValueRange range = s.rangeFor(volume.volume());
         setRays(camera, (double) w / h);
         raycast.uniforms()
                 .setFloat("halfSize", (float) half.x(), (float) half.y(), (float) half.z())
@@ -105,15 +117,65 @@ public final class VolumeRenderer implements GLResource {
                 .setUint("jitterSeed", s.seed())
                 .setFloat("background", (float) s.background().r(), (float) s.background().g(), (float) s.background().b());
         if (variant.tf2D() && !variant.precomputedGradient()) {
-            double gmax = maxGradients.computeIfAbsent(range, r -> new VolumeField(volume.volume(), r).maxGradientMagnitude());
+            double gmax = maxGradient(range);
             raycast.uniforms().setFloat("inverseMaxGradient", gmax > 0 ? (float) (1 / gmax) : 0f);
         }
-        TransferFunctionImage tf = s.transferFunction2D() != null ? s.transferFunction2D() : s.transferFunction1D();
+        if (variant.projectionEarlyExit()) {
+            double extreme = s.mode() == CompositingMode.MIP ? volume.volume().max() : volume.volume().min();
+            raycast.uniforms().setFloat("extremeValue", (float) range.normalize(extreme));
+        }
+        if (variant.emptySpaceSkipping()) setSkippingUniforms();
+        int tfUploads = 0;
         if (tf != null && !tf.equals(uploadedTf)) {
             transferFunction.loadRgba(gl, tf.width(), tf.height(), TextureFormat.RGBA32F, tf.texels());
             uploadedTf = tf;
+            tfUploads = 1;
         }
-        return effect.render(gl);
+        return new FrameAccount(effect.render(gl), tfUploads, occupancyUpdates, variant.emptySpaceSkipping(),
+                occupancy == null ? 1 : occupancy.fraction());
+    }
+
+    private double maxGradient(ValueRange range) {
+        return maxGradients.computeIfAbsent(range, r -> new VolumeField(volume.volume(), r).maxGradientMagnitude());
+    }
+
+    /**
+     * Recomputes the occupancy grid when the TF, its kind or the value range changed, and uploads it.
+     * @return 1 if it was recomputed, else 0
+     */
+    private int updateOccupancy(GL3ES3 gl, RenderSettings s, TransferFunctionImage tf, ValueRange range) {
+        boolean twoD = s.transferFunction2D() != null;
+        List<Object> key = List.of(tf, range, twoD);
+        if (key.equals(occupancyKey)) return 0;
+        if (blocks == null) blocks = new BlockGrid(volume.volume());
+        occupancy = new Occupancy(blocks, volume.volume(), range, tf, twoD, twoD ? maxGradient(range) : 0);
+        ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount());
+        for (byte b : occupancy.occupied()) texels.put((byte) (b == 0 ? 0 : 255));
+        texels.flip();
+        if (occupancyTexture.id() == 0) {
+            occupancyTexture.loadData(gl, blocks.blocksX(), blocks.blocksY(), blocks.blocksZ(), TextureFormat.R8, texels);
+            occupancyTexture.setNearestFilter(gl);
+        } else {
+            occupancyTexture.loadSlices(gl, 0, blocks.blocksZ(), texels);
+        }
+        occupancyKey = key;
+        return 1;
+    }
+
+    private void setSkippingUniforms() {
+        float[] perUnit = new float[3], lo = new float[3], hi = new float[3];
+        int[] n = {volume.volume().nx(), volume.volume().ny(), volume.volume().nz()};
+        for (int axis = 0; axis < 3; axis++) {
+            perUnit[axis] = (float) n[axis] / BlockGrid.BLOCK;
+            if (occupancy.isEmpty()) {
+                lo[axis] = 2; // a box no ray reaches: every pixel shows the background after one test
+                hi[axis] = 2;
+            } else {
+                lo[axis] = (float) occupancy.boundsMin(axis) * BlockGrid.BLOCK / n[axis];
+                hi[axis] = Math.min(1f, (float) (occupancy.boundsMax(axis) + 1) * BlockGrid.BLOCK / n[axis]);
+            }
+        }
+        raycast.uniforms().setFloat("blocksPerUnit", perUnit).setFloat("occupiedMin", lo).setFloat("occupiedMax", hi);
     }
 
     /**
@@ -159,6 +221,7 @@ public final class VolumeRenderer implements GLResource {
                     .input("volume", volume.texture());
             if (v.tf1D() || v.tf2D()) pass.input("transferFunction", transferFunction);
             if (v.precomputedGradient()) pass.input("gradients", gradients);
+            if (v.emptySpaceSkipping()) pass.input("occupancy", occupancyTexture);
             raycastPasses.put(v, pass);
         }
         variant = v;
@@ -198,12 +261,15 @@ public final class VolumeRenderer implements GLResource {
         return img;
     }
 
-    /** Samples the last frame's rays took, read back from the statistics target. */
-    public long samplesTaken(GL3ES3 gl) {
+    /** The last frame's samples and empty-space leaps over all rays, read back from the statistics target. */
+    public RayStatistics statistics(GL3ES3 gl) {
         float[] stats = image.readFloats(gl, 1);
-        long n = 0;
-        for (int i = 0; i < stats.length; i += 4) n += (long) stats[i];
-        return n;
+        long samples = 0, leaps = 0;
+        for (int i = 0; i < stats.length; i += 4) {
+            samples += (long) stats[i];
+            leaps += (long) stats[i + 1];
+        }
+        return new RayStatistics(samples, leaps);
     }
 
     /** The target holding the composite (attachment 0), for display. */
@@ -216,6 +282,8 @@ public final class VolumeRenderer implements GLResource {
         exit.dispose(gl);
         image.dispose(gl);
         transferFunction.dispose(gl);
+        occupancyTexture.dispose(gl);
+        occupancyKey = null;
         boxGeometry.dispose(gl);
         triangle.dispose(gl);
         boxProgram.dispose(gl);

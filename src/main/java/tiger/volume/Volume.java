@@ -68,8 +68,31 @@ public final class Volume {
         }
     }
 
+    /**
+     * Copies the stored (not rescaled) values of {@code count} voxels from linear index {@code first} on into
+     * {@code dst[0..count)}; a float holds every stored type exactly.
+     */
+    public void storedValues(long first, float[] dst, int count) { copyStored(data, type, first, dst, count); }
+
     /** The physical value of voxel (i, j, k). */
     public double value(int i, int j, int k) { return slope * stored(index(i, j, k)) + intercept; }
+
+    /**
+     * Counts the voxels' physical values in {@code bins} equal bins spanning {@code [min(), max()]}; the maximum
+     * falls in the last bin, and a constant volume counts every voxel in bin 0.
+     */
+    public long[] histogram(int bins) {
+        if (bins <= 0) throw new IllegalArgumentException("bins must be positive, got " + bins);
+        long[] counts = new long[bins];
+        double width = (max - min) / bins;
+        scanStored(data, type, voxelCount(), (values, n) -> {
+            for (int v = 0; v < n; v++) {
+                int bin = width == 0 ? 0 : (int) ((slope * values[v] + intercept - min) / width);
+                counts[Math.max(0, Math.min(bins - 1, bin))]++;
+            }
+        });
+        return counts;
+    }
 
     @Override
     public String toString() {
@@ -136,29 +159,58 @@ public final class Volume {
          */
         public Volume build() {
             if (data == null) throw new IllegalStateException("no voxel data");
-            ByteBuffer d = data.duplicate().order(ByteOrder.LITTLE_ENDIAN);
-            d.clear();
-            double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
-            long n = (long) nx * ny * nz;
-            for (long v = 0; v < n; v++) {
-                int at = (int) (v * type.bytes());
-                double s;
-                switch (type) {
-                    case UINT8: s = d.get(at) & 0xFF; break;
-                    case INT8: s = d.get(at); break;
-                    case UINT16: s = d.getShort(at) & 0xFFFF; break;
-                    case INT16: s = d.getShort(at); break;
-                    default:
-                        s = d.getFloat(at);
-                        if (!Double.isFinite(s)) {
-                            throw new IllegalArgumentException("voxel " + v + " is " + s + " (non-finite values need replacement)");
-                        }
+            StoredRange range = new StoredRange();
+            scanStored(data.duplicate().order(ByteOrder.LITTLE_ENDIAN), type, (long) nx * ny * nz, range);
+            double a = slope * range.lo + intercept, b = slope * range.hi + intercept;
+            return new Volume(this, Math.min(a, b), Math.max(a, b));
+        }
+    }
+
+    /** The smallest and largest stored value seen, refusing NaN and infinities. */
+    private static final class StoredRange implements StoredChunk {
+        float lo = Float.POSITIVE_INFINITY, hi = Float.NEGATIVE_INFINITY;
+        long scanned;
+
+        @Override
+        public void accept(float[] values, int count) {
+            for (int v = 0; v < count; v++) {
+                float s = values[v];
+                if (!Float.isFinite(s)) {
+                    throw new IllegalArgumentException("voxel " + (scanned + v) + " is " + s
+                            + " (non-finite values need replacement)");
                 }
                 if (s < lo) lo = s;
                 if (s > hi) hi = s;
             }
-            double a = slope * lo + intercept, b = slope * hi + intercept;
-            return new Volume(this, Math.min(a, b), Math.max(a, b));
+            scanned += count;
+        }
+    }
+
+    /** Receives stored values chunk by chunk: {@code values[0..count)}. */
+    private interface StoredChunk { void accept(float[] values, int count); }
+
+    /** Voxels converted per chunk: large enough to amortize the calls, small enough to stay in cache. */
+    private static final int SCAN_CHUNK = 1 << 14;
+
+    /** Passes the first {@code count} stored values of {@code data} to {@code chunk}, in order. */
+    private static void scanStored(ByteBuffer data, VoxelType type, long count, StoredChunk chunk) {
+        float[] values = new float[(int) Math.min(SCAN_CHUNK, count)];
+        for (long first = 0; first < count; first += values.length) {
+            int n = (int) Math.min(values.length, count - first);
+            copyStored(data, type, first, values, n);
+            chunk.accept(values, n);
+        }
+    }
+
+    private static void copyStored(ByteBuffer data, VoxelType type, long first, float[] dst, int count) {
+        int at = Math.toIntExact(first * type.bytes());
+        switch (type) {
+            case UINT8: for (int v = 0; v < count; v++) dst[v] = data.get(at + v) & 0xFF; break;
+            case INT8: for (int v = 0; v < count; v++) dst[v] = data.get(at + v); break;
+            case UINT16: for (int v = 0; v < count; v++) dst[v] = data.getShort(at + 2 * v) & 0xFFFF; break;
+            case INT16: for (int v = 0; v < count; v++) dst[v] = data.getShort(at + 2 * v); break;
+            case FLOAT32: for (int v = 0; v < count; v++) dst[v] = data.getFloat(at + 4 * v); break;
+            default: throw new AssertionError(type);
         }
     }
 }

@@ -3,18 +3,39 @@
 #include "raycast/sample.glsl"
 #include "raycast/classification.glsl"
 #include "raycast/output.glsl"
+#ifdef EMPTY_SPACE_SKIPPING
+#include "raycast/skipping.glsl"
+#endif
 
 void main() {
     Ray r;
     vec3 colour = vec3(0.0);
     float alpha = 0.0;
-    bool hit = setUpRay(r);
-    for (int k = r.n - 1; hit && k >= 0; k--) {
+    int taken = 0, leaps = 0;
+    int first = 0, k = -1;
+    if (setUpRay(r)) {
+        k = r.n - 1;
+#ifdef EMPTY_SPACE_SKIPPING
+        if (!clipToOccupied(r, first, k)) k = -1;
+#endif
+    }
+    // every iteration takes a sample or leaps, and both move k towards the eye: at most n iterations
+    for (int i = 0; i < r.n && k >= first; i++) {
         vec3 p = samplePoint(r, k);
+#ifdef EMPTY_SPACE_SKIPPING
+        int next = nextOccupied(r, k, p, -1);
+        if (next != k) {
+            k = next;
+            leaps++;
+            continue;
+        }
+#endif
         vec4 s = classify(p, sampleValue(p));
         float a = correctOpacity(s.a, r.exponent);
         colour = (1.0 - a) * colour + a * s.rgb;
         alpha = (1.0 - a) * alpha + a;
+        taken++;
+        k--;
     }
-    writePixel(colour, alpha, r.n);
+    writePixel(colour, alpha, taken, leaps);
 }

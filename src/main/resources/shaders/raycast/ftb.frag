@@ -4,6 +4,9 @@
 #include "raycast/sample.glsl"
 #include "raycast/classification.glsl"
 #include "raycast/output.glsl"
+#ifdef EMPTY_SPACE_SKIPPING
+#include "raycast/skipping.glsl"
+#endif
 
 uniform float ertThreshold;
 
@@ -11,21 +14,34 @@ void main() {
     Ray r;
     vec3 colour = vec3(0.0);
     float alpha = 0.0;
-    int k = 0;
+    int taken = 0, leaps = 0;
+    int k = 0, last = -1;
     if (setUpRay(r)) {
-        for (; k < r.n; k++) {
-            vec3 p = samplePoint(r, k);
-            vec4 s = classify(p, sampleValue(p));
-            float a = correctOpacity(s.a, r.exponent);
-            colour += (1.0 - alpha) * a * s.rgb;
-            alpha += (1.0 - alpha) * a;
-#ifdef EARLY_TERMINATION
-            if (alpha >= ertThreshold) {
-                k++;
-                break;
-            }
+        last = r.n - 1;
+#ifdef EMPTY_SPACE_SKIPPING
+        if (!clipToOccupied(r, k, last)) last = -1;
 #endif
-        }
     }
-    writePixel(colour, alpha, k);
+    // every iteration takes a sample or leaps, and both advance k: at most n iterations
+    for (int i = 0; i < r.n && k <= last; i++) {
+        vec3 p = samplePoint(r, k);
+#ifdef EMPTY_SPACE_SKIPPING
+        int next = nextOccupied(r, k, p, 1);
+        if (next != k) {
+            k = next;
+            leaps++;
+            continue;
+        }
+#endif
+        vec4 s = classify(p, sampleValue(p));
+        float a = correctOpacity(s.a, r.exponent);
+        colour += (1.0 - alpha) * a * s.rgb;
+        alpha += (1.0 - alpha) * a;
+        taken++;
+        k++;
+#ifdef EARLY_TERMINATION
+        if (alpha >= ertThreshold) break;
+#endif
+    }
+    writePixel(colour, alpha, taken, leaps);
 }

@@ -1,0 +1,106 @@
+package tiger.render;
+
+import tiger.tf.TransferFunctionImage;
+import tiger.volume.ValueRange;
+import tiger.volume.Volume;
+
+/**
+ * Which blocks of a {@link BlockGrid} can contribute to a composite under a transfer function: a block is empty when
+ * the TF's opacity is exactly zero over every (value, gradient magnitude) its samples can take, so skipping its
+ * samples changes nothing (a zero-opacity sample adds exactly nothing in either compositing order). For a 1D TF
+ * the block's normalized value range picks the TF texels linear filtering can blend; for a 2D TF the gradient
+ * magnitude is bounded too: each central difference is at most half the block's value spread, so
+ * {@code |g| ≤ √3·(vmax − vmin)/2}, and {@code y = |g|/gmax}. Lookups use prefix sums of the TF's non-zero
+ * opacities, so an update costs microseconds per block.
+ */
+public final class Occupancy {
+    private final byte[] occupied;
+    private final int occupiedCount;
+    private final int[] boundsMin = {Integer.MAX_VALUE, Integer.MAX_VALUE, Integer.MAX_VALUE};
+    private final int[] boundsMax = {-1, -1, -1};
+
+    /**
+     * @param gmax the largest gradient magnitude over voxel centres (ignored without a 2D TF)
+     * @param twoD whether {@code tf} is a 2D TF over (value, normalized gradient magnitude)
+     */
+    public Occupancy(BlockGrid grid, Volume volume, ValueRange range, TransferFunctionImage tf, boolean twoD, double gmax) {
+        int w = tf.width(), h = tf.height();
+        int[] nonZero = summedNonZeroOpacity(tf);
+        occupied = new byte[grid.blockCount()];
+        int count = 0;
+        for (int b = 0; b < occupied.length; b++) {
+            double a = range.normalize(volume.slope() * grid.min(b) + volume.intercept());
+            double c = range.normalize(volume.slope() * grid.max(b) + volume.intercept());
+            double vmin = Math.min(a, c), vmax = Math.max(a, c);
+            int c0 = texel(vmin, w), c1 = texel(vmax, w) + 1;
+            int r0, r1;
+            if (twoD) {
+                double ymax = gmax > 0 ? Math.sqrt(3) * (vmax - vmin) / 2 / gmax : 0;
+                r0 = 0;
+                r1 = texel(ymax, h) + 1;
+            } else {
+                r0 = texel(0.5, h); // the middle row, and the one linear filtering blends with it
+                r1 = r0 + 1;
+            }
+            if (count(nonZero, w, h, c0, c1, r0, r1) > 0) {
+                occupied[b] = 1;
+                count++;
+                int ib = b % grid.blocksX(), jb = (b / grid.blocksX()) % grid.blocksY(), kb = b / (grid.blocksX() * grid.blocksY());
+                include(0, ib);
+                include(1, jb);
+                include(2, kb);
+            }
+        }
+        occupiedCount = count;
+    }
+
+    /** The lower of the two texels linear filtering blends at coordinate {@code x} across {@code n} texels. */
+    private static int texel(double x, int n) {
+        int k = (int) Math.floor(x * n - 0.5);
+        return Math.max(0, Math.min(n - 1, k));
+    }
+
+    /** Summed-area table of "opacity is not zero", (w+1)×(h+1), rows bottom first as the TF table. */
+    private static int[] summedNonZeroOpacity(TransferFunctionImage tf) {
+        int w = tf.width(), h = tf.height();
+        float[] rgba = tf.texels();
+        int[] s = new int[(w + 1) * (h + 1)];
+        for (int r = 0; r < h; r++) {
+            for (int c = 0; c < w; c++) {
+                int one = rgba[4 * (r * w + c) + 3] > 0 ? 1 : 0;
+                s[(r + 1) * (w + 1) + c + 1] = one + s[r * (w + 1) + c + 1] + s[(r + 1) * (w + 1) + c] - s[r * (w + 1) + c];
+            }
+        }
+        return s;
+    }
+
+    /** Non-zero opacities in columns c0..c1 and rows r0..r1, both inclusive and clamped. */
+    private static int count(int[] s, int w, int h, int c0, int c1, int r0, int r1) {
+        c1 = Math.min(c1, w - 1);
+        r1 = Math.min(r1, h - 1);
+        int x0 = c0, x1 = c1 + 1, y0 = r0, y1 = r1 + 1;
+        return s[y1 * (w + 1) + x1] - s[y0 * (w + 1) + x1] - s[y1 * (w + 1) + x0] + s[y0 * (w + 1) + x0];
+    }
+
+    private void include(int axis, int b) {
+        boundsMin[axis] = Math.min(boundsMin[axis], b);
+        boundsMax[axis] = Math.max(boundsMax[axis], b);
+    }
+
+    /** One byte a block, 1 where it may contribute, block index x fastest. */
+    public byte[] occupied() { return occupied; }
+
+    public int occupiedCount() { return occupiedCount; }
+
+    /** Fraction of blocks that may contribute. */
+    public double fraction() { return occupied.length == 0 ? 0 : (double) occupiedCount / occupied.length; }
+
+    /** Whether no block contributes (the composite is the background everywhere). */
+    public boolean isEmpty() { return occupiedCount == 0; }
+
+    /** Lowest occupied block index along {@code axis} (undefined when {@link #isEmpty}). */
+    public int boundsMin(int axis) { return boundsMin[axis]; }
+
+    /** Highest occupied block index along {@code axis}. */
+    public int boundsMax(int axis) { return boundsMax[axis]; }
+}

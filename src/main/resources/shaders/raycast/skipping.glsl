@@ -1,0 +1,49 @@
+// Empty-space skipping over the occupancy grid (tiger.render.Occupancy): one texel a block, 1 where the block can
+// contribute. Samples keep the positions the ray had without skipping (the same n, Delta' and offset); only the
+// samples inside empty blocks are not taken, and those would have added exactly nothing.
+uniform highp sampler3D occupancy;
+uniform vec3 blocksPerUnit;   // blocks per unit of texture coordinate along each axis: n / BLOCK
+uniform vec3 occupiedMin;     // texture-coordinate box of the occupied blocks
+uniform vec3 occupiedMax;
+
+// Narrows the ray's sample indices to those that can lie in the occupied box (one more at each end, to be
+// safe from rounding); false when the ray misses that box, which costs this one test.
+bool clipToOccupied(Ray r, out int first, out int last) {
+    vec3 d = r.end - r.start;
+    float u0 = 0.0, u1 = 1.0;
+    first = 0;
+    last = -1;
+    for (int axis = 0; axis < 3; axis++) {
+        if (d[axis] == 0.0) {
+            if (r.start[axis] < occupiedMin[axis] || r.start[axis] > occupiedMax[axis]) return false;
+        } else {
+            float t1 = (occupiedMin[axis] - r.start[axis]) / d[axis], t2 = (occupiedMax[axis] - r.start[axis]) / d[axis];
+            u0 = max(u0, min(t1, t2));
+            u1 = min(u1, max(t1, t2));
+        }
+    }
+    if (u0 > u1) return false;
+    first = max(0, int(floor(u0 * float(r.n) - r.offset)));
+    last = min(r.n - 1, int(ceil(u1 * float(r.n) - r.offset)));
+    return first <= last;
+}
+
+// The index of the next sample to take, walking forwards (step 1) or backwards (step -1): k itself when its
+// block is occupied, else the first sample past the empty block in that direction.
+int nextOccupied(Ray r, int k, vec3 p, int step) {
+    ivec3 size = textureSize(occupancy, 0);
+    ivec3 b = clamp(ivec3(floor(p * blocksPerUnit)), ivec3(0), size - 1);
+    if (texelFetch(occupancy, b, 0).r > 0.0) return k;
+    vec3 lo = vec3(b) / blocksPerUnit, hi = vec3(b + 1) / blocksPerUnit;
+    vec3 d = (r.end - r.start) * float(step);
+    float u = step > 0 ? 1e30 : -1e30;
+    for (int axis = 0; axis < 3; axis++) {
+        if (d[axis] != 0.0) {
+            float bound = d[axis] > 0.0 ? hi[axis] : lo[axis]; // the face the walk leaves the block through
+            float t = (bound - r.start[axis]) / (r.end[axis] - r.start[axis]);
+            u = step > 0 ? min(u, t) : max(u, t);
+        }
+    }
+    float at = u * float(r.n) - r.offset; // fractional sample index of the block's far face
+    return step > 0 ? max(k + 1, int(ceil(at))) : min(k - 1, int(floor(at)));
+}

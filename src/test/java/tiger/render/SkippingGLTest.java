@@ -1,0 +1,172 @@
+package tiger.render;
+
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import tiger.core.GLTestContext;
+import tiger.tf.TransferFunctionImage;
+import tiger.volume.SyntheticVolumes;
+import tiger.volume.Volume;
+import tiger.volume.VoxelType;
+
+import java.awt.image.BufferedImage;
+import java.nio.ByteBuffer;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+/**
+ * Every skip leaves the picture as it was. Empty-space skipping and the projections' early exit are exact by
+ * construction (a zero-opacity sample adds exactly nothing; no sample can pass the data's extreme), so the images
+ * are compared for a maximum difference of 1/255 (the issue's bound) and the measured difference is reported.
+ */
+@Tag("gl")
+class SkippingGLTest {
+    private static final int SIZE = 160;
+
+    /** A TF whose only opaque band is narrower than any block's value range: [0.52, 0.54]. */
+    static TransferFunctionImage narrowBand() {
+        int w = 256;
+        float[] t = new float[w * 4];
+        for (int k = 0; k < w; k++) {
+            float v = (k + 0.5f) / w;
+            boolean in = v >= 0.52f && v <= 0.54f;
+            t[4 * k] = 1;
+            t[4 * k + 1] = 0.8f;
+            t[4 * k + 2] = 0.3f;
+            t[4 * k + 3] = in ? 0.7f : 0;
+        }
+        return TransferFunctionImage.fromRgba(w, 1, t);
+    }
+
+    /** Opaque from a quarter of the range up: a bright voxel's trilinear footprint and nothing else. */
+    static TransferFunctionImage brightOnly() {
+        int w = 64;
+        float[] t = new float[w * 4];
+        for (int k = 0; k < w; k++) {
+            t[4 * k] = 1;
+            t[4 * k + 1] = 1;
+            t[4 * k + 2] = 1;
+            t[4 * k + 3] = k >= w / 4 ? 1 : 0;
+        }
+        return TransferFunctionImage.fromRgba(w, 1, t);
+    }
+
+    @Test
+    void emptySpaceSkippingChangesNothing() throws Exception {
+        // a single bright voxel on the corner shared by eight blocks, and one just inside a block
+        Volume corner = SyntheticVolumes.brightVoxel(33, 29, 27, 8, 8, 8);
+        Volume inside = SyntheticVolumes.brightVoxel(33, 29, 27, 15, 16, 23);
+        Volume ml = SyntheticVolumes.marschnerLobb();
+        List<Case> cases = List.of(
+                new Case("bright voxel on a block corner", corner, brightOnly(), false),
+                new Case("bright voxel at a block's far edge", inside, brightOnly(), false),
+                new Case("narrow band, Marschner-Lobb", ml, narrowBand(), false),
+                new Case("2D boundaries, Marschner-Lobb", ml, TestTransferFunctions.boundaries2D(), true));
+        for (Case c : cases) {
+            for (CompositingMode mode : new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
+                for (double azimuth : new double[] {30, 97}) {
+                    RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode)
+                            .camera(tiger.core.Camera.defaults().withOrbit(azimuth, 20, 2.2));
+                    b = c.twoD ? b.transferFunction2D(c.tf) : b.transferFunction1D(c.tf);
+                    compareSkipping(c.name + " " + mode.cliName() + " az " + azimuth, c.volume, b.build());
+                }
+            }
+        }
+    }
+
+    @Test
+    void emptySpaceSkippingOnTheEngine() throws Exception {
+        Path raw = Path.of(System.getProperty("tiger.shared", "../shared"), "datasets/engine/engine_256x256x128_uint8.raw");
+        assumeTrue(Files.isRegularFile(raw), "shared dataset missing: " + raw);
+        Volume.Builder vb = Volume.builder(256, 256, 128, VoxelType.UINT8);
+        vb.data(ByteBuffer.allocateDirect(256 * 256 * 128).put(Files.readAllBytes(raw)).flip());
+        Volume engine = vb.build();
+        for (TransferFunctionImage tf : new TransferFunctionImage[] {narrowBand(), TestTransferFunctions.ramp1D()}) {
+            RenderSettings s = RenderSettings.builder(SIZE, SIZE).transferFunction1D(tf).build();
+            long[] samples = compareSkipping("engine", engine, s);
+            assertTrue(samples[0] < samples[1], "skipping takes fewer samples: " + samples[0] + " vs " + samples[1]);
+        }
+    }
+
+    @Test
+    void projectionEarlyExitChangesNothing() throws Exception {
+        Volume corner = SyntheticVolumes.brightVoxel(33, 29, 27, 16, 8, 8);
+        for (CompositingMode mode : new CompositingMode[] {CompositingMode.MIP, CompositingMode.MINIP}) {
+            for (Volume v : new Volume[] {corner, SyntheticVolumes.marschnerLobb()}) {
+                RenderSettings s = RenderSettings.builder(SIZE, SIZE).mode(mode).build();
+                long[] samples = render(v, s, s.toBuilder().projectionEarlyExit(false).build(), mode.cliName() + " early exit");
+                assertTrue(samples[0] <= samples[1]);
+            }
+        }
+    }
+
+    /** Renders with and without empty-space skipping; returns the sample counts {with, without}. */
+    private static long[] compareSkipping(String label, Volume v, RenderSettings s) throws Exception {
+        return render(v, s, s.toBuilder().skipEmptySpace(false).build(), label);
+    }
+
+    private static long[] render(Volume v, RenderSettings with, RenderSettings without, String label) throws Exception {
+        return GLTestContext.get().call(gl -> {
+            VolumeTexture texture = new VolumeTexture(v);
+            texture.upload(gl);
+            VolumeRenderer renderer = new VolumeRenderer(gl, texture);
+            try {
+                renderer.render(gl, with);
+                BufferedImage a = renderer.image(gl);
+                long sa = renderer.statistics(gl).samples();
+                renderer.render(gl, without);
+                BufferedImage b = renderer.image(gl);
+                long sb = renderer.statistics(gl).samples();
+                ImageDifference d = ImageDifference.of(a, b);
+                System.out.println(label + ": " + d + ", samples " + sa + " with the skip, " + sb + " without");
+                assertTrue(d.max() <= 1, label + ": " + d);
+                if (with.mode() != CompositingMode.MINIP) {
+                    assertTrue(VolumeRendererGLTest.nonBlank(b), label + ": the scene is not empty");
+                }
+                return new long[] {sa, sb};
+            } finally {
+                renderer.dispose(gl);
+                texture.dispose(gl);
+            }
+        });
+    }
+
+    @Test
+    void tfEditUploadsOnceAndAnUnchangedFrameRunsNothing() throws Exception {
+        Volume ml = SyntheticVolumes.marschnerLobb();
+        GLTestContext.get().run(gl -> {
+            VolumeTexture texture = new VolumeTexture(ml);
+            texture.upload(gl);
+            VolumeRenderer renderer = new VolumeRenderer(gl, texture);
+            try {
+                RenderSettings s = RenderSettings.builder(64, 64).transferFunction1D(TestTransferFunctions.ramp1D()).build();
+                FrameAccount first = renderer.render(gl, s);
+                assertEquals(2, first.passesRun());
+                assertEquals(1, first.tfUploads());
+                assertEquals(1, first.occupancyUpdates());
+                FrameAccount unchanged = renderer.render(gl, s);
+                assertEquals(0, unchanged.passesRun(), "an unchanged frame renders nothing");
+                assertEquals(0, unchanged.tfUploads());
+                assertEquals(0, unchanged.occupancyUpdates());
+                FrameAccount edited = renderer.render(gl, s.toBuilder().transferFunction1D(narrowBand()).build());
+                assertEquals(1, edited.tfUploads(), "a TF edit uploads the TF once");
+                assertEquals(1, edited.occupancyUpdates(), "and recomputes occupancy once");
+                assertEquals(List.of("raycast ftb"), edited.passes().ran(), "the box pass is not redone");
+                FrameAccount moved = renderer.render(gl, s.toBuilder().transferFunction1D(narrowBand())
+                        .camera(tiger.core.Camera.defaults().withOrbit(40, 20, 3)).build());
+                assertEquals(2, moved.passesRun(), "a camera move redoes the box pass");
+                assertEquals(0, moved.tfUploads());
+            } finally {
+                renderer.dispose(gl);
+                texture.dispose(gl);
+            }
+            return null;
+        });
+    }
+
+    private record Case(String name, Volume volume, TransferFunctionImage tf, boolean twoD) {}
+}
