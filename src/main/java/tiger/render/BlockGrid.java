@@ -5,69 +5,62 @@ import tiger.volume.Volume;
 import java.util.stream.IntStream;
 
 /**
- * The value range of every block of {@value #BLOCK}³ voxels, widened so that it covers every voxel a sample inside
- * the block can read: the trilinear footprint reaches one voxel past the block, the gradient's central differences
- * one more, and float rounding of the block a sample falls in one more again. Rather than tracking those voxel
- * margins, each block's range is the union with its 26 neighbours' own ranges, which covers a margin of a whole
- * block. Ranges are of stored values; {@link Occupancy} normalizes them per value range. GL-free, computed once per
- * volume in parallel over slabs of blocks.
+ * The value range of every block of {@value #BLOCK}³ voxels, over every voxel a sample inside the block can read.
+ * A sample at voxel coordinate {@code u} in {@code [bB, (b+1)B)} reads voxels {@code floor(u − ½)} and the next,
+ * so a margin of one voxel on each side covers the trilinear footprint, with half a voxel to spare for float
+ * rounding of which block a sample falls in; the gradient's central differences read one voxel further. Ranges are
+ * of stored values ({@link Occupancy} normalizes them per value range). GL-free, computed once per volume and
+ * margin, in parallel over slabs of blocks.
  */
 public final class BlockGrid {
     /** Edge of a block in voxels. */
     public static final int BLOCK = 8;
+    /** Margin for samples that read only the value. */
+    public static final int VALUE_MARGIN = 1;
+    /** Margin for samples that also read the gradient by central differences. */
+    public static final int GRADIENT_MARGIN = 2;
 
     private final int bx, by, bz;
-    private final float[] min, max; // widened ranges, block index x fastest
+    private final float[] min, max; // block index x fastest
 
-    public BlockGrid(Volume volume) {
+    public BlockGrid(Volume volume, int margin) {
         bx = blocks(volume.nx());
         by = blocks(volume.ny());
         bz = blocks(volume.nz());
-        float[] ownMin = new float[bx * by * bz], ownMax = new float[bx * by * bz];
-        java.util.Arrays.fill(ownMin, Float.POSITIVE_INFINITY);
-        java.util.Arrays.fill(ownMax, Float.NEGATIVE_INFINITY);
-        IntStream.range(0, bz).parallel().forEach(kb -> scanSlab(volume, kb, ownMin, ownMax));
-        min = new float[ownMin.length];
-        max = new float[ownMax.length];
-        IntStream.range(0, bz).parallel().forEach(kb -> widen(kb, ownMin, ownMax));
+        min = new float[bx * by * bz];
+        max = new float[bx * by * bz];
+        IntStream.range(0, bz).parallel().forEach(kb -> scanSlab(volume, kb, margin));
     }
 
     private static int blocks(int n) { return (n + BLOCK - 1) / BLOCK; }
 
-    /** Own (unwidened) ranges of the blocks of slab {@code kb}; each slab writes only its own blocks. */
-    private void scanSlab(Volume volume, int kb, float[] ownMin, float[] ownMax) {
-        int nx = volume.nx(), ny = volume.ny();
+    /** Ranges of the blocks of slab {@code kb}, reading each block's voxels plus the margin, rows at a time. */
+    private void scanSlab(Volume volume, int kb, int margin) {
+        int nx = volume.nx(), ny = volume.ny(), nz = volume.nz();
         float[] row = new float[nx];
-        for (int k = kb * BLOCK; k < Math.min(volume.nz(), (kb + 1) * BLOCK); k++) {
-            for (int j = 0; j < ny; j++) {
-                volume.storedValues(volume.index(0, j, k), row, nx);
-                int base = (kb * by + j / BLOCK) * bx;
-                for (int i = 0; i < nx; i++) {
-                    int b = base + i / BLOCK;
-                    float s = row[i];
-                    if (s < ownMin[b]) ownMin[b] = s;
-                    if (s > ownMax[b]) ownMax[b] = s;
-                }
-            }
-        }
-    }
-
-    private void widen(int kb, float[] ownMin, float[] ownMax) {
+        int k0 = Math.max(0, kb * BLOCK - margin), k1 = Math.min(nz - 1, (kb + 1) * BLOCK - 1 + margin);
         for (int jb = 0; jb < by; jb++) {
+            int j0 = Math.max(0, jb * BLOCK - margin), j1 = Math.min(ny - 1, (jb + 1) * BLOCK - 1 + margin);
+            int base = (kb * by + jb) * bx;
             for (int ib = 0; ib < bx; ib++) {
-                float lo = Float.POSITIVE_INFINITY, hi = Float.NEGATIVE_INFINITY;
-                for (int k = Math.max(0, kb - 1); k <= Math.min(bz - 1, kb + 1); k++) {
-                    for (int j = Math.max(0, jb - 1); j <= Math.min(by - 1, jb + 1); j++) {
-                        for (int i = Math.max(0, ib - 1); i <= Math.min(bx - 1, ib + 1); i++) {
-                            int n = (k * by + j) * bx + i;
-                            lo = Math.min(lo, ownMin[n]);
-                            hi = Math.max(hi, ownMax[n]);
+                min[base + ib] = Float.POSITIVE_INFINITY;
+                max[base + ib] = Float.NEGATIVE_INFINITY;
+            }
+            for (int k = k0; k <= k1; k++) {
+                for (int j = j0; j <= j1; j++) {
+                    volume.storedValues(volume.index(0, j, k), row, nx);
+                    for (int ib = 0; ib < bx; ib++) {
+                        int i0 = Math.max(0, ib * BLOCK - margin), i1 = Math.min(nx - 1, (ib + 1) * BLOCK - 1 + margin);
+                        float lo = min[base + ib], hi = max[base + ib];
+                        for (int i = i0; i <= i1; i++) {
+                            float s = row[i];
+                            if (s < lo) lo = s;
+                            if (s > hi) hi = s;
                         }
+                        min[base + ib] = lo;
+                        max[base + ib] = hi;
                     }
                 }
-                int b = (kb * by + jb) * bx + ib;
-                min[b] = lo;
-                max[b] = hi;
             }
         }
     }

@@ -54,7 +54,7 @@ public final class VolumeRenderer implements GLResource {
     private final Map<RaycastVariant, Pass> raycastPasses = new HashMap<>();
     private final Map<ValueRange, Double> maxGradients = new HashMap<>();
     private final Texture3D occupancyTexture = new Texture3D("occupancy");
-    private BlockGrid blocks;
+    private final Map<Integer, BlockGrid> blockGrids = new HashMap<>(); // by margin
     private Occupancy occupancy;
     private Object occupancyKey;
     private Texture3D gradients;
@@ -147,7 +147,8 @@ public final class VolumeRenderer implements GLResource {
         boolean twoD = s.transferFunction2D() != null;
         List<Object> key = List.of(tf, range, twoD);
         if (key.equals(occupancyKey)) return 0;
-        if (blocks == null) blocks = new BlockGrid(volume.volume());
+        int margin = twoD ? BlockGrid.GRADIENT_MARGIN : BlockGrid.VALUE_MARGIN;
+        BlockGrid blocks = blockGrids.computeIfAbsent(margin, m -> new BlockGrid(volume.volume(), m));
         occupancy = new Occupancy(blocks, volume.volume(), range, tf, twoD, twoD ? maxGradient(range) : 0);
         ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount());
         for (byte b : occupancy.occupied()) texels.put((byte) (b == 0 ? 0 : 255));

@@ -1,0 +1,65 @@
+package tiger.render;
+
+import org.junit.jupiter.api.Test;
+import tiger.tf.TransferFunctionImage;
+import tiger.volume.SyntheticVolumes;
+import tiger.volume.ValueRange;
+import tiger.volume.Volume;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+class OccupancyTest {
+    @Test
+    void blockRangesCoverTheirFootprint() {
+        Volume v = SyntheticVolumes.marschnerLobb(29); // 29 = 3·8 + 5: a partial last block
+        for (int margin : new int[] {BlockGrid.VALUE_MARGIN, BlockGrid.GRADIENT_MARGIN}) {
+            BlockGrid g = new BlockGrid(v, margin);
+            assertEquals(4 * 4 * 4, g.blockCount());
+            for (int b = 0; b < g.blockCount(); b++) {
+                int ib = b % 4, jb = (b / 4) % 4, kb = b / 16;
+                double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+                for (int k = Math.max(0, kb * 8 - margin); k <= Math.min(28, kb * 8 + 7 + margin); k++) {
+                    for (int j = Math.max(0, jb * 8 - margin); j <= Math.min(28, jb * 8 + 7 + margin); j++) {
+                        for (int i = Math.max(0, ib * 8 - margin); i <= Math.min(28, ib * 8 + 7 + margin); i++) {
+                            double s = v.stored(v.index(i, j, k));
+                            lo = Math.min(lo, s);
+                            hi = Math.max(hi, s);
+                        }
+                    }
+                }
+                assertEquals(lo, g.min(b), 0, "block " + b + " margin " + margin);
+                assertEquals(hi, g.max(b), 0, "block " + b + " margin " + margin);
+            }
+        }
+    }
+
+    @Test
+    void aBlockIsEmptyExactlyWhenTheTfIsTransparentOverItsRange() {
+        Volume bright = SyntheticVolumes.brightVoxel(24, 24, 24, 12, 12, 12);
+        BlockGrid g = new BlockGrid(bright, BlockGrid.VALUE_MARGIN);
+        TransferFunctionImage opaqueAbove = SkippingGLTest.brightOnly();
+        Occupancy o = new Occupancy(g, bright, ValueRange.of(bright), opaqueAbove, false, 0);
+        // voxel 12 lies in block 1 and within one voxel of no other block's edge: blocks (1,1,1) only
+        assertEquals(1, o.occupiedCount());
+        assertTrue(o.occupied()[(1 * 3 + 1) * 3 + 1] == 1);
+        assertEquals(1, o.boundsMin(0));
+        assertEquals(1, o.boundsMax(2));
+        // a TF that is transparent everywhere empties everything
+        TransferFunctionImage clear = TransferFunctionImage.fromRgba(4, 1, new float[16]);
+        assertTrue(new Occupancy(g, bright, ValueRange.of(bright), clear, false, 0).isEmpty());
+    }
+
+    @Test
+    void twoDOccupancyBoundsTheGradientMagnitude() {
+        Volume ramp = SyntheticVolumes.ramp(16, 16, 16, 0);
+        BlockGrid g = new BlockGrid(ramp, BlockGrid.GRADIENT_MARGIN);
+        // opaque only at high gradient magnitude (the top row): a linear ramp's |g| is gmax everywhere
+        float[] t = new float[4 * 4 * 4];
+        for (int c = 0; c < 4; c++) t[4 * (3 * 4 + c) + 3] = 1;
+        TransferFunctionImage highGradient = TransferFunctionImage.fromRgba(4, 4, t);
+        double gmax = new VolumeField(ramp, ValueRange.of(ramp)).maxGradientMagnitude();
+        Occupancy o = new Occupancy(g, ramp, ValueRange.of(ramp), highGradient, true, gmax);
+        assertEquals(g.blockCount(), o.occupiedCount(), "every block may reach the top row");
+    }
+}
