@@ -14,7 +14,9 @@ import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
 import tiger.core.Vec3;
 import tiger.tf.TransferFunctionImage;
+import tiger.volume.GradientVolume;
 import tiger.volume.ValueRange;
+import tiger.volume.Volume;
 
 import java.awt.image.BufferedImage;
 import java.nio.ByteBuffer;
@@ -57,7 +59,8 @@ public final class VolumeRenderer implements GLResource {
     private final Map<Integer, BlockGrid> blockGrids = new HashMap<>(); // by margin
     private Occupancy occupancy;
     private Object occupancyKey;
-    private Texture3D gradients;
+    private final Texture3D gradients = new Texture3D("gradients");
+    private ValueRange gradientRange;
     private TransferFunctionImage uploadedTf;
     private Mat4 model = Mat4.identity();
     private Effect effect;
@@ -78,10 +81,18 @@ public final class VolumeRenderer implements GLResource {
     public void setModelMatrix(Mat4 model) { this.model = model; }
 
     /**
-     * Supplies the precomputed gradient texture (RGBA, magnitude over gmax in alpha) that
-     * {@link GradientSource#PRECOMPUTED} reads. The renderer does not own it.
+     * Uploads precomputed gradients for {@link GradientSource#PRECOMPUTED} (RGBA16: direction, and magnitude over
+     * gmax in alpha). Compute them off the GL thread ({@link GradientVolume#compute} reports progress and can be
+     * cancelled); the texture is the renderer's and is freed with it.
      */
-    public void setGradientTexture(Texture3D gradients) { this.gradients = gradients; }
+    public void setGradients(GL3ES3 gl, GradientVolume g) {
+        Volume v = volume.volume();
+        if (g.nx() != v.nx() || g.ny() != v.ny() || g.nz() != v.nz()) {
+            throw new IllegalArgumentException("gradients of " + g.nx() + "x" + g.ny() + "x" + g.nz() + " do not fit the volume " + v);
+        }
+        gradients.loadData(gl, g.nx(), g.ny(), g.nz(), TextureFormat.RGBA16, g.data());
+        gradientRange = g.range();
+    }
 
     /** Renders {@code s}; passes whose inputs did not change are skipped, and the account says what ran. */
     public FrameAccount render(GL3ES3 gl, RenderSettings s) {
@@ -116,6 +127,9 @@ public final class VolumeRenderer implements GLResource {
                 .setFloat("ertThreshold", (float) s.ertThreshold())
                 .setUint("jitterSeed", s.seed())
                 .setFloat("background", (float) s.background().r(), (float) s.background().g(), (float) s.background().b());
+        if (variant.precomputedGradient() && !range.equals(gradientRange)) {
+            throw new IllegalStateException("the precomputed gradients were normalized with " + gradientRange + ", the frame uses " + range);
+        }
         if (variant.tf2D() && !variant.precomputedGradient()) {
             double gmax = maxGradient(range);
             raycast.uniforms().setFloat("inverseMaxGradient", gmax > 0 ? (float) (1 / gmax) : 0f);
@@ -209,8 +223,8 @@ public final class VolumeRenderer implements GLResource {
 
     private void selectVariant(GL3ES3 gl, RaycastVariant v) {
         if (v.equals(variant)) return;
-        if (v.precomputedGradient() && gradients == null) {
-            throw new IllegalStateException("precomputed gradients asked for, but no gradient texture was set");
+        if (v.precomputedGradient() && gradients.id() == 0) {
+            throw new IllegalStateException("precomputed gradients asked for, but none were set (setGradients)");
         }
         if ((v.tf1D() || v.tf2D()) && transferFunction.id() == 0) transferFunction.init(gl);
         Pass pass = raycastPasses.get(v);
@@ -284,6 +298,8 @@ public final class VolumeRenderer implements GLResource {
         image.dispose(gl);
         transferFunction.dispose(gl);
         occupancyTexture.dispose(gl);
+        gradients.dispose(gl);
+        gradientRange = null;
         occupancyKey = null;
         boxGeometry.dispose(gl);
         triangle.dispose(gl);

@@ -62,6 +62,46 @@ class VolumeRendererGLTest {
         System.out.println(report);
     }
 
+    /**
+     * Precomputed gradients approximate the contract's: exact at voxel centres, interpolated between them, where
+     * the definition differences the interpolated field. On Marschner-Lobb, a signal near the grid's Nyquist limit
+     * whose gradient changes fastest between voxel centres, with a TF whose opacity follows the gradient
+     * magnitude, the measured error is large (RMSE about 7/255 on 41³ here); the test bounds it at 10/255, checks
+     * that it shrinks when the same signal is sampled on a finer grid (81³), and that it exceeds on-the-fly's,
+     * which follows the definition.
+     */
+    @Test
+    void precomputedGradientsApproximateTheReferenceAndConverge() throws Exception {
+        double coarse = precomputedError(SyntheticVolumes.marschnerLobb(), 10);
+        double fine = precomputedError(SyntheticVolumes.marschnerLobb(81), 10);
+        assertTrue(fine < coarse, "finer grid, smaller error: " + fine + " vs " + coarse);
+    }
+
+    private static double precomputedError(Volume v, double bound) throws Exception {
+        tiger.volume.GradientVolume g = tiger.volume.GradientVolume.compute(v, tiger.volume.ValueRange.of(v));
+        RenderSettings s = RenderSettings.builder(128, 128).transferFunction2D(TestTransferFunctions.boundaries2D()).build();
+        BufferedImage cpu = new ReferenceRenderer(v).render(s).toImage();
+        return GLTestContext.get().call(gl -> {
+            VolumeTexture texture = new VolumeTexture(v);
+            texture.upload(gl);
+            VolumeRenderer renderer = new VolumeRenderer(gl, texture);
+            try {
+                renderer.setGradients(gl, g);
+                renderer.render(gl, s.toBuilder().gradientSource(GradientSource.PRECOMPUTED).build());
+                ImageDifference pre = ImageDifference.of(renderer.image(gl), cpu);
+                renderer.render(gl, s);
+                ImageDifference onTheFly = ImageDifference.of(renderer.image(gl), cpu);
+                System.out.println(v + " 2D precomputed: " + pre + "; on the fly: " + onTheFly);
+                assertTrue(pre.rmse() <= bound, "precomputed: " + pre);
+                assertTrue(pre.rmse() > onTheFly.rmse(), "precomputed is the approximation");
+                return pre.rmse();
+            } finally {
+                renderer.dispose(gl);
+                texture.dispose(gl);
+            }
+        });
+    }
+
     static boolean nonBlank(BufferedImage img) {
         for (int y = 0; y < img.getHeight(); y++) {
             for (int x = 0; x < img.getWidth(); x++) {
