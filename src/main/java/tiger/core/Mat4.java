@@ -19,6 +19,15 @@ public final class Mat4 {
     /** Element at {@code row}, {@code col} (0-based). */
     public double get(int row, int col) { return m[col * 4 + row]; }
 
+    /** A translation by {@code t}. */
+    public static Mat4 translation(Vec3 t) {
+        Mat4 m = identity();
+        m.m[12] = t.x();
+        m.m[13] = t.y();
+        m.m[14] = t.z();
+        return m;
+    }
+
     /**
      * The view matrix of an eye at {@code eye} looking at {@code target}, with {@code up} the image's upward
      * direction (it must not be parallel to the view direction; it need not be orthogonal to it).

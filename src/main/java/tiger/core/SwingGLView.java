@@ -15,7 +15,7 @@ import java.util.function.Consumer;
 
 /**
  * A Swing component showing a {@link GLScene}: a {@link GLJPanel} on the desktop GL 3.3 core profile whose frame is
- * the scene's framebuffer drawn through a full-screen triangle. It draws only when asked ({@link #requestFrame})
+ * the scene's framebuffer drawn through a full-screen triangle, scaled to fit. It draws only when asked ({@link #requestFrame})
  * or when Swing repaints it, so an idle view costs nothing. Removing it from its window destroys the context
  * (the scene is disposed); adding it again recreates it and the scene is initialized anew.
  */
@@ -38,6 +38,9 @@ public final class SwingGLView extends JPanel {
 
     /** Where errors thrown on the GL thread go (they are printed by default). */
     public void setErrorHandler(Consumer<Throwable> handler) { errorHandler = handler; }
+
+    /** The component that receives the mouse and keyboard: listeners for the view go here. */
+    public java.awt.Component surface() { return panel; }
 
     /** Asks for a new frame; cheap to call often, Swing coalesces repaints. */
     public void requestFrame() { panel.repaint(); }
@@ -78,6 +81,8 @@ public final class SwingGLView extends JPanel {
                 program.use(gl);
                 frame.colour(0).bind(gl, 0);
                 gl.glUniform1i(program.location(gl, "image"), 0);
+                gl.glUniform2f(program.location(gl, "viewportSize"), w, h);
+                gl.glUniform2f(program.location(gl, "frameSize"), frame.width(), frame.height());
                 triangle.draw(gl);
                 gl.glUseProgram(0);
             } catch (RuntimeException e) {

@@ -1,8 +1,16 @@
-// Shows a rendered frame on screen, pixel for pixel (the frame has the window's size).
+// Shows a rendered frame on screen, scaled to fit and centred (a frame of the window's size maps pixel for pixel).
 uniform highp sampler2D image;
-in vec2 screenCoord;
+uniform vec2 viewportSize;
+uniform vec2 frameSize;
 out vec4 fragColour;
 
 void main() {
-    fragColour = vec4(texelFetch(image, ivec2(gl_FragCoord.xy), 0).rgb, 1.0);
+    float scale = min(viewportSize.x / frameSize.x, viewportSize.y / frameSize.y);
+    vec2 shown = frameSize * scale;
+    vec2 uv = (gl_FragCoord.xy - 0.5 * (viewportSize - shown)) / shown;
+    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) {
+        fragColour = vec4(0.1, 0.1, 0.1, 1.0);
+    } else {
+        fragColour = vec4(texture(image, uv).rgb, 1.0);
+    }
 }

@@ -3,8 +3,8 @@ package tiger.render;
 import java.awt.image.BufferedImage;
 
 /** RMSE and maximum absolute difference of two 8-bit RGB images, in units of 1/255 (RENDER_CONTRACT section 6). */
-record ImageDifference(double rmse, int max, int worstX, int worstY) {
-    static ImageDifference of(BufferedImage a, BufferedImage b) {
+public record ImageDifference(double rmse, int max, int worstX, int worstY) {
+    public static ImageDifference of(BufferedImage a, BufferedImage b) {
         if (a.getWidth() != b.getWidth() || a.getHeight() != b.getHeight()) {
             throw new IllegalArgumentException("image sizes differ");
         }

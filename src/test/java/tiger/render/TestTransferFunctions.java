@@ -3,11 +3,11 @@ package tiger.render;
 import tiger.tf.TransferFunctionImage;
 
 /** Transfer functions made in code for the renderer tests. */
-final class TestTransferFunctions {
+public final class TestTransferFunctions {
     private TestTransferFunctions() {}
 
     /** A 1D TF: transparent below 0.3, then a colour ramp with opacity rising to 0.6. */
-    static TransferFunctionImage ramp1D() {
+    public static TransferFunctionImage ramp1D() {
         int w = 256;
         float[] t = new float[w * 4];
         for (int k = 0; k < w; k++) {
@@ -21,7 +21,7 @@ final class TestTransferFunctions {
     }
 
     /** A 2D TF: opacity rises with gradient magnitude (boundaries), colour with value. */
-    static TransferFunctionImage boundaries2D() {
+    public static TransferFunctionImage boundaries2D() {
         int w = 128, h = 64;
         float[] t = new float[w * h * 4];
         for (int row = 0; row < h; row++) {
@@ -36,5 +36,24 @@ final class TestTransferFunctions {
             }
         }
         return TransferFunctionImage.fromRgba(w, h, t);
+    }
+
+    /** The same straight colour and opacity at every value: a constant-density medium. */
+    public static TransferFunctionImage constant(float r, float g, float b, float alpha) {
+        return TransferFunctionImage.fromRgba(1, 1, new float[] {r, g, b, alpha});
+    }
+
+    /** A 1D TF of one opacity at every value and a colour that changes with it, so a pixel shows where it sampled. */
+    public static TransferFunctionImage colourRamp(float alpha) {
+        int w = 256;
+        float[] t = new float[w * 4];
+        for (int k = 0; k < w; k++) {
+            float v = (k + 0.5f) / w;
+            t[4 * k] = v;
+            t[4 * k + 1] = 1 - Math.abs(2 * v - 1);
+            t[4 * k + 2] = 1 - v;
+            t[4 * k + 3] = alpha;
+        }
+        return TransferFunctionImage.fromRgba(w, 1, t);
     }
 }

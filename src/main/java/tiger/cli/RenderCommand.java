@@ -1,0 +1,143 @@
+package tiger.cli;
+
+import com.google.gson.JsonObject;
+import tiger.core.Camera;
+import tiger.core.Rgb;
+import tiger.render.CompositingMode;
+import tiger.render.GradientSource;
+import tiger.render.HeadlessRenderer;
+import tiger.render.ReferenceRenderer;
+import tiger.render.ReferenceResult;
+import tiger.render.RenderSettings;
+import tiger.tf.TransferFunction;
+import tiger.tf.TransferFunctionImage;
+import tiger.tf.TransferFunctionPresets;
+import tiger.volume.GradientVolume;
+import tiger.volume.ValueRange;
+import tiger.volume.Volume;
+
+import java.awt.image.BufferedImage;
+import java.io.File;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.List;
+
+/** {@code ./tiger render}: one image on the GPU (or with the CPU reference), headless, and a JSON line about it. */
+final class RenderCommand implements Command {
+    /** The composite's TF when none is given: the thesis's band in the middle of the range. */
+    static final TransferFunction DEFAULT_TF = TransferFunctionPresets.middleBand();
+
+    @Override
+    public String name() { return "render"; }
+
+    @Override
+    public String usage() {
+        return "render --volume PATH [raw/slice options] --mode ftb|btf|mip|aip|minip [--tf FILE.png | --tf2d FILE.png]\n"
+                + "           [--gradient shader|precomputed] --size W H [--azimuth A --elevation B --distance D]\n"
+                + "           [--fov DEG | --ortho HEIGHT] [--step S] [--ert T] [--jitter] [--range LO HI]\n"
+                + "           [--background R G B] [--reference] [--frames N] --out FILE.png";
+    }
+
+    @Override
+    public int run(Args args) throws Exception {
+        VolumeArgs source = VolumeArgs.parse(args);
+        RenderSettings settings = settings(args);
+        boolean reference = args.flag("reference");
+        int frames = args.integer("frames", 1);
+        if (frames < 1) throw new UsageException("--frames must be at least 1");
+        File out = new File(args.required("out"));
+        args.rejectUnused();
+        Volume volume = source.read();
+        JsonObject json = new JsonObject();
+        BufferedImage image;
+        long samples;
+        double[] ms;
+        if (reference) {
+            ms = new double[frames];
+            ReferenceRenderer cpu = new ReferenceRenderer(volume);
+            ReferenceResult r = null;
+            for (int f = 0; f < frames; f++) {
+                long t0 = System.nanoTime();
+                r = cpu.render(settings);
+                ms[f] = (System.nanoTime() - t0) / 1e6;
+            }
+            image = r.toImage();
+            samples = r.samples();
+            json.addProperty("renderer", "CPU reference (float64)");
+        } else {
+            try (HeadlessRenderer gpu = HeadlessRenderer.open(volume)) {
+                if (settings.needsGradient() && settings.gradientSource() == GradientSource.PRECOMPUTED) {
+                    gpu.setGradients(GradientVolume.compute(volume, settings.rangeFor(volume)));
+                }
+                ms = gpu.time(settings, frames);
+                image = gpu.image(settings);
+                samples = gpu.statistics().samples();
+                json.addProperty("renderer", gpu.info().renderer());
+                json.addProperty("gl", gpu.info().version());
+                json.addProperty("route", gpu.info().route().name());
+            }
+            json.addProperty("timing", "glFinish + System.nanoTime, after one warm-up frame");
+        }
+        SliceCommand.write(image, out);
+        double[] sorted = ms.clone();
+        Arrays.sort(sorted);
+        json.addProperty("frame_ms", frames % 2 == 1 ? sorted[frames / 2] : (sorted[frames / 2 - 1] + sorted[frames / 2]) / 2);
+        json.addProperty("frames", frames);
+        json.addProperty("samples", samples);
+        json.add("settings", describe(settings));
+        json.addProperty("out", out.getPath());
+        System.out.println(json);
+        return 0;
+    }
+
+    /** The render settings the options give, with the contract's defaults for the rest. */
+    static RenderSettings settings(Args args) throws java.io.IOException {
+        List<String> size = args.values("size", 2, 2);
+        if (size == null) throw new UsageException("--size W H is required");
+        RenderSettings.Builder b = RenderSettings.builder(Args.parseInt("size", size.get(0)), Args.parseInt("size", size.get(1)));
+        String tf = args.string("tf", null), tf2d = args.string("tf2d", null);
+        if (tf != null && tf2d != null) throw new UsageException("give --tf or --tf2d, not both");
+        if (tf != null) b.transferFunction1D(TransferFunctionImage.read(Path.of(tf)));
+        if (tf2d != null) b.transferFunction2D(TransferFunctionImage.read(Path.of(tf2d)));
+        CompositingMode mode = CompositingMode.parse(args.required("mode"));
+        if (tf == null && tf2d == null && !mode.isProjection()) b.transferFunction1D(DEFAULT_TF.bake(TransferFunction.DEFAULT_RESOLUTION));
+        b.mode(mode);
+        b.gradientSource(GradientSource.parse(args.string("gradient", "shader")));
+        Camera camera = Camera.defaults().withOrbit(args.number("azimuth", Camera.DEFAULT_AZIMUTH),
+                args.number("elevation", Camera.DEFAULT_ELEVATION), args.number("distance", Camera.DEFAULT_DISTANCE));
+        if (args.has("fov") && args.has("ortho")) throw new UsageException("give --fov or --ortho, not both");
+        if (args.has("fov")) camera = camera.withPerspective(args.number("fov", Camera.DEFAULT_FIELD_OF_VIEW));
+        if (args.has("ortho")) camera = camera.withOrthographic(args.number("ortho", Camera.DEFAULT_VIEW_HEIGHT));
+        b.camera(camera);
+        b.step(args.number("step", RenderSettings.DEFAULT_STEP));
+        b.ertThreshold(args.number("ert", RenderSettings.DEFAULT_ERT_THRESHOLD));
+        b.jitter(args.flag("jitter"));
+        List<String> range = args.values("range", 2, 2);
+        if (range != null) b.valueRange(new ValueRange(Args.parseDouble("range", range.get(0)), Args.parseDouble("range", range.get(1))));
+        List<String> bg = args.values("background", 3, 3);
+        if (bg != null) {
+            b.background(new Rgb(Args.parseDouble("background", bg.get(0)), Args.parseDouble("background", bg.get(1)),
+                    Args.parseDouble("background", bg.get(2))));
+        }
+        return b.build();
+    }
+
+    static JsonObject describe(RenderSettings s) {
+        JsonObject o = new JsonObject();
+        o.addProperty("mode", s.mode().cliName());
+        o.addProperty("width", s.width());
+        o.addProperty("height", s.height());
+        o.addProperty("step", s.step());
+        o.addProperty("ert", s.ertThreshold());
+        o.addProperty("jitter", s.jitter());
+        o.addProperty("tf", s.transferFunction2D() != null ? "2D" : s.transferFunction1D() != null ? "1D" : "none");
+        o.addProperty("gradient", s.gradientSource().cliName());
+        Camera c = s.camera();
+        o.addProperty("azimuth", c.azimuth());
+        o.addProperty("elevation", c.elevation());
+        o.addProperty("distance", c.distance());
+        if (c.orthographic()) o.addProperty("ortho", c.viewHeight());
+        else o.addProperty("fov", c.fieldOfView());
+        return o;
+    }
+}

@@ -1,0 +1,37 @@
+package tiger.cli;
+
+import tiger.tf.TransferFunctionPresets;
+import tiger.ui.ViewerFrame;
+import tiger.volume.Volume;
+
+import java.awt.GraphicsEnvironment;
+import java.nio.file.Path;
+import java.util.List;
+
+/** {@code ./tiger view [PATH]}: the interactive viewer on a volume (the bundled engine CT when none is given). */
+final class ViewCommand implements Command {
+    @Override
+    public String name() { return "view"; }
+
+    @Override
+    public String usage() { return "view [PATH | --volume PATH] [raw/slice options]   the interactive viewer"; }
+
+    @Override
+    public int run(Args args) throws Exception {
+        List<String> positional = args.positional();
+        if (positional.size() > 1) throw new UsageException("one volume at a time, got " + positional);
+        Path path = positional.isEmpty() ? (args.has("volume") ? Path.of(args.required("volume")) : null) : Path.of(positional.get(0));
+        Volume volume = path == null ? DemoCommand.engine() : VolumeArgs.parse(args, path).read();
+        args.rejectUnused();
+        requireDisplay();
+        if (path == null) ViewerFrame.open(volume, DemoCommand.DATASET.toString(), DemoCommand.DEMO_TF);
+        else ViewerFrame.open(volume, path.toString(), TransferFunctionPresets.middleBand());
+        return KEEP_RUNNING;
+    }
+
+    static void requireDisplay() {
+        if (GraphicsEnvironment.isHeadless() || System.getenv("DISPLAY") == null) {
+            throw new UsageException("the viewer needs a display (run it under X, or xvfb-run -a ./tiger view)");
+        }
+    }
+}

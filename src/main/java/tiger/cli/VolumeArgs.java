@@ -1,0 +1,73 @@
+package tiger.cli;
+
+import tiger.volume.Volume;
+import tiger.volume.VolumeException;
+import tiger.volume.VoxelType;
+import tiger.volume.io.ReadOptions;
+import tiger.volume.io.Volumes;
+
+import java.nio.ByteOrder;
+import java.nio.file.Path;
+import java.util.List;
+
+/**
+ * How every subcommand takes a volume: {@code --volume PATH} for a self-describing file or a DICOM folder;
+ * {@code --raw NX NY NZ TYPE ENDIAN [SX SY SZ]} for headerless data; {@code --slices FIRST LAST} for a slice
+ * series whose PATH holds a printf-style index (with {@code --raw NX NY 0 ...}, the count comes from the range).
+ */
+final class VolumeArgs {
+    static final String HELP = "Volume options (every command that takes a volume):\n"
+            + "  --volume PATH                       a self-describing file (.nrrd .nhdr .mhd .mha .nii .nii.gz .dat .vti .vtk)\n"
+            + "                                      or a DICOM folder; for a slice series a printf pattern (CThead.%d, %03d.raw)\n"
+            + "  --raw NX NY NZ TYPE ENDIAN [SX SY SZ] headerless data: TYPE uint8|int8|uint16|int16|float32, ENDIAN le|be\n"
+            + "  --slices FIRST LAST                 the index range of a slice series";
+
+    private final Path path;
+    private final ReadOptions options;
+
+    private VolumeArgs(Path path, ReadOptions options) {
+        this.path = path;
+        this.options = options;
+    }
+
+    static VolumeArgs parse(Args args) { return parse(args, Path.of(args.required("volume"))); }
+
+    /** The options for a volume whose path came another way (a positional argument). */
+    static VolumeArgs parse(Args args, Path path) {
+        ReadOptions.Builder b = ReadOptions.builder();
+        List<String> raw = args.values("raw", 5, 8);
+        if (raw != null) {
+            if (raw.size() != 5 && raw.size() != 8) throw new UsageException("--raw takes NX NY NZ TYPE ENDIAN [SX SY SZ]");
+            int nx = Args.parseInt("raw", raw.get(0)), ny = Args.parseInt("raw", raw.get(1)), nz = Args.parseInt("raw", raw.get(2));
+            VoxelType type;
+            try {
+                type = VoxelType.parse(raw.get(3));
+            } catch (IllegalArgumentException e) {
+                throw new UsageException("--raw: " + e.getMessage());
+            }
+            ByteOrder order = endian(raw.get(4));
+            double sx = 1, sy = 1, sz = 1;
+            if (raw.size() == 8) {
+                sx = Args.parseDouble("raw", raw.get(5));
+                sy = Args.parseDouble("raw", raw.get(6));
+                sz = Args.parseDouble("raw", raw.get(7));
+            }
+            b.raw(nx, ny, nz, type, order, sx, sy, sz);
+        }
+        List<String> slices = args.values("slices", 2, 2);
+        if (slices != null) b.slices(Args.parseInt("slices", slices.get(0)), Args.parseInt("slices", slices.get(1)));
+        return new VolumeArgs(path, b.build());
+    }
+
+    private static ByteOrder endian(String s) {
+        switch (s.toLowerCase(java.util.Locale.ROOT)) {
+            case "le": return ByteOrder.LITTLE_ENDIAN;
+            case "be": return ByteOrder.BIG_ENDIAN;
+            default: throw new UsageException("--raw: ENDIAN must be le or be, got '" + s + "'");
+        }
+    }
+
+    Path path() { return path; }
+
+    Volume read() throws VolumeException { return Volumes.read(path, options); }
+}

@@ -1,0 +1,37 @@
+package tiger.ui;
+
+import java.awt.BorderLayout;
+import javax.swing.BorderFactory;
+import javax.swing.JPanel;
+import tiger.tf.TransferFunction1D;
+import tiger.volume.ValueRange;
+
+/**
+ * The 1D transfer-function editor: a {@link GradientSlider} with the volume's histogram behind its opacity curve
+ * on a log scale, where the thumbs belong, and the selected thumb in numbers beneath it.
+ */
+public class TransferFunctionEditor1D extends JPanel {
+    private final GradientSlider slider;
+
+    public TransferFunctionEditor1D(TransferFunctionModel<TransferFunction1D> model) {
+        super(new BorderLayout(0, 6));
+        setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
+        slider = new GradientSlider(model);
+        slider.setName("gradientSlider");
+        add(slider, BorderLayout.CENTER);
+        add(new ThumbInspector(slider), BorderLayout.SOUTH);
+    }
+
+    public GradientSlider getSlider() { return slider; }
+
+    /**
+     * Shows the volume's histogram behind the curve: {@code counts[i]} voxels have normalized values in
+     * {@code [i/n, (i+1)/n)}; null or empty shows none.
+     */
+    public void setHistogram(long[] counts) {
+        slider.setBackdrop(counts == null || counts.length == 0 ? null : new HistogramPainter(counts));
+    }
+
+    /** The data values normalized 0 and 1 stand for, in which values are shown. */
+    public void setDataRange(ValueRange range) { slider.setDataRange(range); }
+}

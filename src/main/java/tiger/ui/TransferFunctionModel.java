@@ -1,0 +1,72 @@
+package tiger.ui;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import javax.swing.event.ChangeEvent;
+import javax.swing.event.ChangeListener;
+import tiger.tf.TransferFunction;
+
+/**
+ * The transfer function being edited, and whether an edit of it is still going on: the model an editor's views
+ * share, as a {@code BoundedRangeModel} is a {@code JSlider}'s. Values are immutable, so listeners may keep them.
+ *
+ * <p>A drag sets {@link #setValueIsAdjusting valueIsAdjusting} to true, then sets values, then sets it to false,
+ * which fires once more; so a listener that should act only on finished edits (an undo history, a costly
+ * upload) skips events while the model is adjusting, and sees every drag end.
+ *
+ * <p>EDT only. Listeners run in the order they were added; an exception from one reaches whoever changed the model.
+ *
+ * @param <T> the kind of TF this model holds
+ */
+public final class TransferFunctionModel<T extends TransferFunction> {
+    private final List<ChangeListener> listeners = new ArrayList<>();
+    private T value;
+    private boolean valueIsAdjusting;
+
+    public TransferFunctionModel(T initial) { value = Objects.requireNonNull(initial, "initial"); }
+
+    public T getValue() { return value; }
+
+    /** Sets the TF, firing a change unless it equals the current one. */
+    public void setValue(T newValue) {
+        Objects.requireNonNull(newValue, "transfer function");
+        if (newValue.equals(value)) return;
+        value = newValue;
+        fireStateChanged();
+    }
+
+    /**
+     * Sets the TF and whether the edit goes on, in the order that lets listeners tell: a value that starts or
+     * continues an edit arrives while adjusting; one that ends it arrives with the adjusting flag cleared, as a
+     * finished change.
+     */
+    public void setValue(T newValue, boolean adjusting) {
+        if (adjusting) {
+            setValueIsAdjusting(true);
+            setValue(newValue);
+        } else {
+            setValue(newValue);
+            setValueIsAdjusting(false);
+        }
+    }
+
+    /** True while the user is in the middle of an edit, such as a drag. */
+    public boolean getValueIsAdjusting() { return valueIsAdjusting; }
+
+    public void setValueIsAdjusting(boolean adjusting) {
+        if (adjusting == valueIsAdjusting) return;
+        valueIsAdjusting = adjusting;
+        fireStateChanged();
+    }
+
+    public void addChangeListener(ChangeListener l) { listeners.add(Objects.requireNonNull(l, "listener")); }
+
+    public void removeChangeListener(ChangeListener l) { listeners.remove(l); }
+
+    /** Tells the listeners in the order they were added, over a copy, so that a listener may add or remove one. */
+    private void fireStateChanged() {
+        ChangeEvent event = new ChangeEvent(this);
+        for (ChangeListener l : List.copyOf(listeners)) l.stateChanged(event);
+    }
+}

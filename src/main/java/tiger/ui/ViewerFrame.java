@@ -1,0 +1,280 @@
+package tiger.ui;
+
+import tiger.render.CompositingMode;
+import tiger.render.GradientSource;
+import tiger.render.RenderSettings;
+import tiger.tf.TransferFunction;
+import tiger.tf.TransferFunctionImage;
+import tiger.tf.TransferFunctionPresets;
+import tiger.volume.GradientVolume;
+import tiger.volume.TaskProgress;
+import tiger.volume.ValueRange;
+import tiger.volume.Volume;
+
+import javax.imageio.ImageIO;
+import javax.swing.BorderFactory;
+import javax.swing.BoxLayout;
+import javax.swing.JCheckBox;
+import javax.swing.JComboBox;
+import javax.swing.JFileChooser;
+import javax.swing.JFrame;
+import javax.swing.JLabel;
+import javax.swing.JMenu;
+import javax.swing.JMenuBar;
+import javax.swing.JOptionPane;
+import javax.swing.JPanel;
+import javax.swing.JSplitPane;
+import javax.swing.JTabbedPane;
+import javax.swing.SwingUtilities;
+import javax.swing.TransferHandler;
+import java.awt.BorderLayout;
+import java.awt.Component;
+import java.awt.datatransfer.DataFlavor;
+import java.io.File;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+
+/**
+ * The interactive viewer: the 3D view and a slice view of the volume, its render controls, and the transfer-function
+ * editor docked beside them; every edit is shown at once. Volumes open by file chooser or drag and drop, loading
+ * in the background with progress and cancel ({@link VolumeLoader}). The status line shows each frame's time in
+ * milliseconds. EDT only.
+ */
+public final class ViewerFrame extends JFrame {
+    private static final long serialVersionUID = 1L;
+
+    private final VolumeView view;
+    private final SliceViewerPanel slices;
+    private final TransferFunctionEditor editor;
+    private final JLabel status = new JLabel(" ");
+    private final JComboBox<CompositingMode> mode = new JComboBox<>(CompositingMode.values());
+    private final FloatSlider step = new FloatSlider(0.125, 2, RenderSettings.DEFAULT_STEP);
+    private final FloatSlider ert = new FloatSlider(0.5, 1, RenderSettings.DEFAULT_ERT_THRESHOLD);
+    private final JCheckBox jitter = new JCheckBox("Jitter");
+    private final JCheckBox skipping = new JCheckBox("Skip empty space", true);
+    private final JComboBox<GradientSource> gradient = new JComboBox<>(GradientSource.values());
+    private transient GradientVolume gradients;
+    private boolean gradientsPending;
+    private String name;
+
+    private ViewerFrame(Volume volume, String name, TransferFunction initial) {
+        super("Tiger DVR");
+        editor = new TransferFunctionEditor(initial);
+        view = new VolumeView(volume, RenderSettings.builder(1, 1)
+                .transferFunction1D(TransferFunctionPresets.middleBand().bake(TransferFunction.DEFAULT_RESOLUTION)).build());
+        slices = new SliceViewerPanel(volume);
+        view.addFrameTimeListener(ms -> status.setText(String.format(Locale.ROOT, "%s   frame %.1f ms", this.name, ms)));
+        editor.getModel().addChangeListener(e -> applySettings());
+        JTabbedPane views = new JTabbedPane();
+        views.addTab("3D", view);
+        views.addTab("Slices", slices);
+        JPanel side = new JPanel(new BorderLayout());
+        side.add(controls(), BorderLayout.NORTH);
+        side.add(editor, BorderLayout.CENTER);
+        JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, views, side);
+        split.setResizeWeight(0.6);
+        add(split, BorderLayout.CENTER);
+        status.setBorder(BorderFactory.createEmptyBorder(2, 6, 2, 6));
+        add(status, BorderLayout.SOUTH);
+        setJMenuBar(menus());
+        setTransferHandler(new VolumeDrop());
+        setDefaultCloseOperation(JFrame.DISPOSE_ON_CLOSE);
+        showVolume(volume, name);
+        pack();
+    }
+
+    /** Opens a viewer on {@code volume} with {@code tf} in the editor; callable from any thread. */
+    public static void open(Volume volume, String name, TransferFunction tf) {
+        SwingUtilities.invokeLater(() -> {
+            LookAndFeels.install();
+            ViewerFrame f = new ViewerFrame(volume, name, tf);
+            f.setDefaultCloseOperation(JFrame.EXIT_ON_CLOSE);
+            f.setLocationByPlatform(true);
+            f.setVisible(true);
+        });
+    }
+
+    VolumeView volumeView() { return view; }
+
+    TransferFunctionEditor editor() { return editor; }
+
+    JComboBox<CompositingMode> modeChooser() { return mode; }
+
+    private Component controls() {
+        JPanel p = new JPanel();
+        p.setLayout(new BoxLayout(p, BoxLayout.Y_AXIS));
+        p.setBorder(BorderFactory.createEmptyBorder(6, 6, 6, 6));
+        mode.setName("mode");
+        mode.setRenderer(new javax.swing.DefaultListCellRenderer() {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            public Component getListCellRendererComponent(javax.swing.JList<?> list, Object value, int index,
+                                                          boolean selected, boolean focus) {
+                String label = value instanceof CompositingMode m ? label(m) : String.valueOf(value);
+                return super.getListCellRendererComponent(list, label, index, selected, focus);
+            }
+        });
+        step.setFractionDigits(3);
+        step.setToolTipText("sampling step in voxels");
+        ert.setFractionDigits(2);
+        ert.setToolTipText("front-to-back stops at this accumulated opacity; 1 disables early termination");
+        p.add(row("Scheme", mode));
+        p.add(row("Step (voxels)", step));
+        p.add(row("Early termination", ert));
+        p.add(row("Gradient", gradient));
+        JPanel checks = new JPanel();
+        checks.add(jitter);
+        checks.add(skipping);
+        p.add(checks);
+        mode.addActionListener(e -> applySettings());
+        step.addChangeListener(e -> applySettings());
+        ert.addChangeListener(e -> applySettings());
+        jitter.addActionListener(e -> applySettings());
+        skipping.addActionListener(e -> applySettings());
+        gradient.addActionListener(e -> applySettings());
+        return p;
+    }
+
+    private static String label(CompositingMode m) {
+        switch (m) {
+            case FRONT_TO_BACK: return "Front-to-back composite";
+            case BACK_TO_FRONT: return "Back-to-front composite";
+            case MIP: return "Maximum intensity";
+            case AIP: return "Average intensity";
+            default: return "Minimum intensity";
+        }
+    }
+
+    private static JPanel row(String label, Component c) {
+        JPanel r = new JPanel(new BorderLayout(6, 0));
+        r.add(new JLabel(label), BorderLayout.WEST);
+        r.add(c, BorderLayout.CENTER);
+        r.setAlignmentX(Component.LEFT_ALIGNMENT);
+        return r;
+    }
+
+    private JMenuBar menus() {
+        JMenu file = new JMenu("File");
+        file.add("Open volume...").addActionListener(e -> chooseVolume());
+        file.add("Save screenshot...").addActionListener(e -> screenshot());
+        file.addSeparator();
+        file.add(editor.getOpenAction());
+        file.add(editor.getSaveAction());
+        file.add(editor.getSaveAsAction());
+        file.addSeparator();
+        file.add("Close").addActionListener(e -> dispose());
+        JMenu edit = new JMenu("Edit");
+        edit.add(editor.getUndoAction());
+        edit.add(editor.getRedoAction());
+        JMenu viewMenu = new JMenu("View");
+        viewMenu.add("Reset view").addActionListener(e -> view.resetView());
+        JMenu presets = new JMenu("Presets");
+        for (javax.swing.Action a : editor.getPresetActions()) presets.add(a);
+        JMenuBar bar = new JMenuBar();
+        bar.add(file);
+        bar.add(edit);
+        bar.add(viewMenu);
+        bar.add(presets);
+        return bar;
+    }
+
+    /** Rebuilds the render settings from the controls and the editor's TF. */
+    private void applySettings() {
+        CompositingMode m = (CompositingMode) mode.getSelectedItem();
+        GradientSource g = (GradientSource) gradient.getSelectedItem();
+        TransferFunction tf = editor.getModel().getValue();
+        RenderSettings.Builder b = view.settings().toBuilder().mode(m).step(step.getValue()).ertThreshold(ert.getValue())
+                .jitter(jitter.isSelected()).skipEmptySpace(skipping.isSelected()).gradientSource(g);
+        TransferFunctionImage table = tf.bake(TransferFunction.DEFAULT_RESOLUTION);
+        if (!tf.usesGradient()) {
+            b.transferFunction1D(table);
+        } else if (m.isProjection()) {
+            b.transferFunction1D(null); // a projected value has no gradient: the projections show grey
+        } else {
+            b.transferFunction2D(table);
+            if (g == GradientSource.PRECOMPUTED && gradients == null) {
+                computeGradients();
+                b.gradientSource(GradientSource.SHADER); // until the precomputed ones arrive
+            }
+        }
+        view.setSettings(b.build());
+    }
+
+    private void computeGradients() {
+        if (gradientsPending) return;
+        gradientsPending = true;
+        Volume v = view.volume();
+        VolumeLoader.run(this, "Computing gradients", (listener, cancelled) -> GradientVolume.compute(v, ValueRange.of(v), new TaskProgress(listener, cancelled)), g -> {
+            gradientsPending = false;
+            if (g == null || view.volume() != v) return;
+            gradients = g;
+            view.setGradients(g);
+            applySettings();
+        });
+    }
+
+    private void showVolume(Volume v, String displayName) {
+        name = displayName;
+        gradients = null;
+        view.setVolume(v);
+        slices.setVolume(v);
+        ValueRange range = ValueRange.of(v);
+        editor.setDataRange(range);
+        editor.setHistogram(v.histogram(256));
+        setTitle("Tiger DVR - " + displayName + " (" + v + ")");
+        view.resetView();
+        applySettings();
+    }
+
+    private void chooseVolume() {
+        JFileChooser chooser = new JFileChooser();
+        chooser.setFileSelectionMode(JFileChooser.FILES_AND_DIRECTORIES);
+        chooser.setDialogTitle("Open a volume (a file, or a DICOM folder)");
+        if (chooser.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) load(chooser.getSelectedFile().toPath());
+    }
+
+    /** Loads {@code path} in the background with progress and cancel, then shows it. */
+    void load(Path path) {
+        VolumeLoader.run(this, "Loading " + path.getFileName(), (listener, cancelled) -> VolumeLoader.read(path, listener, cancelled), v -> {
+            if (v != null) showVolume(v, path.getFileName().toString());
+        });
+    }
+
+    private void screenshot() {
+        JFileChooser chooser = new JFileChooser();
+        chooser.setSelectedFile(new File("tiger-screenshot.png"));
+        if (chooser.showSaveDialog(this) != JFileChooser.APPROVE_OPTION) return;
+        File out = chooser.getSelectedFile();
+        view.snapshot(image -> {
+            try {
+                if (image == null || !ImageIO.write(image, "png", out)) throw new IOException("nothing rendered yet");
+                status.setText("saved " + out);
+            } catch (IOException e) {
+                JOptionPane.showMessageDialog(this, out + ": " + e.getMessage(), "Screenshot failed", JOptionPane.ERROR_MESSAGE);
+            }
+        });
+    }
+
+    /** Opens the first file dropped on the window. */
+    private final class VolumeDrop extends TransferHandler {
+        private static final long serialVersionUID = 1L;
+
+        @Override
+        public boolean canImport(TransferSupport support) { return support.isDataFlavorSupported(DataFlavor.javaFileListFlavor); }
+
+        @Override
+        public boolean importData(TransferSupport support) {
+            try {
+                List<?> files = (List<?>) support.getTransferable().getTransferData(DataFlavor.javaFileListFlavor);
+                if (files.isEmpty()) return false;
+                load(((File) files.get(0)).toPath());
+                return true;
+            } catch (java.awt.datatransfer.UnsupportedFlavorException | IOException e) {
+                return false;
+            }
+        }
+    }
+}

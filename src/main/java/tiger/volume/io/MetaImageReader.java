@@ -1,0 +1,107 @@
+package tiger.volume.io;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.ByteOrder;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import tiger.volume.Volume;
+import tiger.volume.VolumeException;
+import tiger.volume.VoxelType;
+
+/**
+ * MetaImage: {@code Key = Value} lines up to {@code ElementDataFile}, which is {@code LOCAL} (the data follows, as
+ * in {@code .mha}), one file, a {@code pattern first last step} series or a {@code LIST}. Plain or zlib-compressed
+ * ({@code CompressedData = True}) scalar data of three dimensions.
+ */
+final class MetaImageReader implements VolumeReader {
+    private static final String DATA_FILE = "ElementDataFile";
+    private static final Map<String, VoxelType> TYPES = Map.of(
+            "MET_UCHAR", VoxelType.UINT8, "MET_CHAR", VoxelType.INT8, "MET_USHORT", VoxelType.UINT16,
+            "MET_SHORT", VoxelType.INT16, "MET_FLOAT", VoxelType.FLOAT32);
+
+    @Override
+    public boolean canRead(Path path, byte[] head, ReadOptions options) {
+        String name = path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
+        return name.endsWith(".mhd") || name.endsWith(".mha");
+    }
+
+    @Override
+    public Volume read(Path path, ReadOptions options) throws VolumeException {
+        HeaderFields fields = new HeaderFields(path);
+        List<Path> files = null;
+        boolean local = false;
+        long headerBytes;
+        try (InputStream in = VolumeFiles.open(path)) {
+            AsciiHeader header = new AsciiHeader(path, in);
+            for (String line; files == null && (line = header.readLine()) != null; ) {
+                if (line.isBlank()) continue;
+                int equals = line.indexOf('=');
+                if (equals < 0) throw new VolumeException(path, "header line '" + line + "' is not 'Key = Value'");
+                String key = line.substring(0, equals).trim(), value = line.substring(equals + 1).trim();
+                if (!key.equalsIgnoreCase(DATA_FILE)) {
+                    fields.put(key, value);
+                } else {
+                    local = value.equalsIgnoreCase("LOCAL");
+                    files = local ? List.of(path) : DataFiles.parse(path, value, header);
+                }
+            }
+            headerBytes = header.bytesRead();
+        } catch (IOException e) {
+            throw VolumeFiles.failure(path, e);
+        }
+        if (files == null) throw fields.error("has no '" + DATA_FILE + "' field");
+        if (!fields.text("ObjectType").orElse("Image").equalsIgnoreCase("Image")) {
+            throw fields.error("ObjectType is " + fields.required("ObjectType") + ", not Image");
+        }
+        if (fields.longs("NDims", 1)[0] != 3) throw fields.error("NDims is " + fields.required("NDims") + "; only 3D volumes are read");
+        if (fields.text("ElementNumberOfChannels").isPresent() && fields.longs("ElementNumberOfChannels", 1)[0] != 1) {
+            throw fields.error("has " + fields.required("ElementNumberOfChannels") + " channels; only scalar volumes are read");
+        }
+        long[] dims = fields.longs("DimSize", 3);
+        double[] spacing = fields.text("ElementSpacing").isPresent() ? fields.doubles("ElementSpacing", 3)
+                : fields.text("ElementSize").isPresent() ? fields.doubles("ElementSize", 3) : new double[] {1, 1, 1};
+        VoxelGrid grid = VoxelGrid.checked(path, dims[0], dims[1], dims[2], voxelType(fields),
+                Math.abs(spacing[0]), Math.abs(spacing[1]), Math.abs(spacing[2]));
+        ByteOrder order = flag(fields, "ElementByteOrderMSB") || flag(fields, "BinaryDataByteOrderMSB")
+                ? ByteOrder.BIG_ENDIAN : ByteOrder.LITTLE_ENDIAN;
+        return VoxelSource.of(path, grid, order, parts(fields, files, local ? headerBytes : -1, grid), 1, 0, false).read(options);
+    }
+
+    /** @param localOffset where the data starts in the header's own file, or -1 for separate data files */
+    private static List<DataPart> parts(HeaderFields fields, List<Path> files, long localOffset, VoxelGrid grid)
+            throws VolumeException {
+        Compression compression = flag(fields, "CompressedData") ? Compression.ZLIB : Compression.NONE;
+        long headerSize = fields.text("HeaderSize").isPresent() ? fields.longs("HeaderSize", 1)[0] : 0;
+        if (headerSize < -1 || (headerSize == -1 && compression != Compression.NONE)) {
+            throw fields.error("HeaderSize " + headerSize + " is invalid (-1, data at the end, needs uncompressed data)");
+        }
+        List<DataPart> parts = new ArrayList<>(files.size());
+        long share = grid.byteCount() / files.size();
+        for (Path file : files) {
+            long offset = localOffset >= 0 ? localOffset
+                    : headerSize == -1 ? Math.max(0, VolumeFiles.size(file) - share) : headerSize;
+            parts.add(new DataPart(file, offset, compression, 0));
+        }
+        return parts;
+    }
+
+    private static VoxelType voxelType(HeaderFields fields) throws VolumeException {
+        String name = fields.required("ElementType");
+        VoxelType type = TYPES.get(name.toUpperCase(Locale.ROOT));
+        if (type == null) {
+            throw fields.error("ElementType " + name + " is not supported (MET_UCHAR, MET_CHAR, MET_USHORT, MET_SHORT or MET_FLOAT)");
+        }
+        return type;
+    }
+
+    private static boolean flag(HeaderFields fields, String key) throws VolumeException {
+        String value = fields.text(key).orElse("False");
+        if (value.equalsIgnoreCase("True")) return true;
+        if (value.equalsIgnoreCase("False")) return false;
+        throw fields.error(key + " is '" + value + "', neither True nor False");
+    }
+}

@@ -1,0 +1,154 @@
+package tiger.volume.io;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.ByteOrder;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import tiger.volume.Volume;
+import tiger.volume.VolumeException;
+import tiger.volume.VoxelType;
+
+/**
+ * NRRD, attached ({@code .nrrd}: the data follows the header's blank line) or detached ({@code .nhdr}: a
+ * {@code data file} field names one file, a {@code pattern min max step} series or a {@code LIST}), with raw or
+ * gzip encoding. Spacing comes from {@code spacings} or the lengths of {@code space directions}; NaN means 1.
+ * Three-dimensional scalar data only; {@code line skip} is refused, {@code byte skip} (-1 too) honoured.
+ */
+final class NrrdReader implements VolumeReader {
+    private static final Pattern MAGIC = Pattern.compile("NRRD000[1-5]");
+    private static final Pattern VECTOR = Pattern.compile("\\(([^)]*)\\)");
+    private static final Map<String, VoxelType> TYPES = Map.ofEntries(
+            Map.entry("signed char", VoxelType.INT8), Map.entry("int8", VoxelType.INT8), Map.entry("int8_t", VoxelType.INT8),
+            Map.entry("uchar", VoxelType.UINT8), Map.entry("unsigned char", VoxelType.UINT8),
+            Map.entry("uint8", VoxelType.UINT8), Map.entry("uint8_t", VoxelType.UINT8),
+            Map.entry("short", VoxelType.INT16), Map.entry("short int", VoxelType.INT16),
+            Map.entry("signed short", VoxelType.INT16), Map.entry("signed short int", VoxelType.INT16),
+            Map.entry("int16", VoxelType.INT16), Map.entry("int16_t", VoxelType.INT16),
+            Map.entry("ushort", VoxelType.UINT16), Map.entry("unsigned short", VoxelType.UINT16),
+            Map.entry("unsigned short int", VoxelType.UINT16), Map.entry("uint16", VoxelType.UINT16),
+            Map.entry("uint16_t", VoxelType.UINT16), Map.entry("float", VoxelType.FLOAT32));
+
+    @Override
+    public boolean canRead(Path path, byte[] head, ReadOptions options) {
+        String name = path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
+        return new String(head, StandardCharsets.ISO_8859_1).startsWith("NRRD000") || name.endsWith(".nrrd") || name.endsWith(".nhdr");
+    }
+
+    @Override
+    public Volume read(Path path, ReadOptions options) throws VolumeException {
+        HeaderFields fields = new HeaderFields(path);
+        List<Path> dataFiles = null;
+        boolean attached = false;
+        long headerBytes;
+        try (InputStream in = VolumeFiles.open(path)) {
+            AsciiHeader header = new AsciiHeader(path, in);
+            String magic = header.readLine();
+            if (magic == null || !MAGIC.matcher(magic).matches()) {
+                throw new VolumeException(path, "does not start with the NRRD magic (NRRD0001 to NRRD0005)");
+            }
+            for (String line; (line = header.readLine()) != null; ) {
+                if (line.isEmpty()) {
+                    attached = true;
+                    break;
+                }
+                int colon = line.indexOf(": ");
+                if (line.startsWith("#") || (line.contains(":=") && (colon < 0 || line.indexOf(":=") < colon))) continue;
+                if (colon < 0) throw new VolumeException(path, "header line '" + line + "' is neither a field nor a comment");
+                String field = line.substring(0, colon), value = line.substring(colon + 2);
+                if (field.equals("data file") || field.equals("datafile")) dataFiles = DataFiles.parse(path, value, header);
+                else fields.put(field, value);
+            }
+            headerBytes = header.bytesRead();
+        } catch (IOException e) {
+            throw VolumeFiles.failure(path, e);
+        }
+        if (fields.longs("dimension", 1)[0] != 3) {
+            throw fields.error("has dimension " + fields.required("dimension") + "; only 3-dimensional scalar volumes are read");
+        }
+        long[] sizes = fields.longs("sizes", 3);
+        VoxelType type = voxelType(fields);
+        double[] spacing = spacing(fields);
+        VoxelGrid grid = VoxelGrid.checked(path, sizes[0], sizes[1], sizes[2], type, spacing[0], spacing[1], spacing[2]);
+        if (dataFiles == null && !attached) {
+            throw fields.error("has neither a 'data file' field nor data after a blank line");
+        }
+        List<Path> files = dataFiles != null ? dataFiles : List.of(path);
+        return VoxelSource.of(path, grid, byteOrder(fields, type), parts(fields, files, dataFiles == null ? headerBytes : 0, grid),
+                1, 0, false).read(options);
+    }
+
+    private static List<DataPart> parts(HeaderFields fields, List<Path> files, long offset, VoxelGrid grid) throws VolumeException {
+        Compression compression = compression(fields);
+        long skip = fields.text("byte skip").isPresent() ? fields.longs("byte skip", 1)[0] : 0;
+        if (fields.text("line skip").isPresent() && fields.longs("line skip", 1)[0] != 0) {
+            throw fields.error("uses 'line skip', which is not supported");
+        }
+        if (skip < -1 || (skip == -1 && compression != Compression.NONE)) {
+            throw fields.error("byte skip " + skip + " is invalid (-1, data at the end, needs raw encoding)");
+        }
+        List<DataPart> parts = new ArrayList<>(files.size());
+        long share = grid.byteCount() / files.size();
+        for (Path file : files) {
+            parts.add(skip == -1 ? new DataPart(file, Math.max(offset, VolumeFiles.size(file) - share), compression, 0)
+                    : new DataPart(file, offset, compression, skip));
+        }
+        return parts;
+    }
+
+    private static VoxelType voxelType(HeaderFields fields) throws VolumeException {
+        String name = fields.required("type");
+        VoxelType type = TYPES.get(name.toLowerCase(Locale.ROOT));
+        if (type == null) {
+            throw fields.error("type '" + name + "' is not supported (int8, uint8, int16, uint16 or float)");
+        }
+        return type;
+    }
+
+    private static Compression compression(HeaderFields fields) throws VolumeException {
+        String encoding = fields.required("encoding");
+        switch (encoding.toLowerCase(Locale.ROOT)) {
+            case "raw": return Compression.NONE;
+            case "gzip": case "gz": return Compression.GZIP;
+            default: throw fields.error("encoding '" + encoding + "' is not supported (raw or gzip)");
+        }
+    }
+
+    private static ByteOrder byteOrder(HeaderFields fields, VoxelType type) throws VolumeException {
+        if (type.bytes() == 1) return ByteOrder.LITTLE_ENDIAN;
+        String endian = fields.required("endian");
+        switch (endian.toLowerCase(Locale.ROOT)) {
+            case "little": return ByteOrder.LITTLE_ENDIAN;
+            case "big": return ByteOrder.BIG_ENDIAN;
+            default: throw fields.error("endian '" + endian + "' is neither little nor big");
+        }
+    }
+
+    /** From {@code spacings}, else from the lengths of {@code space directions}, else 1; NaN (unknown) is 1. */
+    private static double[] spacing(HeaderFields fields) throws VolumeException {
+        double[] spacing = {1, 1, 1};
+        if (fields.text("spacings").isPresent()) {
+            spacing = fields.doubles("spacings", 3);
+        } else if (fields.text("space directions").isPresent()) {
+            String directions = fields.required("space directions");
+            Matcher vector = VECTOR.matcher(directions);
+            for (int axis = 0; axis < 3; axis++) {
+                if (!vector.find()) throw fields.error("'space directions' should hold 3 vectors, got '" + directions + "'");
+                double squares = 0;
+                for (String component : vector.group(1).split(",")) {
+                    double c = fields.number("space directions", component.trim());
+                    squares += c * c;
+                }
+                spacing[axis] = Math.sqrt(squares);
+            }
+        }
+        for (int axis = 0; axis < 3; axis++) spacing[axis] = Double.isNaN(spacing[axis]) ? 1 : Math.abs(spacing[axis]);
+        return spacing;
+    }
+}

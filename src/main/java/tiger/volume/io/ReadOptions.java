@@ -1,0 +1,96 @@
+package tiger.volume.io;
+
+import java.nio.ByteOrder;
+import java.util.Objects;
+import java.util.Optional;
+import java.util.OptionalDouble;
+import java.util.function.BooleanSupplier;
+import tiger.volume.ProgressListener;
+import tiger.volume.TaskProgress;
+import tiger.volume.VoxelType;
+
+/**
+ * How to read a volume: what headerless data cannot say about itself, what to do with NaN and infinite voxels,
+ * and whom to tell about progress. Immutable; {@link #defaults()} suits every format that has a header.
+ */
+public final class ReadOptions {
+    private static final ReadOptions DEFAULTS = builder().build();
+
+    private final RawLayout raw;
+    private final SliceRange slices;
+    private final Double nonFiniteReplacement;
+    private final ProgressListener listener;
+    private final BooleanSupplier cancelled;
+
+    private ReadOptions(Builder b) {
+        this.raw = b.raw;
+        this.slices = b.slices;
+        this.nonFiniteReplacement = b.nonFiniteReplacement;
+        this.listener = b.listener;
+        this.cancelled = b.cancelled;
+    }
+
+    public static ReadOptions defaults() { return DEFAULTS; }
+
+    public static Builder builder() { return new Builder(); }
+
+    /** The layout of headerless data (a raw file or a series of raw slices); also the spacing of image slices. */
+    public Optional<RawLayout> raw() { return Optional.ofNullable(raw); }
+
+    /** The index range of a slice series. */
+    public Optional<SliceRange> slices() { return Optional.ofNullable(slices); }
+
+    /** The value that replaces NaN and infinite voxels; without one, such a voxel fails the read. */
+    public OptionalDouble nonFiniteReplacement() {
+        return nonFiniteReplacement == null ? OptionalDouble.empty() : OptionalDouble.of(nonFiniteReplacement);
+    }
+
+    /** The listener and cancellation flag, as a read consults them. */
+    public TaskProgress progress() { return new TaskProgress(listener, cancelled); }
+
+    public static final class Builder {
+        private RawLayout raw;
+        private SliceRange slices;
+        private Double nonFiniteReplacement;
+        private ProgressListener listener = ProgressListener.NONE;
+        private BooleanSupplier cancelled = () -> false;
+
+        private Builder() { }
+
+        /** Reads headerless data with this layout; {@code nz = 0} counts the slices from the data. */
+        public Builder raw(int nx, int ny, int nz, VoxelType type, ByteOrder order, double sx, double sy, double sz) {
+            this.raw = new RawLayout(nx, ny, nz, type, order, sx, sy, sz);
+            return this;
+        }
+
+        /** Reads the files of a slice series numbered {@code first} to {@code last}, both included. */
+        public Builder slices(int first, int last) {
+            this.slices = new SliceRange(first, last);
+            return this;
+        }
+
+        /** Replaces NaN and infinite voxels with {@code value} instead of failing the read. */
+        public Builder replaceNonFinite(double value) {
+            if (!Double.isFinite(value)) throw new IllegalArgumentException("replacement must be finite, got " + value);
+            this.nonFiniteReplacement = value;
+            return this;
+        }
+
+        /** Reports the read's progress to {@code listener}, from the reading thread. */
+        public Builder progress(ProgressListener listener) {
+            this.listener = Objects.requireNonNull(listener);
+            return this;
+        }
+
+        /**
+         * Polls {@code cancelled} while reading; once it returns true the read throws
+         * {@link java.util.concurrent.CancellationException} and keeps nothing.
+         */
+        public Builder cancelled(BooleanSupplier cancelled) {
+            this.cancelled = Objects.requireNonNull(cancelled);
+            return this;
+        }
+
+        public ReadOptions build() { return new ReadOptions(this); }
+    }
+}

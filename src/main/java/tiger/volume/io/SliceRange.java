@@ -1,0 +1,8 @@
+package tiger.volume.io;
+
+/** The first and last index, both included, of a slice series's file names. */
+public record SliceRange(int first, int last) {
+    public SliceRange {
+        if (last < first) throw new IllegalArgumentException("slice range " + first + ".." + last + " is empty");
+    }
+}

@@ -1,0 +1,60 @@
+package tiger.volume.io;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import tiger.volume.Volume;
+import tiger.volume.VolumeException;
+
+/**
+ * Reads volumes from the formats CT, MRI and simulation data come in, picking the reader by magic bytes, name and
+ * options. Formats: headerless raw (plain or gzip) and slice series (raw slices, or 8/16-bit PNG/TIFF images) given
+ * a {@link RawLayout} and {@link SliceRange}; volvis {@code .dat}; NRRD {@code .nrrd}/{@code .nhdr}; MetaImage
+ * {@code .mhd}/{@code .mha}; NIfTI-1 {@code .nii}/{@code .nii.gz}; DICOM series (a folder, or one of its files);
+ * VTK XML {@code .vti}; legacy VTK {@code .vtk} structured points; SLC {@code .slc}; vtk.js image folders.
+ */
+public final class Volumes {
+    /** Bytes of a file given to the readers to recognize it: enough for NIfTI's and DICOM's magic. */
+    private static final int HEAD_BYTES = 1024;
+
+    /**
+     * In the order they are asked: what the options ask for first, then the formats with magic bytes, then those
+     * known by name alone; the vtk.js folder (which has an index) before any other folder, a DICOM series.
+     */
+    private static final List<VolumeReader> READERS = List.of(
+            new SliceSeriesReader(), new RawReader(),
+            new NrrdReader(), new NiftiReader(), new VtiReader(), new LegacyVtkReader(), new SlcReader(),
+            new VtkJsReader(), new DicomSeriesReader(), new MetaImageReader(), new VolvisDatReader());
+
+    private Volumes() { }
+
+    /** Reads a volume whose format has a header, with default options. */
+    public static Volume read(Path path) throws VolumeException {
+        return read(path, ReadOptions.defaults());
+    }
+
+    /**
+     * Reads the volume at {@code path}: a file, a folder (DICOM series, vtk.js image) or a slice pattern such as
+     * {@code slices/CThead.%d}.
+     * @throws VolumeException naming the file and what is wrong with it
+     * @throws java.util.concurrent.CancellationException when the options' cancellation flag is raised
+     */
+    public static Volume read(Path path, ReadOptions options) throws VolumeException {
+        byte[] head = head(path);
+        for (VolumeReader reader : READERS) {
+            if (reader.canRead(path, head, options)) return reader.read(path, options);
+        }
+        if (!Files.exists(path)) throw new VolumeException(path, "no such file or folder");
+        throw new VolumeException(path, "unknown volume format; a headerless file needs its layout (ReadOptions.raw)");
+    }
+
+    private static byte[] head(Path path) {
+        if (!Files.isRegularFile(path)) return new byte[0];
+        try {
+            return VolumeFiles.head(path, HEAD_BYTES);
+        } catch (VolumeException e) {
+            // recognition goes by name then; the reader that takes the file meets the same failure and reports it
+            return new byte[0];
+        }
+    }
+}

@@ -1,0 +1,142 @@
+package tiger.volume.io;
+
+import java.io.EOFException;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.file.Path;
+import tiger.volume.TaskProgress;
+import tiger.volume.Volume;
+import tiger.volume.VolumeException;
+import tiger.volume.VoxelType;
+
+/**
+ * The destination of one read: the volume's direct little-endian buffer, filled in file order and reported as it
+ * fills. Bytes go from the source through one small chunk straight into the buffer, swapped on the way when the
+ * file is big-endian, so no second copy of the volume is ever held. Callers check a header against the file before
+ * {@link #allocate}, and make {@link #build} the last step: a read that fails or is cancelled keeps nothing.
+ */
+final class VoxelSink {
+    /** Bytes copied per step: a multiple of every voxel size. */
+    private static final int CHUNK = 1 << 16;
+    private static final String STAGE = "reading";
+
+    private final Path file;
+    private final VoxelGrid grid;
+    private final ReadOptions options;
+    private final TaskProgress progress;
+    private final ByteBuffer buffer;
+    private byte[] chunk;
+
+    private VoxelSink(Path file, VoxelGrid grid, ReadOptions options, ByteBuffer buffer) {
+        this.file = file;
+        this.grid = grid;
+        this.options = options;
+        this.progress = options.progress();
+        this.buffer = buffer;
+    }
+
+    /** Allocates the buffer for {@code grid}; {@code file} is the one that messages about the volume name. */
+    static VoxelSink allocate(Path file, VoxelGrid grid, ReadOptions options) throws VolumeException {
+        options.progress().report(STAGE, 0);
+        try {
+            ByteBuffer buffer = ByteBuffer.allocateDirect((int) grid.byteCount()).order(ByteOrder.LITTLE_ENDIAN);
+            return new VoxelSink(file, grid, options, buffer);
+        } catch (OutOfMemoryError e) {
+            throw new VolumeException(file, "not enough memory for the " + grid.byteCount() + " bytes of " + grid, e);
+        }
+    }
+
+    VoxelGrid grid() { return grid; }
+
+    /**
+     * Reads the next {@code bytes} voxel bytes from {@code in}, stored in {@code order}.
+     * @param source the file {@code in} reads, named when it ends early or holds corrupt data
+     */
+    void read(InputStream in, long bytes, ByteOrder order, Path source) throws VolumeException {
+        if (bytes > buffer.remaining() || bytes % grid.type().bytes() != 0) {
+            throw new IllegalArgumentException(bytes + " bytes do not fit the " + buffer.remaining() + " left");
+        }
+        if (chunk == null) chunk = new byte[CHUNK];
+        boolean swap = order == ByteOrder.BIG_ENDIAN && grid.type().bytes() > 1;
+        long done = 0;
+        try {
+            while (done < bytes) {
+                int n = (int) Math.min(CHUNK, bytes - done);
+                int got = in.readNBytes(chunk, 0, n);
+                if (got < n) throw truncated(source, done + got, bytes, null);
+                if (swap) swapBytes(chunk, n, grid.type().bytes());
+                buffer.put(chunk, 0, n);
+                done += n;
+                reportProgress();
+            }
+        } catch (EOFException e) {
+            throw truncated(source, done, bytes, e);
+        } catch (IOException e) {
+            throw VolumeFiles.failure(source, e);
+        }
+    }
+
+    private static VolumeException truncated(Path source, long got, long expected, EOFException cause) {
+        return new VolumeException(source, "data ends after " + got + " of the " + expected
+                + " voxel bytes it should hold (truncated, or the header's dims are wrong)", cause);
+    }
+
+    /**
+     * The next {@code bytes} of the buffer as a little-endian buffer of their own, for a decoder that fills them
+     * itself (run-length slices, images); counts them as read.
+     */
+    ByteBuffer next(int bytes) {
+        ByteBuffer region = buffer.slice().limit(bytes).order(ByteOrder.LITTLE_ENDIAN);
+        buffer.position(buffer.position() + bytes);
+        reportProgress();
+        return region;
+    }
+
+    /**
+     * Checks the float voxels for NaN and infinities, replacing them when the options ask, and builds the volume.
+     * @throws VolumeException naming the first non-finite voxel when no replacement was asked for
+     */
+    Volume build(double slope, double intercept) throws VolumeException {
+        if (buffer.hasRemaining()) throw new IllegalStateException(buffer.remaining() + " voxel bytes never read");
+        if (grid.type() == VoxelType.FLOAT32) checkFinite();
+        try {
+            return Volume.builder(grid.nx(), grid.ny(), grid.nz(), grid.type())
+                    .spacing(grid.sx(), grid.sy(), grid.sz())
+                    .rescale(slope, intercept)
+                    .data(buffer.clear())
+                    .build();
+        } catch (IllegalArgumentException e) {
+            throw new VolumeException(file, e.getMessage(), e);
+        }
+    }
+
+    private void checkFinite() throws VolumeException {
+        for (int at = 0; at < buffer.capacity(); at += Float.BYTES) {
+            float v = buffer.getFloat(at);
+            if (Float.isFinite(v)) continue;
+            if (options.nonFiniteReplacement().isEmpty()) {
+                long n = at / Float.BYTES;
+                long i = n % grid.nx(), j = n / grid.nx() % grid.ny(), k = n / grid.nx() / grid.ny();
+                throw new VolumeException(file, "voxel (" + i + ", " + j + ", " + k + ") is " + v
+                        + "; ReadOptions.replaceNonFinite(value) reads such voxels as that value");
+            }
+            buffer.putFloat(at, (float) options.nonFiniteReplacement().getAsDouble());
+        }
+    }
+
+    private void reportProgress() {
+        progress.report(STAGE, buffer.position() / (double) buffer.capacity());
+    }
+
+    private static void swapBytes(byte[] b, int n, int width) {
+        for (int at = 0; at < n; at += width) {
+            for (int lo = at, hi = at + width - 1; lo < hi; lo++, hi--) {
+                byte t = b[lo];
+                b[lo] = b[hi];
+                b[hi] = t;
+            }
+        }
+    }
+}

@@ -1,0 +1,90 @@
+package tiger.ui;
+
+import java.awt.Component;
+import java.awt.Dimension;
+import java.awt.Point;
+import java.awt.event.KeyEvent;
+import java.io.File;
+import java.util.concurrent.Callable;
+import org.assertj.swing.core.BasicRobot;
+import org.assertj.swing.core.MouseButton;
+import org.assertj.swing.core.Robot;
+import org.assertj.swing.edt.GuiActionRunner;
+import org.assertj.swing.fixture.FrameFixture;
+import org.assertj.swing.fixture.JFileChooserFixture;
+import org.assertj.swing.timing.Condition;
+import org.assertj.swing.timing.Pause;
+import tiger.tf.TransferFunction;
+
+/**
+ * A person at the editor window: an AssertJ Swing robot over a {@link TransferFunctionEditorFrame}, with the few
+ * gestures the UI tests repeat. Reads of Swing state go through the EDT.
+ */
+final class EditorRobot implements AutoCloseable {
+    final Robot robot = BasicRobot.robotWithNewAwtHierarchy();
+    final FrameFixture window;
+    final TransferFunctionEditorFrame frame;
+
+    EditorRobot(TransferFunction start) {
+        frame = GuiActionRunner.execute(() -> {
+            TransferFunctionEditorFrame f = new TransferFunctionEditorFrame();
+            f.getEditor().getModel().setValue(start);
+            return f;
+        });
+        window = new FrameFixture(robot, frame);
+        window.show(new Dimension(860, 460));
+    }
+
+    static <T> T onEdt(Callable<T> query) { return GuiActionRunner.execute(query); }
+
+    TransferFunction value() { return onEdt(() -> frame.getEditor().getModel().getValue()); }
+
+    void click(Component c, Point p) { robot.click(c, p); }
+
+    void doubleClick(Component c, Point p) { robot.click(c, p, MouseButton.LEFT_BUTTON, 2); }
+
+    /** Presses at {@code from}, moves there in a few steps as a hand would, and releases at {@code to}. */
+    void drag(Component c, Point from, Point to) {
+        robot.pressMouse(c, from);
+        for (int step = 1; step <= 4; step++) {
+            robot.moveMouse(c, new Point(from.x + (to.x - from.x) * step / 4, from.y + (to.y - from.y) * step / 4));
+        }
+        robot.releaseMouse(MouseButton.LEFT_BUTTON);
+    }
+
+    /** Ctrl+Z, the undo shortcut. */
+    void undo() {
+        robot.pressKey(KeyEvent.VK_CONTROL);
+        robot.pressAndReleaseKey(KeyEvent.VK_Z);
+        robot.releaseKey(KeyEvent.VK_CONTROL);
+    }
+
+    void key(int code) { robot.pressAndReleaseKeys(code); }
+
+    /** File ▸ Open…, then the file chooser: {@code file} selected. */
+    void open(File file) {
+        window.menuItemWithPath("File", "Open…").click();
+        window.fileChooser().setCurrentDirectory(file.getParentFile()).selectFile(file).approve();
+        awaitFile(file, "open");
+    }
+
+    /** File ▸ Save As…, then the file chooser: {@code file}'s whole path typed in, the default resolution and depth kept. */
+    void saveAs(File file) {
+        window.menuItemWithPath("File", "Save As…").click();
+        JFileChooserFixture chooser = window.fileChooser();
+        chooser.fileNameTextBox().setText(file.getAbsolutePath());
+        chooser.approve();
+        awaitFile(file, "save");
+    }
+
+    /** Waits for the editor to have opened or saved {@code file}, as the dialog closes before that happens. */
+    private void awaitFile(File file, String what) {
+        Pause.pause(new Condition("the editor to " + what + " " + file) {
+            @Override
+            public boolean test() { return file.toPath().equals(onEdt(() -> frame.getEditor().getFile())); }
+        }, 10_000);
+    }
+
+    @Override
+    public void close() { window.cleanUp(); }
+}

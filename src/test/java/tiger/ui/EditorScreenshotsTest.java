@@ -1,0 +1,100 @@
+package tiger.ui;
+
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.awt.Dimension;
+import java.awt.Graphics2D;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.function.Consumer;
+import javax.imageio.ImageIO;
+import javax.swing.JComponent;
+import org.assertj.swing.edt.GuiActionRunner;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import tiger.core.Rgba;
+import tiger.tf.ControlPoint;
+import tiger.tf.RectangleWidget;
+import tiger.tf.TransferFunction;
+import tiger.tf.TransferFunction1D;
+import tiger.tf.TransferFunction2D;
+import tiger.tf.TriangleWidget;
+import tiger.volume.ValueRange;
+
+/**
+ * Pictures of the 1D and 2D editors for the README, over the histograms of {@link SyntheticCt}. Runs only when
+ * asked, as it rewrites tracked files:
+ * {@code xvfb-run -a mvn -Dtiger.build=target-tf test -Dtest=EditorScreenshotsTest -Dtiger.screenshots=docs/images}.
+ */
+@Tag("ui")
+class EditorScreenshotsTest {
+    private static Path out;
+    private static SyntheticCt ct;
+
+    @BeforeAll
+    static void onlyWhenAsked() {
+        String dir = System.getProperty("tiger.screenshots", "");
+        assumeTrue(!dir.isEmpty(), "set -Dtiger.screenshots=DIR to write the editor screenshots");
+        UiTests.assumeDisplay();
+        out = Path.of(dir);
+        ct = new SyntheticCt(96);
+    }
+
+    @Test
+    void oneDimensionalEditor() throws IOException {
+        ValueRange r = ct.range();
+        TransferFunction1D tf = TransferFunction1D.of(
+                point(r, -700, 0.55, 0.3, 0.25, 0),
+                point(r, -350, 0.85, 0.5, 0.4, 0.12),
+                point(r, -60, 0.95, 0.72, 0.58, 0.28),
+                point(r, 150, 0.85, 0.25, 0.2, 0.08),
+                point(r, 500, 0.95, 0.85, 0.65, 0.45),
+                point(r, 1300, 1, 1, 0.97, 0.92));
+        shoot("editor-1d.png", tf, frame -> {
+            frame.getEditor().setHistogram(ct.histogram(256));
+            UiTests.find(frame, GradientSlider.class).setSelectedIndex(4);
+        });
+    }
+
+    @Test
+    void twoDimensionalEditor() throws IOException {
+        ValueRange r = ct.range();
+        TransferFunction2D tf = TransferFunction2D.of(
+                new TriangleWidget(r.normalize((SyntheticCt.AIR + SyntheticCt.FAT) / 2), 0.36, 1, new Rgba(1, 0.72, 0.55, 0.35), 0.6),
+                new TriangleWidget(r.normalize((SyntheticCt.TISSUE + SyntheticCt.BONE) / 2), 0.3, 0.9, new Rgba(0.55, 0.8, 1, 0.8), 0.5),
+                RectangleWidget.spanning(r.normalize(1000), 0, r.normalize(1500), 0.18, new Rgba(1, 0.95, 0.8, 0.9), 0.3));
+        shoot("editor-2d.png", tf, frame -> {
+            frame.getEditor().setHistogram2D(ct.histogram2D(256, 160));
+            UiTests.find(frame, WidgetCanvas.class).setSelectedIndex(1);
+        });
+    }
+
+    /** Opens the editor on {@code tf} over the synthetic CT's range, lets {@code setup} dress it, and prints it. */
+    private static void shoot(String name, TransferFunction tf, Consumer<TransferFunctionEditorFrame> setup) throws IOException {
+        BufferedImage image = GuiActionRunner.execute(() -> {
+            TransferFunctionEditorFrame frame = new TransferFunctionEditorFrame();
+            frame.getEditor().setDataRange(ct.range());
+            frame.getEditor().getModel().setValue(tf);
+            frame.setSize(new Dimension(900, 460));
+            frame.setVisible(true);
+            frame.validate();
+            setup.accept(frame);
+            JComponent root = frame.getRootPane();
+            BufferedImage picture = new BufferedImage(root.getWidth(), root.getHeight(), BufferedImage.TYPE_INT_RGB);
+            Graphics2D g = picture.createGraphics();
+            root.printAll(g);
+            g.dispose();
+            frame.dispose();
+            return picture;
+        });
+        Files.createDirectories(out);
+        ImageIO.write(image, "png", out.resolve(name).toFile());
+    }
+
+    private static ControlPoint point(ValueRange range, double hu, double r, double g, double b, double a) {
+        return new ControlPoint(range.normalize(hu), new Rgba(r, g, b, a));
+    }
+}
