@@ -32,7 +32,8 @@ public final class BenchDatasets {
                     ReadOptions.builder().raw(256, 256, 128, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 1, 1, 1).build(),
                     "volvis.org engine block CT (General Electric), via the Open SciVis Datasets"),
             "cthead", new Source("cthead/slices/CThead.%d",
-                    ReadOptions.builder().raw(256, 256, 0, VoxelType.UINT16, ByteOrder.BIG_ENDIAN, 1, 1, 2).slices(1, 113).build(),
+                    ReadOptions.builder().raw(256, 256, 0, VoxelType.UINT16, ByteOrder.BIG_ENDIAN, 1, 1, 2)
+                            .slices(1, 113).build(),
                     "Stanford CThead (Marc Levoy / UNC), as in the original thesis"),
             "vhf_head_ct", new Source("vhf_head_ct/dicom", ReadOptions.defaults(),
                     "Visible Human Female head CT (NLM), every second slice"),

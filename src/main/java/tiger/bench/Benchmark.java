@@ -95,7 +95,7 @@ public final class Benchmark {
             });
             double seconds = (System.nanoTime() - start) / 1e9;
             String loadAfter = Machine.loadAverage();
-            RunReport.write(out.resolve("report.md"), machine, profile, clock, loadBefore, loadAfter, seconds,
+            RunReport.write(out.resolve("report.md"), machine, profile, clock.describe(), loadBefore, loadAfter, seconds,
                     run.datasets().skipped(), reports);
             return printSummary(reports, out, seconds, loadBefore, loadAfter);
         }
@@ -108,7 +108,8 @@ public final class Benchmark {
             for (Table table : report.summaries()) System.out.print(table.text());
             for (StudyReport.Check check : report.checks()) {
                 failed |= !check.passed();
-                System.out.println("check " + (check.passed() ? "passed" : "FAILED") + ": " + check.what() + " — " + check.detail());
+                System.out.println("check " + (check.passed() ? "passed" : "FAILED") + ": " + check.what()
+                        + " — " + check.detail());
             }
         }
         System.out.println("\nbench: " + Formats.fixed(seconds, 0) + " s, load average " + loadBefore + " before, "

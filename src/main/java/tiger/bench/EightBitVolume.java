@@ -12,7 +12,10 @@ import tiger.volume.VoxelType;
 final class EightBitVolume {
     private EightBitVolume() {}
 
-    /** {@code volume} quantized to uint8: stored {@code s = round(255·(r − min)/(max − min))}, physical min + s·(max − min)/255. */
+    /**
+     * {@code volume} as uint8: stored {@code s = round(255·(r − min)/(max − min))} and physical
+     * {@code min + s·(max − min)/255}.
+     */
     static Volume of(Volume volume) {
         double lo = volume.min(), width = volume.max() - volume.min();
         Volume.Builder builder = Volume.builder(volume.nx(), volume.ny(), volume.nz(), VoxelType.UINT8)

@@ -1,5 +1,6 @@
 package tiger.bench;
 
+import com.jogamp.opengl.GL3ES3;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.util.ArrayList;
@@ -55,11 +56,21 @@ final class ErrorStudy implements Study {
         boolean appliesTo(BenchTransferFunction tf) { return this != PRECOMPUTED || tf.twoD(); }
     }
 
-    /** One configuration's outcome on one dataset. */
-    private record Result(String dataset, BenchTransferFunction tf, CompositingMode scheme, Precision precision,
-                          double step, Spread ms, double samplesPerRay, ImageError error) {
-        String configuration() { return scheme.cliName() + " step " + step + " " + precision.id; }
+    /** One point of the sweep: what is rendered, apart from the dataset and camera. */
+    private record Configuration(BenchTransferFunction tf, CompositingMode scheme, Precision precision, double step) {
+        RenderSettings settings(int size, ValueRange range) {
+            return tf.applyTo(RenderSettings.builder(size, size)).mode(scheme).step(step).valueRange(range)
+                    .jitter(precision == Precision.JITTER)
+                    .gradientSource(precision == Precision.PRECOMPUTED ? GradientSource.PRECOMPUTED : GradientSource.SHADER)
+                    .build();
+        }
+
+        /** The configuration across datasets, as the recommendation compares them. */
+        String label() { return scheme.cliName() + " step " + step + " " + precision.id; }
     }
+
+    /** One configuration's outcome on one dataset. */
+    private record Result(String dataset, Configuration c, Spread ms, double samplesPerRay, ImageError error) {}
 
     @Override
     public String name() { return "error"; }
@@ -77,48 +88,7 @@ final class ErrorStudy implements Study {
         datasets.addAll(run.datasets().real(quick ? List.of("engine") : List.of("engine", "cthead")));
 
         List<Result> results = new ArrayList<>();
-        for (Dataset dataset : datasets) {
-            ValueRange range = ValueRange.of(dataset.volume());
-            Map<String, BufferedImage> references = references(run, dataset, range, tfs, orbit, size);
-            run.log("error: " + dataset.name() + " timing and error of " + STEPS.length + " steps × precisions");
-            GradientVolume gradients = GradientVolume.compute(dataset.volume(), range);
-            results.addAll(run.onGl(gl -> {
-                GpuScene full = GpuScene.upload(gl, dataset.volume(), false);
-                full.renderer().setGradients(gl, gradients);
-                GpuScene eightBit = GpuScene.upload(gl, eightBit(dataset.volume()), true);
-                try {
-                    List<Result> rs = new ArrayList<>();
-                    for (BenchTransferFunction tf : tfs) {
-                        for (CompositingMode scheme : SCHEMES) {
-                            for (Precision precision : Precision.values()) {
-                                if (!precision.appliesTo(tf)) continue;
-                                for (double step : STEPS) {
-                                    RenderSettings settings = tf.applyTo(RenderSettings.builder(size, size))
-                                            .mode(scheme).step(step).valueRange(range)
-                                            .jitter(precision == Precision.JITTER)
-                                            .gradientSource(precision == Precision.PRECOMPUTED ? GradientSource.PRECOMPUTED : GradientSource.SHADER)
-                                            .build();
-                                    GpuScene scene = precision == Precision.EIGHT_BIT ? eightBit : full;
-                                    Arm arm = new Arm(precision.id, scene.renderer(), settings);
-                                    Measurement m = run.sampler().measure(gl, orbit, arm);
-                                    List<ImageError> errors = new ArrayList<>();
-                                    for (int p = 0; p < orbit.size(); p++) {
-                                        scene.renderer().render(gl, settings.toBuilder().camera(orbit.camera(p)).build());
-                                        errors.add(ImageError.between(scene.renderer().image(gl), references.get(key(tf, scheme, p))));
-                                    }
-                                    rs.add(new Result(dataset.name(), tf, scheme, precision, step, m.spread(),
-                                            m.samplesPerRay(), ImageError.pooled(errors)));
-                                }
-                            }
-                        }
-                    }
-                    return rs;
-                } finally {
-                    full.dispose(gl);
-                    eightBit.dispose(gl);
-                }
-            }));
-        }
+        for (Dataset dataset : datasets) results.addAll(sweep(run, dataset, tfs, orbit, size));
         report.paragraph("Images of " + size + "×" + size + " (small, because the CPU reference at step 1/16 takes "
                 + "seconds per image), " + orbit.size() + " camera position(s) for the error and the timing, "
                 + run.profile().repetitions() + " repetition(s). TFs: " + tfs.get(0).title() + " and " + tfs.get(1).title()
@@ -133,6 +103,51 @@ final class ErrorStudy implements Study {
         for (Dataset dataset : datasets) {
             for (BenchTransferFunction tf : tfs) paretoFigure(report, results, dataset.name(), tf, size);
         }
+    }
+
+    /** Every configuration on {@code dataset}: the references first (CPU), then the timed and compared frames. */
+    private static List<Result> sweep(BenchRun run, Dataset dataset, List<BenchTransferFunction> tfs, Orbit orbit,
+                                      int size) throws Exception {
+        ValueRange range = ValueRange.of(dataset.volume());
+        Map<String, BufferedImage> references = references(run, dataset, range, tfs, orbit, size);
+        GradientVolume gradients = GradientVolume.compute(dataset.volume(), range);
+        run.log("error: " + dataset.name() + " timing and error of " + STEPS.length + " steps × precisions");
+        return run.onGl(gl -> {
+            GpuScene full = GpuScene.upload(gl, dataset.volume(), false);
+            GpuScene eightBit = GpuScene.upload(gl, eightBit(dataset.volume()), true);
+            try {
+                full.renderer().setGradients(gl, gradients);
+                List<Result> results = new ArrayList<>();
+                for (BenchTransferFunction tf : tfs) {
+                    for (CompositingMode scheme : SCHEMES) {
+                        for (Precision precision : Precision.values()) {
+                            if (!precision.appliesTo(tf)) continue;
+                            for (double step : STEPS) {
+                                Configuration c = new Configuration(tf, scheme, precision, step);
+                                GpuScene scene = precision == Precision.EIGHT_BIT ? eightBit : full;
+                                results.add(measure(run, gl, dataset, scene, c, c.settings(size, range), orbit, references));
+                            }
+                        }
+                    }
+                }
+                return results;
+            } finally {
+                full.dispose(gl);
+                eightBit.dispose(gl);
+            }
+        });
+    }
+
+    /** Times {@code c} over the orbit, then renders it once per position and compares with the reference. */
+    private static Result measure(BenchRun run, GL3ES3 gl, Dataset dataset, GpuScene scene, Configuration c,
+                                  RenderSettings settings, Orbit orbit, Map<String, BufferedImage> references) {
+        Measurement m = run.sampler().measure(gl, orbit, new Arm(c.label(), scene.renderer(), settings));
+        List<ImageError> errors = new ArrayList<>();
+        for (int p = 0; p < orbit.size(); p++) {
+            scene.renderer().render(gl, settings.toBuilder().camera(orbit.camera(p)).build());
+            errors.add(ImageError.between(scene.renderer().image(gl), references.get(key(c.tf(), c.scheme(), p))));
+        }
+        return new Result(dataset.name(), c, m.spread(), m.samplesPerRay(), ImageError.pooled(errors));
     }
 
     private static Map<String, BufferedImage> references(BenchRun run, Dataset dataset, ValueRange range,
@@ -166,35 +181,40 @@ final class ErrorStudy implements Study {
         Table csv = new Table("dataset", "tf", "scheme", "precision", "step_voxels", "median_ms", "q1_ms", "q3_ms",
                 "samples_per_ray", "rmse_255", "max_255");
         for (Result r : results) {
-            csv.row(r.dataset, r.tf.id(), r.scheme.cliName(), r.precision.id, r.step, r.ms.median(), r.ms.q1(), r.ms.q3(),
-                    r.samplesPerRay, r.error.rmse(), r.error.max());
+            csv.row(r.dataset, r.c.tf().id(), r.c.scheme().cliName(), r.c.precision().id, r.c.step(),
+                    r.ms.median(), r.ms.q1(), r.ms.q3(), r.samplesPerRay, r.error.rmse(), r.error.max());
         }
         report.csv("results.csv", csv);
     }
 
-    /** Series of one dataset, TF, scheme and precision, ordered from the coarsest step to the finest. */
-    private static Map<String, List<Result>> series(List<Result> results) {
-        Map<String, List<Result>> series = new LinkedHashMap<>();
+    /** Series of one dataset, TF, scheme and precision (the key, in that order), from the coarsest step to the finest. */
+    private static Map<List<String>, List<Result>> series(List<Result> results) {
+        Map<List<String>, List<Result>> series = new LinkedHashMap<>();
         for (Result r : results) {
-            series.computeIfAbsent(r.dataset + " | " + r.tf.id() + " | " + r.scheme.cliName() + " | " + r.precision.id,
+            series.computeIfAbsent(List.of(r.dataset, r.c.tf().id(), r.c.scheme().cliName(), r.c.precision().id),
                     k -> new ArrayList<>()).add(r);
         }
-        series.values().forEach(s -> s.sort(Comparator.comparingDouble(Result::step).reversed()));
+        series.values().forEach(s -> s.sort(Comparator.comparingDouble((Result r) -> r.c.step()).reversed()));
         return series;
     }
 
+    /**
+     * The check: in every series the RMSE at the finest step is below that at the coarsest, and no halving of the
+     * step raises it by more than the tolerance (it may stay flat where another error dominates).
+     */
     private static void checkErrorFalls(StudyReport report, List<Result> results) {
         Table table = new Table(headerWithSteps());
         List<String> failures = new ArrayList<>();
-        for (Map.Entry<String, List<Result>> e : series(results).entrySet()) {
+        Map<List<String>, List<Result>> series = series(results);
+        for (Map.Entry<List<String>, List<Result>> e : series.entrySet()) {
             List<Result> s = e.getValue();
             boolean falls = s.get(s.size() - 1).error.rmse() < s.get(0).error.rmse();
             for (int i = 1; i < s.size(); i++) {
                 double before = s.get(i - 1).error.rmse(), after = s.get(i).error.rmse();
                 falls &= after <= before + Math.max(RISE_TOLERANCE, RISE_TOLERANCE_SHARE * before);
             }
-            if (!falls) failures.add(e.getKey());
-            List<Object> row = new ArrayList<>(List.of((Object[]) e.getKey().split(" \\| ")));
+            if (!falls) failures.add(String.join(" ", e.getKey()));
+            List<Object> row = new ArrayList<>(e.getKey());
             s.forEach(r -> row.add(Formats.fixed(r.error.rmse(), 2)));
             row.add(falls ? "yes" : "NO");
             table.row(row.toArray());
@@ -202,7 +222,7 @@ final class ErrorStudy implements Study {
         report.heading("RMSE (1/255) against the step");
         report.table(table);
         report.check("error falls as the step shrinks", failures.isEmpty(), failures.isEmpty()
-                ? "in all " + series(results).size() + " series, RMSE at step " + STEPS[STEPS.length - 1]
+                ? "in all " + series.size() + " series, RMSE at step " + STEPS[STEPS.length - 1]
                         + " is below that at step " + STEPS[0] + " and no halving raises it by more than "
                         + RISE_TOLERANCE + "/255 or " + Formats.fixed(100 * RISE_TOLERANCE_SHARE, 0) + "%"
                 : "not in " + failures.size() + " series: " + String.join("; ", failures));
@@ -224,17 +244,20 @@ final class ErrorStudy implements Study {
         long datasets = results.stream().map(Result::dataset).distinct().count();
         for (BenchTransferFunction tf : tfs) {
             Map<String, List<Result>> byConfiguration = new LinkedHashMap<>();
-            results.stream().filter(r -> r.tf == tf).forEach(r -> byConfiguration.computeIfAbsent(r.configuration(), k -> new ArrayList<>()).add(r));
+            results.stream().filter(r -> r.c.tf() == tf)
+                    .forEach(r -> byConfiguration.computeIfAbsent(r.c.label(), k -> new ArrayList<>()).add(r));
             byConfiguration.values().removeIf(rs -> rs.size() != datasets);
             String best = byConfiguration.entrySet().stream()
                     .filter(e -> worstRmse(e.getValue()) <= TARGET_RMSE)
-                    .min(Comparator.comparingDouble(e -> totalMs(e.getValue()))).map(Map.Entry::getKey)
-                    .orElseGet(() -> byConfiguration.entrySet().stream().min(Comparator.comparingDouble(e -> worstRmse(e.getValue())))
-                            .map(Map.Entry::getKey).orElseThrow());
-            String defaults = CompositingMode.FRONT_TO_BACK.cliName() + " step " + RenderSettings.DEFAULT_STEP + " " + Precision.FULL.id;
+                    .min(Comparator.comparingDouble(e -> totalMs(e.getValue())))
+                    .or(() -> byConfiguration.entrySet().stream().min(Comparator.comparingDouble(e -> worstRmse(e.getValue()))))
+                    .map(Map.Entry::getKey).orElseThrow();
+            String defaults = new Configuration(tf, CompositingMode.FRONT_TO_BACK, Precision.FULL,
+                    RenderSettings.DEFAULT_STEP).label();
             for (String configuration : best.equals(defaults) ? List.of(best) : List.of(best, defaults)) {
                 List<Result> rs = byConfiguration.get(configuration);
-                String label = configuration + (configuration.equals(best) ? " (recommended)" : "") + (configuration.equals(defaults) ? " (default)" : "");
+                String label = configuration + (configuration.equals(best) ? " (recommended)" : "")
+                        + (configuration.equals(defaults) ? " (default)" : "");
                 table.row(tf.title(), label, Formats.fixed(worstRmse(rs), 2),
                         rs.stream().mapToInt(r -> r.error.max()).max().orElseThrow(), Formats.fixed(totalMs(rs), 1));
             }
@@ -251,12 +274,12 @@ final class ErrorStudy implements Study {
 
     private static void paretoFigure(StudyReport report, List<Result> results, String dataset, BenchTransferFunction tf,
                                      int size) throws IOException {
-        List<Result> rs = results.stream().filter(r -> r.dataset.equals(dataset) && r.tf == tf).toList();
+        List<Result> rs = results.stream().filter(r -> r.dataset.equals(dataset) && r.c.tf() == tf).toList();
         if (rs.isEmpty()) return;
         XYSeriesCollection points = new XYSeriesCollection();
         for (Precision precision : Precision.values()) {
             XYSeries s = new XYSeries(precision.description, false);
-            rs.stream().filter(r -> r.precision == precision).forEach(r -> s.add(r.ms.median(), r.error.rmse()));
+            rs.stream().filter(r -> r.c.precision() == precision).forEach(r -> s.add(r.ms.median(), r.error.rmse()));
             if (s.getItemCount() > 0) points.addSeries(s);
         }
         XYSeries front = new XYSeries("Pareto front (no setting both faster and more accurate)", false);
@@ -268,7 +291,7 @@ final class ErrorStudy implements Study {
                 front.add(r.ms.median(), r.error.rmse());
                 // a label only where it cannot overlap the last one: 20% further in time or 50% lower in error
                 boolean apart = r.ms.median() > LABEL_GAP_MS * labelledMs || r.error.rmse() * LABEL_GAP_ERROR < labelledRmse;
-                labels.add(apart ? r.scheme.cliName() + " " + r.step : "");
+                labels.add(apart ? r.c.scheme().cliName() + " " + r.c.step() : "");
                 if (apart) {
                     labelledMs = r.ms.median();
                     labelledRmse = r.error.rmse();

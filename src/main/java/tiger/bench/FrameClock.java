@@ -18,7 +18,8 @@ public final class FrameClock implements GLResource {
 
     private final String timerExtension;
     private final int[] query = new int[1];
-    private int disjointFrames;
+    private int disjointFrames, timedFrames;
+    private double gpuTotalMs, wallTotalMs;
 
     private FrameClock(String timerExtension) { this.timerExtension = timerExtension; }
 
@@ -49,15 +50,14 @@ public final class FrameClock implements GLResource {
     /** Whether frames carry a timer query's time. */
     public boolean hasTimerQuery() { return timerExtension != null; }
 
-    /** One line for the report: which clock gives the frame times. */
+    /** One line for the report: which clock gives the frame times, and how the two clocks compared so far. */
     public String describe() {
-        return hasTimerQuery()
-                ? "GL timer query (GL_TIME_ELAPSED, " + timerExtension + "); wall time to glFinish recorded beside it"
-                : "no timer query in this context: glFinish and System.nanoTime (wall time)";
+        if (!hasTimerQuery()) return "no timer query in this context: glFinish and System.nanoTime (wall time)";
+        return "GL timer query (GL_TIME_ELAPSED, " + timerExtension + "); wall time to glFinish recorded beside it"
+                + (timedFrames > 0 ? "; over " + timedFrames + " frames the timer query counted "
+                        + Formats.fixed(100 * gpuTotalMs / wallTotalMs, 0) + "% of the wall time" : "")
+                + (disjointFrames > 0 ? "; " + disjointFrames + " disjoint frame(s) timed by the wall clock" : "");
     }
-
-    /** Frames whose timer query was disjoint and that fell back to wall time. */
-    public int disjointFrames() { return disjointFrames; }
 
     /** Runs {@code frame} (GL commands of one frame) after draining earlier work, and times it. */
     public FrameTime time(GL3ES3 gl, Runnable frame) {
@@ -76,6 +76,9 @@ public final class FrameClock implements GLResource {
             disjointFrames++;
             return new FrameTime(Double.NaN, wallMs);
         }
+        timedFrames++;
+        gpuTotalMs += elapsed[0] / 1e6;
+        wallTotalMs += wallMs;
         return new FrameTime(elapsed[0] / 1e6, wallMs);
     }
 

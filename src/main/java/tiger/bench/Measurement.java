@@ -29,7 +29,9 @@ public record Measurement(Arm arm, Orbit orbit, List<Frame> frames, List<RayStat
     }
 
     /** Samples per frame, averaged over the orbit. */
-    public double meanSamples() { return statisticsPerPosition.stream().mapToLong(RayStatistics::samples).average().orElseThrow(); }
+    public double meanSamples() {
+        return statisticsPerPosition.stream().mapToLong(RayStatistics::samples).average().orElseThrow();
+    }
 
     /** Samples per ray averaged over every pixel's ray (rays that miss the box count as 0). */
     public double samplesPerRay() {

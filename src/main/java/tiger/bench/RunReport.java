@@ -13,14 +13,13 @@ import java.util.List;
 final class RunReport {
     private RunReport() {}
 
-    static void write(Path file, Machine machine, RunProfile profile, FrameClock clock, String loadBefore,
+    /** @param timing how frames were timed ({@link FrameClock#describe()}) */
+    static void write(Path file, Machine machine, RunProfile profile, String timing, String loadBefore,
                       String loadAfter, double seconds, List<String> skipped, List<StudyReport> studies) throws IOException {
         StringBuilder md = new StringBuilder("# Tiger DVR benchmark\n\n");
         md.append(machine.table().markdown()).append('\n');
         md.append("- Profile: ").append(profile.describe()).append('\n');
-        md.append("- Frame time: ").append(clock.describe());
-        if (clock.disjointFrames() > 0) md.append("; ").append(clock.disjointFrames()).append(" disjoint frame(s) timed by the wall clock");
-        md.append('\n');
+        md.append("- Frame time: ").append(timing).append('\n');
         md.append("- Load average (1, 5, 15 min) before: ").append(loadBefore).append("; after: ").append(loadAfter).append('\n');
         md.append("- Duration: ").append(Formats.fixed(seconds / 60, 1)).append(" min\n");
         for (String s : skipped) md.append("- Dataset ").append(s).append('\n');

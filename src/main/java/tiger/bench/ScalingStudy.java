@@ -5,6 +5,8 @@ import java.io.IOException;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
 import org.jfree.data.xy.XYSeries;
 import org.jfree.data.xy.XYSeriesCollection;
 import tiger.core.TextureFormat;
@@ -111,13 +113,17 @@ final class ScalingStudy implements Study {
                 title + " (log-log; dashed: fitted power law, slope in the legend)");
     }
 
-    /** Texture bytes and upload time of every dataset, 8-bit data also as R8. */
+    /**
+     * Texture bytes and upload time of every dataset, 8-bit data also as R8; memory per texture format (a line of
+     * slope 1 each, offset by the bytes per texel), upload time against bytes over all uploads.
+     */
     private static void memory(BenchRun run, StudyReport report, Table slopes) throws Exception {
         List<Dataset> datasets = new ArrayList<>(run.datasets().real(BenchDatasets.REAL));
         datasets.add(run.datasets().marschnerLobb());
         Table table = new Table("dataset", "voxels", "voxel type", "texture format", "texture MiB", "upload ms");
         Table csv = new Table("dataset", "voxels", "voxel_type", "texture_format", "texture_bytes", "upload_ms");
-        List<Double> voxels = new ArrayList<>(), bytes = new ArrayList<>();
+        Map<TextureFormat, XYSeries> byFormat = new TreeMap<>();
+        List<double[]> uploads = new ArrayList<>();
         for (Dataset dataset : datasets) {
             for (boolean r8 : dataset.volume().type().bytes() == 1 ? new boolean[] {false, true} : new boolean[] {false}) {
                 Upload upload = run.onGl(gl -> {
@@ -131,29 +137,45 @@ final class ScalingStudy implements Study {
                         texture.dispose(gl);
                     }
                 });
-                table.row(dataset.name(), dataset.volume().voxelCount(), dataset.volume().type().label(), upload.format(),
+                long voxels = dataset.volume().voxelCount();
+                table.row(dataset.name(), voxels, dataset.volume().type().label(), upload.format(),
                         Formats.mebibytes(upload.bytes()), Formats.fixed(upload.ms(), 0));
-                csv.row(dataset.name(), dataset.volume().voxelCount(), dataset.volume().type().label(), upload.format(),
-                        upload.bytes(), upload.ms());
-                voxels.add((double) dataset.volume().voxelCount());
-                bytes.add((double) upload.bytes());
+                csv.row(dataset.name(), voxels, dataset.volume().type().label(), upload.format(), upload.bytes(), upload.ms());
+                byFormat.computeIfAbsent(upload.format(), f -> new XYSeries(f + " texture", true))
+                        .add(voxels, upload.bytes() / (1024.0 * 1024.0));
+                uploads.add(new double[] {upload.bytes(), upload.ms()});
             }
         }
-        double[] x = voxels.stream().mapToDouble(Double::doubleValue).toArray();
-        double[] y = bytes.stream().mapToDouble(b -> b / (1024.0 * 1024.0)).toArray();
-        PowerLawFit fit = PowerLawFit.of(x, y);
-        slopes.row("texture memory against voxels", "all", Formats.fixed(fit.exponent(), 2), Formats.fixed(fit.r2(), 3));
+        XYSeriesCollection measured = new XYSeriesCollection(), fits = new XYSeriesCollection();
+        for (XYSeries s : byFormat.values()) {
+            measured.addSeries(s);
+            if (s.getItemCount() < 2) {
+                fits.addSeries(new XYSeries(s.getKey() + " (one dataset, no fit)", true));
+                continue;
+            }
+            double[] x = new double[s.getItemCount()], y = new double[s.getItemCount()];
+            for (int i = 0; i < x.length; i++) {
+                x[i] = s.getX(i).doubleValue();
+                y[i] = s.getY(i).doubleValue();
+            }
+            PowerLawFit fit = PowerLawFit.of(x, y);
+            slopes.row("texture memory against voxels", s.getKey(), Formats.fixed(fit.exponent(), 2), Formats.fixed(fit.r2(), 3));
+            fits.addSeries(fitSeries(s.getKey().toString(), fit, x));
+        }
+        PowerLawFit uploadFit = PowerLawFit.of(uploads.stream().mapToDouble(u -> u[0]).toArray(),
+                uploads.stream().mapToDouble(u -> u[1]).toArray());
+        slopes.row("texture upload time against bytes", "all", Formats.fixed(uploadFit.exponent(), 2),
+                Formats.fixed(uploadFit.r2(), 3));
         report.heading("Texture memory");
         report.paragraph("What VolumeTexture allocates for each dataset (16-bit data as R16, float as R32F, 8-bit data "
-                + "as R16 by default and as R8 when asked), and the upload time including glFinish. Memory is "
-                + "voxels × bytes per texel; the slope is 1 by construction and the scatter around the line is the "
-                + "texel size.");
+                + "as R16 by default and as R8 when asked), and the upload time including glFinish. Memory is voxels "
+                + "× bytes per texel, so each format's line has slope 1; the upload time's slope says whether "
+                + "uploading costs in proportion to the bytes.");
         report.table(table);
         report.csv("memory.csv", csv);
-        XYSeriesCollection measured = new XYSeriesCollection(series("volume textures", x, y));
         report.figure("memory.png", Charts.scaling("Tiger DVR: texture memory against volume size", "voxels",
-                        "texture memory (MiB)", measured, new XYSeriesCollection(fitSeries("volume textures", fit, x))),
-                "Texture memory against voxels (log-log; dashed: fitted power law)");
+                        "texture memory (MiB)", measured, fits),
+                "Texture memory against voxels per texture format (log-log; dashed: fitted power law)");
     }
 
     private static XYSeries series(String name, double[] x, double[] y) {

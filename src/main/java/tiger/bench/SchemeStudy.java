@@ -85,7 +85,10 @@ final class SchemeStudy implements Study {
             return;
         }
         report.paragraph("Each dataset × TF rendered " + size + "×" + size + " at step " + RenderSettings.DEFAULT_STEP
-                + " voxel, early termination at " + RenderSettings.DEFAULT_ERT_THRESHOLD + " for front-to-back, over "
+                + " voxel with the renderer's defaults (empty-space skipping "
+                + (tfs.get(0).applyTo(RenderSettings.builder(size, size)).build().skipEmptySpace() ? "on" : "off")
+                + "), early termination at "
+                + RenderSettings.DEFAULT_ERT_THRESHOLD + " for front-to-back, over "
                 + orbit.size() + " orbit positions (azimuth every " + Formats.fixed(360.0 / orbit.size(), 0)
                 + "°, elevation 20°, distance 3) × " + run.profile().repetitions() + " repetition(s), the two schemes "
                 + "interleaved. Frame times are medians [quartiles] over all frames; the t-test pairs the schemes' "

@@ -116,7 +116,9 @@ final class VtkPeerStudy implements Study {
         report.csv("frames.csv", csv);
         for (BenchTransferFunction tf : tfs) {
             report.image(tf.id() + "-tiger.png", "Tiger DVR, " + tf.title());
-            for (String mapper : MAPPERS) report.image(tf.id() + "-vtk-" + mapper + ".png", "VTK " + mapper + " mapper, " + tf.title());
+            for (String mapper : MAPPERS) {
+                report.image(tf.id() + "-vtk-" + mapper + ".png", "VTK " + mapper + " mapper, " + tf.title());
+            }
         }
     }
 

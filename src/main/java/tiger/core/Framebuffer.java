@@ -78,7 +78,7 @@ public final class Framebuffer implements GLResource {
             gl.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_ATTACHMENT, GL.GL_RENDERBUFFER, depthId);
         }
         int status = gl.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER);
-        gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0);
+        bindDefault(gl);
         if (status != GL.GL_FRAMEBUFFER_COMPLETE) {
             throw new IllegalStateException("framebuffer '" + name + "' " + formats + " " + w + "x" + h + " is incomplete: " + statusName(status));
         }
@@ -100,6 +100,15 @@ public final class Framebuffer implements GLResource {
         requireBuilt();
         gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, id);
         gl.glViewport(0, 0, width, height);
+    }
+
+    /**
+     * Binds the context's own framebuffer again. That is not always 0: JOGL's offscreen drawables and GLJPanel draw
+     * into a framebuffer object of their own, and binding 0 there leaves no valid target.
+     */
+    static void bindDefault(GL3ES3 gl) {
+        gl.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, gl.getDefaultDrawFramebuffer());
+        gl.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, gl.getDefaultReadFramebuffer());
     }
 
     /** Marks the attachments as rewritten, after a pass drew into them. */
@@ -169,11 +178,16 @@ public final class Framebuffer implements GLResource {
     }
 
     private void readInto(GL3ES3 gl, int i, int type, java.nio.Buffer into) {
+        // GLJPanel reads its own frames through a pixel-pack buffer; ours go to client memory
+        int[] packBuffer = new int[1];
+        gl.glGetIntegerv(GL3ES3.GL_PIXEL_PACK_BUFFER_BINDING, packBuffer, 0);
+        gl.glBindBuffer(GL3ES3.GL_PIXEL_PACK_BUFFER, 0);
         gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, id);
         gl.glReadBuffer(GL.GL_COLOR_ATTACHMENT0 + i);
         gl.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1);
         gl.glReadPixels(0, 0, width, height, GL.GL_RGBA, type, into);
-        gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0);
+        bindDefault(gl);
+        gl.glBindBuffer(GL3ES3.GL_PIXEL_PACK_BUFFER, packBuffer[0]);
         GLErrors.check(gl, "readback of framebuffer '" + name + "' attachment " + i);
     }
 

@@ -112,7 +112,7 @@ public final class Pass {
         gl.glDisable(GL.GL_CULL_FACE); // leave the defaults for the next pass
         gl.glDisable(GL.GL_BLEND);
         gl.glUseProgram(0);
-        gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0);
+        Framebuffer.bindDefault(gl);
         target.rendered();
         // read after the draw: an input that is also the target has a new revision now, and must not re-trigger
         lastRun = readState();

@@ -1,6 +1,5 @@
 package tiger.core;
 
-import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL3ES3;
 import com.jogamp.opengl.GLAutoDrawable;
 import com.jogamp.opengl.GLCapabilities;
@@ -32,6 +31,9 @@ public final class SwingGLView extends JPanel {
         GLCapabilities caps = new GLCapabilities(GLProfile.get(GLProfile.GL3));
         panel = new GLJPanel(caps);
         panel.setAutoSwapBufferMode(true);
+        // GLJPanel's own flip of the GL image fails on a core profile (it queues GL_INVALID_OPERATION and shows
+        // black on Mesa); the present shader writes the frame upside down instead
+        panel.setSkipGLOrientationVerticalFlip(true);
         panel.addGLEventListener(new Presenter());
         add(panel, BorderLayout.CENTER);
     }
@@ -76,7 +78,7 @@ public final class SwingGLView extends JPanel {
             if (w <= 0 || h <= 0 || program == null) return;
             try {
                 Framebuffer frame = scene.render(gl, w, h);
-                gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, gl.getContext().getDefaultDrawFramebuffer());
+                Framebuffer.bindDefault(gl);
                 gl.glViewport(0, 0, w, h);
                 program.use(gl);
                 frame.colour(0).bind(gl, 0);

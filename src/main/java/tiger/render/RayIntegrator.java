@@ -8,7 +8,8 @@ import tiger.tf.TransferFunctionImage;
 
 /**
  * Integrates one ray through the volume as RENDER_CONTRACT sections 4–5 say, in double precision: clip to the box,
- * cut the segment into {@code n = ceil(L/Δ)} pieces of {@code Δ' = L/n}, sample at {@code t_in + (k + j)·Δ'},
+ * cut the segment into {@code n = min(ceil(L/Δ), N_max)} pieces of {@code Δ' = L/n}
+ * ({@link ReferenceRenderer#MAX_SAMPLES_PER_RAY}), sample at {@code t_in + (k + j)·Δ'},
  * classify, correct opacity by {@code α' = 1 − (1 − α)^(Δ'/δ)} and composite by the settings' scheme. The
  * result is premultiplied colour and opacity before the background, which the renderer adds. Immutable and safe
  * to share between threads.
@@ -45,7 +46,8 @@ final class RayIntegrator {
         Optional<VolumeBox.Segment> clipped = box.clip(ray);
         if (clipped.isEmpty()) return Composite.EMPTY;
         VolumeBox.Segment segment = clipped.get();
-        int n = (int) Math.ceil(segment.length() / (settings.step() * box.referenceStep()));
+        int n = (int) Math.min(Math.ceil(segment.length() / (settings.step() * box.referenceStep())),
+                ReferenceRenderer.MAX_SAMPLES_PER_RAY);
         Samples samples = new Samples(ray, segment.tIn(), segment.length() / n, j, n);
         switch (settings.mode()) {
             case FRONT_TO_BACK: return frontToBack(samples);

@@ -14,6 +14,14 @@ import tiger.volume.Volume;
  * {@link RenderSettings#gradientSource()} is ignored: the reference always evaluates the gradient's definition.
  */
 public final class ReferenceRenderer {
+    /**
+     * The most samples one ray takes: a ray that needs more at the settings' step is cut into this many longer
+     * pieces (the opacity correction keeps their sum the integral). Without a bound a vanishingly small step would
+     * ask for billions of samples a ray; GPU drivers bound a shader's work too (llvmpipe ends a fragment's loops after
+     * 65 535 iterations in all), so the GPU renderer must take the same bound to agree with the reference.
+     */
+    public static final int MAX_SAMPLES_PER_RAY = 65_000;
+
     private final Volume volume;
     private final VolumeBox box;
 

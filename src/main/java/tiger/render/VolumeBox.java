@@ -35,16 +35,18 @@ public record VolumeBox(Vec3 halfSize, double referenceStep) {
 
     /**
      * Clips a ray to the box by the slab method. A ray parallel to a face is tested against that slab directly
-     * (no 0/0), a ray whose origin lies inside starts at its origin ({@code tIn = 0}), and a ray that misses or only
-     * grazes the box (a segment no longer than {@link #grazingLength()}: an edge or a corner) gives nothing, so its pixel shows the
-     * background.
+     * (no 0/0), and one that runs in the face's plane, or outside it by at most {@link #grazingLength()}, lies on the
+     * face and is sampled (clamped to the edge voxels), so that the float rounding of a GPU ray's origin cannot
+     * move it out of the box. A ray whose origin lies inside starts at its origin ({@code tIn = 0}), and a ray that
+     * misses or only grazes the box (a segment no longer than {@link #grazingLength()}: across an edge or a corner)
+     * gives nothing, so its pixel shows the background.
      */
     public Optional<Segment> clip(Ray ray) {
         double tIn = 0, tOut = Double.POSITIVE_INFINITY;
         for (int axis = 0; axis < 3; axis++) {
             double o = ray.origin().get(axis), d = ray.direction().get(axis), h = halfSize.get(axis);
             if (d == 0) {
-                if (o < -h || o > h) return Optional.empty();
+                if (Math.abs(o) > h + grazingLength()) return Optional.empty();
                 continue;
             }
             double t1 = (-h - o) / d, t2 = (h - o) / d;
@@ -55,9 +57,9 @@ public record VolumeBox(Vec3 halfSize, double referenceStep) {
     }
 
     /**
-     * Segments no longer than this only graze the box (an edge or a corner) and show the background: a thousandth
-     * of {@code δ}, far below anything a sample could see, and far above float32 rounding of the entry and exit
-     * points, so that the GPU and the reference agree about which pixels the box covers.
+     * Rays that touch the box only within this distance graze it and show the background (see {@link #clip}): a
+     * thousandth of {@code δ}, far below anything a sample could see, and far above float32 rounding of the entry and
+     * exit points and of a ray's origin, so that the GPU and the reference agree about which pixels the box covers.
      */
     public double grazingLength() { return 1e-3 * referenceStep; }
 

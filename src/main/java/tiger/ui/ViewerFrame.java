@@ -59,22 +59,23 @@ public final class ViewerFrame extends JFrame {
     private boolean gradientsPending;
     private String name;
 
-    private ViewerFrame(Volume volume, String name, TransferFunction initial) {
+    ViewerFrame(Volume volume, String name, TransferFunction initial) {
         super("Tiger DVR");
         editor = new TransferFunctionEditor(initial);
         view = new VolumeView(volume, RenderSettings.builder(1, 1)
                 .transferFunction1D(TransferFunctionPresets.middleBand().bake(TransferFunction.DEFAULT_RESOLUTION)).build());
         slices = new SliceViewerPanel(volume);
-        view.addFrameTimeListener(ms -> status.setText(String.format(Locale.ROOT, "%s   frame %.1f ms", this.name, ms)));
+        view.addFrameTimeListener(ms -> status.setText(String.format(Locale.ROOT, "%s   last frame %.1f ms", this.name, ms)));
         editor.getModel().addChangeListener(e -> applySettings());
         JTabbedPane views = new JTabbedPane();
         views.addTab("3D", view);
         views.addTab("Slices", slices);
         JPanel side = new JPanel(new BorderLayout());
+        side.setPreferredSize(new java.awt.Dimension(480, 640));
         side.add(controls(), BorderLayout.NORTH);
         side.add(editor, BorderLayout.CENTER);
         JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, views, side);
-        split.setResizeWeight(0.6);
+        split.setResizeWeight(1); // the view takes what the window grows by
         add(split, BorderLayout.CENTER);
         status.setBorder(BorderFactory.createEmptyBorder(2, 6, 2, 6));
         add(status, BorderLayout.SOUTH);
@@ -124,6 +125,17 @@ public final class ViewerFrame extends JFrame {
         p.add(row("Scheme", mode));
         p.add(row("Step (voxels)", step));
         p.add(row("Early termination", ert));
+        gradient.setRenderer(new javax.swing.DefaultListCellRenderer() {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            public Component getListCellRendererComponent(javax.swing.JList<?> list, Object value, int index,
+                                                          boolean selected, boolean focus) {
+                String label = value == GradientSource.PRECOMPUTED ? "precomputed (CPU)" : "on the fly (shader)";
+                return super.getListCellRendererComponent(list, label, index, selected, focus);
+            }
+        });
+        gradient.setToolTipText("where a 2D transfer function's gradient magnitude comes from");
         p.add(row("Gradient", gradient));
         JPanel checks = new JPanel();
         checks.add(jitter);

@@ -45,9 +45,12 @@ public final class VolumeView extends JPanel {
     /** A view with full render settings (their size is replaced by the component's). */
     public VolumeView(Volume volume, RenderSettings settings) {
         super(new BorderLayout());
-        scene = new VolumeScene(volume, settings, frame -> SwingUtilities.invokeLater(() -> {
-            for (DoubleConsumer l : frameTimeListeners) l.accept(frame.milliseconds());
-        }));
+        scene = new VolumeScene(volume, settings, frame -> {
+            if (frame.account().passesRun() == 0) return; // a repaint of an unchanged frame costs nothing to report
+            SwingUtilities.invokeLater(() -> {
+                for (DoubleConsumer l : frameTimeListeners) l.accept(frame.milliseconds());
+            });
+        });
         glView = new SwingGLView(scene);
         add(glView, BorderLayout.CENTER);
         setPreferredSize(new Dimension(640, 640));
@@ -96,7 +99,7 @@ public final class VolumeView extends JPanel {
         setCamera(Camera.defaults().withPerspective(camera().fieldOfView()));
     }
 
-    /** Called on the EDT with each frame's time in milliseconds. */
+    /** Called on the EDT with the time in milliseconds of each frame that rendered something. */
     public void addFrameTimeListener(DoubleConsumer l) { frameTimeListeners.add(l); }
 
     /** Hands the current frame as an 8-bit image to {@code receiver}, on the EDT. */

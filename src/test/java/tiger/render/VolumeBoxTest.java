@@ -45,7 +45,10 @@ class VolumeBoxTest {
         VolumeBox.Segment onFace = CUBE.clip(ray(0.5, -0.5, 2, 0, 0, -1)).orElseThrow();
         assertEquals(1.5, onFace.tIn(), 1e-15);
         assertEquals(2.5, onFace.tOut(), 1e-15);
-        assertTrue(CUBE.clip(ray(0.500001, 0, 2, 0, 0, -1)).isEmpty());
+        double g = CUBE.grazingLength();
+        assertTrue(CUBE.clip(ray(0.5 + 2 * g, 0, 2, 0, 0, -1)).isEmpty());
+        assertEquals(1.5, CUBE.clip(ray(0.5 + g / 2, 0, 2, 0, 0, -1)).orElseThrow().tIn(), 1e-15,
+                "a float32 rounding of the origin outside the face keeps the ray on it");
     }
 
     @Test

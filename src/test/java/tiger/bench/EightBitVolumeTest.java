@@ -1,0 +1,25 @@
+package tiger.bench;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import org.junit.jupiter.api.Test;
+import tiger.volume.SyntheticVolumes;
+import tiger.volume.Volume;
+import tiger.volume.VoxelType;
+
+class EightBitVolumeTest {
+    @Test
+    void keepsRangeAndEveryValueWithinHalfAQuantizationStep() {
+        Volume ml = SyntheticVolumes.marschnerLobb(17);
+        Volume eight = EightBitVolume.of(ml);
+        assertEquals(VoxelType.UINT8, eight.type());
+        assertEquals(ml.min(), eight.min(), 1e-12);
+        assertEquals(ml.max(), eight.max(), 1e-9);
+        double halfStep = (ml.max() - ml.min()) / 255 / 2;
+        for (int k = 0; k < ml.nz(); k++) {
+            for (int j = 0; j < ml.ny(); j++) {
+                for (int i = 0; i < ml.nx(); i++) assertEquals(ml.value(i, j, k), eight.value(i, j, k), halfStep + 1e-9);
+            }
+        }
+    }
+}
