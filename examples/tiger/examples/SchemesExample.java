@@ -17,7 +17,7 @@ import java.nio.file.Path;
 
 /**
  * Every compositing scheme on the bundled engine CT, one PNG each: front-to-back and back-to-front through the
- * thesis's middle-band TF (the same picture, by two orders), and the maximum, average and minimum intensity
+ * industrial-CT preset (the same picture, by two orders), and the maximum, average and minimum intensity
  * projections in grey.
  * <p>
  * Run: {@code ./tiger example schemes [OUT_DIR]} (default {@code results/schemes}).
@@ -30,7 +30,7 @@ public final class SchemesExample {
         if (!dir.isDirectory() && !dir.mkdirs()) throw new java.io.IOException("cannot create " + dir);
         Volume engine = Volumes.read(Path.of("datasets/engine/engine_256x256x128_uint8.raw.gz"),
                 ReadOptions.builder().raw(256, 256, 128, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 1, 1, 1).build());
-        TransferFunction tf = TransferFunctionPresets.middleBand();
+        TransferFunction tf = TransferFunctionPresets.industrialCt();
         try (HeadlessRenderer renderer = HeadlessRenderer.open(engine)) {
             for (CompositingMode mode : CompositingMode.values()) {
                 RenderSettings.Builder s = RenderSettings.builder(384, 384).mode(mode);

@@ -54,15 +54,23 @@ final class Charts {
     }
 
     /**
-     * Measured series on log-log axes, points joined, each with its power-law fit as a dashed line of the same
-     * colour ({@code fits} in the order of {@code measured}).
+     * Measured series on log-log axes, points joined, and power-law fits as dashed lines, each fit in the colour of
+     * the measured series whose name its own name starts with.
      */
     static JFreeChart scaling(String title, String xLabel, String yLabel, XYSeriesCollection measured, XYSeriesCollection fits) {
         XYPlot plot = logLogPlot(xLabel, yLabel);
         plot.setDataset(0, measured);
-        plot.setRenderer(0, coloured(new XYLineAndShapeRenderer(true, true), measured.getSeriesCount(), null));
+        plot.setRenderer(0, coloured(new XYLineAndShapeRenderer(true, true), measured.getSeriesCount()));
         plot.setDataset(1, fits);
-        plot.setRenderer(1, coloured(new XYLineAndShapeRenderer(true, false), fits.getSeriesCount(), DASHED));
+        XYLineAndShapeRenderer dashed = new XYLineAndShapeRenderer(true, false);
+        for (int f = 0; f < fits.getSeriesCount(); f++) {
+            String name = fits.getSeriesKey(f).toString();
+            for (int m = 0; m < measured.getSeriesCount(); m++) {
+                if (name.startsWith(measured.getSeriesKey(m).toString())) dashed.setSeriesPaint(f, colour(m));
+            }
+            dashed.setSeriesStroke(f, DASHED);
+        }
+        plot.setRenderer(1, dashed);
         return styled(new JFreeChart(title, JFreeChart.DEFAULT_TITLE_FONT, plot, true), plot);
     }
 
@@ -78,7 +86,7 @@ final class Charts {
         line.setSeriesPaint(0, Color.BLACK);
         plot.setRenderer(0, line);
         plot.setDataset(1, points);
-        plot.setRenderer(1, coloured(new XYLineAndShapeRenderer(false, true), points.getSeriesCount(), null));
+        plot.setRenderer(1, coloured(new XYLineAndShapeRenderer(false, true), points.getSeriesCount()));
         Font small = new Font(Font.SANS_SERIF, Font.PLAIN, 10);
         for (int i = 0; i < front.getItemCount(); i++) {
             if (frontLabels.get(i).isEmpty()) continue;
@@ -113,11 +121,8 @@ final class Charts {
         return axis;
     }
 
-    private static XYLineAndShapeRenderer coloured(XYLineAndShapeRenderer renderer, int series, BasicStroke stroke) {
-        for (int s = 0; s < series; s++) {
-            renderer.setSeriesPaint(s, colour(s));
-            if (stroke != null) renderer.setSeriesStroke(s, stroke);
-        }
+    private static XYLineAndShapeRenderer coloured(XYLineAndShapeRenderer renderer, int series) {
+        for (int s = 0; s < series; s++) renderer.setSeriesPaint(s, colour(s));
         return renderer;
     }
 

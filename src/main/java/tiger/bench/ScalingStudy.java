@@ -149,10 +149,7 @@ final class ScalingStudy implements Study {
         XYSeriesCollection measured = new XYSeriesCollection(), fits = new XYSeriesCollection();
         for (XYSeries s : byFormat.values()) {
             measured.addSeries(s);
-            if (s.getItemCount() < 2) {
-                fits.addSeries(new XYSeries(s.getKey() + " (one dataset, no fit)", true));
-                continue;
-            }
+            if (s.getItemCount() < 2) continue;
             double[] x = new double[s.getItemCount()], y = new double[s.getItemCount()];
             for (int i = 0; i < x.length; i++) {
                 x[i] = s.getX(i).doubleValue();
@@ -175,7 +172,8 @@ final class ScalingStudy implements Study {
         report.csv("memory.csv", csv);
         report.figure("memory.png", Charts.scaling("Tiger DVR: texture memory against volume size", "voxels",
                         "texture memory (MiB)", measured, fits),
-                "Texture memory against voxels per texture format (log-log; dashed: fitted power law)");
+                "Texture memory against voxels per texture format (log-log; dashed: fitted power law where a format "
+                        + "has two datasets or more)");
     }
 
     private static XYSeries series(String name, double[] x, double[] y) {

@@ -30,7 +30,8 @@ final class SchemeStudy implements Study {
         int size = run.profile().quick() ? 128 : 512;
         Orbit orbit = run.orbit();
         List<BenchTransferFunction> tfs = BenchTransferFunction.thesis();
-        Table frames = new Table("dataset", "tf", "scheme", "position", "azimuth_deg", "repetition", "ms", "gpu_ms", "wall_ms");
+        Table frames = new Table("dataset", "tf", "scheme", "position", "azimuth_deg", "repetition", "ms", "gpu_ms",
+                "wall_ms");
         Table tests = new Table("dataset", "tf", "pairs", "ftb_median_ms", "ftb_q1_ms", "ftb_q3_ms", "btf_median_ms",
                 "btf_q1_ms", "btf_q3_ms", "mean_difference_ms", "ci95_low_ms", "ci95_high_ms", "t", "p",
                 "ftb_samples_per_frame", "btf_samples_per_frame");
@@ -41,34 +42,23 @@ final class SchemeStudy implements Study {
 
         for (Dataset dataset : run.datasets().real(BenchDatasets.REAL)) {
             run.log("schemes: " + dataset.name() + " " + dataset.volume() + ", " + size + "², " + tfs.size() + " TFs");
-            List<List<Measurement>> byTf = run.onGl(gl -> {
-                GpuScene scene = GpuScene.upload(gl, dataset.volume(), false);
-                try {
-                    List<List<Measurement>> results = new ArrayList<>();
-                    for (BenchTransferFunction tf : tfs) {
-                        List<Arm> arms = Arrays.stream(SCHEMES).map(mode -> new Arm(mode.cliName(), scene.renderer(),
-                                tf.applyTo(RenderSettings.builder(size, size).mode(mode)).build())).toList();
-                        results.add(run.sampler().measure(gl, orbit, arms));
-                    }
-                    return results;
-                } finally {
-                    scene.dispose(gl);
-                }
-            });
+            List<List<Measurement>> byTf = measure(run, dataset, tfs, orbit, size);
             for (int t = 0; t < tfs.size(); t++) {
                 BenchTransferFunction tf = tfs.get(t);
                 Measurement ftb = byTf.get(t).get(0), btf = byTf.get(t).get(1);
                 for (Measurement m : byTf.get(t)) {
                     for (Measurement.Frame f : m.frames()) {
-                        frames.row(dataset.name(), tf.id(), m.arm().label(), f.position(), orbit.camera(f.position()).azimuth(),
-                                f.repetition(), f.time().ms(), f.time().gpuMs(), f.time().wallMs());
+                        frames.row(dataset.name(), tf.id(), m.arm().label(), f.position(),
+                                orbit.camera(f.position()).azimuth(), f.repetition(), f.time().ms(), f.time().gpuMs(),
+                                f.time().wallMs());
                     }
                     boxes.get(tf.id()).add(Arrays.stream(m.ms()).boxed().toList(), m.arm().label(), dataset.name());
                 }
                 Spread a = ftb.spread(), b = btf.spread();
                 PairedTest test = PairedTest.of(ftb.medianPerPosition(), btf.medianPerPosition());
                 tests.row(dataset.name(), tf.id(), test.n(), a.median(), a.q1(), a.q3(), b.median(), b.q1(), b.q3(),
-                        test.meanDifference(), test.low(), test.high(), test.t(), test.p(), ftb.meanSamples(), btf.meanSamples());
+                        test.meanDifference(), test.low(), test.high(), test.t(), test.p(), ftb.meanSamples(),
+                        btf.meanSamples());
                 summary.row(dataset.name(), tf.title(), a.describe(1), b.describe(1),
                         Formats.fixed(test.meanDifference(), 1) + " (" + Formats.fixed(test.low(), 1) + ", "
                                 + Formats.fixed(test.high(), 1) + ")",
@@ -104,5 +94,24 @@ final class SchemeStudy implements Study {
                             "dataset", "frame time (ms)", boxes.get(tf.id())),
                     tf.title() + ": frame time per dataset and scheme over the orbit (box: quartiles, line: median)");
         }
+    }
+
+    /** Both schemes with every TF on {@code dataset}, as [TF][scheme] in the orders of {@code tfs} and {@link #SCHEMES}. */
+    private static List<List<Measurement>> measure(BenchRun run, Dataset dataset, List<BenchTransferFunction> tfs,
+                                                   Orbit orbit, int size) throws Exception {
+        return run.onGl(gl -> {
+            GpuScene scene = GpuScene.upload(gl, dataset.volume(), false);
+            try {
+                List<List<Measurement>> results = new ArrayList<>();
+                for (BenchTransferFunction tf : tfs) {
+                    List<Arm> arms = Arrays.stream(SCHEMES).map(mode -> new Arm(mode.cliName(), scene.renderer(),
+                            tf.applyTo(RenderSettings.builder(size, size).mode(mode)).build())).toList();
+                    results.add(run.sampler().measure(gl, orbit, arms));
+                }
+                return results;
+            } finally {
+                scene.dispose(gl);
+            }
+        });
     }
 }

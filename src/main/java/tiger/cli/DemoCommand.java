@@ -1,12 +1,11 @@
 package tiger.cli;
 
 import tiger.core.Camera;
-import tiger.core.Rgba;
 import tiger.render.HeadlessRenderer;
 import tiger.render.RenderSettings;
-import tiger.tf.ControlPoint;
 import tiger.tf.TransferFunction;
 import tiger.tf.TransferFunction1D;
+import tiger.tf.TransferFunctionPresets;
 import tiger.volume.Volume;
 import tiger.volume.VoxelType;
 import tiger.volume.io.ReadOptions;
@@ -24,16 +23,9 @@ import java.nio.file.Path;
  */
 final class DemoCommand implements Command {
     static final Path DATASET = Path.of("datasets/engine/engine_256x256x128_uint8.raw.gz");
-    /** For the engine: a faint blue casing (values 0.33 to 0.66) over opaque warm dense parts (0.72 up). */
-    static final TransferFunction1D DEMO_TF = TransferFunction1D.of(
-            point(0, 0, 0, 0, 0), point(0.33, 0.2, 0.4, 0.8, 0), point(0.45, 0.35, 0.6, 1, 0.012),
-            point(0.66, 0.5, 0.7, 1, 0.015), point(0.72, 1, 0.55, 0.2, 0.35), point(1, 1, 1, 0.9, 0.8));
+    static final TransferFunction1D DEMO_TF = TransferFunctionPresets.industrialCt();
     /** The demo's camera: closer than the contract's default, so the engine fills the picture. */
     static final Camera DEMO_CAMERA = Camera.defaults().withOrbit(40, 25, 2.3);
-
-    private static ControlPoint point(double v, double r, double g, double b, double a) {
-        return new ControlPoint(v, new Rgba(r, g, b, a));
-    }
 
     @Override
     public String name() { return "demo"; }

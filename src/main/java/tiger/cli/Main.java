@@ -10,7 +10,7 @@ import java.util.Map;
 /** The {@code ./tiger} launcher's entry point: picks the subcommand and turns failures into one clear line. */
 public final class Main {
     private static final List<Command> COMMANDS = List.of(
-            new InfoCommand(), new SliceCommand(), new RenderCommand(), new ViewCommand(), new EditorCommand(),
+            new InfoCommand(), new SliceCommand(), new RenderCommand(), new ViewCommand(), new EditorCommand(), new PresetsCommand(),
             new BenchCommand(), new DemoCommand());
 
     private Main() {}

@@ -26,7 +26,22 @@ public final class TransferFunctionPresets {
                 new Preset("Band in the middle", middleBand()),
                 new Preset("Boundaries by gradient (2D)", gradientBoundaries()),
                 new Preset("CT bone", ctBone(ctRange)),
-                new Preset("CT skin", ctSkin(ctRange)));
+                new Preset("CT skin", ctSkin(ctRange)),
+                new Preset("Industrial CT", industrialCt()));
+    }
+
+    /**
+     * For industrial CT such as the engine block: a faint blue for the casing (values 0.33 to 0.66) over warm,
+     * nearly opaque dense parts (0.72 and up), so the inside shows through the outside.
+     */
+    public static TransferFunction1D industrialCt() {
+        return TransferFunction1D.of(
+                point(0, 0, 0, 0, 0),
+                point(0.33, 0.2, 0.4, 0.8, 0),
+                point(0.45, 0.35, 0.6, 1, 0.012),
+                point(0.66, 0.5, 0.7, 1, 0.015),
+                point(0.72, 1, 0.55, 0.2, 0.35),
+                point(1, 1, 1, 0.9, 0.8));
     }
 
     /** Thesis TF 1: dark colours over the lower values, brightening to white as opacity ramps up to 1. */

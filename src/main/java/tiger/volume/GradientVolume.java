@@ -59,11 +59,13 @@ public final class GradientVolume {
         DoubleAccumulator largest = new DoubleAccumulator(Math::max, 0);
         forEachSlice(volume, range, "gradient maximum", progress, (k, below, slice, above) -> {
             double[] g = new double[3];
+            double sliceMax = 0;
             for (int j = 0; j < volume.ny(); j++) {
                 for (int i = 0; i < volume.nx(); i++) {
-                    largest.accumulate(gradient(below, slice, above, i, j, volume.nx(), volume.ny(), g));
+                    sliceMax = Math.max(sliceMax, gradient(below, slice, above, i, j, volume.nx(), volume.ny(), g));
                 }
             }
+            largest.accumulate(sliceMax);
         });
         double gmax = largest.get();
         ByteBuffer data = ByteBuffer.allocateDirect((int) bytes).order(ByteOrder.LITTLE_ENDIAN);

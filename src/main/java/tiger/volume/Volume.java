@@ -84,10 +84,10 @@ public final class Volume {
     public long[] histogram(int bins) {
         if (bins <= 0) throw new IllegalArgumentException("bins must be positive, got " + bins);
         long[] counts = new long[bins];
-        double width = (max - min) / bins;
+        double binsPerValue = max == min ? 0 : bins / (max - min);
         scanStored(data, type, voxelCount(), (values, n) -> {
             for (int v = 0; v < n; v++) {
-                int bin = width == 0 ? 0 : (int) ((slope * values[v] + intercept - min) / width);
+                int bin = (int) ((slope * values[v] + intercept - min) * binsPerValue);
                 counts[Math.max(0, Math.min(bins - 1, bin))]++;
             }
         });

@@ -54,7 +54,12 @@ bool setUpRay(out Ray r) {
     vec2 ndc = gl_FragCoord.xy / viewportSize * 2.0 - 1.0;
     vec3 origin = rayOrigin[0] + ndc.x * rayOrigin[1] + ndc.y * rayOrigin[2];
     vec3 direction = normalize(rayDirection[0] + ndc.x * rayDirection[1] + ndc.y * rayDirection[2]);
-    float tIn = 0.0, tOut = 1e30;
+    // Measure the ray from its point nearest the box's centre: t values near the eye's distance (about 3) carry
+    // float errors of about 3e-7, which flip n = ceil(L / Delta) on one ray in a few thousand; near the centre
+    // they are ten times smaller. The ray itself starts at the eye, t = -centre.
+    float centre = -dot(origin, direction);
+    origin += centre * direction;
+    float tIn = -centre, tOut = 1e30;
     for (int axis = 0; axis < 3; axis++) {
         float o = origin[axis], d = direction[axis], h = halfSize[axis];
         if (d == 0.0) {

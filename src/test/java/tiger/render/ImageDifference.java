@@ -4,7 +4,13 @@ import java.awt.image.BufferedImage;
 
 /** RMSE and maximum absolute difference of two 8-bit RGB images, in units of 1/255 (RENDER_CONTRACT section 6). */
 public record ImageDifference(double rmse, int max, int worstX, int worstY) {
-    public static ImageDifference of(BufferedImage a, BufferedImage b) {
+    public static ImageDifference of(BufferedImage a, BufferedImage b) { return of(a, b, null); }
+
+    /**
+     * RMSE over every pixel, maximum over the pixels {@code excluded} does not mark (rows top first, null: none).
+     * Renderer tests exclude the rays whose sample count is ill-conditioned in float32 ({@link IllConditionedRays}).
+     */
+    public static ImageDifference of(BufferedImage a, BufferedImage b, boolean[] excluded) {
         if (a.getWidth() != b.getWidth() || a.getHeight() != b.getHeight()) {
             throw new IllegalArgumentException("image sizes differ");
         }
@@ -16,7 +22,7 @@ public record ImageDifference(double rmse, int max, int worstX, int worstY) {
                 for (int shift = 0; shift <= 16; shift += 8) {
                     int d = Math.abs(((p >> shift) & 0xFF) - ((q >> shift) & 0xFF));
                     sum += d * d;
-                    if (d > max) {
+                    if (d > max && (excluded == null || !excluded[y * a.getWidth() + x])) {
                         max = d;
                         wx = x;
                         wy = y;

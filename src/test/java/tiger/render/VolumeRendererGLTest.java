@@ -16,8 +16,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 /**
  * The GPU ray caster against the CPU reference at the same settings on the Marschner–Lobb signal (41³, fM = 6,
  * α = 0.25). Tolerances: RMSE ≤ 0.5/255 and max ≤ 3/255. They hold because both follow the contract and differ
- * only by float32 arithmetic (sample positions from rasterized entry points, about 1e-7) and by n = ceil(L/Δ)
- * flipping by one on a few pixels, which moves every sample of that ray by under half a step.
+ * only by float32 arithmetic: sample positions and opacity-correction exponents to about 1e-7, and texture
+ * filtering, which llvmpipe does in float for R16, R32F and the RGBA32F TF. The maximum leaves out the few rays
+ * whose n = ceil(L/Δ) float32 cannot decide ({@link IllConditionedRays}); the RMSE counts every pixel.
  */
 @Tag("gl")
 class VolumeRendererGLTest {
@@ -45,7 +46,7 @@ class VolumeRendererGLTest {
                         renderer.render(gl, s);
                         BufferedImage gpu = renderer.image(gl);
                         BufferedImage cpu = reference.render(s).toImage();
-                        ImageDifference d = ImageDifference.of(gpu, cpu);
+                        ImageDifference d = ImageDifference.of(gpu, cpu, IllConditionedRays.mask(ml, s));
                         String label = mode.cliName() + (tf[0] != null ? " 1D" : tf[1] != null ? " 2D" : " grey");
                         report.append(label).append(": ").append(d).append('\n');
                         assertTrue(d.rmse() <= 0.5 && d.max() <= 3, label + ": " + d);

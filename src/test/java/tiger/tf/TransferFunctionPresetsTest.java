@@ -52,6 +52,7 @@ class TransferFunctionPresetsTest {
     @Test
     void everyPresetHasItsOwnName() {
         List<TransferFunctionPresets.Preset> all = TransferFunctionPresets.all(CT);
-        assertEquals(6, all.stream().map(TransferFunctionPresets.Preset::name).collect(Collectors.toSet()).size());
+        assertEquals(all.size(), all.stream().map(TransferFunctionPresets.Preset::name).collect(Collectors.toSet()).size());
+        assertTrue(all.size() >= 6, "the thesis's four and CT bone and skin");
     }
 }

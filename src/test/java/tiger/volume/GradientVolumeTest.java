@@ -95,7 +95,8 @@ class GradientVolumeTest {
                         double expected = length == 0 ? HALF : FULL * (d[c] / length * 0.5 + 0.5);
                         assertEquals(expected, g.texel(i, j, k, c), 1.0, "direction " + c + " at " + i + "," + j + "," + k);
                     }
-                    assertEquals(FULL * length / gmax, g.texel(i, j, k, MAGNITUDE), 1.0, "magnitude at " + i + "," + j + "," + k);
+                    assertEquals(FULL * length / gmax, g.texel(i, j, k, MAGNITUDE), 1.0, "magnitude at " + i + "," + j
+                            + "," + k);
                 }
             }
         }

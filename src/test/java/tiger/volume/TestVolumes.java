@@ -17,10 +17,10 @@ public final class TestVolumes {
         ByteBuffer data = builder.allocate();
         Random random = new Random(nx * 31L + ny * 17L + nz + type.ordinal());
         for (int n = 0; n < nx * ny * nz; n++) {
-            boolean extreme = n < 2;
+            long value = n == 0 ? lowest(type) : n == 1 ? highest(type) : random.nextInt();
             switch (type) {
-                case UINT8: case INT8: data.put((byte) (extreme ? (n == 0 ? lowest(type) : highest(type)) : random.nextInt())); break;
-                case UINT16: case INT16: data.putShort((short) (extreme ? (n == 0 ? lowest(type) : highest(type)) : random.nextInt())); break;
+                case UINT8: case INT8: data.put((byte) value); break;
+                case UINT16: case INT16: data.putShort((short) value); break;
                 case FLOAT32: data.putFloat((float) (random.nextGaussian() * 1000)); break;
                 default: throw new AssertionError(type);
             }

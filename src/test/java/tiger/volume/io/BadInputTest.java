@@ -85,7 +85,8 @@ class BadInputTest {
         Files.write(nrrd, FormatWriters.concat(
                 "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 1000 1000 1000\nencoding: raw\n\n".getBytes(StandardCharsets.US_ASCII),
                 new byte[1000]));
-        assertFails(nrrd, ReadOptions.defaults(), nrrd, "holds 1000 bytes of voxels, less than the 1000000000 bytes of 1000x1000x1000 uint8");
+        assertFails(nrrd, ReadOptions.defaults(), nrrd,
+                "holds 1000 bytes of voxels, less than the 1000000000 bytes of 1000x1000x1000 uint8");
     }
 
     @Test
@@ -176,6 +177,15 @@ class BadInputTest {
     }
 
     @Test
+    void corruptSliceOfASeriesReadConcurrentlyIsTheOneNamed() throws Exception {
+        List<Path> slices = FormatWriters.rawSlices(volume(VoxelType.INT16), dir, "s%d.raw.gz", 0, ByteOrder.LITTLE_ENDIAN, true);
+        byte[] bytes = Files.readAllBytes(slices.get(7));
+        for (int at = 20; at < bytes.length - 10; at += 7) bytes[at] ^= 0x5A;
+        Files.write(slices.get(7), bytes);
+        assertFails(dir.resolve("s%d.raw.gz"), raw(VoxelType.INT16, 0).slices(0, NZ - 1), slices.get(7), "corrupt compressed data");
+    }
+
+    @Test
     void sliceSeriesWithoutTheOptionsItNeeds() throws Exception {
         FormatWriters.rawSlices(volume(VoxelType.UINT8), dir, "s%d.raw", 0, ByteOrder.LITTLE_ENDIAN, false);
         Path pattern = dir.resolve("s%d.raw");
@@ -187,7 +197,8 @@ class BadInputTest {
     void compressedDicomTransferSyntax() throws Exception {
         DicomWriter.seriesDeclaring(volume(VoxelType.INT16), dir, "1.2.840.10008.1.2.4.90");
         Path first = dir.resolve("slice0.dcm");
-        VolumeException e = assertFails(dir, ReadOptions.defaults(), first, "1.2.840.10008.1.2.4.90 (JPEG 2000 Lossless) is compressed");
+        VolumeException e = assertFails(dir, ReadOptions.defaults(), first,
+                "1.2.840.10008.1.2.4.90 (JPEG 2000 Lossless) is compressed");
         assertTrue(e.getMessage().contains("decompress"), e.getMessage());
     }
 
@@ -284,7 +295,8 @@ class BadInputTest {
     /** Reading fails with a VolumeException whose message names {@code named} and states {@code problem}. */
     private static VolumeException assertFails(Path path, ReadOptions options, Path named, String problem) {
         VolumeException e = assertThrows(VolumeException.class, () -> Volumes.read(path, options));
-        assertTrue(e.getMessage().contains(named.getFileName().toString()), "names " + named.getFileName() + ": " + e.getMessage());
+        assertTrue(e.getMessage().contains(named.getFileName().toString()), "names " + named.getFileName() + ": "
+                + e.getMessage());
         assertTrue(e.getMessage().contains(problem), "says '" + problem + "': " + e.getMessage());
         return e;
     }

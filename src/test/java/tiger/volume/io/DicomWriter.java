@@ -83,7 +83,8 @@ final class DicomWriter {
             data.element(0x0028, 0x0103, "US", data.u16(v.type() == VoxelType.INT8 || v.type() == VoxelType.INT16 ? 1 : 0));
             data.element(0x0028, 0x1052, "DS", text(String.valueOf(v.intercept())));
             data.element(0x0028, 0x1053, "DS", text(String.valueOf(v.slope())));
-            data.element(0x7FE0, 0x0010, v.type().bytes() == 1 ? "OB" : "OW", Arrays.copyOfRange(all, k * slice, (k + 1) * slice));
+            data.element(0x7FE0, 0x0010, v.type().bytes() == 1 ? "OB" : "OW", Arrays.copyOfRange(all, k * slice, (k
+                    + 1) * slice));
             ByteArrayOutputStream file = new ByteArrayOutputStream();
             file.write(new byte[128]);
             file.write("DICM".getBytes(StandardCharsets.US_ASCII));

@@ -61,7 +61,8 @@ final class FormatWriters {
     static void imageSlices(Volume v, Path folder, String pattern, int first, String format) throws IOException {
         boolean wide = v.type() == VoxelType.UINT16;
         for (int k = 0; k < v.nz(); k++) {
-            BufferedImage image = new BufferedImage(v.nx(), v.ny(), wide ? BufferedImage.TYPE_USHORT_GRAY : BufferedImage.TYPE_BYTE_GRAY);
+            BufferedImage image = new BufferedImage(v.nx(), v.ny(),
+                    wide ? BufferedImage.TYPE_USHORT_GRAY : BufferedImage.TYPE_BYTE_GRAY);
             for (int j = 0; j < v.ny(); j++) {
                 for (int i = 0; i < v.nx(); i++) image.getRaster().setSample(i, j, 0, (int) v.stored(v.index(i, j, k)));
             }
@@ -142,7 +143,19 @@ final class FormatWriters {
 
     /** NIfTI-1 single file (n+1) with the volume's rescale as scl_slope and scl_inter. */
     static void nifti(Volume v, Path file, ByteOrder order, boolean gzip) throws IOException {
-        ByteBuffer h = ByteBuffer.allocate(352).order(order);
+        write(file, concat(niftiHeader(v, order, "n+1", 352), storedBytes(v, order)), gzip);
+    }
+
+    /** A NIfTI-1 pair (ni1): the header in {@code x.hdr}, the voxels in {@code x.img} beside it. */
+    static void niftiPair(Volume v, Path header, ByteOrder order) throws IOException {
+        Files.write(header, niftiHeader(v, order, "ni1", 0));
+        String name = header.getFileName().toString();
+        write(header.resolveSibling(name.substring(0, name.length() - 4) + ".img"), storedBytes(v, order), false);
+    }
+
+    /** The 348-byte header and, for a single file, the 4 bytes of its empty extension. */
+    private static byte[] niftiHeader(Volume v, ByteOrder order, String magic, int voxOffset) {
+        ByteBuffer h = ByteBuffer.allocate(voxOffset == 0 ? 348 : voxOffset).order(order);
         h.putInt(0, 348);
         short[] dims = {3, (short) v.nx(), (short) v.ny(), (short) v.nz(), 1, 1, 1, 1};
         for (int d = 0; d < 8; d++) h.putShort(40 + 2 * d, dims[d]);
@@ -151,9 +164,10 @@ final class FormatWriters {
         h.putShort(70, (short) datatype).putShort(72, (short) (8 * v.type().bytes()));
         float[] pixdim = {1, (float) v.sx(), (float) v.sy(), (float) v.sz()};
         for (int d = 0; d < 4; d++) h.putFloat(76 + 4 * d, pixdim[d]);
-        h.putFloat(108, 352).putFloat(112, (float) v.slope()).putFloat(116, (float) v.intercept());
-        h.put(344, (byte) 'n').put(345, (byte) '+').put(346, (byte) '1').put(347, (byte) 0);
-        write(file, concat(h.array(), storedBytes(v, order)), gzip);
+        h.putFloat(108, voxOffset).putFloat(112, (float) v.slope()).putFloat(116, (float) v.intercept());
+        h.position(344);
+        h.put(magic.getBytes(StandardCharsets.US_ASCII)).put((byte) 0);
+        return h.array();
     }
 
     /** Legacy VTK structured points, binary big-endian; {@code vectorsFirst} puts a vector array before the scalars. */

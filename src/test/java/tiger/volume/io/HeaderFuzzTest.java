@@ -35,7 +35,8 @@ class HeaderFuzzTest {
 
     @FuzzTest(maxDuration = "60s")
     void nrrd(FuzzedDataProvider edits) throws IOException {
-        readDamaged(edits, "v.nrrd", f -> FormatWriters.nrrd(SEED, f, ByteOrder.BIG_ENDIAN, edits.consumeBoolean(), FormatWriters.NrrdData.ATTACHED));
+        readDamaged(edits, "v.nrrd",
+                f -> FormatWriters.nrrd(SEED, f, ByteOrder.BIG_ENDIAN, edits.consumeBoolean(), FormatWriters.NrrdData.ATTACHED));
     }
 
     @FuzzTest(maxDuration = "60s")

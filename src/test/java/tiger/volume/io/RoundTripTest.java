@@ -103,6 +103,8 @@ class RoundTripTest {
             FormatWriters.nifti(v, file, order, gzip);
             assertSame(v, Volumes.read(file), true);
         }
+        FormatWriters.niftiPair(v, dir.resolve("pair.hdr"), order);
+        assertSame(v, Volumes.read(dir.resolve("pair.hdr")), true);
     }
 
     @ParameterizedTest

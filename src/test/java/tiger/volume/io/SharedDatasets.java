@@ -6,6 +6,7 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.zip.GZIPInputStream;
@@ -37,7 +38,7 @@ final class SharedDatasets {
 
     /** The offset just after the first occurrence of {@code marker} in the file's bytes. */
     static int after(ByteBuffer bytes, String marker) {
-        byte[] m = marker.getBytes(java.nio.charset.StandardCharsets.ISO_8859_1);
+        byte[] m = marker.getBytes(StandardCharsets.ISO_8859_1);
         outer:
         for (int at = 0; at + m.length <= bytes.limit(); at++) {
             for (int n = 0; n < m.length; n++) {
