@@ -11,7 +11,7 @@ cthead=(--volume ../shared/datasets/cthead/slices/CThead.%d --raw 256 256 0 uint
 engine=(--volume datasets/engine/engine_256x256x128_uint8.raw.gz --raw 256 256 128 uint8 le)
 for mode in ftb btf mip aip minip; do
   tf=()
-  case $mode in ftb|btf) tf=(--tf "$tfs/dark-ramp-to-white.png") ;; esac
+  case $mode in ftb|btf) tf=(--tf "$tfs/narrow-band-at-high-values.png") ;; esac
   ./tiger render "${cthead[@]}" --mode "$mode" "${tf[@]}" --size 320 320 --azimuth 150 --elevation 10 --distance 2.4 \
     --out "$out/cthead-$mode.png" > /dev/null
   case $mode in ftb|btf) tf=(--tf "$tfs/industrial-ct.png") ;; esac

@@ -23,7 +23,6 @@ import javax.swing.JMenu;
 import javax.swing.JMenuBar;
 import javax.swing.JOptionPane;
 import javax.swing.JPanel;
-import javax.swing.JSplitPane;
 import javax.swing.JTabbedPane;
 import javax.swing.SwingUtilities;
 import javax.swing.TransferHandler;
@@ -74,9 +73,8 @@ public final class ViewerFrame extends JFrame {
         side.setPreferredSize(new java.awt.Dimension(480, 640));
         side.add(controls(), BorderLayout.NORTH);
         side.add(editor, BorderLayout.CENTER);
-        JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, views, side);
-        split.setResizeWeight(1); // the view takes what the window grows by
-        add(split, BorderLayout.CENTER);
+        add(views, BorderLayout.CENTER); // the view takes what the window grows by
+        add(side, BorderLayout.EAST);
         status.setBorder(BorderFactory.createEmptyBorder(2, 6, 2, 6));
         add(status, BorderLayout.SOUTH);
         setJMenuBar(menus());
@@ -228,7 +226,7 @@ public final class ViewerFrame extends JFrame {
         });
     }
 
-    private void showVolume(Volume v, String displayName) {
+    void showVolume(Volume v, String displayName) {
         name = displayName;
         gradients = null;
         view.setVolume(v);

@@ -45,7 +45,16 @@ class ViewerUiTest {
             assertTrue(differ(composite, edited), "a TF edit changes the picture");
             String dir = System.getProperty("tiger.screenshots");
             if (dir != null) {
-                frameAfter(frame[0], () -> frame[0].editor().getModel().setValue(TransferFunctionPresets.darkRampToWhite()));
+                // the README's picture: the bundled engine CT with the industrial-CT preset
+                tiger.volume.Volume engine = tiger.volume.io.Volumes.read(java.nio.file.Path.of("datasets/engine/engine_256x256x128_uint8.raw.gz"),
+                        tiger.volume.io.ReadOptions.builder().raw(256, 256, 128, tiger.volume.VoxelType.UINT8,
+                                java.nio.ByteOrder.LITTLE_ENDIAN, 1, 1, 1).build());
+                frameAfter(frame[0], () -> {
+                    frame[0].showVolume(engine, "engine (bundled)");
+                    frame[0].editor().getModel().setValue(TransferFunctionPresets.industrialCt());
+                    frame[0].volumeView().setCamera(tiger.core.Camera.defaults().withOrbit(40, 25, 2.3));
+                });
+                Thread.sleep(1500);
                 BufferedImage window = new java.awt.Robot().createScreenCapture(frame[0].getBounds());
                 ImageIO.write(window, "png", new File(dir, "viewer.png"));
             }

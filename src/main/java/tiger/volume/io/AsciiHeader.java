@@ -76,7 +76,9 @@ final class AsciiHeader {
 
     private void append(StringBuilder text, int c) throws VolumeException {
         if (c == 0) throw new VolumeException(file, "binary data inside the header at byte " + (bytesRead - 1));
-        if (text.length() == MAX_LINE) throw new VolumeException(file, "header line over " + MAX_LINE + " characters at byte " + bytesRead);
+        if (text.length() == MAX_LINE) {
+            throw new VolumeException(file, "header line over " + MAX_LINE + " characters at byte " + bytesRead);
+        }
         text.append((char) c);
     }
 

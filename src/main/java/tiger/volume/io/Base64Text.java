@@ -27,7 +27,9 @@ final class Base64Text extends InputStream {
         } catch (IllegalArgumentException e) {
             throw new IOException("invalid base64 text: " + e.getMessage(), e);
         }
-        if (decoded.length < bytes) throw new IOException("base64 header unit decodes to " + decoded.length + " bytes, not " + bytes);
+        if (decoded.length < bytes) {
+            throw new IOException("base64 header unit decodes to " + decoded.length + " bytes, not " + bytes);
+        }
         return decoded;
     }
 

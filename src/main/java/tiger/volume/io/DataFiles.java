@@ -24,7 +24,8 @@ final class DataFiles {
                 try {
                     range[n] = Long.parseLong(words[n + 1]);
                 } catch (NumberFormatException e) {
-                    throw new VolumeException(header, "data file pattern '" + field + "' needs whole numbers for first, last and step");
+                    throw new VolumeException(header, "data file pattern '" + field
+                            + "' needs whole numbers for first, last and step");
                 }
             }
             return SlicePattern.parse(header, folder, words[0]).files(header, range[0], range[1], range[2]);

@@ -21,7 +21,9 @@ import tiger.volume.VolumeException;
  */
 final class DicomParser {
     private static final int PREAMBLE_BYTES = 128;
-    private static final String IMPLICIT_LE = "1.2.840.10008.1.2", EXPLICIT_LE = "1.2.840.10008.1.2.1", EXPLICIT_BE = "1.2.840.10008.1.2.2";
+    private static final String IMPLICIT_LE = "1.2.840.10008.1.2";
+    private static final String EXPLICIT_LE = "1.2.840.10008.1.2.1";
+    private static final String EXPLICIT_BE = "1.2.840.10008.1.2.2";
     private static final Map<String, String> COMPRESSED = Map.of(
             "1.2.840.10008.1.2.1.99", "Deflated Explicit VR Little Endian",
             "1.2.840.10008.1.2.4.50", "JPEG Baseline", "1.2.840.10008.1.2.4.51", "JPEG Extended",
@@ -126,11 +128,16 @@ final class DicomParser {
 
     /** Skips the items of a sequence of undefined length, up to its delimiter. */
     private void skipSequence(int depth) throws IOException, VolumeException {
-        if (depth > MAX_SEQUENCE_DEPTH) throw new VolumeException(file, "has sequences nested deeper than " + MAX_SEQUENCE_DEPTH);
+        if (depth > MAX_SEQUENCE_DEPTH) {
+            throw new VolumeException(file, "has sequences nested deeper than " + MAX_SEQUENCE_DEPTH);
+        }
         while (true) {
             readElementHeader();
             if (tag == SEQUENCE_END) return;
-            if (tag != ITEM) throw new VolumeException(file, "has element " + tagName(tag) + " where a sequence item belongs, at byte " + position);
+            if (tag != ITEM) {
+                throw new VolumeException(file, "has element " + tagName(tag)
+                        + " where a sequence item belongs, at byte " + position);
+            }
             if (length != UNDEFINED_LENGTH) {
                 skip(length);
                 continue;
@@ -163,9 +170,13 @@ final class DicomParser {
     private DicomImage image() throws VolumeException {
         int rows = unsigned(ROWS, -1), columns = unsigned(COLUMNS, -1), bits = unsigned(BITS_ALLOCATED, -1);
         if (rows <= 0 || columns <= 0) throw new VolumeException(file, "has no valid Rows and Columns");
-        if (bits != 8 && bits != 16) throw new VolumeException(file, "has " + bits + " bits allocated per pixel; only 8 and 16 are read");
+        if (bits != 8 && bits != 16) {
+            throw new VolumeException(file, "has " + bits + " bits allocated per pixel; only 8 and 16 are read");
+        }
         int samples = unsigned(SAMPLES_PER_PIXEL, 1);
-        if (samples != 1) throw new VolumeException(file, "has " + samples + " samples per pixel; only greyscale images are read");
+        if (samples != 1) {
+            throw new VolumeException(file, "has " + samples + " samples per pixel; only greyscale images are read");
+        }
         double frames = number(FRAMES, 1);
         if (frames != 1) throw new VolumeException(file, "holds " + frames + " frames; only single-frame images are read");
         double slope = number(RESCALE_SLOPE, 1), intercept = number(RESCALE_INTERCEPT, 0);
@@ -208,7 +219,9 @@ final class DicomParser {
         String text = text(attribute);
         if (text.isEmpty()) return null;
         String[] words = text.split("\\\\");
-        if (words.length != count) throw new VolumeException(file, tagName(attribute) + " holds '" + text + "', not " + count + " number(s)");
+        if (words.length != count) {
+            throw new VolumeException(file, tagName(attribute) + " holds '" + text + "', not " + count + " number(s)");
+        }
         double[] values = new double[count];
         for (int n = 0; n < count; n++) {
             try {

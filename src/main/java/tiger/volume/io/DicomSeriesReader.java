@@ -31,7 +31,8 @@ final class DicomSeriesReader implements VolumeReader {
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
-        return Files.isDirectory(path) || (head.length >= 132 && new String(head, 128, 4, StandardCharsets.ISO_8859_1).equals("DICM"));
+        return Files.isDirectory(path)
+                || (head.length >= 132 && new String(head, 128, 4, StandardCharsets.ISO_8859_1).equals("DICM"));
     }
 
     @Override
@@ -78,7 +79,8 @@ final class DicomSeriesReader implements VolumeReader {
         if (bySeries.size() > 1) {
             String counts = bySeries.entrySet().stream().map(e -> e.getKey() + " (" + e.getValue().size() + " files)")
                     .collect(Collectors.joining(", "));
-            throw new VolumeException(path, "holds " + bySeries.size() + " series: " + counts + "; open one file of the series wanted");
+            throw new VolumeException(path, "holds " + bySeries.size() + " series: " + counts
+                    + "; open one file of the series wanted");
         }
         return images;
     }
@@ -88,7 +90,8 @@ final class DicomSeriesReader implements VolumeReader {
         requireSame(image, first, "pixel type", image.bitsAllocated() == first.bitsAllocated() && image.signed() == first.signed());
         requireSame(image, first, "transfer syntax byte order", image.order() == first.order());
         requireSame(image, first, "pixel spacing", Arrays.equals(image.pixelSpacing(), first.pixelSpacing()));
-        requireSame(image, first, "rescale slope or intercept", image.slope() == first.slope() && image.intercept() == first.intercept());
+        requireSame(image, first, "rescale slope or intercept",
+                image.slope() == first.slope() && image.intercept() == first.intercept());
     }
 
     private static void requireSame(DicomImage image, DicomImage first, String what, boolean same) throws VolumeException {
@@ -109,7 +112,8 @@ final class DicomSeriesReader implements VolumeReader {
         if (images.size() == 1) return images.get(0).sliceSpacing();
         int last = images.size() - 1;
         double[] gaps = new double[last];
-        for (int k = 0; k < last; k++) gaps[k] = dot(images.get(k + 1).position(), normal) - dot(images.get(k).position(), normal);
+        for (int k = 0; k < last; k++) gaps[k] = dot(images.get(k
+                + 1).position(), normal) - dot(images.get(k).position(), normal);
         double typical = Arrays.stream(gaps).sorted().toArray()[last / 2];
         for (int k = 0; k < last; k++) {
             DicomImage a = images.get(k), b = images.get(k + 1);

@@ -20,7 +20,8 @@ import tiger.volume.VoxelType;
 /**
  * A slice series of greyscale images, one PNG or TIFF per slice, decoded with ImageIO: 8-bit images give uint8,
  * 16-bit ones uint16 (int16 for signed TIFF). Dims and type come from the first image, whose size is checked
- * against the files before the volume is allocated; spacing from the options' layout when given, else 1.
+ * against the files before the volume is allocated; spacing from the options' layout when given (whose dims and
+ * type must then match the images), else 1.
  */
 final class ImageSlices {
     static final int MAGIC_BYTES = 8;
@@ -68,7 +69,12 @@ final class ImageSlices {
             throws IOException, VolumeException {
         int width = first.getWidth(0), height = first.getHeight(0);
         VoxelType type = voxelType(files.get(0), first.getRawImageType(0).getSampleModel().getDataType());
-        double[] spacing = options.raw().map(r -> new double[] {r.sx(), r.sy(), r.sz()}).orElse(new double[] {1, 1, 1});
+        RawLayout layout = options.raw().orElse(null);
+        if (layout != null && (layout.nx() != width || layout.ny() != height || layout.type() != type)) {
+            throw new VolumeException(files.get(0), "is a " + width + "x" + height + " " + type.label() + " image, but the"
+                    + " layout given says " + layout.nx() + "x" + layout.ny() + " " + layout.type().label());
+        }
+        double[] spacing = layout != null ? new double[] {layout.sx(), layout.sy(), layout.sz()} : new double[] {1, 1, 1};
         VoxelGrid grid = VoxelGrid.checked(series, width, height, files.size(), type, spacing[0], spacing[1], spacing[2]);
         long encoded = 0;
         for (Path file : files) encoded += VolumeFiles.size(file);
@@ -86,7 +92,8 @@ final class ImageSlices {
         boolean grey = raster.getNumBands() == 1 && image.getColorModel().getColorSpace().getType() == ColorSpace.TYPE_GRAY;
         if (raster.getWidth() != grid.nx() || raster.getHeight() != grid.ny() || !grey
                 || voxelType(file, raster.getDataBuffer().getDataType()) != grid.type()) {
-            throw new VolumeException(file, "is a " + raster.getWidth() + "x" + raster.getHeight() + (grey ? " greyscale" : " colour")
+            throw new VolumeException(file, "is a " + raster.getWidth() + "x" + raster.getHeight()
+                    + (grey ? " greyscale" : " colour")
                     + " image, where the series needs " + grid.nx() + "x" + grid.ny()
                     + " greyscale " + grid.type().label() + " like its first slice");
         }

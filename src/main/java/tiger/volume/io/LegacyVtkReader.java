@@ -47,7 +47,9 @@ final class LegacyVtkReader implements VolumeReader {
         try (InputStream in = VolumeFiles.open(path)) {
             AsciiHeader header = new AsciiHeader(path, in);
             String magic = header.readLine();
-            if (magic == null || !magic.startsWith(MAGIC)) throw new VolumeException(path, "does not start with '" + MAGIC + "'");
+            if (magic == null || !magic.startsWith(MAGIC)) {
+                throw new VolumeException(path, "does not start with '" + MAGIC + "'");
+            }
             header.readLine();
             String format = nextLine(header, fields).trim();
             if (!format.equalsIgnoreCase("BINARY")) {
@@ -64,7 +66,8 @@ final class LegacyVtkReader implements VolumeReader {
         VoxelGrid grid = VoxelGrid.checked(path, dims[0], dims[1], dims[2], type,
                 Math.abs(spacing[0]), Math.abs(spacing[1]), Math.abs(spacing[2]));
         if (fields.longs("POINT_DATA", 1)[0] != grid.voxelCount()) {
-            throw fields.error("POINT_DATA " + fields.required("POINT_DATA") + " does not match DIMENSIONS " + fields.required("DIMENSIONS"));
+            throw fields.error("POINT_DATA " + fields.required("POINT_DATA") + " does not match DIMENSIONS "
+                    + fields.required("DIMENSIONS"));
         }
         DataPart scalars = new DataPart(path, dataOffset, Compression.NONE, 0);
         return VoxelSource.of(path, grid, ByteOrder.BIG_ENDIAN, List.of(scalars), 1, 0, false).read(options);
@@ -82,9 +85,12 @@ final class LegacyVtkReader implements VolumeReader {
                 String[] scalars = rest.split("\\s+");
                 VoxelType type = scalars.length >= 2 ? SCALAR_TYPES.get(scalars[1].toLowerCase(Locale.ROOT)) : null;
                 if (type == null) {
-                    throw fields.error("SCALARS '" + rest + "' has no supported type (unsigned_char, char, unsigned_short, short or float)");
+                    throw fields.error("SCALARS '" + rest
+                            + "' has no supported type (unsigned_char, char, unsigned_short, short or float)");
                 }
-                if (scalars.length > 2 && !scalars[2].equals("1")) throw fields.error("SCALARS '" + rest + "' has several components");
+                if (scalars.length > 2 && !scalars[2].equals("1")) {
+                    throw fields.error("SCALARS '" + rest + "' has several components");
+                }
                 if (header.nextStartsWith("LOOKUP_TABLE")) header.readLine();
                 return type;
             }

@@ -31,33 +31,14 @@ final class MetaImageReader implements VolumeReader {
 
     @Override
     public Volume read(Path path, ReadOptions options) throws VolumeException {
-        HeaderFields fields = new HeaderFields(path);
-        List<Path> files = null;
-        boolean local = false;
-        long headerBytes;
-        try (InputStream in = VolumeFiles.open(path)) {
-            AsciiHeader header = new AsciiHeader(path, in);
-            for (String line; files == null && (line = header.readLine()) != null; ) {
-                if (line.isBlank()) continue;
-                int equals = line.indexOf('=');
-                if (equals < 0) throw new VolumeException(path, "header line '" + line + "' is not 'Key = Value'");
-                String key = line.substring(0, equals).trim(), value = line.substring(equals + 1).trim();
-                if (!key.equalsIgnoreCase(DATA_FILE)) {
-                    fields.put(key, value);
-                } else {
-                    local = value.equalsIgnoreCase("LOCAL");
-                    files = local ? List.of(path) : DataFiles.parse(path, value, header);
-                }
-            }
-            headerBytes = header.bytesRead();
-        } catch (IOException e) {
-            throw VolumeFiles.failure(path, e);
-        }
-        if (files == null) throw fields.error("has no '" + DATA_FILE + "' field");
+        Header header = readHeader(path);
+        HeaderFields fields = header.fields();
         if (!fields.text("ObjectType").orElse("Image").equalsIgnoreCase("Image")) {
             throw fields.error("ObjectType is " + fields.required("ObjectType") + ", not Image");
         }
-        if (fields.longs("NDims", 1)[0] != 3) throw fields.error("NDims is " + fields.required("NDims") + "; only 3D volumes are read");
+        if (fields.longs("NDims", 1)[0] != 3) {
+            throw fields.error("NDims is " + fields.required("NDims") + "; only 3D volumes are read");
+        }
         if (fields.text("ElementNumberOfChannels").isPresent() && fields.longs("ElementNumberOfChannels", 1)[0] != 1) {
             throw fields.error("has " + fields.required("ElementNumberOfChannels") + " channels; only scalar volumes are read");
         }
@@ -68,7 +49,41 @@ final class MetaImageReader implements VolumeReader {
                 Math.abs(spacing[0]), Math.abs(spacing[1]), Math.abs(spacing[2]));
         ByteOrder order = flag(fields, "ElementByteOrderMSB") || flag(fields, "BinaryDataByteOrderMSB")
                 ? ByteOrder.BIG_ENDIAN : ByteOrder.LITTLE_ENDIAN;
-        return VoxelSource.of(path, grid, order, parts(fields, files, local ? headerBytes : -1, grid), 1, 0, false).read(options);
+        List<DataPart> parts = parts(fields, header.local() ? List.of(path) : header.dataFiles(), header.localOffset(), grid);
+        return VoxelSource.of(path, grid, order, parts, 1, 0, false).read(options);
+    }
+
+    /**
+     * The header's fields and where its data are.
+     * @param dataFiles   the separate data files, or null when the data follow the header
+     * @param localOffset where the data start in the header's own file ({@code ElementDataFile = LOCAL}); else -1
+     */
+    private record Header(HeaderFields fields, List<Path> dataFiles, long localOffset) {
+        boolean local() { return localOffset >= 0; }
+    }
+
+    /** The fields up to {@code ElementDataFile}, which the format puts last. */
+    private static Header readHeader(Path path) throws VolumeException {
+        HeaderFields fields = new HeaderFields(path);
+        try (InputStream in = VolumeFiles.open(path)) {
+            AsciiHeader header = new AsciiHeader(path, in);
+            for (String line; (line = header.readLine()) != null; ) {
+                if (line.isBlank()) continue;
+                int equals = line.indexOf('=');
+                if (equals < 0) throw new VolumeException(path, "header line '" + line + "' is not 'Key = Value'");
+                String key = line.substring(0, equals).trim(), value = line.substring(equals + 1).trim();
+                if (!key.equalsIgnoreCase(DATA_FILE)) {
+                    fields.put(key, value);
+                } else if (value.equalsIgnoreCase("LOCAL")) {
+                    return new Header(fields, null, header.bytesRead());
+                } else {
+                    return new Header(fields, DataFiles.parse(path, value, header), -1);
+                }
+            }
+        } catch (IOException e) {
+            throw VolumeFiles.failure(path, e);
+        }
+        throw fields.error("has no '" + DATA_FILE + "' field");
     }
 
     /** @param localOffset where the data starts in the header's own file, or -1 for separate data files */
@@ -93,7 +108,8 @@ final class MetaImageReader implements VolumeReader {
         String name = fields.required("ElementType");
         VoxelType type = TYPES.get(name.toUpperCase(Locale.ROOT));
         if (type == null) {
-            throw fields.error("ElementType " + name + " is not supported (MET_UCHAR, MET_CHAR, MET_USHORT, MET_SHORT or MET_FLOAT)");
+            throw fields.error("ElementType " + name
+                    + " is not supported (MET_UCHAR, MET_CHAR, MET_USHORT, MET_SHORT or MET_FLOAT)");
         }
         return type;
     }

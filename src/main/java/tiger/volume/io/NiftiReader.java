@@ -58,7 +58,8 @@ final class NiftiReader implements VolumeReader {
         ByteBuffer header = ByteBuffer.wrap(bytes).order(ByteOrder.LITTLE_ENDIAN);
         if (header.getInt(0) != HEADER_BYTES) header.order(ByteOrder.BIG_ENDIAN);
         if (header.getInt(0) != HEADER_BYTES) {
-            throw new VolumeException(path, "sizeof_hdr is " + header.order(ByteOrder.LITTLE_ENDIAN).getInt(0) + ", not 348: not a NIfTI-1 file");
+            throw new VolumeException(path, "sizeof_hdr is " + header.order(ByteOrder.LITTLE_ENDIAN).getInt(0)
+                    + ", not 348: not a NIfTI-1 file");
         }
         Magic magic = Magic.of(bytes);
         if (magic == Magic.NONE) {
@@ -67,7 +68,8 @@ final class NiftiReader implements VolumeReader {
         }
         VoxelGrid grid = grid(path, header);
         double offset = header.getFloat(108);
-        if (!(offset >= (magic == Magic.PAIR ? 0 : MIN_SINGLE_FILE_OFFSET)) || offset != Math.rint(offset) || offset > Integer.MAX_VALUE) {
+        double lowest = magic == Magic.PAIR ? 0 : MIN_SINGLE_FILE_OFFSET;
+        if (!(offset >= lowest) || offset != Math.rint(offset) || offset > Integer.MAX_VALUE) {
             throw new VolumeException(path, "vox_offset " + offset + " is not a valid whole byte offset");
         }
         double slope = header.getFloat(112), intercept = header.getFloat(116);
@@ -85,7 +87,9 @@ final class NiftiReader implements VolumeReader {
         for (int d = 1; d <= rank; d++) dims[d] = header.getShort(40 + 2 * d);
         if (rank == 2) dims[3] = 1;
         for (int d = 4; d <= rank; d++) {
-            if (dims[d] != 1) throw new VolumeException(path, "dim[" + d + "] is " + dims[d] + "; only single 3D volumes are read");
+            if (dims[d] != 1) {
+                throw new VolumeException(path, "dim[" + d + "] is " + dims[d] + "; only single 3D volumes are read");
+            }
         }
         VoxelType type = voxelType(path, header.getShort(70));
         int bitpix = header.getShort(72);
@@ -112,7 +116,7 @@ final class NiftiReader implements VolumeReader {
         }
     }
 
-    /** The image file beside a pair's header: {@code x.hdr} → {@code x.img}, {@code x.hdr.gz} → {@code x.img.gz} or {@code x.img}. */
+    /** The image beside a pair's header: {@code x.hdr} or {@code x.hdr.gz} → {@code x.img} or {@code x.img.gz}. */
     private static Path imageFile(Path header) throws VolumeException {
         String name = header.getFileName().toString();
         String base = name.replaceFirst("(?i)\\.hdr(\\.gz)?$", "");

@@ -38,15 +38,43 @@ final class NrrdReader implements VolumeReader {
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
         String name = path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
-        return new String(head, StandardCharsets.ISO_8859_1).startsWith("NRRD000") || name.endsWith(".nrrd") || name.endsWith(".nhdr");
+        return new String(head, StandardCharsets.ISO_8859_1).startsWith("NRRD000")
+                || name.endsWith(".nrrd") || name.endsWith(".nhdr");
     }
 
     @Override
     public Volume read(Path path, ReadOptions options) throws VolumeException {
+        Header header = readHeader(path);
+        HeaderFields fields = header.fields();
+        if (fields.longs("dimension", 1)[0] != 3) {
+            throw fields.error("has dimension " + fields.required("dimension")
+                    + "; only 3-dimensional scalar volumes are read");
+        }
+        long[] sizes = fields.longs("sizes", 3);
+        VoxelType type = voxelType(fields);
+        double[] spacing = spacing(fields);
+        VoxelGrid grid = VoxelGrid.checked(path, sizes[0], sizes[1], sizes[2], type, spacing[0], spacing[1], spacing[2]);
+        List<DataPart> parts;
+        if (header.dataFiles() != null) {
+            parts = parts(fields, header.dataFiles(), 0, grid);
+        } else if (header.dataOffset() >= 0) {
+            parts = parts(fields, List.of(path), header.dataOffset(), grid);
+        } else {
+            throw fields.error("has neither a 'data file' field nor data after a blank line");
+        }
+        return VoxelSource.of(path, grid, byteOrder(fields, type), parts, 1, 0, false).read(options);
+    }
+
+    /**
+     * The header's fields and where its data are.
+     * @param dataFiles  what a {@code data file} field names, or null
+     * @param dataOffset where attached data start, after the blank line that ends the header; -1 without one
+     */
+    private record Header(HeaderFields fields, List<Path> dataFiles, long dataOffset) { }
+
+    private static Header readHeader(Path path) throws VolumeException {
         HeaderFields fields = new HeaderFields(path);
         List<Path> dataFiles = null;
-        boolean attached = false;
-        long headerBytes;
         try (InputStream in = VolumeFiles.open(path)) {
             AsciiHeader header = new AsciiHeader(path, in);
             String magic = header.readLine();
@@ -54,34 +82,18 @@ final class NrrdReader implements VolumeReader {
                 throw new VolumeException(path, "does not start with the NRRD magic (NRRD0001 to NRRD0005)");
             }
             for (String line; (line = header.readLine()) != null; ) {
-                if (line.isEmpty()) {
-                    attached = true;
-                    break;
-                }
-                int colon = line.indexOf(": ");
-                if (line.startsWith("#") || (line.contains(":=") && (colon < 0 || line.indexOf(":=") < colon))) continue;
+                if (line.isEmpty()) return new Header(fields, dataFiles, header.bytesRead());
+                int colon = line.indexOf(": "), keyValue = line.indexOf(":=");
+                if (line.startsWith("#") || (keyValue >= 0 && (colon < 0 || keyValue < colon))) continue;
                 if (colon < 0) throw new VolumeException(path, "header line '" + line + "' is neither a field nor a comment");
                 String field = line.substring(0, colon), value = line.substring(colon + 2);
                 if (field.equals("data file") || field.equals("datafile")) dataFiles = DataFiles.parse(path, value, header);
                 else fields.put(field, value);
             }
-            headerBytes = header.bytesRead();
+            return new Header(fields, dataFiles, -1);
         } catch (IOException e) {
             throw VolumeFiles.failure(path, e);
         }
-        if (fields.longs("dimension", 1)[0] != 3) {
-            throw fields.error("has dimension " + fields.required("dimension") + "; only 3-dimensional scalar volumes are read");
-        }
-        long[] sizes = fields.longs("sizes", 3);
-        VoxelType type = voxelType(fields);
-        double[] spacing = spacing(fields);
-        VoxelGrid grid = VoxelGrid.checked(path, sizes[0], sizes[1], sizes[2], type, spacing[0], spacing[1], spacing[2]);
-        if (dataFiles == null && !attached) {
-            throw fields.error("has neither a 'data file' field nor data after a blank line");
-        }
-        List<Path> files = dataFiles != null ? dataFiles : List.of(path);
-        return VoxelSource.of(path, grid, byteOrder(fields, type), parts(fields, files, dataFiles == null ? headerBytes : 0, grid),
-                1, 0, false).read(options);
     }
 
     private static List<DataPart> parts(HeaderFields fields, List<Path> files, long offset, VoxelGrid grid) throws VolumeException {

@@ -33,7 +33,9 @@ final class SlcReader implements VolumeReader {
         try (InputStream in = VolumeFiles.open(path)) {
             AsciiHeader header = new AsciiHeader(path, in);
             String magic = header.readLine();
-            if (magic == null || !magic.trim().equals(MAGIC)) throw new VolumeException(path, "does not start with the SLC magic 11111");
+            if (magic == null || !magic.trim().equals(MAGIC)) {
+                throw new VolumeException(path, "does not start with the SLC magic 11111");
+            }
             fields.put("dims and bits", line(header, fields));
             fields.put("spacing", line(header, fields));
             fields.put("units, source, modification and compression", line(header, fields));
@@ -42,32 +44,37 @@ final class SlcReader implements VolumeReader {
             if (dims[3] != 8) throw fields.error("has " + dims[3] + " bits per voxel; only 8-bit SLC is read");
             double[] spacing = fields.doubles("spacing", 3);
             long compression = fields.longs("units, source, modification and compression", 4)[3];
-            if (compression != 0 && compression != 1) throw fields.error("compression " + compression + " is neither 0 (none) nor 1 (run-length)");
+            if (compression != 0 && compression != 1) {
+                throw fields.error("compression " + compression + " is neither 0 (none) nor 1 (run-length)");
+            }
             long[] icon = fields.longs("icon size", 2);
-            if (icon[0] < 0 || icon[1] < 0 || icon[0] * icon[1] > VoxelGrid.MAX_BYTES) throw fields.error("icon size is out of range");
+            if (icon[0] < 0 || icon[1] < 0 || icon[0] * icon[1] > VoxelGrid.MAX_BYTES) {
+                throw fields.error("icon size is out of range");
+            }
             header.skip(3 * icon[0] * icon[1]);
             VoxelGrid grid = VoxelGrid.checked(path, dims[0], dims[1], dims[2], VoxelType.UINT8,
                     Math.abs(spacing[0]), Math.abs(spacing[1]), Math.abs(spacing[2]));
-            long most = VolumeFiles.size(path) * (compression == 1 ? MAX_RUN_LENGTH_RATIO : 1);
-            if (grid.byteCount() > most) {
-                throw fields.error("header claims " + grid + ", more than the file's " + VolumeFiles.size(path) + " bytes can hold");
+            long fileSize = VolumeFiles.size(path);
+            if (grid.byteCount() > fileSize * (compression == 1 ? MAX_RUN_LENGTH_RATIO : 1)) {
+                throw fields.error("header claims " + grid + ", more than the file's " + fileSize + " bytes can hold");
             }
             VoxelSink sink = VoxelSink.allocate(path, grid, options);
-            for (int k = 0; k < grid.nz(); k++) readSlice(path, in, header, fields, k, compression == 1, sink);
+            for (int k = 0; k < grid.nz(); k++) readSlice(path, fileSize, in, header, fields, k, compression == 1, sink);
             return sink.build(1, 0);
         } catch (IOException e) {
             throw VolumeFiles.failure(path, e);
         }
     }
 
-    private static void readSlice(Path path, InputStream in, AsciiHeader header, HeaderFields fields, int k,
+    private static void readSlice(Path path, long fileSize, InputStream in, AsciiHeader header, HeaderFields fields, int k,
                                   boolean runLength, VoxelSink sink) throws IOException, VolumeException {
         fields.put("size of slice " + k, header.readThrough('X'));
         long size = fields.longs("size of slice " + k, 1)[0];
         VoxelGrid grid = sink.grid();
         long slice = grid.sliceBytes();
-        if (size < 0 || size > Math.min(2 * slice + 2, VolumeFiles.size(path)) || (!runLength && size != slice)) {
-            throw new VolumeException(path, "slice " + k + " claims " + size + " bytes, impossible for " + grid.nx() + "x" + grid.ny() + " voxels");
+        if (size < 0 || size > Math.min(2 * slice + 2, fileSize) || (!runLength && size != slice)) {
+            throw new VolumeException(path, "slice " + k + " claims " + size + " bytes, impossible for " + grid.nx()
+                    + "x" + grid.ny() + " voxels");
         }
         byte[] encoded = in.readNBytes((int) size);
         if (encoded.length < size) throw new VolumeException(path, "file ends inside slice " + k + " (truncated)");
@@ -98,7 +105,8 @@ final class SlcReader implements VolumeReader {
             }
         }
         if (voxels.remaining() > 1) {
-            throw new VolumeException(path, "slice " + k + " decodes to " + voxels.position() + " of its " + voxels.limit() + " voxels");
+            throw new VolumeException(path, "slice " + k + " decodes to " + voxels.position() + " of its "
+                    + voxels.limit() + " voxels");
         }
     }
 

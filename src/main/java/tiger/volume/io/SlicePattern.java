@@ -35,7 +35,8 @@ final class SlicePattern {
         Path path = folder.resolve(pattern);
         String name = path.getFileName() == null ? "" : path.getFileName().toString();
         if (!isPattern(name)) {
-            throw new VolumeException(file, "'" + pattern + "' is not a file name pattern with one integer conversion such as %d or %03d");
+            throw new VolumeException(file, "'" + pattern
+                    + "' is not a file name pattern with one integer conversion such as %d or %03d");
         }
         return new SlicePattern(path.getParent() == null ? Path.of("") : path.getParent(), name);
     }

@@ -40,7 +40,8 @@ final class SliceSeriesReader implements VolumeReader {
         RawLayout layout = options.raw().orElseThrow(() -> new VolumeException(path,
                 "headerless slices need their layout (ReadOptions.raw(nx, ny, 0, type, order, sx, sy, sz))"));
         if (layout.nz() != 0 && layout.nz() != files.size()) {
-            throw new VolumeException(path, "layout says nz = " + layout.nz() + " but the range names " + files.size() + " slices");
+            throw new VolumeException(path, "layout says nz = " + layout.nz() + " but the range names " + files.size()
+                    + " slices");
         }
         VoxelGrid grid = VoxelGrid.checked(path, layout.nx(), layout.ny(), files.size(), layout.type(),
                 layout.sx(), layout.sy(), layout.sz());

@@ -12,9 +12,10 @@ import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
 
 /**
- * The destination of one read: the volume's direct little-endian buffer, filled in file order and reported as it
- * fills. Bytes go from the source through one small chunk straight into the buffer, swapped on the way when the
- * file is big-endian, so no second copy of the volume is ever held. Callers check a header against the file before
+ * The destination of one read: the volume's direct little-endian buffer, filled in file order ({@link #read},
+ * {@link #next}) or region by region from several threads at once ({@link #readAt}), and reported as it fills.
+ * Bytes go from the source through one small chunk straight into the buffer, swapped on the way when the file is
+ * big-endian, so no second copy of the volume is ever held. Callers check a header against the file before
  * {@link #allocate}, and make {@link #build} the last step: a read that fails or is cancelled keeps nothing.
  */
 final class VoxelSink {
@@ -26,8 +27,12 @@ final class VoxelSink {
     private final VoxelGrid grid;
     private final ReadOptions options;
     private final TaskProgress progress;
+    /** Never moved: every access goes through a region of its own. */
     private final ByteBuffer buffer;
-    private byte[] chunk;
+    /** Where the next sequential read goes. */
+    private long cursor;
+    /** Bytes read so far, from all threads. */
+    private long filled;
 
     private VoxelSink(Path file, VoxelGrid grid, ReadOptions options, ByteBuffer buffer) {
         this.file = file;
@@ -51,25 +56,34 @@ final class VoxelSink {
     VoxelGrid grid() { return grid; }
 
     /**
-     * Reads the next {@code bytes} voxel bytes from {@code in}, stored in {@code order}.
+     * Reads the next {@code bytes} voxel bytes from {@code in}, stored in {@code order}. Single-threaded.
      * @param source the file {@code in} reads, named when it ends early or holds corrupt data
      */
     void read(InputStream in, long bytes, ByteOrder order, Path source) throws VolumeException {
-        if (bytes > buffer.remaining() || bytes % grid.type().bytes() != 0) {
-            throw new IllegalArgumentException(bytes + " bytes do not fit the " + buffer.remaining() + " left");
-        }
-        if (chunk == null) chunk = new byte[CHUNK];
-        boolean swap = order == ByteOrder.BIG_ENDIAN && grid.type().bytes() > 1;
+        readAt(cursor, in, bytes, order, source);
+        cursor += bytes;
+    }
+
+    /**
+     * Reads {@code bytes} voxel bytes from {@code in}, stored in {@code order}, to the volume's bytes from
+     * {@code offset} on. Threads may read disjoint regions at once.
+     */
+    void readAt(long offset, InputStream in, long bytes, ByteOrder order, Path source) throws VolumeException {
+        ByteBuffer region = region(offset, bytes);
+        int width = grid.type().bytes();
+        if (bytes % width != 0) throw new IllegalArgumentException(bytes + " bytes are no whole number of voxels");
+        boolean swap = order == ByteOrder.BIG_ENDIAN && width > 1;
+        byte[] chunk = new byte[(int) Math.min(CHUNK, bytes)];
         long done = 0;
         try {
             while (done < bytes) {
-                int n = (int) Math.min(CHUNK, bytes - done);
+                int n = (int) Math.min(chunk.length, bytes - done);
                 int got = in.readNBytes(chunk, 0, n);
                 if (got < n) throw truncated(source, done + got, bytes, null);
-                if (swap) swapBytes(chunk, n, grid.type().bytes());
-                buffer.put(chunk, 0, n);
+                if (swap) swapBytes(chunk, n, width);
+                region.put(chunk, 0, n);
                 done += n;
-                reportProgress();
+                advance(n);
             }
         } catch (EOFException e) {
             throw truncated(source, done, bytes, e);
@@ -88,9 +102,9 @@ final class VoxelSink {
      * itself (run-length slices, images); counts them as read.
      */
     ByteBuffer next(int bytes) {
-        ByteBuffer region = buffer.slice().limit(bytes).order(ByteOrder.LITTLE_ENDIAN);
-        buffer.position(buffer.position() + bytes);
-        reportProgress();
+        ByteBuffer region = region(cursor, bytes);
+        cursor += bytes;
+        advance(bytes);
         return region;
     }
 
@@ -99,13 +113,15 @@ final class VoxelSink {
      * @throws VolumeException naming the first non-finite voxel when no replacement was asked for
      */
     Volume build(double slope, double intercept) throws VolumeException {
-        if (buffer.hasRemaining()) throw new IllegalStateException(buffer.remaining() + " voxel bytes never read");
+        if (filled != buffer.capacity()) {
+            throw new IllegalStateException((buffer.capacity() - filled) + " voxel bytes never read");
+        }
         if (grid.type() == VoxelType.FLOAT32) checkFinite();
         try {
             return Volume.builder(grid.nx(), grid.ny(), grid.nz(), grid.type())
                     .spacing(grid.sx(), grid.sy(), grid.sz())
                     .rescale(slope, intercept)
-                    .data(buffer.clear())
+                    .data(buffer)
                     .build();
         } catch (IllegalArgumentException e) {
             throw new VolumeException(file, e.getMessage(), e);
@@ -126,8 +142,17 @@ final class VoxelSink {
         }
     }
 
-    private void reportProgress() {
-        progress.report(STAGE, buffer.position() / (double) buffer.capacity());
+    private ByteBuffer region(long offset, long bytes) {
+        if (offset < 0 || bytes < 0 || offset + bytes > buffer.capacity()) {
+            throw new IllegalArgumentException(bytes + " bytes at " + offset + " do not fit the " + buffer.capacity());
+        }
+        return buffer.duplicate().position((int) offset).limit((int) (offset + bytes)).slice().order(ByteOrder.LITTLE_ENDIAN);
+    }
+
+    /** Counts {@code n} more bytes as read and reports; synchronized so that the fractions reported only rise. */
+    private synchronized void advance(long n) {
+        filled += n;
+        progress.report(STAGE, filled / (double) buffer.capacity());
     }
 
     private static void swapBytes(byte[] b, int n, int width) {

@@ -4,7 +4,13 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.nio.ByteOrder;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.CancellationException;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
 
@@ -52,22 +58,68 @@ final class VoxelSource {
     }
 
     /**
-     * Checks every part against its file's size, then allocates the volume and reads the parts into it.
-     * @throws VolumeException naming the file at fault
+     * Checks every part against its file's size, then allocates the volume and reads the parts into it: several
+     * parts on a few threads at once, each into its own region, since decoding gzip slices is CPU-bound.
+     * @throws VolumeException naming the file at fault (the first in file order when several fail)
      */
     Volume read(ReadOptions options) throws VolumeException {
         long share = grid.byteCount() / parts.size();
         for (DataPart part : parts) checkSize(part, share);
         VoxelSink sink = VoxelSink.allocate(file, grid, options);
-        for (DataPart part : parts) {
-            try (InputStream in = part.open()) {
-                sink.read(in, share, order, part.file());
-                if (exact && in.read() != -1) throw tooLong(part, share);
-            } catch (IOException e) {
-                throw VolumeFiles.failure(part.file(), e);
-            }
+        int threads = Math.min(parts.size(), Runtime.getRuntime().availableProcessors());
+        if (threads == 1) {
+            for (int p = 0; p < parts.size(); p++) readPart(sink, p, share);
+        } else {
+            readConcurrently(sink, share, threads);
         }
         return sink.build(slope, intercept);
+    }
+
+    private void readConcurrently(VoxelSink sink, long share, int threads) throws VolumeException {
+        ExecutorService pool = Executors.newFixedThreadPool(threads, task -> {
+            Thread thread = new Thread(task, "volume read of " + file.getFileName());
+            thread.setDaemon(true);
+            return thread;
+        });
+        try {
+            List<Future<?>> reads = new ArrayList<>(parts.size());
+            for (int p = 0; p < parts.size(); p++) {
+                int part = p;
+                reads.add(pool.submit(() -> {
+                    readPart(sink, part, share);
+                    return null;
+                }));
+            }
+            for (Future<?> read : reads) await(read);
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    /** Waits for one part, rethrowing its failure as it was thrown. */
+    private static void await(Future<?> read) throws VolumeException {
+        try {
+            read.get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new CancellationException("interrupted");
+        } catch (ExecutionException e) {
+            Throwable cause = e.getCause();
+            if (cause instanceof VolumeException) throw (VolumeException) cause;
+            if (cause instanceof RuntimeException) throw (RuntimeException) cause;
+            if (cause instanceof Error) throw (Error) cause;
+            throw new IllegalStateException(cause);
+        }
+    }
+
+    private void readPart(VoxelSink sink, int p, long share) throws VolumeException {
+        DataPart part = parts.get(p);
+        try (InputStream in = part.open()) {
+            sink.readAt(p * share, in, share, order, part.file());
+            if (exact && in.read() != -1) throw tooLong(part, share);
+        } catch (IOException e) {
+            throw VolumeFiles.failure(part.file(), e);
+        }
     }
 
     private void checkSize(DataPart part, long share) throws VolumeException {

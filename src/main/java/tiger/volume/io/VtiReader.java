@@ -41,27 +41,12 @@ final class VtiReader implements VolumeReader {
         if (!file.text("type").orElse("").equals("ImageData")) {
             throw file.error("is a VTK XML " + file.text("type").orElse("file without a type") + ", not ImageData");
         }
-        HeaderFields image = attributes(path, only(path, xml, "ImageData", "VTKFile"));
-        HeaderFields piece = attributes(path, only(path, xml, "Piece", "ImageData"));
-        long[] extent = image.longs("WholeExtent", 6);
-        if (!piece.required("Extent").trim().equals(image.required("WholeExtent").trim())) {
-            throw piece.error("piece extent " + piece.required("Extent") + " does not cover the whole extent; only single-piece images are read");
-        }
-        double[] spacing = image.text("Spacing").isPresent() ? image.doubles("Spacing", 3) : new double[] {1, 1, 1};
         XmlElements.Element array = scalars(path, xml);
         HeaderFields data = attributes(path, array);
-        String typeName = data.required("type");
-        VoxelType type = TYPES.get(typeName);
-        if (type == null) throw data.error("array type " + typeName + " is not supported (Int8, UInt8, Int16, UInt16 or Float32)");
-        if (!data.text("NumberOfComponents").orElse("1").trim().equals("1")) {
-            throw data.error("array has " + data.required("NumberOfComponents") + " components; only scalars are read");
-        }
-        VoxelGrid grid = VoxelGrid.checked(path, VoxelGrid.extentPoints(extent[0], extent[1]), VoxelGrid.extentPoints(extent[2], extent[3]),
-                VoxelGrid.extentPoints(extent[4], extent[5]),
-                type, Math.abs(spacing[0]), Math.abs(spacing[1]), Math.abs(spacing[2]));
+        VoxelGrid grid = grid(path, xml, data);
+        String format = data.text("format").orElse("ascii");
         long start;
         boolean base64;
-        String format = data.text("format").orElse("ascii");
         if (format.equals("binary")) {
             start = array.contentOffset();
             base64 = true;
@@ -80,6 +65,28 @@ final class VtiReader implements VolumeReader {
         } catch (IOException e) {
             throw VolumeFiles.failure(path, e);
         }
+    }
+
+    /** The whole extent and spacing of the image, and the array's type; one piece must cover the extent. */
+    private static VoxelGrid grid(Path path, XmlElements xml, HeaderFields array) throws VolumeException {
+        HeaderFields image = attributes(path, only(path, xml, "ImageData", "VTKFile"));
+        HeaderFields piece = attributes(path, only(path, xml, "Piece", "ImageData"));
+        long[] extent = image.longs("WholeExtent", 6);
+        if (!piece.required("Extent").trim().equals(image.required("WholeExtent").trim())) {
+            throw piece.error("piece extent " + piece.required("Extent")
+                    + " does not cover the whole extent; only single-piece images are read");
+        }
+        double[] spacing = image.text("Spacing").isPresent() ? image.doubles("Spacing", 3) : new double[] {1, 1, 1};
+        String typeName = array.required("type");
+        VoxelType type = TYPES.get(typeName);
+        if (type == null) {
+            throw array.error("array type " + typeName + " is not supported (Int8, UInt8, Int16, UInt16 or Float32)");
+        }
+        if (!array.text("NumberOfComponents").orElse("1").trim().equals("1")) {
+            throw array.error("array has " + array.required("NumberOfComponents") + " components; only scalars are read");
+        }
+        return VoxelGrid.checked(path, VoxelGrid.extentPoints(extent[0], extent[1]), VoxelGrid.extentPoints(extent[2], extent[3]),
+                VoxelGrid.extentPoints(extent[4], extent[5]), type, Math.abs(spacing[0]), Math.abs(spacing[1]), Math.abs(spacing[2]));
     }
 
     /** The point data array named by PointData's Scalars attribute, or else its first array. */
@@ -101,7 +108,8 @@ final class VtiReader implements VolumeReader {
                 .filter(e -> e.name().equals(name) && Objects.equals(e.parent(), parent))
                 .collect(Collectors.toList());
         if (found.size() != 1) {
-            throw new VolumeException(path, "has " + found.size() + " <" + name + "> elements" + (parent == null ? "" : " in <" + parent + ">")
+            throw new VolumeException(path, "has " + found.size() + " <" + name + "> elements"
+                    + (parent == null ? "" : " in <" + parent + ">")
                     + " where one is needed");
         }
         return found.get(0);

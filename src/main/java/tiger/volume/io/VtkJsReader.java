@@ -28,7 +28,8 @@ final class VtkJsReader implements VolumeReader {
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
-        return Files.isRegularFile(path.resolve(INDEX)) || (path.getFileName() != null && path.getFileName().toString().equals(INDEX));
+        return Files.isRegularFile(path.resolve(INDEX))
+                || (path.getFileName() != null && path.getFileName().toString().equals(INDEX));
     }
 
     @Override
@@ -54,11 +55,12 @@ final class VtkJsReader implements VolumeReader {
         for (int n = 0; n < 6; n++) extent[n] = (long) element(index, image, "extent", n);
         double[] spacing = new double[3];
         for (int n = 0; n < 3; n++) spacing[n] = image.has("spacing") ? Math.abs(element(index, image, "spacing", n)) : 1;
-        VoxelGrid grid = VoxelGrid.checked(index, VoxelGrid.extentPoints(extent[0], extent[1]), VoxelGrid.extentPoints(extent[2], extent[3]),
-                VoxelGrid.extentPoints(extent[4], extent[5]),
+        VoxelGrid grid = VoxelGrid.checked(index, VoxelGrid.extentPoints(extent[0], extent[1]),
+                VoxelGrid.extentPoints(extent[2], extent[3]), VoxelGrid.extentPoints(extent[4], extent[5]),
                 type, spacing[0], spacing[1], spacing[2]);
         if (number(index, array, "size", -1) != grid.voxelCount()) {
-            throw new VolumeException(index, "array size " + array.get("size") + " does not match the extent's " + grid.voxelCount() + " points");
+            throw new VolumeException(index, "array size " + array.get("size") + " does not match the extent's "
+                    + grid.voxelCount() + " points");
         }
         JsonObject ref = object(index, array, "ref");
         ByteOrder order = "BigEndian".equals(text(index, ref, "encode")) ? ByteOrder.BIG_ENDIAN : ByteOrder.LITTLE_ENDIAN;
