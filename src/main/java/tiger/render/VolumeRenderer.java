@@ -15,6 +15,7 @@ import tiger.core.TextureFormat;
 import tiger.core.Vec3;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.GradientVolume;
+import tiger.volume.TaskProgress;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 
@@ -150,7 +151,7 @@ public final class VolumeRenderer implements GLResource {
     }
 
     private double maxGradient(ValueRange range) {
-        return maxGradients.computeIfAbsent(range, r -> new VolumeField(volume.volume(), r).maxGradientMagnitude());
+        return maxGradients.computeIfAbsent(range, r -> GradientVolume.maxMagnitude(volume.volume(), r, TaskProgress.NONE));
     }
 
     /**

@@ -3,12 +3,18 @@ package tiger.tf;
 import java.awt.image.BufferedImage;
 import java.awt.image.ColorModel;
 import java.awt.image.ComponentColorModel;
+import java.awt.image.IndexColorModel;
 import java.awt.image.Raster;
+import java.io.BufferedInputStream;
+import java.io.DataInputStream;
+import java.io.EOFException;
 import java.io.IOException;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.Iterator;
+import java.util.zip.CRC32;
 import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.stream.FileImageInputStream;
@@ -27,6 +33,7 @@ import tiger.core.Rgba;
 public final class TransferFunctionImage {
     /** More texels than any sensible TF texture; larger files are refused before they are decoded. */
     private static final long MAX_TEXELS = 1 << 24;
+    private static final int PNG_SIGNATURE_BYTES = 8;
 
     private final int width, height;
     private final float[] rgba;
@@ -66,9 +73,11 @@ public final class TransferFunctionImage {
      * Reads a TF PNG. Channels are divided by {@code 2^bits − 1} as stored, with no gamma or colour-profile
      * conversion, so that 16-bit files keep all 16 bits. Images without all four channels convert thus:
      * grey {@code g} → {@code (g, g, g, 1)}; grey + alpha → {@code (g, g, g, a)}; RGB → {@code (r, g, b, 1)};
-     * palette → the palette entry, with its tRNS alpha (8 bits).
+     * palette → the palette entry, with its tRNS alpha (8 bits). Grey and RGB images with a tRNS chunk (a colour
+     * key) give that one colour alpha 0. Grey of 1, 2 or 4 bits is divided by 1, 3 or 15.
      *
-     * @throws IOException naming the file, if it is missing, not a PNG, corrupt or of an unusable size
+     * @throws IOException naming the file, if it is missing, not a PNG, corrupt (a chunk failing its CRC, which the
+     *                     JDK's decoder does not check, or a palette index past the palette) or of an unusable size
      */
     public static TransferFunctionImage read(Path file) throws IOException {
         BufferedImage image = decodePng(file);
@@ -83,7 +92,71 @@ public final class TransferFunctionImage {
         return new TransferFunctionImage(w, h, table);
     }
 
+    /** The decoded image of a PNG whose chunks and palette indices have been checked. */
     private static BufferedImage decodePng(Path file) throws IOException {
+        BufferedImage image = decode(file);
+        int paletteEntries = checkChunks(file);
+        if (image.getColorModel() instanceof IndexColorModel && paletteEntries > 0) {
+            Raster raster = image.getRaster();
+            for (int y = 0; y < raster.getHeight(); y++) {
+                for (int x = 0; x < raster.getWidth(); x++) {
+                    int index = raster.getSample(x, y, 0);
+                    if (index >= paletteEntries) {
+                        throw new IOException(file + ": corrupt PNG (pixel (" + x + ", " + y + ") has palette index "
+                                + index + " of a palette of " + paletteEntries + ")");
+                    }
+                }
+            }
+        }
+        return image;
+    }
+
+    /**
+     * Checks every chunk's CRC, which the JDK's decoder skips: a flipped bit in a palette or transparency chunk would
+     * otherwise give other colours without a word. The file may end after any whole chunk (the decoder has read it).
+     *
+     * @return the entries of the PLTE chunk, or 0 without one (the decoder pads a palette to 2^bits entries)
+     */
+    private static int checkChunks(Path file) throws IOException {
+        try (DataInputStream in = new DataInputStream(new BufferedInputStream(Files.newInputStream(file)))) {
+            in.skipNBytes(PNG_SIGNATURE_BYTES);
+            byte[] buffer = new byte[8192];
+            int paletteEntries = 0;
+            for (long at = PNG_SIGNATURE_BYTES; ; ) {
+                int length;
+                try {
+                    length = in.readInt();
+                } catch (EOFException e) {
+                    return paletteEntries;
+                }
+                byte[] type = in.readNBytes(4);
+                if (type.length < 4) throw new EOFException();
+                String name = new String(type, StandardCharsets.ISO_8859_1);
+                if (length < 0) {
+                    throw new IOException(file + ": corrupt PNG (chunk " + name + " at byte " + at + " has length "
+                            + Integer.toUnsignedString(length) + ")");
+                }
+                CRC32 crc = new CRC32();
+                crc.update(type);
+                for (int left = length; left > 0; ) {
+                    int n = in.read(buffer, 0, Math.min(buffer.length, left));
+                    if (n < 0) throw new EOFException();
+                    crc.update(buffer, 0, n);
+                    left -= n;
+                }
+                if (in.readInt() != (int) crc.getValue()) {
+                    throw new IOException(file + ": corrupt PNG (chunk " + name + " at byte " + at + " fails its CRC)");
+                }
+                if (name.equals("PLTE")) paletteEntries = length / 3;
+                if (name.equals("IEND")) return paletteEntries;
+                at += 12L + length;
+            }
+        } catch (EOFException e) {
+            throw new IOException(file + ": corrupt PNG (ends inside a chunk)", e);
+        }
+    }
+
+    private static BufferedImage decode(Path file) throws IOException {
         if (!Files.isRegularFile(file)) throw new IOException(file + ": no such file");
         try (ImageInputStream in = new FileImageInputStream(file.toFile())) {
             Iterator<ImageReader> readers = ImageIO.getImageReaders(in);

@@ -7,6 +7,7 @@ import tiger.tf.TransferFunction;
 import tiger.tf.TransferFunctionImage;
 import tiger.tf.TransferFunctionPresets;
 import tiger.volume.GradientVolume;
+import tiger.volume.JointHistogram;
 import tiger.volume.TaskProgress;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
@@ -234,6 +235,11 @@ public final class ViewerFrame extends JFrame {
         ValueRange range = ValueRange.of(v);
         editor.setDataRange(range);
         editor.setHistogram(v.histogram(256));
+        VolumeLoader.run(this, "Histogram of value and gradient",
+                (listener, cancelled) -> JointHistogram.compute(v, range, 256, 128, new TaskProgress(listener, cancelled)),
+                counts -> {
+                    if (counts != null && view.volume() == v) editor.setHistogram2D(counts);
+                });
         setTitle("Tiger DVR - " + displayName + " (" + v + ")");
         view.resetView();
         applySettings();

@@ -56,18 +56,7 @@ public final class GradientVolume {
             throw new IllegalArgumentException("gradients of " + volume + " need " + bytes
                     + " bytes, more than the 2 GiB one buffer holds");
         }
-        DoubleAccumulator largest = new DoubleAccumulator(Math::max, 0);
-        forEachSlice(volume, range, "gradient maximum", progress, (k, below, slice, above) -> {
-            double[] g = new double[3];
-            double sliceMax = 0;
-            for (int j = 0; j < volume.ny(); j++) {
-                for (int i = 0; i < volume.nx(); i++) {
-                    sliceMax = Math.max(sliceMax, gradient(below, slice, above, i, j, volume.nx(), volume.ny(), g));
-                }
-            }
-            largest.accumulate(sliceMax);
-        });
-        double gmax = largest.get();
+        double gmax = maxMagnitude(volume, range, progress);
         ByteBuffer data = ByteBuffer.allocateDirect((int) bytes).order(ByteOrder.LITTLE_ENDIAN);
         forEachSlice(volume, range, "gradient encoding", progress, (k, below, slice, above) -> {
             double[] g = new double[3];
@@ -83,6 +72,25 @@ public final class GradientVolume {
             }
         });
         return new GradientVolume(volume.nx(), volume.ny(), volume.nz(), range, gmax, data);
+    }
+
+    /**
+     * {@code gmax}, the largest gradient magnitude over all voxel centres (RENDER_CONTRACT section 2), without
+     * keeping the gradients: one parallel pass over the slices (stage {@code "gradient maximum"}).
+     */
+    public static double maxMagnitude(Volume volume, ValueRange range, TaskProgress progress) {
+        DoubleAccumulator largest = new DoubleAccumulator(Math::max, 0);
+        forEachSlice(volume, range, "gradient maximum", progress, (k, below, slice, above) -> {
+            double[] g = new double[3];
+            double sliceMax = 0;
+            for (int j = 0; j < volume.ny(); j++) {
+                for (int i = 0; i < volume.nx(); i++) {
+                    sliceMax = Math.max(sliceMax, gradient(below, slice, above, i, j, volume.nx(), volume.ny(), g));
+                }
+            }
+            largest.accumulate(sliceMax);
+        });
+        return largest.get();
     }
 
     public int nx() { return nx; }
@@ -107,7 +115,7 @@ public final class GradientVolume {
     }
 
     /** Work on one slice with its normalized neighbours; below and above repeat the slice itself at the edges. */
-    private interface SliceWork {
+    interface SliceWork {
         void run(int k, float[] below, float[] slice, float[] above);
     }
 
@@ -115,7 +123,7 @@ public final class GradientVolume {
      * Runs {@code work} on every slice, in parallel over runs of consecutive slices; each run keeps a window of
      * three normalized slices, so that every slice is normalized about once per pass.
      */
-    private static void forEachSlice(Volume volume, ValueRange range, String stage, TaskProgress progress, SliceWork work) {
+    static void forEachSlice(Volume volume, ValueRange range, String stage, TaskProgress progress, SliceWork work) {
         int nz = volume.nz();
         int runs = Math.min(nz, 4 * ForkJoinPool.getCommonPoolParallelism());
         AtomicInteger done = new AtomicInteger();
@@ -149,7 +157,7 @@ public final class GradientVolume {
     }
 
     /** Central differences at voxel (i, j) of {@code slice}, edges clamped, into {@code g}; returns |g|. */
-    private static double gradient(float[] below, float[] slice, float[] above, int i, int j, int nx, int ny, double[] g) {
+    static double gradient(float[] below, float[] slice, float[] above, int i, int j, int nx, int ny, double[] g) {
         int row = j * nx, at = row + i;
         g[0] = ((double) slice[row + Math.min(i + 1, nx - 1)] - slice[row + Math.max(i - 1, 0)]) * 0.5;
         g[1] = ((double) slice[Math.min(j + 1, ny - 1) * nx + i] - slice[Math.max(j - 1, 0) * nx + i]) * 0.5;
