@@ -10,12 +10,12 @@ mkdir -p "$out"
 cthead=(--volume ../shared/datasets/cthead/slices/CThead.%d --raw 256 256 0 uint16 be 1 1 2 --slices 1 113)
 engine=(--volume datasets/engine/engine_256x256x128_uint8.raw.gz --raw 256 256 128 uint8 le)
 for mode in ftb btf mip aip minip; do
-  tf=()
-  case $mode in ftb|btf) tf=(--tf "$tfs/narrow-band-at-high-values.png") ;; esac
-  ./tiger render "${cthead[@]}" --mode "$mode" "${tf[@]}" --size 320 320 --azimuth 150 --elevation 10 --distance 2.4 \
+  tf=(); shade=()
+  case $mode in ftb|btf) tf=(--tf "$tfs/narrow-band-at-high-values.png"); shade=(--shade) ;; esac
+  ./tiger render "${cthead[@]}" --mode "$mode" "${tf[@]}" "${shade[@]}" --size 320 320 --azimuth 150 --elevation 10 --distance 2.4 \
     --out "$out/cthead-$mode.png" > /dev/null
   case $mode in ftb|btf) tf=(--tf "$tfs/industrial-ct.png") ;; esac
-  ./tiger render "${engine[@]}" --mode "$mode" "${tf[@]}" --size 320 320 --azimuth 40 --elevation 25 --distance 2.3 \
+  ./tiger render "${engine[@]}" --mode "$mode" "${tf[@]}" "${shade[@]}" --size 320 320 --azimuth 40 --elevation 25 --distance 2.3 \
     --out "$out/engine-$mode.png" > /dev/null
   echo "rendered $mode"
 done

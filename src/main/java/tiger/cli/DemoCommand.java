@@ -3,6 +3,7 @@ package tiger.cli;
 import tiger.core.Camera;
 import tiger.render.HeadlessRenderer;
 import tiger.render.RenderSettings;
+import tiger.render.Shading;
 import tiger.tf.TransferFunction;
 import tiger.tf.TransferFunction1D;
 import tiger.tf.TransferFunctionPresets;
@@ -46,7 +47,7 @@ final class DemoCommand implements Command {
             tiger.ui.ViewerFrame.open(volume, DATASET.toString(), DEMO_TF);
             return KEEP_RUNNING;
         }
-        RenderSettings settings = RenderSettings.builder(512, 512).camera(DEMO_CAMERA)
+        RenderSettings settings = RenderSettings.builder(512, 512).camera(DEMO_CAMERA).shading(Shading.DEFAULT)
                 .transferFunction1D(DEMO_TF.bake(TransferFunction.DEFAULT_RESOLUTION)).build();
         try (HeadlessRenderer renderer = HeadlessRenderer.open(volume)) {
             BufferedImage image = renderer.image(settings);

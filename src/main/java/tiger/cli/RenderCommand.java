@@ -9,6 +9,7 @@ import tiger.render.HeadlessRenderer;
 import tiger.render.ReferenceRenderer;
 import tiger.render.ReferenceResult;
 import tiger.render.RenderSettings;
+import tiger.render.Shading;
 import tiger.tf.TransferFunction;
 import tiger.tf.TransferFunctionImage;
 import tiger.tf.TransferFunctionPresets;
@@ -34,7 +35,7 @@ final class RenderCommand implements Command {
     public String usage() {
         return "render --volume PATH [raw/slice options] --mode ftb|btf|mip|aip|minip [--tf FILE.png | --tf2d FILE.png]\n"
                 + "           [--gradient shader|precomputed] --size W H [--azimuth A --elevation B --distance D]\n"
-                + "           [--fov DEG | --ortho HEIGHT] [--step S] [--ert T] [--jitter] [--range LO HI]\n"
+                + "           [--fov DEG | --ortho HEIGHT] [--step S] [--ert T] [--jitter] [--shade] [--range LO HI]\n"
                 + "           [--background R G B] [--reference] [--frames N] --out FILE.png";
     }
 
@@ -112,6 +113,7 @@ final class RenderCommand implements Command {
         b.step(args.number("step", RenderSettings.DEFAULT_STEP));
         b.ertThreshold(args.number("ert", RenderSettings.DEFAULT_ERT_THRESHOLD));
         b.jitter(args.flag("jitter"));
+        if (args.flag("shade")) b.shading(Shading.DEFAULT);
         List<String> range = args.values("range", 2, 2);
         if (range != null) b.valueRange(new ValueRange(Args.parseDouble("range", range.get(0)), Args.parseDouble("range", range.get(1))));
         List<String> bg = args.values("background", 3, 3);
@@ -130,6 +132,7 @@ final class RenderCommand implements Command {
         o.addProperty("step", s.step());
         o.addProperty("ert", s.ertThreshold());
         o.addProperty("jitter", s.jitter());
+        o.addProperty("shading", s.isShaded());
         o.addProperty("tf", s.transferFunction2D() != null ? "2D" : s.transferFunction1D() != null ? "1D" : "none");
         o.addProperty("gradient", s.gradientSource().cliName());
         Camera c = s.camera();

@@ -30,6 +30,7 @@ final class RayIntegrator {
     private final VolumeField field;
     private final TransferFunctionImage tf1D, tf2D;
     private final double maxGradient;
+    private final Vec3 voxelSize;
 
     /** Prepares for the settings; with a 2D TF this scans the volume once for {@code gmax}. */
     RayIntegrator(RenderSettings settings, VolumeBox box, VolumeField field) {
@@ -38,7 +39,9 @@ final class RayIntegrator {
         this.field = field;
         this.tf1D = settings.transferFunction1D();
         this.tf2D = settings.transferFunction2D();
-        this.maxGradient = settings.needsGradient() ? field.maxGradientMagnitude() : 0;
+        this.maxGradient = settings.transferFunction2D() != null ? field.maxGradientMagnitude() : 0;
+        Vec3 h = box.halfSize();
+        this.voxelSize = new Vec3(2 * h.x() / field.nx(), 2 * h.y() / field.ny(), 2 * h.z() / field.nz());
     }
 
     /** Composites the ray, its samples offset by {@code j ∈ [0, 1)} within their pieces (½ is the midpoint rule). */
@@ -62,7 +65,7 @@ final class RayIntegrator {
         double r = 0, g = 0, b = 0, a = 0;
         int k = 0;
         while (k < samples.count()) {
-            Rgba c = classify(samples.world(k++));
+            Rgba c = classify(samples.world(k++), samples.ray().direction());
             double weight = (1 - a) * correctedOpacity(c.a(), exponent);
             r += weight * c.r();
             g += weight * c.g();
@@ -77,7 +80,7 @@ final class RayIntegrator {
         double exponent = samples.piece() / box.referenceStep();
         double r = 0, g = 0, b = 0, a = 0;
         for (int k = samples.count() - 1; k >= 0; k--) {
-            Rgba c = classify(samples.world(k));
+            Rgba c = classify(samples.world(k), samples.ray().direction());
             double alpha = correctedOpacity(c.a(), exponent);
             r = (1 - alpha) * r + alpha * c.r();
             g = (1 - alpha) * g + alpha * c.g();
@@ -109,13 +112,27 @@ final class RayIntegrator {
         return new Composite(c.r() * c.a(), c.g() * c.a(), c.b() * c.a(), c.a(), samples.count());
     }
 
-    /** The TF colour and opacity at a world point: 1D at {@code v}, or 2D at {@code (v, |g|/gmax)}. */
-    private Rgba classify(Vec3 world) {
+    /**
+     * The TF colour and opacity at a world point, 1D at {@code v} or 2D at {@code (v, |g|/gmax)}, shaded when the
+     * settings ask for it, for a ray running along {@code direction}.
+     */
+    private Rgba classify(Vec3 world, Vec3 direction) {
         Vec3 p = box.toTexture(world);
         double v = field.value(p.x(), p.y(), p.z());
-        if (tf2D == null) return tf1D.lookup1D(v);
-        double y = maxGradient > 0 ? field.gradientMagnitude(p.x(), p.y(), p.z()) / maxGradient : 0;
-        return tf2D.lookup2D(v, y);
+        if (tf2D == null && !settings.isShaded()) return tf1D.lookup1D(v);
+        double[] g = field.gradient(p.x(), p.y(), p.z());
+        Rgba c;
+        if (tf2D == null) {
+            c = tf1D.lookup1D(v);
+        } else {
+            double y = maxGradient > 0 ? Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]) / maxGradient : 0;
+            c = tf2D.lookup2D(v, y);
+        }
+        if (!settings.isShaded()) return c;
+        double d = Shading.facing(g[0], g[1], g[2], voxelSize, direction.times(-1));
+        if (d < 0) return c;
+        Shading s = settings.shading();
+        return new Rgba(s.shade(c.r(), d), s.shade(c.g(), d), s.shade(c.b(), d), c.a());
     }
 
     /** Opacity correction: the TF's {@code α} is per reference step {@code δ}; a piece is {@code exponent·δ}. */

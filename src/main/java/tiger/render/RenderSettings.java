@@ -31,11 +31,14 @@ import tiger.volume.Volume;
  *                          samples add nothing), default on; the reference ignores it
  * @param projectionEarlyExit whether MIP (MinIP) rays stop once they reach the largest (smallest) value the data
  *                          can take (exact), default on; the reference ignores it
+ * @param shading           Blinn–Phong shading of the composite's samples ({@link Shading}), or null for none (the
+ *                          default, and the contract's picture)
  */
 public record RenderSettings(CompositingMode mode, double step, double ertThreshold, boolean jitter, int seed,
                              Rgb background, int width, int height, Camera camera, ValueRange valueRange,
                              TransferFunctionImage transferFunction1D, TransferFunctionImage transferFunction2D,
-                             GradientSource gradientSource, boolean skipEmptySpace, boolean projectionEarlyExit) {
+                             GradientSource gradientSource, boolean skipEmptySpace, boolean projectionEarlyExit,
+                             Shading shading) {
     public static final double DEFAULT_STEP = 0.5;
     public static final double DEFAULT_ERT_THRESHOLD = 0.99;
 
@@ -78,8 +81,11 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
     /** The normalization range for {@code volume}: {@link #valueRange()} or, when that is null, the volume's own. */
     public ValueRange rangeFor(Volume volume) { return valueRange != null ? valueRange : ValueRange.of(volume); }
 
-    /** Whether samples need the gradient (a 2D TF); otherwise a GPU shader variant without gradient code will do. */
-    public boolean needsGradient() { return transferFunction2D != null; }
+    /** Whether samples need the gradient (a 2D TF, or shading); otherwise a GPU shader variant without gradient code will do. */
+    public boolean needsGradient() { return transferFunction2D != null || isShaded(); }
+
+    /** Whether composited samples are shaded: shading is set and the scheme composites. */
+    public boolean isShaded() { return shading != null && !mode.isProjection(); }
 
     /** Whether front-to-back may stop early: the threshold is below 1. */
     public boolean earlyTermination() { return ertThreshold < 1; }
@@ -99,6 +105,7 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
         private GradientSource gradientSource = GradientSource.SHADER;
         private boolean skipEmptySpace = true;
         private boolean projectionEarlyExit = true;
+        private Shading shading;
 
         private Builder(int width, int height) {
             this.width = width;
@@ -110,7 +117,7 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
             background = s.background; width = s.width; height = s.height; camera = s.camera;
             valueRange = s.valueRange; transferFunction1D = s.transferFunction1D;
             transferFunction2D = s.transferFunction2D; gradientSource = s.gradientSource;
-            skipEmptySpace = s.skipEmptySpace; projectionEarlyExit = s.projectionEarlyExit;
+            skipEmptySpace = s.skipEmptySpace; projectionEarlyExit = s.projectionEarlyExit; shading = s.shading;
         }
 
         public Builder mode(CompositingMode mode) { this.mode = mode; return this; }
@@ -156,6 +163,12 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
             return this;
         }
 
+        /** Shading for the composite schemes, or null for none. */
+        public Builder shading(Shading s) {
+            shading = s;
+            return this;
+        }
+
         public Builder projectionEarlyExit(boolean on) {
             projectionEarlyExit = on;
             return this;
@@ -163,7 +176,7 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
 
         public RenderSettings build() {
             return new RenderSettings(mode, step, ertThreshold, jitter, seed, background, width, height, camera,
-                    valueRange, transferFunction1D, transferFunction2D, gradientSource, skipEmptySpace, projectionEarlyExit);
+                    valueRange, transferFunction1D, transferFunction2D, gradientSource, skipEmptySpace, projectionEarlyExit, shading);
         }
     }
 }

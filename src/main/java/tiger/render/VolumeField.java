@@ -28,6 +28,12 @@ public final class VolumeField {
         this.range = range;
     }
 
+    public int nx() { return nx; }
+
+    public int ny() { return ny; }
+
+    public int nz() { return nz; }
+
     /** {@code v} at texture coordinate {@code p ∈ [0,1]³} (outside it, the edge voxels' values continue). */
     public double value(double px, double py, double pz) {
         double u = px * nx - 0.5, s = py * ny - 0.5, t = pz * nz - 0.5;
@@ -49,11 +55,18 @@ public final class VolumeField {
      * in voxel-index units: {@code g_x = (v(p + (1/nx, 0, 0)) − v(p − (1/nx, 0, 0)))/2}, likewise y and z.
      */
     public double gradientMagnitude(double px, double py, double pz) {
+        double[] g = gradient(px, py, pz);
+        return Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    }
+
+    /** The gradient {@code g} itself (see {@link #gradientMagnitude}), {x, y, z}. */
+    public double[] gradient(double px, double py, double pz) {
         double dx = 1.0 / nx, dy = 1.0 / ny, dz = 1.0 / nz;
-        double gx = (value(px + dx, py, pz) - value(px - dx, py, pz)) / 2;
-        double gy = (value(px, py + dy, pz) - value(px, py - dy, pz)) / 2;
-        double gz = (value(px, py, pz + dz) - value(px, py, pz - dz)) / 2;
-        return Math.sqrt(gx * gx + gy * gy + gz * gz);
+        return new double[] {
+            (value(px + dx, py, pz) - value(px - dx, py, pz)) / 2,
+            (value(px, py + dy, pz) - value(px, py - dy, pz)) / 2,
+            (value(px, py, pz + dz) - value(px, py, pz - dz)) / 2,
+        };
     }
 
     /**

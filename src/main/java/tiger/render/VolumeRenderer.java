@@ -131,6 +131,12 @@ public final class VolumeRenderer implements GLResource {
         if (variant.precomputedGradient() && !range.equals(gradientRange)) {
             throw new IllegalStateException("the precomputed gradients were normalized with " + gradientRange + ", the frame uses " + range);
         }
+        if (variant.shading()) {
+            Shading sh = s.shading();
+            raycast.uniforms().setFloat("shading", (float) sh.ambient(), (float) sh.diffuse(), (float) sh.specular(), (float) sh.shininess())
+                    .setFloat("voxelSize", (float) (2 * half.x() / volume.volume().nx()), (float) (2 * half.y() / volume.volume().ny()),
+                            (float) (2 * half.z() / volume.volume().nz()));
+        }
         if (variant.tf2D() && !variant.precomputedGradient()) {
             double gmax = maxGradient(range);
             raycast.uniforms().setFloat("inverseMaxGradient", gmax > 0 ? (float) (1 / gmax) : 0f);

@@ -33,7 +33,7 @@ import tiger.core.Rgba;
 public final class TransferFunctionImage {
     /** More texels than any sensible TF texture; larger files are refused before they are decoded. */
     private static final long MAX_TEXELS = 1 << 24;
-    private static final int PNG_SIGNATURE_BYTES = 8;
+    private static final byte[] PNG_SIGNATURE = {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
 
     private final int width, height;
     private final float[] rgba;
@@ -94,8 +94,8 @@ public final class TransferFunctionImage {
 
     /** The decoded image of a PNG whose chunks and palette indices have been checked. */
     private static BufferedImage decodePng(Path file) throws IOException {
-        BufferedImage image = decode(file);
         int paletteEntries = checkChunks(file);
+        BufferedImage image = decode(file);
         if (image.getColorModel() instanceof IndexColorModel && paletteEntries > 0) {
             Raster raster = image.getRaster();
             for (int y = 0; y < raster.getHeight(); y++) {
@@ -113,16 +113,18 @@ public final class TransferFunctionImage {
 
     /**
      * Checks every chunk's CRC, which the JDK's decoder skips: a flipped bit in a palette or transparency chunk would
-     * otherwise give other colours without a word. The file may end after any whole chunk (the decoder has read it).
+     * otherwise give other colours without a word. The file may end after any whole chunk (the decoder then decides
+     * whether it has all it needs); a file without the PNG signature is left to {@link #decode} to name.
      *
      * @return the entries of the PLTE chunk, or 0 without one (the decoder pads a palette to 2^bits entries)
      */
     private static int checkChunks(Path file) throws IOException {
+        if (!Files.isRegularFile(file)) return 0;
         try (DataInputStream in = new DataInputStream(new BufferedInputStream(Files.newInputStream(file)))) {
-            in.skipNBytes(PNG_SIGNATURE_BYTES);
+            if (!Arrays.equals(in.readNBytes(PNG_SIGNATURE.length), PNG_SIGNATURE)) return 0;
             byte[] buffer = new byte[8192];
             int paletteEntries = 0;
-            for (long at = PNG_SIGNATURE_BYTES; ; ) {
+            for (long at = PNG_SIGNATURE.length; ; ) {
                 int length;
                 try {
                     length = in.readInt();

@@ -3,6 +3,7 @@ package tiger.ui;
 import tiger.render.CompositingMode;
 import tiger.render.GradientSource;
 import tiger.render.RenderSettings;
+import tiger.render.Shading;
 import tiger.tf.TransferFunction;
 import tiger.tf.TransferFunctionImage;
 import tiger.tf.TransferFunctionPresets;
@@ -54,6 +55,7 @@ public final class ViewerFrame extends JFrame {
     private final FloatSlider ert = new FloatSlider(0.5, 1, RenderSettings.DEFAULT_ERT_THRESHOLD);
     private final JCheckBox jitter = new JCheckBox("Jitter");
     private final JCheckBox skipping = new JCheckBox("Skip empty space", true);
+    private final JCheckBox shaded = new JCheckBox("Shading", true);
     private final JComboBox<GradientSource> gradient = new JComboBox<>(GradientSource.values());
     private transient GradientVolume gradients;
     private boolean gradientsPending;
@@ -137,6 +139,7 @@ public final class ViewerFrame extends JFrame {
         gradient.setToolTipText("where a 2D transfer function's gradient magnitude comes from");
         p.add(row("Gradient", gradient));
         JPanel checks = new JPanel();
+        checks.add(shaded);
         checks.add(jitter);
         checks.add(skipping);
         p.add(checks);
@@ -145,6 +148,7 @@ public final class ViewerFrame extends JFrame {
         ert.addChangeListener(e -> applySettings());
         jitter.addActionListener(e -> applySettings());
         skipping.addActionListener(e -> applySettings());
+        shaded.addActionListener(e -> applySettings());
         gradient.addActionListener(e -> applySettings());
         return p;
     }
@@ -198,7 +202,8 @@ public final class ViewerFrame extends JFrame {
         GradientSource g = (GradientSource) gradient.getSelectedItem();
         TransferFunction tf = editor.getModel().getValue();
         RenderSettings.Builder b = view.settings().toBuilder().mode(m).step(step.getValue()).ertThreshold(ert.getValue())
-                .jitter(jitter.isSelected()).skipEmptySpace(skipping.isSelected()).gradientSource(g);
+                .jitter(jitter.isSelected()).skipEmptySpace(skipping.isSelected()).gradientSource(g)
+                .shading(shaded.isSelected() ? Shading.DEFAULT : null);
         TransferFunctionImage table = tf.bake(TransferFunction.DEFAULT_RESOLUTION);
         if (!tf.usesGradient()) {
             b.transferFunction1D(table);
@@ -206,10 +211,10 @@ public final class ViewerFrame extends JFrame {
             b.transferFunction1D(null); // a projected value has no gradient: the projections show grey
         } else {
             b.transferFunction2D(table);
-            if (g == GradientSource.PRECOMPUTED && gradients == null) {
-                computeGradients();
-                b.gradientSource(GradientSource.SHADER); // until the precomputed ones arrive
-            }
+        }
+        if (b.build().needsGradient() && g == GradientSource.PRECOMPUTED && gradients == null) {
+            computeGradients();
+            b.gradientSource(GradientSource.SHADER); // until the precomputed ones arrive
         }
         view.setSettings(b.build());
     }

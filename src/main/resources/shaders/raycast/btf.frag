@@ -30,7 +30,7 @@ void main() {
             continue;
         }
 #endif
-        vec4 s = classify(p, sampleValue(p));
+        vec4 s = classify(p, r.direction);
         float a = correctOpacity(s.a, r.exponent);
         colour = (1.0 - a) * colour + a * s.rgb;
         alpha = (1.0 - a) * alpha + a;

@@ -1,17 +1,38 @@
-// Transfer-function lookup of RENDER_CONTRACT section 3: straight colour and the opacity of one reference step.
+// Transfer-function lookup of RENDER_CONTRACT section 3 (straight colour, the opacity of one reference step),
+// and the optional shading of tiger.render.Shading.
 uniform highp sampler2D transferFunction;
 
-#ifdef TF_2D
+#if defined(TF_2D) || defined(SHADING)
 #include "raycast/gradient.glsl"
+#endif
 
-vec4 classify(vec3 p, float v) {
-    return texture(transferFunction, vec2(v, gradientMagnitude(p)));
-}
-#else
-vec4 classify(vec3 p, float v) {
-    return texture(transferFunction, vec2(v, 0.5));
+#ifdef SHADING
+uniform vec4 shading;     // ambient, diffuse, specular, shininess
+uniform vec3 voxelSize;   // world size of a voxel along each axis
+
+// Blinn-Phong with a headlight, two-sided; a sample with no gradient keeps its colour.
+vec3 shade(vec3 p, vec3 colour, vec3 towardsEye) {
+    vec3 n = gradientDirection(p) / voxelSize;
+    float len = length(n);
+    if (len == 0.0) return colour;
+    float d = abs(dot(n, towardsEye)) / len;
+    return clamp(colour * (shading.x + shading.y * d) + shading.z * pow(d, shading.w), 0.0, 1.0);
 }
 #endif
+
+// The sample's colour and opacity at p for a ray running along direction.
+vec4 classify(vec3 p, vec3 direction) {
+    float v = sampleValue(p);
+#ifdef TF_2D
+    vec4 c = texture(transferFunction, vec2(v, gradientMagnitude(p)));
+#else
+    vec4 c = texture(transferFunction, vec2(v, 0.5));
+#endif
+#ifdef SHADING
+    c.rgb = shade(p, c.rgb, -direction);
+#endif
+    return c;
+}
 
 // Opacity of a step of Delta' instead of delta: 1 - (1 - alpha)^(Delta'/delta).
 float correctOpacity(float alpha, float exponent) {

@@ -23,6 +23,7 @@ struct Ray {
     int n;           // number of equal pieces
     float exponent;  // Delta' / delta, for opacity correction
     float offset;    // j: 0.5 (midpoint rule) or the pixel's jitter
+    vec3 direction;  // unit direction in the box's frame (world lengths)
 };
 
 // Whether the rasterized box covers this pixel or one of its eight neighbours. The rasterizer snaps vertices to
@@ -49,6 +50,7 @@ bool setUpRay(out Ray r) {
     r.n = 0;
     r.exponent = 1.0;
     r.offset = 0.5;
+    r.direction = vec3(0.0, 0.0, -1.0);
     if (!nearBox(pixel)) return false;
     // perspective rays start at the eye, orthographic ones on the plane through it
     vec2 ndc = gl_FragCoord.xy / viewportSize * 2.0 - 1.0;
@@ -57,6 +59,7 @@ bool setUpRay(out Ray r) {
     // Measure the ray from its point nearest the box's centre: t values near the eye's distance (about 3) carry
     // float errors of about 3e-7, which flip n = ceil(L / Delta) on one ray in a few thousand; near the centre
     // they are ten times smaller. The ray itself starts at the eye, t = -centre.
+    r.direction = direction;
     float centre = -dot(origin, direction);
     origin += centre * direction;
     float tIn = -centre, tOut = 1e30;

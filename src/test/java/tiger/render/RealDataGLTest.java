@@ -68,6 +68,26 @@ class RealDataGLTest {
         }
     }
 
+    /** Shading (an extension both renderers implement, {@link Shading}) keeps the GPU at the reference too. */
+    @Test
+    void shadedCompositesMatchTheReference() throws Exception {
+        for (Volume v : new Volume[] {cthead(), engine()}) {
+            ReferenceRenderer reference = new ReferenceRenderer(v);
+            for (CompositingMode mode : new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
+                for (boolean twoD : new boolean[] {false, true}) {
+                    RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode).shading(Shading.DEFAULT);
+                    RenderSettings s = (twoD ? b.transferFunction2D(TestTransferFunctions.boundaries2D())
+                            : b.transferFunction1D(TestTransferFunctions.ramp1D())).build();
+                    boolean[] ill = IllConditionedRays.mask(v, s);
+                    ImageDifference d = ImageDifference.of(gpu(v, s), reference.render(s).toImage(), ill);
+                    String label = v + " shaded " + mode.cliName() + (twoD ? " 2D" : " 1D");
+                    System.out.println(label + ": " + d);
+                    assertTrue(d.rmse() <= 0.5 && d.max() <= 3, label + ": " + d);
+                }
+            }
+        }
+    }
+
     @Test
     void frontToBackWithoutTerminationEqualsBackToFront() throws Exception {
         Volume v = engine();

@@ -1,0 +1,37 @@
+package tiger.render;
+
+import tiger.core.Vec3;
+
+/**
+ * Optional Blinn–Phong shading of composited samples with a headlight, an extension of RENDER_CONTRACT section 5
+ * that both renderers implement the same way. At a sample with TF colour {@code c}, the normal is the contract's
+ * gradient (section 2) taken to world units, {@code N = normalize(g_x/w_x, g_y/w_y, g_z/w_z)} with {@code w} the
+ * world size of a voxel along each axis; the light and the viewer sit at the eye, so with {@code L} the unit
+ * vector from the sample towards the eye, {@code H = L}. Two-sided: {@code d = |N·L|}. The shaded colour is
+ * {@code clamp(c·(ambient + diffuse·d) + specular·d^shininess, 0, 1)}; opacity is unchanged, and a sample whose
+ * gradient is zero keeps {@code c}.
+ */
+public record Shading(double ambient, double diffuse, double specular, double shininess) {
+    /** A soft material: generous ambient, so dim faces stay readable, and a small highlight. */
+    public static final Shading DEFAULT = new Shading(0.4, 0.7, 0.3, 24);
+
+    public Shading {
+        if (!(ambient >= 0 && diffuse >= 0 && specular >= 0 && shininess >= 1) || !Double.isFinite(ambient + diffuse + specular + shininess)) {
+            throw new IllegalArgumentException("shading needs finite non-negative coefficients and shininess >= 1, got " + this);
+        }
+    }
+
+    /** The shaded channel for TF channel {@code c} and {@code d = |N·L|}. */
+    double shade(double c, double d) {
+        double s = c * (ambient + diffuse * d) + specular * Math.pow(d, shininess);
+        return s < 0 ? 0 : (s > 1 ? 1 : s);
+    }
+
+    /** {@code |N·L|} for gradient {@code g} (voxel-index units), voxel world sizes {@code w}, towards-eye {@code l}; -1 if g = 0. */
+    static double facing(double gx, double gy, double gz, Vec3 w, Vec3 l) {
+        double nx = gx / w.x(), ny = gy / w.y(), nz = gz / w.z();
+        double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
+        if (len == 0) return -1;
+        return Math.abs((nx * l.x() + ny * l.y() + nz * l.z()) / len);
+    }
+}
