@@ -55,6 +55,7 @@ public final class Main {
         System.out.println("Tiger DVR: GPU direct volume rendering. Commands:");
         System.out.println("  ./tiger help");
         System.out.println("  ./tiger test            run every test (EGL/GLES headless, then desktop GL under Xvfb)");
+        System.out.println("  ./tiger fuzz            a bounded fuzzing run of the volume header parsers (60 s each)");
         System.out.println("  ./tiger long-tests      the long stress cases");
         for (Command c : COMMANDS) System.out.println("  ./tiger " + c.usage());
         System.out.println();
