@@ -7,7 +7,6 @@ import java.awt.image.BufferedImage;
 import java.nio.ByteBuffer;
 import java.nio.FloatBuffer;
 import java.util.ArrayList;
-import java.util.Collections;
 import java.util.List;
 
 /**
@@ -121,8 +120,6 @@ public final class Framebuffer implements GLResource {
         requireBuilt();
         return colours.get(i);
     }
-
-    public List<Texture2D> colours() { return Collections.unmodifiableList(colours); }
 
     public int width() { return width; }
 

@@ -12,7 +12,7 @@ import java.util.Map;
  */
 public final class GLObjectCounter {
     /** The kinds of GL object the toolkit creates. */
-    public enum Kind { TEXTURE, FRAMEBUFFER, RENDERBUFFER, PROGRAM, SHADER, BUFFER, VERTEX_ARRAY, QUERY }
+    public enum Kind { TEXTURE, FRAMEBUFFER, RENDERBUFFER, PROGRAM, SHADER, BUFFER, VERTEX_ARRAY }
 
     private static final String KEY = GLObjectCounter.class.getName();
     private final Map<Kind, Integer> live = new EnumMap<>(Kind.class);

@@ -60,10 +60,6 @@ public final class Geometry implements GLResource {
                 new Vertex(-1, 3, 0).setTextureCoords(0, 2, 0)), new short[] {0, 1, 2});
     }
 
-    public List<Vertex> vertices() { return vertices; }
-
-    public short[] indices() { return indices.clone(); }
-
     /** Draws the triangles, uploading them first if needed. */
     public void draw(GL3ES3 gl) {
         if (vao == 0) upload(gl);

@@ -80,9 +80,6 @@ public final class ShaderSource {
     /** The text handed to the driver. */
     public String text() { return text; }
 
-    /** The files in source-string order: index N is the file {@code #line x N} refers to. */
-    public List<String> files() { return files; }
-
     /** Rewrites a driver log so that each {@code N:line} location reads {@code shaders/file:line}. */
     public String mapLog(String log) {
         Matcher m = LOG_LOCATION.matcher(log);

@@ -61,9 +61,6 @@ public final class HeadlessRenderer implements AutoCloseable {
         });
     }
 
-    /** The last frame's composite as float RGB before quantization, rows top first. */
-    public float[] rgb() throws Exception { return context.call(renderer::rgb); }
-
     /** The last frame's samples and empty-space leaps. */
     public RayStatistics statistics() throws Exception { return context.call(renderer::statistics); }
 
@@ -87,9 +84,6 @@ public final class HeadlessRenderer implements AutoCloseable {
             return ms;
         });
     }
-
-    /** Bytes of texture memory the volume takes. */
-    public long volumeTextureBytes() { return texture.byteSize(); }
 
     @Override
     public void close() throws Exception {

@@ -26,33 +26,26 @@ import java.util.List;
 import java.util.Map;
 
 /**
- * The GPU ray caster of RENDER_CONTRACT sections 4–5 as a Tiger {@link Effect} of two passes: the box's back faces
- * into a float target of exit points, which marks the pixels the box covers, and the scheme's ray-casting shader,
- * which writes the composite over the background and each ray's sample count into float targets.
+ * The GPU ray caster of RENDER_CONTRACT sections 4–5 as a Tiger {@link Effect}: the scheme's ray-casting shader over
+ * a full-screen triangle, which writes the composite over the background and each ray's sample count and
+ * empty-space leaps into float targets. A frame whose settings did not change runs no pass at all.
  * <p>
- * The thesis also rasterized the front faces as entry points. Rasterizers snap vertices to a sub-pixel grid
- * (1/256 pixel on llvmpipe), which moves the silhouette and the interpolated points by about 1e-5 world units:
- * enough for a projection's silhouette pixel to show a value where the exact ray misses. So the ray pass clips each
- * covered pixel's exact ray to the box by the slab test, in float, as the reference does in double, and the entry
- * target would be read by nothing; {@code examples/} still draws both face sets. The exit pass is skipped while the
- * camera, box and viewport stay the same, and a frame whose settings did not change runs no pass at all.
- * Everything here runs on the GL thread.
+ * The thesis rasterized the box's front and back faces into entry- and exit-point targets first. Rasterizers snap
+ * vertices to a sub-pixel grid (1/256 pixel on llvmpipe): that moves the interpolated points and the silhouette by
+ * about 1e-5 world units, enough for a projection's silhouette pixel to show a value where the exact ray misses,
+ * and a box smaller than the grid covers no pixel at all. So each pixel clips its exact ray to the box by the slab
+ * test, in float, as the reference does in double; {@code examples/} still draws the two face sets. Everything
+ * here runs on the GL thread.
  */
 public final class VolumeRenderer implements GLResource {
-    /** Near plane of the box passes; the rays themselves start at the eye. */
-    private static final double NEAR = 1e-3;
     /** Above this occupied fraction, leaping costs more than it saves and the variant without it is used. */
     private static final double DENSE = 0.9;
 
     private final VolumeTexture volume;
     private final VolumeBox box;
-    private final Geometry boxGeometry;
     private final Geometry triangle = Geometry.fullScreenTriangle();
-    private final Framebuffer exit = new Framebuffer("exit", false, TextureFormat.RGBA32F);
     private final Framebuffer image = new Framebuffer("image", false, TextureFormat.RGBA32F, TextureFormat.RGBA32F);
     private final Texture2D transferFunction = new Texture2D("transferFunction");
-    private final ShaderProgram boxProgram;
-    private final Pass exitPass;
     private final Map<RaycastVariant, ShaderProgram> programs = new HashMap<>();
     private final Map<RaycastVariant, Pass> raycastPasses = new HashMap<>();
     private final Map<ValueRange, Double> maxGradients = new HashMap<>();
@@ -72,11 +65,9 @@ public final class VolumeRenderer implements GLResource {
     public VolumeRenderer(GL3ES3 gl, VolumeTexture volume) {
         this.volume = volume;
         this.box = VolumeBox.of(volume.volume());
-        Vec3 h = box.halfSize();
-        boxGeometry = Geometry.box((float) h.x(), (float) h.y(), (float) h.z());
-        boxProgram = ShaderProgram.load(gl, "raycast/box.vert", "raycast/box.frag", Map.of());
-        exitPass = new Pass("exit", boxProgram, boxGeometry, exit).cull(Pass.Cull.FRONT);
+        transferFunction.init(gl);
     }
+
 
     /** Moves the box (rigidly: lengths are measured in the box's own frame); the default is identity. */
     public void setModelMatrix(Mat4 model) { this.model = model; }
@@ -98,7 +89,6 @@ public final class VolumeRenderer implements GLResource {
     /** Renders {@code s}; passes whose inputs did not change are skipped, and the account says what ran. */
     public FrameAccount render(GL3ES3 gl, RenderSettings s) {
         int w = s.width(), h = s.height();
-        exit.resize(gl, w, h);
         image.resize(gl, w, h);
         ValueRange range = s.rangeFor(volume.volume());
         TransferFunctionImage tf = s.transferFunction2D() != null ? s.transferFunction2D() : s.transferFunction1D();
@@ -107,15 +97,11 @@ public final class VolumeRenderer implements GLResource {
         boolean skip = s.skipEmptySpace() && composite && occupancy.fraction() <= DENSE;
         selectVariant(gl, RaycastVariant.of(s, skip));
         Camera camera = s.camera();
-        double near = camera.orthographic() ? 0 : NEAR;
-        double far = camera.distance() + 2; // the box fits in the unit sphere
-        Mat4 viewProjection = camera.projection((double) w / h, near, far).times(camera.view());
-        Mat4 mvp = viewProjection.times(model);
-        exitPass.uniforms().setMatrix("modelViewProjection", mvp.toFloatArray());
 
         double spacing = s.step() * box.referenceStep();
         Vec3 half = box.halfSize();
-        int maxSamples = (int) Math.ceil(2 * half.length() / spacing) + 1;
+        // n never exceeds the diagonal's pieces, nor the reference's bound
+        int maxSamples = (int) Math.min(Math.ceil(2 * half.length() / spacing) + 1, ReferenceRenderer.MAX_SAMPLES_PER_RAY);
         setRays(camera, (double) w / h);
         raycast.uniforms()
                 .setFloat("halfSize", (float) half.x(), (float) half.y(), (float) half.z())
@@ -207,23 +193,26 @@ public final class VolumeRenderer implements GLResource {
      */
     private void setRays(Camera camera, double aspect) {
         Mat4 toLocal = model.inverse();
-        Vec3 eye = toLocal.transformPoint(camera.eye());
+        Vec3 target = toLocal.transformPoint(Vec3.ZERO); // the look-at point
         Vec3 forward = direction(toLocal, camera.forward()), up = direction(toLocal, camera.up());
         Vec3 right = direction(toLocal, camera.right());
+        double d = camera.distance();
         Vec3[] origin, dir;
         if (camera.orthographic()) {
             double half = camera.viewHeight() / 2;
-            origin = new Vec3[] {eye, right.times(half * aspect), up.times(half)};
+            origin = new Vec3[] {target, right.times(half * aspect), up.times(half)};
             dir = new Vec3[] {forward, Vec3.ZERO, Vec3.ZERO};
         } else {
+            // eye + d·(forward + x·r + y·u) = target + d·(x·r + y·u): the crossing needs no subtraction of the eye
             double tanHalf = Math.tan(Math.toRadians(camera.fieldOfView()) / 2);
-            origin = new Vec3[] {eye, Vec3.ZERO, Vec3.ZERO};
+            origin = new Vec3[] {target, right.times(d * tanHalf * aspect), up.times(d * tanHalf)};
             dir = new Vec3[] {forward, right.times(tanHalf * aspect), up.times(tanHalf)};
         }
         for (int i = 0; i < 3; i++) {
             raycast.uniforms().setFloat("rayOrigin[" + i + "]", (float) origin[i].x(), (float) origin[i].y(), (float) origin[i].z());
             raycast.uniforms().setFloat("rayDirection[" + i + "]", (float) dir[i].x(), (float) dir[i].y(), (float) dir[i].z());
         }
+        raycast.uniforms().setFloat("eyeDistance", (float) d);
     }
 
     private static Vec3 direction(Mat4 m, Vec3 v) { return m.transformPoint(v).minus(m.transformPoint(Vec3.ZERO)); }
@@ -233,13 +222,11 @@ public final class VolumeRenderer implements GLResource {
         if (v.precomputedGradient() && gradients.id() == 0) {
             throw new IllegalStateException("precomputed gradients asked for, but none were set (setGradients)");
         }
-        if ((v.tf1D() || v.tf2D()) && transferFunction.id() == 0) transferFunction.init(gl);
         Pass pass = raycastPasses.get(v);
         if (pass == null) {
             ShaderProgram program = ShaderProgram.load(gl, "common/fullscreen.vert", v.fragmentShader(), v.defines());
             programs.put(v, program);
             pass = new Pass("raycast " + v.mode().cliName(), program, triangle, image)
-                    .input("exitPoints", exit, 0)
                     .input("volume", volume.texture());
             if (v.tf1D() || v.tf2D()) pass.input("transferFunction", transferFunction);
             if (v.precomputedGradient()) pass.input("gradients", gradients);
@@ -248,7 +235,7 @@ public final class VolumeRenderer implements GLResource {
         }
         variant = v;
         raycast = pass;
-        effect = new Effect().add(exitPass).add(raycast);
+        effect = new Effect().add(raycast);
     }
 
     /** Makes the next {@link #render} run every pass even if nothing changed (to time frames, or after a context loss). */
@@ -297,20 +284,15 @@ public final class VolumeRenderer implements GLResource {
     /** The target holding the composite (attachment 0), for display. */
     public Framebuffer target() { return image; }
 
-    public VolumeBox box() { return box; }
-
     @Override
     public void dispose(GL3ES3 gl) {
-        exit.dispose(gl);
         image.dispose(gl);
         transferFunction.dispose(gl);
         occupancyTexture.dispose(gl);
         gradients.dispose(gl);
         gradientRange = null;
         occupancyKey = null;
-        boxGeometry.dispose(gl);
         triangle.dispose(gl);
-        boxProgram.dispose(gl);
         for (ShaderProgram p : programs.values()) p.dispose(gl);
         programs.clear();
         raycastPasses.clear();

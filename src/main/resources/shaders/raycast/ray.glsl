@@ -5,16 +5,18 @@
 uniform uint jitterSeed;
 #endif
 
-uniform highp sampler2D exitPoints;
-// The camera's rays in the box's frame, affine in the pixel's NDC (x, y) exactly as tiger.core.Camera.ray:
-// origin = rayOrigin[0] + x rayOrigin[1] + y rayOrigin[2], direction likewise (then normalized).
+// The camera's rays in the box's frame, affine in the pixel's NDC (x, y), the rays of tiger.core.Camera.ray:
+// the point where the ray crosses the plane through the look-at point is rayOrigin[0] + x rayOrigin[1] +
+// y rayOrigin[2]; the direction is rayDirection[0] + x rayDirection[1] + y rayDirection[2], and the eye (or the
+// orthographic ray's start) lies eyeDistance times that unnormalized direction behind the crossing.
 uniform vec3 rayOrigin[3];
 uniform vec3 rayDirection[3];
+uniform float eyeDistance;
 uniform vec3 halfSize;        // h
 uniform vec2 viewportSize;    // W, H in pixels
 uniform float sampleSpacing;  // requested spacing, s * delta
 uniform float referenceStep;  // delta
-uniform int maxSamples;       // bound on any ray's sample count (the box diagonal over the spacing)
+uniform int maxSamples;       // bound on any ray's sample count, the reference's N_max (or the diagonal's)
 uniform float grazingLength;  // segments this short only graze the box and show the background
 
 struct Ray {
@@ -26,23 +28,8 @@ struct Ray {
     vec3 direction;  // unit direction in the box's frame (world lengths)
 };
 
-// Whether the rasterized box covers this pixel or one of its eight neighbours. The rasterizer snaps vertices to
-// a sub-pixel grid, so on the silhouette it may disagree with the exact ray by a fraction of a pixel; the
-// neighbourhood makes sure no pixel the exact ray hits is passed over.
-bool nearBox(ivec2 pixel) {
-    ivec2 last = ivec2(viewportSize) - 1;
-    for (int dy = -1; dy <= 1; dy++) {
-        for (int dx = -1; dx <= 1; dx++) {
-            ivec2 q = clamp(pixel + ivec2(dx, dy), ivec2(0), last);
-            if (texelFetch(exitPoints, q, 0).a > 0.0) return true;
-        }
-    }
-    return false;
-}
-
 // Fills r for this pixel; false when the ray misses or only grazes the box (the pixel shows the background).
-// The entry and exit passes say where the box is; the segment itself comes from the slab test on the exact ray,
-// as the reference computes it, so that both agree about every pixel on the silhouette.
+// The segment comes from the slab test on the exact ray, as the reference computes it.
 bool setUpRay(out Ray r) {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     r.start = vec3(0.0);
@@ -51,22 +38,20 @@ bool setUpRay(out Ray r) {
     r.exponent = 1.0;
     r.offset = 0.5;
     r.direction = vec3(0.0, 0.0, -1.0);
-    if (!nearBox(pixel)) return false;
-    // perspective rays start at the eye, orthographic ones on the plane through it
     vec2 ndc = gl_FragCoord.xy / viewportSize * 2.0 - 1.0;
+    // The ray is measured from where it crosses the plane through the look-at point, near the box: t values there
+    // are small and exact to float rounding however far the eye is. The ray starts at the eye, eyeDistance behind.
     vec3 origin = rayOrigin[0] + ndc.x * rayOrigin[1] + ndc.y * rayOrigin[2];
-    vec3 direction = normalize(rayDirection[0] + ndc.x * rayDirection[1] + ndc.y * rayDirection[2]);
-    // Measure the ray from its point nearest the box's centre: t values near the eye's distance (about 3) carry
-    // float errors of about 3e-7, which flip n = ceil(L / Delta) on one ray in a few thousand; near the centre
-    // they are ten times smaller. The ray itself starts at the eye, t = -centre.
+    vec3 along = rayDirection[0] + ndc.x * rayDirection[1] + ndc.y * rayDirection[2];
+    float scale = length(along);
+    vec3 direction = along / scale;
     r.direction = direction;
-    float centre = -dot(origin, direction);
-    origin += centre * direction;
-    float tIn = -centre, tOut = 1e30;
+    float tIn = -eyeDistance * scale, tOut = 1e30;
     for (int axis = 0; axis < 3; axis++) {
         float o = origin[axis], d = direction[axis], h = halfSize[axis];
         if (d == 0.0) {
-            if (o < -h || o > h) return false; // parallel to this slab and outside it
+            // parallel to this slab: outside it by more than rounding misses
+            if (o < -h - grazingLength || o > h + grazingLength) return false;
         } else {
             float t1 = (-h - o) / d, t2 = (h - o) / d;
             tIn = max(tIn, min(t1, t2));
@@ -77,7 +62,7 @@ bool setUpRay(out Ray r) {
     if (!(len > grazingLength)) return false;
     r.start = (origin + tIn * direction) / (2.0 * halfSize) + 0.5;
     r.end = (origin + tOut * direction) / (2.0 * halfSize) + 0.5;
-    r.n = clamp(int(ceil(len / sampleSpacing)), 1, maxSamples);
+    r.n = int(clamp(ceil(len / sampleSpacing), 1.0, float(maxSamples))); // clamped in float: no int overflow
     r.exponent = len / float(r.n) / referenceStep;
 #ifdef JITTER
     // the contract counts rows from the top; gl_FragCoord from the bottom

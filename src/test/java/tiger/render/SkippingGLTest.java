@@ -145,7 +145,7 @@ class SkippingGLTest {
             try {
                 RenderSettings s = RenderSettings.builder(64, 64).transferFunction1D(TestTransferFunctions.ramp1D()).build();
                 FrameAccount first = renderer.render(gl, s);
-                assertEquals(2, first.passesRun());
+                assertEquals(1, first.passesRun());
                 assertEquals(1, first.tfUploads());
                 assertEquals(1, first.occupancyUpdates());
                 FrameAccount unchanged = renderer.render(gl, s);
@@ -155,10 +155,10 @@ class SkippingGLTest {
                 FrameAccount edited = renderer.render(gl, s.toBuilder().transferFunction1D(narrowBand()).build());
                 assertEquals(1, edited.tfUploads(), "a TF edit uploads the TF once");
                 assertEquals(1, edited.occupancyUpdates(), "and recomputes occupancy once");
-                assertEquals(List.of("raycast ftb"), edited.passes().ran(), "the box pass is not redone");
+                assertEquals(List.of("raycast ftb"), edited.passes().ran());
                 FrameAccount moved = renderer.render(gl, s.toBuilder().transferFunction1D(narrowBand())
                         .camera(tiger.core.Camera.defaults().withOrbit(40, 20, 3)).build());
-                assertEquals(2, moved.passesRun(), "a camera move redoes the box pass");
+                assertEquals(1, moved.passesRun(), "a camera move renders again");
                 assertEquals(0, moved.tfUploads());
             } finally {
                 renderer.dispose(gl);
