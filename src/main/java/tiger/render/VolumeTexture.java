@@ -17,7 +17,8 @@ import java.nio.ByteOrder;
  * <p>
  * Encodings: 16-bit data as R16; 8-bit data as R16 with each value times 257 by default (exact, and llvmpipe
  * rounds filtered R8 reads to 8 bits) or as R8 when asked; signed integers shifted to unsigned by flipping the
- * sign bit, undone in the map; float32 as R32F. Slabs of slices are converted and uploaded in turn, so no second
+ * sign bit, undone in the map; float32 as R32F, times a power of two that brings the largest magnitude to [1, 2)
+ * (exact, and neither ±3.4e38 overflows when filtered nor subnormal data is flushed to zero). Slabs of slices are converted and uploaded in turn, so no second
  * full copy of the volume is made. GL reads client shorts and floats in native order, which is little-endian on
  * every platform JOGL's natives here support (linux-amd64), the order a Volume stores.
  */
@@ -27,11 +28,16 @@ public final class VolumeTexture implements GLResource {
     private final Texture3D texture = new Texture3D("volume");
     private final Volume volume;
     private final boolean eightBitAsR8;
+    /** The power of two float32 data is multiplied by on upload (1 for integer data). */
+    private final double floatScale;
 
     /** A texture for {@code volume}, using R8 for 8-bit data when {@code eightBitAsR8}. Call {@link #upload}. */
     public VolumeTexture(Volume volume, boolean eightBitAsR8) {
         this.volume = volume;
         this.eightBitAsR8 = eightBitAsR8;
+        double largest = Math.max(Math.abs(volume.min() - volume.intercept()), Math.abs(volume.max() - volume.intercept()))
+                / Math.abs(volume.slope()); // the largest stored magnitude
+        floatScale = volume.type() == VoxelType.FLOAT32 && largest > 0 ? Math.scalb(1.0, -Math.getExponent(largest)) : 1;
     }
 
     public VolumeTexture(Volume volume) { this(volume, false); }
@@ -74,7 +80,7 @@ public final class VolumeTexture implements GLResource {
 
     private boolean encodingIsIdentity(TextureFormat f) {
         VoxelType t = volume.type();
-        return t == VoxelType.FLOAT32 || t == VoxelType.UINT16 || (t == VoxelType.UINT8 && f == TextureFormat.R8);
+        return (t == VoxelType.FLOAT32 && floatScale == 1) || t == VoxelType.UINT16 || (t == VoxelType.UINT8 && f == TextureFormat.R8);
     }
 
     private void encode(ByteBuffer in, int voxels, ByteBuffer out) {
@@ -91,6 +97,9 @@ public final class VolumeTexture implements GLResource {
                 break;
             case INT16:
                 for (int i = 0; i < voxels; i++) out.putShort((short) (in.getShort(2 * i) ^ 0x8000));
+                break;
+            case FLOAT32:
+                for (int i = 0; i < voxels; i++) out.putFloat((float) (in.getFloat(4 * i) * floatScale));
                 break;
             default:
                 throw new AssertionError(volume.type());
@@ -109,7 +118,7 @@ public final class VolumeTexture implements GLResource {
             case INT8: a = 255; b = -128; break;
             case UINT16: a = 65535; b = 0; break;
             case INT16: a = 65535; b = -32768; break;
-            default: a = 1; b = 0;
+            default: a = 1 / floatScale; b = 0;
         }
         if (range.isEmpty()) return new float[] {0, 0};
         double w = range.hi() - range.lo();

@@ -85,19 +85,20 @@ class SliceEffectGLTest {
         VolumeTexture tex = new VolumeTexture(vol);
         float[] m = tex.valueMapping(ValueRange.of(vol));
         // the texel of the minimum and of the maximum must map to 0 and 1
-        double[] t = {encode(type, vol.min()), encode(type, vol.max())};
+        double[] t = {encode(type, vol, vol.min()), encode(type, vol, vol.max())};
         assertEquals(0, t[0] * m[0] + m[1], 1e-5);
         assertEquals(1, t[1] * m[0] + m[1], 1e-5);
         assertEquals(0, tex.valueMapping(new ValueRange(5, 5))[0], "a constant range maps everything to 0");
     }
 
-    private static double encode(VoxelType type, double s) {
+    private static double encode(VoxelType type, Volume vol, double s) {
         switch (type) {
             case UINT8: return s / 255;
             case INT8: return (s + 128) / 255;
             case UINT16: return s / 65535;
             case INT16: return (s + 32768) / 65535;
-            default: return s;
+            default: // float32 is scaled by the power of two that brings its largest magnitude to [1, 2)
+                return s * Math.scalb(1.0, -Math.getExponent(Math.max(Math.abs(vol.min()), Math.abs(vol.max()))));
         }
     }
 }
