@@ -11,6 +11,7 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
+import java.util.concurrent.TimeUnit;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
 
@@ -93,7 +94,25 @@ final class VoxelSource {
             for (Future<?> read : reads) await(read);
         } finally {
             pool.shutdownNow();
+            awaitTermination(pool);
         }
+    }
+
+    /**
+     * Waits for the reading threads to end, so that none of them, nor a slice file it has open, outlives a read
+     * that failed or was cancelled; each stops at its next cancellation check. A minute bounds the wait.
+     */
+    private static void awaitTermination(ExecutorService pool) {
+        boolean interrupted = false;
+        long deadline = System.nanoTime() + TimeUnit.MINUTES.toNanos(1);
+        while (!pool.isTerminated() && System.nanoTime() < deadline) {
+            try {
+                pool.awaitTermination(100, TimeUnit.MILLISECONDS);
+            } catch (InterruptedException e) {
+                interrupted = true;
+            }
+        }
+        if (interrupted) Thread.currentThread().interrupt();
     }
 
     /** Waits for one part, rethrowing its failure as it was thrown. */
