@@ -48,7 +48,8 @@ public final class VolumeRenderer implements GLResource {
     private final Texture2D transferFunction = new Texture2D("transferFunction");
     private final Map<RaycastVariant, ShaderProgram> programs = new HashMap<>();
     private final Map<RaycastVariant, Pass> raycastPasses = new HashMap<>();
-    private final Map<ValueRange, Double> maxGradients = new HashMap<>();
+    private ValueRange maxGradientRange;
+    private double maxGradient;
     private final Texture3D occupancyTexture = new Texture3D("occupancy");
     private final Map<Integer, BlockGrid> blockGrids = new HashMap<>(); // by margin
     private Occupancy occupancy;
@@ -142,8 +143,13 @@ public final class VolumeRenderer implements GLResource {
                 occupancy == null ? 1 : occupancy.fraction());
     }
 
+    /** gmax for {@code range}, kept for the last range only (a window/level drag changes it every frame). */
     private double maxGradient(ValueRange range) {
-        return maxGradients.computeIfAbsent(range, r -> GradientVolume.maxMagnitude(volume.volume(), r, TaskProgress.NONE));
+        if (!range.equals(maxGradientRange)) {
+            maxGradient = GradientVolume.maxMagnitude(volume.volume(), range, TaskProgress.NONE);
+            maxGradientRange = range;
+        }
+        return maxGradient;
     }
 
     /**
