@@ -25,7 +25,8 @@ public final class BenchDatasets {
     /** The real datasets, smallest first. */
     public static final List<String> REAL = List.of("engine", "cthead", "vhf_head_ct", "bunny_ct");
 
-    private record Source(String path, ReadOptions options, String origin) {}
+    /** Where a real dataset lives under {@code datasets/} and how it is read. */
+    record Source(String path, ReadOptions options, String origin) {}
 
     private static final Map<String, Source> SOURCES = Map.of(
             "engine", new Source("engine/engine_256x256x128_uint8.raw",
@@ -55,8 +56,7 @@ public final class BenchDatasets {
 
     /** The real dataset {@code name} (one of {@link #REAL}), or empty when it is missing or unreadable. */
     public synchronized Optional<Dataset> real(String name) {
-        Source source = SOURCES.get(name);
-        if (source == null) throw new IllegalArgumentException("unknown dataset '" + name + "'; known: " + REAL);
+        Source source = source(name);
         return loaded.computeIfAbsent(name, n -> read(n, source));
     }
 
@@ -73,6 +73,15 @@ public final class BenchDatasets {
         }
         return marschnerLobb;
     }
+
+    /** How the real dataset {@code name} is read, and the path it is read from (a file, folder or slice pattern). */
+    Source source(String name) {
+        Source source = SOURCES.get(name);
+        if (source == null) throw new IllegalArgumentException("unknown dataset '" + name + "'; known: " + REAL);
+        return source;
+    }
+
+    Path path(String name) { return root.resolve(source(name).path()); }
 
     /** Why datasets were skipped, one message each. */
     public synchronized List<String> skipped() { return List.copyOf(skipped); }

@@ -16,7 +16,8 @@ import tiger.core.OffscreenContext;
  */
 public final class Benchmark {
     /** Every study, in the order a run without {@code --study} runs them. */
-    static final List<Study> STUDIES = List.of(new SchemeStudy(), new ErrorStudy(), new ScalingStudy(), new VtkPeerStudy());
+    static final List<Study> STUDIES = List.of(new SchemeStudy(), new ErrorStudy(), new ScalingStudy(),
+            new SkippingStudy(), new LoadStudy(), new VtkPeerStudy());
 
     private Benchmark() {}
 

@@ -18,6 +18,7 @@ import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.renderer.category.BoxAndWhiskerRenderer;
 import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
 import org.jfree.chart.ui.TextAnchor;
+import org.jfree.data.category.DefaultCategoryDataset;
 import org.jfree.data.statistics.DefaultBoxAndWhiskerCategoryDataset;
 import org.jfree.data.xy.XYDataItem;
 import org.jfree.data.xy.XYSeries;
@@ -49,6 +50,15 @@ final class Charts {
         renderer.setFillBox(true);
         renderer.setMaximumBarWidth(0.1);
         for (int s = 0; s < data.getRowCount(); s++) renderer.setSeriesPaint(s, colour(s));
+        plot.setRangeGridlinePaint(Color.LIGHT_GRAY);
+        return styled(chart, plot);
+    }
+
+    /** Bars by category, one colour per series. */
+    static JFreeChart bars(String title, String categoryLabel, String valueLabel, DefaultCategoryDataset data) {
+        JFreeChart chart = ChartFactory.createBarChart(title, categoryLabel, valueLabel, data);
+        CategoryPlot plot = chart.getCategoryPlot();
+        for (int s = 0; s < data.getRowCount(); s++) plot.getRenderer().setSeriesPaint(s, colour(s));
         plot.setRangeGridlinePaint(Color.LIGHT_GRAY);
         return styled(chart, plot);
     }

@@ -12,9 +12,10 @@ void main() {
     vec3 colour = vec3(0.0);
     float alpha = 0.0;
     int taken = 0, leaps = 0;
-    int first = 0, k = -1;
+    int first = 0, k = -1, lookAgain = 0;
     if (setUpRay(r)) {
         k = r.n - 1;
+        lookAgain = k;
 #ifdef EMPTY_SPACE_SKIPPING
         if (!clipToOccupied(r, first, k)) k = -1;
 #endif
@@ -23,11 +24,14 @@ void main() {
     for (int i = 0; i < r.n && k >= first; i++) {
         vec3 p = samplePoint(r, k);
 #ifdef EMPTY_SPACE_SKIPPING
-        int next = nextOccupied(r, k, p, -1);
-        if (next != k) {
-            k = next;
-            leaps++;
-            continue;
+        if (k <= lookAgain) { // the occupancy is looked up once per block the ray enters
+            ivec2 go = leap(r, k, p, -1);
+            lookAgain = go.y;
+            if (go.x != k) {
+                k = go.x;
+                leaps++;
+                continue;
+            }
         }
 #endif
         vec4 s = classify(p, r.direction);

@@ -15,7 +15,7 @@ void main() {
     vec3 colour = vec3(0.0);
     float alpha = 0.0;
     int taken = 0, leaps = 0;
-    int k = 0, last = -1;
+    int k = 0, last = -1, lookAgain = 0;
     if (setUpRay(r)) {
         last = r.n - 1;
 #ifdef EMPTY_SPACE_SKIPPING
@@ -26,11 +26,14 @@ void main() {
     for (int i = 0; i < r.n && k <= last; i++) {
         vec3 p = samplePoint(r, k);
 #ifdef EMPTY_SPACE_SKIPPING
-        int next = nextOccupied(r, k, p, 1);
-        if (next != k) {
-            k = next;
-            leaps++;
-            continue;
+        if (k >= lookAgain) { // the occupancy is looked up once per block the ray enters
+            ivec2 go = leap(r, k, p, 1);
+            lookAgain = go.y;
+            if (go.x != k) {
+                k = go.x;
+                leaps++;
+                continue;
+            }
         }
 #endif
         vec4 s = classify(p, r.direction);

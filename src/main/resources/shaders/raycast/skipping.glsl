@@ -28,12 +28,13 @@ bool clipToOccupied(Ray r, out int first, out int last) {
     return first <= last;
 }
 
-// The index of the next sample to take, walking forwards (step 1) or backwards (step -1): k itself when its
-// block is occupied, else the first sample past the empty block in that direction.
-int nextOccupied(Ray r, int k, vec3 p, int step) {
+// Where the walk goes from sample k at p, forwards (step 1) or backwards (step -1): x is the next sample to take
+// (k itself when its block is occupied), y the first sample past k's block in that direction, where the walk
+// must look again. Samples between k and y lie in the same block up to rounding, and a sample that rounding puts
+// in the next block is merely taken, never wrongly skipped.
+ivec2 leap(Ray r, int k, vec3 p, int step) {
     ivec3 size = textureSize(occupancy, 0);
     ivec3 b = clamp(ivec3(floor(p * blocksPerUnit)), ivec3(0), size - 1);
-    if (texelFetch(occupancy, b, 0).r > 0.0) return k;
     vec3 lo = vec3(b) / blocksPerUnit, hi = vec3(b + 1) / blocksPerUnit;
     vec3 d = (r.end - r.start) * float(step);
     float u = step > 0 ? 1e30 : -1e30;
@@ -45,5 +46,7 @@ int nextOccupied(Ray r, int k, vec3 p, int step) {
         }
     }
     float at = u * float(r.n) - r.offset; // fractional sample index of the block's far face
-    return step > 0 ? max(k + 1, int(ceil(at))) : min(k - 1, int(floor(at)));
+    int past = step > 0 ? max(k + 1, int(ceil(at))) : min(k - 1, int(floor(at)));
+    bool occupied = texelFetch(occupancy, b, 0).r > 0.0;
+    return ivec2(occupied ? k : past, past);
 }
