@@ -159,8 +159,15 @@ public final class Volume {
          */
         public Volume build() {
             if (data == null) throw new IllegalStateException("no voxel data");
-            StoredRange range = new StoredRange();
-            scanStored(data.duplicate().order(ByteOrder.LITTLE_ENDIAN), type, (long) nx * ny * nz, range);
+            // in parallel over runs of chunks: the scan is a third of a DICOM series' load on one core
+            long count = (long) nx * ny * nz;
+            int runs = (int) Math.max(1, Math.min(4L * java.util.concurrent.ForkJoinPool.getCommonPoolParallelism(), count / SCAN_CHUNK));
+            StoredRange range = java.util.stream.IntStream.range(0, runs).parallel().mapToObj(r -> {
+                long first = count * r / runs, end = count * (r + 1) / runs;
+                StoredRange part = new StoredRange(first);
+                scanStored(data.duplicate().order(ByteOrder.LITTLE_ENDIAN), type, first, end - first, part);
+                return part;
+            }).reduce(StoredRange::merge).orElseThrow();
             double a = slope * range.lo + intercept, b = slope * range.hi + intercept;
             return new Volume(this, Math.min(a, b), Math.max(a, b));
         }
@@ -170,6 +177,15 @@ public final class Volume {
     private static final class StoredRange implements StoredChunk {
         float lo = Float.POSITIVE_INFINITY, hi = Float.NEGATIVE_INFINITY;
         long scanned;
+
+        /** A range of the voxels from linear index {@code first} on. */
+        StoredRange(long first) { scanned = first; }
+
+        StoredRange merge(StoredRange other) {
+            lo = Math.min(lo, other.lo);
+            hi = Math.max(hi, other.hi);
+            return this;
+        }
 
         @Override
         public void accept(float[] values, int count) {
@@ -194,10 +210,15 @@ public final class Volume {
 
     /** Passes the first {@code count} stored values of {@code data} to {@code chunk}, in order. */
     private static void scanStored(ByteBuffer data, VoxelType type, long count, StoredChunk chunk) {
-        float[] values = new float[(int) Math.min(SCAN_CHUNK, count)];
-        for (long first = 0; first < count; first += values.length) {
-            int n = (int) Math.min(values.length, count - first);
-            copyStored(data, type, first, values, n);
+        scanStored(data, type, 0, count, chunk);
+    }
+
+    /** Passes {@code count} stored values of {@code data} from linear index {@code from} on to {@code chunk}, in order. */
+    private static void scanStored(ByteBuffer data, VoxelType type, long from, long count, StoredChunk chunk) {
+        float[] values = new float[(int) Math.max(1, Math.min(SCAN_CHUNK, count))];
+        for (long done = 0; done < count; done += values.length) {
+            int n = (int) Math.min(values.length, count - done);
+            copyStored(data, type, from + done, values, n);
             chunk.accept(values, n);
         }
     }
