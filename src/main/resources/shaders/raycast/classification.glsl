@@ -34,7 +34,11 @@ vec4 classify(vec3 p, vec3 direction) {
     return c;
 }
 
-// Opacity of a step of Delta' instead of delta: 1 - (1 - alpha)^(Delta'/delta).
+// Opacity of a step of Delta' instead of delta: 1 - (1 - alpha)^(Delta'/delta). Clear and opaque samples are
+// answered without pow, exactly 0 and 1: pow is the costliest instruction of the loop on llvmpipe, and clear
+// samples are most samples of a dense scene that empty-space skipping leaves to the loop (halves its frame time).
 float correctOpacity(float alpha, float exponent) {
-    return 1.0 - pow(max(1.0 - alpha, 0.0), exponent);
+    if (alpha <= 0.0) return 0.0;
+    if (alpha >= 1.0) return 1.0;
+    return 1.0 - pow(1.0 - alpha, exponent);
 }
