@@ -12,6 +12,10 @@ import tiger.core.GLResource;
  * that the time is the driver's and not the JVM's; the wall time from submission to {@code glFinish} is taken in
  * any case, and is the frame time where there is no timer. On GLES a frame whose query reports
  * {@code GL_GPU_DISJOINT} (the counter was disturbed, e.g. by a clock change) keeps only its wall time.
+ * <p>
+ * The begin of the query is flushed on its own: llvmpipe bins it with the commands that follow, and when a frame
+ * is a single pass into a framebuffer it already drew into, the query then counts a few milliseconds of a frame
+ * that takes hundreds. Flushed first, it counts the whole frame (as {@link #describe} reports, against the wall).
  */
 public final class FrameClock implements GLResource {
     private static final VersionNumber TIMER_QUERY_CORE = new VersionNumber(3, 3, 0);
@@ -64,7 +68,10 @@ public final class FrameClock implements GLResource {
         gl.glFinish();
         if (gl.isGLES() && hasTimerQuery()) disjoint(gl); // reading the flag clears it
         long start = System.nanoTime();
-        if (hasTimerQuery()) gl.glBeginQuery(GL2ES2.GL_TIME_ELAPSED, query[0]);
+        if (hasTimerQuery()) {
+            gl.glBeginQuery(GL2ES2.GL_TIME_ELAPSED, query[0]);
+            gl.glFlush(); // see the class comment
+        }
         frame.run();
         if (hasTimerQuery()) gl.glEndQuery(GL2ES2.GL_TIME_ELAPSED);
         gl.glFinish();

@@ -11,8 +11,8 @@ import tiger.render.RenderSettings;
  * Measures arms the way every study does: first each arm's warm-up frames, untimed; then repetitions of the orbit,
  * all arms at each position before the next, in an order that alternates from position to position, so that
  * drift of the machine (others' jobs, clocks) falls on every arm alike and pairs are taken moments apart. Each
- * timed frame runs all its passes ({@code invalidate}), and the ray statistics are read back outside the timing. Runs on
- * the GL thread.
+ * timed frame runs all its passes ({@code invalidate}), and the ray statistics are read back outside the timing.
+ * Runs on the GL thread.
  */
 public final class FrameSampler {
     private final FrameClock clock;
