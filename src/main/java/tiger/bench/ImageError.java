@@ -2,6 +2,7 @@ package tiger.bench;
 
 import java.awt.image.BufferedImage;
 import java.util.List;
+import tiger.render.ImageDifference;
 
 /**
  * The error of an 8-bit RGB image against a reference image, as RENDER_CONTRACT section 6 measures it: RMSE and
@@ -10,23 +11,8 @@ import java.util.List;
 public record ImageError(double rmse, int max) {
 
     public static ImageError between(BufferedImage image, BufferedImage reference) {
-        if (image.getWidth() != reference.getWidth() || image.getHeight() != reference.getHeight()) {
-            throw new IllegalArgumentException("image is " + image.getWidth() + "x" + image.getHeight()
-                    + ", reference " + reference.getWidth() + "x" + reference.getHeight());
-        }
-        double squares = 0;
-        int max = 0;
-        for (int y = 0; y < image.getHeight(); y++) {
-            for (int x = 0; x < image.getWidth(); x++) {
-                int p = image.getRGB(x, y), q = reference.getRGB(x, y);
-                for (int shift = 0; shift <= 16; shift += 8) {
-                    int d = Math.abs(((p >> shift) & 0xFF) - ((q >> shift) & 0xFF));
-                    squares += d * d;
-                    max = Math.max(max, d);
-                }
-            }
-        }
-        return new ImageError(Math.sqrt(squares / (3.0 * image.getWidth() * image.getHeight())), max);
+        ImageDifference d = ImageDifference.of(image, reference);
+        return new ImageError(d.rmse(), d.max());
     }
 
     /** The error over several images of one size taken together: the RMSE of all their pixels, the largest max. */

@@ -2,13 +2,16 @@ package tiger.render;
 
 import java.awt.image.BufferedImage;
 
-/** RMSE and maximum absolute difference of two 8-bit RGB images, in units of 1/255 (RENDER_CONTRACT section 6). */
+/**
+ * RMSE and maximum absolute difference of two 8-bit RGB images over every channel of every pixel, in units of
+ * 1/255 (RENDER_CONTRACT section 6), and where the maximum is.
+ */
 public record ImageDifference(double rmse, int max, int worstX, int worstY) {
     public static ImageDifference of(BufferedImage a, BufferedImage b) { return of(a, b, null); }
 
     /**
      * RMSE over every pixel, maximum over the pixels {@code excluded} does not mark (rows top first, null: none).
-     * Renderer tests exclude the rays whose sample count is ill-conditioned in float32 ({@link IllConditionedRays}).
+     * The renderer tests exclude the rays whose sample count float32 cannot decide (their IllConditionedRays).
      */
     public static ImageDifference of(BufferedImage a, BufferedImage b, boolean[] excluded) {
         if (a.getWidth() != b.getWidth() || a.getHeight() != b.getHeight()) {
