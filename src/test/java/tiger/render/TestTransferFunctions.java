@@ -8,16 +8,7 @@ public final class TestTransferFunctions {
 
     /** A 1D TF: transparent below 0.3, then a colour ramp with opacity rising to 0.6. */
     public static TransferFunctionImage ramp1D() {
-        int w = 256;
-        float[] t = new float[w * 4];
-        for (int k = 0; k < w; k++) {
-            float v = (k + 0.5f) / w;
-            t[4 * k] = v;
-            t[4 * k + 1] = 1 - Math.abs(2 * v - 1);
-            t[4 * k + 2] = 1 - v;
-            t[4 * k + 3] = v < 0.3f ? 0 : Math.min(0.6f, (v - 0.3f) * 1.5f);
-        }
-        return TransferFunctionImage.fromRgba(w, 1, t);
+        return colourRamp(v -> v < 0.3f ? 0 : Math.min(0.6f, (v - 0.3f) * 1.5f));
     }
 
     /** A 2D TF: opacity rises with gradient magnitude (boundaries), colour with value. */
@@ -44,7 +35,10 @@ public final class TestTransferFunctions {
     }
 
     /** A 1D TF of one opacity at every value and a colour that changes with it, so a pixel shows where it sampled. */
-    public static TransferFunctionImage colourRamp(float alpha) {
+    public static TransferFunctionImage colourRamp(float alpha) { return colourRamp(v -> alpha); }
+
+    /** 256 texels of a colour ramp over the value (red up, green peaking mid-way, blue down) with the given opacity. */
+    private static TransferFunctionImage colourRamp(java.util.function.DoubleUnaryOperator opacity) {
         int w = 256;
         float[] t = new float[w * 4];
         for (int k = 0; k < w; k++) {
@@ -52,7 +46,7 @@ public final class TestTransferFunctions {
             t[4 * k] = v;
             t[4 * k + 1] = 1 - Math.abs(2 * v - 1);
             t[4 * k + 2] = 1 - v;
-            t[4 * k + 3] = alpha;
+            t[4 * k + 3] = (float) opacity.applyAsDouble(v);
         }
         return TransferFunctionImage.fromRgba(w, 1, t);
     }
