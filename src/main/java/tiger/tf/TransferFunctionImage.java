@@ -277,6 +277,8 @@ public final class TransferFunctionImage {
 
     @Override
     public boolean equals(Object o) {
+        // the renderer asks every frame whether its TF changed; an unchanged frame holds the same table
+        if (o == this) return true;
         return o instanceof TransferFunctionImage t && t.width == width && t.height == height
                 && Arrays.equals(t.rgba, rgba);
     }

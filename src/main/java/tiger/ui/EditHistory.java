@@ -1,10 +1,8 @@
 package tiger.ui;
 
 import java.awt.Toolkit;
-import java.awt.event.ActionEvent;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
-import javax.swing.AbstractAction;
 import javax.swing.Action;
 import javax.swing.KeyStroke;
 import javax.swing.undo.AbstractUndoableEdit;
@@ -29,8 +27,8 @@ public final class EditHistory<T extends TransferFunction> {
         this.model = model;
         committed = model.getValue();
         int shortcut = Toolkit.getDefaultToolkit().getMenuShortcutKeyMaskEx();
-        undo = action("Undo", KeyStroke.getKeyStroke(KeyEvent.VK_Z, shortcut), edits::undo);
-        redo = action("Redo", KeyStroke.getKeyStroke(KeyEvent.VK_Z, shortcut | InputEvent.SHIFT_DOWN_MASK), edits::redo);
+        undo = Actions.of("Undo", KeyStroke.getKeyStroke(KeyEvent.VK_Z, shortcut), edits::undo);
+        redo = Actions.of("Redo", KeyStroke.getKeyStroke(KeyEvent.VK_Z, shortcut | InputEvent.SHIFT_DOWN_MASK), edits::redo);
         model.addChangeListener(e -> record());
         updateActions();
     }
@@ -65,14 +63,6 @@ public final class EditHistory<T extends TransferFunction> {
         redo.setEnabled(edits.canRedo());
     }
 
-    private static Action action(String name, KeyStroke accelerator, Runnable run) {
-        Action action = new AbstractAction(name) {
-            @Override
-            public void actionPerformed(ActionEvent e) { run.run(); }
-        };
-        action.putValue(Action.ACCELERATOR_KEY, accelerator);
-        return action;
-    }
 
     private final class Change extends AbstractUndoableEdit {
         private final T before, after;

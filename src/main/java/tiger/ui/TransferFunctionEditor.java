@@ -3,7 +3,6 @@ package tiger.ui;
 import java.awt.BorderLayout;
 import java.awt.CardLayout;
 import java.awt.Toolkit;
-import java.awt.event.ActionEvent;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.io.IOException;
@@ -12,7 +11,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 import java.util.function.Supplier;
-import javax.swing.AbstractAction;
 import javax.swing.Action;
 import javax.swing.InputMap;
 import javax.swing.JButton;
@@ -86,9 +84,9 @@ public class TransferFunctionEditor extends JPanel {
         history = new EditHistory<>(model);
         saved = initial;
         int shortcut = Toolkit.getDefaultToolkit().getMenuShortcutKeyMaskEx();
-        open = action("Open…", KeyStroke.getKeyStroke(KeyEvent.VK_O, shortcut), this::chooseAndOpen);
-        save = action("Save", KeyStroke.getKeyStroke(KeyEvent.VK_S, shortcut), this::saveToFile);
-        saveAs = action("Save As…", KeyStroke.getKeyStroke(KeyEvent.VK_S, shortcut | InputEvent.SHIFT_DOWN_MASK), this::chooseAndSave);
+        open = Actions.of("Open…", KeyStroke.getKeyStroke(KeyEvent.VK_O, shortcut), this::chooseAndOpen);
+        save = Actions.of("Save", KeyStroke.getKeyStroke(KeyEvent.VK_S, shortcut), this::saveToFile);
+        saveAs = Actions.of("Save As…", KeyStroke.getKeyStroke(KeyEvent.VK_S, shortcut | InputEvent.SHIFT_DOWN_MASK), this::chooseAndSave);
         presets.add(preset("New 1D", TransferFunctionEditor::newOneDimensional));
         presets.add(preset("New 2D", TransferFunction2D::of));
         List<TransferFunctionPresets.Preset> named = TransferFunctionPresets.all(dataRange);
@@ -238,7 +236,7 @@ public class TransferFunctionEditor extends JPanel {
     }
 
     private Action preset(String name, Supplier<TransferFunction> tf) {
-        return action(name, null, () -> model.setValue(tf.get()));
+        return Actions.of(name, null, () -> model.setValue(tf.get()));
     }
 
     private JToolBar toolBar() {
@@ -270,14 +268,5 @@ public class TransferFunctionEditor extends JPanel {
         }
         int shortcut = Toolkit.getDefaultToolkit().getMenuShortcutKeyMaskEx();
         keys.put(KeyStroke.getKeyStroke(KeyEvent.VK_Y, shortcut), history.redoAction().getValue(Action.NAME));
-    }
-
-    private static Action action(String name, KeyStroke accelerator, Runnable run) {
-        Action action = new AbstractAction(name) {
-            @Override
-            public void actionPerformed(ActionEvent e) { run.run(); }
-        };
-        action.putValue(Action.ACCELERATOR_KEY, accelerator);
-        return action;
     }
 }
