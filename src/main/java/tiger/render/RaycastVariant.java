@@ -6,24 +6,53 @@ import java.util.Map;
 /**
  * Which ray-casting shader a scene needs: the scheme's fragment shader and the {@code #define}s that switch on
  * only the code the scene uses (no gradient code without a 2D TF or shading, no jitter code with jitter off, no early
- * termination test when it is disabled, no skipping code on dense scenes where it does not pay). Equal variants
- * share one compiled program.
+ * termination test when it is disabled, no skipping code on dense scenes where it does not pay, the 1D TF as
+ * arithmetic when a few linear pieces make it). Equal variants share one compiled program.
+ *
+ * @param tfPieces the composite's 1D TF as this many linear pieces ({@link #PIECE_COUNTS}), or 0 for its texture
  */
-record RaycastVariant(CompositingMode mode, boolean tf1D, boolean tf2D, boolean precomputedGradient, boolean jitter,
-                      boolean earlyTermination, boolean emptySpaceSkipping, boolean projectionEarlyExit,
+record RaycastVariant(CompositingMode mode, boolean tf1D, boolean tf2D, int tfPieces, boolean precomputedGradient,
+                      boolean jitter, boolean earlyTermination, boolean emptySpaceSkipping, boolean projectionEarlyExit,
                       boolean shading) {
+    /**
+     * The piece counts a shader is compiled for; a TF with fewer pieces pads to the next, so that dragging or
+     * adding a control point rarely compiles a new variant. Beyond the last the texture fetch is cheaper. On
+     * llvmpipe a piece costs about a thirteenth of the fetch on a dense scene (engine, 512²: 8 pieces 91 ms, the
+     * fetch 102 ms, 16 pieces 111 ms); with empty-space skipping, the arithmetic runs in the leaping iterations
+     * too, while llvmpipe leaves out a fetch no lane needs, and more than 4 pieces lost to the fetch (engine,
+     * narrow band: 8 pieces 35 ms, the fetch 30 ms).
+     */
+    static final int[] PIECE_COUNTS = {2, 4, 8};
+    /** The most pieces a variant with empty-space skipping evaluates. */
+    static final int MAX_PIECES_WHEN_SKIPPING = 4;
 
-    /** The variant for {@code s}; {@code skipEmptySpace} says whether skipping pays for this scene's occupancy. */
-    static RaycastVariant of(RenderSettings s, boolean skipEmptySpace) {
+    /**
+     * The variant for {@code s}; {@code skipEmptySpace} says whether skipping pays for this scene's occupancy, and
+     * {@code tfPieces} how many linear pieces make the 1D TF (0: too many, or unknown).
+     */
+    static RaycastVariant of(RenderSettings s, boolean skipEmptySpace, int tfPieces) {
         boolean tf2D = s.transferFunction2D() != null;
         boolean composite = !s.mode().isProjection();
-        return new RaycastVariant(s.mode(), s.transferFunction1D() != null, tf2D,
+        int padded = 0;
+        int most = composite && skipEmptySpace ? MAX_PIECES_WHEN_SKIPPING : maxPieces();
+        if (composite && tfPieces > 0 && tfPieces <= most) {
+            for (int count : PIECE_COUNTS) {
+                if (tfPieces <= count) {
+                    padded = count;
+                    break;
+                }
+            }
+        }
+        return new RaycastVariant(s.mode(), s.transferFunction1D() != null, tf2D, padded,
                 s.needsGradient() && s.gradientSource() == GradientSource.PRECOMPUTED, s.jitter(),
                 s.mode() == CompositingMode.FRONT_TO_BACK && s.earlyTermination(),
                 composite && skipEmptySpace,
                 (s.mode() == CompositingMode.MIP || s.mode() == CompositingMode.MINIP) && s.projectionEarlyExit(),
                 s.isShaded());
     }
+
+    /** The most pieces any variant evaluates. */
+    static int maxPieces() { return PIECE_COUNTS[PIECE_COUNTS.length - 1]; }
 
     String fragmentShader() {
         switch (mode) {
@@ -39,6 +68,7 @@ record RaycastVariant(CompositingMode mode, boolean tf1D, boolean tf2D, boolean 
         Map<String, String> d = new LinkedHashMap<>();
         if (tf1D) d.put("TF_1D", "1");
         if (tf2D) d.put("TF_2D", "1");
+        if (tfPieces > 0) d.put("TF_PIECES", Integer.toString(tfPieces));
         if (precomputedGradient) d.put("GRADIENT_PRECOMPUTED", "1");
         if (jitter) d.put("JITTER", "1");
         if (earlyTermination) d.put("EARLY_TERMINATION", "1");

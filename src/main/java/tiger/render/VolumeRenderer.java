@@ -12,7 +12,9 @@ import tiger.core.ShaderProgram;
 import tiger.core.Texture2D;
 import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
+import tiger.core.Rgba;
 import tiger.core.Vec3;
+import tiger.tf.PiecewiseLinearLookup;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.GradientVolume;
 import tiger.volume.TaskProgress;
@@ -24,6 +26,7 @@ import java.nio.ByteBuffer;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Optional;
 
 /**
  * The GPU ray caster of RENDER_CONTRACT sections 4–5 as a Tiger {@link Effect}: the scheme's ray-casting shader over
@@ -57,6 +60,8 @@ public final class VolumeRenderer implements GLResource {
     private final Texture3D gradients = new Texture3D("gradients");
     private ValueRange gradientRange;
     private TransferFunctionImage uploadedTf;
+    private TransferFunctionImage piecesTf;
+    private Optional<PiecewiseLinearLookup> pieces = Optional.empty();
     private Mat4 model = Mat4.identity();
     private Effect effect;
     private RaycastVariant variant;
@@ -96,7 +101,7 @@ public final class VolumeRenderer implements GLResource {
         boolean composite = !s.mode().isProjection();
         int occupancyUpdates = s.skipEmptySpace() && composite ? updateOccupancy(gl, s, tf, range) : 0;
         boolean skip = s.skipEmptySpace() && composite && occupancy.fraction() <= DENSE;
-        selectVariant(gl, RaycastVariant.of(s, skip));
+        selectVariant(gl, RaycastVariant.of(s, skip, composite ? piecesOf(s.transferFunction1D()) : 0));
         Camera camera = s.camera();
 
         double spacing = s.step() * box.referenceStep();
@@ -133,6 +138,7 @@ public final class VolumeRenderer implements GLResource {
             raycast.uniforms().setFloat("extremeValue", (float) range.normalize(extreme));
         }
         if (variant.emptySpaceSkipping()) setSkippingUniforms();
+        if (variant.tfPieces() > 0) setPieceUniforms(pieces.orElseThrow(), variant.tfPieces());
         int tfUploads = 0;
         if (tf != null && !tf.equals(uploadedTf)) {
             transferFunction.loadRgba(gl, tf.width(), tf.height(), TextureFormat.RGBA32F, tf.texels());
@@ -141,6 +147,29 @@ public final class VolumeRenderer implements GLResource {
         }
         return new FrameAccount(effect.render(gl), tfUploads, occupancyUpdates, variant.emptySpaceSkipping(),
                 occupancy == null ? 1 : occupancy.fraction());
+    }
+
+    /** How many linear pieces make the 1D TF {@code tf} (0: none, or more than a shader evaluates), kept for the last TF. */
+    private int piecesOf(TransferFunctionImage tf) {
+        if (tf == null) return 0;
+        if (!tf.equals(piecesTf)) {
+            pieces = PiecewiseLinearLookup.of(tf, RaycastVariant.maxPieces());
+            piecesTf = tf;
+        }
+        return pieces.map(PiecewiseLinearLookup::pieces).orElse(0);
+    }
+
+    /** The TF's pieces, padded to the variant's {@code count} with pieces that add nothing. */
+    private void setPieceUniforms(PiecewiseLinearLookup p, int count) {
+        Rgba start = p.start();
+        raycast.uniforms().setFloat("tfStart", (float) start.r(), (float) start.g(), (float) start.b(), (float) start.a());
+        for (int i = 0; i < count; i++) {
+            boolean used = i < p.pieces();
+            Rgba rise = used ? p.rise(i) : new Rgba(0, 0, 0, 0);
+            raycast.uniforms()
+                    .setFloat("tfRamp[" + i + "]", used ? (float) p.scale(i) : 0f, used ? (float) p.offset(i) : 0f)
+                    .setFloat("tfRise[" + i + "]", (float) rise.r(), (float) rise.g(), (float) rise.b(), (float) rise.a());
+        }
     }
 
     /** gmax for {@code range}, kept for the last range only (a window/level drag changes it every frame). */
@@ -244,6 +273,9 @@ public final class VolumeRenderer implements GLResource {
         effect = new Effect().add(raycast);
     }
 
+    /** The shader variant of the last frame (null before the first). */
+    RaycastVariant variant() { return variant; }
+
     /** Makes the next {@link #render} run every pass even if nothing changed (to time frames, or after a context loss). */
     public void invalidate() {
         if (effect != null) effect.invalidate();
@@ -304,5 +336,7 @@ public final class VolumeRenderer implements GLResource {
         raycastPasses.clear();
         variant = null;
         uploadedTf = null;
+        piecesTf = null;
+        pieces = Optional.empty();
     }
 }

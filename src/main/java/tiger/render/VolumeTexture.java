@@ -15,45 +15,62 @@ import java.nio.ByteOrder;
  * A {@link Volume} uploaded to a {@link Texture3D} without losing precision, and the affine map from a texture
  * read {@code t} to the contract's normalized value {@code v = clamp(t·scale + offset, 0, 1)}.
  * <p>
- * Encodings: 16-bit data as R16; 8-bit data as R16 with each value times 257 by default (exact, and llvmpipe
- * rounds filtered R8 reads to 8 bits) or as R8 when asked; signed integers shifted to unsigned by flipping the
- * sign bit, undone in the map; float32 as R32F, times a power of two that brings the largest magnitude to [1, 2)
- * (exact, and neither ±3.4e38 overflows when filtered nor subnormal data is flushed to zero). Slabs of slices are converted and uploaded in turn, so no second
- * full copy of the volume is made. GL reads client shorts and floats in native order, which is little-endian on
- * every platform JOGL's natives here support (linux-amd64), the order a Volume stores.
+ * Encodings: integer data as R32F holding the stored values, while that texture fits {@link #FLOAT_BUDGET_BYTES}
+ * (exact, and a dense frame on llvmpipe took 13% less time than from R16, which it converts per texel); above it,
+ * 16-bit data as R16 and 8-bit data as R16 with each value times 257 (exact, half the memory; llvmpipe rounds
+ * filtered R8 reads to 8 bits), signed values shifted to unsigned by flipping the sign bit, undone in the map;
+ * 8-bit data as R8 when asked. Float32 as R32F, times a power of two that brings the largest magnitude to [1, 2)
+ * (exact, and neither ±3.4e38 overflows when filtered nor subnormal data is flushed to zero). Slabs of slices are
+ * converted and uploaded in turn, so no second full copy of the volume is made. GL reads client shorts and floats
+ * in native order, which is little-endian on every platform JOGL's natives here support (linux-amd64), the order a
+ * Volume stores.
  */
 public final class VolumeTexture implements GLResource {
     private static final int SLAB_BYTES = 8 << 20;
+    /** Integer volumes whose float texture would be larger than this are uploaded in their 16-bit form. */
+    public static final long FLOAT_BUDGET_BYTES = 256L << 20;
 
     private final Texture3D texture = new Texture3D("volume");
     private final Volume volume;
-    private final boolean eightBitAsR8;
+    private final TextureFormat format;
     /** The power of two float32 data is multiplied by on upload (1 for integer data). */
     private final double floatScale;
 
-    /** A texture for {@code volume}, using R8 for 8-bit data when {@code eightBitAsR8}. Call {@link #upload}. */
-    public VolumeTexture(Volume volume, boolean eightBitAsR8) {
+    /**
+     * A texture for {@code volume} in {@code format}: R32F for any type, R16 for integer types, R8 for 8-bit
+     * types. Call {@link #upload}.
+     */
+    public VolumeTexture(Volume volume, TextureFormat format) {
+        VoxelType type = volume.type();
+        boolean fits = format == TextureFormat.R32F || (format == TextureFormat.R16 && type != VoxelType.FLOAT32)
+                || (format == TextureFormat.R8 && type.bytes() == 1);
+        if (!fits) throw new IllegalArgumentException(type.label() + " data cannot be uploaded as " + format);
         this.volume = volume;
-        this.eightBitAsR8 = eightBitAsR8;
+        this.format = format;
         double largest = Math.max(Math.abs(volume.min() - volume.intercept()), Math.abs(volume.max() - volume.intercept()))
                 / Math.abs(volume.slope()); // the largest stored magnitude
-        floatScale = volume.type() == VoxelType.FLOAT32 && largest > 0 ? Math.scalb(1.0, -Math.getExponent(largest)) : 1;
+        floatScale = type == VoxelType.FLOAT32 && largest > 0 ? Math.scalb(1.0, -Math.getExponent(largest)) : 1;
     }
 
-    public VolumeTexture(Volume volume) { this(volume, false); }
-
-    /** The format the volume's type is uploaded as. */
-    public TextureFormat format() {
-        switch (volume.type()) {
-            case UINT8: case INT8: return eightBitAsR8 ? TextureFormat.R8 : TextureFormat.R16;
-            case UINT16: case INT16: return TextureFormat.R16;
-            default: return TextureFormat.R32F;
-        }
+    /** A texture for {@code volume} in its {@link #defaultFormat}, or R8 for 8-bit data when {@code eightBitAsR8}. */
+    public VolumeTexture(Volume volume, boolean eightBitAsR8) {
+        this(volume, eightBitAsR8 && volume.type().bytes() == 1 ? TextureFormat.R8 : defaultFormat(volume));
     }
+
+    public VolumeTexture(Volume volume) { this(volume, defaultFormat(volume)); }
+
+    /** R32F while the float texture fits {@link #FLOAT_BUDGET_BYTES} (and always for float data), else R16. */
+    public static TextureFormat defaultFormat(Volume volume) {
+        return volume.type() == VoxelType.FLOAT32 || volume.voxelCount() * Float.BYTES <= FLOAT_BUDGET_BYTES
+                ? TextureFormat.R32F : TextureFormat.R16;
+    }
+
+    /** The format the volume is uploaded as. */
+    public TextureFormat format() { return format; }
 
     /** Allocates the texture and uploads the voxels slab by slab. */
     public void upload(GL3ES3 gl) {
-        TextureFormat f = format();
+        TextureFormat f = format;
         texture.loadData(gl, volume.nx(), volume.ny(), volume.nz(), f);
         int sliceVoxels = volume.nx() * volume.ny();
         int sliceBytesOut = sliceVoxels * f.bytesPerTexel();
@@ -80,16 +97,21 @@ public final class VolumeTexture implements GLResource {
 
     private boolean encodingIsIdentity(TextureFormat f) {
         VoxelType t = volume.type();
-        return (t == VoxelType.FLOAT32 && floatScale == 1) || t == VoxelType.UINT16 || (t == VoxelType.UINT8 && f == TextureFormat.R8);
+        return (t == VoxelType.FLOAT32 && floatScale == 1) || (t == VoxelType.UINT16 && f == TextureFormat.R16)
+                || (t == VoxelType.UINT8 && f == TextureFormat.R8);
     }
 
     private void encode(ByteBuffer in, int voxels, ByteBuffer out) {
+        if (volume.type() != VoxelType.FLOAT32 && format == TextureFormat.R32F) {
+            encodeIntegersAsFloat(in, voxels, out);
+            return;
+        }
         switch (volume.type()) {
             case UINT8:
                 for (int i = 0; i < voxels; i++) out.putShort((short) ((in.get(i) & 0xFF) * 257));
                 break;
             case INT8:
-                if (eightBitAsR8) {
+                if (format == TextureFormat.R8) {
                     for (int i = 0; i < voxels; i++) out.put((byte) (in.get(i) ^ 0x80));
                 } else {
                     for (int i = 0; i < voxels; i++) out.putShort((short) (((in.get(i) ^ 0x80) & 0xFF) * 257));
@@ -106,6 +128,17 @@ public final class VolumeTexture implements GLResource {
         }
     }
 
+    /** The stored integers as floats (exact: every 16-bit integer is a float). */
+    private void encodeIntegersAsFloat(ByteBuffer in, int voxels, ByteBuffer out) {
+        switch (volume.type()) {
+            case UINT8: for (int i = 0; i < voxels; i++) out.putFloat(in.get(i) & 0xFF); break;
+            case INT8: for (int i = 0; i < voxels; i++) out.putFloat(in.get(i)); break;
+            case UINT16: for (int i = 0; i < voxels; i++) out.putFloat(in.getShort(2 * i) & 0xFFFF); break;
+            case INT16: for (int i = 0; i < voxels; i++) out.putFloat(in.getShort(2 * i)); break;
+            default: throw new AssertionError(volume.type());
+        }
+    }
+
     /**
      * The (scale, offset) that take a texture read to the normalized value for {@code range}: a read {@code t}
      * stands for the stored value {@code s = a·t + b} of the encoding, the physical value is
@@ -113,7 +146,7 @@ public final class VolumeTexture implements GLResource {
      */
     public float[] valueMapping(ValueRange range) {
         double a, b;
-        switch (volume.type()) {
+        switch (format == TextureFormat.R32F ? VoxelType.FLOAT32 : volume.type()) {
             case UINT8: a = 255; b = 0; break;
             case INT8: a = 255; b = -128; break;
             case UINT16: a = 65535; b = 0; break;

@@ -8,6 +8,7 @@
 #endif
 
 void main() {
+    loadTransferFunction();
     Ray r;
     vec3 colour = vec3(0.0);
     float alpha = 0.0;

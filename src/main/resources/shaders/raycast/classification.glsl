@@ -20,13 +20,42 @@ vec3 shade(vec3 p, vec3 colour, vec3 towardsEye) {
 }
 #endif
 
+#ifdef TF_PIECES
+// The 1D TF as linear pieces (tiger.tf.PiecewiseLinearLookup): a few multiply-adds instead of a texture fetch,
+// which on llvmpipe is the dearer half of a sample. Unused pieces have scale, offset and rise 0.
+uniform vec4 tfStart;
+uniform vec2 tfRamp[TF_PIECES]; // piece i's share of its rise: clamp(v * x - y, 0, 1)
+uniform vec4 tfRise[TF_PIECES];
+// llvmpipe reads a uniform array's element afresh at every use in the ray loop (in the loop they made a dense frame 1.7 times slower);
+// these copies are read once per ray
+vec2 ramp[TF_PIECES];
+vec4 rise[TF_PIECES];
+
+void loadTransferFunction() {
+    for (int i = 0; i < TF_PIECES; i++) {
+        ramp[i] = tfRamp[i];
+        rise[i] = tfRise[i];
+    }
+}
+
+vec4 lookup1D(float v) {
+    vec4 c = tfStart;
+    for (int i = 0; i < TF_PIECES; i++) c += clamp(v * ramp[i].x - ramp[i].y, 0.0, 1.0) * rise[i];
+    return c;
+}
+#else
+void loadTransferFunction() { }
+
+vec4 lookup1D(float v) { return texture(transferFunction, vec2(v, 0.5)); }
+#endif
+
 // The sample's colour and opacity at p for a ray running along direction.
 vec4 classify(vec3 p, vec3 direction) {
     float v = sampleValue(p);
 #ifdef TF_2D
     vec4 c = texture(transferFunction, vec2(v, gradientMagnitude(p)));
 #else
-    vec4 c = texture(transferFunction, vec2(v, 0.5));
+    vec4 c = lookup1D(v);
 #endif
 #ifdef SHADING
     c.rgb = shade(p, c.rgb, -direction);

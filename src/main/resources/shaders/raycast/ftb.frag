@@ -11,6 +11,7 @@
 uniform float ertThreshold;
 
 void main() {
+    loadTransferFunction();
     Ray r;
     vec3 colour = vec3(0.0);
     float alpha = 0.0;

@@ -4,7 +4,10 @@ import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import tiger.core.Camera;
 import tiger.core.GLTestContext;
+import tiger.core.TextureFormat;
+import tiger.tf.PiecewiseLinearLookup;
 import tiger.tf.TransferFunctionImage;
+import tiger.tf.TransferFunctionPresets;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
@@ -63,6 +66,46 @@ class RealDataGLTest {
                     System.out.println(label + ": " + d + " (max over all but " + IllConditionedRays.count(ill) + " ill-conditioned rays)");
                     assertTrue(IllConditionedRays.count(ill) < ill.length / 1000, "ill-conditioned rays are rare");
                     assertTrue(d.rmse() <= 0.5 && d.max() <= 3, label + ": " + d);
+                }
+            }
+        }
+    }
+
+    /**
+     * Each way a scene can reach the GPU matches the reference alike: voxels as R32F or R16 texels, and a 1D TF
+     * evaluated as its few linear pieces (the dark ramp to white: three) or fetched from its texture (a curve), in
+     * both compositing orders.
+     */
+    @Test
+    void everyEncodingAndTfPathMatchesTheReference() throws Exception {
+        TransferFunctionImage pieces = TransferFunctionPresets.darkRampToWhite().bake(256), fetched = TestTransferFunctions.curved1D();
+        assertTrue(PiecewiseLinearLookup.of(fetched, RaycastVariant.maxPieces()).isEmpty(), "a curve needs its texture");
+        for (Volume v : new Volume[] {cthead(), engine()}) {
+            ReferenceRenderer reference = new ReferenceRenderer(v);
+            for (TextureFormat format : new TextureFormat[] {TextureFormat.R32F, TextureFormat.R16}) {
+                for (TransferFunctionImage tf : new TransferFunctionImage[] {pieces, fetched}) {
+                    for (CompositingMode mode : new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
+                        RenderSettings s = RenderSettings.builder(SIZE, SIZE).mode(mode).transferFunction1D(tf).build();
+                        int[] tfPieces = new int[1];
+                        BufferedImage gpu = GLTestContext.get().call(gl -> {
+                            VolumeTexture texture = new VolumeTexture(v, format);
+                            texture.upload(gl);
+                            VolumeRenderer renderer = new VolumeRenderer(gl, texture);
+                            try {
+                                renderer.render(gl, s);
+                                tfPieces[0] = renderer.variant().tfPieces();
+                                return renderer.image(gl);
+                            } finally {
+                                renderer.dispose(gl);
+                                texture.dispose(gl);
+                            }
+                        });
+                        String label = v + " " + format + " " + mode.cliName() + (tf == pieces ? " TF as pieces" : " TF texture");
+                        assertEquals(tf == pieces, tfPieces[0] > 0, label + ": the variant's TF path");
+                        ImageDifference d = ImageDifference.of(gpu, reference.render(s).toImage(), IllConditionedRays.mask(v, s));
+                        System.out.println(label + ": " + d);
+                        assertTrue(d.rmse() <= 0.5 && d.max() <= 3, label + ": " + d);
+                    }
                 }
             }
         }

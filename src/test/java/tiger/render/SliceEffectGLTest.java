@@ -1,18 +1,22 @@
 package tiger.render;
 
 import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
 import tiger.core.GLObjectCounter;
 import tiger.core.GLTestContext;
+import tiger.core.TextureFormat;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 import tiger.volume.VoxelType;
 
 import java.nio.ByteBuffer;
+import java.util.List;
 import java.util.Random;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 
 /**
  * A volume of odd size uploaded to a 3D texture and drawn through the slice pass comes back exact: every voxel of
@@ -43,8 +47,8 @@ class SliceEffectGLTest {
         ValueRange range = ValueRange.of(vol);
         GLTestContext.get().run(gl -> {
             int before = GLObjectCounter.of(gl).total();
-            for (boolean r8 : type.bytes() == 1 ? new boolean[] {false, true} : new boolean[] {false}) {
-                VolumeTexture tex = new VolumeTexture(vol, r8);
+            for (TextureFormat format : formats(type)) {
+                VolumeTexture tex = new VolumeTexture(vol, format);
                 tex.upload(gl);
                 SliceEffect slice = new SliceEffect(gl, tex);
                 try {
@@ -63,7 +67,7 @@ class SliceEffectGLTest {
                                 double expected = range.normalize(vol.value(i, j, k));
                                 // float32 data keeps float precision; integers must round back to the stored value
                                 double tol = type == VoxelType.FLOAT32 ? 2e-6 : 0.25 / (range.hi() - range.lo());
-                                assertEquals(expected, v[p], tol, type + (r8 ? " as R8" : "") + " " + axis + "=" + index
+                                assertEquals(expected, v[p], tol, type + " as " + format + " " + axis + "=" + index
                                         + " voxel (" + i + "," + j + "," + k + ")");
                             }
                         }
@@ -78,20 +82,49 @@ class SliceEffectGLTest {
         });
     }
 
+    /** Every format a type can be uploaded as. */
+    private static List<TextureFormat> formats(VoxelType type) {
+        if (type == VoxelType.FLOAT32) return List.of(TextureFormat.R32F);
+        if (type.bytes() == 2) return List.of(TextureFormat.R32F, TextureFormat.R16);
+        return List.of(TextureFormat.R32F, TextureFormat.R16, TextureFormat.R8);
+    }
+
     @ParameterizedTest
     @EnumSource(VoxelType.class)
     void valueMappingIsExactAtTheEncodingsEnds(VoxelType type) {
         Volume vol = randomVolume(type, 7);
-        VolumeTexture tex = new VolumeTexture(vol);
-        float[] m = tex.valueMapping(ValueRange.of(vol));
-        // the texel of the minimum and of the maximum must map to 0 and 1
-        double[] t = {encode(type, vol, vol.min()), encode(type, vol, vol.max())};
-        assertEquals(0, t[0] * m[0] + m[1], 1e-5);
-        assertEquals(1, t[1] * m[0] + m[1], 1e-5);
-        assertEquals(0, tex.valueMapping(new ValueRange(5, 5))[0], "a constant range maps everything to 0");
+        for (TextureFormat format : formats(type)) {
+            VolumeTexture tex = new VolumeTexture(vol, format);
+            float[] m = tex.valueMapping(ValueRange.of(vol));
+            // the texel of the minimum and of the maximum must map to 0 and 1
+            double[] t = {encode(type, format, vol, vol.min()), encode(type, format, vol, vol.max())};
+            assertEquals(0, t[0] * m[0] + m[1], 1e-5, type + " as " + format);
+            assertEquals(1, t[1] * m[0] + m[1], 1e-5, type + " as " + format);
+            assertEquals(0, tex.valueMapping(new ValueRange(5, 5))[0], "a constant range maps everything to 0");
+        }
     }
 
-    private static double encode(VoxelType type, Volume vol, double s) {
+    @Test
+    void aFormatThatCannotHoldTheTypeIsRefused() {
+        Volume floats = randomVolume(VoxelType.FLOAT32, 1), shorts = randomVolume(VoxelType.INT16, 1);
+        assertThrows(IllegalArgumentException.class, () -> new VolumeTexture(floats, TextureFormat.R16));
+        assertThrows(IllegalArgumentException.class, () -> new VolumeTexture(shorts, TextureFormat.R8));
+        assertThrows(IllegalArgumentException.class, () -> new VolumeTexture(shorts, TextureFormat.RGBA8));
+    }
+
+    @Test
+    void integerVolumesAreFloatTexturesUpToTheBudget() {
+        assertEquals(TextureFormat.R32F, VolumeTexture.defaultFormat(randomVolume(VoxelType.UINT16, 1)));
+        long voxels = VolumeTexture.FLOAT_BUDGET_BYTES / Float.BYTES + 1;
+        Volume.Builder b = Volume.builder(1024, 1024, (int) (voxels / (1024 * 1024)) + 1, VoxelType.UINT8);
+        b.allocate();
+        Volume large = b.build();
+        assertEquals(TextureFormat.R16, VolumeTexture.defaultFormat(large));
+    }
+
+    /** The texel read of stored value {@code s}. */
+    private static double encode(VoxelType type, TextureFormat format, Volume vol, double s) {
+        if (format == TextureFormat.R32F && type != VoxelType.FLOAT32) return s;
         switch (type) {
             case UINT8: return s / 255;
             case INT8: return (s + 128) / 255;

@@ -11,6 +11,14 @@ public final class TestTransferFunctions {
         return colourRamp(v -> v < 0.3f ? 0 : Math.min(0.6f, (v - 0.3f) * 1.5f));
     }
 
+    /**
+     * A 1D TF whose opacity is a curve (transparent below 0.3, then a quarter sine up to 0.6), so that no few linear
+     * pieces make it and the renderer fetches it from its texture.
+     */
+    public static TransferFunctionImage curved1D() {
+        return colourRamp(v -> v < 0.3 ? 0 : 0.6 * Math.sin(Math.PI / 2 * (v - 0.3) / 0.7));
+    }
+
     /** A 2D TF: opacity rises with gradient magnitude (boundaries), colour with value. */
     public static TransferFunctionImage boundaries2D() {
         int w = 128, h = 64;

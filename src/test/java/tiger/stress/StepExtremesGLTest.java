@@ -160,8 +160,11 @@ class StepExtremesGLTest {
     private record Loop(String where, String keyword, String header, String body) {}
 
     private static final Pattern LOOP = Pattern.compile("\\b(for|while|do)\\b\\s*([({])");
-    /** {@code v < r.n}, {@code v < 3} or {@code v <= 1}: a counter against the ray's sample count or a constant. */
-    private static final Pattern BOUND = Pattern.compile("(\\w+)\\s*(<|<=)\\s*(r\\.n|\\d+)");
+    /**
+     * {@code v < r.n}, {@code v < 3}, {@code v <= 1} or {@code v < TF_PIECES}: a counter against the ray's sample
+     * count, a constant, or a variant's {@code #define} (upper case, set before compiling).
+     */
+    private static final Pattern BOUND = Pattern.compile("(\\w+)\\s*(<|<=)\\s*(r\\.n|\\d+|[A-Z][A-Z0-9_]*)");
 
     @Test
     void everyShaderLoopIsBounded() throws IOException {

@@ -61,10 +61,15 @@ final class EditorRobot implements AutoCloseable {
 
     void key(int code) { robot.pressAndReleaseKeys(code); }
 
-    /** File ▸ Open…, then the file chooser: {@code file} selected. */
+    /**
+     * File ▸ Open…, then the file chooser: {@code file}'s whole path typed in. (Choosing the folder and then the file
+     * raced the chooser's background listing of the folder, which can clear the selection before approval.)
+     */
     void open(File file) {
         window.menuItemWithPath("File", "Open…").click();
-        window.fileChooser().setCurrentDirectory(file.getParentFile()).selectFile(file).approve();
+        JFileChooserFixture chooser = window.fileChooser();
+        chooser.fileNameTextBox().setText(file.getAbsolutePath());
+        chooser.approve();
         awaitFile(file, "open");
     }
 

@@ -68,7 +68,9 @@ class GradientSliderUiTest {
 
         person.doubleClick(slider, onEdt(() -> slider.getUI().thumbPoint(2)));
         DialogFixture chooser = WindowFinder.findDialog(titled("Thumb colour and opacity")).using(person.robot);
+        person.robot.waitForIdle(); // the colour chooser's panels settle on the initial colour after the dialog shows
         chooser.textBox("hex").setText("#ff0000").pressAndReleaseKeys(KeyEvent.VK_ENTER);
+        chooser.textBox("hex").requireText("#ff0000");
         chooser.textBox(formattedFieldIn("opacity")).setText("0.5").pressAndReleaseKeys(KeyEvent.VK_TAB);
         chooser.button(withText("OK")).click();
         assertEquals(new Rgba(1, 0, 0, 0.5), tf().point(2).colour(), "the chooser sets colour and opacity");
