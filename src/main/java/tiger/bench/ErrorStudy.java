@@ -33,7 +33,7 @@ final class ErrorStudy implements Study {
     private static final double[] STEPS = {2, 1, 0.5, 0.25, 0.125};
     private static final double REFERENCE_STEP = 1.0 / 16;
     private static final double TARGET_RMSE = 1.0;
-    /** A halving of the step may leave the error flat at a floor (quantization, precomputed gradients), up to this. */
+    /** A halving of the step may leave the error flat at a floor (8-bit quantization), up to this. */
     private static final double RISE_TOLERANCE = 0.1, RISE_TOLERANCE_SHARE = 0.05;
     /** Pareto labels closer than these factors (in time, in error) to the last label are left out. */
     private static final double LABEL_GAP_MS = 1.2, LABEL_GAP_ERROR = 1.5;

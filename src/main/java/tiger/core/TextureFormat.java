@@ -15,8 +15,8 @@ public enum TextureFormat {
     R16F(GL.GL_R16F, GL2ES2.GL_RED, GL.GL_HALF_FLOAT, 2),
     R32F(GL.GL_R32F, GL2ES2.GL_RED, GL.GL_FLOAT, 4),
     RGBA8(GL.GL_RGBA8, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, 4),
-    /** GL_RGBA16 (0x805B, also GL_RGBA16_EXT). */
-    RGBA16(0x805B, GL.GL_RGBA, GL.GL_UNSIGNED_SHORT, 8),
+    /** GL_RGBA16_SNORM (0x8F9B, also GL_RGBA16_SNORM_EXT): signed 16-bit normalized, {@code max(q/32767, −1)}, so 0 is exact. */
+    RGBA16_SNORM(0x8F9B, GL.GL_RGBA, GL.GL_SHORT, 8),
     RGBA16F(GL.GL_RGBA16F, GL.GL_RGBA, GL.GL_HALF_FLOAT, 8),
     RGBA32F(GL.GL_RGBA32F, GL.GL_RGBA, GL.GL_FLOAT, 16);
 
@@ -40,7 +40,7 @@ public enum TextureFormat {
     /** The GLES extension this format needs to be sampled with linear filtering, or null. */
     public String requiredExtension() {
         switch (this) {
-            case R16: case RGBA16: return "GL_EXT_texture_norm16";
+            case R16: case RGBA16_SNORM: return "GL_EXT_texture_norm16";
             case R32F: case RGBA32F: return "GL_OES_texture_float_linear";
             default: return null;
         }

@@ -5,12 +5,13 @@ import java.util.Locale;
 /**
  * Where a 2D transfer function's gradient comes from on the GPU, with its command-line name. The contract's
  * definition (RENDER_CONTRACT section 2) is the shader's central difference; a precomputed gradient texture
- * approximates it, and the CPU reference always evaluates the definition.
+ * ({@link tiger.volume.GradientVolume}) filters to it up to 16-bit quantization, with one texture read per sample
+ * instead of six; the CPU reference always evaluates the definition.
  */
 public enum GradientSource {
     /** Central differences of the reconstructed value one voxel away per axis, in the fragment shader. */
     SHADER("shader"),
-    /** A gradient texture computed once when the volume is loaded. */
+    /** A gradient texture computed once on the CPU (8 bytes a voxel). */
     PRECOMPUTED("precomputed");
 
     private final String cliName;

@@ -79,8 +79,8 @@ public final class VolumeRenderer implements GLResource {
     public void setModelMatrix(Mat4 model) { this.model = model; }
 
     /**
-     * Uploads precomputed gradients for {@link GradientSource#PRECOMPUTED} (RGBA16: direction, and magnitude over
-     * gmax in alpha). Compute them off the GL thread ({@link GradientVolume#compute} reports progress and can be
+     * Uploads precomputed gradients for {@link GradientSource#PRECOMPUTED} (RGBA16_SNORM: the gradient over gmax,
+     * and its magnitude, with the grid's ghost layer). Compute them off the GL thread ({@link GradientVolume#compute} reports progress and can be
      * cancelled); the texture is the renderer's and is freed with it.
      */
     public void setGradients(GL3ES3 gl, GradientVolume g) {
@@ -88,7 +88,7 @@ public final class VolumeRenderer implements GLResource {
         if (g.nx() != v.nx() || g.ny() != v.ny() || g.nz() != v.nz()) {
             throw new IllegalArgumentException("gradients of " + g.nx() + "x" + g.ny() + "x" + g.nz() + " do not fit the volume " + v);
         }
-        gradients.loadData(gl, g.nx(), g.ny(), g.nz(), TextureFormat.RGBA16, g.data());
+        gradients.loadData(gl, g.gridX(), g.gridY(), g.gridZ(), TextureFormat.RGBA16_SNORM, g.data());
         gradientRange = g.range();
     }
 
@@ -128,6 +128,13 @@ public final class VolumeRenderer implements GLResource {
             raycast.uniforms().setFloat("shading", (float) sh.ambient(), (float) sh.diffuse(), (float) sh.specular(), (float) sh.shininess())
                     .setFloat("voxelSize", (float) (2 * half.x() / volume.volume().nx()), (float) (2 * half.y() / volume.volume().ny()),
                             (float) (2 * half.z() / volume.volume().nz()));
+        }
+        if (variant.precomputedGradient()) {
+            // the ghost layer's texel centres lie half a voxel outside the box: p maps to (p·n + 1)/(n + 2)
+            Volume v = volume.volume();
+            raycast.uniforms()
+                    .setFloat("gradientScale", (float) v.nx() / (v.nx() + 2), (float) v.ny() / (v.ny() + 2), (float) v.nz() / (v.nz() + 2))
+                    .setFloat("gradientOffset", 1f / (v.nx() + 2), 1f / (v.ny() + 2), 1f / (v.nz() + 2));
         }
         if (variant.tf2D() && !variant.precomputedGradient()) {
             double gmax = maxGradient(range);

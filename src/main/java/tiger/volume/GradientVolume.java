@@ -14,16 +14,26 @@ import java.util.stream.IntStream;
  * up instead of differencing on the fly. The gradient is RENDER_CONTRACT section 2's: the central difference of the
  * normalized value one voxel away along each axis, in voxel-index units, with edge voxels clamped.
  *
- * <p>Each voxel holds four unsigned 16-bit little-endian values, RGBA in texture terms, each {@code round(65535·x)}:
- * xyz is the unit gradient direction mapped to [0, 1] ({@code d·0.5 + 0.5}; 0.5 on all three where the gradient is
- * zero, whose direction is undefined), and w is the magnitude {@code |g|/gmax} (0 everywhere when {@code gmax = 0}).
- * Immutable; holds no GL handle.
+ * <p>Each voxel holds four signed 16-bit little-endian values, RGBA in texture terms (a signed normalized
+ * texture), each {@code round(32767·x)}: xyz is the gradient over the largest magnitude, {@code g/gmax}, and w its
+ * magnitude {@code |g|/gmax} (all 0 when {@code gmax = 0}; a zero gradient is stored exactly). The gradient is
+ * stored as a vector because interpolating it is the contract's gradient at any point: central differences and
+ * trilinear reconstruction are both linear, and a shift by one voxel keeps the interpolation weights (at the edges
+ * too), so a filtered lookup differs from the definition by the 16-bit quantization alone. (Interpolating a unit
+ * direction and a magnitude instead shortened no vector, which left the 2D TF an error floor of 6/255 on CThead.)
+ *
+ * <p>Outside the voxel centres the texture's own clamping would differ: in the outer half voxel the definition
+ * differences an interpolated value and the clamped edge value, so the component across the face falls linearly
+ * to half the edge voxel's at the face, while the components along it stay. So the grid carries one ghost layer
+ * around the volume, {@code (nx + 2)·(ny + 2)·(nz + 2)} voxels, X fastest: a ghost voxel repeats its nearest
+ * voxel's gradient with the components across the faces it lies beyond set to 0, which makes the filtered
+ * lookup that linear fall. Sample it at {@code (p·n + 1)/(n + 2)} per axis. Immutable; holds no GL handle.
  */
 public final class GradientVolume {
-    /** Values per voxel: direction x, y, z and magnitude. */
+    /** Values per voxel: the gradient's x, y, z over gmax, and its magnitude over gmax. */
     public static final int CHANNELS = 4;
     private static final int VOXEL_BYTES = CHANNELS * Short.BYTES;
-    private static final double FULL_SCALE = 65535;
+    private static final double FULL_SCALE = 32767;
 
     private final int nx, ny, nz;
     private final ValueRange range;
@@ -51,27 +61,62 @@ public final class GradientVolume {
      */
     public static GradientVolume compute(Volume volume, ValueRange range, TaskProgress progress) {
         Objects.requireNonNull(range);
-        long bytes = volume.voxelCount() * VOXEL_BYTES;
+        int nx = volume.nx(), ny = volume.ny(), nz = volume.nz();
+        long bytes = (long) (nx + 2) * (ny + 2) * (nz + 2) * VOXEL_BYTES;
         if (bytes > Integer.MAX_VALUE) {
             throw new IllegalArgumentException("gradients of " + volume + " need " + bytes
                     + " bytes, more than the 2 GiB one buffer holds");
         }
         double gmax = maxMagnitude(volume, range, progress);
         ByteBuffer data = ByteBuffer.allocateDirect((int) bytes).order(ByteOrder.LITTLE_ENDIAN);
+        GradientVolume result = new GradientVolume(nx, ny, nz, range, gmax, data);
         forEachSlice(volume, range, "gradient encoding", progress, (k, below, slice, above) -> {
             double[] g = new double[3];
-            int at = Math.toIntExact(volume.index(0, 0, k) * VOXEL_BYTES);
-            for (int j = 0; j < volume.ny(); j++) {
-                for (int i = 0; i < volume.nx(); i++, at += VOXEL_BYTES) {
-                    double length = gradient(below, slice, above, i, j, volume.nx(), volume.ny(), g);
-                    for (int c = 0; c < 3; c++) {
-                        data.putShort(at + 2 * c, quantize(length == 0 ? 0.5 : g[c] / length * 0.5 + 0.5));
-                    }
-                    data.putShort(at + 6, quantize(gmax == 0 ? 0 : length / gmax));
+            for (int j = 0; j < ny; j++) {
+                for (int i = 0; i < nx; i++) {
+                    gradient(below, slice, above, i, j, nx, ny, g);
+                    result.put(i, j, k, g);
                 }
             }
         });
-        return new GradientVolume(volume.nx(), volume.ny(), volume.nz(), range, gmax, data);
+        result.fillGhosts();
+        return result;
+    }
+
+    /** Stores gradient {@code g} at voxel (i, j, k), −1..n on each axis: over gmax, with its magnitude. */
+    private void put(int i, int j, int k, double[] g) {
+        int at = offset(i, j, k, 0);
+        double length = Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+        for (int c = 0; c < 3; c++) data.putShort(at + 2 * c, quantize(gmax == 0 ? 0 : g[c] / gmax));
+        data.putShort(at + 6, quantize(gmax == 0 ? 0 : length / gmax));
+    }
+
+    /** The ghost layer: each ghost voxel is its nearest voxel with the components across the faces beyond it 0. */
+    private void fillGhosts() {
+        double[] g = new double[3];
+        int[] n = {nx, ny, nz};
+        for (int k = -1; k <= nz; k++) {
+            for (int j = -1; j <= ny; j++) {
+                for (int i = -1; i <= nx; i++) {
+                    int[] at = {i, j, k};
+                    boolean ghost = false;
+                    for (int axis = 0; axis < 3; axis++) ghost |= at[axis] < 0 || at[axis] >= n[axis];
+                    if (!ghost) continue;
+                    int[] near = new int[3];
+                    for (int axis = 0; axis < 3; axis++) near[axis] = Math.max(0, Math.min(n[axis] - 1, at[axis]));
+                    for (int c = 0; c < 3; c++) {
+                        boolean across = at[c] != near[c];
+                        g[c] = across ? 0 : texel(near[0], near[1], near[2], c) / FULL_SCALE * gmax;
+                    }
+                    put(i, j, k, g);
+                }
+            }
+        }
+    }
+
+    private int offset(int i, int j, int k, int c) {
+        long voxel = (i + 1) + (long) (nx + 2) * ((j + 1) + (long) (ny + 2) * (k + 1));
+        return Math.toIntExact(voxel * VOXEL_BYTES + 2L * c);
     }
 
     /**
@@ -103,16 +148,24 @@ public final class GradientVolume {
     /** The largest gradient magnitude over all voxel centres, in normalized value per voxel. */
     public double gmax() { return gmax; }
 
-    public long byteCount() { return (long) nx * ny * nz * VOXEL_BYTES; }
+    /** The grid's size along each axis, ghost layer included: the volume's plus 2. */
+    public int gridX() { return nx + 2; }
+    public int gridY() { return ny + 2; }
+    public int gridZ() { return nz + 2; }
 
-    /** A read-only little-endian view of the texels, {@link #CHANNELS} unsigned shorts per voxel, positioned at 0. */
+    public long byteCount() { return (long) gridX() * gridY() * gridZ() * VOXEL_BYTES; }
+
+    /**
+     * A read-only little-endian view of the grid's texels, ghost layer included, {@link #CHANNELS} signed shorts per
+     * voxel, positioned at 0.
+     */
     public ByteBuffer data() { return data.asReadOnlyBuffer().order(ByteOrder.LITTLE_ENDIAN); }
 
-    /** The stored value 0..65535 of channel {@code c} (0..3: direction x, y, z, magnitude) of voxel (i, j, k). */
-    public int texel(int i, int j, int k, int c) {
-        long voxel = i + (long) nx * (j + (long) ny * k);
-        return data.getShort(Math.toIntExact(voxel * VOXEL_BYTES + 2L * c)) & 0xFFFF;
-    }
+    /**
+     * The stored value −32767..32767 of channel {@code c} (0..3: g/gmax along x, y, z; |g|/gmax) of voxel (i, j, k),
+     * each from −1 to n: −1 and n are the ghost layer.
+     */
+    public int texel(int i, int j, int k, int c) { return data.getShort(offset(i, j, k, c)); }
 
     /** Work on one slice with its normalized neighbours; below and above repeat the slice itself at the edges. */
     interface SliceWork {
@@ -165,7 +218,8 @@ public final class GradientVolume {
         return Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
     }
 
-    private static short quantize(double unit) {
-        return (short) Math.round(FULL_SCALE * unit);
+    /** {@code x} in [−1, 1] as a signed normalized short. */
+    private static short quantize(double x) {
+        return (short) Math.round(FULL_SCALE * x);
     }
 }

@@ -1,16 +1,23 @@
 // The gradient of RENDER_CONTRACT section 2, for 2D transfer functions and shading.
 #ifdef GRADIENT_PRECOMPUTED
-// The CPU's central differences at voxel centres, interpolated: unit direction in rgb (mapped to [0, 1]),
-// magnitude over gmax in alpha.
+// The CPU's central differences at voxel centres over gmax, signed, with a ghost layer around them
+// (tiger.volume.GradientVolume); filtered, they are the definition's gradient at p over gmax, up to 16-bit
+// quantization.
 uniform highp sampler3D gradients;
+uniform vec3 gradientScale;  // n / (n + 2): the volume's voxels inside the grid's
+uniform vec3 gradientOffset; // 1 / (n + 2): past the ghost layer
 
-// A vector along the gradient (its length is not |g|), in voxel-index units.
+// The gradient over gmax, in voxel-index units.
+vec3 gradientOverMax(vec3 p) {
+    return texture(gradients, p * gradientScale + gradientOffset).rgb;
+}
+
 vec3 gradientDirection(vec3 p) {
-    return texture(gradients, p).rgb * 2.0 - 1.0;
+    return gradientOverMax(p);
 }
 
 float gradientMagnitude(vec3 p) {
-    return texture(gradients, p).a;
+    return length(gradientOverMax(p));
 }
 #else
 // Central differences of the reconstructed value one voxel away along each axis, in voxel-index units.

@@ -64,43 +64,34 @@ class VolumeRendererGLTest {
     }
 
     /**
-     * Precomputed gradients approximate the contract's: exact at voxel centres, interpolated between them, where
-     * the definition differences the interpolated field. On Marschner-Lobb, a signal near the grid's Nyquist limit
-     * whose gradient changes fastest between voxel centres, with a TF whose opacity follows the gradient
-     * magnitude, the measured error is large (RMSE about 7/255 on 41³ here); the test bounds it at 10/255, checks
-     * that it shrinks when the same signal is sampled on a finer grid (81³), and that it exceeds on-the-fly's,
-     * which follows the definition.
+     * Precomputed gradients store the gradient vector at voxel centres, and filtering it is the contract's gradient
+     * up to 16-bit quantization, except in the outer half voxel, where the texture clamps to the edge voxel's
+     * gradient while the definition differences a clamped and an interpolated value. On Marschner–Lobb, a signal
+     * near the grid's Nyquist limit, with a TF whose opacity follows the gradient magnitude, they match the
+     * reference as the shader's gradient does (RMSE 0.5/255, max 3/255 over all but the ill-conditioned rays).
      */
     @Test
-    void precomputedGradientsApproximateTheReferenceAndConverge() throws Exception {
-        double coarse = precomputedError(SyntheticVolumes.marschnerLobb(), 10);
-        double fine = precomputedError(SyntheticVolumes.marschnerLobb(81), 10);
-        assertTrue(fine < coarse, "finer grid, smaller error: " + fine + " vs " + coarse);
-    }
-
-    private static double precomputedError(Volume v, double bound) throws Exception {
+    void precomputedGradientsMatchTheReference() throws Exception {
+        Volume v = SyntheticVolumes.marschnerLobb();
         tiger.volume.GradientVolume g = tiger.volume.GradientVolume.compute(v, tiger.volume.ValueRange.of(v));
-        RenderSettings s = RenderSettings.builder(128, 128).transferFunction2D(TestTransferFunctions.boundaries2D()).build();
-        BufferedImage cpu = new ReferenceRenderer(v).render(s).toImage();
-        return GLTestContext.get().call(gl -> {
+        RenderSettings s = RenderSettings.builder(SIZE, SIZE).transferFunction2D(TestTransferFunctions.boundaries2D())
+                .gradientSource(GradientSource.PRECOMPUTED).build();
+        ImageDifference d = GLTestContext.get().call(gl -> {
             VolumeTexture texture = new VolumeTexture(v);
             texture.upload(gl);
             VolumeRenderer renderer = new VolumeRenderer(gl, texture);
             try {
                 renderer.setGradients(gl, g);
-                renderer.render(gl, s.toBuilder().gradientSource(GradientSource.PRECOMPUTED).build());
-                ImageDifference pre = ImageDifference.of(renderer.image(gl), cpu);
                 renderer.render(gl, s);
-                ImageDifference onTheFly = ImageDifference.of(renderer.image(gl), cpu);
-                System.out.println(v + " 2D precomputed: " + pre + "; on the fly: " + onTheFly);
-                assertTrue(pre.rmse() <= bound, "precomputed: " + pre);
-                assertTrue(pre.rmse() > onTheFly.rmse(), "precomputed is the approximation");
-                return pre.rmse();
+                return ImageDifference.of(renderer.image(gl), new ReferenceRenderer(v).render(s).toImage(),
+                        IllConditionedRays.mask(v, s));
             } finally {
                 renderer.dispose(gl);
                 texture.dispose(gl);
             }
         });
+        System.out.println(v + " 2D, precomputed gradients: " + d);
+        assertTrue(d.rmse() <= 0.5 && d.max() <= 3, d.toString());
     }
 
     static boolean nonBlank(BufferedImage img) {

@@ -38,24 +38,20 @@ class GradientExtremesGLTest {
         assertEquals(1.0 / 8, field.maxGradientMagnitude(), 1e-12);
     }
 
-    /**
-     * A volume and view; {@code exactWhenPrecomputed}: whether every sample lies where |g| is linear between voxel
-     * centres, so that interpolating it from the texture is the definition.
-     */
-    private record Case(String label, Volume volume, RenderSettings settings, boolean exactWhenPrecomputed) {}
+    private record Case(String label, Volume volume, RenderSettings settings) {}
 
     @Test
     void zeroGradientsAndTheBorderMatchTheReferenceWithEitherGradientSource() throws Exception {
         RenderSettings base = RenderSettings.builder(40, 40).transferFunction2D(gradientColours()).build();
         List<Case> cases = List.of(
                 new Case("a step: zero gradient on both sides",
-                        filled(FLOAT32, 16, 16, 16, (i, j, k) -> i < 8 ? 0 : 1).build(), base, true),
-                new Case("a constant volume: gmax = 0", filled(FLOAT32, 8, 8, 8, (i, j, k) -> 5).build(), base, true),
+                        filled(FLOAT32, 16, 16, 16, (i, j, k) -> i < 8 ? 0 : 1).build(), base),
+                new Case("a constant volume: gmax = 0", filled(FLOAT32, 8, 8, 8, (i, j, k) -> 5).build(), base),
                 new Case("a 1×12×12 plate: no gradient along x",
-                        filled(FLOAT32, 1, 12, 12, StressVolumes.random(12, 0, 1, false)).build(), base, false),
-                // straight at the x = 1 face: the first samples lie in the edge voxels' halved gradient
-                new Case("a ramp seen at its border", RAMP, base.toBuilder().camera(StressVolumes.ALONG_X).build(),
-                        false));
+                        filled(FLOAT32, 1, 12, 12, StressVolumes.random(12, 0, 1, false)).build(), base),
+                // straight at the x = 1 face: the first samples lie in the outer half voxel, where the gradient
+                // across the face falls to half the edge voxel's
+                new Case("a ramp seen at its border", RAMP, base.toBuilder().camera(StressVolumes.ALONG_X).build()));
         GLTestContext.get().run(gl -> {
             for (Case c : cases) {
                 GpuAndReference both = new GpuAndReference(gl, c.volume());
@@ -64,15 +60,8 @@ class GradientExtremesGLTest {
                     System.out.println(both.compare(gl, c.label() + ", shader gradient", c.settings())
                             .assertMatches());
                     RenderSettings pre = c.settings().toBuilder().gradientSource(GradientSource.PRECOMPUTED).build();
-                    RenderComparison p = both.compare(gl, c.label() + ", precomputed gradient", pre);
-                    System.out.println(p);
-                    // The texture interpolates |g| between voxel centres instead of differencing the interpolated
-                    // field, which the contract lets differ (measured, not assumed): where |g| is linear between the
-                    // centres that is the same thing; elsewhere (random data; the outer half voxel, where the texture
-                    // clamps |g| and the definition keeps falling) it is held to VolumeRendererGLTest's RMSE bound
-                    // for the precomputed source, single pixels unbounded.
-                    if (c.exactWhenPrecomputed()) p.assertMatches();
-                    else p.assertWithin(10, 255);
+                    // the texture's gradient vectors, ghost layer included, filter to the definition's
+                    System.out.println(both.compare(gl, c.label() + ", precomputed gradient", pre).assertMatches());
                 } finally {
                     both.dispose(gl);
                 }

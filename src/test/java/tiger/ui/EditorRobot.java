@@ -4,8 +4,11 @@ import java.awt.Component;
 import java.awt.Dimension;
 import java.awt.Point;
 import java.awt.event.KeyEvent;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
 import java.io.File;
 import java.util.concurrent.Callable;
+import java.util.concurrent.atomic.AtomicBoolean;
 import org.assertj.swing.core.BasicRobot;
 import org.assertj.swing.core.MouseButton;
 import org.assertj.swing.core.Robot;
@@ -43,13 +46,37 @@ final class EditorRobot implements AutoCloseable {
 
     void doubleClick(Component c, Point p) { robot.click(c, p, MouseButton.LEFT_BUTTON, 2); }
 
-    /** Presses at {@code from}, moves there in a few steps as a hand would, and releases at {@code to}. */
+    /**
+     * Presses at {@code from}, moves there in a few steps as a hand would, and releases at {@code to}; returns once
+     * {@code c}'s own listeners have handled the release (under Xvfb the event can arrive after the robot's wait
+     * for an idle event queue, and a test then saw the drag half done).
+     */
     void drag(Component c, Point from, Point to) {
-        robot.pressMouse(c, from);
-        for (int step = 1; step <= 4; step++) {
-            robot.moveMouse(c, new Point(from.x + (to.x - from.x) * step / 4, from.y + (to.y - from.y) * step / 4));
+        AtomicBoolean released = new AtomicBoolean();
+        MouseAdapter watch = new MouseAdapter() { // added last, so it hears the release after c's own listeners
+            @Override
+            public void mouseReleased(MouseEvent e) { released.set(true); }
+        };
+        onEdt(() -> {
+            c.addMouseListener(watch);
+            return null;
+        });
+        try {
+            robot.pressMouse(c, from);
+            for (int step = 1; step <= 4; step++) {
+                robot.moveMouse(c, new Point(from.x + (to.x - from.x) * step / 4, from.y + (to.y - from.y) * step / 4));
+            }
+            robot.releaseMouse(MouseButton.LEFT_BUTTON);
+            Pause.pause(new Condition("the release to reach " + c.getName()) {
+                @Override
+                public boolean test() { return released.get(); }
+            }, 10_000);
+        } finally {
+            onEdt(() -> {
+                c.removeMouseListener(watch);
+                return null;
+            });
         }
-        robot.releaseMouse(MouseButton.LEFT_BUTTON);
     }
 
     /** Ctrl+Z, the undo shortcut. */

@@ -11,7 +11,7 @@ import org.junit.jupiter.api.Test;
 /** The precomputed gradients against values worked out by hand and against a direct evaluation of the contract. */
 class GradientVolumeTest {
     private static final int X = 0, Y = 1, Z = 2, MAGNITUDE = 3;
-    private static final int HALF = 32768, FULL = 65535;
+    private static final int ZERO = 0, FULL = 32767, HALF = 16384; // round(32767 / 2)
 
     @Test
     void rampAlongXByHand() {
@@ -22,9 +22,9 @@ class GradientVolumeTest {
         assertEquals(0.5, g.gmax(), 1e-12);
         for (int j = 0; j < 2; j++) {
             for (int k = 0; k < 2; k++) {
-                assertTexel(g, 1, j, k, FULL, HALF, HALF, FULL);
-                assertTexel(g, 0, j, k, FULL, HALF, HALF, HALF);
-                assertTexel(g, 2, j, k, FULL, HALF, HALF, HALF);
+                assertTexel(g, 1, j, k, FULL, ZERO, ZERO, FULL);
+                assertTexel(g, 0, j, k, HALF, ZERO, ZERO, HALF);
+                assertTexel(g, 2, j, k, HALF, ZERO, ZERO, HALF);
             }
         }
     }
@@ -35,16 +35,37 @@ class GradientVolumeTest {
         Volume v = TestVolumes.of(2, 2, 1, 0, 1, 1, 2);
         GradientVolume g = GradientVolume.compute(v, ValueRange.of(v));
         assertEquals(Math.sqrt(0.125), g.gmax(), 1e-12);
-        int diagonal = (int) Math.round(FULL * (Math.sqrt(0.5) * 0.5 + 0.5));
-        assertTexel(g, 1, 1, 0, diagonal, diagonal, HALF, FULL);
+        int diagonal = (int) Math.round(FULL * Math.sqrt(0.5));
+        assertTexel(g, 1, 1, 0, diagonal, diagonal, ZERO, FULL);
     }
 
     @Test
-    void zeroGradientsKeepTheMiddleDirectionAndNoMagnitude() {
+    void theGhostLayerZeroesTheComponentsAcrossItsFacesAndKeepsTheOthers() {
+        // v = (i + j)/2 on a 2x2x1 grid: g = (0.25, 0.25, 0) at every voxel
+        Volume v = TestVolumes.of(2, 2, 1, 0, 1, 1, 2);
+        GradientVolume g = GradientVolume.compute(v, ValueRange.of(v));
+        assertEquals(4 * 4 * 3, g.gridX() * g.gridY() * g.gridZ());
+        int diagonal = (int) Math.round(FULL * Math.sqrt(0.5));
+        assertTexel(g, -1, 0, 0, ZERO, diagonal, ZERO, diagonal); // beyond x = 0: x across, y along
+        assertTexel(g, 2, 1, 0, ZERO, diagonal, ZERO, diagonal);
+        assertTexel(g, 1, 2, 0, diagonal, ZERO, ZERO, diagonal);  // beyond y = 1
+        assertTexel(g, 0, 0, -1, diagonal, diagonal, ZERO, FULL); // beyond z: z was 0 already
+        assertTexel(g, -1, -1, 1, ZERO, ZERO, ZERO, ZERO);        // a corner: across x and y
+    }
+
+    @Test
+    void negativeDifferencesKeepTheirSign() {
+        Volume falling = TestVolumes.of(3, 1, 1, 2, 1, 0);
+        GradientVolume g = GradientVolume.compute(falling, ValueRange.of(falling));
+        assertTexel(g, 1, 0, 0, -FULL, ZERO, ZERO, FULL);
+    }
+
+    @Test
+    void zeroGradientsAreStoredExactly() {
         Volume flat = TestVolumes.of(2, 2, 2, 7, 7, 7, 7, 7, 7, 7, 7);
         GradientVolume g = GradientVolume.compute(flat, ValueRange.of(flat));
         assertEquals(0, g.gmax());
-        for (int n = 0; n < 8; n++) assertTexel(g, n % 2, n / 2 % 2, n / 4, HALF, HALF, HALF, 0);
+        for (int n = 0; n < 8; n++) assertTexel(g, n % 2, n / 2 % 2, n / 4, ZERO, ZERO, ZERO, ZERO);
     }
 
     @Test
@@ -55,14 +76,15 @@ class GradientVolumeTest {
         Volume v = TestVolumes.of(6, 3, 5, values);
         GradientVolume g = GradientVolume.compute(v, new ValueRange(0, 4));
         for (int n = 0; n < 3 * 5; n++) {
-            assertTexel(g, 0, n % 3, n / 3, HALF, HALF, HALF, 0);
-            assertTexel(g, 1, n % 3, n / 3, HALF, HALF, HALF, 0);
+            assertTexel(g, 0, n % 3, n / 3, ZERO, ZERO, ZERO, ZERO);
+            assertTexel(g, 1, n % 3, n / 3, ZERO, ZERO, ZERO, ZERO);
         }
         // largest at the step's upper side on the top slice: g = ((1 - 0)/2, 0, (1 - 0.75)/2)
         double gmax = Math.hypot(0.5, 0.125);
         assertEquals(gmax, g.gmax(), 1e-12);
-        assertTexel(g, 5, 1, 2, HALF, HALF, FULL, (int) Math.round(FULL * 0.25 / gmax));
-        assertTexel(g, 5, 1, 0, HALF, HALF, FULL, (int) Math.round(FULL * 0.125 / gmax));
+        int quarter = (int) Math.round(FULL * 0.25 / gmax), eighth = (int) Math.round(FULL * 0.125 / gmax);
+        assertTexel(g, 5, 1, 2, ZERO, ZERO, quarter, quarter);
+        assertTexel(g, 5, 1, 0, ZERO, ZERO, eighth, eighth);
     }
 
     @Test
@@ -92,8 +114,7 @@ class GradientVolumeTest {
                     double[] d = gradients[(int) v.index(i, j, k)];
                     double length = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
                     for (int c = 0; c < 3; c++) {
-                        double expected = length == 0 ? HALF : FULL * (d[c] / length * 0.5 + 0.5);
-                        assertEquals(expected, g.texel(i, j, k, c), 1.0, "direction " + c + " at " + i + "," + j + "," + k);
+                        assertEquals(FULL * d[c] / gmax, g.texel(i, j, k, c), 1.0, "gradient " + c + " at " + i + "," + j + "," + k);
                     }
                     assertEquals(FULL * length / gmax, g.texel(i, j, k, MAGNITUDE), 1.0, "magnitude at " + i + "," + j
                             + "," + k);
