@@ -28,7 +28,9 @@ import tiger.volume.Volume;
  * ({@code bench/peer_vtk.sh} makes it); without it the study is skipped with a message.
  * <p>
  * Both sides are timed by the wall clock to {@code glFinish} (VTK: {@code Render} then
- * {@code WaitForCompletion}), so the ratios compare like with like. The TF goes to VTK as Tiger's baked table,
+ * {@code WaitForCompletion}), so the ratios compare like with like. The three renderers run in rounds (the
+ * profile's repetitions), every other round in reverse order, since a shared machine drifts between the
+ * processes; the table gives the medians over all rounds and the ratio of each round. The TF goes to VTK as Tiger's baked table,
  * one point per texel centre over the same value range, with VTK's opacity unit distance at one voxel as the
  * contract's {@code α} is per reference step: the same function up to VTK's own sampling and compositing.
  */
@@ -63,55 +65,69 @@ final class VtkPeerStudy implements Study {
         }
         Dataset dataset = engine.get();
         int frames = run.profile().quick() ? 3 : 10, warmUp = run.profile().quick() ? 1 : 2;
+        int rounds = run.profile().repetitions();
         Orbit orbit = Orbit.ring(frames);
         ValueRange range = ValueRange.of(dataset.volume());
         List<BenchTransferFunction> tfs = BenchTransferFunction.thesis().subList(0, 2);
         Table summary = new Table("TF", "Tiger DVR ms", "VTK GPU ms", "VTK fixed-point ms", "VTK GPU ÷ Tiger",
-                "VTK fixed ÷ Tiger", "Tiger faster than both");
-        Table csv = new Table("tf", "renderer", "frame", "wall_ms");
+                "VTK fixed ÷ Tiger", "VTK fixed ÷ Tiger per round", "Tiger faster than both");
+        Table csv = new Table("tf", "round", "renderer", "frame", "wall_ms");
         String peerMachine = "";
         for (BenchTransferFunction tf : tfs) {
             RenderSettings settings = tf.applyTo(RenderSettings.builder(SIZE, SIZE)).mode(CompositingMode.FRONT_TO_BACK)
                     .step(STEP).valueRange(range).build();
-            run.log("vtk: Tiger DVR, " + dataset.name() + ", " + tf.title());
-            Spread tiger = run.onGl(gl -> {
-                GpuScene scene = GpuScene.upload(gl, dataset.volume(), false);
-                try {
-                    Measurement m = new FrameSampler(run.clock(), warmUp, 1)
-                            .measure(gl, orbit, new Arm("tiger", scene.renderer(), settings));
-                    m.frames().forEach(f -> csv.row(tf.id(), "tiger", f.position(), f.time().wallMs()));
-                    scene.renderer().render(gl, settings.toBuilder().camera(orbit.camera(0)).build());
-                    ImageIO.write(scene.renderer().image(gl), "png", report.file(tf.id() + "-tiger.png").toFile());
-                    return m.wallSpread();
-                } finally {
-                    scene.dispose(gl);
-                }
-            });
             Path tfJson = report.file(tf.id() + ".json");
             Files.writeString(tfJson, vtkTransferFunction(tf.table()));
-            List<Double> peers = new ArrayList<>();
+            // arm 0 is Tiger DVR, then one per VTK mapper; each round runs them all, in reverse order every other
+            // round, so that drift of the machine during a round falls on both sides alike
+            List<List<Double>> times = new ArrayList<>();
+            for (int arm = 0; arm <= MAPPERS.length; arm++) times.add(new ArrayList<>());
+            List<String> roundRatios = new ArrayList<>();
+            boolean peerErrors = false;
+            for (int round = 0; round < rounds; round++) {
+                double[] roundMedians = new double[MAPPERS.length + 1];
+                for (int step = 0; step <= MAPPERS.length; step++) {
+                    int arm = round % 2 == 0 ? step : MAPPERS.length - step;
+                    List<Double> measured;
+                    if (arm == 0) {
+                        run.log("vtk: round " + (round + 1) + ", Tiger DVR, " + dataset.name() + ", " + tf.title());
+                        measured = tiger(run, dataset, settings, orbit, warmUp, round == 0 ? report.file(tf.id() + "-tiger.png") : null);
+                    } else {
+                        String mapper = MAPPERS[arm - 1];
+                        run.log("vtk: round " + (round + 1) + ", VTK " + mapper + " mapper, " + tf.title());
+                        JsonObject result = runPeer(python, script, dataset, range, tfJson, mapper, frames, warmUp,
+                                report.file(tf.id() + "-vtk-" + mapper + ".png"), report.file(tf.id() + "-vtk-" + mapper + ".log"));
+                        measured = result.getAsJsonArray("frame_ms").asList().stream().map(e -> e.getAsDouble()).toList();
+                        peerErrors |= !result.get("ok").getAsBoolean();
+                        peerMachine = "VTK " + result.get("vtk_version").getAsString() + " on " + result.get("gl_renderer").getAsString()
+                                + ", " + result.get("gl_version").getAsString();
+                    }
+                    String renderer = arm == 0 ? "tiger" : "vtk-" + MAPPERS[arm - 1];
+                    for (int f = 0; f < measured.size(); f++) csv.row(tf.id(), round + 1, renderer, f, measured.get(f));
+                    times.get(arm).addAll(measured);
+                    roundMedians[arm] = spread(measured).median();
+                }
+                roundRatios.add(Formats.fixed(roundMedians[MAPPERS.length] / roundMedians[0], 2));
+            }
+            Spread tiger = spread(times.get(0));
             List<String> cells = new ArrayList<>(List.of(tf.title(), describe(tiger)));
-            for (String mapper : MAPPERS) {
-                run.log("vtk: VTK " + mapper + " mapper, " + tf.title());
-                JsonObject result = runPeer(python, script, dataset, range, tfJson, mapper, frames, warmUp,
-                        report.file(tf.id() + "-vtk-" + mapper + ".png"), report.file(tf.id() + "-vtk-" + mapper + ".log"));
-                JsonArray times = result.getAsJsonArray("frame_ms");
-                for (int i = 0; i < times.size(); i++) csv.row(tf.id(), "vtk-" + mapper, i, times.get(i).getAsDouble());
-                Spread peer = Spread.of(times.asList().stream().mapToDouble(e -> e.getAsDouble()).toArray());
+            List<Double> peers = new ArrayList<>();
+            for (int arm = 1; arm <= MAPPERS.length; arm++) {
+                Spread peer = spread(times.get(arm));
                 peers.add(peer.median());
-                cells.add(describe(peer) + (result.get("ok").getAsBoolean() ? "" : " (VTK reported errors)"));
-                peerMachine = "VTK " + result.get("vtk_version").getAsString() + " on " + result.get("gl_renderer").getAsString()
-                        + ", " + result.get("gl_version").getAsString();
+                cells.add(describe(peer) + (peerErrors ? " (VTK reported errors)" : ""));
             }
             peers.forEach(p -> cells.add(Formats.fixed(p / tiger.median(), 2)));
+            cells.add(String.join(", ", roundRatios));
             cells.add(peers.stream().allMatch(p -> p > tiger.median()) ? "yes" : "no");
             summary.row(cells.toArray());
         }
         report.paragraph("The " + dataset.name() + " raw file (" + dataset.volume() + "), composite, " + SIZE + "×" + SIZE
                 + ", step " + STEP + " voxel, TF over the volume's range " + range.lo() + "–" + range.hi() + ", the "
                 + "contract's camera (elevation 20°, distance 3 × the largest extent, 30° field of view) over "
-                + frames + " azimuths 360/" + frames + "° apart after " + warmUp + " warm-up frame(s); " + peerMachine
-                + ". Times: wall clock to glFinish, median [min–max] over the frames. A ratio above 1: Tiger DVR is faster.");
+                + frames + " azimuths 360/" + frames + "° apart after " + warmUp + " warm-up frame(s), in " + rounds
+                + " round(s) of all three renderers, every other round in reverse order; " + peerMachine
+                + ". Times: wall clock to glFinish, median [min–max] over all rounds' frames. A ratio above 1: Tiger DVR is faster.");
         report.summary(summary);
         report.csv("frames.csv", csv);
         for (BenchTransferFunction tf : tfs) {
@@ -121,6 +137,26 @@ final class VtkPeerStudy implements Study {
             }
         }
     }
+
+    /** Tiger DVR's frame times over the orbit, writing the first position's picture to {@code picture} if given. */
+    private static List<Double> tiger(BenchRun run, Dataset dataset, RenderSettings settings, Orbit orbit, int warmUp,
+                                      Path picture) throws Exception {
+        return run.onGl(gl -> {
+            GpuScene scene = GpuScene.upload(gl, dataset.volume(), false);
+            try {
+                Measurement m = new FrameSampler(run.clock(), warmUp, 1).measure(gl, orbit, new Arm("tiger", scene.renderer(), settings));
+                if (picture != null) {
+                    scene.renderer().render(gl, settings.toBuilder().camera(orbit.camera(0)).build());
+                    ImageIO.write(scene.renderer().image(gl), "png", picture.toFile());
+                }
+                return m.frames().stream().map(f -> f.time().wallMs()).toList();
+            } finally {
+                scene.dispose(gl);
+            }
+        });
+    }
+
+    private static Spread spread(List<Double> ms) { return Spread.of(ms.stream().mapToDouble(Double::doubleValue).toArray()); }
 
     private static String describe(Spread s) {
         return Formats.fixed(s.median(), 0) + " [" + Formats.fixed(s.min(), 0) + "–" + Formats.fixed(s.max(), 0) + "]";
