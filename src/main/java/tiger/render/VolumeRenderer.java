@@ -8,11 +8,11 @@ import tiger.core.GLResource;
 import tiger.core.Geometry;
 import tiger.core.Mat4;
 import tiger.core.Pass;
+import tiger.core.Rgba;
 import tiger.core.ShaderProgram;
 import tiger.core.Texture2D;
 import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
-import tiger.core.Rgba;
 import tiger.core.Vec3;
 import tiger.tf.PiecewiseLinearLookup;
 import tiger.tf.TransferFunctionImage;
@@ -80,8 +80,8 @@ public final class VolumeRenderer implements GLResource {
 
     /**
      * Uploads precomputed gradients for {@link GradientSource#PRECOMPUTED} (RGBA16_SNORM: the gradient over gmax,
-     * and its magnitude, with the grid's ghost layer). Compute them off the GL thread ({@link GradientVolume#compute} reports progress and can be
-     * cancelled); the texture is the renderer's and is freed with it.
+     * and its magnitude, with the grid's ghost layer). Compute them off the GL thread ({@link GradientVolume#compute}
+     * reports progress and can be cancelled); the texture is the renderer's and is freed with it.
      */
     public void setGradients(GL3ES3 gl, GradientVolume g) {
         Volume v = volume.volume();

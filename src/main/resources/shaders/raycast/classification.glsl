@@ -22,12 +22,12 @@ vec3 shade(vec3 p, vec3 colour, vec3 towardsEye) {
 
 #ifdef TF_PIECES
 // The 1D TF as linear pieces (tiger.tf.PiecewiseLinearLookup): a few multiply-adds instead of a texture fetch,
-// which on llvmpipe is the dearer half of a sample. Unused pieces have scale, offset and rise 0.
+// which cost a quarter of a dense frame on llvmpipe. Unused pieces have scale, offset and rise 0.
 uniform vec4 tfStart;
 uniform vec2 tfRamp[TF_PIECES]; // piece i's share of its rise: clamp(v * x - y, 0, 1)
 uniform vec4 tfRise[TF_PIECES];
-// llvmpipe reads a uniform array's element afresh at every use in the ray loop (in the loop they made a dense frame 1.7 times slower);
-// these copies are read once per ray
+// llvmpipe reads a uniform array's element afresh at every use in the ray loop (which made a dense frame 1.7 times
+// slower); these copies are read once per ray
 vec2 ramp[TF_PIECES];
 vec4 rise[TF_PIECES];
 
