@@ -155,7 +155,9 @@
         <artifactId>maven-surefire-plugin</artifactId>
         <version>3.5.2</version>
         <configuration>
-          <argLine>-Xmx6g ${tiger.jvmArgs}</argLine>
+          <!-- AssertJ Swing's window monitor resets java.util.TimerTask's state by reflection; closed, its timer
+               tasks fail and the robot no longer knows when a window is ready, which made UI tests flaky -->
+          <argLine>-Xmx6g --add-opens java.base/java.util=ALL-UNNAMED ${tiger.jvmArgs}</argLine>
           <groups>${tiger.groups}</groups>
           <trimStackTrace>false</trimStackTrace>
           <redirectTestOutputToFile>true</redirectTestOutputToFile>
