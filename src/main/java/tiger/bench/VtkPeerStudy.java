@@ -83,7 +83,7 @@ final class VtkPeerStudy implements Study {
             List<List<Double>> times = new ArrayList<>();
             for (int arm = 0; arm <= MAPPERS.length; arm++) times.add(new ArrayList<>());
             List<String> roundRatios = new ArrayList<>();
-            boolean peerErrors = false;
+            boolean[] peerErrors = new boolean[MAPPERS.length + 1];
             for (int round = 0; round < rounds; round++) {
                 double[] roundMedians = new double[MAPPERS.length + 1];
                 for (int step = 0; step <= MAPPERS.length; step++) {
@@ -98,7 +98,7 @@ final class VtkPeerStudy implements Study {
                         JsonObject result = runPeer(python, script, dataset, range, tfJson, mapper, frames, warmUp,
                                 report.file(tf.id() + "-vtk-" + mapper + ".png"), report.file(tf.id() + "-vtk-" + mapper + ".log"));
                         measured = result.getAsJsonArray("frame_ms").asList().stream().map(e -> e.getAsDouble()).toList();
-                        peerErrors |= !result.get("ok").getAsBoolean();
+                        peerErrors[arm] |= !result.get("ok").getAsBoolean();
                         peerMachine = "VTK " + result.get("vtk_version").getAsString() + " on " + result.get("gl_renderer").getAsString()
                                 + ", " + result.get("gl_version").getAsString();
                     }
@@ -115,7 +115,7 @@ final class VtkPeerStudy implements Study {
             for (int arm = 1; arm <= MAPPERS.length; arm++) {
                 Spread peer = spread(times.get(arm));
                 peers.add(peer.median());
-                cells.add(describe(peer) + (peerErrors ? " (VTK reported errors)" : ""));
+                cells.add(describe(peer) + (peerErrors[arm] ? " (VTK reported errors)" : ""));
             }
             peers.forEach(p -> cells.add(Formats.fixed(p / tiger.median(), 2)));
             cells.add(String.join(", ", roundRatios));

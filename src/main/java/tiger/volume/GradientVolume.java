@@ -94,19 +94,18 @@ public final class GradientVolume {
     /** The ghost layer: each ghost voxel is its nearest voxel with the components across the faces beyond it 0. */
     private void fillGhosts() {
         double[] g = new double[3];
-        int[] n = {nx, ny, nz};
+        int[] n = {nx, ny, nz}, at = new int[3], near = new int[3];
         for (int k = -1; k <= nz; k++) {
             for (int j = -1; j <= ny; j++) {
-                for (int i = -1; i <= nx; i++) {
-                    int[] at = {i, j, k};
-                    boolean ghost = false;
-                    for (int axis = 0; axis < 3; axis++) ghost |= at[axis] < 0 || at[axis] >= n[axis];
-                    if (!ghost) continue;
-                    int[] near = new int[3];
+                boolean ghostRow = j < 0 || j >= ny || k < 0 || k >= nz;
+                // a row inside the volume has ghosts at its two ends only
+                for (int i = -1; i <= nx; i = ghostRow || i == nx ? i + 1 : nx) {
+                    at[0] = i;
+                    at[1] = j;
+                    at[2] = k;
                     for (int axis = 0; axis < 3; axis++) near[axis] = Math.max(0, Math.min(n[axis] - 1, at[axis]));
                     for (int c = 0; c < 3; c++) {
-                        boolean across = at[c] != near[c];
-                        g[c] = across ? 0 : texel(near[0], near[1], near[2], c) / FULL_SCALE * gmax;
+                        g[c] = at[c] != near[c] ? 0 : texel(near[0], near[1], near[2], c) / FULL_SCALE * gmax;
                     }
                     put(i, j, k, g);
                 }
