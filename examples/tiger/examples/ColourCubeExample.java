@@ -1,7 +1,7 @@
 package tiger.examples;
 
 import com.jogamp.opengl.GL3ES3;
-import tiger.core.Camera;
+import tiger.math.Camera;
 import tiger.core.Effect;
 import tiger.core.Framebuffer;
 import tiger.core.Geometry;

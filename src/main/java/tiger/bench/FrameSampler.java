@@ -3,7 +3,7 @@ package tiger.bench;
 import com.jogamp.opengl.GL3ES3;
 import java.util.ArrayList;
 import java.util.List;
-import tiger.core.Camera;
+import tiger.math.Camera;
 import tiger.render.RayStatistics;
 import tiger.render.RenderSettings;
 

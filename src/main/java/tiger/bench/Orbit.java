@@ -2,7 +2,7 @@ package tiger.bench;
 
 import java.util.ArrayList;
 import java.util.List;
-import tiger.core.Camera;
+import tiger.math.Camera;
 
 /**
  * The camera positions a measurement visits. Frame time depends on the view (how far rays run through the

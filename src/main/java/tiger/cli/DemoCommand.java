@@ -1,6 +1,6 @@
 package tiger.cli;
 
-import tiger.core.Camera;
+import tiger.math.Camera;
 import tiger.render.HeadlessRenderer;
 import tiger.render.RenderSettings;
 import tiger.render.Shading;

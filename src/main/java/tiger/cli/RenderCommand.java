@@ -1,8 +1,8 @@
 package tiger.cli;
 
 import com.google.gson.JsonObject;
-import tiger.core.Camera;
-import tiger.core.Rgb;
+import tiger.math.Camera;
+import tiger.math.Rgb;
 import tiger.render.CompositingMode;
 import tiger.render.GradientSource;
 import tiger.render.HeadlessRenderer;

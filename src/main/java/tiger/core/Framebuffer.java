@@ -115,6 +115,13 @@ public final class Framebuffer implements GLResource {
         for (Texture2D t : colours) t.touched();
     }
 
+    /**
+     * A stamp of what the target holds: it changes with every draw into it and with new storage, and no two
+     * contents of any target share one, so a pass that remembers the stamp its own draw left can tell whether
+     * anything else drew here since.
+     */
+    long contents() { return colours.isEmpty() ? 0 : colours.get(0).revision(); }
+
     /** Colour attachment {@code i}, readable by later passes. */
     public Texture2D colour(int i) {
         requireBuilt();

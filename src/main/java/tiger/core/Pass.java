@@ -14,8 +14,11 @@ import java.util.function.Supplier;
  * One draw: a program, a geometry, named input textures bound to samplers, {@link Uniforms}, a target framebuffer
  * and the GL state the draw needs. A pass does not own these; whoever builds the {@link Effect} does.
  * <p>
- * {@link #render} skips the draw when nothing it reads changed since it last ran: the same program, geometry,
- * target and target size, the same uniform values, and every input texture at the revision it had then.
+ * {@link #render} draws when what it would draw differs from what its target holds now, and skips otherwise: it
+ * skips only if its own last draw is still what the target holds (no other pass drew there since, and the target
+ * was not rebuilt), and nothing it reads changed since then — the same program, geometry, target size, GL state
+ * and uniform values, and every input texture at the revision it had then. Passes that share a target, such as
+ * cached shader variants of one renderer, therefore never leave another's picture on screen.
  */
 public final class Pass {
     /** Which faces to cull. */
@@ -31,6 +34,8 @@ public final class Pass {
     private boolean blend;
     private float[] clearColour = {0, 0, 0, 0};
     private List<Object> lastRun;
+    /** The target's {@link Framebuffer#contents()} right after this pass last drew. */
+    private long drawnContents = -1;
 
     public Pass(String name, ShaderProgram program, Geometry geometry, Framebuffer target) {
         this.name = Objects.requireNonNull(name);
@@ -79,13 +84,17 @@ public final class Pass {
     /** Forgets the last run, so the next {@link #render} draws. */
     public void invalidate() { lastRun = null; }
 
+    /** Whether {@link #render} would skip: the target still holds this pass's last draw of the same state. */
+    public boolean isCurrent() {
+        return lastRun != null && target.id() != 0 && target.contents() == drawnContents && readState().equals(lastRun);
+    }
+
     /**
-     * Draws into the target unless nothing it reads changed.
+     * Draws into the target unless it already holds what this pass would draw (see the class comment).
      * @return whether it drew
      */
     public boolean render(GL3ES3 gl) {
-        List<Object> state = readState();
-        if (state.equals(lastRun)) return false;
+        if (isCurrent()) return false;
         target.bind(gl);
         if (clearColour != null) {
             gl.glClearColor(clearColour[0], clearColour[1], clearColour[2], clearColour[3]);
@@ -116,17 +125,21 @@ public final class Pass {
         target.rendered();
         // read after the draw: an input that is also the target has a new revision now, and must not re-trigger
         lastRun = readState();
+        drawnContents = target.contents();
         return true;
     }
 
     private List<Object> readState() {
         List<Object> s = new ArrayList<>();
+        s.add(program);
+        s.add(geometry);
         s.add(target.id());
         s.add(target.width());
         s.add(target.height());
         s.add(uniforms.revision());
         s.add(cull);
         s.add(blend);
+        s.add(clearColour == null ? List.of() : List.of(clearColour[0], clearColour[1], clearColour[2], clearColour[3]));
         for (Supplier<Texture> in : inputs.values()) {
             Texture t = in.get();
             s.add(t);

@@ -3,12 +3,17 @@ package tiger.core;
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL3ES3;
 
+import java.util.concurrent.atomic.AtomicLong;
+
 /**
  * A GL texture object of one target. {@link #init} creates it with linear filtering and clamp-to-edge wrapping
- * (RENDER_CONTRACT section 1); subclasses load texels. Every load bumps {@link #revision()}, which is how an
+ * (RENDER_CONTRACT section 1); subclasses load texels. Every load takes a new {@link #revision()}, which is how an
  * {@link Effect} knows that a pass reading this texture must run again.
  */
 public abstract class Texture implements GLResource {
+    /** Revisions are drawn from one counter, so no two loads of any textures ever share one. */
+    private static final AtomicLong REVISIONS = new AtomicLong();
+
     private final int target;
     private final String name;
     private int id;
@@ -61,13 +66,13 @@ public abstract class Texture implements GLResource {
     /** The texel format of the last load, or null before the first. */
     public TextureFormat format() { return format; }
 
-    /** Counts loads; changes whenever the texels may have changed. */
+    /** The stamp of the last load or draw; a new one, never used before, whenever the texels may have changed. */
     public long revision() { return revision; }
 
     /** Bytes of texture memory this texture holds. */
     public abstract long byteSize();
 
-    protected void touched() { revision++; }
+    protected void touched() { revision = REVISIONS.incrementAndGet(); }
 
     protected void requireInit() {
         if (id == 0) throw new IllegalStateException("texture '" + name + "' is not initialized or was disposed");

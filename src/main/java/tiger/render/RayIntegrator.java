@@ -1,9 +1,9 @@
 package tiger.render;
 
 import java.util.Optional;
-import tiger.core.Ray;
-import tiger.core.Rgba;
-import tiger.core.Vec3;
+import tiger.math.Ray;
+import tiger.math.Rgba;
+import tiger.math.Vec3;
 import tiger.tf.TransferFunctionImage;
 
 /**

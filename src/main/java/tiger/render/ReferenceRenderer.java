@@ -2,9 +2,9 @@ package tiger.render;
 
 import java.util.Arrays;
 import java.util.stream.IntStream;
-import tiger.core.Camera;
-import tiger.core.Ray;
-import tiger.core.Rgb;
+import tiger.math.Camera;
+import tiger.math.Ray;
+import tiger.math.Rgb;
 import tiger.volume.Volume;
 
 /**

@@ -1,7 +1,7 @@
 package tiger.render;
 
 import java.awt.image.BufferedImage;
-import tiger.core.Rgb;
+import tiger.math.Rgb;
 
 /**
  * A picture of the CPU reference renderer: the composited colour {@code out = C + (1 − A)·B} of every pixel in

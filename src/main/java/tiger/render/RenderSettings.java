@@ -1,8 +1,8 @@
 package tiger.render;
 
 import java.util.Objects;
-import tiger.core.Camera;
-import tiger.core.Rgb;
+import tiger.math.Camera;
+import tiger.math.Rgb;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;

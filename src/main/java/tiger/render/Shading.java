@@ -1,6 +1,6 @@
 package tiger.render;
 
-import tiger.core.Vec3;
+import tiger.math.Vec3;
 
 /**
  * Optional Blinn–Phong shading of composited samples with a headlight, an extension of RENDER_CONTRACT section 5

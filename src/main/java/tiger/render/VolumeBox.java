@@ -1,8 +1,8 @@
 package tiger.render;
 
 import java.util.Optional;
-import tiger.core.Ray;
-import tiger.core.Vec3;
+import tiger.math.Ray;
+import tiger.math.Vec3;
 import tiger.volume.Volume;
 
 /**

@@ -1,19 +1,19 @@
 package tiger.render;
 
 import com.jogamp.opengl.GL3ES3;
-import tiger.core.Camera;
+import tiger.math.Camera;
 import tiger.core.Effect;
 import tiger.core.Framebuffer;
 import tiger.core.GLResource;
 import tiger.core.Geometry;
-import tiger.core.Mat4;
+import tiger.math.Mat4;
 import tiger.core.Pass;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 import tiger.core.ShaderProgram;
 import tiger.core.Texture2D;
 import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
-import tiger.core.Vec3;
+import tiger.math.Vec3;
 import tiger.tf.PiecewiseLinearLookup;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.GradientVolume;

@@ -1,6 +1,6 @@
 package tiger.tf;
 
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /**
  * A thumb of a {@link TransferFunction1D}: the straight colour and opacity the TF takes at one normalized value.

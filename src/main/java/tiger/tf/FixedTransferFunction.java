@@ -2,7 +2,7 @@ package tiger.tf;
 
 import java.util.Arrays;
 import java.util.Objects;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /**
  * A transfer function known only as an image — a PNG without a sidecar — so it cannot be edited, only shown and

@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Optional;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /**
  * A 1D table's lookup (RENDER_CONTRACT section 3) written as a few linear pieces, so that a shader can evaluate it

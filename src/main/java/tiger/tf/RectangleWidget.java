@@ -4,7 +4,7 @@ import java.awt.Shape;
 import java.awt.geom.Point2D;
 import java.awt.geom.Rectangle2D;
 import java.util.List;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /**
  * A rectangle of (value, gradient): a value range at a range of gradient magnitudes, such as a material's interior

@@ -1,6 +1,6 @@
 package tiger.tf;
 
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /**
  * A transfer function: straight colour and opacity over normalized value {@code v} and normalized gradient

@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.stream.IntStream;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /**
  * A 1D transfer function: control points over normalized value, each channel linear between neighbouring points

@@ -2,7 +2,7 @@ package tiger.tf;
 
 import java.util.ArrayList;
 import java.util.List;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /**
  * A 2D transfer function: {@link Widget}s over (value, gradient), composited at each point as

@@ -19,7 +19,7 @@ import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.stream.FileImageInputStream;
 import javax.imageio.stream.ImageInputStream;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /**
  * A transfer function as the image it is stored in (RENDER_CONTRACT section 3): a W×H table of straight RGBA in

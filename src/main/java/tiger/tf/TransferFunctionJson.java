@@ -9,7 +9,7 @@ import com.google.gson.JsonParser;
 import com.google.gson.JsonPrimitive;
 import java.util.ArrayList;
 import java.util.List;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /**
  * The sidecar's JSON: what was edited, so that a TF reopens exactly. Numbers are written in their shortest exact

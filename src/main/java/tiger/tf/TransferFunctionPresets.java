@@ -1,7 +1,7 @@
 package tiger.tf;
 
 import java.util.List;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 import tiger.volume.ValueRange;
 
 /**

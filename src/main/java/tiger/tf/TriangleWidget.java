@@ -4,7 +4,7 @@ import java.awt.Shape;
 import java.awt.geom.Path2D;
 import java.awt.geom.Point2D;
 import java.util.List;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /**
  * Kniss's triangle (Kniss, Kindlmann and Hansen, IEEE Visualization 2001): apex at value {@code apex} on the

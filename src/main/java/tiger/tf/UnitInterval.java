@@ -1,7 +1,7 @@
 package tiger.tf;
 
 import java.util.Objects;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /** The model's argument checks: normalized coordinates and colour channels lie in [0, 1]. */
 final class UnitInterval {

@@ -3,7 +3,7 @@ package tiger.tf;
 import java.awt.Shape;
 import java.awt.geom.Point2D;
 import java.util.List;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /**
  * One shape of a {@link TransferFunction2D}, drawn over (value, gradient): normalized value across, normalized

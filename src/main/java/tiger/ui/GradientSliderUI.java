@@ -34,7 +34,7 @@ import javax.swing.SwingUtilities;
 import javax.swing.plaf.ActionMapUIResource;
 import javax.swing.plaf.ComponentUI;
 import javax.swing.plaf.InputMapUIResource;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 import tiger.tf.ControlPoint;
 import tiger.tf.TransferFunction1D;
 

@@ -22,7 +22,7 @@ import javax.swing.JTextField;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.colorchooser.AbstractColorChooserPanel;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 import tiger.tf.TransferFunction;
 
 /**

@@ -1,7 +1,7 @@
 package tiger.ui;
 
 import java.awt.Color;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /** Conversions between the model's straight {@link Rgba} and AWT colours, 8 bits per channel. */
 final class RgbaColors {

@@ -6,7 +6,7 @@ import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.geom.RoundRectangle2D;
 import javax.swing.Icon;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 /**
  * A colour and its opacity as an icon: the left half opaque, the right half as translucent as the opacity, over a

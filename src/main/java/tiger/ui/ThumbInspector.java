@@ -8,7 +8,7 @@ import java.awt.Insets;
 import javax.swing.JButton;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 import tiger.tf.ControlPoint;
 import tiger.tf.TransferFunction1D;
 import java.util.function.UnaryOperator;

@@ -20,7 +20,7 @@ import javax.swing.JPanel;
 import javax.swing.JPopupMenu;
 import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 import tiger.tf.ControlPoint;
 import tiger.tf.FixedTransferFunction;
 import tiger.tf.PngDepth;

@@ -3,7 +3,7 @@ package tiger.ui;
 import com.jogamp.opengl.GL3ES3;
 import tiger.core.Framebuffer;
 import tiger.core.GLScene;
-import tiger.core.Mat4;
+import tiger.math.Mat4;
 import tiger.render.FrameAccount;
 import tiger.render.RenderSettings;
 import tiger.render.VolumeRenderer;

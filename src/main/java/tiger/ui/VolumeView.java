@@ -1,9 +1,9 @@
 package tiger.ui;
 
-import tiger.core.Camera;
-import tiger.core.Mat4;
+import tiger.math.Camera;
+import tiger.math.Mat4;
 import tiger.core.SwingGLView;
-import tiger.core.Vec3;
+import tiger.math.Vec3;
 import tiger.render.RenderSettings;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.GradientVolume;

@@ -33,7 +33,7 @@ import javax.swing.JComponent;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.ToolTipManager;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 import tiger.tf.RectangleWidget;
 import tiger.tf.TransferFunction2D;
 import tiger.tf.TriangleWidget;

@@ -10,7 +10,7 @@ import java.util.function.UnaryOperator;
 import javax.swing.JButton;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 import tiger.tf.TransferFunction2D;
 import tiger.tf.Widget;
 

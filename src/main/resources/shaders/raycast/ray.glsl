@@ -5,7 +5,7 @@
 uniform uint jitterSeed;
 #endif
 
-// The camera's rays in the box's frame, affine in the pixel's NDC (x, y), the rays of tiger.core.Camera.ray:
+// The camera's rays in the box's frame, affine in the pixel's NDC (x, y), the rays of tiger.math.Camera.ray:
 // the point where the ray crosses the plane through the look-at point is rayOrigin[0] + x rayOrigin[1] +
 // y rayOrigin[2]; the direction is rayDirection[0] + x rayDirection[1] + y rayDirection[2], and the eye (or the
 // orthographic ray's start) lies eyeDistance times that unnormalized direction behind the crossing.

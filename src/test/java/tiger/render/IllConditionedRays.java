@@ -1,6 +1,6 @@
 package tiger.render;
 
-import tiger.core.Ray;
+import tiger.math.Ray;
 import tiger.volume.Volume;
 
 /**

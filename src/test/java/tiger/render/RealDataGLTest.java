@@ -2,7 +2,7 @@ package tiger.render;
 
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
-import tiger.core.Camera;
+import tiger.math.Camera;
 import tiger.core.GLTestContext;
 import tiger.core.TextureFormat;
 import tiger.tf.PiecewiseLinearLookup;
@@ -194,7 +194,7 @@ class RealDataGLTest {
     @Test
     void ctheadHasItsPhysicalAspect() throws Exception {
         Volume v = cthead();
-        RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(CompositingMode.MIP).background(new tiger.core.Rgb(0, 0, 1));
+        RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(CompositingMode.MIP).background(new tiger.math.Rgb(0, 0, 1));
         double[] front = silhouette(gpu(v, b.camera(Camera.defaults().withOrbit(0, 0, 3).withOrthographic(1.2)).build()));
         double[] side = silhouette(gpu(v, b.camera(Camera.defaults().withOrbit(90, 0, 3).withOrthographic(1.2)).build()));
         double pixel = 1.2 / SIZE;

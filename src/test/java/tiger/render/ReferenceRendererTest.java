@@ -5,8 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import org.junit.jupiter.api.Test;
-import tiger.core.Camera;
-import tiger.core.Rgb;
+import tiger.math.Camera;
+import tiger.math.Rgb;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.SyntheticVolumes;
 import tiger.volume.Volume;

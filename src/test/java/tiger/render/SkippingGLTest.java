@@ -70,7 +70,7 @@ class SkippingGLTest {
             for (CompositingMode mode : new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
                 for (double azimuth : new double[] {30, 97}) {
                     RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode)
-                            .camera(tiger.core.Camera.defaults().withOrbit(azimuth, 20, 2.2));
+                            .camera(tiger.math.Camera.defaults().withOrbit(azimuth, 20, 2.2));
                     b = c.twoD ? b.transferFunction2D(c.tf) : b.transferFunction1D(c.tf);
                     compareSkipping(c.name + " " + mode.cliName() + " az " + azimuth, c.volume, b.build());
                 }
@@ -157,7 +157,7 @@ class SkippingGLTest {
                 assertEquals(1, edited.occupancyUpdates(), "and recomputes occupancy once");
                 assertEquals(List.of("raycast ftb"), edited.passes().ran());
                 FrameAccount moved = renderer.render(gl, s.toBuilder().transferFunction1D(narrowBand())
-                        .camera(tiger.core.Camera.defaults().withOrbit(40, 20, 3)).build());
+                        .camera(tiger.math.Camera.defaults().withOrbit(40, 20, 3)).build());
                 assertEquals(1, moved.passesRun(), "a camera move renders again");
                 assertEquals(0, moved.tfUploads());
             } finally {

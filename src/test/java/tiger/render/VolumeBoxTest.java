@@ -4,8 +4,8 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
-import tiger.core.Ray;
-import tiger.core.Vec3;
+import tiger.math.Ray;
+import tiger.math.Vec3;
 
 class VolumeBoxTest {
     private static final VolumeBox CUBE = VolumeBox.of(8, 8, 8, 1, 1, 1);

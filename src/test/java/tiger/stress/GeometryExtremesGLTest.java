@@ -8,7 +8,7 @@ import java.awt.image.BufferedImage;
 import java.util.List;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
-import tiger.core.Camera;
+import tiger.math.Camera;
 import tiger.core.Framebuffer;
 import tiger.core.GLObjectCounter;
 import tiger.core.GLTestContext;

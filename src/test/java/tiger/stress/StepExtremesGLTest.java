@@ -18,7 +18,7 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import tiger.core.GLTestContext;
-import tiger.core.Ray;
+import tiger.math.Ray;
 import tiger.core.Texture3D;
 import tiger.render.CompositingMode;
 import tiger.render.ReferenceRenderer;

@@ -2,7 +2,7 @@ package tiger.stress;
 
 import java.nio.ByteBuffer;
 import java.util.SplittableRandom;
-import tiger.core.Camera;
+import tiger.math.Camera;
 import tiger.volume.SyntheticVolumes.VoxelFunction;
 import tiger.volume.Volume;
 import tiger.volume.VoxelType;

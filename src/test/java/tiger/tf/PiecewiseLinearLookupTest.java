@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Random;
 import org.junit.jupiter.api.Test;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 class PiecewiseLinearLookupTest {
     /** The tolerance the pieces promise, plus float rounding of the table's texels. */

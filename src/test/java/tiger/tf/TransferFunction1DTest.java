@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 class TransferFunction1DTest {
     private static final Rgba RED = new Rgba(1, 0, 0, 0.25);

@@ -8,7 +8,7 @@ import java.io.IOException;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 class TransferFunction2DTest {
     private static final Rgba CLEAR = new Rgba(0, 0, 0, 0);

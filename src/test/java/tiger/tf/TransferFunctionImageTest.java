@@ -21,7 +21,7 @@ import java.util.Random;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 
 class TransferFunctionImageTest {
     @TempDir

@@ -15,7 +15,7 @@ import org.assertj.swing.edt.GuiActionRunner;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 import tiger.tf.ControlPoint;
 import tiger.tf.RectangleWidget;
 import tiger.tf.TransferFunction;

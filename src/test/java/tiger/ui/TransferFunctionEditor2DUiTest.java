@@ -18,7 +18,7 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import tiger.core.Rgba;
+import tiger.math.Rgba;
 import tiger.tf.FixedTransferFunction;
 import tiger.tf.PngDepth;
 import tiger.tf.RectangleWidget;

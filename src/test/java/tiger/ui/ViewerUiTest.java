@@ -52,7 +52,7 @@ class ViewerUiTest {
                 frameAfter(frame[0], () -> {
                     frame[0].showVolume(engine, "engine (bundled)");
                     frame[0].editor().getModel().setValue(TransferFunctionPresets.industrialCt());
-                    frame[0].volumeView().setCamera(tiger.core.Camera.defaults().withOrbit(40, 25, 2.3));
+                    frame[0].volumeView().setCamera(tiger.math.Camera.defaults().withOrbit(40, 25, 2.3));
                 });
                 Thread.sleep(1500);
                 BufferedImage window = new java.awt.Robot().createScreenCapture(frame[0].getBounds());

@@ -1,4 +1,4 @@
-package tiger.core;
+package tiger.math;
 
 /**
  * An immutable 4×4 matrix in double precision, stored column-major as OpenGL expects. The builders follow the

@@ -1,4 +1,4 @@
-package tiger.core;
+package tiger.math;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;

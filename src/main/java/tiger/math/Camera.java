@@ -1,4 +1,4 @@
-package tiger.core;
+package tiger.math;
 
 /**
  * The orbit camera of RENDER_CONTRACT section 4, immutable: it circles the world origin at azimuth {@code a} and

@@ -1,4 +1,4 @@
-package tiger.core;
+package tiger.math;
 
 /** A ray {@code origin + t·direction} in world space, with a unit direction (RENDER_CONTRACT section 4). */
 public record Ray(Vec3 origin, Vec3 direction) {

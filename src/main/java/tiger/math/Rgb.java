@@ -1,4 +1,4 @@
-package tiger.core;
+package tiger.math;
 
 /** An opaque colour, channels nominally in [0, 1]: a background or a rendered pixel before quantization. */
 public record Rgb(double r, double g, double b) {

@@ -1,4 +1,4 @@
-package tiger.core;
+package tiger.math;
 
 /** An immutable 3-vector in double precision: a world point or direction of the camera and the reference renderer. */
 public record Vec3(double x, double y, double z) {
