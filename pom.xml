@@ -8,6 +8,12 @@
   <version>0.1.0-SNAPSHOT</version>
   <name>Tiger DVR</name>
   <description>GPU direct volume rendering on a small multipass toolkit over JOGL</description>
+  <licenses>
+    <license>
+      <name>BSD-3-Clause</name>
+      <url>https://opensource.org/licenses/BSD-3-Clause</url>
+    </license>
+  </licenses>
 
   <properties>
     <maven.compiler.release>17</maven.compiler.release>
@@ -35,9 +41,11 @@
   </dependencyManagement>
 
   <dependencies>
+    <!-- The -main artifacts bring the natives of every platform JOGL 2.6 publishes (Windows x64, macOS universal,
+         Linux x64 and aarch64, ...); GlueGen picks the one it runs on. antlr is GlueGen's code generator, unused. -->
     <dependency>
       <groupId>org.jogamp.gluegen</groupId>
-      <artifactId>gluegen-rt</artifactId>
+      <artifactId>gluegen-rt-main</artifactId>
       <version>${jogl.version}</version>
       <exclusions>
         <exclusion><groupId>antlr</groupId><artifactId>antlr</artifactId></exclusion>
@@ -45,25 +53,8 @@
     </dependency>
     <dependency>
       <groupId>org.jogamp.jogl</groupId>
-      <artifactId>jogl-all</artifactId>
+      <artifactId>jogl-all-main</artifactId>
       <version>${jogl.version}</version>
-    </dependency>
-    <dependency>
-      <groupId>org.jogamp.gluegen</groupId>
-      <artifactId>gluegen-rt</artifactId>
-      <version>${jogl.version}</version>
-      <classifier>natives-linux-amd64</classifier>
-      <scope>runtime</scope>
-      <exclusions>
-        <exclusion><groupId>antlr</groupId><artifactId>antlr</artifactId></exclusion>
-      </exclusions>
-    </dependency>
-    <dependency>
-      <groupId>org.jogamp.jogl</groupId>
-      <artifactId>jogl-all</artifactId>
-      <version>${jogl.version}</version>
-      <classifier>natives-linux-amd64</classifier>
-      <scope>runtime</scope>
     </dependency>
     <dependency>
       <groupId>com.google.code.gson</groupId>
@@ -170,6 +161,31 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-jar-plugin</artifactId>
         <version>3.4.2</version>
+        <configuration>
+          <archive>
+            <manifestEntries><Automatic-Module-Name>org.tigerdvr</Automatic-Module-Name></manifestEntries>
+          </archive>
+        </configuration>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-source-plugin</artifactId>
+        <version>3.3.1</version>
+        <executions>
+          <execution><id>sources</id><goals><goal>jar-no-fork</goal></goals></execution>
+        </executions>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-javadoc-plugin</artifactId>
+        <version>3.11.2</version>
+        <configuration>
+          <quiet>true</quiet>
+          <doclint>none</doclint>
+        </configuration>
+        <executions>
+          <execution><id>javadoc</id><goals><goal>jar</goal></goals></execution>
+        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

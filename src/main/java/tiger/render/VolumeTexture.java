@@ -22,7 +22,7 @@ import java.nio.ByteOrder;
  * 8-bit data as R8 when asked. Float32 as R32F, times a power of two that brings the largest magnitude to [1, 2)
  * (exact, and neither ±3.4e38 overflows when filtered nor subnormal data is flushed to zero). Slabs of slices are
  * converted and uploaded in turn, so no second full copy of the volume is made. GL reads client shorts and floats
- * in native order, which is little-endian on every platform JOGL's natives here support (linux-amd64), the order a
+ * in native order, which is little-endian on every platform JOGL's natives support (x64 and aarch64), the order a
  * Volume stores.
  */
 public final class VolumeTexture implements GLResource {
