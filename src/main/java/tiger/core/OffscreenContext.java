@@ -17,6 +17,7 @@ import java.util.logging.Logger;
  * A headless GL context on a thread of its own (the GL thread): an FBO-backed {@link GLOffscreenAutoDrawable} on
  * the route {@link GLRoute#detect()} picks. Every GL call goes through {@link #call}, which runs on that thread
  * with the context current; the Effects rendered here draw into their own framebuffers and are read back.
+ * {@link #close} is idempotent; the context's methods may be called from any thread.
  */
 public final class OffscreenContext implements AutoCloseable {
     private static final Logger LOG = Logger.getLogger(OffscreenContext.class.getName());
@@ -25,9 +26,9 @@ public final class OffscreenContext implements AutoCloseable {
     private final ExecutorService thread;
     private final GLOffscreenAutoDrawable drawable;
     private final GLInfo info;
-    private boolean closed;
+    private volatile boolean closed;
 
-    private OffscreenContext(GLRoute route) throws Exception {
+    private OffscreenContext(GLRoute route) {
         thread = Executors.newSingleThreadExecutor(r -> {
             Thread t = new Thread(r, "tiger-gl");
             t.setDaemon(true);
@@ -49,45 +50,58 @@ public final class OffscreenContext implements AutoCloseable {
                 return d;
             });
             info = submit(() -> GLInfo.query(route, drawable.getGL()));
-        } catch (Exception e) {
+        } catch (RuntimeException e) {
             thread.shutdownNow();
-            throw e;
+            throw new GLContextException("could not create an offscreen " + route + " context: " + e.getMessage(), e);
         }
         if (LOGGED.compareAndSet(false, true)) LOG.info("OpenGL " + info.describe());
     }
 
-    /** Creates a context on the route this process can use (see {@link GLRoute#detect()}). */
-    public static OffscreenContext create() throws Exception {
+    /**
+     * Creates a context on the route this process can use (see {@link GLRoute#detect()}).
+     * @throws GLContextException when no context can be made on that route (JOGL's exception is the cause)
+     */
+    public static OffscreenContext create() {
         return new OffscreenContext(GLRoute.detect());
     }
 
     /** The route, version and renderer of this context. */
     public GLInfo info() { return info; }
 
-    /** Runs {@code work} on the GL thread and waits for it; exceptions thrown there are rethrown here. */
-    public <T> T call(GLCall<T> work) throws Exception {
+    /**
+     * Runs {@code work} on the GL thread and waits for it. Unchecked exceptions thrown there are rethrown here as they
+     * are; a checked one arrives as the cause of a {@link GLContextException}.
+     * @throws IllegalStateException once the context is closed
+     */
+    public <T> T call(GLCall<T> work) {
         if (closed) throw new IllegalStateException("context is closed");
         return submit(() -> work.call(drawable.getGL().getGL3ES3()));
     }
 
     /** Like {@link #call} for work with no result. */
-    public void run(GLCall<?> work) throws Exception { call(work); }
+    public void run(GLCall<?> work) { call(work); }
 
-    private <T> T submit(java.util.concurrent.Callable<T> work) throws Exception {
+    private <T> T submit(java.util.concurrent.Callable<T> work) {
         Future<T> f = thread.submit(work);
         try {
             return f.get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new GLContextException("interrupted while waiting for the GL thread", e);
         } catch (ExecutionException e) {
             Throwable cause = e.getCause();
-            if (cause instanceof Exception) throw (Exception) cause;
+            if (cause instanceof RuntimeException) throw (RuntimeException) cause;
             if (cause instanceof Error) throw (Error) cause;
-            throw e;
+            throw new GLContextException("GL work failed: " + cause, cause);
         }
     }
 
-    /** Destroys the context. Resources still alive in it die with it; owners should dispose theirs first. */
+    /**
+     * Destroys the context; a second call does nothing. Resources still alive in it die with it; owners should
+     * dispose theirs first.
+     */
     @Override
-    public void close() throws Exception {
+    public synchronized void close() {
         if (closed) return;
         closed = true;
         try {

@@ -6,71 +6,145 @@ import tiger.volume.GradientVolume;
 import tiger.volume.Volume;
 
 import java.awt.image.BufferedImage;
+import java.lang.ref.Cleaner;
+import java.util.logging.Level;
+import java.util.logging.Logger;
 
 /**
  * A volume on the GPU with no window: an {@link OffscreenContext} with the volume uploaded and a
- * {@link VolumeRenderer} for it, for command-line tools, benchmarks and examples. Every call runs on the context's
- * GL thread and waits for it. Close it to free the GL objects and the context.
+ * {@link VolumeRenderer} for it, for services, command-line tools, benchmarks and tests. Every call runs on the
+ * context's GL thread and waits for it, so any thread may call, one at a time or concurrently.
+ * <p>
+ * Close it (try-with-resources) to free the GL objects and the context; closing twice does nothing, and any other
+ * call after it throws {@link IllegalStateException}. A renderer that becomes unreachable unclosed is freed by a
+ * {@link Cleaner}, which logs a warning that it had to: the GL objects are deleted on the GL thread, then the
+ * context is destroyed.
  */
 public final class HeadlessRenderer implements AutoCloseable {
-    private final OffscreenContext context;
-    private final VolumeTexture texture;
-    private final VolumeRenderer renderer;
+    private static final Logger LOG = Logger.getLogger(HeadlessRenderer.class.getName());
+    private static final Cleaner CLEANER = Cleaner.create();
 
-    private HeadlessRenderer(OffscreenContext context, VolumeTexture texture, VolumeRenderer renderer) {
-        this.context = context;
-        this.texture = texture;
-        this.renderer = renderer;
+    private final Resources resources;
+    private final Cleaner.Cleanable cleanable;
+
+    /** What a renderer holds, freed once; it must not refer to the renderer, or the cleaner would never run. */
+    private static final class Resources implements Runnable {
+        private final OffscreenContext context;
+        private final VolumeRenderer renderer;
+        private final boolean eightBitAsR8;
+        private VolumeTexture texture; // GL thread only
+        private volatile boolean closed;
+
+        Resources(OffscreenContext context, VolumeTexture texture, VolumeRenderer renderer, boolean eightBitAsR8) {
+            this.context = context;
+            this.texture = texture;
+            this.renderer = renderer;
+            this.eightBitAsR8 = eightBitAsR8;
+        }
+
+        @Override
+        public void run() {
+            if (!closed) LOG.warning("a HeadlessRenderer was not closed; the cleaner freed its GL objects and context");
+            try {
+                context.run(gl -> {
+                    renderer.dispose(gl);
+                    texture.dispose(gl);
+                    return null;
+                });
+            } catch (RuntimeException e) {
+                LOG.log(Level.WARNING, "freeing a HeadlessRenderer's GL objects failed", e);
+            } finally {
+                context.close();
+            }
+        }
     }
 
-    /** Uploads {@code volume} (8-bit data as R8 when {@code eightBitAsR8}) into a new offscreen context. */
-    public static HeadlessRenderer open(Volume volume, boolean eightBitAsR8) throws Exception {
+    private HeadlessRenderer(Resources resources) {
+        this.resources = resources;
+        cleanable = CLEANER.register(this, resources);
+    }
+
+    /**
+     * Uploads {@code volume} (8-bit data as R8 when {@code eightBitAsR8}) into a new offscreen context.
+     * @throws tiger.core.GLContextException when no GL context can be made
+     */
+    public static HeadlessRenderer open(Volume volume, boolean eightBitAsR8) {
         OffscreenContext context = OffscreenContext.create();
         try {
             return context.call(gl -> {
-                VolumeTexture texture = new VolumeTexture(volume, eightBitAsR8);
-                try {
-                    texture.upload(gl);
-                    return new HeadlessRenderer(context, texture, new VolumeRenderer(gl, texture));
-                } catch (RuntimeException e) {
-                    texture.dispose(gl);
-                    throw e;
-                }
+                VolumeTexture texture = upload(gl, volume, eightBitAsR8);
+                return new HeadlessRenderer(new Resources(context, texture, new VolumeRenderer(gl, texture), eightBitAsR8));
             });
-        } catch (Exception e) {
+        } catch (RuntimeException | Error e) {
             context.close();
             throw e;
         }
     }
 
-    public static HeadlessRenderer open(Volume volume) throws Exception { return open(volume, false); }
+    /** Uploads {@code volume} in its default format into a new offscreen context. */
+    public static HeadlessRenderer open(Volume volume) { return open(volume, false); }
 
-    public GLInfo info() { return context.info(); }
+    private static VolumeTexture upload(com.jogamp.opengl.GL3ES3 gl, Volume volume, boolean eightBitAsR8) {
+        VolumeTexture texture = new VolumeTexture(volume, eightBitAsR8);
+        try {
+            texture.upload(gl);
+            return texture;
+        } catch (RuntimeException e) {
+            texture.dispose(gl);
+            throw e;
+        }
+    }
+
+    /** The route, version and renderer of the context. */
+    public GLInfo info() { return resources.context.info(); }
+
+    /**
+     * Renders {@code volume} from now on in the same context: uploads it, then frees the previous volume's textures
+     * (and its precomputed gradients). The next frame is the one a new renderer of {@code volume} would make.
+     */
+    public void setVolume(Volume volume) {
+        resources.context.run(gl -> {
+            VolumeTexture texture = upload(gl, volume, resources.eightBitAsR8);
+            resources.renderer.setVolume(gl, texture);
+            resources.texture.dispose(gl);
+            resources.texture = texture;
+            return null;
+        });
+    }
 
     /** Uploads precomputed gradients for {@link GradientSource#PRECOMPUTED}. */
-    public void setGradients(GradientVolume g) throws Exception { context.run(gl -> { renderer.setGradients(gl, g); return null; }); }
+    public void setGradients(GradientVolume g) { resources.context.run(gl -> { resources.renderer.setGradients(gl, g); return null; }); }
 
     /** Renders a frame (passes with unchanged inputs are skipped) and returns its account. */
-    public FrameAccount render(RenderSettings s) throws Exception { return context.call(gl -> renderer.render(gl, s)); }
+    public FrameAccount render(RenderSettings s) { return resources.context.call(gl -> resources.renderer.render(gl, s)); }
 
-    /** Renders {@code s} and returns the contract's 8-bit image. */
-    public BufferedImage image(RenderSettings s) throws Exception {
-        return context.call(gl -> {
-            renderer.render(gl, s);
-            return renderer.image(gl);
+    /** Renders {@code s} and returns the contract's 8-bit RGB image. */
+    public BufferedImage image(RenderSettings s) {
+        return resources.context.call(gl -> {
+            resources.renderer.render(gl, s);
+            return resources.renderer.image(gl);
+        });
+    }
+
+    /** Renders {@code s} and returns the image with the composite's opacity as alpha ({@link VolumeRenderer#imageWithAlpha}). */
+    public BufferedImage imageWithAlpha(RenderSettings s) {
+        return resources.context.call(gl -> {
+            resources.renderer.render(gl, s);
+            return resources.renderer.imageWithAlpha(gl);
         });
     }
 
     /** The last frame's samples and empty-space leaps. */
-    public RayStatistics statistics() throws Exception { return context.call(renderer::statistics); }
+    public RayStatistics statistics() { return resources.context.call(resources.renderer::statistics); }
 
     /**
      * Times {@code frames} frames of {@code s} after one warm-up frame, each with every pass forced to run and
      * {@code glFinish} before the clock stops.
      * @return milliseconds per frame
      */
-    public double[] time(RenderSettings s, int frames) throws Exception {
-        return context.call(gl -> {
+    public double[] time(RenderSettings s, int frames) {
+        VolumeRenderer renderer = resources.renderer;
+        return resources.context.call(gl -> {
             renderer.render(gl, s);
             gl.glFinish();
             double[] ms = new double[frames];
@@ -85,16 +159,10 @@ public final class HeadlessRenderer implements AutoCloseable {
         });
     }
 
+    /** Frees the GL objects and destroys the context; a second call does nothing. */
     @Override
-    public void close() throws Exception {
-        try {
-            context.run(gl -> {
-                renderer.dispose(gl);
-                texture.dispose(gl);
-                return null;
-            });
-        } finally {
-            context.close();
-        }
+    public void close() {
+        resources.closed = true;
+        cleanable.clean();
     }
 }

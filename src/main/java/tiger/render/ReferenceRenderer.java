@@ -39,20 +39,21 @@ public final class ReferenceRenderer {
         RayIntegrator integrator = new RayIntegrator(settings, box, new VolumeField(volume, settings.rangeFor(volume)));
         Camera camera = settings.camera();
         Rgb background = settings.background();
-        double[] rgb = new double[w * h * 3];
+        double[] rgba = new double[w * h * 4];
         long[] rowSamples = new long[h];
         IntStream.range(0, h).parallel().forEach(py -> {
             for (int px = 0; px < w; px++) {
                 Ray ray = camera.ray(px, py, w, h);
                 double j = settings.jitter() ? JitterHash.offset(px, py, settings.seed()) : 0.5;
                 RayIntegrator.Composite c = integrator.integrate(ray, j);
-                int at = (py * w + px) * 3;
-                rgb[at] = c.r() + (1 - c.alpha()) * background.r();
-                rgb[at + 1] = c.g() + (1 - c.alpha()) * background.g();
-                rgb[at + 2] = c.b() + (1 - c.alpha()) * background.b();
+                int at = (py * w + px) * 4;
+                rgba[at] = c.r() + (1 - c.alpha()) * background.r();
+                rgba[at + 1] = c.g() + (1 - c.alpha()) * background.g();
+                rgba[at + 2] = c.b() + (1 - c.alpha()) * background.b();
+                rgba[at + 3] = c.alpha();
                 rowSamples[py] += c.samples();
             }
         });
-        return new ReferenceResult(w, h, rgb, Arrays.stream(rowSamples).sum());
+        return new ReferenceResult(w, h, rgba, Arrays.stream(rowSamples).sum());
     }
 }

@@ -1,28 +1,31 @@
 package tiger.render;
 
 import java.awt.image.BufferedImage;
+import java.util.function.IntToDoubleFunction;
 import tiger.math.Rgb;
 
 /**
- * A picture of the CPU reference renderer: the composited colour {@code out = C + (1 − A)·B} of every pixel in
- * double precision, before clamping and rounding, and the number of samples the rays took. {@link #toImage()}
- * quantizes it as RENDER_CONTRACT section 5 says. Immutable.
+ * A picture of the CPU reference renderer: the composited colour {@code out = C + (1 − A)·B} and the opacity
+ * {@code A} of every pixel in double precision, before clamping and rounding, and the number of samples the rays
+ * took. {@link #toImage()} quantizes it as RENDER_CONTRACT section 5 says. Immutable.
  */
 public final class ReferenceResult {
     private final int width, height;
-    private final double[] rgb;
+    private final double[] rgba;
     private final long samples;
 
-    /** @param rgb {@code width·height·3} channels, rows top first; kept, not copied (the renderer hands it over) */
-    ReferenceResult(int width, int height, double[] rgb, long samples) {
+    /** @param rgba {@code width·height·4} channels, rows top first; kept, not copied (the renderer hands it over) */
+    ReferenceResult(int width, int height, double[] rgba, long samples) {
         this.width = width;
         this.height = height;
-        this.rgb = rgb;
+        this.rgba = rgba;
         this.samples = samples;
     }
 
+    /** The image's width in pixels. */
     public int width() { return width; }
 
+    /** The image's height in pixels. */
     public int height() { return height; }
 
     /** Samples taken over all rays (those skipped by early termination not counted). */
@@ -30,19 +33,35 @@ public final class ReferenceResult {
 
     /** The unquantized colour of pixel {@code (px, py)}, row 0 at the top. */
     public Rgb pixel(int px, int py) {
-        int at = (py * width + px) * 3;
-        return new Rgb(rgb[at], rgb[at + 1], rgb[at + 2]);
+        int at = (py * width + px) * 4;
+        return new Rgb(rgba[at], rgba[at + 1], rgba[at + 2]);
     }
 
+    /** The unquantized opacity {@code A} of pixel {@code (px, py)}, row 0 at the top. */
+    public double alpha(int px, int py) { return rgba[(py * width + px) * 4 + 3]; }
+
     /** The final 8-bit RGB image, each channel {@link #quantize quantized}. */
-    public BufferedImage toImage() {
-        BufferedImage image = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
-        for (int py = 0; py < height; py++) {
-            for (int px = 0; px < width; px++) {
-                int at = (py * width + px) * 3;
-                image.setRGB(px, py, quantize(rgb[at]) << 16 | quantize(rgb[at + 1]) << 8 | quantize(rgb[at + 2]));
-            }
+    public BufferedImage toImage() { return quantized(width, height, i -> rgba[i], false); }
+
+    /** The final 8-bit image with the opacity as alpha, as {@link VolumeRenderer#imageWithAlpha} makes it. */
+    public BufferedImage toImageWithAlpha() { return quantized(width, height, i -> rgba[i], true); }
+
+    /**
+     * Quantizes {@code width·height} pixels whose channel {@code c} of pixel {@code i} (rows top first) is
+     * {@code rgba(4·i + c)}: an RGB image, or with {@code withAlpha} a premultiplied ARGB one whose alpha is the
+     * quantized opacity (over a black background the colour is the composite's premultiplied colour).
+     */
+    static BufferedImage quantized(int width, int height, IntToDoubleFunction rgba, boolean withAlpha) {
+        BufferedImage image = new BufferedImage(width, height,
+                withAlpha ? BufferedImage.TYPE_INT_ARGB_PRE : BufferedImage.TYPE_INT_RGB);
+        int[] pixels = new int[width * height];
+        for (int i = 0; i < pixels.length; i++) {
+            int at = 4 * i;
+            pixels[i] = quantize(rgba.applyAsDouble(at)) << 16 | quantize(rgba.applyAsDouble(at + 1)) << 8
+                    | quantize(rgba.applyAsDouble(at + 2));
+            if (withAlpha) pixels[i] |= quantize(rgba.applyAsDouble(at + 3)) << 24;
         }
+        image.getRaster().setDataElements(0, 0, width, height, pixels); // as stored: setRGB would premultiply
         return image;
     }
 

@@ -44,8 +44,8 @@ public final class VolumeRenderer implements GLResource {
     /** Above this occupied fraction, leaping costs more than it saves and the variant without it is used. */
     private static final double DENSE = 0.9;
 
-    private final VolumeTexture volume;
-    private final VolumeBox box;
+    private VolumeTexture volume;
+    private VolumeBox box;
     private final Geometry triangle = Geometry.fullScreenTriangle();
     private final Framebuffer image = new Framebuffer("image", false, TextureFormat.RGBA32F, TextureFormat.RGBA32F);
     private final Texture2D transferFunction = new Texture2D("transferFunction");
@@ -74,6 +74,25 @@ public final class VolumeRenderer implements GLResource {
         transferFunction.init(gl);
     }
 
+
+    /**
+     * Renders {@code volume} (uploaded) from now on, in the same context with the same shaders and TF, as a new
+     * renderer of it would: frees what belonged to the previous volume (its gradients and occupancy). The textures
+     * are the caller's; free the previous one after this call.
+     */
+    public void setVolume(GL3ES3 gl, VolumeTexture volume) {
+        this.volume = volume;
+        box = VolumeBox.of(volume.volume());
+        for (Pass p : raycastPasses.values()) p.input("volume", volume.texture());
+        gradients.dispose(gl);
+        gradientRange = null;
+        occupancyTexture.dispose(gl);
+        occupancy = null;
+        occupancyKey = null;
+        blockGrids.clear();
+        maxGradientRange = null;
+        variant = null; // the next frame checks its variant's inputs again
+    }
 
     /** Moves the box (rigidly: lengths are measured in the box's own frame); the default is identity. */
     public void setModelMatrix(Mat4 model) { this.model = model; }
@@ -301,18 +320,18 @@ public final class VolumeRenderer implements GLResource {
     }
 
     /** The last frame as the contract's 8-bit RGB image. */
-    public BufferedImage image(GL3ES3 gl) {
-        float[] rgb = rgb(gl);
-        BufferedImage img = new BufferedImage(image.width(), image.height(), BufferedImage.TYPE_INT_RGB);
-        int[] row = new int[image.width()];
-        for (int y = 0, i = 0; y < image.height(); y++) {
-            for (int x = 0; x < row.length; x++, i += 3) {
-                row[x] = ReferenceResult.quantize(rgb[i]) << 16 | ReferenceResult.quantize(rgb[i + 1]) << 8
-                        | ReferenceResult.quantize(rgb[i + 2]);
-            }
-            img.setRGB(0, y, row.length, 1, row, 0, row.length);
-        }
-        return img;
+    public BufferedImage image(GL3ES3 gl) { return quantized(gl, false); }
+
+    /**
+     * The last frame as {@link #image} with the composite's opacity as alpha, {@code round(255·clamp(A, 0, 1))}, in
+     * a premultiplied ARGB image: over the default black background its colour is the composite's premultiplied
+     * colour, so drawing it over another picture composites the volume there.
+     */
+    public BufferedImage imageWithAlpha(GL3ES3 gl) { return quantized(gl, true); }
+
+    private BufferedImage quantized(GL3ES3 gl, boolean withAlpha) {
+        float[] rgba = image.readFloats(gl, 0);
+        return ReferenceResult.quantized(image.width(), image.height(), i -> rgba[i], withAlpha);
     }
 
     /** The last frame's samples and empty-space leaps over all rays, read back from the statistics target. */
@@ -329,6 +348,7 @@ public final class VolumeRenderer implements GLResource {
     /** The target holding the composite (attachment 0), for display. */
     public Framebuffer target() { return image; }
 
+    /** Frees every GL object the renderer made (not the volume's texture); a second call does nothing. */
     @Override
     public void dispose(GL3ES3 gl) {
         image.dispose(gl);

@@ -1,11 +1,11 @@
-// The ray caster's outputs: the composite over the background, and the ray's sample count and empty-space
+// The ray caster's outputs: the composite over the background with its opacity as alpha, and the ray's sample count and empty-space
 // leaps for the frame's account (read back only when asked for).
 uniform vec3 background;
 layout(location = 0) out vec4 fragColour;
 layout(location = 1) out vec4 fragStats;
 
 void writePixel(vec3 colour, float alpha, int samples, int leaps) {
-    fragColour = vec4(colour + (1.0 - alpha) * background, 1.0);
+    fragColour = vec4(colour + (1.0 - alpha) * background, alpha);
     fragStats = vec4(float(samples), float(leaps), 0.0, 1.0);
 }
 

@@ -10,7 +10,7 @@ public final class GLTestContext {
 
     private GLTestContext() {}
 
-    public static synchronized OffscreenContext get() throws Exception {
+    public static synchronized OffscreenContext get() {
         if (context == null) context = OffscreenContext.create();
         return context;
     }

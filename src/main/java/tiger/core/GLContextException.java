@@ -1,0 +1,12 @@
+package tiger.core;
+
+/**
+ * A GL context that could not be created or used: no route to a context, work on its GL thread that failed with a
+ * checked exception (the cause), or a caller interrupted while it waited for that work.
+ */
+public final class GLContextException extends RuntimeException {
+    private static final long serialVersionUID = 1L;
+
+    /** An exception with {@code message} and the {@code cause} it wraps, if any. */
+    public GLContextException(String message, Throwable cause) { super(message, cause); }
+}
