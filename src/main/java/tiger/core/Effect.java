@@ -14,21 +14,33 @@ import java.util.List;
 public class Effect {
     /** What one frame ran. */
     public record FrameReport(List<String> ran, List<String> skipped) {
+        /** {@return how many passes drew} */
         public int passesRun() { return ran.size(); }
 
+        /** {@return how many passes were skipped because nothing they read or draw had changed} */
         public int passesSkipped() { return skipped.size(); }
     }
 
     private final List<Pass> passes = new ArrayList<>();
     private boolean debug = Boolean.getBoolean("tiger.gl.debug");
 
+    /**
+     * Appends {@code pass}; passes run in the order they were added.
+     * @param pass the pass to run after the others
+     * @return this effect
+     */
     public Effect add(Pass pass) {
         passes.add(pass);
         return this;
     }
 
+    /** {@return the passes in order, unmodifiable} */
     public List<Pass> passes() { return Collections.unmodifiableList(passes); }
 
+    /**
+     * Turns the check for GL errors after every pass on or off (default: the system property {@code tiger.gl.debug}).
+     * @param on whether to check
+     */
     public void setDebug(boolean on) { debug = on; }
 
     /** Makes every pass draw on the next frame, e.g. after the GL context was recreated. */
@@ -36,7 +48,11 @@ public class Effect {
         for (Pass p : passes) p.invalidate();
     }
 
-    /** Renders the passes in order and says which ran. */
+    /**
+     * Renders the passes in order and says which ran.
+     * @param gl the context's GL, current on this thread
+     * @return the passes that ran and those skipped
+     */
     public FrameReport render(GL3ES3 gl) {
         List<String> ran = new ArrayList<>(), skipped = new ArrayList<>();
         for (Pass p : passes) {

@@ -21,7 +21,12 @@ public final class Framebuffer implements GLResource {
     private final List<Texture2D> colours = new ArrayList<>();
     private int id, depthId, width, height;
 
-    /** Describes a target; GL storage is made by {@link #resize}. */
+    /**
+     * Describes a target; GL storage is made by {@link #resize}.
+     * @param name the debug name
+     * @param depth whether to attach a depth buffer
+     * @param formats one colour attachment per format
+     */
     public Framebuffer(String name, boolean depth, TextureFormat... formats) {
         if (formats.length == 0) throw new IllegalArgumentException("framebuffer '" + name + "' needs a colour attachment");
         this.name = name;
@@ -29,7 +34,12 @@ public final class Framebuffer implements GLResource {
         this.formats = List.of(formats);
     }
 
-    /** Makes (or remakes) the storage at {@code w×h}; a call with the current size does nothing. */
+    /**
+     * Makes (or remakes) the storage at {@code w×h}; a call with the current size does nothing.
+     * @param gl the context's GL, current on this thread
+     * @param w the width in pixels
+     * @param h the height in pixels
+     */
     public void resize(GL3ES3 gl, int w, int h) {
         if (w <= 0 || h <= 0) throw new IllegalArgumentException("framebuffer '" + name + "' size must be positive, got " + w + "x" + h);
         if (id != 0 && w == width && h == height) return;
@@ -94,7 +104,10 @@ public final class Framebuffer implements GLResource {
         }
     }
 
-    /** Binds for drawing and sets the viewport to the whole target. */
+    /**
+     * Binds for drawing and sets the viewport to the whole target.
+     * @param gl the context's GL, current on this thread
+     */
     public void bind(GL3ES3 gl) {
         requireBuilt();
         gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, id);
@@ -122,21 +135,35 @@ public final class Framebuffer implements GLResource {
      */
     long contents() { return colours.isEmpty() ? 0 : colours.get(0).revision(); }
 
-    /** Colour attachment {@code i}, readable by later passes. */
+    /**
+     * Colour attachment {@code i}, readable by later passes.
+     * @param i the attachment, from 0
+     * @return its texture
+     */
     public Texture2D colour(int i) {
         requireBuilt();
         return colours.get(i);
     }
 
+    /** {@return the width of the attachments in pixels (0 before the first resize)} */
     public int width() { return width; }
 
+    /** {@return the height of the attachments in pixels (0 before the first resize)} */
     public int height() { return height; }
 
+    /** {@return the debug name} */
     public String name() { return name; }
 
+    /** {@return the GL framebuffer name, 0 before the first resize or after dispose} */
     public int id() { return id; }
 
-    /** Reads attachment {@code i} as 8-bit RGB(A), rows top first. */
+    /**
+     * Reads attachment {@code i} as 8-bit RGB(A), rows top first.
+     * @param gl the context's GL, current on this thread
+     * @param i the attachment
+     * @param alpha whether to keep the alpha channel
+     * @return the image
+     */
     public BufferedImage readImage(GL3ES3 gl, int i, boolean alpha) {
         requireBuilt();
         ByteBuffer px = ByteBuffer.allocateDirect(width * height * 4);
@@ -158,6 +185,9 @@ public final class Framebuffer implements GLResource {
     /**
      * Reads attachment {@code i} as float RGBA, {@code 4·w·h} values, rows top first. An 8-bit attachment is read
      * as bytes and divided by 255 (GLES reads normalized targets only as bytes).
+     * @param gl the context's GL, current on this thread
+     * @param i the attachment
+     * @return the values
      */
     public float[] readFloats(GL3ES3 gl, int i) {
         requireBuilt();

@@ -7,6 +7,10 @@ package tiger.core;
 public final class GLContextException extends RuntimeException {
     private static final long serialVersionUID = 1L;
 
-    /** An exception with {@code message} and the {@code cause} it wraps, if any. */
+    /**
+     * An exception with {@code message} and the {@code cause} it wraps, if any.
+     * @param message what failed
+     * @param cause the exception behind it, or null
+     */
     public GLContextException(String message, Throwable cause) { super(message, cause); }
 }

@@ -7,7 +7,11 @@ import com.jogamp.opengl.GLException;
 public final class GLErrors {
     private GLErrors() {}
 
-    /** Throws if GL has recorded an error, naming {@code where}; drains every queued error. */
+    /**
+     * Throws if GL has recorded an error, naming {@code where}; drains every queued error.
+     * @param gl the context's GL
+     * @param where what was being done, for the message
+     */
     public static void check(GL gl, String where) {
         int error = gl.glGetError();
         if (error == GL.GL_NO_ERROR) return;

@@ -10,7 +10,10 @@ public record GLInfo(GLRoute route, String version, String renderer, String glsl
                 gl.glGetString(GL2ES2.GL_SHADING_LANGUAGE_VERSION));
     }
 
-    /** One line for logs and benchmark reports. */
+    /**
+     * One line for logs and benchmark reports.
+     * @return route, version, renderer and GLSL version
+     */
     public String describe() {
         return route + ": " + version + " | " + renderer + " | GLSL " + glslVersion;
     }

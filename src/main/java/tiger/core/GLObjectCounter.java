@@ -12,14 +12,26 @@ import java.util.Map;
  */
 public final class GLObjectCounter {
     /** The kinds of GL object the toolkit creates. */
-    public enum Kind { TEXTURE, FRAMEBUFFER, RENDERBUFFER, PROGRAM, SHADER, BUFFER, VERTEX_ARRAY }
+    public enum Kind {
+        /** A texture object. */ TEXTURE,
+        /** A framebuffer object. */ FRAMEBUFFER,
+        /** A renderbuffer (a framebuffer's depth attachment). */ RENDERBUFFER,
+        /** A linked program. */ PROGRAM,
+        /** A shader object, alive only while its program is built. */ SHADER,
+        /** A vertex or index buffer. */ BUFFER,
+        /** A vertex array object. */ VERTEX_ARRAY
+    }
 
     private static final String KEY = GLObjectCounter.class.getName();
     private final Map<Kind, Integer> live = new EnumMap<>(Kind.class);
 
     private GLObjectCounter() {}
 
-    /** The counter of the context that {@code gl} belongs to. */
+    /**
+     * The counter of the context that {@code gl} belongs to.
+     * @param gl any GL of the context
+     * @return its counter, made on first use
+     */
     public static synchronized GLObjectCounter of(GL gl) {
         GLContext context = gl.getContext();
         GLObjectCounter c = (GLObjectCounter) context.getAttachedObject(KEY);
@@ -34,8 +46,13 @@ public final class GLObjectCounter {
 
     synchronized void deleted(Kind kind) { live.merge(kind, -1, Integer::sum); }
 
+    /**
+     * {@return how many objects of {@code kind} are alive}
+     * @param kind the kind of GL object
+     */
     public synchronized int live(Kind kind) { return live.getOrDefault(kind, 0); }
 
+    /** {@return how many objects of all kinds are alive} */
     public synchronized int total() { return live.values().stream().mapToInt(Integer::intValue).sum(); }
 
     @Override

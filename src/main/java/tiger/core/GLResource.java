@@ -7,5 +7,9 @@ import com.jogamp.opengl.GL3ES3;
  * handle, so calling it twice is harmless.
  */
 public interface GLResource {
+    /**
+     * Frees the GL object; a second call does nothing.
+     * @param gl the GL of the context that made it, current on this thread
+     */
     void dispose(GL3ES3 gl);
 }

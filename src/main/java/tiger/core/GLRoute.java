@@ -24,7 +24,7 @@ public enum GLRoute {
 
     GLRoute(String glslHeader) { this.glslHeader = glslHeader; }
 
-    /** The {@code #version} line and precision statements for this route. */
+    /** {@return the {@code #version} line and precision statements for this route} */
     public String glslHeader() { return glslHeader; }
 
     /** The JOGL profile this route asks for. */
@@ -36,6 +36,7 @@ public enum GLRoute {
      * The route for this process: the EGL route when there is no X display, desktop GL otherwise. On the EGL route
      * the JVM properties are set here if the launcher did not, which works as long as no JOGL class has loaded yet;
      * the environment variable {@code EGL_PLATFORM=surfaceless} cannot be set from Java, so its absence is an error.
+     * @return the route
      */
     public static GLRoute detect() {
         String display = System.getenv("DISPLAY");

@@ -8,12 +8,24 @@ import com.jogamp.opengl.GL3ES3;
  * {@link #dispose} before the context goes away, so a scene must be able to rebuild its GL objects after a dispose.
  */
 public interface GLScene {
-    /** Creates the scene's GL objects in a new context. */
+    /**
+     * Creates the scene's GL objects in a new context.
+     * @param gl the context's GL, current on this thread
+     */
     void init(GL3ES3 gl);
 
-    /** Renders a {@code width×height} frame and returns the target whose colour attachment 0 is shown. */
+    /**
+     * Renders a {@code width×height} frame and returns the target whose colour attachment 0 is shown.
+     * @param gl the context's GL, current on this thread
+     * @param width the frame's width in pixels
+     * @param height the frame's height in pixels
+     * @return the target to show
+     */
     Framebuffer render(GL3ES3 gl, int width, int height);
 
-    /** Frees the scene's GL objects; the context is about to be destroyed. */
+    /**
+     * Frees the scene's GL objects; the context is about to be destroyed.
+     * @param gl the context's GL, current on this thread
+     */
     void dispose(GL3ES3 gl);
 }

@@ -28,6 +28,11 @@ public final class Geometry implements GLResource {
     private final short[] indices;
     private int vao, vbo, ibo;
 
+    /**
+     * Triangles over {@code vertices}, uploaded on the first draw.
+     * @param vertices the vertices
+     * @param indices three vertex indices per triangle, each checked against the vertex count
+     */
     public Geometry(List<Vertex> vertices, short[] indices) {
         for (short i : indices) {
             if (i < 0 || i >= vertices.size()) throw new IllegalArgumentException("index " + i + " outside " + vertices.size() + " vertices");
@@ -39,6 +44,10 @@ public final class Geometry implements GLResource {
     /**
      * The box {@code [-hx,hx]×[-hy,hy]×[-hz,hz]} with texture coordinates 0..1 at its corners, faces wound
      * counter-clockwise seen from outside. Half-sizes of a volume's physical shape keep it from being stretched.
+     * @param hx half-size along x
+     * @param hy half-size along y
+     * @param hz half-size along z
+     * @return the box
      */
     public static Geometry box(float hx, float hy, float hz) {
         Vertex[] v = new Vertex[8];
@@ -49,10 +58,10 @@ public final class Geometry implements GLResource {
         return new Geometry(List.of(v), BOX_FACES);
     }
 
-    /** The unit cube {@code [-1,1]³}. */
+    /** {@return the unit cube {@code [-1,1]³}} */
     public static Geometry unitCube() { return box(1, 1, 1); }
 
-    /** One triangle covering the viewport in clip space, texture coordinates 0..1 over the viewport. */
+    /** {@return one triangle covering the viewport in clip space, texture coordinates 0..1 over the viewport} */
     public static Geometry fullScreenTriangle() {
         return new Geometry(List.of(
                 new Vertex(-1, -1, 0).setTextureCoords(0, 0, 0),
@@ -60,7 +69,10 @@ public final class Geometry implements GLResource {
                 new Vertex(-1, 3, 0).setTextureCoords(0, 2, 0)), new short[] {0, 1, 2});
     }
 
-    /** Draws the triangles, uploading them first if needed. */
+    /**
+     * Draws the triangles, uploading them first if needed.
+     * @param gl the context's GL, current on this thread
+     */
     public void draw(GL3ES3 gl) {
         if (vao == 0) upload(gl);
         gl.glBindVertexArray(vao);

@@ -59,18 +59,22 @@ public final class OffscreenContext implements AutoCloseable {
 
     /**
      * Creates a context on the route this process can use (see {@link GLRoute#detect()}).
+     * @return the context; close it
      * @throws GLContextException when no context can be made on that route (JOGL's exception is the cause)
      */
     public static OffscreenContext create() {
         return new OffscreenContext(GLRoute.detect());
     }
 
-    /** The route, version and renderer of this context. */
+    /** {@return the route, version and renderer of this context} */
     public GLInfo info() { return info; }
 
     /**
      * Runs {@code work} on the GL thread and waits for it. Unchecked exceptions thrown there are rethrown here as they
      * are; a checked one arrives as the cause of a {@link GLContextException}.
+     * @param <T> the result's type
+     * @param work what to run
+     * @return what {@code work} returned
      * @throws IllegalStateException once the context is closed
      */
     public <T> T call(GLCall<T> work) {
@@ -78,7 +82,10 @@ public final class OffscreenContext implements AutoCloseable {
         return submit(() -> work.call(drawable.getGL().getGL3ES3()));
     }
 
-    /** Like {@link #call} for work with no result. */
+    /**
+     * Like {@link #call} for work with no result.
+     * @param work what to run
+     */
     public void run(GLCall<?> work) { call(work); }
 
     private <T> T submit(java.util.concurrent.Callable<T> work) {

@@ -22,7 +22,11 @@ import java.util.function.Supplier;
  */
 public final class Pass {
     /** Which faces to cull. */
-    public enum Cull { NONE, BACK, FRONT }
+    public enum Cull {
+        /** Draw both faces. */ NONE,
+        /** Cull back faces. */ BACK,
+        /** Cull front faces. */ FRONT
+    }
 
     private final String name;
     private final ShaderProgram program;
@@ -37,6 +41,13 @@ public final class Pass {
     /** The target's {@link Framebuffer#contents()} right after this pass last drew. */
     private long drawnContents = -1;
 
+    /**
+     * A pass that draws {@code geometry} with {@code program} into {@code target}.
+     * @param name the debug name
+     * @param program the shaders
+     * @param geometry what to draw
+     * @param target where to draw
+     */
     public Pass(String name, ShaderProgram program, Geometry geometry, Framebuffer target) {
         this.name = Objects.requireNonNull(name);
         this.program = Objects.requireNonNull(program);
@@ -44,47 +55,76 @@ public final class Pass {
         this.target = Objects.requireNonNull(target);
     }
 
-    /** Binds {@code texture} to the sampler uniform {@code sampler}. */
+    /**
+     * Binds {@code texture} to the sampler uniform {@code sampler}.
+     * @param sampler the sampler uniform's name
+     * @param texture the texture
+     * @return this pass
+     */
     public Pass input(String sampler, Texture texture) {
         Objects.requireNonNull(texture);
         inputs.put(sampler, () -> texture);
         return this;
     }
 
-    /** Binds colour attachment {@code i} of {@code source}, resolved at each render (it may be rebuilt by a resize). */
+    /**
+     * Binds colour attachment {@code i} of {@code source}, resolved at each render (it may be rebuilt by a resize).
+     * @param sampler the sampler uniform's name
+     * @param source the framebuffer another pass draws
+     * @param i the colour attachment
+     * @return this pass
+     */
     public Pass input(String sampler, Framebuffer source, int i) {
         inputs.put(sampler, () -> source.colour(i));
         return this;
     }
 
-    /** The uniform values this pass sets before drawing. */
+    /** {@return the uniform values this pass sets before drawing} */
     public Uniforms uniforms() { return uniforms; }
 
+    /**
+     * Sets the faces to cull (default none).
+     * @param c the faces
+     * @return this pass
+     */
     public Pass cull(Cull c) {
         cull = Objects.requireNonNull(c);
         return this;
     }
 
-    /** Premultiplied "over" blending (ONE, ONE_MINUS_SRC_ALPHA), off by default. */
+    /**
+     * Premultiplied "over" blending (ONE, ONE_MINUS_SRC_ALPHA), off by default.
+     * @param on whether to blend
+     * @return this pass
+     */
     public Pass blend(boolean on) {
         blend = on;
         return this;
     }
 
-    /** The colour the target is cleared to before the draw; null keeps the target's contents. */
+    /**
+     * The colour the target is cleared to before the draw; null keeps the target's contents.
+     * @param rgba four values, or null
+     * @return this pass
+     */
     public Pass clearColour(float[] rgba) {
         clearColour = rgba == null ? null : rgba.clone();
         return this;
     }
 
+    /** {@return the debug name} */
     public String name() { return name; }
 
+    /** {@return the framebuffer this pass draws into} */
     public Framebuffer target() { return target; }
 
     /** Forgets the last run, so the next {@link #render} draws. */
     public void invalidate() { lastRun = null; }
 
-    /** Whether {@link #render} would skip: the target still holds this pass's last draw of the same state. */
+    /**
+     * Whether {@link #render} would skip: the target still holds this pass's last draw of the same state.
+     * @return whether the pass would skip
+     */
     public boolean isCurrent() {
         return lastRun != null && target.id() != 0 && target.contents() == drawnContents && readState().equals(lastRun);
     }
@@ -92,6 +132,7 @@ public final class Pass {
     /**
      * Draws into the target unless it already holds what this pass would draw (see the class comment).
      * @return whether it drew
+     * @param gl the context's GL, current on this thread
      */
     public boolean render(GL3ES3 gl) {
         if (isCurrent()) return false;

@@ -4,5 +4,9 @@ package tiger.core;
 public final class ShaderException extends RuntimeException {
     private static final long serialVersionUID = 1L;
 
+    /**
+     * An exception with {@code message}.
+     * @param message the file, line and driver log
+     */
     public ShaderException(String message) { super(message); }
 }

@@ -24,6 +24,11 @@ public final class ShaderProgram implements GLResource {
 
     /**
      * Compiles and links {@code vertex} and {@code fragment} (paths under the shaders folder) with {@code defines}.
+     * @param gl the context's GL, current on this thread
+     * @param vertex the vertex shader's path
+     * @param fragment the fragment shader's path
+     * @param defines {@code #define}s, name to value
+     * @return the linked program
      * @throws ShaderException with the file, line and driver log on a compile or link error
      */
     public static ShaderProgram load(GL3ES3 gl, String vertex, String fragment, Map<String, String> defines) {
@@ -90,16 +95,26 @@ public final class ShaderProgram implements GLResource {
         return new String(log, 0, Math.max(0, len[0] - 1), java.nio.charset.StandardCharsets.UTF_8);
     }
 
+    /**
+     * Makes this the current program.
+     * @param gl the context's GL
+     * @throws IllegalStateException after dispose
+     */
     public void use(GL3ES3 gl) {
         if (id == 0) throw new IllegalStateException("program " + name + " was disposed");
         gl.glUseProgram(id);
     }
 
-    /** The location of uniform {@code uniform}, or -1 when the program does not use it. */
+    /**
+     * {@return the location of uniform {@code uniform}, or -1 when the program does not use it}
+     * @param gl the context's GL, current on this thread
+     * @param uniform the uniform's name
+     */
     public int location(GL3ES3 gl, String uniform) {
         return locations.computeIfAbsent(uniform, u -> gl.glGetUniformLocation(id, u));
     }
 
+    /** {@return the debug name: the shader files it was built from} */
     public String name() { return name; }
 
     @Override

@@ -34,6 +34,10 @@ public final class ShaderSource {
 
     /**
      * Assembles {@code path} (relative to the shaders folder) for a route header with the given defines.
+     * @param path the shader file
+     * @param header the route's {@link GLRoute#glslHeader()}
+     * @param defines {@code #define}s, name to value
+     * @return the assembled source
      * @throws ShaderException if the file or one of its includes is missing
      */
     public static ShaderSource load(String path, String header, Map<String, String> defines) {
@@ -77,10 +81,14 @@ public final class ShaderSource {
         }
     }
 
-    /** The text handed to the driver. */
+    /** {@return the text handed to the driver} */
     public String text() { return text; }
 
-    /** Rewrites a driver log so that each {@code N:line} location reads {@code shaders/file:line}. */
+    /**
+     * Rewrites a driver log so that each {@code N:line} location reads {@code shaders/file:line}.
+     * @param log the driver's log
+     * @return the log with source locations
+     */
     public String mapLog(String log) {
         Matcher m = LOG_LOCATION.matcher(log);
         StringBuilder sb = new StringBuilder();

@@ -22,9 +22,14 @@ public final class SwingGLView extends JPanel {
     private static final long serialVersionUID = 1L;
 
     private final transient GLScene scene;
+    /** The GL surface the frames are drawn on. */
     private final GLJPanel panel;
     private transient Consumer<Throwable> errorHandler = Throwable::printStackTrace;
 
+    /**
+     * A view that shows {@code scene}.
+     * @param scene what to render; initialized and disposed with the view's context
+     */
     public SwingGLView(GLScene scene) {
         super(new BorderLayout());
         this.scene = scene;
@@ -38,16 +43,25 @@ public final class SwingGLView extends JPanel {
         add(panel, BorderLayout.CENTER);
     }
 
-    /** Where errors thrown on the GL thread go (they are printed by default). */
+    /**
+     * Where errors thrown on the GL thread go (they are printed by default).
+     * @param handler receives each error, on the GL thread
+     */
     public void setErrorHandler(Consumer<Throwable> handler) { errorHandler = handler; }
 
-    /** The component that receives the mouse and keyboard: listeners for the view go here. */
+    /**
+     * The component that receives the mouse and keyboard: listeners for the view go here.
+     * @return the GL surface
+     */
     public java.awt.Component surface() { return panel; }
 
     /** Asks for a new frame; cheap to call often, Swing coalesces repaints. */
     public void requestFrame() { panel.repaint(); }
 
-    /** Runs {@code work} on the GL thread with the context current, before the next frame. */
+    /**
+     * Runs {@code work} on the GL thread with the context current, before the next frame.
+     * @param work what to run
+     */
     public void invoke(Consumer<GL3ES3> work) {
         panel.invoke(false, drawable -> {
             work.accept(drawable.getGL().getGL3ES3());

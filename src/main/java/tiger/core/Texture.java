@@ -18,14 +18,23 @@ public abstract class Texture implements GLResource {
     private final String name;
     private int id;
     private long revision;
+    /** The texel format of the last load, null before the first; set by subclasses. */
     protected TextureFormat format;
 
+    /**
+     * A texture of GL target {@code target}; {@link #init} creates it.
+     * @param target the GL target, e.g. {@code GL_TEXTURE_2D}
+     * @param name the debug name
+     */
     protected Texture(int target, String name) {
         this.target = target;
         this.name = name;
     }
 
-    /** Creates the texture object; a second call is a no-op. */
+    /**
+     * Creates the texture object; a second call is a no-op.
+     * @param gl the context's GL, current on this thread
+     */
     public void init(GL3ES3 gl) {
         if (id != 0) return;
         int[] ids = new int[1];
@@ -42,14 +51,21 @@ public abstract class Texture implements GLResource {
         }
     }
 
-    /** Binds this texture to texture unit {@code unit}. */
+    /**
+     * Binds this texture to texture unit {@code unit}.
+     * @param gl the context's GL, current on this thread
+     * @param unit the texture unit, from 0
+     */
     public void bind(GL3ES3 gl, int unit) {
         requireInit();
         gl.glActiveTexture(GL.GL_TEXTURE0 + unit);
         gl.glBindTexture(target, id);
     }
 
-    /** Nearest filtering instead of linear, for lookups that must not interpolate (e.g. occupancy grids). */
+    /**
+     * Nearest filtering instead of linear, for lookups that must not interpolate (e.g. occupancy grids).
+     * @param gl the context's GL, current on this thread
+     */
     public void setNearestFilter(GL3ES3 gl) {
         requireInit();
         gl.glBindTexture(target, id);
@@ -57,28 +73,45 @@ public abstract class Texture implements GLResource {
         gl.glTexParameteri(target, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST);
     }
 
+    /** {@return the GL texture name, 0 before init or after dispose} */
     public int id() { return id; }
 
+    /** {@return the GL target} */
     public int target() { return target; }
 
+    /** {@return the debug name} */
     public String name() { return name; }
 
-    /** The texel format of the last load, or null before the first. */
+    /** {@return the texel format of the last load, or null before the first} */
     public TextureFormat format() { return format; }
 
-    /** The stamp of the last load or draw; a new one, never used before, whenever the texels may have changed. */
+    /**
+     * {@return the stamp of the last load or draw; a new one, never used before, whenever the texels may have changed}
+     */
     public long revision() { return revision; }
 
-    /** Bytes of texture memory this texture holds. */
+    /**
+     * Bytes of texture memory this texture holds.
+     * @return the bytes
+     */
     public abstract long byteSize();
 
+    /** Takes a new revision: subclasses call it whenever the texels may have changed. */
     protected void touched() { revision = REVISIONS.incrementAndGet(); }
 
+    /**
+     * Checks that the texture exists.
+     * @throws IllegalStateException before init or after dispose
+     */
     protected void requireInit() {
         if (id == 0) throw new IllegalStateException("texture '" + name + "' is not initialized or was disposed");
     }
 
-    /** Checks that the context can sample {@code f} with linear filtering. */
+    /**
+     * Checks that the context can sample {@code f} with linear filtering.
+     * @param gl the context's GL, current on this thread
+     * @param f the format
+     */
     protected static void requireSupport(GL3ES3 gl, TextureFormat f) {
         String ext = f.requiredExtension();
         if (gl.isGLES() && ext != null && !gl.isExtensionAvailable(ext)) {

@@ -15,9 +15,17 @@ import java.nio.FloatBuffer;
 public final class Texture2D extends Texture {
     private int width, height;
 
+    /**
+     * A 2D texture; a load creates it.
+     * @param name the debug name
+     */
     public Texture2D(String name) { super(GL.GL_TEXTURE_2D, name); }
 
-    /** Uploads an image of any type as RGBA8, converting grey, RGB and ARGB through its colour model. */
+    /**
+     * Uploads an image of any type as RGBA8, converting grey, RGB and ARGB through its colour model.
+     * @param gl the context's GL, current on this thread
+     * @param image the image, row 0 at the top
+     */
     public void loadImage(GL3ES3 gl, BufferedImage image) {
         int w = image.getWidth(), h = image.getHeight();
         ByteBuffer texels = ByteBuffer.allocateDirect(w * h * 4);
@@ -32,7 +40,14 @@ public final class Texture2D extends Texture {
         load(gl, w, h, TextureFormat.RGBA8, texels);
     }
 
-    /** Uploads float RGBA texels, rows bottom first, {@code 4·w·h} values. */
+    /**
+     * Uploads float RGBA texels, rows bottom first, {@code 4·w·h} values.
+     * @param gl the context's GL, current on this thread
+     * @param w the width in texels
+     * @param h the height in texels
+     * @param f the texture's format
+     * @param rgba the values
+     */
     public void loadRgba(GL3ES3 gl, int w, int h, TextureFormat f, float[] rgba) {
         if (rgba.length != 4 * w * h) throw new IllegalArgumentException("need " + 4 * w * h + " floats, got " + rgba.length);
         load(gl, w, h, f, FloatBuffer.wrap(rgba));
@@ -41,6 +56,11 @@ public final class Texture2D extends Texture {
     /**
      * Uploads texels in format {@code f}. A load of the same size and format replaces the texels in place
      * ({@code glTexSubImage2D}), so a transfer-function edit costs no reallocation.
+     * @param gl the context's GL, current on this thread
+     * @param w the width in texels
+     * @param h the height in texels
+     * @param f the format
+     * @param texels the texels, rows bottom first
      */
     public void load(GL3ES3 gl, int w, int h, TextureFormat f, Buffer texels) {
         if (w <= 0 || h <= 0) throw new IllegalArgumentException("texture '" + name() + "' size must be positive, got " + w + "x" + h);
@@ -60,8 +80,10 @@ public final class Texture2D extends Texture {
         touched();
     }
 
+    /** {@return the width of the last load in texels} */
     public int width() { return width; }
 
+    /** {@return the height of the last load in texels} */
     public int height() { return height; }
 
     @Override

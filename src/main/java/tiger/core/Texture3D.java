@@ -13,21 +13,43 @@ import java.nio.Buffer;
 public final class Texture3D extends Texture {
     private int nx, ny, nz;
 
+    /**
+     * A 3D texture; a load creates it.
+     * @param name the debug name
+     */
     public Texture3D(String name) { super(GL3ES3.GL_TEXTURE_3D, name); }
 
-    /** The largest edge this context allows. */
+    /**
+     * {@return the largest edge this context allows}
+     * @param gl the context's GL, current on this thread
+     */
     public static int maxSize(GL3ES3 gl) {
         int[] v = new int[1];
         gl.glGetIntegerv(GL3ES3.GL_MAX_3D_TEXTURE_SIZE, v, 0);
         return v[0];
     }
 
-    /** Allocates an empty texture to be filled with {@link #loadSlice}. */
+    /**
+     * Allocates an empty texture to be filled with {@link #loadSlice}.
+     * @param gl the context's GL, current on this thread
+     * @param nx the size along x
+     * @param ny the size along y
+     * @param nz the size along z (slices)
+     * @param f the format
+     */
     public void loadData(GL3ES3 gl, int nx, int ny, int nz, TextureFormat f) {
         loadData(gl, nx, ny, nz, f, null);
     }
 
-    /** Allocates the texture and uploads {@code texels} (null: leave it empty). */
+    /**
+     * Allocates the texture and uploads {@code texels} (null: leave it empty).
+     * @param gl the context's GL, current on this thread
+     * @param nx the size along x
+     * @param ny the size along y
+     * @param nz the size along z (slices)
+     * @param f the format
+     * @param texels x fastest, then y, then z; or null
+     */
     public void loadData(GL3ES3 gl, int nx, int ny, int nz, TextureFormat f, Buffer texels) {
         int max = maxSize(gl);
         if (nx <= 0 || ny <= 0 || nz <= 0) {
@@ -50,7 +72,13 @@ public final class Texture3D extends Texture {
         touched();
     }
 
-    /** Uploads {@code count} consecutive slices starting at slice {@code k}, in the texture's format. */
+    /**
+     * Uploads {@code count} consecutive slices starting at slice {@code k}, in the texture's format.
+     * @param gl the context's GL, current on this thread
+     * @param k the first slice
+     * @param count how many slices
+     * @param texels their texels, x fastest
+     */
     public void loadSlices(GL3ES3 gl, int k, int count, Buffer texels) {
         requireInit();
         if (format == null) throw new IllegalStateException("3D texture '" + name() + "' has no storage yet");
@@ -64,13 +92,21 @@ public final class Texture3D extends Texture {
         touched();
     }
 
-    /** Uploads one slice. */
+    /**
+     * Uploads one slice.
+     * @param gl the context's GL, current on this thread
+     * @param k the slice
+     * @param texels its texels, x fastest
+     */
     public void loadSlice(GL3ES3 gl, int k, Buffer texels) { loadSlices(gl, k, 1, texels); }
 
+    /** {@return the size of the last load along x, in texels} */
     public int nx() { return nx; }
 
+    /** {@return the size of the last load along y, in texels} */
     public int ny() { return ny; }
 
+    /** {@return the size of the last load along z, in texels} */
     public int nz() { return nz; }
 
     @Override

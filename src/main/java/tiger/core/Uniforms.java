@@ -22,25 +22,45 @@ public final class Uniforms {
     private final Map<String, Value> values = new LinkedHashMap<>();
     private long revision;
 
-    /** Sets a float, vec2, vec3 or vec4 uniform (1 to 4 values). */
+    /**
+     * Sets a float, vec2, vec3 or vec4 uniform (1 to 4 values).
+     * @param name the uniform
+     * @param v 1 to 4 values
+     * @return these uniforms
+     */
     public Uniforms setFloat(String name, float... v) {
         checkSize(name, v.length);
         return put(name, new Value(Kind.FLOAT, v.clone(), null));
     }
 
-    /** Sets an int (or sampler), ivec2, ivec3 or ivec4 uniform. */
+    /**
+     * Sets an int (or sampler), ivec2, ivec3 or ivec4 uniform.
+     * @param name the uniform
+     * @param v 1 to 4 values
+     * @return these uniforms
+     */
     public Uniforms setInt(String name, int... v) {
         checkSize(name, v.length);
         return put(name, new Value(Kind.INT, null, v.clone()));
     }
 
-    /** Sets a uint or uvecN uniform; values are read as unsigned 32-bit. */
+    /**
+     * Sets a uint or uvecN uniform; values are read as unsigned 32-bit.
+     * @param name the uniform
+     * @param v 1 to 4 values
+     * @return these uniforms
+     */
     public Uniforms setUint(String name, int... v) {
         checkSize(name, v.length);
         return put(name, new Value(Kind.UINT, null, v.clone()));
     }
 
-    /** Sets a mat4 uniform from 16 column-major values. */
+    /**
+     * Sets a mat4 uniform from 16 column-major values.
+     * @param name the uniform
+     * @param columnMajor 16 values
+     * @return these uniforms
+     */
     public Uniforms setMatrix(String name, float[] columnMajor) {
         if (columnMajor.length != 16) throw new IllegalArgumentException(name + ": a mat4 takes 16 values, got " + columnMajor.length);
         return put(name, new Value(Kind.MAT4, columnMajor.clone(), null));
@@ -58,7 +78,7 @@ public final class Uniforms {
         return this;
     }
 
-    /** Changes whenever any value changed. */
+    /** {@return a stamp that changes whenever any value changes} */
     public long revision() { return revision; }
 
     /** Uploads every value to {@code program}, which must be in use. */

@@ -10,16 +10,25 @@ public final class Mat4 {
 
     private Mat4(double[] columnMajor) { this.m = columnMajor; }
 
+    /** {@return the identity matrix} */
     public static Mat4 identity() {
         double[] m = new double[16];
         m[0] = m[5] = m[10] = m[15] = 1;
         return new Mat4(m);
     }
 
-    /** Element at {@code row}, {@code col} (0-based). */
+    /**
+     * Element at {@code row}, {@code col} (0-based).
+     * @param row 0 to 3
+     * @param col 0 to 3
+     * @return the element
+     */
     public double get(int row, int col) { return m[col * 4 + row]; }
 
-    /** A translation by {@code t}. */
+    /**
+     * {@return a translation by {@code t}}
+     * @param t the offset
+     */
     public static Mat4 translation(Vec3 t) {
         Mat4 m = identity();
         m.m[12] = t.x();
@@ -31,6 +40,10 @@ public final class Mat4 {
     /**
      * The view matrix of an eye at {@code eye} looking at {@code target}, with {@code up} the image's upward
      * direction (it must not be parallel to the view direction; it need not be orthogonal to it).
+     * @param eye the eye position
+     * @param target the point looked at
+     * @param up the image's upward direction
+     * @return the view matrix
      */
     public static Mat4 lookAt(Vec3 eye, Vec3 target, Vec3 up) {
         Vec3 f = target.minus(eye).normalized();
@@ -45,7 +58,14 @@ public final class Mat4 {
         return new Mat4(m);
     }
 
-    /** A perspective projection as gluPerspective: vertical field of view in degrees, aspect = width/height. */
+    /**
+     * A perspective projection as gluPerspective: vertical field of view in degrees, aspect = width/height.
+     * @param fovYDegrees vertical field of view in degrees
+     * @param aspect width/height
+     * @param near the near plane's distance, positive
+     * @param far the far plane's distance, beyond near
+     * @return the projection matrix
+     */
     public static Mat4 perspective(double fovYDegrees, double aspect, double near, double far) {
         requireDepthRange(near, far);
         if (!(near > 0)) throw new IllegalArgumentException("perspective near plane must be > 0, got " + near);
@@ -59,7 +79,14 @@ public final class Mat4 {
         return new Mat4(m);
     }
 
-    /** A symmetric orthographic projection as glOrtho(−w/2, w/2, −h/2, h/2, near, far). */
+    /**
+     * A symmetric orthographic projection as glOrtho(−w/2, w/2, −h/2, h/2, near, far).
+     * @param width the view width w
+     * @param height the view height h
+     * @param near the near plane's distance
+     * @param far the far plane's distance
+     * @return the projection matrix
+     */
     public static Mat4 orthographic(double width, double height, double near, double far) {
         requireDepthRange(near, far);
         double[] m = new double[16];
@@ -75,7 +102,11 @@ public final class Mat4 {
         if (!(far > near)) throw new IllegalArgumentException("far (" + far + ") must exceed near (" + near + ")");
     }
 
-    /** {@code this · other}: applies {@code other} first. */
+    /**
+     * {@code this · other}: applies {@code other} first.
+     * @param other the matrix applied first
+     * @return the product
+     */
     public Mat4 times(Mat4 other) {
         double[] r = new double[16];
         for (int col = 0; col < 4; col++) {
@@ -88,7 +119,10 @@ public final class Mat4 {
         return new Mat4(r);
     }
 
-    /** The inverse, by Gauss–Jordan elimination with partial pivoting. */
+    /**
+     * The inverse, by Gauss–Jordan elimination with partial pivoting.
+     * @return the inverse matrix
+     */
     public Mat4 inverse() {
         double[][] a = new double[4][8];
         for (int row = 0; row < 4; row++) {
@@ -117,7 +151,11 @@ public final class Mat4 {
         return new Mat4(r);
     }
 
-    /** Transforms the point {@code (p, 1)} and divides by the resulting w. */
+    /**
+     * Transforms the point {@code (p, 1)} and divides by the resulting w.
+     * @param p the point
+     * @return the transformed point
+     */
     public Vec3 transformPoint(Vec3 p) {
         double[] c = new double[4];
         for (int row = 0; row < 4; row++) {
@@ -126,7 +164,10 @@ public final class Mat4 {
         return new Vec3(c[0] / c[3], c[1] / c[3], c[2] / c[3]);
     }
 
-    /** The 16 elements column-major in single precision, as {@code glUniformMatrix4fv(..., false, ...)} takes them. */
+    /**
+     * The 16 elements column-major in single precision, as {@code glUniformMatrix4fv(..., false, ...)} takes them.
+     * @return 16 floats
+     */
     public float[] toFloatArray() {
         float[] f = new float[16];
         for (int i = 0; i < 16; i++) f[i] = (float) m[i];

@@ -12,11 +12,16 @@ public final class FixedTransferFunction implements TransferFunction {
     private final TransferFunctionImage image;
     private final boolean usesGradient;
 
+    /**
+     * A TF that is {@code image} as it stands.
+     * @param image the table, looked up as the renderers look it up
+     */
     public FixedTransferFunction(TransferFunctionImage image) {
         this.image = Objects.requireNonNull(image, "image");
         this.usesGradient = rowsDiffer(image);
     }
 
+    /** {@return the table this TF is} */
     public TransferFunctionImage image() { return image; }
 
     /** True when the image's rows differ; an image of identical rows is a 1D TF of any height. */

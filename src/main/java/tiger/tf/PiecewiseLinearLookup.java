@@ -41,6 +41,9 @@ public final class PiecewiseLinearLookup {
     /**
      * The pieces of {@code table}'s 1D lookup, if at most {@code maxPieces} suffice; empty when more are needed or
      * the table is wider than {@link #MAX_WIDTH}.
+     * @param table a 1D table
+     * @param maxPieces the most pieces wanted
+     * @return the pieces, or empty
      */
     public static Optional<PiecewiseLinearLookup> of(TransferFunctionImage table, int maxPieces) {
         int w = table.width();
@@ -80,21 +83,35 @@ public final class PiecewiseLinearLookup {
         return true;
     }
 
+    /** {@return how many linear pieces make the table} */
     public int pieces() { return scale.length; }
 
-    /** The RGBA at and below the first texel centre. */
+    /** {@return the RGBA at and below the first texel centre} */
     public Rgba start() { return start; }
 
-    /** Piece i's {@code 1/(u_b − u_a)}, from its first knot {@code a} to its last {@code b}. */
+    /**
+     * {@return piece i's {@code 1/(u_b − u_a)}, from its first knot {@code a} to its last {@code b}}
+     * @param i the piece, from 0
+     */
     public double scale(int i) { return scale[i]; }
 
-    /** Piece i's {@code u_a/(u_b − u_a)}. */
+    /**
+     * {@return piece i's {@code u_a/(u_b − u_a)}}
+     * @param i the piece, from 0
+     */
     public double offset(int i) { return offset[i]; }
 
-    /** Piece i's RGBA at its last knot minus that at its first. */
+    /**
+     * {@return piece i's RGBA at its last knot minus that at its first}
+     * @param i the piece, from 0
+     */
     public Rgba rise(int i) { return rise.get(i); }
 
-    /** The lookup at {@code v}, as the shader evaluates it (in double here). */
+    /**
+     * The lookup at {@code v}, as the shader evaluates it (in double here).
+     * @param v the normalized value
+     * @return straight colour and opacity
+     */
     public Rgba lookup(double v) {
         double[] c = channels(start);
         for (int i = 0; i < pieces(); i++) {

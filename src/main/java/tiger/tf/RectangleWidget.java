@@ -18,6 +18,15 @@ import tiger.math.Rgba;
  */
 public record RectangleWidget(double left, double bottom, double right, double top, Rgba colour, double softness)
         implements Widget {
+    /**
+     * Checks the corners (finite, ordered), the colour and the softness.
+     * @param left the lowest value
+     * @param bottom the lowest gradient magnitude
+     * @param right the highest value
+     * @param top the highest gradient magnitude
+     * @param colour straight colour; its alpha the full opacity
+     * @param softness in [0, 1]
+     */
     public RectangleWidget {
         UnitInterval.requireFinite(left, "left");
         UnitInterval.requireFinite(bottom, "bottom");
@@ -31,7 +40,16 @@ public record RectangleWidget(double left, double bottom, double right, double t
         UnitInterval.require(softness, "softness");
     }
 
-    /** The rectangle spanned by two opposite corners given in any order. */
+    /**
+     * The rectangle spanned by two opposite corners given in any order.
+     * @param value0 one corner's value
+     * @param gradient0 its gradient magnitude
+     * @param value1 the opposite corner's value
+     * @param gradient1 its gradient magnitude
+     * @param colour straight colour; its alpha the full opacity
+     * @param softness in [0, 1]
+     * @return the rectangle
+     */
     public static RectangleWidget spanning(double value0, double gradient0, double value1, double gradient1, Rgba colour,
                                            double softness) {
         return new RectangleWidget(Math.min(value0, value1), Math.min(gradient0, gradient1), Math.max(value0, value1),

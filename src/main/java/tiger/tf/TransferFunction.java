@@ -11,10 +11,15 @@ public sealed interface TransferFunction permits TransferFunction1D, TransferFun
     /** The table size a baked TF gets unless the caller asks for another. */
     int DEFAULT_RESOLUTION = 256;
 
-    /** Whether the colour depends on gradient magnitude too, so that a renderer needs the 2D table. */
+    /** {@return whether the colour depends on gradient magnitude too, so that a renderer needs the 2D table} */
     boolean usesGradient();
 
-    /** The colour at normalized value {@code value} and normalized gradient magnitude {@code gradient}, both in [0, 1]. */
+    /**
+     * The colour at normalized value {@code value} and normalized gradient magnitude {@code gradient}, both in [0, 1].
+     * @param value the normalized value
+     * @param gradient the normalized gradient magnitude
+     * @return straight colour and opacity per reference step
+     */
     Rgba evaluate(double value, double gradient);
 
     /**
@@ -22,6 +27,9 @@ public sealed interface TransferFunction permits TransferFunction1D, TransferFun
      * {@code (i + ½)/width}, row {@code r} (0 = the image's bottom row) at gradient {@code (r + ½)/height}. The
      * contract's lookup hits those centres exactly, so the baked TF equals this one there and interpolates
      * linearly between them.
+     * @param width the table's width, positive
+     * @param height the table's height, positive
+     * @return the table
      */
     default TransferFunctionImage bake(int width, int height) {
         if (width <= 0 || height <= 0) throw new IllegalArgumentException("bake size must be positive, got " + width + "x" + height);
@@ -43,6 +51,8 @@ public sealed interface TransferFunction permits TransferFunction1D, TransferFun
     /**
      * The table a renderer takes at {@code resolution} texels per axis: {@code resolution × 1} when the TF ignores
      * gradient magnitude (any height reads the same), {@code resolution × resolution} when it does not.
+     * @param resolution texels per axis
+     * @return the table
      */
     default TransferFunctionImage bake(int resolution) {
         return bake(resolution, usesGradient() ? resolution : 1);

@@ -19,7 +19,9 @@ public final class TransferFunction1D implements TransferFunction {
     /** Indices into {@link #points} by ascending position; stable, so ties keep list order. */
     private final int[] order;
 
-    /** @param points at least one control point, in the editor's order */
+    /**
+     * @param points at least one control point, in the editor's order
+     */
     public TransferFunction1D(List<ControlPoint> points) {
         this.points = List.copyOf(points);
         if (this.points.isEmpty()) throw new IllegalArgumentException("a 1D transfer function needs at least one control point");
@@ -28,33 +30,55 @@ public final class TransferFunction1D implements TransferFunction {
                 .mapToInt(Integer::intValue).toArray();
     }
 
+    /**
+     * {@return a TF of {@code points}}
+     * @param points the control points, at least one
+     */
     public static TransferFunction1D of(ControlPoint... points) { return new TransferFunction1D(List.of(points)); }
 
-    /** The control points in the editor's order. */
+    /** {@return the control points in the editor's order} */
     public List<ControlPoint> points() { return points; }
 
+    /** {@return how many control points there are} */
     public int size() { return points.size(); }
 
+    /**
+     * {@return control point {@code index} in the editor's order}
+     * @param index from 0
+     */
     public ControlPoint point(int index) { return points.get(index); }
 
-    /** The point indices ordered by position, ties in list order: the order thumbs lie along the slider. */
+    /** {@return the point indices ordered by position, ties in list order: the order thumbs lie along the slider} */
     public int[] indicesByPosition() { return order.clone(); }
 
-    /** This TF with the point at {@code index} replaced; the point keeps its index wherever it moves. */
+    /**
+     * This TF with the point at {@code index} replaced; the point keeps its index wherever it moves.
+     * @param index the point's index
+     * @param point the replacement
+     * @return the changed TF
+     */
     public TransferFunction1D withPoint(int index, ControlPoint point) {
         List<ControlPoint> changed = new ArrayList<>(points);
         changed.set(index, point);
         return new TransferFunction1D(changed);
     }
 
-    /** This TF with {@code point} added as the last index, {@link #size()}. */
+    /**
+     * This TF with {@code point} added as the last index, {@link #size()}.
+     * @param point the new point
+     * @return the changed TF
+     */
     public TransferFunction1D withAddedPoint(ControlPoint point) {
         List<ControlPoint> changed = new ArrayList<>(points);
         changed.add(point);
         return new TransferFunction1D(changed);
     }
 
-    /** This TF without the point at {@code index}; later points move down one index. The last point cannot go. */
+    /**
+     * This TF without the point at {@code index}; later points move down one index. The last point cannot go.
+     * @param index the point's index
+     * @return the changed TF
+     */
     public TransferFunction1D withoutPoint(int index) {
         if (points.size() == 1) throw new IllegalStateException("a 1D transfer function keeps at least one control point");
         List<ControlPoint> changed = new ArrayList<>(points);
@@ -68,7 +92,11 @@ public final class TransferFunction1D implements TransferFunction {
     @Override
     public Rgba evaluate(double value, double gradient) { return evaluate(value); }
 
-    /** The colour at normalized value {@code value}. */
+    /**
+     * The colour at normalized value {@code value}.
+     * @param value the normalized value
+     * @return straight colour and opacity per reference step
+     */
     public Rgba evaluate(double value) {
         int after = countAtOrBelow(value);
         if (after == 0) return byRank(0).colour();

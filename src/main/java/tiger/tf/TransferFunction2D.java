@@ -14,25 +14,46 @@ import tiger.math.Rgba;
  * The result does not depend on the order; the editor draws and picks in list order, the last on top.
  */
 public record TransferFunction2D(List<Widget> widgets) implements TransferFunction {
+    /**
+     * Copies the widget list, which may be empty (a TF with no opacity anywhere).
+     * @param widgets the widgets, bottom first
+     */
     public TransferFunction2D {
         widgets = List.copyOf(widgets);
     }
 
+    /**
+     * {@return a TF of {@code widgets}}
+     * @param widgets the widgets, bottom first
+     */
     public static TransferFunction2D of(Widget... widgets) { return new TransferFunction2D(List.of(widgets)); }
 
+    /**
+     * {@return this TF with widget {@code index} replaced by {@code widget}}
+     * @param index from 0
+     * @param widget the replacement
+     */
     public TransferFunction2D withWidget(int index, Widget widget) {
         List<Widget> changed = new ArrayList<>(widgets);
         changed.set(index, widget);
         return new TransferFunction2D(changed);
     }
 
-    /** This TF with {@code widget} added on top, at index {@code widgets().size()}. */
+    /**
+     * This TF with {@code widget} added on top, at index {@code widgets().size()}.
+     * @param widget the new widget
+     * @return the changed TF
+     */
     public TransferFunction2D withAddedWidget(Widget widget) {
         List<Widget> changed = new ArrayList<>(widgets);
         changed.add(widget);
         return new TransferFunction2D(changed);
     }
 
+    /**
+     * {@return this TF without widget {@code index}}
+     * @param index from 0
+     */
     public TransferFunction2D withoutWidget(int index) {
         List<Widget> changed = new ArrayList<>(widgets);
         changed.remove(index);

@@ -15,13 +15,21 @@ import java.nio.file.Path;
 public final class TransferFunctionFiles {
     private TransferFunctionFiles() {}
 
-    /** Where the sidecar of {@code png} lies. */
+    /**
+     * {@return where the sidecar of {@code png} lies}
+     * @param png the TF's PNG
+     */
     public static Path sidecarOf(Path png) { return png.resolveSibling(png.getFileName() + ".json"); }
 
     /**
      * Bakes {@code tf} at {@code resolution} ({@link TransferFunction#bake(int)}) into {@code png} and writes its
      * sidecar. A fixed TF has nothing to put in one, so any old sidecar there is deleted rather than left to
      * contradict the new image.
+     * @param tf the TF
+     * @param png the PNG to write
+     * @param resolution texels per axis
+     * @param depth bits per channel
+     * @throws IOException if the PNG or the sidecar cannot be written
      */
     public static void save(TransferFunction tf, Path png, int resolution, PngDepth depth) throws IOException {
         TransferFunctionPngWriter.write(tf.bake(resolution), depth, png);
@@ -38,6 +46,8 @@ public final class TransferFunctionFiles {
     /**
      * The TF of {@code png}: from its sidecar when there is one, else the image itself, read only.
      *
+     * @param png the TF's PNG
+     * @return the TF
      * @throws IOException naming the file, if the PNG or the sidecar cannot be read or the sidecar is malformed
      */
     public static TransferFunction open(Path png) throws IOException {

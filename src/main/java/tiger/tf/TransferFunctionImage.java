@@ -48,6 +48,9 @@ public final class TransferFunctionImage {
      * A TF from a table given in code (tests, generated TFs).
      *
      * @param rgba {@code width·height·4} values in [0, 1], straight RGBA, rows bottom first; copied
+     * @param width the table's width W
+     * @param height the table's height H
+     * @return the TF
      */
     public static TransferFunctionImage fromRgba(int width, int height, float[] rgba) {
         if (width <= 0 || height <= 0) {
@@ -76,6 +79,8 @@ public final class TransferFunctionImage {
      * palette → the palette entry, with its tRNS alpha (8 bits). Grey and RGB images with a tRNS chunk (a colour
      * key) give that one colour alpha 0. Grey of 1, 2 or 4 bits is divided by 1, 3 or 15.
      *
+     * @param file the PNG
+     * @return the table
      * @throws IOException naming the file, if it is missing, not a PNG, corrupt (a chunk failing its CRC, which the
      *                     JDK's decoder does not check, or a palette index past the palette) or of an unusable size
      */
@@ -235,11 +240,17 @@ public final class TransferFunctionImage {
         }
     }
 
+    /** {@return the table's width W in texels (the value axis)} */
     public int width() { return width; }
 
+    /** {@return the table's height H in texels (1 for a 1D TF; the gradient axis of a 2D one)} */
     public int height() { return height; }
 
-    /** The texel in column {@code x} and table row {@code row} (0 = the image's bottom row). */
+    /**
+     * {@return the texel in column {@code x} and table row {@code row} (0 = the image's bottom row)}
+     * @param x the column, from 0
+     * @param row the row, from 0 at the bottom
+     */
     public Rgba texel(int x, int row) {
         int at = (row * width + x) * 4;
         return new Rgba(rgba[at], rgba[at + 1], rgba[at + 2], rgba[at + 3]);
@@ -248,13 +259,22 @@ public final class TransferFunctionImage {
     /**
      * A copy of the whole table, {@code W·H·4} floats, rows bottom first: the pixels of
      * {@code glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, W, H, 0, GL_RGBA, GL_FLOAT, …)}.
+     * @return the copy
      */
     public float[] texels() { return rgba.clone(); }
 
-    /** The 1D lookup at value {@code v}: across the width at the vertical middle, {@code texture(tf, vec2(v, 0.5))}. */
+    /**
+     * {@return the 1D lookup at value {@code v}: across the width at the vertical middle, {@code texture(tf, vec2(v,
+     * 0.5))}}
+     * @param v the normalized value
+     */
     public Rgba lookup1D(double v) { return lookup2D(v, 0.5); }
 
-    /** The 2D lookup at value {@code v} (across) and gradient magnitude {@code y} (up from the bottom row). */
+    /**
+     * {@return the 2D lookup at value {@code v} (across) and gradient magnitude {@code y} (up from the bottom row)}
+     * @param v the normalized value
+     * @param y the normalized gradient magnitude
+     */
     public Rgba lookup2D(double v, double y) {
         double u = v * width - 0.5, t = y * height - 0.5;
         int x0 = (int) Math.floor(u), r0 = (int) Math.floor(t);

@@ -21,6 +21,9 @@ public final class TransferFunctionPngWriter {
     /**
      * The TF as a non-premultiplied RGBA image of {@code depth} bits per channel; for 16 bits a
      * {@link BufferedImage#TYPE_CUSTOM} image over unsigned shorts, which ImageIO writes as a 16-bit PNG.
+     * @param table the TF
+     * @param depth bits per channel
+     * @return the image
      */
     public static BufferedImage toImage(TransferFunctionImage table, PngDepth depth) {
         ComponentColorModel model = new ComponentColorModel(ColorSpace.getInstance(ColorSpace.CS_sRGB), true, false,
@@ -38,7 +41,13 @@ public final class TransferFunctionPngWriter {
         return new BufferedImage(model, raster, false, null);
     }
 
-    /** Writes {@code table} to {@code file} as a PNG of {@code depth} bits per channel, replacing the file. */
+    /**
+     * Writes {@code table} to {@code file} as a PNG of {@code depth} bits per channel, replacing the file.
+     * @param table the TF
+     * @param depth bits per channel
+     * @param file the PNG to write
+     * @throws java.io.IOException if the file cannot be written
+     */
     public static void write(TransferFunctionImage table, PngDepth depth, Path file) throws IOException {
         try (OutputStream out = Files.newOutputStream(file)) {
             if (!ImageIO.write(toImage(table, depth), "png", out)) {

@@ -18,7 +18,10 @@ public final class TransferFunctionPresets {
 
     private TransferFunctionPresets() {}
 
-    /** Every preset, the CT ones normalized over {@code ctRange}. */
+    /**
+     * {@return every preset, the CT ones normalized over {@code ctRange}}
+     * @param ctRange the physical range CT volumes are normalized over
+     */
     public static List<Preset> all(ValueRange ctRange) {
         return List.of(
                 new Preset("Dark ramp to white", darkRampToWhite()),
@@ -33,6 +36,7 @@ public final class TransferFunctionPresets {
     /**
      * For industrial CT such as the engine block: a faint blue for the casing (values 0.33 to 0.66) over warm,
      * nearly opaque dense parts (0.72 and up), so the inside shows through the outside.
+     * @return the preset
      */
     public static TransferFunction1D industrialCt() {
         return TransferFunction1D.of(
@@ -44,7 +48,10 @@ public final class TransferFunctionPresets {
                 point(1, 1, 1, 0.9, 0.8));
     }
 
-    /** Thesis TF 1: dark colours over the lower values, brightening to white as opacity ramps up to 1. */
+    /**
+     * Thesis TF 1: dark colours over the lower values, brightening to white as opacity ramps up to 1.
+     * @return the preset
+     */
     public static TransferFunction1D darkRampToWhite() {
         return TransferFunction1D.of(
                 point(0, 0, 0, 0, 0),
@@ -52,7 +59,10 @@ public final class TransferFunctionPresets {
                 point(1, 1, 1, 1, 1));
     }
 
-    /** Thesis TF 2: only a narrow band near the top of the range, nearly opaque; the rest clear. */
+    /**
+     * Thesis TF 2: only a narrow band near the top of the range, nearly opaque; the rest clear.
+     * @return the preset
+     */
     public static TransferFunction1D highBand() {
         return TransferFunction1D.of(
                 point(0.76, 1, 0.95, 0.85, 0),
@@ -60,7 +70,10 @@ public final class TransferFunctionPresets {
                 point(0.88, 1, 0.95, 0.85, 0));
     }
 
-    /** Thesis TF 3: a half-opaque band with a flat top around the middle of the range. */
+    /**
+     * Thesis TF 3: a half-opaque band with a flat top around the middle of the range.
+     * @return the preset
+     */
     public static TransferFunction1D middleBand() {
         return TransferFunction1D.of(
                 point(0.38, 0.9, 0.45, 0.3, 0),
@@ -73,6 +86,7 @@ public final class TransferFunctionPresets {
      * Thesis TF 4, over gradient magnitude: two Kniss triangles on the boundaries at values 0.3 and 0.65. Their
      * footprint widens with gradient magnitude, so opacity rises with it: steep boundaries show, homogeneous
      * regions stay clear.
+     * @return the preset
      */
     public static TransferFunction2D gradientBoundaries() {
         return TransferFunction2D.of(
@@ -80,7 +94,11 @@ public final class TransferFunctionPresets {
                 new TriangleWidget(0.65, 0.35, 1, new Rgba(1, 0.97, 0.9, 0.9), 0.5));
     }
 
-    /** CT bone: clear below 150 HU, cream through 300–700 HU, nearly opaque white for dense bone. */
+    /**
+     * CT bone: clear below 150 HU, cream through 300–700 HU, nearly opaque white for dense bone.
+     * @param range the physical range the volume is normalized over (HU)
+     * @return the preset
+     */
     public static TransferFunction1D ctBone(ValueRange range) {
         return TransferFunction1D.of(
                 hu(range, 150, 0.9, 0.8, 0.65, 0),
@@ -89,7 +107,11 @@ public final class TransferFunctionPresets {
                 hu(range, 1500, 1, 1, 1, 0.95));
     }
 
-    /** CT skin: clear air, a flesh-toned surface rising over the air–skin boundary (−600 to −100 HU), then steady. */
+    /**
+     * CT skin: clear air, a flesh-toned surface rising over the air–skin boundary (−600 to −100 HU), then steady.
+     * @param range the physical range the volume is normalized over (HU)
+     * @return the preset
+     */
     public static TransferFunction1D ctSkin(ValueRange range) {
         return TransferFunction1D.of(
                 hu(range, -600, 0.85, 0.55, 0.45, 0),

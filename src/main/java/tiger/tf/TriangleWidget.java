@@ -18,6 +18,14 @@ import tiger.math.Rgba;
  * @param height gradient magnitude of the top edge, at least 0
  */
 public record TriangleWidget(double apex, double width, double height, Rgba colour, double softness) implements Widget {
+    /**
+     * Checks the apex, width and height (finite, not negative), the colour and the softness.
+     * @param apex the value of the bottom vertex, at gradient magnitude 0
+     * @param width the top edge's width in value units
+     * @param height the top edge's gradient magnitude
+     * @param colour straight colour; its alpha the full opacity
+     * @param softness in [0, 1]
+     */
     public TriangleWidget {
         UnitInterval.requireFinite(apex, "apex");
         if (!(width >= 0) || !(height >= 0) || Double.isInfinite(width) || Double.isInfinite(height)) {

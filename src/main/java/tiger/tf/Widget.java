@@ -15,28 +15,52 @@ import tiger.math.Rgba;
  * the model needs no Swing. Widgets are immutable.
  */
 public sealed interface Widget permits RectangleWidget, TriangleWidget {
-    /** The straight colour; its alpha is the widget's full opacity. */
+    /** {@return the straight colour; its alpha is the widget's full opacity} */
     Rgba colour();
 
-    /** In [0, 1]: 0 is a hard edge, 1 a linear fade all the way from the centre. */
+    /**
+     * In [0, 1]: 0 is a hard edge, 1 a linear fade all the way from the centre.
+     * @return the softness
+     */
     double softness();
 
-    /** This widget's opacity at (value, gradient), before compositing with others. */
+    /**
+     * {@return this widget's opacity at (value, gradient), before compositing with others}
+     * @param value the normalized value
+     * @param gradient the normalized gradient magnitude
+     */
     double opacityAt(double value, double gradient);
 
-    /** The outline in (value, gradient) units, for drawing and picking. */
+    /** {@return the outline in (value, gradient) units, for drawing and picking} */
     Shape outline();
 
-    /** The handle points in (value, gradient) units; their order is the index {@link #withHandle} takes. */
+    /** {@return the handle points in (value, gradient) units; their order is the index {@link #withHandle} takes} */
     List<Point2D> handles();
 
-    /** This widget reshaped as dragging handle {@code handle} to (value, gradient) reshapes it. */
+    /**
+     * {@return this widget reshaped as dragging handle {@code handle} to (value, gradient) reshapes it}
+     * @param handle the index in {@link #handles()}
+     * @param value where it is dragged: value
+     * @param gradient and gradient magnitude
+     */
     Widget withHandle(int handle, double value, double gradient);
 
-    /** This widget moved by (dValue, dGradient). */
+    /**
+     * {@return this widget moved by (dValue, dGradient)}
+     * @param dValue the move along the value axis
+     * @param dGradient the move along the gradient axis
+     */
     Widget translated(double dValue, double dGradient);
 
+    /**
+     * {@return this widget with {@code colour}}
+     * @param colour the new straight colour and opacity
+     */
     Widget withColour(Rgba colour);
 
+    /**
+     * {@return this widget with {@code softness}}
+     * @param softness the new softness in [0, 1]
+     */
     Widget withSoftness(double softness);
 }
