@@ -105,6 +105,36 @@ class ToolkitGLTest {
         });
     }
 
+    /** Two passes that take turns on one target: each must draw again when the other drew there last. */
+    @Test
+    void aPassRedrawsATargetAnotherPassDrewInto() throws Exception {
+        GLTestContext.get().run(gl -> {
+            ShaderProgram program = ShaderProgram.load(gl, "common/fullscreen.vert", "test/constant.frag", Map.of());
+            Geometry triangle = Geometry.fullScreenTriangle();
+            Framebuffer shared = new Framebuffer("shared", false, TextureFormat.RGBA32F);
+            try {
+                shared.resize(gl, 2, 2);
+                Pass red = new Pass("red", program, triangle, shared);
+                Pass green = new Pass("green", program, triangle, shared);
+                red.uniforms().setFloat("colour", 1, 0, 0, 1);
+                green.uniforms().setFloat("colour", 0, 1, 0, 1);
+                assertTrue(red.render(gl));
+                assertTrue(!red.render(gl), "its own picture is still there");
+                assertTrue(green.render(gl));
+                assertTrue(red.render(gl), "green drew last");
+                assertEquals(1f, shared.readFloats(gl, 0)[0], "red again, not green");
+                shared.dispose(gl);
+                shared.resize(gl, 2, 2);
+                assertTrue(red.render(gl), "new storage of the same size holds nothing drawn");
+            } finally {
+                shared.dispose(gl);
+                triangle.dispose(gl);
+                program.dispose(gl);
+            }
+            return null;
+        });
+    }
+
     @Test
     void disposeFreesEveryObjectAndTwiceIsHarmless() throws Exception {
         GLTestContext.get().run(gl -> {
