@@ -67,7 +67,8 @@ public final class ViewerFrame extends JFrame {
         view = new VolumeView(volume, RenderSettings.builder(1, 1)
                 .transferFunction1D(TransferFunctionPresets.middleBand().bake(TransferFunction.DEFAULT_RESOLUTION)).build());
         slices = new SliceViewerPanel(volume);
-        view.addFrameTimeListener(ms -> status.setText(String.format(Locale.ROOT, "%s   last frame %.1f ms", this.name, ms)));
+        view.addFrameListener(f -> status.setText(String.format(Locale.ROOT, "%s   last frame %.1f ms (%s)", this.name,
+                f.milliseconds(), f.describe())));
         editor.getModel().addChangeListener(e -> applySettings());
         JTabbedPane views = new JTabbedPane();
         views.addTab("3D", view);
@@ -143,6 +144,9 @@ public final class ViewerFrame extends JFrame {
         checks.add(jitter);
         checks.add(skipping);
         p.add(checks);
+        shaded.setName("shading");
+        jitter.setName("jitter");
+        skipping.setName("skipping");
         mode.addActionListener(e -> applySettings());
         step.addChangeListener(e -> applySettings());
         ert.addChangeListener(e -> applySettings());

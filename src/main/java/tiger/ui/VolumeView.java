@@ -2,7 +2,6 @@ package tiger.ui;
 
 import tiger.math.Camera;
 import tiger.math.Mat4;
-import tiger.core.SwingGLView;
 import tiger.math.Vec3;
 import tiger.render.RenderSettings;
 import tiger.tf.TransferFunctionImage;
@@ -13,29 +12,56 @@ import javax.swing.JPanel;
 import javax.swing.SwingUtilities;
 import java.awt.BorderLayout;
 import java.awt.Dimension;
+import java.awt.event.ComponentAdapter;
+import java.awt.event.ComponentEvent;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import java.awt.event.MouseWheelEvent;
+import java.awt.image.BufferedImage;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.Consumer;
 import java.util.function.DoubleConsumer;
 
 /**
  * The embeddable volume view: a Swing component that shows a {@link Volume} through a transfer function and lets
- * the user orbit (left drag), zoom (wheel) and pan (right or middle drag); double-click resets the view. It renders
- * only when something changed. All methods are for the EDT.
+ * the user orbit (left drag), zoom (wheel) and pan (right or middle drag); double-click resets the view.
  * <pre>{@code
  * VolumeView view = new VolumeView(volume, TransferFunctionImage.read(Path.of("tf.png")));
  * frame.add(view);
  * }</pre>
+ * <h2>Threads</h2>
+ * Every method is for the EDT, and none waits for a frame. Frames render on a thread of the view's own, in an
+ * offscreen GL context made when the view is added to a window and destroyed when it is removed: each change
+ * posts a snapshot of the volume, gradients, model matrix and settings, which replaces a snapshot not yet started;
+ * the frame in flight is finished, read back into an image, and painted on the EDT. The view renders only when
+ * something changed. Every frame shown carries what it was rendered with ({@link #shownFrame()}).
+ * <h2>Progressive refinement</h2>
+ * On by default (RENDER_CONTRACT section 9): while the camera, the transfer function, the step or the value range
+ * change, frames are rendered with fewer pixels (then a longer step) to hold a frame budget, default
+ * {@value FrameBudget#DEFAULT_MS} ms, and upsampled; once the input rests the view refines and settles on the
+ * one-shot render of the same settings, bit for bit. Other changes (scheme, shading, ...) show their final image
+ * at once.
+ * <h2>Errors</h2>
+ * A frame that fails (a GL or shader error, settings the volume cannot take) is reported once to the error
+ * listeners, on the EDT, and its message is shown in the view until a frame renders again.
  */
 public final class VolumeView extends JPanel {
     private static final long serialVersionUID = 1L;
 
-    private final transient VolumeScene scene;
-    private final SwingGLView glView;
+    private final FramePanel panel = new FramePanel();
     private final transient List<DoubleConsumer> frameTimeListeners = new ArrayList<>();
+    private final transient List<Consumer<ViewFrame>> frameListeners = new ArrayList<>();
+    private final transient List<Consumer<Throwable>> errorListeners = new ArrayList<>();
+    private transient FrameLoop loop;
+    private transient RenderSettings settings;
+    private transient Volume volume;
+    private transient GradientVolume gradients;
+    private transient Mat4 model = Mat4.identity();
     private transient Vec3 pan = Vec3.ZERO;
+    private transient ViewFrame shown;
+    private boolean progressive = true;
+    private double budgetMs = FrameBudget.DEFAULT_MS;
 
     /** A view of {@code volume} with a 1D transfer function, front-to-back, the contract's default camera. */
     public VolumeView(Volume volume, TransferFunctionImage tf) {
@@ -45,27 +71,26 @@ public final class VolumeView extends JPanel {
     /** A view with full render settings (their size is replaced by the component's). */
     public VolumeView(Volume volume, RenderSettings settings) {
         super(new BorderLayout());
-        scene = new VolumeScene(volume, settings, frame -> {
-            if (frame.account().passesRun() == 0) return; // a repaint of an unchanged frame costs nothing to report
-            SwingUtilities.invokeLater(() -> {
-                for (DoubleConsumer l : frameTimeListeners) l.accept(frame.milliseconds());
-            });
-        });
-        glView = new SwingGLView(scene);
-        add(glView, BorderLayout.CENTER);
+        this.volume = volume;
+        this.settings = settings;
+        add(panel, BorderLayout.CENTER);
         setPreferredSize(new Dimension(640, 640));
         CameraMouse mouse = new CameraMouse();
-        glView.surface().addMouseListener(mouse);
-        glView.surface().addMouseMotionListener(mouse);
-        glView.surface().addMouseWheelListener(mouse);
+        panel.addMouseListener(mouse);
+        panel.addMouseMotionListener(mouse);
+        panel.addMouseWheelListener(mouse);
+        panel.addComponentListener(new ComponentAdapter() {
+            @Override
+            public void componentResized(ComponentEvent e) { requestFrame(); }
+        });
     }
 
-    public RenderSettings settings() { return scene.settings(); }
+    public RenderSettings settings() { return settings; }
 
     /** Changes the settings and renders them. */
     public void setSettings(RenderSettings s) {
-        scene.setSettings(s);
-        glView.requestFrame();
+        settings = s;
+        requestFrame();
     }
 
     /** A new 1D transfer function (a TF edit): only the TF is uploaded again. */
@@ -74,18 +99,19 @@ public final class VolumeView extends JPanel {
     /** A new 2D transfer function over (value, normalized gradient magnitude). */
     public void setTransferFunction2D(TransferFunctionImage tf) { setSettings(settings().toBuilder().transferFunction2D(tf).build()); }
 
-    /** Shows another volume (it is uploaded at the next frame). */
+    /** Shows another volume, uploaded into the same GL context at the next frame; precomputed gradients are dropped. */
     public void setVolume(Volume v) {
-        scene.setVolume(v);
-        glView.requestFrame();
+        volume = v;
+        gradients = null;
+        requestFrame();
     }
 
-    public Volume volume() { return scene.volume(); }
+    public Volume volume() { return volume; }
 
     /** Precomputed gradients for {@code GradientSource.PRECOMPUTED}, uploaded at the next frame. */
     public void setGradients(GradientVolume g) {
-        scene.setGradients(g);
-        glView.requestFrame();
+        gradients = g;
+        requestFrame();
     }
 
     public Camera camera() { return settings().camera(); }
@@ -95,20 +121,82 @@ public final class VolumeView extends JPanel {
     /** Back to the contract's default camera, no pan. */
     public void resetView() {
         pan = Vec3.ZERO;
-        scene.setModelMatrix(Mat4.identity());
+        model = Mat4.identity();
         setCamera(Camera.defaults().withPerspective(camera().fieldOfView()));
     }
 
-    /** Called on the EDT with the time in milliseconds of each frame that rendered something. */
+    /** Turns progressive refinement on (the default) or off; off, every frame is the final one. */
+    public void setProgressive(boolean on) {
+        progressive = on;
+        if (loop != null) loop.setProgressive(on);
+    }
+
+    /** The time an interactive frame should take, in milliseconds (default {@value FrameBudget#DEFAULT_MS}). */
+    public void setFrameBudget(double ms) {
+        budgetMs = FrameBudget.requireValid(ms);
+        if (loop != null) loop.setBudget(ms);
+    }
+
+    /** Called on the EDT with the render time in milliseconds of each frame shown. */
     public void addFrameTimeListener(DoubleConsumer l) { frameTimeListeners.add(l); }
 
-    /** Hands the current frame as an 8-bit image to {@code receiver}, on the EDT. */
-    public void snapshot(java.util.function.Consumer<java.awt.image.BufferedImage> receiver) {
-        glView.invoke(gl -> {
-            java.awt.image.BufferedImage image = scene.lastImage(gl);
-            SwingUtilities.invokeLater(() -> receiver.accept(image));
-        });
-        glView.requestFrame();
+    /** Called on the EDT with each frame as it is shown. */
+    public void addFrameListener(Consumer<ViewFrame> l) { frameListeners.add(l); }
+
+    /** Called on the EDT with each new error that stopped a frame (a repeat of the last one is not reported again). */
+    public void addErrorListener(Consumer<Throwable> l) { errorListeners.add(l); }
+
+    /** The frame on screen, or null before the first. */
+    public ViewFrame shownFrame() { return shown; }
+
+    /** The component that paints the frames. */
+    FramePanel framePanel() { return panel; }
+
+    /** Hands the frame on screen as an 8-bit image (null before the first) to {@code receiver}, later on the EDT. */
+    public void snapshot(Consumer<BufferedImage> receiver) {
+        ViewFrame f = shown;
+        SwingUtilities.invokeLater(() -> receiver.accept(f == null ? null : f.image()));
+    }
+
+    @Override
+    public void addNotify() {
+        super.addNotify();
+        FrameLoop l = new FrameLoop(new FrameLoop.Listener() {
+            @Override
+            public void shown(ViewFrame frame) { SwingUtilities.invokeLater(() -> show(frame, this)); }
+
+            @Override
+            public void failed(Throwable error) { SwingUtilities.invokeLater(() -> fail(error, this)); }
+        }, progressive, budgetMs);
+        loop = l;
+        requestFrame();
+    }
+
+    @Override
+    public void removeNotify() {
+        if (loop != null) loop.close();
+        loop = null;
+        super.removeNotify();
+    }
+
+    private void requestFrame() {
+        int w = panel.getWidth(), h = panel.getHeight();
+        if (loop == null || w <= 0 || h <= 0) return;
+        loop.post(new FrameRequest(volume, gradients, model, settings.toBuilder().size(w, h).build()));
+    }
+
+    private void show(ViewFrame frame, FrameLoop.Listener from) {
+        if (loop == null || from != loop.listener()) return; // a frame of a loop already closed
+        shown = frame;
+        panel.showImage(frame.image());
+        for (DoubleConsumer l : frameTimeListeners) l.accept(frame.milliseconds());
+        for (Consumer<ViewFrame> l : frameListeners) l.accept(frame);
+    }
+
+    private void fail(Throwable error, FrameLoop.Listener from) {
+        if (loop == null || from != loop.listener()) return;
+        panel.showError(String.valueOf(error.getMessage()));
+        for (Consumer<Throwable> l : errorListeners) l.accept(error);
     }
 
     private final class CameraMouse extends MouseAdapter {
@@ -136,10 +224,10 @@ public final class VolumeView extends JPanel {
                 setCamera(c.withOrbit(c.azimuth() - dx * 0.5, elevation, c.distance()));
             } else {
                 // pan in the image plane: the box moves, the camera keeps looking at the origin
-                double scale = c.distance() * Math.tan(Math.toRadians(c.fieldOfView()) / 2) * 2 / Math.max(1, glView.getHeight());
+                double scale = c.distance() * Math.tan(Math.toRadians(c.fieldOfView()) / 2) * 2 / Math.max(1, panel.getHeight());
                 pan = pan.plus(c.right().times(dx * scale)).plus(c.up().times(-dy * scale));
-                scene.setModelMatrix(Mat4.translation(pan));
-                glView.requestFrame();
+                model = Mat4.translation(pan);
+                requestFrame();
             }
         }
 

@@ -1,47 +1,80 @@
 package tiger.ui;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.Component;
+import java.awt.Container;
+import java.awt.image.BufferedImage;
+import java.io.File;
+import javax.imageio.ImageIO;
+import javax.swing.AbstractButton;
+import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import tiger.render.CompositingMode;
+import tiger.render.ImageDifference;
 import tiger.tf.TransferFunctionPresets;
 import tiger.volume.SyntheticVolumes;
 
-import javax.imageio.ImageIO;
-import javax.swing.SwingUtilities;
-import java.awt.GraphicsEnvironment;
-import java.awt.image.BufferedImage;
-import java.io.File;
-import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.TimeUnit;
-
-import static org.junit.jupiter.api.Assertions.assertNotNull;
-import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assumptions.assumeFalse;
-
 /**
  * The viewer as a person uses it, under Xvfb: it opens a volume and shows it, a scheme switch changes the picture,
- * and so does a TF edit. With {@code -Dtiger.screenshots=DIR} it also saves the window for the README.
+ * and so does a TF edit; a control toggled and toggled back shows the first picture again, bit for bit (the
+ * renderer switches between cached shader variants that share one target, RENDER_CONTRACT section 9: never a
+ * stale frame). With {@code -Dtiger.screenshots=DIR} it also saves the window for the README.
  */
 @Tag("ui")
 class ViewerUiTest {
+    /** A viewer window with a watcher on its view's frames. */
+    private static final class Viewer implements AutoCloseable {
+        final ViewerFrame frame;
+        final FrameWatcher watcher;
+
+        Viewer() throws Exception {
+            UiTests.assumeDisplay();
+            frame = FrameWatcher.onEdt(() -> new ViewerFrame(SyntheticVolumes.marschnerLobb(), "Marschner-Lobb", TransferFunctionPresets.middleBand()));
+            watcher = FrameWatcher.on(frame.volumeView());
+            SwingUtilities.invokeAndWait(() -> {
+                frame.setSize(1000, 560);
+                frame.setVisible(true);
+            });
+        }
+
+        /** Does {@code change} on the EDT and returns the final frame of the settings it leads to. */
+        BufferedImage after(Runnable change) throws Exception {
+            SwingUtilities.invokeAndWait(change);
+            return watcher.awaitFinal().image();
+        }
+
+        <T extends Component> T named(Class<T> type, String name) throws Exception {
+            return FrameWatcher.onEdt(() -> type.cast(find(frame.getContentPane(), name)));
+        }
+
+        @Override
+        public void close() throws Exception { SwingUtilities.invokeAndWait(frame::dispose); }
+    }
+
+    private static Component find(Container root, String name) {
+        for (Component c : root.getComponents()) {
+            if (name.equals(c.getName())) return c;
+            if (c instanceof Container inner) {
+                Component found = find(inner, name);
+                if (found != null) return found;
+            }
+        }
+        return null;
+    }
+
     @Test
     void schemeAndTfChangesShowAtOnce() throws Exception {
-        assumeFalse(GraphicsEnvironment.isHeadless(), "needs a display (run under xvfb-run)");
-        ViewerFrame[] frame = new ViewerFrame[1];
-        SwingUtilities.invokeAndWait(() -> {
-            LookAndFeels.install();
-            frame[0] = new ViewerFrame(SyntheticVolumes.marschnerLobb(), "Marschner-Lobb", TransferFunctionPresets.middleBand());
-            frame[0].setSize(1200, 720);
-            frame[0].setVisible(true);
-        });
-        try {
-            BufferedImage composite = frameAfter(frame[0], () -> {});
+        try (Viewer v = new Viewer()) {
+            BufferedImage composite = v.after(() -> {});
             assertTrue(nonBlank(composite), "the volume shows");
-            BufferedImage mip = frameAfter(frame[0], () -> frame[0].modeChooser().setSelectedItem(CompositingMode.MIP));
+            BufferedImage mip = v.after(() -> v.frame.modeChooser().setSelectedItem(CompositingMode.MIP));
             assertTrue(differ(composite, mip), "switching to MIP changes the picture");
-            frameAfter(frame[0], () -> frame[0].modeChooser().setSelectedItem(CompositingMode.FRONT_TO_BACK));
-            BufferedImage edited = frameAfter(frame[0],
-                    () -> frame[0].editor().getModel().setValue(TransferFunctionPresets.highBand()));
+            v.after(() -> v.frame.modeChooser().setSelectedItem(CompositingMode.FRONT_TO_BACK));
+            BufferedImage edited = v.after(() -> v.frame.editor().getModel().setValue(TransferFunctionPresets.highBand()));
             assertTrue(differ(composite, edited), "a TF edit changes the picture");
             String dir = System.getProperty("tiger.screenshots");
             if (dir != null) {
@@ -49,29 +82,40 @@ class ViewerUiTest {
                 tiger.volume.Volume engine = tiger.volume.io.Volumes.read(java.nio.file.Path.of("datasets/engine/engine_256x256x128_uint8.raw.gz"),
                         tiger.volume.io.ReadOptions.builder().raw(256, 256, 128, tiger.volume.VoxelType.UINT8,
                                 java.nio.ByteOrder.LITTLE_ENDIAN, 1, 1, 1).build());
-                frameAfter(frame[0], () -> {
-                    frame[0].showVolume(engine, "engine (bundled)");
-                    frame[0].editor().getModel().setValue(TransferFunctionPresets.industrialCt());
-                    frame[0].volumeView().setCamera(tiger.math.Camera.defaults().withOrbit(40, 25, 2.3));
+                v.after(() -> {
+                    v.frame.showVolume(engine, "engine (bundled)");
+                    v.frame.editor().getModel().setValue(TransferFunctionPresets.industrialCt());
+                    v.frame.volumeView().setCamera(tiger.math.Camera.defaults().withOrbit(40, 25, 2.3));
                 });
-                Thread.sleep(1500);
-                BufferedImage window = new java.awt.Robot().createScreenCapture(frame[0].getBounds());
+                SwingUtilities.invokeAndWait(() -> v.frame.getRootPane().paintImmediately(v.frame.getRootPane().getBounds()));
+                BufferedImage window = new java.awt.Robot().createScreenCapture(v.frame.getBounds());
                 ImageIO.write(window, "png", new File(dir, "viewer.png"));
             }
-        } finally {
-            SwingUtilities.invokeAndWait(() -> frame[0].dispose());
         }
     }
 
-    /** Does {@code change} on the EDT, waits for the view to render, and returns the frame it shows. */
-    private static BufferedImage frameAfter(ViewerFrame frame, Runnable change) throws Exception {
-        SwingUtilities.invokeAndWait(change);
-        Thread.sleep(300); // the GL view renders on its next repaint
-        CompletableFuture<BufferedImage> shot = new CompletableFuture<>();
-        SwingUtilities.invokeAndWait(() -> frame.volumeView().snapshot(shot::complete));
-        BufferedImage image = shot.get(30, TimeUnit.SECONDS);
-        assertNotNull(image, "a frame was rendered");
-        return image;
+    @Test
+    void aControlToggledAndBackShowsTheFirstPictureAgain() throws Exception {
+        try (Viewer v = new Viewer()) {
+            BufferedImage first = v.after(() -> {});
+            for (String name : new String[] {"shading", "jitter", "skipping"}) {
+                AbstractButton box = v.named(AbstractButton.class, name);
+                BufferedImage toggled = v.after(box::doClick);
+                BufferedImage back = v.after(box::doClick);
+                assertEquals(0, ImageDifference.of(first, back).max(), name + " on, off and on again: " + ImageDifference.of(first, back));
+                // empty-space skipping is exact, so only the shader variant changes; the others change the picture
+                if (!name.equals("skipping")) assertNotEquals(0, ImageDifference.of(first, toggled).max(), name + " changes the picture");
+            }
+            for (CompositingMode m : CompositingMode.values()) {
+                if (m == CompositingMode.FRONT_TO_BACK) continue;
+                v.after(() -> v.frame.modeChooser().setSelectedItem(m));
+                BufferedImage back = v.after(() -> v.frame.modeChooser().setSelectedItem(CompositingMode.FRONT_TO_BACK));
+                assertEquals(0, ImageDifference.of(first, back).max(), "front-to-back, " + m + ", front-to-back");
+            }
+            v.after(() -> v.frame.editor().getModel().setValue(TransferFunctionPresets.highBand()));
+            BufferedImage back = v.after(() -> v.frame.editor().getModel().setValue(TransferFunctionPresets.middleBand()));
+            assertEquals(0, ImageDifference.of(first, back).max(), "a TF, another, and the first again");
+        }
     }
 
     private static boolean nonBlank(BufferedImage img) {
@@ -83,13 +127,5 @@ class ViewerUiTest {
         return false;
     }
 
-    private static boolean differ(BufferedImage a, BufferedImage b) {
-        if (a.getWidth() != b.getWidth() || a.getHeight() != b.getHeight()) return true;
-        for (int y = 0; y < a.getHeight(); y++) {
-            for (int x = 0; x < a.getWidth(); x++) {
-                if (a.getRGB(x, y) != b.getRGB(x, y)) return true;
-            }
-        }
-        return false;
-    }
+    private static boolean differ(BufferedImage a, BufferedImage b) { return ImageDifference.of(a, b).max() > 0; }
 }

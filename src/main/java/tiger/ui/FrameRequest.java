@@ -1,0 +1,28 @@
+package tiger.ui;
+
+import tiger.math.Mat4;
+import tiger.render.RenderSettings;
+import tiger.volume.GradientVolume;
+import tiger.volume.Volume;
+
+/**
+ * A snapshot of what a {@link VolumeView} should show, posted from the EDT to its render thread: all of it
+ * immutable, so the render thread reads no field the EDT may be changing. {@code settings} carry the view's size.
+ */
+record FrameRequest(Volume volume, GradientVolume gradients, Mat4 model, RenderSettings settings) {
+    /**
+     * Whether this request follows {@code previous} as an interaction does: the same volume, gradients and settings
+     * but for the camera, the model matrix, the transfer function (of the same kind), the step or the value range,
+     * the changes a progressive view answers with cheaper images first.
+     */
+    boolean isInteractionAfter(FrameRequest previous) {
+        if (previous == null || volume != previous.volume || gradients != previous.gradients) return false;
+        RenderSettings p = previous.settings, s = settings;
+        if ((s.transferFunction1D() == null) != (p.transferFunction1D() == null)
+                || (s.transferFunction2D() == null) != (p.transferFunction2D() == null)) return false;
+        RenderSettings.Builder b = s.toBuilder().camera(p.camera()).step(p.step()).valueRange(p.valueRange());
+        if (p.transferFunction1D() != null) b.transferFunction1D(p.transferFunction1D());
+        if (p.transferFunction2D() != null) b.transferFunction2D(p.transferFunction2D());
+        return b.build().equals(p);
+    }
+}
