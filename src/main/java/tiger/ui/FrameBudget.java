@@ -40,7 +40,8 @@ final class FrameBudget {
         double predicted = msPerUnit * units(full.width(), full.height(), full.step());
         if (predicted <= budgetMs) return full;
         double scale = Math.max(MIN_SCALE, Math.sqrt(budgetMs / predicted));
-        double stepFactor = Math.min(MAX_STEP_FACTOR, Math.max(1, predicted * scale * scale / budgetMs));
+        // a longer step only once the fewest pixels are not cheap enough
+        double stepFactor = scale > MIN_SCALE ? 1 : Math.min(MAX_STEP_FACTOR, Math.max(1, predicted * scale * scale / budgetMs));
         return scaled(full, scale, stepFactor);
     }
 

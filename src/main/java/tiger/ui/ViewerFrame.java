@@ -56,6 +56,7 @@ public final class ViewerFrame extends JFrame {
     private final JCheckBox jitter = new JCheckBox("Jitter");
     private final JCheckBox skipping = new JCheckBox("Skip empty space", true);
     private final JCheckBox shaded = new JCheckBox("Shading", true);
+    private final JCheckBox progressive = new JCheckBox("Progressive", true);
     private final JComboBox<GradientSource> gradient = new JComboBox<>(GradientSource.values());
     private transient GradientVolume gradients;
     private boolean gradientsPending;
@@ -143,6 +144,8 @@ public final class ViewerFrame extends JFrame {
         checks.add(shaded);
         checks.add(jitter);
         checks.add(skipping);
+        progressive.setToolTipText("cheaper frames while the camera or TF changes, the exact one once it rests");
+        checks.add(progressive);
         p.add(checks);
         shaded.setName("shading");
         jitter.setName("jitter");
@@ -153,6 +156,7 @@ public final class ViewerFrame extends JFrame {
         jitter.addActionListener(e -> applySettings());
         skipping.addActionListener(e -> applySettings());
         shaded.addActionListener(e -> applySettings());
+        progressive.addActionListener(e -> view.setProgressive(progressive.isSelected()));
         gradient.addActionListener(e -> applySettings());
         return p;
     }

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.Dimension;
+import java.util.List;
 import javax.swing.JFrame;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.Tag;
@@ -78,6 +79,32 @@ class VolumeViewUiTest {
                 assertTrue(slowest > 150, "frames slow enough to show a blocked EDT: " + slowest + " ms");
                 assertTrue(probe.maxStallMs() < slowest / 3, "EDT stall " + probe.maxStallMs() + " ms, slowest frame " + slowest + " ms");
                 assertTrue(probe.probes() > 10, "the probe ran: " + probe.probes());
+            }
+        }
+    }
+
+    @Test
+    void progressiveFramesSettleOnTheOneShotImage() throws Exception {
+        Volume volume = SyntheticVolumes.marschnerLobb();
+        RenderSettings slow = ramp().toBuilder().step(0.2).shading(Shading.DEFAULT).build();
+        try (ViewWindow w = new ViewWindow(volume, slow)) {
+            w.watcher.awaitFinal();
+            int before = w.watcher.frames.size();
+            for (int i = 1; i <= 12; i++) { // a drag: the first changes start cheap frames, later ones replace each other
+                Camera c = Camera.defaults().withOrbit(3 * i, 2 * i, 2.5);
+                w.edt(() -> w.view.setCamera(c));
+            }
+            ViewFrame settled = w.watcher.awaitFinal();
+            List<ViewFrame> shown = w.watcher.frames.subList(before, w.watcher.frames.size());
+            assertTrue(shown.stream().anyMatch(f -> f.stage() == FrameStage.INTERACTIVE && f.pixelFraction() < 1),
+                    "cheaper frames while the camera moves: " + shown.stream().map(ViewFrame::describe).toList());
+            for (ViewFrame f : shown) {
+                assertEquals(f.settings().toBuilder().size(f.rendered().width(), f.rendered().height()).step(f.rendered().step()).build(),
+                        f.rendered(), "a cheaper frame differs from its settings in size and step only");
+            }
+            try (HeadlessRenderer oneShot = HeadlessRenderer.open(volume)) {
+                assertEquals(0, ImageDifference.of(oneShot.image(settled.settings()), settled.image()).max(),
+                        "the settled frame is the one-shot render of its settings");
             }
         }
     }
