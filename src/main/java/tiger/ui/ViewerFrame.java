@@ -56,6 +56,7 @@ public final class ViewerFrame extends JFrame {
     private final JCheckBox jitter = new JCheckBox("Jitter");
     private final JCheckBox skipping = new JCheckBox("Skip empty space", true);
     private final JCheckBox shaded = new JCheckBox("Shading", true);
+    private final JCheckBox progressive = new JCheckBox("Progressive", true);
     private final JComboBox<GradientSource> gradient = new JComboBox<>(GradientSource.values());
     private transient GradientVolume gradients;
     private boolean gradientsPending;
@@ -67,7 +68,8 @@ public final class ViewerFrame extends JFrame {
         view = new VolumeView(volume, RenderSettings.builder(1, 1)
                 .transferFunction1D(TransferFunctionPresets.middleBand().bake(TransferFunction.DEFAULT_RESOLUTION)).build());
         slices = new SliceViewerPanel(volume);
-        view.addFrameTimeListener(ms -> status.setText(String.format(Locale.ROOT, "%s   last frame %.1f ms", this.name, ms)));
+        view.addFrameListener(f -> status.setText(String.format(Locale.ROOT, "%s   last frame %.1f ms (%s)", this.name,
+                f.milliseconds(), f.describe())));
         editor.getModel().addChangeListener(e -> applySettings());
         JTabbedPane views = new JTabbedPane();
         views.addTab("3D", view);
@@ -142,13 +144,19 @@ public final class ViewerFrame extends JFrame {
         checks.add(shaded);
         checks.add(jitter);
         checks.add(skipping);
+        progressive.setToolTipText("cheaper frames while the camera or TF changes, the exact one once it rests");
+        checks.add(progressive);
         p.add(checks);
+        shaded.setName("shading");
+        jitter.setName("jitter");
+        skipping.setName("skipping");
         mode.addActionListener(e -> applySettings());
         step.addChangeListener(e -> applySettings());
         ert.addChangeListener(e -> applySettings());
         jitter.addActionListener(e -> applySettings());
         skipping.addActionListener(e -> applySettings());
         shaded.addActionListener(e -> applySettings());
+        progressive.addActionListener(e -> view.setProgressive(progressive.isSelected()));
         gradient.addActionListener(e -> applySettings());
         return p;
     }
