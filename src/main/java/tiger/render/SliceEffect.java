@@ -33,7 +33,7 @@ public final class SliceEffect implements GLResource {
         pass = new Pass("slice", program, triangle, target).input("volume", volume.texture());
         effect.add(pass);
         setRange(ValueRange.of(volume.volume()));
-        setSlice(gl, SliceAxis.Z, volume.volume().nz() / 2.0);
+        setSlice(gl, SliceAxis.Z, (volume.volume().nz() - 1) / 2.0); // the middle slice, 0 of a single one
     }
 
     /** The value range mapped to black..white. */

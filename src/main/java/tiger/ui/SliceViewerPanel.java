@@ -58,8 +58,10 @@ public final class SliceViewerPanel extends JPanel {
         Volume v = scene.volume;
         SliceAxis a = (SliceAxis) axis.getSelectedItem();
         int n = a == SliceAxis.X ? v.nx() : a == SliceAxis.Y ? v.ny() : v.nz();
-        position.setRange(0, n - 1);
+        // a slider needs a range, which a single slice has not: it then stays at 0, disabled
+        position.setRange(0, Math.max(1, n - 1));
         position.setValue((n - 1) / 2.0);
+        position.setEnabled(n > 1);
     }
 
     private void changed() {
