@@ -10,7 +10,8 @@ final class InfoCommand implements Command {
     public String name() { return "info"; }
 
     @Override
-    public String usage() { return "info --volume PATH [raw/slice options]   print dims, spacing, type, min, max, mean as JSON"; }
+    public String usage() { return "info --volume PATH [raw/slice options]   print dims, spacing, type, min, max, mean,"
+                + " the file's display window and what the reader warned of, as JSON"; }
 
     @Override
     public int run(Args args) throws Exception {
@@ -25,6 +26,10 @@ final class InfoCommand implements Command {
         o.addProperty("min", v.min());
         o.addProperty("max", v.max());
         o.addProperty("mean", mean(v));
+        v.window().ifPresent(w -> o.add("window", array(w.lo(), w.hi())));
+        JsonArray warnings = new JsonArray();
+        v.warnings().forEach(warnings::add);
+        o.add("warnings", warnings);
         System.out.println(o);
         return 0;
     }

@@ -20,7 +20,8 @@ final class VolumeArgs {
             + "  --volume PATH                       a self-describing file (.nrrd .nhdr .mhd .mha .nii .nii.gz .dat .vti .vtk)\n"
             + "                                      or a DICOM folder; for a slice series a printf pattern (CThead.%d, %03d.raw)\n"
             + "  --raw NX NY NZ TYPE ENDIAN [SX SY SZ] headerless data: TYPE uint8|int8|uint16|int16|float32, ENDIAN le|be\n"
-            + "  --slices FIRST LAST                 the index range of a slice series";
+            + "  --slices FIRST LAST                 the index range of a slice series\n"
+            + "  --replace-nan VALUE                 read NaN and infinite voxels as VALUE (else they fail the read)";
 
     private final Path path;
     private final ReadOptions options;
@@ -56,6 +57,7 @@ final class VolumeArgs {
         }
         List<String> slices = args.values("slices", 2, 2);
         if (slices != null) b.slices(Args.parseInt("slices", slices.get(0)), Args.parseInt("slices", slices.get(1)));
+        if (args.has("replace-nan")) b.replaceNonFinite(args.number("replace-nan", 0));
         return new VolumeArgs(path, b.build());
     }
 

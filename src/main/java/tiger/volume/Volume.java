@@ -3,14 +3,17 @@ package tiger.volume;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.ShortBuffer;
+import java.util.List;
 import java.util.Objects;
+import java.util.Optional;
 
 /**
  * A scalar volume: dims, spacing, voxel type and the stored voxels in one direct little-endian buffer,
  * X fastest, then Y, then Z (RENDER_CONTRACT section 1). Stored values {@code s} become physical values
  * {@code r = slope·s + intercept} (DICOM rescale, NIfTI scl_slope/scl_inter); {@link #min()} and {@link #max()}
- * are physical. The object holds no GL handle and is immutable apart from the buffer's contents, which
- * callers must not change.
+ * are physical. A reader may attach what it noticed but read anyway ({@link #warnings()}) and the window its file
+ * suggests ({@link #window()}). The object holds no GL handle and is immutable apart from the buffer's contents,
+ * which callers must not change.
  */
 public final class Volume {
     private final int nx, ny, nz;
@@ -19,6 +22,8 @@ public final class Volume {
     private final ByteBuffer data;
     private final double slope, intercept;
     private final double min, max;
+    private final List<String> warnings;
+    private final ValueRange window;
 
     private Volume(Builder b, double min, double max) {
         this.nx = b.nx; this.ny = b.ny; this.nz = b.nz;
@@ -28,6 +33,20 @@ public final class Volume {
         this.data.clear();
         this.slope = b.slope; this.intercept = b.intercept;
         this.min = min; this.max = max;
+        this.warnings = List.of();
+        this.window = null;
+    }
+
+    /** {@code v} with other notes, sharing its voxels. */
+    private Volume(Volume v, List<String> warnings, ValueRange window) {
+        this.nx = v.nx; this.ny = v.ny; this.nz = v.nz;
+        this.sx = v.sx; this.sy = v.sy; this.sz = v.sz;
+        this.type = v.type;
+        this.data = v.data;
+        this.slope = v.slope; this.intercept = v.intercept;
+        this.min = v.min; this.max = v.max;
+        this.warnings = List.copyOf(warnings);
+        this.window = window;
     }
 
     public int nx() { return nx; }
@@ -45,6 +64,26 @@ public final class Volume {
 
     /** Largest physical value over all voxels. */
     public double max() { return max; }
+
+    /**
+     * What the reader read past but a user should know (a spacing of 0 read as 1, a scale factor ignored), worded
+     * for the user and naming the field; empty for a clean read.
+     */
+    public List<String> warnings() { return warnings; }
+
+    /** The display window the file suggests (DICOM Window Center and Width, or its VOI LUT), in physical values. */
+    public Optional<ValueRange> window() { return Optional.ofNullable(window); }
+
+    /** This volume, sharing its voxels, with {@code warnings} added to its own. */
+    public Volume withWarnings(List<String> more) {
+        if (more.isEmpty()) return this;
+        List<String> all = new java.util.ArrayList<>(warnings);
+        all.addAll(more);
+        return new Volume(this, all, window);
+    }
+
+    /** This volume, sharing its voxels, with {@code window} as the suggested display window. */
+    public Volume withWindow(ValueRange window) { return new Volume(this, warnings, Objects.requireNonNull(window)); }
 
     public long voxelCount() { return (long) nx * ny * nz; }
 
@@ -233,7 +272,7 @@ public final class Volume {
                 float s = values[v];
                 if (!Float.isFinite(s)) {
                     throw new IllegalArgumentException("voxel " + (scanned + v) + " is " + s
-                            + " (non-finite values need replacement)");
+                            + " (non-finite values need replacement: --replace-nan VALUE)");
                 }
                 if (s < lo) lo = s;
                 if (s > hi) hi = s;

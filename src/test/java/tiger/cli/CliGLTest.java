@@ -8,9 +8,6 @@ import org.junit.jupiter.api.io.TempDir;
 
 import javax.imageio.ImageIO;
 import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
@@ -32,7 +29,7 @@ class CliGLTest {
         for (String[] c : new String[][] {{"z", "64"}, {"y", "0"}, {"x", "255"}}) {
             Path out = dir.resolve("slice-" + c[0] + ".png");
             assertEquals(0, run("slice", "--volume", ENGINE.toString(), "--raw", "256", "256", "128", "uint8", "le",
-                    "--axis", c[0], "--index", c[1], "--out", out.toString()).code);
+                    "--axis", c[0], "--index", c[1], "--out", out.toString()).code());
             BufferedImage img = ImageIO.read(out.toFile());
             int n = Integer.parseInt(c[1]);
             for (int row = 0; row < img.getHeight(); row++) {
@@ -49,15 +46,15 @@ class CliGLTest {
     @Test
     void infoAndRenderPrintOneJsonLine(@TempDir Path dir) throws Exception {
         assumeTrue(Files.isRegularFile(ENGINE), "shared dataset missing: " + ENGINE);
-        Result info = run("info", "--volume", ENGINE.toString(), "--raw", "256", "256", "128", "uint8", "le");
-        JsonObject o = JsonParser.parseString(info.out.strip()).getAsJsonObject();
+        CliRun info = run("info", "--volume", ENGINE.toString(), "--raw", "256", "256", "128", "uint8", "le");
+        JsonObject o = JsonParser.parseString(info.out().strip()).getAsJsonObject();
         assertEquals(255, o.get("max").getAsDouble());
         assertEquals("uint8", o.get("type").getAsString());
         Path png = dir.resolve("r.png");
-        Result render = run("render", "--volume", ENGINE.toString(), "--raw", "256", "256", "128", "uint8", "le",
+        CliRun render = run("render", "--volume", ENGINE.toString(), "--raw", "256", "256", "128", "uint8", "le",
                 "--mode", "mip", "--size", "64", "48", "--frames", "3", "--out", png.toString());
-        assertEquals(0, render.code, render.err);
-        JsonObject r = JsonParser.parseString(render.out.strip()).getAsJsonObject();
+        assertEquals(0, render.code(), render.err());
+        JsonObject r = JsonParser.parseString(render.out().strip()).getAsJsonObject();
         assertTrue(r.get("frame_ms").getAsDouble() > 0);
         assertTrue(r.get("samples").getAsLong() > 0);
         assertEquals(64, ImageIO.read(png.toFile()).getWidth());
@@ -65,28 +62,14 @@ class CliGLTest {
 
     @Test
     void badCommandLinesSayWhatIsWrong() throws Exception {
-        Result r = run("render", "--volume", "x.nrrd", "--mode", "sideways", "--size", "8", "8", "--out", "x.png");
-        assertEquals(2, r.code);
-        assertTrue(r.err.contains("sideways"), r.err);
-        Result missing = run("info", "--volume", "/no/such/file.nrrd");
-        assertEquals(1, missing.code);
-        assertTrue(missing.err.contains("/no/such/file.nrrd"), missing.err);
-        assertEquals(2, run("info", "--volume", "a", "--frobnicate").code);
+        CliRun r = run("render", "--volume", "x.nrrd", "--mode", "sideways", "--size", "8", "8", "--out", "x.png");
+        assertEquals(2, r.code());
+        assertTrue(r.err().contains("sideways"), r.err());
+        CliRun missing = run("info", "--volume", "/no/such/file.nrrd");
+        assertEquals(1, missing.code());
+        assertTrue(missing.err().contains("/no/such/file.nrrd"), missing.err());
+        assertEquals(2, run("info", "--volume", "a", "--frobnicate").code());
     }
 
-    private record Result(int code, String out, String err) {}
-
-    private static Result run(String... argv) {
-        PrintStream out = System.out, err = System.err;
-        ByteArrayOutputStream o = new ByteArrayOutputStream(), e = new ByteArrayOutputStream();
-        System.setOut(new PrintStream(o, true, StandardCharsets.UTF_8));
-        System.setErr(new PrintStream(e, true, StandardCharsets.UTF_8));
-        try {
-            int code = Main.run(argv);
-            return new Result(code, o.toString(StandardCharsets.UTF_8), e.toString(StandardCharsets.UTF_8));
-        } finally {
-            System.setOut(out);
-            System.setErr(err);
-        }
-    }
+    private static CliRun run(String... argv) { return CliRun.of(argv); }
 }

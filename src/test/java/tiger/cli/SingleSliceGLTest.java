@@ -6,9 +6,6 @@ import org.junit.jupiter.api.io.TempDir;
 
 import javax.imageio.ImageIO;
 import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
@@ -48,13 +45,5 @@ class SingleSliceGLTest {
         }
     }
 
-    private static int run(String... argv) {
-        PrintStream out = System.out;
-        System.setOut(new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8));
-        try {
-            return Main.run(argv);
-        } finally {
-            System.setOut(out);
-        }
-    }
+    private static int run(String... argv) { return CliRun.of(argv).code(); }
 }

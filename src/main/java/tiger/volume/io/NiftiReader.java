@@ -7,6 +7,7 @@ import java.nio.ByteOrder;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import tiger.volume.Volume;
@@ -17,7 +18,8 @@ import tiger.volume.VoxelType;
  * NIfTI-1, single file ({@code .nii}, magic {@code n+1}) or header/image pair ({@code .hdr} + {@code .img}, magic
  * {@code ni1}), either one gzip-compressed; little- or big-endian as {@code sizeof_hdr} tells. Physical values are
  * {@code scl_slope·stored + scl_inter}, with slope 0 meaning no scaling as the standard says. Spacing is
- * {@code |pixdim[1..3]|}, a zero one (which some writers leave) read as 1; qform and sform are not applied.
+ * {@code |pixdim[1..3]|}; a zero or non-finite one (which some writers leave) is read as 1 and a non-finite
+ * {@code scl_slope} as no scaling, each with a warning on the volume. qform and sform are not applied.
  */
 final class NiftiReader implements VolumeReader {
     private static final int HEADER_BYTES = 348;
@@ -66,7 +68,8 @@ final class NiftiReader implements VolumeReader {
             throw new VolumeException(path, "magic is '" + new String(bytes, 344, 3, StandardCharsets.ISO_8859_1).trim()
                     + "', neither n+1 nor ni1: not a NIfTI-1 file");
         }
-        VoxelGrid grid = grid(path, header);
+        List<String> warnings = new ArrayList<>();
+        VoxelGrid grid = grid(path, header, warnings);
         double offset = header.getFloat(108);
         double lowest = magic == Magic.PAIR ? 0 : MIN_SINGLE_FILE_OFFSET;
         if (!(offset >= lowest) || offset != Math.rint(offset) || offset > Integer.MAX_VALUE) {
@@ -74,13 +77,16 @@ final class NiftiReader implements VolumeReader {
         }
         double slope = header.getFloat(112), intercept = header.getFloat(116);
         boolean scaled = slope != 0 && Double.isFinite(slope);
+        if (!Double.isFinite(slope)) warnings.add("scl_slope is " + slope + ": the data are read unscaled");
+        if (scaled && !Double.isFinite(intercept)) warnings.add("scl_inter is " + intercept + ": read as 0");
         Path data = magic == Magic.PAIR ? imageFile(path) : path;
         DataPart part = new DataPart(data, 0, VolumeFiles.compressionOf(data), (long) offset);
         return VoxelSource.of(path, grid, header.order(), List.of(part),
-                scaled ? slope : 1, scaled && Double.isFinite(intercept) ? intercept : 0, false).read(options);
+                scaled ? slope : 1, scaled && Double.isFinite(intercept) ? intercept : 0, false).read(options)
+                .withWarnings(warnings);
     }
 
-    private static VoxelGrid grid(Path path, ByteBuffer header) throws VolumeException {
+    private static VoxelGrid grid(Path path, ByteBuffer header, List<String> warnings) throws VolumeException {
         int rank = header.getShort(40);
         if (rank < 2 || rank > 7) throw new VolumeException(path, "dim[0] is " + rank + ", not 2 to 7");
         long[] dims = new long[8];
@@ -100,6 +106,7 @@ final class NiftiReader implements VolumeReader {
         for (int d = 0; d < 3; d++) {
             double s = Math.abs(header.getFloat(76 + 4 * (d + 1)));
             spacing[d] = s > 0 && Double.isFinite(s) ? s : 1;
+            if (spacing[d] != s) warnings.add("pixdim[" + (d + 1) + "] is " + s + ": spacing read as 1");
         }
         return VoxelGrid.checked(path, dims[1], dims[2], dims[3], type, spacing[0], spacing[1], spacing[2]);
     }

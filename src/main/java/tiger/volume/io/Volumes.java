@@ -45,7 +45,8 @@ public final class Volumes {
             if (reader.canRead(path, head, options)) return reader.read(path, options);
         }
         if (!Files.exists(path)) throw new VolumeException(path, "no such file or folder");
-        throw new VolumeException(path, "unknown volume format; a headerless file needs its layout (ReadOptions.raw)");
+        throw new VolumeException(path, "unknown volume format; a headerless file needs its layout"
+                + " (--raw NX NY NZ TYPE ENDIAN [SX SY SZ] on the command line, ReadOptions.raw in the API)");
     }
 
     private static byte[] head(Path path) {

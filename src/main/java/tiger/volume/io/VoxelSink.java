@@ -136,7 +136,8 @@ final class VoxelSink {
                 long n = at / Float.BYTES;
                 long i = n % grid.nx(), j = n / grid.nx() % grid.ny(), k = n / grid.nx() / grid.ny();
                 throw new VolumeException(file, "voxel (" + i + ", " + j + ", " + k + ") is " + v
-                        + "; ReadOptions.replaceNonFinite(value) reads such voxels as that value");
+                        + "; ReadOptions.replaceNonFinite(value), on the command line --replace-nan VALUE,"
+                        + " reads such voxels as that value");
             }
             buffer.putFloat(at, (float) options.nonFiniteReplacement().getAsDouble());
         }

@@ -1,0 +1,54 @@
+package tiger.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.google.gson.JsonObject;
+import com.google.gson.JsonParser;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code ./tiger info} on headerless floats: the reader's warnings and {@code --replace-nan} as a user meets them. */
+class InfoCommandTest {
+    @Test
+    void aNaNVoxelFailsNamingTheOptionAndReadsWithIt(@TempDir Path dir) throws Exception {
+        Path file = dir.resolve("v.raw");
+        ByteBuffer b = ByteBuffer.allocate(4 * 4).order(ByteOrder.LITTLE_ENDIAN);
+        b.putFloat(1).putFloat(Float.NaN).putFloat(3).putFloat(Float.POSITIVE_INFINITY);
+        Files.write(file, b.array());
+        String[] raw = {"info", "--volume", file.toString(), "--raw", "2", "2", "1", "float32", "le"};
+        CliRun failed = CliRun.of(raw);
+        assertEquals(1, failed.code());
+        assertTrue(failed.err().contains("--replace-nan VALUE"), failed.err());
+        String[] replaced = java.util.Arrays.copyOf(raw, raw.length + 2);
+        replaced[raw.length] = "--replace-nan";
+        replaced[raw.length + 1] = "-7";
+        JsonObject o = JsonParser.parseString(runOk(replaced)).getAsJsonObject();
+        assertEquals(-7, o.get("min").getAsDouble());
+        assertEquals(3, o.get("max").getAsDouble());
+        assertEquals((1 - 7 + 3 - 7) / 4.0, o.get("mean").getAsDouble());
+        assertEquals(0, o.getAsJsonArray("warnings").size());
+    }
+
+    @Test
+    void aNiftiPixdimOfZeroIsAWarningInTheJson(@TempDir Path dir) throws Exception {
+        Path file = dir.resolve("v.nii");
+        ByteBuffer h = ByteBuffer.allocate(352 + 2).order(ByteOrder.LITTLE_ENDIAN);
+        h.putInt(0, 348).putShort(40, (short) 3).putShort(42, (short) 1).putShort(44, (short) 1).putShort(46, (short) 1);
+        h.putShort(70, (short) 2).putShort(72, (short) 8).putFloat(80, 0).putFloat(84, 1).putFloat(88, 1);
+        h.putFloat(108, 352).put(344, (byte) 'n').put(345, (byte) '+').put(346, (byte) '1');
+        Files.write(file, java.util.Arrays.copyOf(h.array(), 353));
+        JsonObject o = JsonParser.parseString(runOk("info", "--volume", file.toString())).getAsJsonObject();
+        assertEquals("pixdim[1] is 0.0: spacing read as 1", o.getAsJsonArray("warnings").get(0).getAsString());
+    }
+
+    private static String runOk(String... argv) {
+        CliRun r = CliRun.of(argv);
+        assertEquals(0, r.code(), r.err());
+        return r.out().strip();
+    }
+}
