@@ -98,6 +98,12 @@
       <scope>test</scope>
     </dependency>
     <dependency>
+      <groupId>com.tngtech.archunit</groupId>
+      <artifactId>archunit-junit5</artifactId>
+      <version>1.5.0</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
       <scope>test</scope>
@@ -164,6 +170,58 @@
           <systemPropertyVariables>
             <tiger.shared>${project.basedir}/../shared</tiger.shared>
           </systemPropertyVariables>
+        </configuration>
+      </plugin>
+      <plugin>
+        <!-- Mutation testing of the GL-free code (./tiger mutation): bound to no phase; the non-GL tests are the
+             judges, on 2 threads with a per-mutant timeout so a mutant that loops cannot stall the run -->
+        <groupId>org.pitest</groupId>
+        <artifactId>pitest-maven</artifactId>
+        <version>1.30.2</version>
+        <dependencies>
+          <dependency>
+            <groupId>org.pitest</groupId>
+            <artifactId>pitest-junit5-plugin</artifactId>
+            <version>1.2.3</version>
+          </dependency>
+        </dependencies>
+        <configuration>
+          <targetClasses>
+            <param>tiger.math.*</param>
+            <param>tiger.tf.*</param>
+            <param>tiger.volume.*</param>
+            <param>tiger.render.ReferenceRenderer*</param>
+            <param>tiger.render.RayIntegrator*</param>
+            <param>tiger.render.VolumeField*</param>
+            <param>tiger.render.VolumeBox*</param>
+            <param>tiger.render.BlockGrid*</param>
+            <param>tiger.render.Occupancy*</param>
+            <param>tiger.render.JitterHash*</param>
+            <param>tiger.render.Shading*</param>
+            <param>tiger.render.RenderSettings*</param>
+            <param>tiger.bench.Spread*</param>
+            <param>tiger.bench.PairedTest*</param>
+            <param>tiger.bench.PowerLawFit*</param>
+            <param>tiger.bench.Table*</param>
+            <param>tiger.bench.ImageError*</param>
+          </targetClasses>
+          <targetTests>
+            <param>tiger.math.*</param>
+            <param>tiger.tf.*</param>
+            <param>tiger.volume.*</param>
+            <param>tiger.render.*</param>
+            <param>tiger.bench.*</param>
+            <param>tiger.stress.*</param>
+          </targetTests>
+          <!-- the Jazzer harness runs one seed per target here and is covered by RoundTripTest/BadInputTest -->
+          <excludedTestClasses><param>tiger.volume.io.HeaderFuzzTest</param></excludedTestClasses>
+          <excludedGroups><param>gl</param><param>ui</param><param>long</param></excludedGroups>
+          <threads>2</threads>
+          <timeoutConstant>8000</timeoutConstant>
+          <timeoutFactor>2</timeoutFactor>
+          <jvmArgs><value>-Xmx2g</value><value>-Dtiger.shared=${project.basedir}/../shared</value></jvmArgs>
+          <outputFormats><param>HTML</param><param>CSV</param></outputFormats>
+          <timestampedReports>false</timestampedReports>
         </configuration>
       </plugin>
       <plugin>

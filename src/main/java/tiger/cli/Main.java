@@ -57,6 +57,7 @@ public final class Main {
         System.out.println("  ./tiger test            run every test (EGL/GLES headless, then desktop GL under Xvfb)");
         System.out.println("  ./tiger fuzz            a bounded fuzzing run of the volume header parsers (60 s each)");
         System.out.println("  ./tiger long-tests      the long stress cases");
+        System.out.println("  ./tiger mutation        mutation testing (PIT) of the GL-free code; report in target/pit-reports");
         for (Command c : COMMANDS) System.out.println("  ./tiger " + c.usage());
         System.out.println();
         System.out.println(VolumeArgs.HELP);
