@@ -70,11 +70,15 @@
       <groupId>org.apache.commons</groupId>
       <artifactId>commons-math3</artifactId>
       <version>3.6.1</version>
+      <!-- the benchmarks only: an embedder does not get it (until they move to an artifact of their own) -->
+      <optional>true</optional>
     </dependency>
     <dependency>
       <groupId>org.jfree</groupId>
       <artifactId>jfreechart</artifactId>
       <version>1.5.5</version>
+      <!-- the benchmarks only: an embedder does not get it (until they move to an artifact of their own) -->
+      <optional>true</optional>
     </dependency>
     <dependency>
       <groupId>org.assertj</groupId>
