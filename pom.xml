@@ -26,6 +26,8 @@
     <tiger.jvmArgs></tiger.jvmArgs>
     <!-- JUnit tag expression: ./tiger test runs everything on EGL, then the "gl" tag under Xvfb. -->
     <tiger.groups></tiger.groups>
+    <!-- What the library's jars leave out: the benchmarks, the CLI and the examples (a second artifact later). -->
+    <tiger.notLibrary>tiger/bench/**,tiger/cli/**,tiger/examples/**</tiger.notLibrary>
   </properties>
 
   <dependencyManagement>
@@ -227,12 +229,15 @@
           <archive>
             <manifestEntries><Automatic-Module-Name>org.tigerdvr</Automatic-Module-Name></manifestEntries>
           </archive>
+          <!-- the library only: ./tiger runs the CLI, benchmarks and examples from the build folder -->
+          <excludes>${tiger.notLibrary}</excludes>
         </configuration>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-source-plugin</artifactId>
         <version>3.3.1</version>
+        <configuration><excludes>${tiger.notLibrary}</excludes></configuration>
         <executions>
           <execution><id>sources</id><goals><goal>jar-no-fork</goal></goals></execution>
         </executions>
@@ -244,6 +249,7 @@
         <configuration>
           <quiet>true</quiet>
           <doclint>none</doclint>
+          <excludePackageNames>tiger.bench:tiger.cli:tiger.examples</excludePackageNames>
         </configuration>
         <executions>
           <execution><id>javadoc</id><goals><goal>jar</goal></goals></execution>
