@@ -47,7 +47,12 @@ public final class GradientVolume {
         this.data = data;
     }
 
-    /** {@link #compute(Volume, ValueRange, TaskProgress)} without progress or cancellation. */
+    /**
+     * {@link #compute(Volume, ValueRange, TaskProgress)} without progress or cancellation.
+     * @param volume the volume
+     * @param range the value range it is normalized with
+     * @return the gradients
+     */
     public static GradientVolume compute(Volume volume, ValueRange range) {
         return compute(volume, range, TaskProgress.NONE);
     }
@@ -56,6 +61,10 @@ public final class GradientVolume {
      * Computes the gradients of {@code volume} normalized by {@code range}, in parallel over slices and in two
      * passes: the largest magnitude {@code gmax} first (stage {@code "gradient maximum"}), then the encoding
      * (stage {@code "gradient encoding"}).
+     * @param volume the volume
+     * @param range the value range it is normalized with
+     * @param progress where progress goes and cancellation comes from
+     * @return the gradients
      * @throws CancellationException    when {@code progress} reports a cancellation; nothing is kept
      * @throws IllegalArgumentException when the gradients would exceed the 2 GiB one buffer holds
      */
@@ -121,6 +130,10 @@ public final class GradientVolume {
     /**
      * {@code gmax}, the largest gradient magnitude over all voxel centres (RENDER_CONTRACT section 2), without
      * keeping the gradients: one parallel pass over the slices (stage {@code "gradient maximum"}).
+     * @param volume the volume
+     * @param range the value range it is normalized with
+     * @param progress where progress goes and cancellation comes from
+     * @return gmax
      */
     public static double maxMagnitude(Volume volume, ValueRange range, TaskProgress progress) {
         DoubleAccumulator largest = new DoubleAccumulator(Math::max, 0);
@@ -137,32 +150,44 @@ public final class GradientVolume {
         return largest.get();
     }
 
+    /** {@return the volume's size along x, in voxels} */
     public int nx() { return nx; }
+    /** {@return the volume's size along y, in voxels} */
     public int ny() { return ny; }
+    /** {@return the volume's size along z, in voxels} */
     public int nz() { return nz; }
 
-    /** The range the gradients were normalized with. */
+    /** {@return the range the gradients were normalized with} */
     public ValueRange range() { return range; }
 
-    /** The largest gradient magnitude over all voxel centres, in normalized value per voxel. */
+    /** {@return the largest gradient magnitude over all voxel centres, in normalized value per voxel} */
     public double gmax() { return gmax; }
 
-    /** The grid's size along each axis, ghost layer included: the volume's plus 2. */
+    /** {@return the grid's size along x, ghost layer included: the volume's plus 2} */
     public int gridX() { return nx + 2; }
+    /** {@return the grid's size along y, ghost layer included} */
     public int gridY() { return ny + 2; }
+    /** {@return the grid's size along z, ghost layer included} */
     public int gridZ() { return nz + 2; }
 
+    /** {@return the bytes the grid holds} */
     public long byteCount() { return (long) gridX() * gridY() * gridZ() * VOXEL_BYTES; }
 
     /**
      * A read-only little-endian view of the grid's texels, ghost layer included, {@link #CHANNELS} signed shorts per
      * voxel, positioned at 0.
+     * @return the view
      */
     public ByteBuffer data() { return data.asReadOnlyBuffer().order(ByteOrder.LITTLE_ENDIAN); }
 
     /**
      * The stored value −32767..32767 of channel {@code c} (0..3: g/gmax along x, y, z; |g|/gmax) of voxel (i, j, k),
      * each from −1 to n: −1 and n are the ghost layer.
+     * @param i the x index, −1 to nx
+     * @param j the y index, −1 to ny
+     * @param k the z index, −1 to nz
+     * @param c the channel, 0 to 3
+     * @return the stored value
      */
     public int texel(int i, int j, int k, int c) { return data.getShort(offset(i, j, k, c)); }
 

@@ -10,7 +10,15 @@ import java.util.concurrent.atomic.AtomicLongArray;
 public final class JointHistogram {
     private JointHistogram() {}
 
-    /** {@code counts[valueBin][gradientBin]}, bin 0 at value 0 and at gradient magnitude 0. */
+    /**
+     * {@code counts[valueBin][gradientBin]}, bin 0 at value 0 and at gradient magnitude 0.
+     * @param volume the volume
+     * @param range the value range it is normalized with
+     * @param valueBins bins across the value axis
+     * @param gradientBins bins up the gradient axis
+     * @param progress where progress goes and cancellation comes from
+     * @return the counts
+     */
     public static long[][] compute(Volume volume, ValueRange range, int valueBins, int gradientBins, TaskProgress progress) {
         if (valueBins <= 0 || gradientBins <= 0) {
             throw new IllegalArgumentException("bins must be positive, got " + valueBins + "x" + gradientBins);

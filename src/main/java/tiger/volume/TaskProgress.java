@@ -31,6 +31,8 @@ public final class TaskProgress {
 
     /**
      * Checks for cancellation, then tells the listener that {@code fraction} of {@code stage} is done.
+     * @param stage what is being done, for the user
+     * @param fraction how much of it is done, 0 to 1
      * @throws CancellationException if the task has been cancelled
      */
     public void report(String stage, double fraction) {

@@ -49,32 +49,49 @@ public final class Volume {
         this.window = window;
     }
 
+    /** {@return the size along x, in voxels} */
     public int nx() { return nx; }
+    /** {@return the size along y, in voxels} */
     public int ny() { return ny; }
+    /** {@return the size along z (the slice count)} */
     public int nz() { return nz; }
+    /** {@return the voxel spacing along x} */
     public double sx() { return sx; }
+    /** {@return the voxel spacing along y} */
     public double sy() { return sy; }
+    /** {@return the voxel spacing along z} */
     public double sz() { return sz; }
+    /** {@return the stored voxel type} */
     public VoxelType type() { return type; }
+    /** {@return the rescale slope: physical = slope·stored + intercept} */
     public double slope() { return slope; }
+    /** {@return the rescale intercept} */
     public double intercept() { return intercept; }
 
-    /** Smallest physical value over all voxels. */
+    /** {@return the smallest physical value over all voxels} */
     public double min() { return min; }
 
-    /** Largest physical value over all voxels. */
+    /** {@return the largest physical value over all voxels} */
     public double max() { return max; }
 
     /**
      * What the reader read past but a user should know (a spacing of 0 read as 1, a scale factor ignored), worded
      * for the user and naming the field; empty for a clean read.
+     * @return the warnings, unmodifiable
      */
     public List<String> warnings() { return warnings; }
 
-    /** The display window the file suggests (DICOM Window Center and Width, or its VOI LUT), in physical values. */
+    /**
+     * {@return the display window the file suggests (DICOM Window Center and Width, or its VOI LUT), in physical
+     * values}
+     */
     public Optional<ValueRange> window() { return Optional.ofNullable(window); }
 
-    /** This volume, sharing its voxels, with {@code warnings} added to its own. */
+    /**
+     * This volume, sharing its voxels, with {@code warnings} added to its own.
+     * @param more the warnings to add
+     * @return the volume with them
+     */
     public Volume withWarnings(List<String> more) {
         if (more.isEmpty()) return this;
         List<String> all = new java.util.ArrayList<>(warnings);
@@ -82,20 +99,34 @@ public final class Volume {
         return new Volume(this, all, window);
     }
 
-    /** This volume, sharing its voxels, with {@code window} as the suggested display window. */
+    /**
+     * This volume, sharing its voxels, with {@code window} as the suggested display window.
+     * @param window the window, in physical values
+     * @return the volume with it
+     */
     public Volume withWindow(ValueRange window) { return new Volume(this, warnings, Objects.requireNonNull(window)); }
 
+    /** {@return the number of voxels, {@code nx·ny·nz}} */
     public long voxelCount() { return (long) nx * ny * nz; }
 
+    /** {@return the bytes of the stored voxels} */
     public long byteCount() { return voxelCount() * type.bytes(); }
 
-    /** A read-only little-endian view of the stored voxels, positioned at 0. */
+    /** {@return a read-only little-endian view of the stored voxels, positioned at 0} */
     public ByteBuffer data() { return data.asReadOnlyBuffer().order(ByteOrder.LITTLE_ENDIAN); }
 
-    /** Linear index of voxel (i, j, k). */
+    /**
+     * {@return the linear index of voxel (i, j, k)}
+     * @param i the x index
+     * @param j the y index
+     * @param k the z index
+     */
     public long index(int i, int j, int k) { return i + (long) nx * (j + (long) ny * k); }
 
-    /** The stored (not rescaled) value of voxel at linear index {@code n}. */
+    /**
+     * {@return the stored (not rescaled) value of voxel at linear index {@code n}}
+     * @param n the linear index, {@link #index}
+     */
     public double stored(long n) {
         int at = Math.toIntExact(n * type.bytes());
         switch (type) {
@@ -111,15 +142,25 @@ public final class Volume {
     /**
      * Copies the stored (not rescaled) values of {@code count} voxels from linear index {@code first} on into
      * {@code dst[0..count)}; a float holds every stored type exactly.
+     * @param first the first voxel's linear index
+     * @param dst where the values go
+     * @param count how many voxels
      */
     public void storedValues(long first, float[] dst, int count) { copyStored(data, type, first, dst, count); }
 
-    /** The physical value of voxel (i, j, k). */
+    /**
+     * {@return the physical value of voxel (i, j, k)}
+     * @param i the x index
+     * @param j the y index
+     * @param k the z index
+     */
     public double value(int i, int j, int k) { return slope * stored(index(i, j, k)) + intercept; }
 
     /**
      * Counts the voxels' physical values in {@code bins} equal bins spanning {@code [min(), max()]}; the maximum
      * falls in the last bin, and a constant volume counts every voxel in bin 0.
+     * @param bins how many bins, positive
+     * @return the counts per bin
      */
     public long[] histogram(int bins) {
         if (bins <= 0) throw new IllegalArgumentException("bins must be positive, got " + bins);
@@ -139,6 +180,13 @@ public final class Volume {
         return nx + "x" + ny + "x" + nz + " " + type.label() + " spacing " + sx + "x" + sy + "x" + sz;
     }
 
+    /**
+     * {@return a builder of an {@code nx}×{@code ny}×{@code nz} volume of {@code type}}
+     * @param nx the size along x, positive
+     * @param ny the size along y, positive
+     * @param nz the size along z (slices), positive
+     * @param type the stored voxel type
+     */
     public static Builder builder(int nx, int ny, int nz, VoxelType type) { return new Builder(nx, ny, nz, type); }
 
     /** Collects a volume's description; {@link #build} scans the voxels once for their range. */
@@ -157,6 +205,13 @@ public final class Volume {
             this.type = Objects.requireNonNull(type);
         }
 
+        /**
+         * Sets the voxel spacing (default 1, 1, 1).
+         * @param sx spacing along x, positive and finite
+         * @param sy spacing along y
+         * @param sz spacing along z
+         * @return this builder
+         */
         public Builder spacing(double sx, double sy, double sz) {
             if (!(sx > 0 && sy > 0 && sz > 0) || Double.isInfinite(sx) || Double.isInfinite(sy) || Double.isInfinite(sz)) {
                 throw new IllegalArgumentException("spacing must be positive and finite, got " + sx + "x" + sy + "x" + sz);
@@ -165,6 +220,12 @@ public final class Volume {
             return this;
         }
 
+        /**
+         * Sets the rescale to physical values (default slope 1, intercept 0).
+         * @param slope finite, not 0
+         * @param intercept finite
+         * @return this builder
+         */
         public Builder rescale(double slope, double intercept) {
             if (slope == 0 || !Double.isFinite(slope) || !Double.isFinite(intercept)) {
                 throw new IllegalArgumentException("rescale must be finite with a non-zero slope, got " + slope + ", " + intercept);
@@ -173,7 +234,11 @@ public final class Volume {
             return this;
         }
 
-        /** The stored voxels, little-endian, exactly {@code nx·ny·nz·bytes} long; the volume keeps this buffer. */
+        /**
+         * The stored voxels, little-endian, exactly {@code nx·ny·nz·bytes} long; the volume keeps this buffer.
+         * @param data the buffer
+         * @return this builder
+         */
         public Builder data(ByteBuffer data) {
             long need = (long) nx * ny * nz * type.bytes();
             if (data.capacity() != need) {
@@ -183,7 +248,10 @@ public final class Volume {
             return this;
         }
 
-        /** Allocates a zeroed direct buffer of the right size for the caller to fill before {@link #build}. */
+        /**
+         * Allocates a zeroed direct buffer of the right size for the caller to fill before {@link #build}.
+         * @return the buffer, little-endian
+         */
         public ByteBuffer allocate() {
             long need = (long) nx * ny * nz * type.bytes();
             if (need > Integer.MAX_VALUE) {
@@ -195,6 +263,7 @@ public final class Volume {
 
         /**
          * Builds the volume, scanning its voxels once for the physical range.
+         * @return the volume
          * @throws IllegalArgumentException if a float voxel is NaN or infinite (callers report it with the file name)
          */
         public Volume build() {

@@ -9,12 +9,21 @@ import java.nio.file.Path;
 public class VolumeException extends RuntimeException {
     private static final long serialVersionUID = 1L;
 
-    /** The problem {@code problem} with {@code file}. */
+    /**
+     * The problem {@code problem} with {@code file}.
+     * @param file the file or folder at fault
+     * @param problem what is wrong with it, for the user
+     */
     public VolumeException(Path file, String problem) {
         super(file + ": " + problem);
     }
 
-    /** The problem {@code problem} with {@code file}, found through {@code cause}. */
+    /**
+     * The problem {@code problem} with {@code file}, found through {@code cause}.
+     * @param file the file or folder at fault
+     * @param problem what is wrong with it, for the user
+     * @param cause the exception that revealed it
+     */
     public VolumeException(Path file, String problem, Throwable cause) {
         super(file + ": " + problem, cause);
     }

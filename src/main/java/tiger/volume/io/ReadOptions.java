@@ -30,24 +30,29 @@ public final class ReadOptions {
         this.cancelled = b.cancelled;
     }
 
+    /** {@return the options of a self-describing file: no layout, no slices, NaN fails, no progress} */
     public static ReadOptions defaults() { return DEFAULTS; }
 
+    /** {@return a builder with no options set} */
     public static Builder builder() { return new Builder(); }
 
-    /** The layout of headerless data (a raw file or a series of raw slices); also the spacing of image slices. */
+    /**
+     * {@return the layout of headerless data (a raw file or a series of raw slices); also the spacing of image slices}
+     */
     public Optional<RawLayout> raw() { return Optional.ofNullable(raw); }
 
-    /** The index range of a slice series. */
+    /** {@return the index range of a slice series} */
     public Optional<SliceRange> slices() { return Optional.ofNullable(slices); }
 
-    /** The value that replaces NaN and infinite voxels; without one, such a voxel fails the read. */
+    /** {@return the value that replaces NaN and infinite voxels; without one, such a voxel fails the read} */
     public OptionalDouble nonFiniteReplacement() {
         return nonFiniteReplacement == null ? OptionalDouble.empty() : OptionalDouble.of(nonFiniteReplacement);
     }
 
-    /** The listener and cancellation flag, as a read consults them. */
+    /** {@return the listener and cancellation flag, as a read consults them} */
     public TaskProgress progress() { return new TaskProgress(listener, cancelled); }
 
+    /** Collects read options; every one is optional. */
     public static final class Builder {
         private RawLayout raw;
         private SliceRange slices;
@@ -57,26 +62,50 @@ public final class ReadOptions {
 
         private Builder() { }
 
-        /** Reads headerless data with this layout; {@code nz = 0} counts the slices from the data. */
+        /**
+         * Reads headerless data with this layout; {@code nz = 0} counts the slices from the data.
+         * @param nx the size along x
+         * @param ny the size along y
+         * @param nz the size along z, or 0
+         * @param type the stored voxel type
+         * @param order the byte order
+         * @param sx spacing along x
+         * @param sy spacing along y
+         * @param sz spacing along z
+         * @return this builder
+         */
         public Builder raw(int nx, int ny, int nz, VoxelType type, ByteOrder order, double sx, double sy, double sz) {
             this.raw = new RawLayout(nx, ny, nz, type, order, sx, sy, sz);
             return this;
         }
 
-        /** Reads the files of a slice series numbered {@code first} to {@code last}, both included. */
+        /**
+         * Reads the files of a slice series numbered {@code first} to {@code last}, both included.
+         * @param first the first file's number
+         * @param last the last file's number
+         * @return this builder
+         */
         public Builder slices(int first, int last) {
             this.slices = new SliceRange(first, last);
             return this;
         }
 
-        /** Replaces NaN and infinite voxels with {@code value} instead of failing the read. */
+        /**
+         * Replaces NaN and infinite voxels with {@code value} instead of failing the read.
+         * @param value the replacement, finite
+         * @return this builder
+         */
         public Builder replaceNonFinite(double value) {
             if (!Double.isFinite(value)) throw new IllegalArgumentException("replacement must be finite, got " + value);
             this.nonFiniteReplacement = value;
             return this;
         }
 
-        /** Reports the read's progress to {@code listener}, from the reading thread. */
+        /**
+         * Reports the read's progress to {@code listener}, from the reading thread.
+         * @param listener the listener
+         * @return this builder
+         */
         public Builder progress(ProgressListener listener) {
             this.listener = Objects.requireNonNull(listener);
             return this;
@@ -85,12 +114,15 @@ public final class ReadOptions {
         /**
          * Polls {@code cancelled} while reading; once it returns true the read throws
          * {@link java.util.concurrent.CancellationException} and keeps nothing.
+         * @param cancelled the flag to poll
+         * @return this builder
          */
         public Builder cancelled(BooleanSupplier cancelled) {
             this.cancelled = Objects.requireNonNull(cancelled);
             return this;
         }
 
+        /** {@return the options} */
         public ReadOptions build() { return new ReadOptions(this); }
     }
 }

@@ -28,7 +28,12 @@ public final class Volumes {
 
     private Volumes() { }
 
-    /** Reads a volume whose format has a header, with default options. */
+    /**
+     * Reads a volume whose format has a header, with default options.
+     * @param path the file or folder
+     * @return the volume
+     * @throws VolumeException naming the file and what is wrong with it
+     */
     public static Volume read(Path path) throws VolumeException {
         return read(path, ReadOptions.defaults());
     }
@@ -36,6 +41,9 @@ public final class Volumes {
     /**
      * Reads the volume at {@code path}: a file, a folder (DICOM series, vtk.js image) or a slice pattern such as
      * {@code slices/CThead.%d}.
+     * @param path the file, folder or pattern
+     * @param options what the data cannot say about itself, progress and cancellation
+     * @return the volume
      * @throws VolumeException naming the file and what is wrong with it
      * @throws java.util.concurrent.CancellationException when the options' cancellation flag is raised
      */
