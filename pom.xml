@@ -70,11 +70,14 @@
       <groupId>org.apache.commons</groupId>
       <artifactId>commons-math3</artifactId>
       <version>3.6.1</version>
+      <!-- the benchmarks' statistics and charts only: optional, so an embedder of the library does not get them -->
+      <optional>true</optional>
     </dependency>
     <dependency>
       <groupId>org.jfree</groupId>
       <artifactId>jfreechart</artifactId>
       <version>1.5.5</version>
+      <optional>true</optional>
     </dependency>
     <dependency>
       <groupId>org.assertj</groupId>
@@ -224,13 +227,52 @@
             <manifestEntries><Automatic-Module-Name>org.tigerdvr</Automatic-Module-Name></manifestEntries>
           </archive>
         </configuration>
+        <executions>
+          <!-- The library jar is the API (math, core, volume, tf, render, ui); the CLI, benchmarks and examples,
+               which ./tiger runs from the build folder, go to the separate "tools" jar. -->
+          <execution>
+            <id>default-jar</id>
+            <configuration>
+              <excludes>
+                <exclude>tiger/cli/**</exclude>
+                <exclude>tiger/bench/**</exclude>
+                <exclude>tiger/examples/**</exclude>
+              </excludes>
+            </configuration>
+          </execution>
+          <execution>
+            <id>tools-jar</id>
+            <goals><goal>jar</goal></goals>
+            <configuration>
+              <classifier>tools</classifier>
+              <includes>
+                <include>tiger/cli/**</include>
+                <include>tiger/bench/**</include>
+                <include>tiger/examples/**</include>
+              </includes>
+              <archive>
+                <manifestEntries><Automatic-Module-Name>org.tigerdvr.tools</Automatic-Module-Name></manifestEntries>
+              </archive>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-source-plugin</artifactId>
         <version>3.3.1</version>
         <executions>
-          <execution><id>sources</id><goals><goal>jar-no-fork</goal></goals></execution>
+          <execution>
+            <id>sources</id>
+            <goals><goal>jar-no-fork</goal></goals>
+            <configuration>
+              <excludes>
+                <exclude>tiger/cli/**</exclude>
+                <exclude>tiger/bench/**</exclude>
+                <exclude>tiger/examples/**</exclude>
+              </excludes>
+            </configuration>
+          </execution>
         </executions>
       </plugin>
       <plugin>
@@ -240,6 +282,7 @@
         <configuration>
           <quiet>true</quiet>
           <doclint>none</doclint>
+          <excludePackageNames>tiger.cli:tiger.cli.*:tiger.bench:tiger.bench.*:tiger.examples</excludePackageNames>
         </configuration>
         <executions>
           <execution><id>javadoc</id><goals><goal>jar</goal></goals></execution>
