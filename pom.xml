@@ -26,8 +26,6 @@
     <tiger.jvmArgs></tiger.jvmArgs>
     <!-- JUnit tag expression: ./tiger test runs everything on EGL, then the "gl" tag under Xvfb. -->
     <tiger.groups></tiger.groups>
-    <!-- What the library's jars leave out: the benchmarks, the CLI and the examples (a second artifact later). -->
-    <tiger.notLibrary>tiger/bench/**,tiger/cli/**,tiger/examples/**</tiger.notLibrary>
   </properties>
 
   <dependencyManagement>
@@ -72,14 +70,13 @@
       <groupId>org.apache.commons</groupId>
       <artifactId>commons-math3</artifactId>
       <version>3.6.1</version>
-      <!-- the benchmarks only: an embedder does not get it (until they move to an artifact of their own) -->
+      <!-- the benchmarks' statistics and charts only: optional, so an embedder of the library does not get them -->
       <optional>true</optional>
     </dependency>
     <dependency>
       <groupId>org.jfree</groupId>
       <artifactId>jfreechart</artifactId>
       <version>1.5.5</version>
-      <!-- the benchmarks only: an embedder does not get it (until they move to an artifact of their own) -->
       <optional>true</optional>
     </dependency>
     <dependency>
@@ -229,17 +226,53 @@
           <archive>
             <manifestEntries><Automatic-Module-Name>org.tigerdvr</Automatic-Module-Name></manifestEntries>
           </archive>
-          <!-- the library only: ./tiger runs the CLI, benchmarks and examples from the build folder -->
-          <excludes>${tiger.notLibrary}</excludes>
         </configuration>
+        <executions>
+          <!-- The library jar is the API (math, core, volume, tf, render, ui); the CLI, benchmarks and examples,
+               which ./tiger runs from the build folder, go to the separate "tools" jar. -->
+          <execution>
+            <id>default-jar</id>
+            <configuration>
+              <excludes>
+                <exclude>tiger/cli/**</exclude>
+                <exclude>tiger/bench/**</exclude>
+                <exclude>tiger/examples/**</exclude>
+              </excludes>
+            </configuration>
+          </execution>
+          <execution>
+            <id>tools-jar</id>
+            <goals><goal>jar</goal></goals>
+            <configuration>
+              <classifier>tools</classifier>
+              <includes>
+                <include>tiger/cli/**</include>
+                <include>tiger/bench/**</include>
+                <include>tiger/examples/**</include>
+              </includes>
+              <archive>
+                <manifestEntries><Automatic-Module-Name>org.tigerdvr.tools</Automatic-Module-Name></manifestEntries>
+              </archive>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-source-plugin</artifactId>
         <version>3.3.1</version>
-        <configuration><excludes>${tiger.notLibrary}</excludes></configuration>
         <executions>
-          <execution><id>sources</id><goals><goal>jar-no-fork</goal></goals></execution>
+          <execution>
+            <id>sources</id>
+            <goals><goal>jar-no-fork</goal></goals>
+            <configuration>
+              <excludes>
+                <exclude>tiger/cli/**</exclude>
+                <exclude>tiger/bench/**</exclude>
+                <exclude>tiger/examples/**</exclude>
+              </excludes>
+            </configuration>
+          </execution>
         </executions>
       </plugin>
       <plugin>
@@ -249,7 +282,7 @@
         <configuration>
           <quiet>true</quiet>
           <doclint>none</doclint>
-          <excludePackageNames>tiger.bench:tiger.cli:tiger.examples</excludePackageNames>
+          <excludePackageNames>tiger.cli:tiger.cli.*:tiger.bench:tiger.bench.*:tiger.examples</excludePackageNames>
         </configuration>
         <executions>
           <execution><id>javadoc</id><goals><goal>jar</goal></goals></execution>
