@@ -71,6 +71,12 @@
       <version>2.11.0</version>
     </dependency>
     <dependency>
+      <!-- DICOM's JPEG syntaxes (baseline, extended, lossless process 14) through ImageIO; BSD-3-Clause -->
+      <groupId>com.twelvemonkeys.imageio</groupId>
+      <artifactId>imageio-jpeg</artifactId>
+      <version>3.15.0</version>
+    </dependency>
+    <dependency>
       <groupId>com.formdev</groupId>
       <artifactId>flatlaf</artifactId>
       <version>3.5.4</version>

@@ -19,7 +19,8 @@ final class VolumeArgs {
     static final String HELP = "Volume options (every command that takes a volume):\n"
             + "  --volume PATH                       a self-describing file (.nrrd .nhdr .mhd .mha .nii .nii.gz .dat .vti .vtk)\n"
             + "                                      or a DICOM folder; for a slice series a printf pattern (CThead.%d, %03d.raw)\n"
-            + "  --raw NX NY NZ TYPE ENDIAN [SX SY SZ] headerless data: TYPE uint8|int8|uint16|int16|float32, ENDIAN le|be\n"
+            + "  --raw NX NY NZ TYPE ENDIAN [SX SY SZ] headerless data: TYPE uint8|int8|uint16|int16|int32|uint32|\n"
+            + "                                      float32|float64, ENDIAN le|be\n"
             + "  --slices FIRST LAST                 the index range of a slice series\n"
             + "  --replace-nan VALUE                 read NaN and infinite voxels as VALUE (else they fail the read)";
 

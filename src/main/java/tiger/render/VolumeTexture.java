@@ -20,7 +20,10 @@ import java.nio.ByteOrder;
  * 16-bit data as R16 and 8-bit data as R16 with each value times 257 (exact, half the memory; llvmpipe rounds
  * filtered R8 reads to 8 bits), signed values shifted to unsigned by flipping the sign bit, undone in the map;
  * 8-bit data as R8 when asked. Float32 as R32F, times a power of two that brings the largest magnitude to [1, 2)
- * (exact, and neither ±3.4e38 overflows when filtered nor subnormal data is flushed to zero). Slabs of slices are
+ * (exact, and neither ±3.4e38 overflows when filtered nor subnormal data is flushed to zero). The types a float
+ * cannot hold ({@link VoxelType#fitsFloat}) go as R32F whatever their size, rounded to the nearest float: int32
+ * and uint32 exact up to 2^24 in magnitude, then within 2^-24 of the value; float64 scaled by its power of two
+ * like float32, then within 2^-24 relative (docs/formats.md gives the measured loss). Slabs of slices are
  * converted and uploaded in turn, so no second full copy of the volume is made. GL reads client shorts and floats
  * in native order, which is little-endian on every platform JOGL's natives here support (linux-amd64), the order a
  * Volume stores.
@@ -42,14 +45,14 @@ public final class VolumeTexture implements GLResource {
      */
     public VolumeTexture(Volume volume, TextureFormat format) {
         VoxelType type = volume.type();
-        boolean fits = format == TextureFormat.R32F || (format == TextureFormat.R16 && type != VoxelType.FLOAT32)
+        boolean fits = format == TextureFormat.R32F || (format == TextureFormat.R16 && type.isInteger() && type.bytes() <= 2)
                 || (format == TextureFormat.R8 && type.bytes() == 1);
         if (!fits) throw new IllegalArgumentException(type.label() + " data cannot be uploaded as " + format);
         this.volume = volume;
         this.format = format;
         double largest = Math.max(Math.abs(volume.min() - volume.intercept()), Math.abs(volume.max() - volume.intercept()))
                 / Math.abs(volume.slope()); // the largest stored magnitude
-        floatScale = type == VoxelType.FLOAT32 && largest > 0 ? Math.scalb(1.0, -Math.getExponent(largest)) : 1;
+        floatScale = !type.isInteger() && largest > 0 ? Math.scalb(1.0, -Math.getExponent(largest)) : 1;
     }
 
     /** A texture for {@code volume} in its {@link #defaultFormat}, or R8 for 8-bit data when {@code eightBitAsR8}. */
@@ -59,9 +62,10 @@ public final class VolumeTexture implements GLResource {
 
     public VolumeTexture(Volume volume) { this(volume, defaultFormat(volume)); }
 
-    /** R32F while the float texture fits {@link #FLOAT_BUDGET_BYTES} (and always for float data), else R16. */
+    /** R32F while the float texture fits {@link #FLOAT_BUDGET_BYTES} (and always for 32- and 64-bit data), else R16. */
     public static TextureFormat defaultFormat(Volume volume) {
-        return volume.type() == VoxelType.FLOAT32 || volume.voxelCount() * Float.BYTES <= FLOAT_BUDGET_BYTES
+        return !volume.type().fitsFloat() || volume.type() == VoxelType.FLOAT32
+                || volume.voxelCount() * Float.BYTES <= FLOAT_BUDGET_BYTES
                 ? TextureFormat.R32F : TextureFormat.R16;
     }
 
@@ -102,7 +106,7 @@ public final class VolumeTexture implements GLResource {
     }
 
     private void encode(ByteBuffer in, int voxels, ByteBuffer out) {
-        if (volume.type() != VoxelType.FLOAT32 && format == TextureFormat.R32F) {
+        if (volume.type().isInteger() && format == TextureFormat.R32F) {
             encodeIntegersAsFloat(in, voxels, out);
             return;
         }
@@ -123,18 +127,23 @@ public final class VolumeTexture implements GLResource {
             case FLOAT32:
                 for (int i = 0; i < voxels; i++) out.putFloat((float) (in.getFloat(4 * i) * floatScale));
                 break;
+            case FLOAT64:
+                for (int i = 0; i < voxels; i++) out.putFloat((float) (in.getDouble(8 * i) * floatScale));
+                break;
             default:
                 throw new AssertionError(volume.type());
         }
     }
 
-    /** The stored integers as floats (exact: every 16-bit integer is a float). */
+    /** The stored integers as floats (exact for 8 and 16 bits and 32-bit values up to 2^24 in magnitude). */
     private void encodeIntegersAsFloat(ByteBuffer in, int voxels, ByteBuffer out) {
         switch (volume.type()) {
             case UINT8: for (int i = 0; i < voxels; i++) out.putFloat(in.get(i) & 0xFF); break;
             case INT8: for (int i = 0; i < voxels; i++) out.putFloat(in.get(i)); break;
             case UINT16: for (int i = 0; i < voxels; i++) out.putFloat(in.getShort(2 * i) & 0xFFFF); break;
             case INT16: for (int i = 0; i < voxels; i++) out.putFloat(in.getShort(2 * i)); break;
+            case INT32: for (int i = 0; i < voxels; i++) out.putFloat(in.getInt(4 * i)); break;
+            case UINT32: for (int i = 0; i < voxels; i++) out.putFloat(in.getInt(4 * i) & 0xFFFFFFFFL); break;
             default: throw new AssertionError(volume.type());
         }
     }

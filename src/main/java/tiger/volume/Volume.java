@@ -103,14 +103,18 @@ public final class Volume {
             case INT8: return data.get(at);
             case UINT16: return data.getShort(at) & 0xFFFF;
             case INT16: return data.getShort(at);
+            case INT32: return data.getInt(at);
+            case UINT32: return data.getInt(at) & 0xFFFFFFFFL;
             case FLOAT32: return data.getFloat(at);
+            case FLOAT64: return data.getDouble(at);
             default: throw new AssertionError(type);
         }
     }
 
     /**
      * Copies the stored (not rescaled) values of {@code count} voxels from linear index {@code first} on into
-     * {@code dst[0..count)}; a float holds every stored type exactly.
+     * {@code dst[0..count)}; a float holds every stored type exactly but 32-bit integers beyond 2^24 and float64,
+     * which round to the nearest float (see {@link VoxelType#fitsFloat}).
      */
     public void storedValues(long first, float[] dst, int count) { copyStored(data, type, first, dst, count); }
 
@@ -207,7 +211,8 @@ public final class Volume {
                 StoredRange part = new StoredRange(first);
                 ByteBuffer view = data.duplicate().order(ByteOrder.LITTLE_ENDIAN);
                 if (type == VoxelType.FLOAT32) scanStored(view, type, first, end - first, part);
-                else part.scanIntegers(view, type, first, end - first);
+                else if (type.bytes() <= 2) part.scanIntegers(view, type, first, end - first);
+                else part.scanWide(view, type, first, end - first);
                 return part;
             }).reduce(StoredRange::merge).orElseThrow();
             double a = slope * range.lo + intercept, b = slope * range.hi + intercept;
@@ -217,7 +222,7 @@ public final class Volume {
 
     /** The smallest and largest stored value seen, refusing NaN and infinities. */
     private static final class StoredRange implements StoredChunk {
-        float lo = Float.POSITIVE_INFINITY, hi = Float.NEGATIVE_INFINITY;
+        double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
         long scanned;
 
         /** A range of the voxels from linear index {@code first} on. */
@@ -260,6 +265,23 @@ public final class Volume {
             }
         }
 
+        /** The range of {@code count} 32-bit integer or float64 voxels from linear index {@code first} on, exactly. */
+        void scanWide(ByteBuffer data, VoxelType type, long first, long count) {
+            int at = Math.toIntExact(first * type.bytes());
+            for (long n = 0; n < count; n++, at += type.bytes()) {
+                double s = type == VoxelType.FLOAT64 ? data.getDouble(at)
+                        : type == VoxelType.INT32 ? data.getInt(at) : data.getInt(at) & 0xFFFFFFFFL;
+                if (!Double.isFinite(s)) throw nonFinite(first + n, s);
+                if (s < lo) lo = s;
+                if (s > hi) hi = s;
+            }
+        }
+
+        private static IllegalArgumentException nonFinite(long voxel, double s) {
+            return new IllegalArgumentException("voxel " + voxel + " is " + s
+                    + " (non-finite values need replacement: --replace-nan VALUE)");
+        }
+
         StoredRange merge(StoredRange other) {
             lo = Math.min(lo, other.lo);
             hi = Math.max(hi, other.hi);
@@ -270,10 +292,7 @@ public final class Volume {
         public void accept(float[] values, int count) {
             for (int v = 0; v < count; v++) {
                 float s = values[v];
-                if (!Float.isFinite(s)) {
-                    throw new IllegalArgumentException("voxel " + (scanned + v) + " is " + s
-                            + " (non-finite values need replacement: --replace-nan VALUE)");
-                }
+                if (!Float.isFinite(s)) throw nonFinite(scanned + v, s);
                 if (s < lo) lo = s;
                 if (s > hi) hi = s;
             }
@@ -309,7 +328,10 @@ public final class Volume {
             case INT8: for (int v = 0; v < count; v++) dst[v] = data.get(at + v); break;
             case UINT16: for (int v = 0; v < count; v++) dst[v] = data.getShort(at + 2 * v) & 0xFFFF; break;
             case INT16: for (int v = 0; v < count; v++) dst[v] = data.getShort(at + 2 * v); break;
+            case INT32: for (int v = 0; v < count; v++) dst[v] = data.getInt(at + 4 * v); break;
+            case UINT32: for (int v = 0; v < count; v++) dst[v] = data.getInt(at + 4 * v) & 0xFFFFFFFFL; break;
             case FLOAT32: for (int v = 0; v < count; v++) dst[v] = data.getFloat(at + 4 * v); break;
+            case FLOAT64: for (int v = 0; v < count; v++) dst[v] = (float) data.getDouble(at + 8 * v); break;
             default: throw new AssertionError(type);
         }
     }

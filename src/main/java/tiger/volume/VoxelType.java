@@ -6,7 +6,10 @@ public enum VoxelType {
     INT8(1, true, true),
     UINT16(2, false, true),
     INT16(2, true, true),
-    FLOAT32(4, true, false);
+    INT32(4, true, true),
+    UINT32(4, false, true),
+    FLOAT32(4, true, false),
+    FLOAT64(8, true, false);
 
     private final int bytes;
     private final boolean signed;
@@ -29,8 +32,12 @@ public enum VoxelType {
         for (VoxelType t : values()) {
             if (t.name().equalsIgnoreCase(name)) return t;
         }
-        throw new IllegalArgumentException("unknown voxel type '" + name + "' (expected uint8, int8, uint16, int16 or float32)");
+        throw new IllegalArgumentException("unknown voxel type '" + name + "' (expected uint8, int8, uint16, int16,"
+                + " int32, uint32, float32 or float64)");
     }
+
+    /** Whether a float (the renderer's precision) holds every value of the type: not so for 32-bit integers and float64. */
+    public boolean fitsFloat() { return bytes <= 2 || this == FLOAT32; }
 
     public String label() { return name().toLowerCase(java.util.Locale.ROOT); }
 }

@@ -34,6 +34,8 @@ class SliceEffectGLTest {
             switch (type) {
                 case UINT8: case INT8: d.put((byte) r.nextInt(256)); break;
                 case UINT16: case INT16: d.putShort((short) r.nextInt(65536)); break;
+                case INT32: case UINT32: d.putInt(r.nextInt()); break;
+                case FLOAT64: d.putDouble(r.nextGaussian() * 1e200); break;
                 default: d.putFloat((float) r.nextGaussian() * 1000f);
             }
         }
@@ -65,8 +67,10 @@ class SliceEffectGLTest {
                                 int j = axis == SliceAxis.Y ? index : (axis == SliceAxis.X ? c : row);
                                 int k = axis == SliceAxis.Z ? index : row;
                                 double expected = range.normalize(vol.value(i, j, k));
-                                // float32 data keeps float precision; integers must round back to the stored value
-                                double tol = type == VoxelType.FLOAT32 ? 2e-6 : 0.25 / (range.hi() - range.lo());
+                                // float32 data keeps float precision; integers must round back to the stored value;
+                                // 32-bit integers and float64 are rounded to floats on upload: 2^-24 of their range
+                                double tol = !type.fitsFloat() ? 1.2e-7 + 2e-6 : type == VoxelType.FLOAT32 ? 2e-6
+                                        : 0.25 / (range.hi() - range.lo());
                                 assertEquals(expected, v[p], tol, type + " as " + format + " " + axis + "=" + index
                                         + " voxel (" + i + "," + j + "," + k + ")");
                             }
@@ -84,7 +88,7 @@ class SliceEffectGLTest {
 
     /** Every format a type can be uploaded as. */
     private static List<TextureFormat> formats(VoxelType type) {
-        if (type == VoxelType.FLOAT32) return List.of(TextureFormat.R32F);
+        if (!type.isInteger() || type.bytes() == 4) return List.of(TextureFormat.R32F);
         if (type.bytes() == 2) return List.of(TextureFormat.R32F, TextureFormat.R16);
         return List.of(TextureFormat.R32F, TextureFormat.R16, TextureFormat.R8);
     }
@@ -124,7 +128,7 @@ class SliceEffectGLTest {
 
     /** The texel read of stored value {@code s}. */
     private static double encode(VoxelType type, TextureFormat format, Volume vol, double s) {
-        if (format == TextureFormat.R32F && type != VoxelType.FLOAT32) return s;
+        if (format == TextureFormat.R32F && type.isInteger()) return s;
         switch (type) {
             case UINT8: return s / 255;
             case INT8: return (s + 128) / 255;

@@ -21,7 +21,9 @@ public final class TestVolumes {
             switch (type) {
                 case UINT8: case INT8: data.put((byte) value); break;
                 case UINT16: case INT16: data.putShort((short) value); break;
+                case INT32: case UINT32: data.putInt((int) value); break;
                 case FLOAT32: data.putFloat((float) (random.nextGaussian() * 1000)); break;
+                case FLOAT64: data.putDouble(random.nextGaussian() * 1e300); break;
                 default: throw new AssertionError(type);
             }
         }
@@ -41,7 +43,8 @@ public final class TestVolumes {
         switch (v.type().bytes()) {
             case 1: out.put(in); break;
             case 2: while (in.hasRemaining()) out.putShort(in.getShort()); break;
-            default: while (in.hasRemaining()) out.putInt(in.getInt()); break;
+            case 4: while (in.hasRemaining()) out.putInt(in.getInt()); break;
+            default: while (in.hasRemaining()) out.putLong(in.getLong()); break;
         }
         return out.array();
     }
@@ -50,6 +53,7 @@ public final class TestVolumes {
         switch (type) {
             case INT8: return Byte.MIN_VALUE;
             case INT16: return Short.MIN_VALUE;
+            case INT32: return Integer.MIN_VALUE;
             default: return 0;
         }
     }
@@ -59,6 +63,8 @@ public final class TestVolumes {
             case UINT8: return 0xFF;
             case INT8: return Byte.MAX_VALUE;
             case UINT16: return 0xFFFF;
+            case INT32: return Integer.MAX_VALUE;
+            case UINT32: return -1; // 0xFFFFFFFF as stored
             default: return Short.MAX_VALUE;
         }
     }

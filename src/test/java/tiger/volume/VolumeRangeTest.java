@@ -26,6 +26,8 @@ class VolumeRangeTest {
             switch (type) {
                 case UINT8: case INT8: d.put((byte) bits); break;
                 case UINT16: case INT16: d.putShort((short) (i == voxels - 1 ? 0x8000 : bits)); break;
+                case INT32: case UINT32: d.putInt(i == voxels - 1 ? 0x80000000 : bits); break;
+                case FLOAT64: d.putDouble(i == voxels - 1 ? -1e300 : bits); break;
                 default: d.putFloat(i == voxels - 1 ? -1e6f : bits);
             }
         }

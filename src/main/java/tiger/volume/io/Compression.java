@@ -6,9 +6,9 @@ import java.util.zip.GZIPInputStream;
 import java.util.zip.Inflater;
 import java.util.zip.InflaterInputStream;
 
-/** How a file's voxel bytes are encoded on disk. */
+/** How a file's voxel bytes are encoded on disk: plain, gzip, zlib, or a bare deflate stream (DICOM's Deflated syntax). */
 enum Compression {
-    NONE, GZIP, ZLIB;
+    NONE, GZIP, ZLIB, DEFLATE;
 
     /**
      * Deflate's best case packs about 1032 bytes into one, so no deflate stream decodes to more than this many
@@ -27,8 +27,8 @@ enum Compression {
         switch (this) {
             case NONE: return encoded;
             case GZIP: return new GZIPInputStream(encoded, BUFFER);
-            case ZLIB:
-                Inflater inflater = new Inflater();
+            case ZLIB: case DEFLATE:
+                Inflater inflater = new Inflater(this == DEFLATE);
                 return new InflaterInputStream(encoded, inflater, BUFFER) {
                     @Override
                     public void close() throws IOException {

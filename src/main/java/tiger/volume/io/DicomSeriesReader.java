@@ -1,97 +1,150 @@
 package tiger.volume.io;
 
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 import java.util.stream.Collectors;
+import java.util.stream.IntStream;
 import java.util.stream.Stream;
 import tiger.volume.TaskProgress;
+import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
-import tiger.volume.VoxelType;
 
 /**
- * A DICOM series: every image of a folder (which must hold one series), or the series of one given file among the
- * images of its folder. Slices are ordered by Image Position (Patient) projected on the slice normal (the cross
- * product of the orientation's row and column directions), or by Instance Number when positions are missing; the
- * slice spacing is the positions' even step, x and y spacing come from Pixel Spacing, and Rescale Slope and
- * Intercept give physical values. Files that are not DICOM are passed over.
+ * A DICOM series: the largest series of a folder (or the one {@link ReadOptions#series} names), or the series of one
+ * given file among the images of its folder. Its slices are the frames of its images, single- or multi-frame,
+ * ordered by position projected on the slice normal (the cross product of the orientation's row and column
+ * directions), or by Instance Number and frame when positions are missing; frames that repeat a position are
+ * time points, of which {@link ReadOptions#frame} picks one. The slice spacing is the positions' even step, x and
+ * y spacing come from Pixel Spacing, and Rescale Slope and Intercept, or a Modality LUT, give physical values.
+ * Files that are not DICOM are passed over. Native frames are copied straight from the files; compressed ones are
+ * decoded on a few threads.
  */
 final class DicomSeriesReader implements VolumeReader {
     private static final String STAGE = "reading DICOM headers";
     /** How far a gap between slice positions may stray from the typical (median) gap, as a fraction of it. */
     private static final double GAP_TOLERANCE = 0.01;
 
+    /** One slice of the volume: frame {@code frame} of {@code image}, at {@code position} (null when unknown). */
+    private record Slice(DicomImage image, int frame, double[] position) {}
+
+    /** A file of the folder: its series and either its image or why it cannot be read. */
+    private record Entry(Path file, String seriesUid, DicomImage image, VolumeException failure) {
+        int frames() { return image == null ? 1 : image.frames(); }
+    }
+
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
-        return Files.isDirectory(path)
-                || (head.length >= 132 && new String(head, 128, 4, StandardCharsets.ISO_8859_1).equals("DICM"));
+        return Files.isDirectory(path) || DicomParser.start(head) != DicomParser.Start.NONE;
     }
 
     @Override
     public Volume read(Path path, ReadOptions options) throws VolumeException {
         boolean folder = Files.isDirectory(path);
         Path dir = folder ? path : path.toAbsolutePath().getParent();
-        List<DicomImage> images = series(path, folder, readImages(dir, options.progress()));
+        List<String> warnings = new ArrayList<>();
+        List<DicomImage> images = series(path, folder, readEntries(dir, options.progress()), options, warnings);
         DicomImage first = images.get(0);
         for (DicomImage image : images) checkMatches(image, first);
-        double sz = orderSlices(images);
-        VoxelGrid grid = VoxelGrid.checked(dir, first.columns(), first.rows(), images.size(),
-                voxelType(first), first.pixelSpacing()[1], first.pixelSpacing()[0], sz);
-        List<DataPart> parts = new ArrayList<>(images.size());
-        for (DicomImage image : images) parts.add(new DataPart(image.file(), image.pixelOffset(), Compression.NONE, 0));
-        return VoxelSource.of(dir, grid, first.order(), parts, first.slope(), first.intercept(), false).read(options);
+        List<Slice> slices = timePoint(dir, slices(images), options.frame());
+        double sz = orderSlices(slices);
+        VoxelGrid grid = VoxelGrid.checked(dir, first.columns(), first.rows(), slices.size(),
+                first.voxelType(), first.pixelSpacing()[1], first.pixelSpacing()[0], sz);
+        StoredBits bits = new StoredBits(first.bitsAllocated(), first.bitsStored(), first.signed());
+        double slope = first.lut() == null ? first.slope() : 1, intercept = first.lut() == null ? first.intercept() : 0;
+        Volume volume = images.stream().allMatch(DicomImage::copiesFrames)
+                ? VoxelSource.of(dir, grid, first.order(), parts(slices), slope, intercept, false).withStoredBits(bits).read(options)
+                : decode(dir, grid, slices, bits, options).build(slope, intercept);
+        if (first.lut() != null) volume = first.lut().apply(volume);
+        for (DicomImage image : images) warnings.addAll(image.warnings());
+        volume = volume.withWarnings(warnings.stream().distinct().collect(Collectors.toList()));
+        return first.window() == null ? volume : volume.withWindow(new ValueRange(first.window()[0], first.window()[1]));
     }
 
-    private static List<DicomImage> readImages(Path dir, TaskProgress progress) throws VolumeException {
+    private static List<Entry> readEntries(Path dir, TaskProgress progress) throws VolumeException {
         List<Path> files;
         try (Stream<Path> listing = Files.list(dir)) {
             files = listing.filter(Files::isRegularFile).sorted().collect(Collectors.toList());
         } catch (IOException e) {
             throw VolumeFiles.failure(dir, e);
         }
-        List<DicomImage> images = new ArrayList<>();
+        List<Entry> entries = new ArrayList<>();
         for (int n = 0; n < files.size(); n++) {
             progress.report(STAGE, n / (double) files.size());
-            DicomParser.parse(files.get(n)).ifPresent(images::add);
+            DicomFile file = DicomParser.parse(files.get(n)).orElse(null);
+            if (file == null) continue;
+            String uid = file.elements().text(DicomTags.SERIES_UID);
+            try {
+                entries.add(new Entry(file.file(), uid, DicomImage.of(file), null));
+            } catch (VolumeException e) {
+                entries.add(new Entry(file.file(), uid, null, e)); // fails the read only if its series is the one read
+            }
         }
-        if (images.isEmpty()) throw new VolumeException(dir, "holds no DICOM images");
+        if (entries.isEmpty()) throw new VolumeException(dir, "holds no DICOM images");
+        return entries;
+    }
+
+    /**
+     * The images of the series read: the given file's, the one the options name, or the largest (most frames);
+     * the others are named in a warning.
+     */
+    private static List<DicomImage> series(Path path, boolean folder, List<Entry> entries, ReadOptions options,
+                                           List<String> warnings) throws VolumeException {
+        Map<String, List<Entry>> bySeries = entries.stream()
+                .collect(Collectors.groupingBy(Entry::seriesUid, TreeMap::new, Collectors.toList()));
+        String chosen;
+        if (!folder) {
+            Path file = path.toAbsolutePath().normalize();
+            chosen = entries.stream().filter(e -> e.file().toAbsolutePath().normalize().equals(file)).findFirst()
+                    .orElseThrow(() -> new VolumeException(path, "holds no DICOM image")).seriesUid();
+        } else if (options.series().isPresent()) {
+            chosen = options.series().get();
+            if (!bySeries.containsKey(chosen)) {
+                throw new VolumeException(path, "holds no series " + chosen + "; it holds " + describe(bySeries));
+            }
+        } else {
+            chosen = bySeries.entrySet().stream()
+                    .max(Comparator.comparingLong(e -> e.getValue().stream().mapToLong(Entry::frames).sum()))
+                    .orElseThrow().getKey();
+        }
+        if (folder && bySeries.size() > 1) {
+            warnings.add("the folder holds " + bySeries.size() + " series: " + describe(bySeries) + "; read " + chosen
+                    + (options.series().isPresent() ? "" : ", the largest") + " (--series UID reads another)");
+        }
+        List<DicomImage> images = new ArrayList<>();
+        for (Entry e : bySeries.get(chosen)) {
+            if (e.failure() != null) throw e.failure();
+            images.add(e.image());
+        }
         return images;
     }
 
-    /** The images of the one series in a folder, or of the given file's series. */
-    private static List<DicomImage> series(Path path, boolean folder, List<DicomImage> images) throws VolumeException {
-        Map<String, List<DicomImage>> bySeries = images.stream()
-                .collect(Collectors.groupingBy(DicomImage::seriesUid, TreeMap::new, Collectors.toList()));
-        if (!folder) {
-            Path file = path.toAbsolutePath().normalize();
-            DicomImage chosen = images.stream().filter(i -> i.file().toAbsolutePath().normalize().equals(file)).findFirst()
-                    .orElseThrow(() -> new VolumeException(path, "holds no DICOM image"));
-            return bySeries.get(chosen.seriesUid());
-        }
-        if (bySeries.size() > 1) {
-            String counts = bySeries.entrySet().stream().map(e -> e.getKey() + " (" + e.getValue().size() + " files)")
-                    .collect(Collectors.joining(", "));
-            throw new VolumeException(path, "holds " + bySeries.size() + " series: " + counts
-                    + "; open one file of the series wanted");
-        }
-        return images;
+    /** For messages: each series' UID and size. */
+    private static String describe(Map<String, List<Entry>> bySeries) {
+        return bySeries.entrySet().stream().map(e -> (e.getKey().isEmpty() ? "(no UID)" : e.getKey()) + " ("
+                + e.getValue().size() + " files, " + e.getValue().stream().mapToLong(Entry::frames).sum() + " frames)")
+                .collect(Collectors.joining(", "));
     }
 
     private static void checkMatches(DicomImage image, DicomImage first) throws VolumeException {
         requireSame(image, first, "image size", image.rows() == first.rows() && image.columns() == first.columns());
-        requireSame(image, first, "pixel type", image.bitsAllocated() == first.bitsAllocated() && image.signed() == first.signed());
+        requireSame(image, first, "pixel type", image.bitsAllocated() == first.bitsAllocated()
+                && image.bitsStored() == first.bitsStored() && image.signed() == first.signed());
         requireSame(image, first, "transfer syntax byte order", image.order() == first.order());
         requireSame(image, first, "pixel spacing", Arrays.equals(image.pixelSpacing(), first.pixelSpacing()));
         requireSame(image, first, "rescale slope or intercept",
                 image.slope() == first.slope() && image.intercept() == first.intercept());
+        requireSame(image, first, "Modality LUT", image.lut() == null ? first.lut() == null
+                : first.lut() != null && image.lut().first() == first.lut().first()
+                && Arrays.equals(image.lut().table(), first.lut().table()));
     }
 
     private static void requireSame(DicomImage image, DicomImage first, String what, boolean same) throws VolumeException {
@@ -101,33 +154,72 @@ final class DicomSeriesReader implements VolumeReader {
         }
     }
 
-    /** Sorts the slices along their normal (or by instance number) and returns the slice spacing. */
-    private static double orderSlices(List<DicomImage> images) throws VolumeException {
-        if (images.stream().anyMatch(i -> i.position() == null)) {
-            images.sort(Comparator.comparingInt(DicomImage::instanceNumber));
-            return images.get(0).sliceSpacing();
+    /** Every frame of every image, images in Instance Number order, frames in file order. */
+    private static List<Slice> slices(List<DicomImage> images) {
+        List<DicomImage> byInstance = new ArrayList<>(images);
+        byInstance.sort(Comparator.comparingInt(DicomImage::instanceNumber));
+        List<Slice> slices = new ArrayList<>();
+        boolean positioned = images.stream().allMatch(i -> i.positions() != null);
+        for (DicomImage image : byInstance) {
+            for (int n = 0; n < image.frames(); n++) slices.add(new Slice(image, n, positioned ? image.positions()[n] : null));
         }
-        double[] normal = normal(images.get(0).orientation());
-        images.sort(Comparator.comparingDouble(i -> dot(i.position(), normal)));
-        if (images.size() == 1) return images.get(0).sliceSpacing();
-        int last = images.size() - 1;
+        return slices;
+    }
+
+    /**
+     * The slices of time point {@code t}: where positions repeat, the slices at each position are that position's
+     * time points in order, and all positions must have as many.
+     */
+    private static List<Slice> timePoint(Path dir, List<Slice> slices, int t) throws VolumeException {
+        if (slices.get(0).position() == null) {
+            if (t != 0) throw new VolumeException(dir, "has no positions to tell time points apart; --frame " + t + " cannot be read");
+            return slices;
+        }
+        Map<String, List<Slice>> byPosition = new LinkedHashMap<>();
+        for (Slice s : slices) byPosition.computeIfAbsent(Arrays.toString(s.position()), p -> new ArrayList<>()).add(s);
+        int points = byPosition.values().iterator().next().size();
+        for (List<Slice> at : byPosition.values()) {
+            if (at.size() != points) {
+                throw new VolumeException(dir, "has " + at.size() + " slices at one position and " + points
+                        + " at another; a volume needs the same number of time points at each");
+            }
+        }
+        if (t >= points) {
+            throw new VolumeException(dir, "has " + points + " time point(s) (--frame 0 to " + (points - 1) + "), not " + t);
+        }
+        return byPosition.values().stream().map(at -> at.get(t)).collect(Collectors.toCollection(ArrayList::new));
+    }
+
+    /** Sorts the slices along their normal (kept in instance and frame order without positions); the slice spacing. */
+    private static double orderSlices(List<Slice> slices) throws VolumeException {
+        DicomImage first = slices.get(0).image();
+        if (slices.get(0).position() == null) return first.sliceSpacing();
+        double[] normal = normal(first.orientation());
+        slices.sort(Comparator.comparingDouble(s -> dot(s.position(), normal)));
+        if (slices.size() == 1) return first.sliceSpacing();
+        int last = slices.size() - 1;
         double[] gaps = new double[last];
-        for (int k = 0; k < last; k++) gaps[k] = dot(images.get(k
-                + 1).position(), normal) - dot(images.get(k).position(), normal);
+        for (int k = 0; k < last; k++) gaps[k] = dot(slices.get(k + 1).position(), normal) - dot(slices.get(k).position(), normal);
         double typical = Arrays.stream(gaps).sorted().toArray()[last / 2];
         for (int k = 0; k < last; k++) {
-            DicomImage a = images.get(k), b = images.get(k + 1);
-            if (gaps[k] == 0) throw new VolumeException(b.file(), "lies at the same position as " + a.file().getFileName());
+            String a = name(slices.get(k)), b = name(slices.get(k + 1));
+            Path at = slices.get(k + 1).image().file();
+            if (gaps[k] == 0) throw new VolumeException(at, b + " lies at the same position as " + a);
             if (Math.abs(gaps[k] - typical) > GAP_TOLERANCE * typical) {
-                throw new VolumeException(b.file(), "lies " + gaps[k] + " from " + a.file().getFileName() + " where the other"
+                throw new VolumeException(at, b + " lies " + gaps[k] + " from " + a + " where the other"
                         + " slices are " + typical + " apart; a volume needs evenly spaced slices (is one missing?)");
             }
         }
-        return (dot(images.get(last).position(), normal) - dot(images.get(0).position(), normal)) / last;
+        return (dot(slices.get(last).position(), normal) - dot(slices.get(0).position(), normal)) / last;
+    }
+
+    /** For messages: the slice's file, and its frame in a multi-frame image. */
+    private static String name(Slice s) {
+        return s.image().frames() == 1 ? "it" : "frame " + s.frame();
     }
 
     /** The slice normal: row direction × column direction, or +z without an orientation. */
-    private static double[] normal(double[] orientation) {
+    static double[] normal(double[] orientation) {
         if (orientation == null) return new double[] {0, 0, 1};
         double[] r = Arrays.copyOfRange(orientation, 0, 3), c = Arrays.copyOfRange(orientation, 3, 6);
         return new double[] {r[1] * c[2] - r[2] * c[1], r[2] * c[0] - r[0] * c[2], r[0] * c[1] - r[1] * c[0]};
@@ -135,8 +227,48 @@ final class DicomSeriesReader implements VolumeReader {
 
     private static double dot(double[] a, double[] b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-    private static VoxelType voxelType(DicomImage image) {
-        if (image.bitsAllocated() == 8) return image.signed() ? VoxelType.INT8 : VoxelType.UINT8;
-        return image.signed() ? VoxelType.INT16 : VoxelType.UINT16;
+    /** Native frames where they lie: in the file, or in its deflated data set. */
+    private static List<DataPart> parts(List<Slice> slices) {
+        List<DataPart> parts = new ArrayList<>(slices.size());
+        for (Slice s : slices) {
+            DicomPixelData p = s.image().pixels();
+            long at = p.offset() + s.frame() * s.image().frameBytes();
+            parts.add(p.isDeflated() ? new DataPart(s.image().file(), p.streamStart(), Compression.DEFLATE, at)
+                    : new DataPart(s.image().file(), at, Compression.NONE, 0));
+        }
+        return parts;
+    }
+
+    /** Decodes every slice into a new sink, on the common pool's threads; slices are independent. */
+    private static VoxelSink decode(Path dir, VoxelGrid grid, List<Slice> slices, StoredBits bits, ReadOptions options)
+            throws VolumeException {
+        VoxelSink sink = VoxelSink.allocate(dir, grid, options);
+        long sliceBytes = grid.sliceBytes();
+        try {
+            IntStream.range(0, slices.size()).parallel().forEach(k -> {
+                Slice s = slices.get(k);
+                try {
+                    byte[] bytes = DicomFrames.read(s.image(), s.frame());
+                    if (bits.needed()) bits.apply(java.nio.ByteBuffer.wrap(bytes).order(java.nio.ByteOrder.LITTLE_ENDIAN));
+                    sink.put(k * sliceBytes, bytes);
+                } catch (VolumeException e) {
+                    throw new DecodeFailure(e);
+                }
+            });
+        } catch (DecodeFailure e) {
+            throw e.failure;
+        }
+        return sink;
+    }
+
+    /** Carries a slice's VolumeException out of the parallel loop. */
+    private static final class DecodeFailure extends RuntimeException {
+        private static final long serialVersionUID = 1L;
+        final transient VolumeException failure;
+
+        DecodeFailure(VolumeException failure) {
+            super(failure.getMessage(), failure, false, false);
+            this.failure = failure;
+        }
     }
 }

@@ -21,7 +21,8 @@ final class LegacyVtkReader implements VolumeReader {
     private static final String MAGIC = "# vtk DataFile";
     private static final Map<String, VoxelType> SCALAR_TYPES = Map.of(
             "unsigned_char", VoxelType.UINT8, "char", VoxelType.INT8, "signed_char", VoxelType.INT8,
-            "unsigned_short", VoxelType.UINT16, "short", VoxelType.INT16, "float", VoxelType.FLOAT32);
+            "unsigned_short", VoxelType.UINT16, "short", VoxelType.INT16, "unsigned_int", VoxelType.UINT32,
+            "int", VoxelType.INT32, "float", VoxelType.FLOAT32, "double", VoxelType.FLOAT64);
     /** Bytes per value of every type, for skipping arrays that come before the scalars. */
     private static final Map<String, Integer> TYPE_BYTES = Map.ofEntries(
             Map.entry("unsigned_char", 1), Map.entry("char", 1), Map.entry("signed_char", 1),

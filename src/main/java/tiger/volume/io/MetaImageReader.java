@@ -21,7 +21,8 @@ final class MetaImageReader implements VolumeReader {
     private static final String DATA_FILE = "ElementDataFile";
     private static final Map<String, VoxelType> TYPES = Map.of(
             "MET_UCHAR", VoxelType.UINT8, "MET_CHAR", VoxelType.INT8, "MET_USHORT", VoxelType.UINT16,
-            "MET_SHORT", VoxelType.INT16, "MET_FLOAT", VoxelType.FLOAT32);
+            "MET_SHORT", VoxelType.INT16, "MET_INT", VoxelType.INT32, "MET_UINT", VoxelType.UINT32,
+            "MET_FLOAT", VoxelType.FLOAT32, "MET_DOUBLE", VoxelType.FLOAT64);
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {

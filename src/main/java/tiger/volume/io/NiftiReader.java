@@ -115,11 +115,15 @@ final class NiftiReader implements VolumeReader {
         switch (datatype) {
             case 2: return VoxelType.UINT8;
             case 4: return VoxelType.INT16;
+            case 8: return VoxelType.INT32;
             case 16: return VoxelType.FLOAT32;
+            case 64: return VoxelType.FLOAT64;
+            case 768: return VoxelType.UINT32;
             case 256: return VoxelType.INT8;
             case 512: return VoxelType.UINT16;
             default: throw new VolumeException(path, "datatype " + datatype
-                    + " is not supported (2 uint8, 4 int16, 16 float32, 256 int8, 512 uint16)");
+                    + " is not supported (2 uint8, 4 int16, 8 int32, 16 float32, 64 float64, 256 int8,"
+                    + " 512 uint16, 768 uint32)");
         }
     }
 

@@ -33,7 +33,10 @@ final class NrrdReader implements VolumeReader {
             Map.entry("int16", VoxelType.INT16), Map.entry("int16_t", VoxelType.INT16),
             Map.entry("ushort", VoxelType.UINT16), Map.entry("unsigned short", VoxelType.UINT16),
             Map.entry("unsigned short int", VoxelType.UINT16), Map.entry("uint16", VoxelType.UINT16),
-            Map.entry("uint16_t", VoxelType.UINT16), Map.entry("float", VoxelType.FLOAT32));
+            Map.entry("uint16_t", VoxelType.UINT16), Map.entry("int", VoxelType.INT32), Map.entry("signed int", VoxelType.INT32),
+            Map.entry("int32", VoxelType.INT32), Map.entry("int32_t", VoxelType.INT32), Map.entry("uint", VoxelType.UINT32),
+            Map.entry("unsigned int", VoxelType.UINT32), Map.entry("uint32", VoxelType.UINT32),
+            Map.entry("uint32_t", VoxelType.UINT32), Map.entry("float", VoxelType.FLOAT32), Map.entry("double", VoxelType.FLOAT64));
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {

@@ -19,6 +19,8 @@ public final class ReadOptions {
     private final RawLayout raw;
     private final SliceRange slices;
     private final Double nonFiniteReplacement;
+    private final String series;
+    private final int frame;
     private final ProgressListener listener;
     private final BooleanSupplier cancelled;
 
@@ -26,6 +28,8 @@ public final class ReadOptions {
         this.raw = b.raw;
         this.slices = b.slices;
         this.nonFiniteReplacement = b.nonFiniteReplacement;
+        this.series = b.series;
+        this.frame = b.frame;
         this.listener = b.listener;
         this.cancelled = b.cancelled;
     }
@@ -45,6 +49,12 @@ public final class ReadOptions {
         return nonFiniteReplacement == null ? OptionalDouble.empty() : OptionalDouble.of(nonFiniteReplacement);
     }
 
+    /** The DICOM series to read from a folder that holds several; without one, the largest. */
+    public Optional<String> series() { return Optional.ofNullable(series); }
+
+    /** The time point (frame) to read of a 4D file; 0 unless asked. */
+    public int frame() { return frame; }
+
     /** The listener and cancellation flag, as a read consults them. */
     public TaskProgress progress() { return new TaskProgress(listener, cancelled); }
 
@@ -52,6 +62,8 @@ public final class ReadOptions {
         private RawLayout raw;
         private SliceRange slices;
         private Double nonFiniteReplacement;
+        private String series;
+        private int frame;
         private ProgressListener listener = ProgressListener.NONE;
         private BooleanSupplier cancelled = () -> false;
 
@@ -73,6 +85,19 @@ public final class ReadOptions {
         public Builder replaceNonFinite(double value) {
             if (!Double.isFinite(value)) throw new IllegalArgumentException("replacement must be finite, got " + value);
             this.nonFiniteReplacement = value;
+            return this;
+        }
+
+        /** Reads the DICOM series of this Series Instance UID from a folder that holds several. */
+        public Builder series(String uid) {
+            this.series = Objects.requireNonNull(uid);
+            return this;
+        }
+
+        /** Reads time point {@code t} (from 0) of a 4D file: a NIfTI with dim[4] > 1, a DICOM series that repeats positions. */
+        public Builder frame(int t) {
+            if (t < 0) throw new IllegalArgumentException("frame must be 0 or more, got " + t);
+            this.frame = t;
             return this;
         }
 

@@ -116,7 +116,7 @@ final class VoxelSink {
         if (filled != buffer.capacity()) {
             throw new IllegalStateException((buffer.capacity() - filled) + " voxel bytes never read");
         }
-        if (grid.type() == VoxelType.FLOAT32) checkFinite();
+        if (!grid.type().isInteger()) checkFinite();
         try {
             return Volume.builder(grid.nx(), grid.ny(), grid.nz(), grid.type())
                     .spacing(grid.sx(), grid.sy(), grid.sz())
@@ -129,21 +129,32 @@ final class VoxelSink {
     }
 
     private void checkFinite() throws VolumeException {
-        for (int at = 0; at < buffer.capacity(); at += Float.BYTES) {
-            float v = buffer.getFloat(at);
-            if (Float.isFinite(v)) continue;
+        boolean wide = grid.type() == VoxelType.FLOAT64;
+        int width = grid.type().bytes();
+        for (int at = 0; at < buffer.capacity(); at += width) {
+            double v = wide ? buffer.getDouble(at) : buffer.getFloat(at);
+            if (Double.isFinite(v)) continue;
             if (options.nonFiniteReplacement().isEmpty()) {
-                long n = at / Float.BYTES;
+                long n = at / width;
                 long i = n % grid.nx(), j = n / grid.nx() % grid.ny(), k = n / grid.nx() / grid.ny();
                 throw new VolumeException(file, "voxel (" + i + ", " + j + ", " + k + ") is " + v
                         + "; ReadOptions.replaceNonFinite(value), on the command line --replace-nan VALUE,"
                         + " reads such voxels as that value");
             }
-            buffer.putFloat(at, (float) options.nonFiniteReplacement().getAsDouble());
+            double replacement = options.nonFiniteReplacement().getAsDouble();
+            if (wide) buffer.putDouble(at, replacement);
+            else buffer.putFloat(at, (float) replacement);
         }
     }
 
-    private ByteBuffer region(long offset, long bytes) {
+    /** Stores {@code bytes}, already decoded and little-endian, at the volume's byte {@code offset}; thread-safe for disjoint regions. */
+    void put(long offset, byte[] bytes) {
+        region(offset, bytes.length).put(bytes);
+        advance(bytes.length);
+    }
+
+    /** A little-endian view of the volume's bytes {@code [offset, offset + bytes)}, positioned at 0. */
+    ByteBuffer region(long offset, long bytes) {
         if (offset < 0 || bytes < 0 || offset + bytes > buffer.capacity()) {
             throw new IllegalArgumentException(bytes + " bytes at " + offset + " do not fit the " + buffer.capacity());
         }
@@ -156,7 +167,8 @@ final class VoxelSink {
         progress.report(STAGE, filled / (double) buffer.capacity());
     }
 
-    private static void swapBytes(byte[] b, int n, int width) {
+    /** Reverses the bytes of each {@code width}-byte value of {@code b[0..n)}. */
+    static void swapBytes(byte[] b, int n, int width) {
         for (int at = 0; at < n; at += width) {
             for (int lo = at, hi = at + width - 1; lo < hi; lo++, hi--) {
                 byte t = b[lo];

@@ -27,9 +27,11 @@ final class VoxelSource {
     private final List<DataPart> parts;
     private final double slope, intercept;
     private final boolean exact;
+    /** The sample bits DICOM data hold, corrected in each part once read; null for the other formats. */
+    private final StoredBits bits;
 
     private VoxelSource(Path file, VoxelGrid grid, ByteOrder order, List<DataPart> parts,
-                        double slope, double intercept, boolean exact) {
+                        double slope, double intercept, boolean exact, StoredBits bits) {
         this.file = file;
         this.grid = grid;
         this.order = order;
@@ -37,6 +39,7 @@ final class VoxelSource {
         this.slope = slope;
         this.intercept = intercept;
         this.exact = exact;
+        this.bits = bits;
     }
 
     /**
@@ -50,7 +53,12 @@ final class VoxelSource {
         if (parts.isEmpty() || grid.byteCount() % parts.size() != 0 || grid.byteCount() / parts.size() % grid.type().bytes() != 0) {
             throw new VolumeException(file, parts.size() + " data files cannot hold equal shares of " + grid);
         }
-        return new VoxelSource(file, grid, order, parts, slope, intercept, exact);
+        return new VoxelSource(file, grid, order, parts, slope, intercept, exact, null);
+    }
+
+    /** This source with each part's samples corrected to their stored bits after reading. */
+    VoxelSource withStoredBits(StoredBits stored) {
+        return new VoxelSource(file, grid, order, parts, slope, intercept, exact, stored.needed() ? stored : null);
     }
 
     /** A volume in one headerless share: no rescale, nothing after the voxels. */
@@ -135,6 +143,7 @@ final class VoxelSource {
         DataPart part = parts.get(p);
         try (InputStream in = part.open()) {
             sink.readAt(p * share, in, share, order, part.file());
+            if (bits != null) bits.apply(sink.region(p * share, share));
             if (exact && in.read() != -1) throw tooLong(part, share);
         } catch (IOException e) {
             throw VolumeFiles.failure(part.file(), e);

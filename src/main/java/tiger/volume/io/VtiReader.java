@@ -24,7 +24,8 @@ import tiger.volume.VoxelType;
 final class VtiReader implements VolumeReader {
     private static final Map<String, VoxelType> TYPES = Map.of(
             "Int8", VoxelType.INT8, "UInt8", VoxelType.UINT8, "Int16", VoxelType.INT16,
-            "UInt16", VoxelType.UINT16, "Float32", VoxelType.FLOAT32);
+            "UInt16", VoxelType.UINT16, "Int32", VoxelType.INT32, "UInt32", VoxelType.UINT32,
+            "Float32", VoxelType.FLOAT32, "Float64", VoxelType.FLOAT64);
     private static final String ZLIB = "vtkZLibDataCompressor";
 
     @Override

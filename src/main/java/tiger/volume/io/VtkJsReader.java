@@ -24,7 +24,8 @@ final class VtkJsReader implements VolumeReader {
     private static final long MAX_INDEX_BYTES = 1 << 24;
     private static final Map<String, VoxelType> TYPES = Map.of(
             "Int8Array", VoxelType.INT8, "Uint8Array", VoxelType.UINT8, "Int16Array", VoxelType.INT16,
-            "Uint16Array", VoxelType.UINT16, "Float32Array", VoxelType.FLOAT32);
+            "Uint16Array", VoxelType.UINT16, "Int32Array", VoxelType.INT32, "Uint32Array", VoxelType.UINT32,
+            "Float32Array", VoxelType.FLOAT32, "Float64Array", VoxelType.FLOAT64);
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {

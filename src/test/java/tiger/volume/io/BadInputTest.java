@@ -107,25 +107,25 @@ class BadInputTest {
 
     @Test
     void unknownVoxelTypes() throws Exception {
-        Path nrrd = dir.resolve("double.nhdr");
-        Files.writeString(nrrd, "NRRD0004\ntype: double\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata file: x.raw\n");
-        assertFails(nrrd, ReadOptions.defaults(), nrrd, "type 'double' is not supported");
-        Path mhd = dir.resolve("double.mhd");
-        Files.writeString(mhd, "NDims = 3\nDimSize = 2 2 2\nElementType = MET_DOUBLE\nElementDataFile = x.raw\n");
-        assertFails(mhd, ReadOptions.defaults(), mhd, "ElementType MET_DOUBLE is not supported");
-        Path nii = dir.resolve("double.nii");
+        Path nrrd = dir.resolve("int64.nhdr");
+        Files.writeString(nrrd, "NRRD0004\ntype: int64\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata file: x.raw\n");
+        assertFails(nrrd, ReadOptions.defaults(), nrrd, "type 'int64' is not supported");
+        Path mhd = dir.resolve("int64.mhd");
+        Files.writeString(mhd, "NDims = 3\nDimSize = 2 2 2\nElementType = MET_LONG_LONG\nElementDataFile = x.raw\n");
+        assertFails(mhd, ReadOptions.defaults(), mhd, "ElementType MET_LONG_LONG is not supported");
+        Path nii = dir.resolve("int64.nii");
         FormatWriters.nifti(volume(VoxelType.UINT8), nii, ByteOrder.LITTLE_ENDIAN, false);
-        patch(nii, ByteBuffer.allocate(2).order(ByteOrder.LITTLE_ENDIAN).putShort((short) 64).array(), 70);
-        assertFails(nii, ReadOptions.defaults(), nii, "datatype 64 is not supported");
-        Path vtk = dir.resolve("double.vtk");
+        patch(nii, ByteBuffer.allocate(2).order(ByteOrder.LITTLE_ENDIAN).putShort((short) 1024).array(), 70);
+        assertFails(nii, ReadOptions.defaults(), nii, "datatype 1024 is not supported");
+        Path vtk = dir.resolve("int64.vtk");
         Files.writeString(vtk, "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\n"
-                + "POINT_DATA 8\nSCALARS s double 1\nLOOKUP_TABLE default\n");
+                + "POINT_DATA 8\nSCALARS s vtktypeint64 1\nLOOKUP_TABLE default\n");
         assertFails(vtk, ReadOptions.defaults(), vtk, "has no supported type");
-        Path vti = dir.resolve("double.vti");
+        Path vti = dir.resolve("int64.vti");
         FormatWriters.vti(volume(VoxelType.FLOAT32), vti, ByteOrder.LITTLE_ENDIAN, FormatWriters.VtiData.APPENDED_RAW, false, false);
         Files.writeString(vti, Files.readString(vti, StandardCharsets.ISO_8859_1).replace("type=\"Float32\" Name=\"density\"",
-                "type=\"Float64\" Name=\"density\""), StandardCharsets.ISO_8859_1);
-        assertFails(vti, ReadOptions.defaults(), vti, "array type Float64 is not supported");
+                "type=\"Int64\" Name=\"density\""), StandardCharsets.ISO_8859_1);
+        assertFails(vti, ReadOptions.defaults(), vti, "array type Int64 is not supported");
     }
 
     @Test

@@ -80,7 +80,7 @@ final class DicomWriter {
             data.element(0x0028, 0x0030, "DS", text(v.sy() + "\\" + v.sx()));
             data.element(0x0028, 0x0100, "US", data.u16(8 * v.type().bytes()));
             data.element(0x0028, 0x0101, "US", data.u16(8 * v.type().bytes()));
-            data.element(0x0028, 0x0103, "US", data.u16(v.type() == VoxelType.INT8 || v.type() == VoxelType.INT16 ? 1 : 0));
+            data.element(0x0028, 0x0103, "US", data.u16(v.type().isSigned() ? 1 : 0));
             data.element(0x0028, 0x1052, "DS", text(String.valueOf(v.intercept())));
             data.element(0x0028, 0x1053, "DS", text(String.valueOf(v.slope())));
             data.element(0x7FE0, 0x0010, v.type().bytes() == 1 ? "OB" : "OW", Arrays.copyOfRange(all, k * slice, (k

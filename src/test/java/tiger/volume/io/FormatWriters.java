@@ -81,7 +81,8 @@ final class FormatWriters {
     /** NRRD with {@code header} as the .nrrd or .nhdr file; detached data go beside it as {@code <name>.raw[.gz]}. */
     static void nrrd(Volume v, Path header, ByteOrder order, boolean gzip, NrrdData data) throws IOException {
         String type = Map.of(VoxelType.INT8, "signed char", VoxelType.UINT8, "uchar", VoxelType.INT16, "short",
-                VoxelType.UINT16, "unsigned short", VoxelType.FLOAT32, "float").get(v.type());
+                VoxelType.UINT16, "unsigned short", VoxelType.INT32, "int", VoxelType.UINT32, "uint",
+                VoxelType.FLOAT32, "float", VoxelType.FLOAT64, "double").get(v.type());
         StringBuilder text = new StringBuilder("NRRD0004\n# written by a test\n")
                 .append("type: ").append(type).append('\n')
                 .append("dimension: 3\n")
@@ -121,7 +122,8 @@ final class FormatWriters {
     /** MetaImage: a .mha with its data after the header, or a .mhd with the data in {@code <name>.raw}. */
     static void metaImage(Volume v, Path header, ByteOrder order, boolean compressed, boolean local) throws IOException {
         String type = Map.of(VoxelType.INT8, "MET_CHAR", VoxelType.UINT8, "MET_UCHAR", VoxelType.INT16, "MET_SHORT",
-                VoxelType.UINT16, "MET_USHORT", VoxelType.FLOAT32, "MET_FLOAT").get(v.type());
+                VoxelType.UINT16, "MET_USHORT", VoxelType.INT32, "MET_INT", VoxelType.UINT32, "MET_UINT",
+                VoxelType.FLOAT32, "MET_FLOAT", VoxelType.FLOAT64, "MET_DOUBLE").get(v.type());
         byte[] data = storedBytes(v, order);
         byte[] packed = compressed ? zlib(data) : data;
         String dataFile = local ? "LOCAL" : header.getFileName() + ".raw";
@@ -160,7 +162,7 @@ final class FormatWriters {
         short[] dims = {3, (short) v.nx(), (short) v.ny(), (short) v.nz(), 1, 1, 1, 1};
         for (int d = 0; d < 8; d++) h.putShort(40 + 2 * d, dims[d]);
         int datatype = Map.of(VoxelType.UINT8, 2, VoxelType.INT16, 4, VoxelType.FLOAT32, 16, VoxelType.INT8, 256,
-                VoxelType.UINT16, 512).get(v.type());
+                VoxelType.UINT16, 512, VoxelType.INT32, 8, VoxelType.UINT32, 768, VoxelType.FLOAT64, 64).get(v.type());
         h.putShort(70, (short) datatype).putShort(72, (short) (8 * v.type().bytes()));
         float[] pixdim = {1, (float) v.sx(), (float) v.sy(), (float) v.sz()};
         for (int d = 0; d < 4; d++) h.putFloat(76 + 4 * d, pixdim[d]);
@@ -173,7 +175,8 @@ final class FormatWriters {
     /** Legacy VTK structured points, binary big-endian; {@code vectorsFirst} puts a vector array before the scalars. */
     static void legacyVtk(Volume v, Path file, boolean vectorsFirst) throws IOException {
         String type = Map.of(VoxelType.INT8, "char", VoxelType.UINT8, "unsigned_char", VoxelType.INT16, "short",
-                VoxelType.UINT16, "unsigned_short", VoxelType.FLOAT32, "float").get(v.type());
+                VoxelType.UINT16, "unsigned_short", VoxelType.INT32, "int", VoxelType.UINT32, "unsigned_int",
+                VoxelType.FLOAT32, "float", VoxelType.FLOAT64, "double").get(v.type());
         long points = v.voxelCount();
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         out.write(("# vtk DataFile Version 3.0\nwritten by a test\nBINARY\n\nDATASET STRUCTURED_POINTS\n"
@@ -192,7 +195,8 @@ final class FormatWriters {
     /** VTK XML image data in one piece; zlib data in blocks of {@value #VTI_BLOCK} bytes. */
     static void vti(Volume v, Path file, ByteOrder order, VtiData data, boolean zlib, boolean wideHeader) throws IOException {
         String type = Map.of(VoxelType.INT8, "Int8", VoxelType.UINT8, "UInt8", VoxelType.INT16, "Int16",
-                VoxelType.UINT16, "UInt16", VoxelType.FLOAT32, "Float32").get(v.type());
+                VoxelType.UINT16, "UInt16", VoxelType.INT32, "Int32", VoxelType.UINT32, "UInt32",
+                VoxelType.FLOAT32, "Float32", VoxelType.FLOAT64, "Float64").get(v.type());
         byte[][] parts = vtiArray(storedBytes(v, order), order, zlib, wideHeader);
         boolean base64 = data != VtiData.APPENDED_RAW;
         String extent = "0 " + (v.nx() - 1) + " 0 " + (v.ny() - 1) + " 0 " + (v.nz() - 1);
@@ -293,7 +297,8 @@ final class FormatWriters {
     /** A vtk.js image folder: index.json and the gzip-compressed array in data/. */
     static void vtkJs(Volume v, Path folder) throws IOException {
         String type = Map.of(VoxelType.INT8, "Int8Array", VoxelType.UINT8, "Uint8Array", VoxelType.INT16, "Int16Array",
-                VoxelType.UINT16, "Uint16Array", VoxelType.FLOAT32, "Float32Array").get(v.type());
+                VoxelType.UINT16, "Uint16Array", VoxelType.INT32, "Int32Array", VoxelType.UINT32, "Uint32Array",
+                VoxelType.FLOAT32, "Float32Array", VoxelType.FLOAT64, "Float64Array").get(v.type());
         Files.createDirectories(folder.resolve("data"));
         write(folder.resolve("data/abc123.gz"), storedBytes(v, ByteOrder.LITTLE_ENDIAN), true);
         Files.writeString(folder.resolve("index.json"), "{\"vtkClass\": \"vtkImageData\", \"origin\": [0, 0, 0],"
