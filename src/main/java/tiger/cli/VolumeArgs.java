@@ -22,7 +22,9 @@ final class VolumeArgs {
             + "  --raw NX NY NZ TYPE ENDIAN [SX SY SZ] headerless data: TYPE uint8|int8|uint16|int16|int32|uint32|\n"
             + "                                      float32|float64, ENDIAN le|be\n"
             + "  --slices FIRST LAST                 the index range of a slice series\n"
-            + "  --replace-nan VALUE                 read NaN and infinite voxels as VALUE (else they fail the read)";
+            + "  --replace-nan VALUE                 read NaN and infinite voxels as VALUE (else they fail the read)\n"
+            + "  --series UID                        the DICOM series to read from a folder of several (default: the largest)\n"
+            + "  --frame T                           the time point of a 4D file (NIfTI, multi-frame DICOM), from 0";
 
     private final Path path;
     private final ReadOptions options;
@@ -59,6 +61,10 @@ final class VolumeArgs {
         List<String> slices = args.values("slices", 2, 2);
         if (slices != null) b.slices(Args.parseInt("slices", slices.get(0)), Args.parseInt("slices", slices.get(1)));
         if (args.has("replace-nan")) b.replaceNonFinite(args.number("replace-nan", 0));
+        if (args.has("series")) b.series(args.required("series"));
+        int frame = args.integer("frame", 0);
+        if (frame < 0) throw new UsageException("--frame must be 0 or more, got " + frame);
+        b.frame(frame);
         return new VolumeArgs(path, b.build());
     }
 

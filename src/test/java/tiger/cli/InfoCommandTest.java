@@ -46,6 +46,14 @@ class InfoCommandTest {
         assertEquals("pixdim[1] is 0.0: spacing read as 1", o.getAsJsonArray("warnings").get(0).getAsString());
     }
 
+    @Test
+    void frameAndSeriesOptionsAreCheckedAndPassedOn(@TempDir Path dir) throws Exception {
+        assertEquals(2, CliRun.of("info", "--volume", "x.nii", "--frame", "-1").code());
+        CliRun noSuchSeries = CliRun.of("info", "--volume", dir.toString(), "--series", "1.2.3");
+        assertEquals(1, noSuchSeries.code());
+        assertTrue(noSuchSeries.err().contains("holds no DICOM images"), noSuchSeries.err());
+    }
+
     private static String runOk(String... argv) {
         CliRun r = CliRun.of(argv);
         assertEquals(0, r.code(), r.err());
