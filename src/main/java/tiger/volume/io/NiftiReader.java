@@ -2,8 +2,6 @@ package tiger.volume.io;
 
 import java.io.IOException;
 import java.io.InputStream;
-import java.nio.ByteBuffer;
-import java.nio.ByteOrder;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -15,115 +13,116 @@ import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
 
 /**
- * NIfTI-1, single file ({@code .nii}, magic {@code n+1}) or header/image pair ({@code .hdr} + {@code .img}, magic
- * {@code ni1}), either one gzip-compressed; little- or big-endian as {@code sizeof_hdr} tells. Physical values are
- * {@code scl_slope·stored + scl_inter}, with slope 0 meaning no scaling as the standard says. Spacing is
- * {@code |pixdim[1..3]|}; a zero or non-finite one (which some writers leave) is read as 1 and a non-finite
- * {@code scl_slope} as no scaling, each with a warning on the volume. qform and sform are not applied.
+ * NIfTI-1 and NIfTI-2, single file ({@code .nii}, magic {@code n+1}/{@code n+2}) or header/image pair ({@code .hdr}
+ * + {@code .img}, magic {@code ni1}/{@code ni2}), and Analyze 7.5 pairs (a {@code .hdr} of the NIfTI-1 layout
+ * without magic), any file gzip-compressed; little- or big-endian as {@code sizeof_hdr} tells. Physical values are
+ * {@code scl_slope·stored + scl_inter} (Analyze: SPM's scale factor in {@code funused1}), with slope 0 meaning no
+ * scaling as the standard says. Spacing is {@code |pixdim[1..3]|}; a zero or non-finite one (which some writers
+ * leave) is read as 1 and a non-finite {@code scl_slope} as no scaling, each with a warning on the volume. A 4D
+ * file is read one time point at a time, {@link ReadOptions#frame}. qform and sform are not applied.
  */
 final class NiftiReader implements VolumeReader {
-    private static final int HEADER_BYTES = 348;
-    private static final int MIN_SINGLE_FILE_OFFSET = 352;
-
-    /** What the magic at byte 344 says: one file holding header and voxels, or a header with its image beside it. */
-    private enum Magic {
-        SINGLE_FILE("n+1\0"), PAIR("ni1\0"), NONE("");
-
-        final String text;
-
-        Magic(String text) { this.text = text; }
-
-        static Magic of(byte[] header) {
-            String magic = new String(header, 344, 4, StandardCharsets.ISO_8859_1);
-            for (Magic m : values()) {
-                if (magic.equals(m.text)) return m;
-            }
-            return NONE;
-        }
-    }
+    private static final int MIN_SINGLE_FILE_OFFSET = 352, MIN_NIFTI2_OFFSET = 544;
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
         String name = path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
-        return name.endsWith(".nii") || name.endsWith(".nii.gz") || (head.length >= HEADER_BYTES && Magic.of(head) != Magic.NONE);
+        return name.endsWith(".nii") || name.endsWith(".nii.gz") || NiftiHeader.hasMagic(head)
+                || ((name.endsWith(".hdr") || name.endsWith(".hdr.gz")) && NiftiHeader.looksLike(decodedHead(path, head)));
     }
 
     @Override
     public Volume read(Path path, ReadOptions options) throws VolumeException {
         byte[] bytes;
         try (InputStream in = VolumeFiles.compressionOf(path).decode(VolumeFiles.open(path))) {
-            bytes = in.readNBytes(HEADER_BYTES);
+            bytes = in.readNBytes(NiftiHeader.NIFTI2_BYTES);
         } catch (IOException e) {
             throw VolumeFiles.failure(path, e);
         }
-        if (bytes.length < HEADER_BYTES) throw new VolumeException(path, "is shorter than the 348-byte NIfTI-1 header");
-        ByteBuffer header = ByteBuffer.wrap(bytes).order(ByteOrder.LITTLE_ENDIAN);
-        if (header.getInt(0) != HEADER_BYTES) header.order(ByteOrder.BIG_ENDIAN);
-        if (header.getInt(0) != HEADER_BYTES) {
-            throw new VolumeException(path, "sizeof_hdr is " + header.order(ByteOrder.LITTLE_ENDIAN).getInt(0)
-                    + ", not 348: not a NIfTI-1 file");
-        }
-        Magic magic = Magic.of(bytes);
-        if (magic == Magic.NONE) {
+        NiftiHeader header = NiftiHeader.parse(path, bytes);
+        String name = path.getFileName().toString().toLowerCase(Locale.ROOT);
+        if (header.kind() == NiftiHeader.Kind.ANALYZE && !(name.endsWith(".hdr") || name.endsWith(".hdr.gz"))) {
             throw new VolumeException(path, "magic is '" + new String(bytes, 344, 3, StandardCharsets.ISO_8859_1).trim()
-                    + "', neither n+1 nor ni1: not a NIfTI-1 file");
+                    + "', neither n+1 nor ni1: not a NIfTI-1 file (an Analyze 7.5 header, without magic, is a .hdr)");
         }
         List<String> warnings = new ArrayList<>();
         VoxelGrid grid = grid(path, header, warnings);
-        double offset = header.getFloat(108);
-        double lowest = magic == Magic.PAIR ? 0 : MIN_SINGLE_FILE_OFFSET;
-        if (!(offset >= lowest) || offset != Math.rint(offset) || offset > Integer.MAX_VALUE) {
+        long volumeBytes = grid.byteCount();
+        long frame = frame(path, header, options.frame());
+        double offset = header.voxOffset();
+        double lowest = header.kind().singleFile
+                ? (header.kind() == NiftiHeader.Kind.NIFTI2_SINGLE ? MIN_NIFTI2_OFFSET : MIN_SINGLE_FILE_OFFSET) : 0;
+        if (!(offset >= lowest) || offset != Math.rint(offset) || offset > Long.MAX_VALUE / 2) {
             throw new VolumeException(path, "vox_offset " + offset + " is not a valid whole byte offset");
         }
-        double slope = header.getFloat(112), intercept = header.getFloat(116);
+        double slope = header.slope(), intercept = header.intercept();
         boolean scaled = slope != 0 && Double.isFinite(slope);
         if (!Double.isFinite(slope)) warnings.add("scl_slope is " + slope + ": the data are read unscaled");
         if (scaled && !Double.isFinite(intercept)) warnings.add("scl_inter is " + intercept + ": read as 0");
-        Path data = magic == Magic.PAIR ? imageFile(path) : path;
-        DataPart part = new DataPart(data, 0, VolumeFiles.compressionOf(data), (long) offset);
+        Path data = header.kind().singleFile ? path : imageFile(path);
+        DataPart part = new DataPart(data, 0, VolumeFiles.compressionOf(data), (long) offset + frame * volumeBytes);
         return VoxelSource.of(path, grid, header.order(), List.of(part),
                 scaled ? slope : 1, scaled && Double.isFinite(intercept) ? intercept : 0, false).read(options)
                 .withWarnings(warnings);
     }
 
-    private static VoxelGrid grid(Path path, ByteBuffer header, List<String> warnings) throws VolumeException {
-        int rank = header.getShort(40);
+    /** The head of a possibly gzipped file, decoded: a .hdr.gz is recognized by what it decodes to. */
+    private static byte[] decodedHead(Path path, byte[] head) {
+        if (Compression.sniff(head) != Compression.GZIP) return head;
+        try (InputStream in = Compression.GZIP.decode(VolumeFiles.open(path))) {
+            return in.readNBytes(4);
+        } catch (IOException | VolumeException e) {
+            return head; // the reader that takes the file meets the same failure and reports it
+        }
+    }
+
+    private static VoxelGrid grid(Path path, NiftiHeader header, List<String> warnings) throws VolumeException {
+        long rank = header.dims()[0];
         if (rank < 2 || rank > 7) throw new VolumeException(path, "dim[0] is " + rank + ", not 2 to 7");
         long[] dims = new long[8];
-        for (int d = 1; d <= rank; d++) dims[d] = header.getShort(40 + 2 * d);
+        for (int d = 1; d <= rank; d++) dims[d] = header.dims()[d];
         if (rank == 2) dims[3] = 1;
-        for (int d = 4; d <= rank; d++) {
+        for (int d = 5; d <= rank; d++) {
             if (dims[d] != 1) {
-                throw new VolumeException(path, "dim[" + d + "] is " + dims[d] + "; only single 3D volumes are read");
+                throw new VolumeException(path, "dim[" + d + "] is " + dims[d] + "; only 3D volumes and 4D series"
+                        + " of them (one time point at a time, --frame T) are read");
             }
         }
-        VoxelType type = voxelType(path, header.getShort(70));
-        int bitpix = header.getShort(72);
-        if (bitpix != 8 * type.bytes()) {
-            throw new VolumeException(path, "bitpix " + bitpix + " does not match datatype " + type.label());
+        VoxelType type = voxelType(path, header.datatype(), header.kind() == NiftiHeader.Kind.ANALYZE);
+        if (header.bitpix() != 8 * type.bytes()) {
+            throw new VolumeException(path, "bitpix " + header.bitpix() + " does not match datatype " + type.label());
         }
         double[] spacing = new double[3];
         for (int d = 0; d < 3; d++) {
-            double s = Math.abs(header.getFloat(76 + 4 * (d + 1)));
+            double s = Math.abs(header.pixdim()[d + 1]);
             spacing[d] = s > 0 && Double.isFinite(s) ? s : 1;
             if (spacing[d] != s) warnings.add("pixdim[" + (d + 1) + "] is " + s + ": spacing read as 1");
         }
         return VoxelGrid.checked(path, dims[1], dims[2], dims[3], type, spacing[0], spacing[1], spacing[2]);
     }
 
-    private static VoxelType voxelType(Path path, int datatype) throws VolumeException {
-        switch (datatype) {
+    /** The time point to read: {@code t}, checked against dim[4]. */
+    private static long frame(Path path, NiftiHeader header, int t) throws VolumeException {
+        long points = header.dims()[0] >= 4 ? Math.max(1, header.dims()[4]) : 1;
+        if (t >= points) {
+            throw new VolumeException(path, "holds " + points + " time point(s); --frame takes 0 to " + (points - 1)
+                    + ", not " + t);
+        }
+        return t;
+    }
+
+    private static VoxelType voxelType(Path path, int datatype, boolean analyze) throws VolumeException {
+        switch (analyze && datatype >= 256 ? -1 : datatype) {
             case 2: return VoxelType.UINT8;
             case 4: return VoxelType.INT16;
             case 8: return VoxelType.INT32;
             case 16: return VoxelType.FLOAT32;
             case 64: return VoxelType.FLOAT64;
-            case 768: return VoxelType.UINT32;
             case 256: return VoxelType.INT8;
             case 512: return VoxelType.UINT16;
-            default: throw new VolumeException(path, "datatype " + datatype
-                    + " is not supported (2 uint8, 4 int16, 8 int32, 16 float32, 64 float64, 256 int8,"
-                    + " 512 uint16, 768 uint32)");
+            case 768: return VoxelType.UINT32;
+            default: throw new VolumeException(path, "datatype " + datatype + " is not supported (2 uint8, 4 int16,"
+                    + " 8 int32, 16 float32, 64 float64" + (analyze ? " in Analyze 7.5)" : ", 256 int8, 512 uint16, 768 uint32)"));
         }
     }
 
@@ -135,6 +134,6 @@ final class NiftiReader implements VolumeReader {
             Path image = header.resolveSibling(base + suffix);
             if (Files.isRegularFile(image)) return image;
         }
-        throw new VolumeException(header, "is the header of a NIfTI pair, but " + base + ".img is missing");
+        throw new VolumeException(header, "is the header of a NIfTI or Analyze pair, but " + base + ".img is missing");
     }
 }
