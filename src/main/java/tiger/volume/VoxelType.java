@@ -10,8 +10,14 @@ public enum VoxelType {
     UINT16(2, false, true),
     /** Signed 16-bit integers. */
     INT16(2, true, true),
+    /** Signed 32-bit integers; a float holds them exactly up to 2^24. */
+    INT32(4, true, true),
+    /** Unsigned 32-bit integers; a float holds them exactly up to 2^24. */
+    UINT32(4, false, true),
     /** 32-bit IEEE floats. */
-    FLOAT32(4, true, false);
+    FLOAT32(4, true, false),
+    /** 64-bit IEEE floats, which the renderer keeps as 32-bit floats. */
+    FLOAT64(8, true, false);
 
     private final int bytes;
     private final boolean signed;
@@ -42,8 +48,12 @@ public enum VoxelType {
         for (VoxelType t : values()) {
             if (t.name().equalsIgnoreCase(name)) return t;
         }
-        throw new IllegalArgumentException("unknown voxel type '" + name + "' (expected uint8, int8, uint16, int16 or float32)");
+        throw new IllegalArgumentException("unknown voxel type '" + name + "' (expected uint8, int8, uint16, int16,"
+                + " int32, uint32, float32 or float64)");
     }
+
+    /** {@return whether a float, the renderer's precision, holds every value of the type: not so for 32-bit integers and float64} */
+    public boolean fitsFloat() { return bytes <= 2 || this == FLOAT32; }
 
     /** {@return the command-line and sidecar spelling, e.g. {@code uint16}} */
     public String label() { return name().toLowerCase(java.util.Locale.ROOT); }
