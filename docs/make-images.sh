@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Renders the README's pictures with ./tiger render: every scheme on CThead and on the engine.
-# Needs ../shared/datasets (CThead) beside the checkout; writes docs/images/schemes/*.png.
+# Renders the README's pictures: every scheme on CThead and on the engine with ./tiger render, then the editors.
+# Needs ../shared/datasets (CThead) beside the checkout; writes docs/images/schemes/*.png and docs/images/editor-*.png.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out=docs/images/schemes
@@ -19,3 +19,12 @@ for mode in ftb btf mip aip minip; do
     --out "$out/engine-$mode.png" > /dev/null
   echo "rendered $mode"
 done
+
+# the editors' pictures (docs/images/editor-1d.png, editor-2d.png): a Swing program, under Xvfb when there is no display
+mvn -q -B test-compile
+shots=$(mktemp -d)
+cp="target/classes:target/test-classes:$(cat target/runtime.classpath)"
+javac -d "$shots" -cp "$cp" docs/screenshots/tiger/ui/*.java
+display=(); [ -n "${DISPLAY:-}" ] || display=(xvfb-run -a -s "-screen 0 1600x1000x24")
+"${display[@]}" java -cp "$shots:$cp" tiger.ui.EditorScreenshots docs/images
+echo "pictured the editors"

@@ -1,20 +1,15 @@
 package tiger.ui;
 
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
-
 import java.awt.Dimension;
 import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
-import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.function.Consumer;
 import javax.imageio.ImageIO;
 import javax.swing.JComponent;
-import org.assertj.swing.edt.GuiActionRunner;
-import org.junit.jupiter.api.BeforeAll;
-import org.junit.jupiter.api.Tag;
-import org.junit.jupiter.api.Test;
+import java.util.concurrent.atomic.AtomicReference;
+import javax.swing.SwingUtilities;
 import tiger.math.Rgba;
 import tiger.tf.ControlPoint;
 import tiger.tf.RectangleWidget;
@@ -25,26 +20,24 @@ import tiger.tf.TriangleWidget;
 import tiger.volume.ValueRange;
 
 /**
- * Pictures of the 1D and 2D editors for the README, over the histograms of {@link SyntheticCt}. Runs only when
- * asked, as it rewrites tracked files:
- * {@code xvfb-run -a mvn -Dtiger.build=target-tf test -Dtest=EditorScreenshotsTest -Dtiger.screenshots=docs/images}.
+ * Pictures of the 1D and 2D editors for the README, over the histograms of {@link SyntheticCt}: a documentation
+ * program, not a test (it checks nothing). docs/make-images.sh compiles and runs it in this package, beside the
+ * built main and test classes, since the canvas it selects in is package-private: {@code EditorScreenshots DIR} writes
+ * DIR/editor-1d.png and DIR/editor-2d.png.
  */
-@Tag("ui")
-class EditorScreenshotsTest {
+final class EditorScreenshots {
     private static Path out;
     private static SyntheticCt ct;
 
-    @BeforeAll
-    static void onlyWhenAsked() {
-        String dir = System.getProperty("tiger.screenshots", "");
-        assumeTrue(!dir.isEmpty(), "set -Dtiger.screenshots=DIR to write the editor screenshots");
-        UiTests.assumeDisplay();
-        out = Path.of(dir);
+    public static void main(String[] args) throws Exception {
+        if (args.length != 1) throw new IllegalArgumentException("usage: EditorScreenshots DIR");
+        out = Path.of(args[0]);
         ct = new SyntheticCt(96);
+        oneDimensionalEditor();
+        twoDimensionalEditor();
     }
 
-    @Test
-    void oneDimensionalEditor() throws IOException {
+    static void oneDimensionalEditor() throws Exception {
         ValueRange r = ct.range();
         TransferFunction1D tf = TransferFunction1D.of(
                 point(r, -700, 0.55, 0.3, 0.25, 0),
@@ -59,8 +52,7 @@ class EditorScreenshotsTest {
         });
     }
 
-    @Test
-    void twoDimensionalEditor() throws IOException {
+    static void twoDimensionalEditor() throws Exception {
         ValueRange r = ct.range();
         TransferFunction2D tf = TransferFunction2D.of(
                 new TriangleWidget(r.normalize((SyntheticCt.AIR + SyntheticCt.FAT) / 2), 0.36, 1, new Rgba(1, 0.72, 0.55, 0.35), 0.6),
@@ -73,8 +65,9 @@ class EditorScreenshotsTest {
     }
 
     /** Opens the editor on {@code tf} over the synthetic CT's range, lets {@code setup} dress it, and prints it. */
-    private static void shoot(String name, TransferFunction tf, Consumer<TransferFunctionEditorFrame> setup) throws IOException {
-        BufferedImage image = GuiActionRunner.execute(() -> {
+    private static void shoot(String name, TransferFunction tf, Consumer<TransferFunctionEditorFrame> setup) throws Exception {
+        AtomicReference<BufferedImage> shot = new AtomicReference<>();
+        SwingUtilities.invokeAndWait(() -> {
             TransferFunctionEditorFrame frame = new TransferFunctionEditorFrame();
             frame.getEditor().setDataRange(ct.range());
             frame.getEditor().getModel().setValue(tf);
@@ -88,10 +81,10 @@ class EditorScreenshotsTest {
             root.printAll(g);
             g.dispose();
             frame.dispose();
-            return picture;
+            shot.set(picture);
         });
         Files.createDirectories(out);
-        ImageIO.write(image, "png", out.resolve(name).toFile());
+        ImageIO.write(shot.get(), "png", out.resolve(name).toFile());
     }
 
     private static ControlPoint point(ValueRange range, double hu, double r, double g, double b, double a) {
