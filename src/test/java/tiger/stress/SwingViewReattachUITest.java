@@ -10,6 +10,7 @@ import java.awt.GraphicsEnvironment;
 import java.awt.Point;
 import java.awt.Rectangle;
 import java.awt.Robot;
+import java.awt.Toolkit;
 import java.awt.image.BufferedImage;
 import java.util.List;
 import java.util.concurrent.Callable;
@@ -136,7 +137,9 @@ class SwingViewReattachUITest {
             view.requestFrame();
         });
         await(() -> scene.frames.get() > frames, "a new frame");
-        Thread.sleep(500); // the frame reaches the screen on Swing's next paint
+        // GLJPanel renders inside its paint on the EDT and draws the image in that same paint: once the EDT is past
+        // it and X is flushed, the screen shows the new frame
+        SwingUtilities.invokeAndWait(Toolkit.getDefaultToolkit()::sync);
         Point at = onEdt(view::getLocationOnScreen);
         return new Robot().createScreenCapture(new Rectangle(at.x, at.y, SIZE, SIZE));
     }

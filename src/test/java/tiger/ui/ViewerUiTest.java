@@ -54,7 +54,8 @@ class ViewerUiTest {
                     frame[0].editor().getModel().setValue(TransferFunctionPresets.industrialCt());
                     frame[0].volumeView().setCamera(tiger.math.Camera.defaults().withOrbit(40, 25, 2.3));
                 });
-                Thread.sleep(1500);
+                // the frame is drawn inside the panel's paint on the EDT: past it, with X flushed, the screen shows it
+                SwingUtilities.invokeAndWait(java.awt.Toolkit.getDefaultToolkit()::sync);
                 BufferedImage window = new java.awt.Robot().createScreenCapture(frame[0].getBounds());
                 ImageIO.write(window, "png", new File(dir, "viewer.png"));
             }
@@ -63,10 +64,12 @@ class ViewerUiTest {
         }
     }
 
-    /** Does {@code change} on the EDT, waits for the view to render, and returns the frame it shows. */
+    /**
+     * Does {@code change} on the EDT and returns the next frame the view renders: the snapshot is taken on the GL
+     * thread after that frame, which already holds the change, as the settings are set on the EDT before it.
+     */
     private static BufferedImage frameAfter(ViewerFrame frame, Runnable change) throws Exception {
         SwingUtilities.invokeAndWait(change);
-        Thread.sleep(300); // the GL view renders on its next repaint
         CompletableFuture<BufferedImage> shot = new CompletableFuture<>();
         SwingUtilities.invokeAndWait(() -> frame.volumeView().snapshot(shot::complete));
         BufferedImage image = shot.get(30, TimeUnit.SECONDS);
