@@ -53,10 +53,10 @@ public final class ReadOptions {
         return nonFiniteReplacement == null ? OptionalDouble.empty() : OptionalDouble.of(nonFiniteReplacement);
     }
 
-    /** The DICOM series to read from a folder that holds several; without one, the largest. */
+    /** {@return the DICOM series to read from a folder that holds several; without one, the largest} */
     public Optional<String> series() { return Optional.ofNullable(series); }
 
-    /** The time point (frame) to read of a 4D file; 0 unless asked. */
+    /** {@return the time point (frame) to read of a 4D file; 0 unless asked} */
     public int frame() { return frame; }
 
     /** {@return the listener and cancellation flag, as a read consults them} */
@@ -113,13 +113,22 @@ public final class ReadOptions {
             return this;
         }
 
-        /** Reads the DICOM series of this Series Instance UID from a folder that holds several. */
+        /**
+         * Reads the DICOM series of this Series Instance UID from a folder that holds several.
+         * @param uid the Series Instance UID
+         * @return this builder
+         */
         public Builder series(String uid) {
             this.series = Objects.requireNonNull(uid);
             return this;
         }
 
-        /** Reads time point {@code t} (from 0) of a 4D file: a NIfTI with dim[4] > 1, a DICOM series that repeats positions. */
+        /**
+         * Reads time point {@code t} (from 0) of a 4D file: a NIfTI with dim[4] > 1, a DICOM series that repeats
+         * positions.
+         * @param t the time point, from 0
+         * @return this builder
+         */
         public Builder frame(int t) {
             if (t < 0) throw new IllegalArgumentException("frame must be 0 or more, got " + t);
             this.frame = t;
