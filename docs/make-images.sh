@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Renders the README's pictures with ./tiger render: every scheme on CThead and on the engine.
-# Needs ../shared/datasets (CThead) beside the checkout; writes docs/images/schemes/*.png.
+# Renders the README's pictures with ./tiger render: every scheme on CThead and on the engine, then the cuts.
+# Needs ../shared/datasets (CThead) beside the checkout; writes docs/images/schemes/*.png and docs/images/clip/*.png.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out=docs/images/schemes
@@ -18,4 +18,17 @@ for mode in ftb btf mip aip minip; do
   ./tiger render "${engine[@]}" --mode "$mode" "${tf[@]}" "${shade[@]}" --size 320 320 --azimuth 40 --elevation 25 --distance 2.3 \
     --out "$out/engine-$mode.png" > /dev/null
   echo "rendered $mode"
+done
+clip=docs/images/clip
+mkdir -p "$clip"
+for cut in crop clip; do
+  case $cut in
+    crop) c=(--crop 0 1 0 1 0.35 1) ;;
+    clip) c=(--clip 1 0 1 0 --clip 0 -1 0 0.2) ;;
+  esac
+  ./tiger render "${cthead[@]}" --mode ftb --tf "$tfs/narrow-band-at-high-values.png" --shade "${c[@]}" --size 320 320 \
+    --azimuth 150 --elevation 10 --distance 2.4 --out "$clip/cthead-$cut.png" > /dev/null
+  ./tiger render "${engine[@]}" --mode ftb --tf "$tfs/industrial-ct.png" --shade "${c[@]}" --size 320 320 \
+    --azimuth 40 --elevation 25 --distance 2.3 --out "$clip/engine-$cut.png" > /dev/null
+  echo "rendered $cut"
 done

@@ -9,25 +9,25 @@ import java.util.Set;
 
 /**
  * {@code --name value...} options and positional arguments. An option's values are the words up to the next
- * word starting with {@code --} (negative numbers count as values). Every option a command reads is marked used,
- * and {@link #rejectUnused} names any the command did not know.
+ * word starting with {@code --} (negative numbers count as values). An option is given once, except one that
+ * the command reads with {@link #repeated}. Every option a command reads is marked used, and {@link #rejectUnused}
+ * names any the command did not know.
  */
 final class Args {
-    private final Map<String, List<String>> options = new LinkedHashMap<>();
+    private final Map<String, List<List<String>>> options = new LinkedHashMap<>(); // the values of each occurrence
     private final List<String> positional = new ArrayList<>();
     private final Set<String> used = new HashSet<>();
     private final List<String> words;
 
     Args(List<String> words) {
         this.words = List.copyOf(words);
-        String current = null;
+        List<String> current = null;
         for (String w : words) {
             if (w.startsWith("--") && w.length() > 2) {
-                current = w.substring(2);
-                if (options.containsKey(current)) throw new UsageException("option --" + current + " given twice");
-                options.put(current, new ArrayList<>());
+                current = new ArrayList<>();
+                options.computeIfAbsent(w.substring(2), k -> new ArrayList<>()).add(current);
             } else if (current != null) {
-                options.get(current).add(w);
+                current.add(w);
             } else {
                 positional.add(w);
             }
@@ -42,7 +42,19 @@ final class Args {
     /** The values of {@code --name}, exactly {@code min..max} of them, or null if absent. */
     List<String> values(String name, int min, int max) {
         if (!has(name)) return null;
-        List<String> v = options.get(name);
+        if (options.get(name).size() > 1) throw new UsageException("option --" + name + " given twice");
+        return checked(name, options.get(name).get(0), min, max);
+    }
+
+    /** The values of each time {@code --name} is given, {@code count} each; empty if absent. */
+    List<List<String>> repeated(String name, int count) {
+        if (!has(name)) return List.of();
+        List<List<String>> all = new ArrayList<>();
+        for (List<String> v : options.get(name)) all.add(checked(name, v, count, count));
+        return all;
+    }
+
+    private static List<String> checked(String name, List<String> v, int min, int max) {
         if (v.size() < min || v.size() > max) {
             String want = min == max ? String.valueOf(min) : min + " to " + max;
             throw new UsageException("--" + name + " takes " + want + " value(s), got " + v.size() + " " + v);

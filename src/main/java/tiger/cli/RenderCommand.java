@@ -1,8 +1,12 @@
 package tiger.cli;
 
+import com.google.gson.JsonArray;
 import com.google.gson.JsonObject;
 import tiger.math.Camera;
 import tiger.math.Rgb;
+import tiger.math.Vec3;
+import tiger.render.ClipPlane;
+import tiger.render.Clipping;
 import tiger.render.CompositingMode;
 import tiger.render.GradientSource;
 import tiger.render.HeadlessRenderer;
@@ -20,6 +24,7 @@ import tiger.volume.Volume;
 import java.awt.image.BufferedImage;
 import java.io.File;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 
@@ -36,7 +41,10 @@ final class RenderCommand implements Command {
         return "render --volume PATH [raw/slice options] --mode ftb|btf|mip|aip|minip [--tf FILE.png | --tf2d FILE.png]\n"
                 + "           [--gradient shader|precomputed] --size W H [--azimuth A --elevation B --distance D]\n"
                 + "           [--fov DEG | --ortho HEIGHT] [--step S] [--ert T] [--jitter] [--shade] [--range LO HI]\n"
-                + "           [--background R G B] [--reference] [--frames N] --out FILE.png";
+                + "           [--background R G B] [--crop X0 X1 Y0 Y1 Z0 Z1] [--clip NX NY NZ E]... [--reference] [--frames N]\n"
+                + "           --out FILE.png\n"
+                + "  --crop keeps the box X0..X1, Y0..Y1, Z0..Z1 of the volume (texture coordinates in [0, 1]); each --clip\n"
+                + "  keeps the half-space NX*x + NY*y + NZ*z <= E of the world (the box centred at 0, largest side 1), up to 6";
     }
 
     @Override
@@ -116,12 +124,37 @@ final class RenderCommand implements Command {
         if (args.flag("shade")) b.shading(Shading.DEFAULT);
         List<String> range = args.values("range", 2, 2);
         if (range != null) b.valueRange(new ValueRange(Args.parseDouble("range", range.get(0)), Args.parseDouble("range", range.get(1))));
+        b.clipping(clipping(args));
         List<String> bg = args.values("background", 3, 3);
         if (bg != null) {
             b.background(new Rgb(Args.parseDouble("background", bg.get(0)), Args.parseDouble("background", bg.get(1)),
                     Args.parseDouble("background", bg.get(2))));
         }
         return b.build();
+    }
+
+    /** The crop box ({@code --crop}) and clip planes ({@code --clip}, repeatable) the options give. */
+    private static Clipping clipping(Args args) {
+        Clipping clipping = Clipping.NONE;
+        List<String> crop = args.values("crop", 6, 6);
+        if (crop != null) {
+            double[] c = crop.stream().mapToDouble(v -> Args.parseDouble("crop", v)).toArray();
+            try {
+                clipping = clipping.withCrop(new Vec3(c[0], c[2], c[4]), new Vec3(c[1], c[3], c[5]));
+            } catch (IllegalArgumentException e) {
+                throw new UsageException("--crop: " + e.getMessage());
+            }
+        }
+        List<ClipPlane> planes = new ArrayList<>();
+        try {
+            for (List<String> p : args.repeated("clip", 4)) {
+                double[] v = p.stream().mapToDouble(x -> Args.parseDouble("clip", x)).toArray();
+                planes.add(new ClipPlane(new Vec3(v[0], v[1], v[2]), v[3]));
+            }
+            return clipping.withPlanes(planes);
+        } catch (IllegalArgumentException e) {
+            throw new UsageException("--clip: " + e.getMessage());
+        }
     }
 
     static JsonObject describe(RenderSettings s) {
@@ -135,6 +168,27 @@ final class RenderCommand implements Command {
         o.addProperty("shading", s.isShaded());
         o.addProperty("tf", s.transferFunction2D() != null ? "2D" : s.transferFunction1D() != null ? "1D" : "none");
         o.addProperty("gradient", s.gradientSource().cliName());
+        Clipping clip = s.clipping();
+        if (!clip.cropsNothing()) {
+            JsonArray crop = new JsonArray();
+            for (int axis = 0; axis < 3; axis++) {
+                crop.add(clip.cropMin().get(axis));
+                crop.add(clip.cropMax().get(axis));
+            }
+            o.add("crop", crop);
+        }
+        if (!clip.planes().isEmpty()) {
+            JsonArray planes = new JsonArray();
+            for (ClipPlane p : clip.planes()) {
+                JsonArray plane = new JsonArray();
+                plane.add(p.normal().x());
+                plane.add(p.normal().y());
+                plane.add(p.normal().z());
+                plane.add(p.offset());
+                planes.add(plane);
+            }
+            o.add("clip", planes);
+        }
         Camera c = s.camera();
         o.addProperty("azimuth", c.azimuth());
         o.addProperty("elevation", c.elevation());

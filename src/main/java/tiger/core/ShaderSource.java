@@ -15,12 +15,16 @@ import java.util.regex.Pattern;
 /**
  * One shader stage's source, assembled from files under {@code src/main/resources/shaders}: the route's version
  * header, the variant's {@code #define}s, then the file with each {@code #include "piece.glsl"} expanded once.
+ * {@code #include NAME} includes the file a define names, {@code NAME = "piece.glsl"} with the quotes: that is how a
+ * variant picks one of several pieces (the ray caster's compositing scheme). GLSL has no strings, so such a define
+ * selects a file only and is not written into the source.
  * Every file gets a {@code #line 1 N} directive with its own source-string number N, so the driver's log names
  * real lines, and {@link #mapLog} turns {@code N:line} back into file names.
  */
 public final class ShaderSource {
     private static final String ROOT = "shaders/";
-    private static final Pattern INCLUDE = Pattern.compile("^\\s*#include\\s+\"([^\"]+)\"\\s*$");
+    private static final Pattern INCLUDE = Pattern.compile("^\\s*#include\\s+(?:\"([^\"]+)\"|(\\w+))\\s*$");
+    private static final Pattern QUOTED = Pattern.compile("\"([^\"]+)\"");
     /** Mesa writes {@code 0:12(5): error}, other drivers {@code ERROR: 0:12: ...}. */
     private static final Pattern LOG_LOCATION = Pattern.compile("(?<![\\w.])(\\d+):(\\d+)(\\(\\d+\\))?");
 
@@ -39,15 +43,21 @@ public final class ShaderSource {
     public static ShaderSource load(String path, String header, Map<String, String> defines) {
         List<String> files = new ArrayList<>();
         StringBuilder out = new StringBuilder(header);
+        Map<String, String> selected = new LinkedHashMap<>();
         for (Map.Entry<String, String> d : new LinkedHashMap<>(defines).entrySet()) {
-            out.append("#define ").append(d.getKey()).append(' ').append(d.getValue()).append('\n');
+            Matcher quoted = QUOTED.matcher(d.getValue());
+            if (quoted.matches()) {
+                selected.put(d.getKey(), quoted.group(1));
+            } else {
+                out.append("#define ").append(d.getKey()).append(' ').append(d.getValue()).append('\n');
+            }
         }
-        expand(path, null, 0, files, new HashSet<>(), out);
+        expand(path, null, 0, selected, files, new HashSet<>(), out);
         return new ShaderSource(out.toString(), List.copyOf(files));
     }
 
-    private static void expand(String path, String includer, int includerLine, List<String> files, Set<String> seen,
-                               StringBuilder out) {
+    private static void expand(String path, String includer, int includerLine, Map<String, String> selected,
+                               List<String> files, Set<String> seen, StringBuilder out) {
         if (!seen.add(path)) return; // each piece once, which also breaks include cycles
         String body = read(path, includer, includerLine);
         int index = files.size();
@@ -57,7 +67,12 @@ public final class ShaderSource {
         for (int i = 0; i < lines.length; i++) {
             Matcher m = INCLUDE.matcher(lines[i]);
             if (m.matches()) {
-                expand(m.group(1), path, i + 1, files, seen, out);
+                String piece = m.group(1) != null ? m.group(1) : selected.get(m.group(2));
+                if (piece == null) {
+                    throw new ShaderException(ROOT + path + ":" + (i + 1) + ": #include " + m.group(2)
+                            + " names no file: define " + m.group(2) + " as \"piece.glsl\"");
+                }
+                expand(piece, path, i + 1, selected, files, seen, out);
                 out.append("#line ").append(i + 2).append(' ').append(index).append('\n');
             } else {
                 out.append(lines[i]).append('\n');

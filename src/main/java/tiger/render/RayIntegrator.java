@@ -7,22 +7,18 @@ import tiger.math.Vec3;
 import tiger.tf.TransferFunctionImage;
 
 /**
- * Integrates one ray through the volume as RENDER_CONTRACT sections 4–5 say, in double precision: clip to the box,
+ * Integrates one ray through the volume as RENDER_CONTRACT sections 4–5 and 8 say, in double precision: clip to the
+ * box, the crop box and the clip planes,
  * cut the segment into {@code n = min(ceil(L/Δ), N_max)} pieces of {@code Δ' = L/n}
  * ({@link ReferenceRenderer#MAX_SAMPLES_PER_RAY}), sample at {@code t_in + (k + j)·Δ'},
- * classify, correct opacity by {@code α' = 1 − (1 − α)^(Δ'/δ)} and composite by the settings' scheme. The
- * result is premultiplied colour and opacity before the background, which the renderer adds. Immutable and safe
- * to share between threads.
+ * classify, correct opacity by {@code α' = 1 − (1 − α)^(Δ'/δ)}. The walk is written once: it hands the samples, in
+ * the order the scheme asks for, to the scheme's {@link Compositor} until that is done. The result is premultiplied
+ * colour and opacity before the background, which the renderer adds. Immutable and safe to share between threads.
  */
 final class RayIntegrator {
     /** Premultiplied colour {@code C}, opacity {@code A} and the number of samples taken along one ray. */
     record Composite(double r, double g, double b, double alpha, int samples) {
         static final Composite EMPTY = new Composite(0, 0, 0, 0, 0);
-    }
-
-    /** The {@code count} sample points {@code t_in + (k + offset)·piece} of a clipped ray. */
-    private record Samples(Ray ray, double tIn, double piece, double offset, int count) {
-        Vec3 world(int k) { return ray.at(tIn + (k + offset) * piece); }
     }
 
     private final RenderSettings settings;
@@ -46,70 +42,55 @@ final class RayIntegrator {
 
     /** Composites the ray, its samples offset by {@code j ∈ [0, 1)} within their pieces (½ is the midpoint rule). */
     Composite integrate(Ray ray, double j) {
-        Optional<VolumeBox.Segment> clipped = box.clip(ray);
+        Optional<VolumeBox.Segment> clipped = box.clip(ray, settings.clipping());
         if (clipped.isEmpty()) return Composite.EMPTY;
         VolumeBox.Segment segment = clipped.get();
         int n = (int) Math.min(Math.ceil(segment.length() / (settings.step() * box.referenceStep())),
                 ReferenceRenderer.MAX_SAMPLES_PER_RAY);
         Samples samples = new Samples(ray, segment.tIn(), segment.length() / n, j, n);
-        switch (settings.mode()) {
-            case FRONT_TO_BACK: return frontToBack(samples);
-            case BACK_TO_FRONT: return backToFront(samples);
-            default: return project(samples);
+        Compositor compositor = settings.mode().compositor(settings);
+        boolean backwards = compositor.walksBackwards();
+        int taken = 0;
+        while (taken < n && !compositor.done()) {
+            compositor.add(samples, backwards ? n - 1 - taken : taken);
+            taken++;
         }
+        return compositor.finish(samples, taken);
     }
 
-    private Composite frontToBack(Samples samples) {
-        double exponent = samples.piece() / box.referenceStep();
-        boolean mayStop = settings.earlyTermination();
-        double r = 0, g = 0, b = 0, a = 0;
-        int k = 0;
-        while (k < samples.count()) {
-            Rgba c = classify(samples.world(k++), samples.ray().direction());
-            double weight = (1 - a) * correctedOpacity(c.a(), exponent);
-            r += weight * c.r();
-            g += weight * c.g();
-            b += weight * c.b();
-            a += weight;
-            if (mayStop && a >= settings.ertThreshold()) break;
-        }
-        return new Composite(r, g, b, a, k);
-    }
+    /**
+     * The {@code count} samples {@code t_in + (k + offset)·piece} of one clipped ray, {@code k} from the eye, with what
+     * the compositors read at them.
+     */
+    final class Samples {
+        private final Ray ray;
+        private final double tIn, piece, offset, exponent;
+        private final int count;
 
-    private Composite backToFront(Samples samples) {
-        double exponent = samples.piece() / box.referenceStep();
-        double r = 0, g = 0, b = 0, a = 0;
-        for (int k = samples.count() - 1; k >= 0; k--) {
-            Rgba c = classify(samples.world(k), samples.ray().direction());
-            double alpha = correctedOpacity(c.a(), exponent);
-            r = (1 - alpha) * r + alpha * c.r();
-            g = (1 - alpha) * g + alpha * c.g();
-            b = (1 - alpha) * b + alpha * c.b();
-            a = (1 - alpha) * a + alpha;
+        private Samples(Ray ray, double tIn, double piece, double offset, int count) {
+            this.ray = ray;
+            this.tIn = tIn;
+            this.piece = piece;
+            this.offset = offset;
+            this.count = count;
+            this.exponent = piece / box.referenceStep();
         }
-        return new Composite(r, g, b, a, samples.count());
-    }
 
-    /** MIP, AIP or MinIP: one value {@code m}, grey and opaque without a TF, else {@code TF(m)} uncorrected. */
-    private Composite project(Samples samples) {
-        double max = Double.NEGATIVE_INFINITY, min = Double.POSITIVE_INFINITY, sum = 0;
-        for (int k = 0; k < samples.count(); k++) {
-            Vec3 p = box.toTexture(samples.world(k));
-            double v = field.value(p.x(), p.y(), p.z());
-            max = Math.max(max, v);
-            min = Math.min(min, v);
-            sum += v;
+        int count() { return count; }
+
+        /** The normalized value at sample {@code k}. */
+        double value(int k) {
+            Vec3 p = box.toTexture(world(k));
+            return field.value(p.x(), p.y(), p.z());
         }
-        double m;
-        switch (settings.mode()) {
-            case MIP: m = max; break;
-            case MINIP: m = min; break;
-            case AIP: m = sum / samples.count(); break;
-            default: throw new AssertionError(settings.mode());
-        }
-        if (tf1D == null) return new Composite(m, m, m, 1, samples.count());
-        Rgba c = tf1D.lookup1D(m);
-        return new Composite(c.r() * c.a(), c.g() * c.a(), c.b() * c.a(), c.a(), samples.count());
+
+        /** The TF colour (straight) and opacity at sample {@code k}, shaded when the settings ask for it. */
+        Rgba colour(int k) { return classify(world(k), ray.direction()); }
+
+        /** Opacity correction: the TF's {@code α} is per reference step {@code δ}; a piece is {@code Δ'}. */
+        double correctedOpacity(double alpha) { return 1 - Math.pow(1 - alpha, exponent); }
+
+        private Vec3 world(int k) { return ray.at(tIn + (k + offset) * piece); }
     }
 
     /**
@@ -133,10 +114,5 @@ final class RayIntegrator {
         if (d < 0) return c;
         Shading s = settings.shading();
         return new Rgba(s.shade(c.r(), d), s.shade(c.g(), d), s.shade(c.b(), d), c.a());
-    }
-
-    /** Opacity correction: the TF's {@code α} is per reference step {@code δ}; a piece is {@code exponent·δ}. */
-    private static double correctedOpacity(double alpha, double exponent) {
-        return 1 - Math.pow(1 - alpha, exponent);
     }
 }

@@ -4,16 +4,18 @@ import java.util.LinkedHashMap;
 import java.util.Map;
 
 /**
- * Which ray-casting shader a scene needs: the scheme's fragment shader and the {@code #define}s that switch on
+ * Which ray-casting shader a scene needs: the one ray loop with the scheme's compositing functions, and the
+ * {@code #define}s that switch on
  * only the code the scene uses (no gradient code without a 2D TF or shading, no jitter code with jitter off, no early
- * termination test when it is disabled, no skipping code on dense scenes where it does not pay, the 1D TF as
+ * termination test when it is disabled, no skipping code on dense scenes where it does not pay, no clip-plane code
+ * without clip planes, the 1D TF as
  * arithmetic when a few linear pieces make it). Equal variants share one compiled program.
  *
  * @param tfPieces the composite's 1D TF as this many linear pieces ({@link #PIECE_COUNTS}), or 0 for its texture
  */
 record RaycastVariant(CompositingMode mode, boolean tf1D, boolean tf2D, int tfPieces, boolean precomputedGradient,
                       boolean jitter, boolean earlyTermination, boolean emptySpaceSkipping, boolean projectionEarlyExit,
-                      boolean shading) {
+                      boolean shading, boolean clipPlanes) {
     /**
      * The piece counts a shader is compiled for; a TF with fewer pieces pads to the next, so that dragging or
      * adding a control point rarely compiles a new variant. Beyond the last the texture fetch is cheaper. On
@@ -45,27 +47,21 @@ record RaycastVariant(CompositingMode mode, boolean tf1D, boolean tf2D, int tfPi
         }
         return new RaycastVariant(s.mode(), s.transferFunction1D() != null, tf2D, padded,
                 s.needsGradient() && s.gradientSource() == GradientSource.PRECOMPUTED, s.jitter(),
-                s.mode() == CompositingMode.FRONT_TO_BACK && s.earlyTermination(),
+                composite && s.earlyTermination(),
                 composite && skipEmptySpace,
-                (s.mode() == CompositingMode.MIP || s.mode() == CompositingMode.MINIP) && s.projectionEarlyExit(),
-                s.isShaded());
+                s.mode().isProjection() && s.projectionEarlyExit(),
+                s.isShaded(), !s.clipping().planes().isEmpty());
     }
 
     /** The most pieces any variant evaluates. */
     static int maxPieces() { return PIECE_COUNTS[PIECE_COUNTS.length - 1]; }
 
-    String fragmentShader() {
-        switch (mode) {
-            case FRONT_TO_BACK: return "raycast/ftb.frag";
-            case BACK_TO_FRONT: return "raycast/btf.frag";
-            case MIP: return "raycast/mip.frag";
-            case AIP: return "raycast/aip.frag";
-            default: return "raycast/minip.frag";
-        }
-    }
+    /** The one ray-casting shader; the scheme's compositing functions come in through {@code COMPOSITING}. */
+    String fragmentShader() { return "raycast/raycast.frag"; }
 
     Map<String, String> defines() {
         Map<String, String> d = new LinkedHashMap<>();
+        d.put("COMPOSITING", '"' + mode.compositingShader() + '"');
         if (tf1D) d.put("TF_1D", "1");
         if (tf2D) d.put("TF_2D", "1");
         if (tfPieces > 0) d.put("TF_PIECES", Integer.toString(tfPieces));
@@ -75,6 +71,7 @@ record RaycastVariant(CompositingMode mode, boolean tf1D, boolean tf2D, int tfPi
         if (emptySpaceSkipping) d.put("EMPTY_SPACE_SKIPPING", "1");
         if (projectionEarlyExit) d.put("PROJECTION_EARLY_EXIT", "1");
         if (shading) d.put("SHADING", "1");
+        if (clipPlanes) d.put("CLIP_PLANES", Integer.toString(Clipping.MAX_PLANES));
         return d;
     }
 }

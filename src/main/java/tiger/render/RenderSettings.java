@@ -33,12 +33,13 @@ import tiger.volume.Volume;
  *                          can take (exact), default on; the reference ignores it
  * @param shading           Blinn–Phong shading of the composite's samples ({@link Shading}), or null for none (the
  *                          default, and the contract's picture)
+ * @param clipping          the crop box and clip planes of RENDER_CONTRACT section 8, default {@link Clipping#NONE}
  */
 public record RenderSettings(CompositingMode mode, double step, double ertThreshold, boolean jitter, int seed,
                              Rgb background, int width, int height, Camera camera, ValueRange valueRange,
                              TransferFunctionImage transferFunction1D, TransferFunctionImage transferFunction2D,
                              GradientSource gradientSource, boolean skipEmptySpace, boolean projectionEarlyExit,
-                             Shading shading) {
+                             Shading shading, Clipping clipping) {
     public static final double DEFAULT_STEP = 0.5;
     public static final double DEFAULT_ERT_THRESHOLD = 0.99;
 
@@ -47,6 +48,7 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
         Objects.requireNonNull(background, "background");
         Objects.requireNonNull(camera, "camera");
         Objects.requireNonNull(gradientSource, "gradientSource");
+        Objects.requireNonNull(clipping, "clipping");
         if (!(step > 0) || Double.isInfinite(step)) {
             throw new IllegalArgumentException("step must be positive and finite, got " + step);
         }
@@ -106,6 +108,7 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
         private boolean skipEmptySpace = true;
         private boolean projectionEarlyExit = true;
         private Shading shading;
+        private Clipping clipping = Clipping.NONE;
 
         private Builder(int width, int height) {
             this.width = width;
@@ -118,6 +121,7 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
             valueRange = s.valueRange; transferFunction1D = s.transferFunction1D;
             transferFunction2D = s.transferFunction2D; gradientSource = s.gradientSource;
             skipEmptySpace = s.skipEmptySpace; projectionEarlyExit = s.projectionEarlyExit; shading = s.shading;
+            clipping = s.clipping;
         }
 
         public Builder mode(CompositingMode mode) { this.mode = mode; return this; }
@@ -174,9 +178,15 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
             return this;
         }
 
+        /** The crop box and clip planes; {@link Clipping#NONE} for the whole volume. */
+        public Builder clipping(Clipping clipping) {
+            this.clipping = clipping;
+            return this;
+        }
+
         public RenderSettings build() {
             return new RenderSettings(mode, step, ertThreshold, jitter, seed, background, width, height, camera,
-                    valueRange, transferFunction1D, transferFunction2D, gradientSource, skipEmptySpace, projectionEarlyExit, shading);
+                    valueRange, transferFunction1D, transferFunction2D, gradientSource, skipEmptySpace, projectionEarlyExit, shading, clipping);
         }
     }
 }

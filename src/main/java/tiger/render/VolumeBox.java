@@ -41,17 +41,35 @@ public record VolumeBox(Vec3 halfSize, double referenceStep) {
      * misses or only grazes the box (a segment no longer than {@link #grazingLength()}: across an edge or a corner)
      * gives nothing, so its pixel shows the background.
      */
-    public Optional<Segment> clip(Ray ray) {
+    public Optional<Segment> clip(Ray ray) { return clip(ray, Clipping.NONE); }
+
+    /**
+     * Clips a ray to the box, the crop box and the clip half-spaces of RENDER_CONTRACT section 8, as {@link #clip(Ray)}
+     * does to the box alone: the crop box is a smaller box, and a half-space {@code n·x ≤ e} bounds {@code t} from
+     * above or below where the ray crosses its plane, or keeps or drops the whole ray that runs parallel to it.
+     */
+    public Optional<Segment> clip(Ray ray, Clipping clipping) {
         double tIn = 0, tOut = Double.POSITIVE_INFINITY;
         for (int axis = 0; axis < 3; axis++) {
             double o = ray.origin().get(axis), d = ray.direction().get(axis), h = halfSize.get(axis);
+            double lo = (2 * clipping.cropMin().get(axis) - 1) * h, hi = (2 * clipping.cropMax().get(axis) - 1) * h;
             if (d == 0) {
-                if (Math.abs(o) > h + grazingLength()) return Optional.empty();
+                if (o < lo - grazingLength() || o > hi + grazingLength()) return Optional.empty();
                 continue;
             }
-            double t1 = (-h - o) / d, t2 = (h - o) / d;
+            double t1 = (lo - o) / d, t2 = (hi - o) / d;
             tIn = Math.max(tIn, Math.min(t1, t2));
             tOut = Math.min(tOut, Math.max(t1, t2));
+        }
+        for (ClipPlane plane : clipping.planes()) {
+            double along = plane.normal().dot(ray.direction()), room = plane.offset() - plane.normal().dot(ray.origin());
+            if (along == 0) {
+                if (room < 0) return Optional.empty();
+            } else if (along > 0) {
+                tOut = Math.min(tOut, room / along);
+            } else {
+                tIn = Math.max(tIn, room / along);
+            }
         }
         return tOut - tIn > grazingLength() ? Optional.of(new Segment(tIn, tOut)) : Optional.empty();
     }

@@ -109,6 +109,7 @@ public final class VolumeRenderer implements GLResource {
         // n never exceeds the diagonal's pieces, nor the reference's bound
         int maxSamples = (int) Math.min(Math.ceil(2 * half.length() / spacing) + 1, ReferenceRenderer.MAX_SAMPLES_PER_RAY);
         setRays(camera, (double) w / h);
+        setClipping(s.clipping(), half);
         raycast.uniforms()
                 .setFloat("halfSize", (float) half.x(), (float) half.y(), (float) half.z())
                 .setFloat("viewportSize", w, h)
@@ -141,8 +142,8 @@ public final class VolumeRenderer implements GLResource {
             raycast.uniforms().setFloat("inverseMaxGradient", gmax > 0 ? (float) (1 / gmax) : 0f);
         }
         if (variant.projectionEarlyExit()) {
-            double extreme = s.mode() == CompositingMode.MIP ? volume.volume().max() : volume.volume().min();
-            raycast.uniforms().setFloat("extremeValue", (float) range.normalize(extreme));
+            raycast.uniforms().setFloat("valueBounds", (float) range.normalize(volume.volume().min()),
+                    (float) range.normalize(volume.volume().max()));
         }
         if (variant.emptySpaceSkipping()) setSkippingUniforms();
         if (variant.tfPieces() > 0) setPieceUniforms(pieces.orElseThrow(), variant.tfPieces());
@@ -255,6 +256,32 @@ public final class VolumeRenderer implements GLResource {
             raycast.uniforms().setFloat("rayDirection[" + i + "]", (float) dir[i].x(), (float) dir[i].y(), (float) dir[i].z());
         }
         raycast.uniforms().setFloat("eyeDistance", (float) d);
+    }
+
+    /**
+     * The crop box and clip planes in the box's frame, where the rays are: the crop box scaled from texture
+     * coordinates, each world half-space {@code n·x ≤ e} taken through the model matrix {@code x = A·x' + b} to
+     * {@code (Aᵀn)·x' ≤ e − n·b}; the unused planes keep everything.
+     */
+    private void setClipping(Clipping c, Vec3 half) {
+        float[] lo = new float[3], hi = new float[3];
+        for (int axis = 0; axis < 3; axis++) {
+            lo[axis] = (float) ((2 * c.cropMin().get(axis) - 1) * half.get(axis));
+            hi[axis] = (float) ((2 * c.cropMax().get(axis) - 1) * half.get(axis));
+        }
+        raycast.uniforms().setFloat("cropMin", lo).setFloat("cropMax", hi);
+        if (!variant.clipPlanes()) return;
+        Vec3 b = model.transformPoint(Vec3.ZERO);
+        Vec3[] columns = {direction(model, new Vec3(1, 0, 0)), direction(model, new Vec3(0, 1, 0)), direction(model, new Vec3(0, 0, 1))};
+        for (int i = 0; i < Clipping.MAX_PLANES; i++) {
+            float[] plane = {0, 0, 0, 1};
+            if (i < c.planes().size()) {
+                ClipPlane p = c.planes().get(i);
+                for (int axis = 0; axis < 3; axis++) plane[axis] = (float) columns[axis].dot(p.normal());
+                plane[3] = (float) (p.offset() - p.normal().dot(b));
+            }
+            raycast.uniforms().setFloat("clipPlanes[" + i + "]", plane);
+        }
     }
 
     private static Vec3 direction(Mat4 m, Vec3 v) { return m.transformPoint(v).minus(m.transformPoint(Vec3.ZERO)); }

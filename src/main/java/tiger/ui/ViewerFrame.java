@@ -115,7 +115,7 @@ public final class ViewerFrame extends JFrame {
             @Override
             public Component getListCellRendererComponent(javax.swing.JList<?> list, Object value, int index,
                                                           boolean selected, boolean focus) {
-                String label = value instanceof CompositingMode m ? label(m) : String.valueOf(value);
+                String label = value instanceof CompositingMode m ? m.label() : String.valueOf(value);
                 return super.getListCellRendererComponent(list, label, index, selected, focus);
             }
         });
@@ -151,16 +151,6 @@ public final class ViewerFrame extends JFrame {
         shaded.addActionListener(e -> applySettings());
         gradient.addActionListener(e -> applySettings());
         return p;
-    }
-
-    private static String label(CompositingMode m) {
-        switch (m) {
-            case FRONT_TO_BACK: return "Front-to-back composite";
-            case BACK_TO_FRONT: return "Back-to-front composite";
-            case MIP: return "Maximum intensity";
-            case AIP: return "Average intensity";
-            default: return "Minimum intensity";
-        }
     }
 
     private static JPanel row(String label, Component c) {

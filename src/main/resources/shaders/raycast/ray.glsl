@@ -1,4 +1,4 @@
-// Ray set-up of RENDER_CONTRACT section 4. Sample positions are the volume's texture coordinates p in [0,1]^3;
+// Ray set-up of RENDER_CONTRACT sections 4 and 8. Sample positions are the volume's texture coordinates p in [0,1]^3;
 // lengths are in world units in the box's frame, x = (2p - 1) * halfSize.
 #ifdef JITTER
 #include "common/hash.glsl"
@@ -18,6 +18,12 @@ uniform float sampleSpacing;  // requested spacing, s * delta
 uniform float referenceStep;  // delta
 uniform int maxSamples;       // bound on any ray's sample count, the reference's N_max (or the diagonal's)
 uniform float grazingLength;  // segments this short only graze the box and show the background
+uniform vec3 cropMin;         // the crop box in the box's frame, (2 c0 - 1) h to (2 c1 - 1) h: the box when not cropped
+uniform vec3 cropMax;
+#ifdef CLIP_PLANES
+// Clipping.MAX_PLANES half-spaces n.x <= e of the box's frame as (n, e); unused ones are (0, 0, 0, 1)
+uniform vec4 clipPlanes[CLIP_PLANES];
+#endif
 
 struct Ray {
     vec3 start;      // texture coordinate where sampling starts (entry point, or the eye when inside)
@@ -28,8 +34,9 @@ struct Ray {
     vec3 direction;  // unit direction in the box's frame (world lengths)
 };
 
-// Fills r for this pixel; false when the ray misses or only grazes the box (the pixel shows the background).
-// The segment comes from the slab test on the exact ray, as the reference computes it.
+// Fills r for this pixel; false when the ray misses or only grazes what is kept of the box (the pixel shows the
+// background). The segment comes from the slab test on the exact ray against the crop box, then from each clip
+// plane's crossing, as the reference computes it.
 bool setUpRay(out Ray r) {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     r.start = vec3(0.0);
@@ -48,16 +55,29 @@ bool setUpRay(out Ray r) {
     r.direction = direction;
     float tIn = -eyeDistance * scale, tOut = 1e30;
     for (int axis = 0; axis < 3; axis++) {
-        float o = origin[axis], d = direction[axis], h = halfSize[axis];
+        float o = origin[axis], d = direction[axis], lo = cropMin[axis], hi = cropMax[axis];
         if (d == 0.0) {
             // parallel to this slab: outside it by more than rounding misses
-            if (o < -h - grazingLength || o > h + grazingLength) return false;
+            if (o < lo - grazingLength || o > hi + grazingLength) return false;
         } else {
-            float t1 = (-h - o) / d, t2 = (h - o) / d;
+            float t1 = (lo - o) / d, t2 = (hi - o) / d;
             tIn = max(tIn, min(t1, t2));
             tOut = min(tOut, max(t1, t2));
         }
     }
+#ifdef CLIP_PLANES
+    for (int i = 0; i < CLIP_PLANES; i++) {
+        vec4 plane = clipPlanes[i];
+        float along = dot(plane.xyz, direction), room = plane.w - dot(plane.xyz, origin);
+        if (along == 0.0) {
+            if (room < 0.0) return false; // parallel, on the side cut away
+        } else if (along > 0.0) {
+            tOut = min(tOut, room / along);
+        } else {
+            tIn = max(tIn, room / along);
+        }
+    }
+#endif
     float len = tOut - tIn;
     if (!(len > grazingLength)) return false;
     r.start = (origin + tIn * direction) / (2.0 * halfSize) + 0.5;

@@ -20,7 +20,7 @@ final class IllConditionedRays {
             for (int px = 0; px < s.width(); px++) {
                 Ray ray = s.camera().ray(px, py, s.width(), s.height());
                 int at = py * s.width() + px;
-                box.clip(ray).ifPresent(seg -> {
+                box.clip(ray, s.clipping()).ifPresent(seg -> {
                     double pieces = seg.length() / spacing;
                     mask[at] = Math.abs(pieces - Math.rint(pieces)) < 1e-6 * pieces;
                 });

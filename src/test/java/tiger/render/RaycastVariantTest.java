@@ -4,7 +4,10 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.List;
 import org.junit.jupiter.api.Test;
+import tiger.core.ShaderSource;
+import tiger.math.Vec3;
 
 class RaycastVariantTest {
     private static final RenderSettings COMPOSITE = RenderSettings.builder(8, 8)
@@ -36,5 +39,29 @@ class RaycastVariantTest {
     void projectionsLookTheirTfUpOncePerPixelFromTheTexture() {
         RenderSettings mip = COMPOSITE.toBuilder().mode(CompositingMode.MIP).build();
         assertEquals(0, RaycastVariant.of(mip, false, 3).tfPieces());
+    }
+
+    /** Each scheme is its compositing file in the one ray loop, and the loop compiles it in (a new scheme adds only that). */
+    @Test
+    void everySchemeBringsItsCompositingFunctionsToTheOneLoop() {
+        for (CompositingMode mode : CompositingMode.values()) {
+            RenderSettings s = COMPOSITE.toBuilder().mode(mode).transferFunction1D(mode.isProjection() ? null : TestTransferFunctions.ramp1D()).build();
+            RaycastVariant v = RaycastVariant.of(s, false, 0);
+            assertEquals("raycast/raycast.frag", v.fragmentShader());
+            String text = ShaderSource.load(v.fragmentShader(), "", v.defines()).text();
+            for (String function : new String[] {"initComposite()", "void addSample(", "bool compositeDone(", "vec4 finishComposite(", "const int walkStep"}) {
+                assertTrue(text.contains(function), mode + " defines " + function);
+            }
+        }
+    }
+
+    @Test
+    void clipPlanesCompileTheirCodeOnlyWhenThereAreAny() {
+        assertFalse(RaycastVariant.of(COMPOSITE, false, 0).defines().containsKey("CLIP_PLANES"));
+        RenderSettings clipped = COMPOSITE.toBuilder().clipping(Clipping.NONE.withPlanes(
+                List.of(new ClipPlane(new Vec3(0, 0, 1), 0)))).build();
+        assertEquals(Integer.toString(Clipping.MAX_PLANES), RaycastVariant.of(clipped, false, 0).defines().get("CLIP_PLANES"));
+        RenderSettings cropped = COMPOSITE.toBuilder().clipping(Clipping.NONE.withCrop(Vec3.ZERO, new Vec3(1, 1, 0.5))).build();
+        assertEquals(RaycastVariant.of(COMPOSITE, false, 0), RaycastVariant.of(cropped, false, 0), "a crop box is uniforms only");
     }
 }

@@ -1,0 +1,13 @@
+// Back-to-front (RENDER_CONTRACT section 5): from the exit point towards the eye, "over" each sample.
+#include "raycast/compositing/emission.glsl"
+
+const int walkStep = -1;
+
+void addSample(inout Composite c, Ray r, int k, vec3 p) {
+    vec4 s = classify(p, r.direction);
+    float a = correctOpacity(s.a, r.exponent);
+    c.colour = (1.0 - a) * c.colour + a * s.rgb;
+    c.alpha = (1.0 - a) * c.alpha + a;
+}
+
+bool compositeDone(Composite c) { return false; }

@@ -1,0 +1,15 @@
+// What the emission-absorption schemes share (RENDER_CONTRACT section 5): classified samples, and the premultiplied
+// colour and opacity of the ray so far, which is the pixel.
+#include "raycast/classification.glsl"
+
+struct Composite {
+    vec3 colour; // premultiplied C
+    float alpha; // A
+};
+
+Composite initComposite() {
+    loadTransferFunction();
+    return Composite(vec3(0.0), 0.0);
+}
+
+vec4 finishComposite(Composite c, Ray r) { return vec4(c.colour, c.alpha); }
