@@ -65,26 +65,26 @@ class CliGLTest {
         assumeTrue(Files.isRegularFile(ENGINE), "shared dataset missing: " + ENGINE);
         String[] volume = {"render", "--volume", ENGINE.toString(), "--raw", "256", "256", "128", "uint8", "le", "--mode", "mip",
                            "--size", "48", "48", "--out", dir.resolve("c.png").toString()};
-        Result whole = run(volume);
-        Result cut = run(concat(volume, "--crop", "0", "0.5", "0.1", "0.9", "0", "1", "--clip", "0", "0", "1", "0.1",
+        CliRun whole = run(volume);
+        CliRun cut = run(concat(volume, "--crop", "0", "0.5", "0.1", "0.9", "0", "1", "--clip", "0", "0", "1", "0.1",
                 "--clip", "1", "1", "0", "-0.05"));
-        assertEquals(0, cut.code, cut.err);
-        JsonObject settings = JsonParser.parseString(cut.out.strip()).getAsJsonObject().getAsJsonObject("settings");
+        assertEquals(0, cut.code(), cut.err());
+        JsonObject settings = JsonParser.parseString(cut.out().strip()).getAsJsonObject().getAsJsonObject("settings");
         assertEquals(0.5, settings.getAsJsonArray("crop").get(1).getAsDouble());
         assertEquals(2, settings.getAsJsonArray("clip").size());
         assertEquals(-0.05, settings.getAsJsonArray("clip").get(1).getAsJsonArray().get(3).getAsDouble());
-        long samplesWhole = JsonParser.parseString(whole.out.strip()).getAsJsonObject().get("samples").getAsLong();
-        long samplesCut = JsonParser.parseString(cut.out.strip()).getAsJsonObject().get("samples").getAsLong();
+        long samplesWhole = JsonParser.parseString(whole.out().strip()).getAsJsonObject().get("samples").getAsLong();
+        long samplesCut = JsonParser.parseString(cut.out().strip()).getAsJsonObject().get("samples").getAsLong();
         assertTrue(samplesCut < samplesWhole / 2, "the cut volume takes fewer samples: " + samplesCut + " of " + samplesWhole);
-        Result empty = run(concat(volume, "--crop", "0", "1", "0.6", "0.6", "0", "1"));
-        assertEquals(2, empty.code);
-        assertTrue(empty.err.contains("--crop") && empty.err.contains("along Y"), empty.err);
-        Result flat = run(concat(volume, "--clip", "0", "0", "0", "1"));
-        assertEquals(2, flat.code);
-        assertTrue(flat.err.contains("--clip") && flat.err.contains("non-zero normal"), flat.err);
-        Result tooFew = run(concat(volume, "--clip", "0", "1", "0.5"));
-        assertTrue(tooFew.code == 2 && tooFew.err.contains("--clip takes 4"), tooFew.err);
-        assertTrue(run(concat(volume, "--size", "8", "8")).err.contains("given twice"), "a single option given twice");
+        CliRun empty = run(concat(volume, "--crop", "0", "1", "0.6", "0.6", "0", "1"));
+        assertEquals(2, empty.code());
+        assertTrue(empty.err().contains("--crop") && empty.err().contains("along Y"), empty.err());
+        CliRun flat = run(concat(volume, "--clip", "0", "0", "0", "1"));
+        assertEquals(2, flat.code());
+        assertTrue(flat.err().contains("--clip") && flat.err().contains("non-zero normal"), flat.err());
+        CliRun tooFew = run(concat(volume, "--clip", "0", "1", "0.5"));
+        assertTrue(tooFew.code() == 2 && tooFew.err().contains("--clip takes 4"), tooFew.err());
+        assertTrue(run(concat(volume, "--size", "8", "8")).err().contains("given twice"), "a single option given twice");
     }
 
     private static String[] concat(String[] a, String... b) {
