@@ -94,6 +94,52 @@ final class DicomBuilder {
         return out.toByteArray();
     }
 
+    /** DICOM RLE of little-endian samples: one PackBits segment per byte plane, most significant first. */
+    static byte[] rle(byte[] slice, int width) {
+        int samples = slice.length / width;
+        java.util.List<byte[]> segments = new java.util.ArrayList<>();
+        for (int s = 0; s < width; s++) {
+            byte[] plane = new byte[samples];
+            for (int n = 0; n < samples; n++) plane[n] = slice[n * width + width - 1 - s];
+            segments.add(packBits(plane));
+        }
+        ByteBuffer header = ByteBuffer.allocate(64).order(ByteOrder.LITTLE_ENDIAN).putInt(width);
+        int at = 64;
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        for (byte[] segment : segments) {
+            header.putInt(at);
+            at += segment.length;
+        }
+        out.writeBytes(header.array());
+        segments.forEach(out::writeBytes);
+        if (out.size() % 2 == 1) out.write(0);
+        return out.toByteArray();
+    }
+
+    /** PackBits: runs of three or more equal bytes replicated, the rest as literals. */
+    private static byte[] packBits(byte[] in) {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        int at = 0;
+        while (at < in.length) {
+            int run = 1;
+            while (at + run < in.length && run < 128 && in[at + run] == in[at]) run++;
+            if (run >= 3) {
+                out.write(1 - run);
+                out.write(in[at]);
+                at += run;
+                continue;
+            }
+            int literal = 1;
+            while (at + literal < in.length && literal < 128
+                    && !(at + literal + 2 < in.length && in[at + literal] == in[at + literal + 1]
+                    && in[at + literal] == in[at + literal + 2])) literal++;
+            out.write(literal - 1);
+            out.write(in, at, literal);
+            at += literal;
+        }
+        return out.toByteArray();
+    }
+
     /** A tag and length; in explicit VR with the VR too, except for items and delimiters, which have none. */
     private void header(int group, int element, String vr, int length) {
         ByteBuffer b = ByteBuffer.allocate(12).order(order).putShort((short) group).putShort((short) element);

@@ -7,10 +7,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.awt.image.BufferedImage;
 import java.io.ByteArrayOutputStream;
 import java.nio.ByteBuffer;
-import java.nio.ByteOrder;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.List;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -80,7 +78,7 @@ class DicomEncodingsTest {
         }
         Volume v = b.build();
         DicomWriter.series(v, dir, "1.2.840.10008.1.2.5", DicomWriter.Syntax.EXPLICIT_LITTLE, true,
-                (data, vol, slice) -> data.encapsulated(rle(slice, vol.type().bytes())), data -> { });
+                (data, vol, slice) -> data.encapsulated(DicomBuilder.rle(slice, vol.type().bytes())), data -> { });
         assertEquals(v.data(), Volumes.read(dir).data());
     }
 
@@ -115,59 +113,13 @@ class DicomEncodingsTest {
     void aCorruptRleFrameNamesTheFile() throws Exception {
         Volume v = TestVolumes.random(NX, NY, NZ, VoxelType.INT16, 1, 0);
         DicomWriter.series(v, dir, "1.2.840.10008.1.2.5", DicomWriter.Syntax.EXPLICIT_LITTLE, true,
-                (data, vol, slice) -> data.encapsulated(java.util.Arrays.copyOf(rle(slice, 2), 70)), data -> { });
+                (data, vol, slice) -> data.encapsulated(java.util.Arrays.copyOf(DicomBuilder.rle(slice, 2), 70)), data -> { });
         VolumeException e = assertThrows(VolumeException.class, () -> Volumes.read(dir));
         assertTrue(e.getMessage().contains(".dcm") && e.getMessage().contains("RLE segment"), e.getMessage());
     }
 
-    /** DICOM RLE of little-endian samples: one PackBits segment per byte plane, most significant first. */
-    static byte[] rle(byte[] slice, int width) {
-        int samples = slice.length / width;
-        List<byte[]> segments = new java.util.ArrayList<>();
-        for (int s = 0; s < width; s++) {
-            byte[] plane = new byte[samples];
-            for (int n = 0; n < samples; n++) plane[n] = slice[n * width + width - 1 - s];
-            segments.add(packBits(plane));
-        }
-        ByteBuffer header = ByteBuffer.allocate(64).order(ByteOrder.LITTLE_ENDIAN).putInt(width);
-        int at = 64;
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        for (byte[] segment : segments) {
-            header.putInt(at);
-            at += segment.length;
-        }
-        out.writeBytes(header.array());
-        segments.forEach(out::writeBytes);
-        if (out.size() % 2 == 1) out.write(0);
-        return out.toByteArray();
-    }
-
-    /** PackBits: runs of three or more equal bytes replicated, the rest as literals. */
-    private static byte[] packBits(byte[] in) {
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        int at = 0;
-        while (at < in.length) {
-            int run = 1;
-            while (at + run < in.length && run < 128 && in[at + run] == in[at]) run++;
-            if (run >= 3) {
-                out.write(1 - run);
-                out.write(in[at]);
-                at += run;
-                continue;
-            }
-            int literal = 1;
-            while (at + literal < in.length && literal < 128
-                    && !(at + literal + 2 < in.length && in[at + literal] == in[at + literal + 1]
-                    && in[at + literal] == in[at + literal + 2])) literal++;
-            out.write(literal - 1);
-            out.write(in, at, literal);
-            at += literal;
-        }
-        return out.toByteArray();
-    }
-
     /** An 8-bit grey baseline JPEG of the slice, at the JDK writer's default quality. */
-    private static byte[] jpeg(byte[] slice, int w, int h) {
+    static byte[] jpeg(byte[] slice, int w, int h) {
         BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_BYTE_GRAY);
         image.getRaster().setDataElements(0, 0, w, h, slice);
         ByteArrayOutputStream out = new ByteArrayOutputStream();

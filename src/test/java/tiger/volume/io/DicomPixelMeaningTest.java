@@ -174,8 +174,12 @@ class DicomPixelMeaningTest {
         for (int n = 0; n < bits; n++) assertEquals(set[n] ? 1 : 0, read.stored(n), "pixel " + n);
     }
 
-    /** One enhanced image in {@code dir}: {@code frames} frames of {@code v}'s rows and columns, per-frame groups given. */
     private void writeMultiFrame(Volume v, int frames, byte[] pixels, int bits, DicomBuilder... perFrame) throws Exception {
+        Files.write(dir.resolve("multiframe.dcm"), enhancedImage(v, frames, pixels, bits, perFrame));
+    }
+
+    /** An enhanced image file: {@code frames} frames of {@code v}'s rows, columns and type, per-frame groups given. */
+    static byte[] enhancedImage(Volume v, int frames, byte[] pixels, int bits, DicomBuilder... perFrame) {
         DicomBuilder data = DicomBuilder.explicitLittle()
                 .text(0x00080016, "UI", "1.2.840.10008.5.1.4.1.1.2.1")
                 .text(0x0020000E, "UI", "4.5.6")
@@ -187,7 +191,7 @@ class DicomPixelMeaningTest {
                         .sequence(0x00289110, DicomBuilder.explicitLittle().text(0x00280030, "DS", v.sy() + "\\" + v.sx())))
                 .sequence(0x52009230, perFrame)
                 .element(0x7FE00010, bits == 1 ? "OB" : "OW", pixels.length % 2 == 0 ? pixels : java.util.Arrays.copyOf(pixels, pixels.length + 1));
-        Files.write(dir.resolve("multiframe.dcm"), DicomBuilder.file(DicomWriter.Syntax.EXPLICIT_LITTLE.uid, data.bytes(), true));
+        return DicomBuilder.file(DicomWriter.Syntax.EXPLICIT_LITTLE.uid, data.bytes(), true);
     }
 
     /** Stored values of a random int16 volume made over by {@code f(n, s)}. */

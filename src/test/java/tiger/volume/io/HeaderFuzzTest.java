@@ -29,7 +29,7 @@ class HeaderFuzzTest {
     private static final int MAX_EDITS = 8;
 
     /** Writes a valid file of one format. */
-    private interface SeedWriter {
+    interface SeedWriter {
         void write(Path file) throws IOException;
     }
 
@@ -82,7 +82,7 @@ class HeaderFuzzTest {
         readDamaged(edits, "v.slc", f -> FormatWriters.slc(SEED_8BIT, f));
     }
 
-    private static void readDamaged(FuzzedDataProvider edits, String name, SeedWriter seed) throws IOException {
+    static void readDamaged(FuzzedDataProvider edits, String name, SeedWriter seed) throws IOException {
         Path folder = Files.createTempDirectory("fuzz");
         try {
             Path file = folder.resolve(name);
@@ -94,7 +94,7 @@ class HeaderFuzzTest {
         }
     }
 
-    private static void read(Path path) {
+    static void read(Path path) {
         try {
             Volumes.read(path);
         } catch (VolumeException expected) {
@@ -103,7 +103,7 @@ class HeaderFuzzTest {
     }
 
     /** Applies the fuzzer's edits to the file. */
-    private static void damage(Path file, FuzzedDataProvider edits) throws IOException {
+    static void damage(Path file, FuzzedDataProvider edits) throws IOException {
         byte[] bytes = Files.readAllBytes(file);
         int count = edits.consumeInt(0, MAX_EDITS);
         for (int n = 0; n < count && edits.remainingBytes() > 0; n++) {
@@ -136,7 +136,7 @@ class HeaderFuzzTest {
         Files.write(file, bytes);
     }
 
-    private static void delete(Path folder) throws IOException {
+    static void delete(Path folder) throws IOException {
         try (Stream<Path> files = Files.walk(folder)) {
             for (Path p : (Iterable<Path>) files.sorted(Comparator.reverseOrder())::iterator) Files.delete(p);
         }

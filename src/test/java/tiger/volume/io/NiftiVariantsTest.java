@@ -89,7 +89,7 @@ class NiftiVariantsTest {
     }
 
     /** A NIfTI-2 header (and the 4 bytes of an empty extension for a single file) of {@code times} time points. */
-    private static byte[] nifti2(Volume v, ByteOrder order, String magic, int voxOffset, int times, double slope, double inter) {
+    static byte[] nifti2(Volume v, ByteOrder order, String magic, int voxOffset, int times, double slope, double inter) {
         ByteBuffer h = ByteBuffer.allocate(voxOffset == 0 ? 540 : voxOffset).order(order);
         h.putInt(0, 540).put(4, (byte) magic.charAt(0)).put(5, (byte) magic.charAt(1)).put(6, (byte) magic.charAt(2));
         h.put(8, (byte) '\r').put(9, (byte) '\n').put(10, (byte) 0x1A).put(11, (byte) '\n');
