@@ -2,6 +2,7 @@ package tiger.cli;
 
 import com.google.gson.JsonArray;
 import com.google.gson.JsonObject;
+import tiger.volume.PatientOrientation;
 import tiger.volume.Volume;
 
 /** {@code ./tiger info}: one JSON line describing a volume. */
@@ -11,7 +12,8 @@ final class InfoCommand implements Command {
 
     @Override
     public String usage() { return "info --volume PATH [raw/slice options]   print dims, spacing, type, min, max, mean,"
-                + " the file's display window and what the reader warned of, as JSON"; }
+                + " the file's display window, its index-to-RAS+ affine and orientation code (RAS, LPI, oblique)"
+                + " and what the reader warned of, as JSON"; }
 
     @Override
     public int run(Args args) throws Exception {
@@ -27,6 +29,13 @@ final class InfoCommand implements Command {
         o.addProperty("max", v.max());
         o.addProperty("mean", mean(v));
         v.window().ifPresent(w -> o.add("window", array(w.lo(), w.hi())));
+        v.affine().ifPresent(m -> {
+            JsonArray rows = new JsonArray();
+            // + 0.0 prints the -0.0 of a negated zero (DICOM's LPS turned to RAS) as 0.0
+            for (int r = 0; r < 4; r++) rows.add(array(m.get(r, 0) + 0.0, m.get(r, 1) + 0.0, m.get(r, 2) + 0.0, m.get(r, 3) + 0.0));
+            o.add("affine", rows);
+            o.addProperty("orientation", PatientOrientation.code(m));
+        });
         JsonArray warnings = new JsonArray();
         v.warnings().forEach(warnings::add);
         o.add("warnings", warnings);

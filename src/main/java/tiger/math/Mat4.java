@@ -16,6 +16,16 @@ public final class Mat4 {
         return new Mat4(m);
     }
 
+    /** The matrix of these 16 elements, given row by row. */
+    public static Mat4 ofRows(double... rowMajor) {
+        if (rowMajor.length != 16) throw new IllegalArgumentException("a 4x4 matrix takes 16 values, got " + rowMajor.length);
+        double[] m = new double[16];
+        for (int r = 0; r < 4; r++) {
+            for (int c = 0; c < 4; c++) m[c * 4 + r] = rowMajor[r * 4 + c];
+        }
+        return new Mat4(m);
+    }
+
     /** Element at {@code row}, {@code col} (0-based). */
     public double get(int row, int col) { return m[col * 4 + row]; }
 

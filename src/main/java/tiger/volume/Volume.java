@@ -6,13 +6,15 @@ import java.nio.ShortBuffer;
 import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
+import tiger.math.Mat4;
 
 /**
  * A scalar volume: dims, spacing, voxel type and the stored voxels in one direct little-endian buffer,
  * X fastest, then Y, then Z (RENDER_CONTRACT section 1). Stored values {@code s} become physical values
  * {@code r = slope·s + intercept} (DICOM rescale, NIfTI scl_slope/scl_inter); {@link #min()} and {@link #max()}
  * are physical. A reader may attach what it noticed but read anyway ({@link #warnings()}) and the window its file
- * suggests ({@link #window()}). The object holds no GL handle and is immutable apart from the buffer's contents,
+ * suggests ({@link #window()}), and the index-to-patient affine ({@link #affine()}, RENDER_CONTRACT section 7) where
+ * the file has one. The object holds no GL handle and is immutable apart from the buffer's contents,
  * which callers must not change.
  */
 public final class Volume {
@@ -24,6 +26,7 @@ public final class Volume {
     private final double min, max;
     private final List<String> warnings;
     private final ValueRange window;
+    private final Mat4 affine;
 
     private Volume(Builder b, double min, double max) {
         this.nx = b.nx; this.ny = b.ny; this.nz = b.nz;
@@ -35,10 +38,11 @@ public final class Volume {
         this.min = min; this.max = max;
         this.warnings = List.of();
         this.window = null;
+        this.affine = null;
     }
 
     /** {@code v} with other notes, sharing its voxels. */
-    private Volume(Volume v, List<String> warnings, ValueRange window) {
+    private Volume(Volume v, List<String> warnings, ValueRange window, Mat4 affine) {
         this.nx = v.nx; this.ny = v.ny; this.nz = v.nz;
         this.sx = v.sx; this.sy = v.sy; this.sz = v.sz;
         this.type = v.type;
@@ -47,6 +51,7 @@ public final class Volume {
         this.min = v.min; this.max = v.max;
         this.warnings = List.copyOf(warnings);
         this.window = window;
+        this.affine = affine;
     }
 
     public int nx() { return nx; }
@@ -79,11 +84,20 @@ public final class Volume {
         if (more.isEmpty()) return this;
         List<String> all = new java.util.ArrayList<>(warnings);
         all.addAll(more);
-        return new Volume(this, all, window);
+        return new Volume(this, all, window, affine);
     }
 
     /** This volume, sharing its voxels, with {@code window} as the suggested display window. */
-    public Volume withWindow(ValueRange window) { return new Volume(this, warnings, Objects.requireNonNull(window)); }
+    public Volume withWindow(ValueRange window) { return new Volume(this, warnings, Objects.requireNonNull(window), affine); }
+
+    /**
+     * The map from voxel index (i, j, k), voxel centres at integers, to patient coordinates in millimetres, RAS+
+     * (RENDER_CONTRACT section 7); empty when the file places the volume nowhere.
+     */
+    public Optional<Mat4> affine() { return Optional.ofNullable(affine); }
+
+    /** This volume, sharing its voxels, placed in the patient by {@code affine} (index to RAS+ millimetres). */
+    public Volume withAffine(Mat4 affine) { return new Volume(this, warnings, window, Objects.requireNonNull(affine)); }
 
     public long voxelCount() { return (long) nx * ny * nz; }
 

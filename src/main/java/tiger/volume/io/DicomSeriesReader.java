@@ -13,6 +13,7 @@ import java.util.TreeMap;
 import java.util.stream.Collectors;
 import java.util.stream.IntStream;
 import java.util.stream.Stream;
+import tiger.math.Mat4;
 import tiger.volume.TaskProgress;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
@@ -66,6 +67,8 @@ final class DicomSeriesReader implements VolumeReader {
         if (first.lut() != null) volume = first.lut().apply(volume);
         for (DicomImage image : images) warnings.addAll(image.warnings());
         volume = volume.withWarnings(warnings.stream().distinct().collect(Collectors.toList()));
+        Mat4 affine = affine(slices);
+        if (affine != null) volume = volume.withAffine(affine);
         return first.window() == null ? volume : volume.withWindow(new ValueRange(first.window()[0], first.window()[1]));
     }
 
@@ -211,6 +214,33 @@ final class DicomSeriesReader implements VolumeReader {
             }
         }
         return (dot(slices.get(last).position(), normal) - dot(slices.get(0).position(), normal)) / last;
+    }
+
+    /**
+     * Index to RAS+: i along the row direction by the column spacing, j along the column direction by the row
+     * spacing, k from the first (sorted) slice's position to the last's in even steps (the normal times the slice
+     * spacing for one slice); DICOM's LPS turned to RAS by negating x and y. Null without orientation or positions.
+     */
+    private static Mat4 affine(List<Slice> slices) {
+        DicomImage first = slices.get(0).image();
+        double[] o = first.orientation(), p0 = slices.get(0).position();
+        if (o == null || p0 == null) return null;
+        int last = slices.size() - 1;
+        double[] step = new double[3], normal = normal(o);
+        for (int d = 0; d < 3; d++) {
+            step[d] = last == 0 ? normal[d] * first.sliceSpacing() : (slices.get(last).position()[d] - p0[d]) / last;
+        }
+        double dx = first.pixelSpacing()[1], dy = first.pixelSpacing()[0];
+        double[] rows = new double[16];
+        for (int d = 0; d < 3; d++) {
+            double flip = d < 2 ? -1 : 1;
+            rows[4 * d] = flip * o[d] * dx;
+            rows[4 * d + 1] = flip * o[3 + d] * dy;
+            rows[4 * d + 2] = flip * step[d];
+            rows[4 * d + 3] = flip * p0[d];
+        }
+        rows[15] = 1;
+        return Mat4.ofRows(rows);
     }
 
     /** For messages: the slice's file, and its frame in a multi-frame image. */

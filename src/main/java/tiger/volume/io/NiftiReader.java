@@ -19,7 +19,8 @@ import tiger.volume.VoxelType;
  * {@code scl_slope·stored + scl_inter} (Analyze: SPM's scale factor in {@code funused1}), with slope 0 meaning no
  * scaling as the standard says. Spacing is {@code |pixdim[1..3]|}; a zero or non-finite one (which some writers
  * leave) is read as 1 and a non-finite {@code scl_slope} as no scaling, each with a warning on the volume. A 4D
- * file is read one time point at a time, {@link ReadOptions#frame}. qform and sform are not applied.
+ * file is read one time point at a time, {@link ReadOptions#frame}. The volume's affine is the sform, else the
+ * qform (see {@link NiftiHeader}); the renderers do not apply it yet.
  */
 final class NiftiReader implements VolumeReader {
     private static final int MIN_SINGLE_FILE_OFFSET = 352, MIN_NIFTI2_OFFSET = 544;
@@ -61,9 +62,10 @@ final class NiftiReader implements VolumeReader {
         if (scaled && !Double.isFinite(intercept)) warnings.add("scl_inter is " + intercept + ": read as 0");
         Path data = header.kind().singleFile ? path : imageFile(path);
         DataPart part = new DataPart(data, 0, VolumeFiles.compressionOf(data), (long) offset + frame * volumeBytes);
-        return VoxelSource.of(path, grid, header.order(), List.of(part),
+        Volume volume = VoxelSource.of(path, grid, header.order(), List.of(part),
                 scaled ? slope : 1, scaled && Double.isFinite(intercept) ? intercept : 0, false).read(options)
                 .withWarnings(warnings);
+        return header.affine() == null ? volume : volume.withAffine(header.affine());
     }
 
     /** The head of a possibly gzipped file, decoded: a .hdr.gz is recognized by what it decodes to. */

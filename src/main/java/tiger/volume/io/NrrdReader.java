@@ -11,6 +11,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
+import tiger.math.Mat4;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
@@ -24,6 +25,11 @@ import tiger.volume.VoxelType;
 final class NrrdReader implements VolumeReader {
     private static final Pattern MAGIC = Pattern.compile("NRRD000[1-5]");
     private static final Pattern VECTOR = Pattern.compile("\\(([^)]*)\\)");
+    /** The patient spaces NRRD names, and the signs that turn each into RAS. */
+    private static final Map<String, double[]> SPACE_FLIPS = Map.of(
+            "right-anterior-superior", new double[] {1, 1, 1}, "ras", new double[] {1, 1, 1},
+            "left-anterior-superior", new double[] {-1, 1, 1}, "las", new double[] {-1, 1, 1},
+            "left-posterior-superior", new double[] {-1, -1, 1}, "lps", new double[] {-1, -1, 1});
     private static final Map<String, VoxelType> TYPES = Map.ofEntries(
             Map.entry("signed char", VoxelType.INT8), Map.entry("int8", VoxelType.INT8), Map.entry("int8_t", VoxelType.INT8),
             Map.entry("uchar", VoxelType.UINT8), Map.entry("unsigned char", VoxelType.UINT8),
@@ -65,7 +71,9 @@ final class NrrdReader implements VolumeReader {
         } else {
             throw fields.error("has neither a 'data file' field nor data after a blank line");
         }
-        return VoxelSource.of(path, grid, byteOrder(fields, type), parts, 1, 0, false).read(options);
+        Volume volume = VoxelSource.of(path, grid, byteOrder(fields, type), parts, 1, 0, false).read(options);
+        Mat4 affine = affine(fields);
+        return affine == null ? volume : volume.withAffine(affine);
     }
 
     /**
@@ -145,21 +153,55 @@ final class NrrdReader implements VolumeReader {
         }
     }
 
+    /** The {@code count} parenthesized vectors of a field, such as {@code (1,0,0) (0,1,0) (0,0,1)}. */
+    private static double[][] vectors(HeaderFields fields, String name, int count) throws VolumeException {
+        String text = fields.required(name);
+        Matcher vector = VECTOR.matcher(text);
+        double[][] vectors = new double[count][];
+        for (int n = 0; n < count; n++) {
+            if (!vector.find()) throw fields.error("'" + name + "' should hold " + count + " vector(s), got '" + text + "'");
+            String[] components = vector.group(1).split(",");
+            vectors[n] = new double[components.length];
+            for (int c = 0; c < components.length; c++) vectors[n][c] = fields.number(name, components[c].trim());
+        }
+        return vectors;
+    }
+
+    /**
+     * Index to RAS+ from {@code space directions} (one column per axis) and {@code space origin} (0 without one),
+     * in a patient {@code space} (RAS, LAS or LPS, either spelling), turned to RAS; null without a patient space or
+     * directions, or with a direction that is not three finite numbers (NaN marks a non-spatial axis).
+     */
+    private static Mat4 affine(HeaderFields fields) throws VolumeException {
+        String space = fields.text("space").orElse("").toLowerCase(Locale.ROOT);
+        double[] flip = SPACE_FLIPS.get(space);
+        if (flip == null || fields.text("space directions").isEmpty()) return null;
+        double[][] axes = vectors(fields, "space directions", 3);
+        double[] origin = fields.text("space origin").isPresent() ? vectors(fields, "space origin", 1)[0] : new double[3];
+        if (origin.length != 3) return null;
+        double[] rows = new double[16];
+        for (int d = 0; d < 3; d++) {
+            for (int axis = 0; axis < 3; axis++) {
+                if (axes[axis].length != 3) return null;
+                rows[4 * d + axis] = flip[d] * axes[axis][d];
+            }
+            rows[4 * d + 3] = flip[d] * origin[d];
+        }
+        rows[15] = 1;
+        for (double x : rows) if (!Double.isFinite(x)) return null;
+        return Mat4.ofRows(rows);
+    }
+
     /** From {@code spacings}, else from the lengths of {@code space directions}, else 1; NaN (unknown) is 1. */
     private static double[] spacing(HeaderFields fields) throws VolumeException {
         double[] spacing = {1, 1, 1};
         if (fields.text("spacings").isPresent()) {
             spacing = fields.doubles("spacings", 3);
         } else if (fields.text("space directions").isPresent()) {
-            String directions = fields.required("space directions");
-            Matcher vector = VECTOR.matcher(directions);
+            double[][] directions = vectors(fields, "space directions", 3);
             for (int axis = 0; axis < 3; axis++) {
-                if (!vector.find()) throw fields.error("'space directions' should hold 3 vectors, got '" + directions + "'");
                 double squares = 0;
-                for (String component : vector.group(1).split(",")) {
-                    double c = fields.number("space directions", component.trim());
-                    squares += c * c;
-                }
+                for (double c : directions[axis]) squares += c * c;
                 spacing[axis] = Math.sqrt(squares);
             }
         }
