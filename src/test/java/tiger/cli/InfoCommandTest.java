@@ -36,27 +36,15 @@ class InfoCommandTest {
 
     @Test
     void aNiftiPixdimOfZeroIsAWarningInTheJson(@TempDir Path dir) throws Exception {
-        Path file = dir.resolve("v.nii");
-        ByteBuffer h = ByteBuffer.allocate(352 + 2).order(ByteOrder.LITTLE_ENDIAN);
-        h.putInt(0, 348).putShort(40, (short) 3).putShort(42, (short) 1).putShort(44, (short) 1).putShort(46, (short) 1);
-        h.putShort(70, (short) 2).putShort(72, (short) 8).putFloat(80, 0).putFloat(84, 1).putFloat(88, 1);
-        h.putFloat(108, 352).put(344, (byte) 'n').put(345, (byte) '+').put(346, (byte) '1');
-        Files.write(file, java.util.Arrays.copyOf(h.array(), 353));
-        JsonObject o = JsonParser.parseString(runOk("info", "--volume", file.toString())).getAsJsonObject();
+        JsonObject o = info(oneVoxelNifti(dir, h -> h.putFloat(80, 0)));
         assertEquals("pixdim[1] is 0.0: spacing read as 1", o.getAsJsonArray("warnings").get(0).getAsString());
         assertTrue(o.get("affine") == null, "no qform or sform, no affine");
     }
 
     @Test
     void anAffineIsPrintedWithItsOrientationCode(@TempDir Path dir) throws Exception {
-        Path file = dir.resolve("v.nii");
-        ByteBuffer h = ByteBuffer.allocate(352 + 2).order(ByteOrder.LITTLE_ENDIAN);
-        h.putInt(0, 348).putShort(40, (short) 3).putShort(42, (short) 1).putShort(44, (short) 1).putShort(46, (short) 1);
-        h.putShort(70, (short) 2).putShort(72, (short) 8).putFloat(80, 1).putFloat(84, 1).putFloat(88, 1);
-        h.putFloat(108, 352).put(344, (byte) 'n').put(345, (byte) '+').put(346, (byte) '1');
-        h.putShort(254, (short) 1).putFloat(280, -2).putFloat(300, 3).putFloat(320, -4).putFloat(324, 9);
-        Files.write(file, java.util.Arrays.copyOf(h.array(), 353));
-        JsonObject o = JsonParser.parseString(runOk("info", "--volume", file.toString())).getAsJsonObject();
+        JsonObject o = info(oneVoxelNifti(dir,
+                h -> h.putShort(254, (short) 1).putFloat(280, -2).putFloat(300, 3).putFloat(320, -4).putFloat(324, 9)));
         assertEquals("LAI", o.get("orientation").getAsString());
         assertEquals("[[-2.0,0.0,0.0,0.0],[0.0,3.0,0.0,0.0],[0.0,0.0,-4.0,9.0],[0.0,0.0,0.0,1.0]]", o.get("affine").toString());
     }
@@ -67,6 +55,22 @@ class InfoCommandTest {
         CliRun noSuchSeries = CliRun.of("info", "--volume", dir.toString(), "--series", "1.2.3");
         assertEquals(1, noSuchSeries.code());
         assertTrue(noSuchSeries.err().contains("holds no DICOM images"), noSuchSeries.err());
+    }
+
+    /** A NIfTI-1 file of one uint8 voxel, unit spacing, its header then changed by {@code patch}. */
+    private static Path oneVoxelNifti(Path dir, java.util.function.Consumer<ByteBuffer> patch) throws Exception {
+        Path file = dir.resolve("v.nii");
+        ByteBuffer h = ByteBuffer.allocate(352 + 2).order(ByteOrder.LITTLE_ENDIAN);
+        h.putInt(0, 348).putShort(40, (short) 3).putShort(42, (short) 1).putShort(44, (short) 1).putShort(46, (short) 1);
+        h.putShort(70, (short) 2).putShort(72, (short) 8).putFloat(80, 1).putFloat(84, 1).putFloat(88, 1);
+        h.putFloat(108, 352).put(344, (byte) 'n').put(345, (byte) '+').put(346, (byte) '1');
+        patch.accept(h);
+        Files.write(file, java.util.Arrays.copyOf(h.array(), 353));
+        return file;
+    }
+
+    private static JsonObject info(Path file) {
+        return JsonParser.parseString(runOk("info", "--volume", file.toString())).getAsJsonObject();
     }
 
     private static String runOk(String... argv) {
