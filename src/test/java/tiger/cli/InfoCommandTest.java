@@ -55,6 +55,13 @@ class InfoCommandTest {
         CliRun noSuchSeries = CliRun.of("info", "--volume", dir.toString(), "--series", "1.2.3");
         assertEquals(1, noSuchSeries.code());
         assertTrue(noSuchSeries.err().contains("holds no DICOM images"), noSuchSeries.err());
+        Path raw = dir.resolve("v.raw");
+        Files.write(raw, new byte[8]);
+        CliRun frame = CliRun.of("info", "--volume", raw.toString(), "--raw", "2", "2", "2", "uint8", "le", "--frame", "1");
+        assertEquals(1, frame.code());
+        assertTrue(frame.err().contains("holds one volume; --frame 1"), frame.err());
+        CliRun series = CliRun.of("info", "--volume", raw.toString(), "--raw", "2", "2", "2", "uint8", "le", "--series", "1.2");
+        assertTrue(series.err().contains("--series 1.2 picks a series"), series.err());
     }
 
     /** A NIfTI-1 file of one uint8 voxel, unit spacing, its header then changed by {@code patch}. */

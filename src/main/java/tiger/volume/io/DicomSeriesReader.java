@@ -48,6 +48,12 @@ final class DicomSeriesReader implements VolumeReader {
     }
 
     @Override
+    public boolean readsTimePoints() { return true; }
+
+    @Override
+    public boolean readsSeries() { return true; }
+
+    @Override
     public Volume read(Path path, ReadOptions options) throws VolumeException {
         boolean folder = Files.isDirectory(path);
         Path dir = folder ? path : path.toAbsolutePath().getParent();

@@ -29,8 +29,11 @@ final class NiftiReader implements VolumeReader {
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
         String name = path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
         return name.endsWith(".nii") || name.endsWith(".nii.gz") || NiftiHeader.hasMagic(head)
-                || ((name.endsWith(".hdr") || name.endsWith(".hdr.gz")) && NiftiHeader.looksLike(decodedHead(path, head)));
+                || ((name.endsWith(".hdr") || name.endsWith(".hdr.gz")) && NiftiHeader.looksLike(head));
     }
+
+    @Override
+    public boolean readsTimePoints() { return true; }
 
     @Override
     public Volume read(Path path, ReadOptions options) throws VolumeException {
@@ -66,16 +69,6 @@ final class NiftiReader implements VolumeReader {
                 scaled ? slope : 1, scaled && Double.isFinite(intercept) ? intercept : 0, false).read(options)
                 .withWarnings(warnings);
         return header.affine() == null ? volume : volume.withAffine(header.affine());
-    }
-
-    /** The head of a possibly gzipped file, decoded: a .hdr.gz is recognized by what it decodes to. */
-    private static byte[] decodedHead(Path path, byte[] head) {
-        if (Compression.sniff(head) != Compression.GZIP) return head;
-        try (InputStream in = Compression.GZIP.decode(VolumeFiles.open(path))) {
-            return in.readNBytes(4);
-        } catch (IOException | VolumeException e) {
-            return head; // the reader that takes the file meets the same failure and reports it
-        }
     }
 
     private static VoxelGrid grid(Path path, NiftiHeader header, List<String> warnings) throws VolumeException {

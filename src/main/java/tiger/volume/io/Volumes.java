@@ -42,7 +42,15 @@ public final class Volumes {
     public static Volume read(Path path, ReadOptions options) throws VolumeException {
         byte[] head = head(path);
         for (VolumeReader reader : READERS) {
-            if (reader.canRead(path, head, options)) return reader.read(path, options);
+            if (!reader.canRead(path, head, options)) continue;
+            if (options.frame() > 0 && !reader.readsTimePoints()) {
+                throw new VolumeException(path, "holds one volume; --frame " + options.frame()
+                        + " reads a time point of a 4D NIfTI or DICOM series");
+            }
+            if (options.series().isPresent() && !reader.readsSeries()) {
+                throw new VolumeException(path, "is no DICOM folder; --series " + options.series().get() + " picks a series of one");
+            }
+            return reader.read(path, options);
         }
         if (!Files.exists(path)) throw new VolumeException(path, "no such file or folder");
         throw new VolumeException(path, "unknown volume format; a headerless file needs its layout"
