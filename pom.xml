@@ -18,7 +18,8 @@
     <tiger.build>target</tiger.build>
     <!-- JVM flags for the GL route; ./tiger sets them (EGL route with no display, empty under X). -->
     <tiger.jvmArgs></tiger.jvmArgs>
-    <!-- JUnit tag expression: ./tiger test runs everything on EGL, then the "gl" tag under Xvfb. -->
+    <!-- JUnit tag expression: ./tiger test runs "!ui & !long" on EGL (the GL tests on GLES), then "(gl | ui) & !long"
+         under Xvfb (the GL tests again on desktop GL, and the Swing tests); "long" is ./tiger long-tests. -->
     <tiger.groups></tiger.groups>
   </properties>
 

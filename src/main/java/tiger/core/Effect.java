@@ -3,7 +3,6 @@ package tiger.core;
 import com.jogamp.opengl.GL3ES3;
 
 import java.util.ArrayList;
-import java.util.Collections;
 import java.util.List;
 
 /**
@@ -26,8 +25,6 @@ public class Effect {
         passes.add(pass);
         return this;
     }
-
-    public List<Pass> passes() { return Collections.unmodifiableList(passes); }
 
     public void setDebug(boolean on) { debug = on; }
 

@@ -31,7 +31,6 @@ public final class Pass {
     private final Map<String, Supplier<Texture>> inputs = new LinkedHashMap<>();
     private final Uniforms uniforms = new Uniforms();
     private Cull cull = Cull.NONE;
-    private boolean blend;
     private float[] clearColour = {0, 0, 0, 0};
     private List<Object> lastRun;
     /** The target's {@link Framebuffer#contents()} right after this pass last drew. */
@@ -62,12 +61,6 @@ public final class Pass {
 
     public Pass cull(Cull c) {
         cull = Objects.requireNonNull(c);
-        return this;
-    }
-
-    /** Premultiplied "over" blending (ONE, ONE_MINUS_SRC_ALPHA), off by default. */
-    public Pass blend(boolean on) {
-        blend = on;
         return this;
     }
 
@@ -113,13 +106,8 @@ public final class Pass {
             gl.glEnable(GL.GL_CULL_FACE);
             gl.glCullFace(cull == Cull.BACK ? GL.GL_BACK : GL.GL_FRONT);
         }
-        if (blend) {
-            gl.glEnable(GL.GL_BLEND);
-            gl.glBlendFunc(GL.GL_ONE, GL.GL_ONE_MINUS_SRC_ALPHA);
-        }
         geometry.draw(gl);
         gl.glDisable(GL.GL_CULL_FACE); // leave the defaults for the next pass
-        gl.glDisable(GL.GL_BLEND);
         gl.glUseProgram(0);
         Framebuffer.bindDefault(gl);
         target.rendered();
@@ -138,7 +126,6 @@ public final class Pass {
         s.add(target.height());
         s.add(uniforms.revision());
         s.add(cull);
-        s.add(blend);
         s.add(clearColour == null ? List.of() : List.of(clearColour[0], clearColour[1], clearColour[2], clearColour[3]));
         for (Supplier<Texture> in : inputs.values()) {
             Texture t = in.get();

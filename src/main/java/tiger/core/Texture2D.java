@@ -3,9 +3,7 @@ package tiger.core;
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL3ES3;
 
-import java.awt.image.BufferedImage;
 import java.nio.Buffer;
-import java.nio.ByteBuffer;
 import java.nio.FloatBuffer;
 
 /**
@@ -16,21 +14,6 @@ public final class Texture2D extends Texture {
     private int width, height;
 
     public Texture2D(String name) { super(GL.GL_TEXTURE_2D, name); }
-
-    /** Uploads an image of any type as RGBA8, converting grey, RGB and ARGB through its colour model. */
-    public void loadImage(GL3ES3 gl, BufferedImage image) {
-        int w = image.getWidth(), h = image.getHeight();
-        ByteBuffer texels = ByteBuffer.allocateDirect(w * h * 4);
-        int[] row = new int[w];
-        for (int y = h - 1; y >= 0; y--) {
-            image.getRGB(0, y, w, 1, row, 0, w);
-            for (int argb : row) {
-                texels.put((byte) (argb >>> 16)).put((byte) (argb >>> 8)).put((byte) argb).put((byte) (argb >>> 24));
-            }
-        }
-        texels.flip();
-        load(gl, w, h, TextureFormat.RGBA8, texels);
-    }
 
     /** Uploads float RGBA texels, rows bottom first, {@code 4·w·h} values. */
     public void loadRgba(GL3ES3 gl, int w, int h, TextureFormat f, float[] rgba) {

@@ -22,7 +22,7 @@ public final class Texture3D extends Texture {
         return v[0];
     }
 
-    /** Allocates an empty texture to be filled with {@link #loadSlice}. */
+    /** Allocates an empty texture to be filled with {@link #loadSlices}. */
     public void loadData(GL3ES3 gl, int nx, int ny, int nz, TextureFormat f) {
         loadData(gl, nx, ny, nz, f, null);
     }
@@ -63,9 +63,6 @@ public final class Texture3D extends Texture {
         GLErrors.check(gl, "slice upload of 3D texture '" + name() + "'");
         touched();
     }
-
-    /** Uploads one slice. */
-    public void loadSlice(GL3ES3 gl, int k, Buffer texels) { loadSlices(gl, k, 1, texels); }
 
     public int nx() { return nx; }
 

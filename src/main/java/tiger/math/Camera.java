@@ -6,8 +6,10 @@ package tiger.math;
  * and it looks at the origin with a perspective (vertical field of view) or an orthographic projection (view
  * height; the width follows the aspect W/H).
  *
- * <p>The GPU renderer takes {@link #viewMatrix()} and {@link #projectionMatrix}; the CPU reference takes
- * {@link #ray}. Both describe the same rays, which is what lets the two pictures be compared pixel for pixel.
+ * <p>The CPU reference takes {@link #ray}; the GPU renderer builds the same rays from {@link #eye},
+ * {@link #forward}, {@link #up} and {@link #right} as affine functions of the pixel (no matrices), which is what lets
+ * the two pictures be compared pixel for pixel. {@link #view} and {@link #projection} serve rasterized geometry
+ * (the colour-cube example).
  *
  * @param orthographic whether {@code viewHeight} (orthographic) or {@code fieldOfView} (perspective) applies;
  *                     the other is kept, so that switching back restores it
@@ -91,14 +93,6 @@ public record Camera(double azimuth, double elevation, double distance, boolean 
         return orthographic
                 ? Mat4.orthographic(viewHeight * aspect, viewHeight, near, far)
                 : Mat4.perspective(fieldOfView, aspect, near, far);
-    }
-
-    /** {@link #view()} column-major in floats, for {@code glUniformMatrix4fv}. */
-    public float[] viewMatrix() { return view().toFloatArray(); }
-
-    /** {@link #projection} column-major in floats, for {@code glUniformMatrix4fv}. */
-    public float[] projectionMatrix(double aspect, double near, double far) {
-        return projection(aspect, near, far).toFloatArray();
     }
 
     /**

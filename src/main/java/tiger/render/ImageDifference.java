@@ -10,8 +10,8 @@ public record ImageDifference(double rmse, int max, int worstX, int worstY) {
     public static ImageDifference of(BufferedImage a, BufferedImage b) { return of(a, b, null); }
 
     /**
-     * RMSE over every pixel, maximum over the pixels {@code excluded} does not mark (rows top first, null: none).
-     * The renderer tests exclude the rays whose sample count float32 cannot decide (their IllConditionedRays).
+     * RMSE over every pixel, maximum over the pixels {@code excluded} does not mark (rows top first, null: none):
+     * pixels whose value the contract leaves open, such as rays whose sample count float32 cannot decide.
      */
     public static ImageDifference of(BufferedImage a, BufferedImage b, boolean[] excluded) {
         if (a.getWidth() != b.getWidth() || a.getHeight() != b.getHeight()) {

@@ -38,8 +38,6 @@ import tiger.volume.ValueRange;
  * The last thumb stays: a TF needs one. EDT only.
  */
 public class GradientSlider extends JComponent {
-    private static final String UI_CLASS_ID = "GradientSliderUI";
-
     private final TransferFunctionModel<TransferFunction1D> model;
     private int selectedIndex = -1;
     private ValueRange dataRange = new ValueRange(0, 1);
@@ -91,11 +89,9 @@ public class GradientSlider extends JComponent {
 
     public GradientSliderUI getUI() { return (GradientSliderUI) ui; }
 
+    /** The delegate is set directly, not looked up in UIManager: no look and feel knows this component. */
     @Override
     public void updateUI() { setUI(GradientSliderUI.createUI(this)); }
-
-    @Override
-    public String getUIClassID() { return UI_CLASS_ID; }
 
     /** Keeps the selection on a thumb that still exists when an edit or an undo removed thumbs. */
     private void modelChanged() {

@@ -2,25 +2,21 @@ package tiger.volume;
 
 /** The stored type of one voxel. Multi-byte types are held little-endian in a {@link Volume}'s buffer. */
 public enum VoxelType {
-    UINT8(1, false, true),
-    INT8(1, true, true),
-    UINT16(2, false, true),
-    INT16(2, true, true),
-    FLOAT32(4, true, false);
+    UINT8(1, true),
+    INT8(1, true),
+    UINT16(2, true),
+    INT16(2, true),
+    FLOAT32(4, false);
 
     private final int bytes;
-    private final boolean signed;
     private final boolean integer;
 
-    VoxelType(int bytes, boolean signed, boolean integer) {
+    VoxelType(int bytes, boolean integer) {
         this.bytes = bytes;
-        this.signed = signed;
         this.integer = integer;
     }
 
     public int bytes() { return bytes; }
-
-    public boolean isSigned() { return signed; }
 
     public boolean isInteger() { return integer; }
 

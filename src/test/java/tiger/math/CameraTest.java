@@ -83,9 +83,9 @@ class CameraTest {
     @Test
     void floatMatricesAreColumnMajorCopies() {
         Camera c = Camera.defaults();
-        float[] view = c.viewMatrix();
-        float[] projection = c.projectionMatrix(1.5, 0.1, 10);
+        float[] view = c.view().toFloatArray();
         Mat4 p = c.projection(1.5, 0.1, 10);
+        float[] projection = p.toFloatArray();
         for (int row = 0; row < 4; row++) {
             for (int col = 0; col < 4; col++) {
                 assertEquals((float) c.view().get(row, col), view[col * 4 + row]);
