@@ -174,6 +174,30 @@
         </configuration>
       </plugin>
       <plugin>
+        <!-- The one Java format: palantir-java-format. Bound to no phase yet: it is applied to the whole tree once,
+             in a commit of its own, and then mvn spotless:check joins the test command -->
+        <groupId>com.diffplug.spotless</groupId>
+        <artifactId>spotless-maven-plugin</artifactId>
+        <version>3.11.0</version>
+        <configuration>
+          <java>
+            <includes>
+              <include>src/main/java/**/*.java</include>
+              <include>src/test/java/**/*.java</include>
+              <include>examples/**/*.java</include>
+              <include>docs/screenshots/**/*.java</include>
+            </includes>
+            <palantirJavaFormat>
+              <version>2.103.0</version>
+            </palantirJavaFormat>
+            <removeUnusedImports/>
+            <importOrder/>
+            <trimTrailingWhitespace/>
+            <endWithNewline/>
+          </java>
+        </configuration>
+      </plugin>
+      <plugin>
         <!-- Mutation testing of the GL-free code (./tiger mutation): bound to no phase; the non-GL tests are the
              judges, on 2 threads with a per-mutant timeout so a mutant that loops cannot stall the run -->
         <groupId>org.pitest</groupId>
