@@ -153,7 +153,7 @@ public final class VolumeRenderer implements GLResource {
             tfUploads = 1;
         }
         return new FrameAccount(effect.render(gl), tfUploads, occupancyUpdates, variant.emptySpaceSkipping(),
-                occupancy == null ? 1 : occupancy.fraction());
+                occupancy == null || !composite ? 1 : occupancy.fraction()); // a projection skips nothing
     }
 
     /** How many linear pieces make the 1D TF {@code tf} (0: none, or more than a shader evaluates), kept for the last TF. */

@@ -19,9 +19,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /**
- * Every skip leaves the picture as it was. Empty-space skipping and the projections' early exit are exact by
- * construction (a zero-opacity sample adds exactly nothing; no sample can pass the data's extreme), so the images
- * are compared for a maximum difference of 1/255 (the issue's bound) and the measured difference is reported.
+ * Every skip leaves the picture as it was, and does skip. Empty-space skipping and the projections' early exit are
+ * exact by construction (a zero-opacity sample adds exactly nothing; no sample can pass the data's extreme), so the
+ * images must be bit-identical (maximum difference 0), and the skipping frame must say that it leapt over empty
+ * space ({@link FrameAccount#emptySpaceSkipping()}) and take strictly fewer samples than the dense one.
  */
 @Tag("gl")
 class SkippingGLTest {
@@ -55,6 +56,26 @@ class SkippingGLTest {
         return TransferFunctionImage.fromRgba(w, 1, t);
     }
 
+    /**
+     * A 2D TF opaque only on the boundaries through the narrow band's values: value in [0.52, 0.54] at a gradient
+     * magnitude of at least a quarter of gmax, so blocks of low gradient or of other values are empty.
+     */
+    static TransferFunctionImage narrowBoundaries2D() {
+        int w = 128, h = 64;
+        float[] t = new float[w * h * 4];
+        for (int row = 0; row < h; row++) {
+            for (int k = 0; k < w; k++) {
+                float v = (k + 0.5f) / w, y = (row + 0.5f) / h;
+                int at = 4 * (row * w + k);
+                t[at] = 0.9f;
+                t[at + 1] = 0.5f;
+                t[at + 2] = 0.2f;
+                t[at + 3] = v >= 0.52f && v <= 0.54f && y >= 0.25f ? 0.7f : 0;
+            }
+        }
+        return TransferFunctionImage.fromRgba(w, h, t);
+    }
+
     @Test
     void emptySpaceSkippingChangesNothing() throws Exception {
         // a single bright voxel on the corner shared by eight blocks, and one just inside a block
@@ -65,14 +86,14 @@ class SkippingGLTest {
                 new Case("bright voxel on a block corner", corner, brightOnly(), false),
                 new Case("bright voxel at a block's far edge", inside, brightOnly(), false),
                 new Case("narrow band, Marschner-Lobb", ml, narrowBand(), false),
-                new Case("2D boundaries, Marschner-Lobb", ml, TestTransferFunctions.boundaries2D(), true));
+                new Case("2D narrow boundaries, Marschner-Lobb", ml, narrowBoundaries2D(), true));
         for (Case c : cases) {
             for (CompositingMode mode : new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
                 for (double azimuth : new double[] {30, 97}) {
                     RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode)
                             .camera(tiger.math.Camera.defaults().withOrbit(azimuth, 20, 2.2));
                     b = c.twoD ? b.transferFunction2D(c.tf) : b.transferFunction1D(c.tf);
-                    compareSkipping(c.name + " " + mode.cliName() + " az " + azimuth, c.volume, b.build());
+                    assertSkips(c.name + " " + mode.cliName() + " az " + azimuth, c.volume, b.build());
                 }
             }
         }
@@ -87,35 +108,49 @@ class SkippingGLTest {
         Volume engine = vb.build();
         for (TransferFunctionImage tf : new TransferFunctionImage[] {narrowBand(), TestTransferFunctions.ramp1D()}) {
             RenderSettings s = RenderSettings.builder(SIZE, SIZE).transferFunction1D(tf).build();
-            long[] samples = compareSkipping("engine", engine, s);
-            assertTrue(samples[0] < samples[1], "skipping takes fewer samples: " + samples[0] + " vs " + samples[1]);
+            assertSkips("engine", engine, s);
         }
     }
 
+    /**
+     * The exit stops a ray at the data's extreme, which a sample meets only on a plateau of extreme voxels: for MIP
+     * the ramp's top slice, which faces the default camera; for MinIP the zero background around a bright voxel.
+     * Marschner-Lobb (extremes at points only) checks that the exit changes nothing where it rarely fires.
+     */
     @Test
     void projectionEarlyExitChangesNothing() throws Exception {
         Volume corner = SyntheticVolumes.brightVoxel(33, 29, 27, 16, 8, 8);
+        Volume rampTowardsTheEye = SyntheticVolumes.ramp(33, 29, 27, 2);
         for (CompositingMode mode : new CompositingMode[] {CompositingMode.MIP, CompositingMode.MINIP}) {
-            for (Volume v : new Volume[] {corner, SyntheticVolumes.marschnerLobb()}) {
+            Volume plateau = mode == CompositingMode.MIP ? rampTowardsTheEye : corner;
+            for (Volume v : new Volume[] {plateau, SyntheticVolumes.marschnerLobb()}) {
                 RenderSettings s = RenderSettings.builder(SIZE, SIZE).mode(mode).build();
-                long[] samples = render(v, s, s.toBuilder().projectionEarlyExit(false).build(), mode.cliName() + " early exit");
-                assertTrue(samples[0] <= samples[1]);
+                String label = mode.cliName() + " early exit" + (v == plateau ? " on a plateau" : ", Marschner-Lobb");
+                long[] samples = render(v, s, s.toBuilder().projectionEarlyExit(false).build(), label).samples;
+                if (v == plateau) {
+                    assertTrue(samples[0] < samples[1], label + ": the exit takes fewer samples, " + samples[0] + " vs " + samples[1]);
+                }
             }
         }
     }
 
-    /** Renders with and without empty-space skipping; returns the sample counts {with, without}. */
-    private static long[] compareSkipping(String label, Volume v, RenderSettings s) throws Exception {
-        return render(v, s, s.toBuilder().skipEmptySpace(false).build(), label);
+    /** Renders with and without empty-space skipping: the same image, skipping engaged, strictly fewer samples. */
+    private static void assertSkips(String label, Volume v, RenderSettings s) throws Exception {
+        Rendered r = render(v, s, s.toBuilder().skipEmptySpace(false).build(), label);
+        assertTrue(r.with.emptySpaceSkipping(), label + ": skipping engaged (occupied " + r.with.occupiedFraction() + ")");
+        assertTrue(r.samples[0] < r.samples[1], label + ": skipping takes fewer samples, " + r.samples[0] + " vs " + r.samples[1]);
     }
 
-    private static long[] render(Volume v, RenderSettings with, RenderSettings without, String label) throws Exception {
+    /** The sample counts {with, without} and what the frame with the skip did. */
+    private record Rendered(long[] samples, FrameAccount with) {}
+
+    private static Rendered render(Volume v, RenderSettings with, RenderSettings without, String label) throws Exception {
         return GLTestContext.get().call(gl -> {
             VolumeTexture texture = new VolumeTexture(v);
             texture.upload(gl);
             VolumeRenderer renderer = new VolumeRenderer(gl, texture);
             try {
-                renderer.render(gl, with);
+                FrameAccount account = renderer.render(gl, with);
                 BufferedImage a = renderer.image(gl);
                 long sa = renderer.statistics(gl).samples();
                 renderer.render(gl, without);
@@ -123,11 +158,11 @@ class SkippingGLTest {
                 long sb = renderer.statistics(gl).samples();
                 ImageDifference d = ImageDifference.of(a, b);
                 System.out.println(label + ": " + d + ", samples " + sa + " with the skip, " + sb + " without");
-                assertTrue(d.max() <= 1, label + ": " + d);
+                assertEquals(0, d.max(), label + ": bit-identical, " + d);
                 if (with.mode() != CompositingMode.MINIP) {
                     assertTrue(VolumeRendererGLTest.nonBlank(b), label + ": the scene is not empty");
                 }
-                return new long[] {sa, sb};
+                return new Rendered(new long[] {sa, sb}, account);
             } finally {
                 renderer.dispose(gl);
                 texture.dispose(gl);
