@@ -61,11 +61,10 @@ class RealDataGLTest {
                     RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode);
                     RenderSettings s = (t == 1 && !mode.isProjection() ? b.transferFunction2D(tfs[t]) : b.transferFunction1D(tfs[t])).build();
                     boolean[] ill = IllConditionedRays.mask(v, s);
-                    ImageDifference d = ImageDifference.of(gpu(v, s), reference.render(s).toImage(), ill);
                     String label = v + " " + mode.cliName() + (t == 0 ? (mode.isProjection() ? " grey" : " 1D") : (mode.isProjection() ? " 1D" : " 2D"));
+                    ImageDifference d = ImageEvidence.assertMatchesReference(label, gpu(v, s), reference.render(s).toImage(), ill);
                     System.out.println(label + ": " + d + " (max over all but " + IllConditionedRays.count(ill) + " ill-conditioned rays)");
                     assertTrue(IllConditionedRays.count(ill) < ill.length / 1000, "ill-conditioned rays are rare");
-                    assertTrue(d.rmse() <= 0.5 && d.max() <= 3, label + ": " + d);
                 }
             }
         }
@@ -102,9 +101,9 @@ class RealDataGLTest {
                         });
                         String label = v + " " + format + " " + mode.cliName() + (tf == pieces ? " TF as pieces" : " TF texture");
                         assertEquals(tf == pieces, tfPieces[0] > 0, label + ": the variant's TF path");
-                        ImageDifference d = ImageDifference.of(gpu, reference.render(s).toImage(), IllConditionedRays.mask(v, s));
+                        ImageDifference d = ImageEvidence.assertMatchesReference(label, gpu, reference.render(s).toImage(),
+                                IllConditionedRays.mask(v, s));
                         System.out.println(label + ": " + d);
-                        assertTrue(d.rmse() <= 0.5 && d.max() <= 3, label + ": " + d);
                     }
                 }
             }
@@ -122,10 +121,9 @@ class RealDataGLTest {
                     RenderSettings s = (twoD ? b.transferFunction2D(TestTransferFunctions.boundaries2D())
                             : b.transferFunction1D(TestTransferFunctions.ramp1D())).build();
                     boolean[] ill = IllConditionedRays.mask(v, s);
-                    ImageDifference d = ImageDifference.of(gpu(v, s), reference.render(s).toImage(), ill);
                     String label = v + " shaded " + mode.cliName() + (twoD ? " 2D" : " 1D");
+                    ImageDifference d = ImageEvidence.assertMatchesReference(label, gpu(v, s), reference.render(s).toImage(), ill);
                     System.out.println(label + ": " + d);
-                    assertTrue(d.rmse() <= 0.5 && d.max() <= 3, label + ": " + d);
                 }
             }
         }
@@ -181,10 +179,9 @@ class RealDataGLTest {
         RenderSettings s = RenderSettings.builder(SIZE, SIZE).transferFunction1D(TestTransferFunctions.ramp1D())
                 .camera(Camera.defaults().withOrbit(30, 20, 0.2)).build();
         BufferedImage gpu = gpu(v, s);
-        ImageDifference d = ImageDifference.of(gpu, new ReferenceRenderer(v).render(s).toImage());
+        ImageDifference d = ImageEvidence.assertMatchesReference("eye inside", gpu, new ReferenceRenderer(v).render(s).toImage(), null);
         System.out.println("eye inside: " + d);
         assertTrue(VolumeRendererGLTest.nonBlank(gpu));
-        assertTrue(d.rmse() <= 0.5 && d.max() <= 3, d.toString());
     }
 
     /**

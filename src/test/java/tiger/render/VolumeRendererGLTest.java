@@ -46,10 +46,9 @@ class VolumeRendererGLTest {
                         renderer.render(gl, s);
                         BufferedImage gpu = renderer.image(gl);
                         BufferedImage cpu = reference.render(s).toImage();
-                        ImageDifference d = ImageDifference.of(gpu, cpu, IllConditionedRays.mask(ml, s));
                         String label = mode.cliName() + (tf[0] != null ? " 1D" : tf[1] != null ? " 2D" : " grey");
+                        ImageDifference d = ImageEvidence.assertMatchesReference(label, gpu, cpu, IllConditionedRays.mask(ml, s));
                         report.append(label).append(": ").append(d).append('\n');
-                        assertTrue(d.rmse() <= 0.5 && d.max() <= 3, label + ": " + d);
                         assertTrue(nonBlank(gpu), label + " rendered nothing");
                     }
                 }
@@ -76,22 +75,23 @@ class VolumeRendererGLTest {
         tiger.volume.GradientVolume g = tiger.volume.GradientVolume.compute(v, tiger.volume.ValueRange.of(v));
         RenderSettings s = RenderSettings.builder(SIZE, SIZE).transferFunction2D(TestTransferFunctions.boundaries2D())
                 .gradientSource(GradientSource.PRECOMPUTED).build();
-        ImageDifference d = GLTestContext.get().call(gl -> {
+        BufferedImage gpu = GLTestContext.get().call(gl -> {
             VolumeTexture texture = new VolumeTexture(v);
             texture.upload(gl);
             VolumeRenderer renderer = new VolumeRenderer(gl, texture);
             try {
                 renderer.setGradients(gl, g);
                 renderer.render(gl, s);
-                return ImageDifference.of(renderer.image(gl), new ReferenceRenderer(v).render(s).toImage(),
-                        IllConditionedRays.mask(v, s));
+                return renderer.image(gl);
             } finally {
                 renderer.dispose(gl);
                 texture.dispose(gl);
             }
         });
-        System.out.println(v + " 2D, precomputed gradients: " + d);
-        assertTrue(d.rmse() <= 0.5 && d.max() <= 3, d.toString());
+        String label = v + " 2D, precomputed gradients";
+        ImageDifference d = ImageEvidence.assertMatchesReference(label, gpu, new ReferenceRenderer(v).render(s).toImage(),
+                IllConditionedRays.mask(v, s));
+        System.out.println(label + ": " + d);
     }
 
     static boolean nonBlank(BufferedImage img) {

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import tiger.render.ImageDifference;
+import tiger.render.ImageEvidence;
 import tiger.render.ReferenceResult;
 
 /**
@@ -23,8 +24,8 @@ record RenderComparison(String label, BufferedImage gpu, float[] gpuRgb, Referen
      * reference by float32 arithmetic only (sample positions about 1e-7 apart) and by n = ceil(L/Δ) flipping by one
      * on a few pixels, which moves a ray's samples by under half a step (VolumeRendererGLTest's bound).
      */
-    static final double CONTRACT_RMSE = 0.5;
-    static final int CONTRACT_MAX = 3;
+    static final double CONTRACT_RMSE = ImageEvidence.CONTRACT_RMSE;
+    static final int CONTRACT_MAX = ImageEvidence.CONTRACT_MAX;
 
     static RenderComparison of(String label, BufferedImage gpu, float[] gpuRgb, ReferenceResult reference) {
         return new RenderComparison(label, gpu, gpuRgb, reference, ImageDifference.of(gpu, reference.toImage()));
@@ -47,7 +48,8 @@ record RenderComparison(String label, BufferedImage gpu, float[] gpuRgb, Referen
         assertEquals(0, nonFinite(), label + ": NaN or infinite GPU values");
         assertTrue(nonBlackPixels(reference.toImage()) > 0, label + ": the reference is all black, so agreeing "
                 + "proves nothing");
-        assertTrue(difference.rmse() <= rmse && difference.max() <= max, this::toString);
+        assertTrue(difference.rmse() <= rmse && difference.max() <= max,
+                () -> this + " exceeds RMSE " + rmse + ", max " + max + "; " + ImageEvidence.write(label, gpu, reference.toImage()));
         return this;
     }
 
