@@ -24,7 +24,8 @@
     <tiger.build>target</tiger.build>
     <!-- JVM flags for the GL route; ./tiger sets them (EGL route with no display, empty under X). -->
     <tiger.jvmArgs></tiger.jvmArgs>
-    <!-- JUnit tag expression: ./tiger test runs everything on EGL, then the "gl" tag under Xvfb. -->
+    <!-- JUnit tag expression: ./tiger test runs "!ui & !long" on EGL (the GL tests on GLES), then "(gl | ui) & !long"
+         under Xvfb (the GL tests again on desktop GL, and the Swing tests); "long" is ./tiger long-tests. -->
     <tiger.groups></tiger.groups>
   </properties>
 
@@ -170,6 +171,30 @@
           <systemPropertyVariables>
             <tiger.shared>${project.basedir}/../shared</tiger.shared>
           </systemPropertyVariables>
+        </configuration>
+      </plugin>
+      <plugin>
+        <!-- The one Java format: palantir-java-format. Bound to no phase yet: it is applied to the whole tree once,
+             in a commit of its own, and then mvn spotless:check joins the test command -->
+        <groupId>com.diffplug.spotless</groupId>
+        <artifactId>spotless-maven-plugin</artifactId>
+        <version>3.11.0</version>
+        <configuration>
+          <java>
+            <includes>
+              <include>src/main/java/**/*.java</include>
+              <include>src/test/java/**/*.java</include>
+              <include>examples/**/*.java</include>
+              <include>docs/screenshots/**/*.java</include>
+            </includes>
+            <palantirJavaFormat>
+              <version>2.103.0</version>
+            </palantirJavaFormat>
+            <removeUnusedImports/>
+            <importOrder/>
+            <trimTrailingWhitespace/>
+            <endWithNewline/>
+          </java>
         </configuration>
       </plugin>
       <plugin>

@@ -3,7 +3,6 @@ package tiger.core;
 import com.jogamp.opengl.GL3ES3;
 
 import java.util.ArrayList;
-import java.util.Collections;
 import java.util.List;
 
 /**
@@ -33,9 +32,6 @@ public class Effect {
         passes.add(pass);
         return this;
     }
-
-    /** {@return the passes in order, unmodifiable} */
-    public List<Pass> passes() { return Collections.unmodifiableList(passes); }
 
     /**
      * Turns the check for GL errors after every pass on or off (default: the system property {@code tiger.gl.debug}).

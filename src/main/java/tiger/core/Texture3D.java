@@ -30,7 +30,7 @@ public final class Texture3D extends Texture {
     }
 
     /**
-     * Allocates an empty texture to be filled with {@link #loadSlice}.
+     * Allocates an empty texture to be filled with {@link #loadSlices}.
      * @param gl the context's GL, current on this thread
      * @param nx the size along x
      * @param ny the size along y
@@ -91,14 +91,6 @@ public final class Texture3D extends Texture {
         GLErrors.check(gl, "slice upload of 3D texture '" + name() + "'");
         touched();
     }
-
-    /**
-     * Uploads one slice.
-     * @param gl the context's GL, current on this thread
-     * @param k the slice
-     * @param texels its texels, x fastest
-     */
-    public void loadSlice(GL3ES3 gl, int k, Buffer texels) { loadSlices(gl, k, 1, texels); }
 
     /** {@return the size of the last load along x, in texels} */
     public int nx() { return nx; }
