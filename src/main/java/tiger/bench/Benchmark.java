@@ -17,7 +17,7 @@ import tiger.core.OffscreenContext;
 public final class Benchmark {
     /** Every study, in the order a run without {@code --study} runs them. */
     static final List<Study> STUDIES = List.of(new SchemeStudy(), new ErrorStudy(), new ScalingStudy(),
-            new SkippingStudy(), new LoadStudy(), new VtkPeerStudy());
+            new SkippingStudy(), new LoadStudy(), new VtkPeerStudy(), new InteractionStudy());
 
     private Benchmark() {}
 

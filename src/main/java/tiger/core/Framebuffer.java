@@ -142,15 +142,16 @@ public final class Framebuffer implements GLResource {
         ByteBuffer px = ByteBuffer.allocateDirect(width * height * 4);
         readInto(gl, i, GL.GL_UNSIGNED_BYTE, px);
         BufferedImage img = new BufferedImage(width, height, alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
-        int[] row = new int[width];
+        // straight into the image's pixels: setRGB converts each one through the colour model, which costs a
+        // progressive view's frame more than its reduced ray pass
+        int[] pixels = ((java.awt.image.DataBufferInt) img.getRaster().getDataBuffer()).getData();
+        byte[] rgba = new byte[width * 4];
         for (int y = 0; y < height; y++) {
-            int base = (height - 1 - y) * width * 4;
-            for (int x = 0; x < width; x++) {
-                int o = base + 4 * x;
-                int a = alpha ? (px.get(o + 3) & 0xFF) : 0xFF;
-                row[x] = a << 24 | (px.get(o) & 0xFF) << 16 | (px.get(o + 1) & 0xFF) << 8 | (px.get(o + 2) & 0xFF);
+            px.get((height - 1 - y) * width * 4, rgba);
+            for (int x = 0, o = 0; x < width; x++, o += 4) {
+                int a = alpha ? (rgba[o + 3] & 0xFF) : 0xFF;
+                pixels[y * width + x] = a << 24 | (rgba[o] & 0xFF) << 16 | (rgba[o + 1] & 0xFF) << 8 | (rgba[o + 2] & 0xFF);
             }
-            img.setRGB(0, y, width, 1, row, 0, width);
         }
         return img;
     }

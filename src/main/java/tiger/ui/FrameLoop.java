@@ -20,6 +20,7 @@ import java.util.Objects;
 final class FrameLoop {
     /** Hears the loop, on its thread. */
     interface Listener {
+        /** A frame to show; the loop starts the next frame once this returns, so it may wait for the screen. */
         void shown(ViewFrame frame);
 
         /** A frame (or the context) failed; called once per new message, not for every frame that fails alike. */

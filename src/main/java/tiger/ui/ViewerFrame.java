@@ -62,7 +62,8 @@ public final class ViewerFrame extends JFrame {
     private boolean gradientsPending;
     private String name;
 
-    ViewerFrame(Volume volume, String name, TransferFunction initial) {
+    /** A viewer of {@code volume} with {@code initial} in the editor, not yet shown; on the EDT. */
+    public ViewerFrame(Volume volume, String name, TransferFunction initial) {
         super("Tiger DVR");
         editor = new TransferFunctionEditor(initial);
         view = new VolumeView(volume, RenderSettings.builder(1, 1)
@@ -100,9 +101,11 @@ public final class ViewerFrame extends JFrame {
         });
     }
 
-    VolumeView volumeView() { return view; }
+    /** The 3D view. */
+    public VolumeView volumeView() { return view; }
 
-    TransferFunctionEditor editor() { return editor; }
+    /** The transfer-function editor, whose every change the view shows. */
+    public TransferFunctionEditor editor() { return editor; }
 
     JComboBox<CompositingMode> modeChooser() { return mode; }
 

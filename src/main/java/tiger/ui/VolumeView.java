@@ -163,7 +163,17 @@ public final class VolumeView extends JPanel {
         super.addNotify();
         FrameLoop l = new FrameLoop(new FrameLoop.Listener() {
             @Override
-            public void shown(ViewFrame frame) { SwingUtilities.invokeLater(() -> show(frame, this)); }
+            public void shown(ViewFrame frame) {
+                // waits until the EDT has put the frame on screen: the render thread then starts no frame the EDT
+                // would only queue, and leaves a busy EDT the processor time it needs to catch up
+                try {
+                    SwingUtilities.invokeAndWait(() -> show(frame, this));
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                } catch (java.lang.reflect.InvocationTargetException e) {
+                    throw new IllegalStateException("a frame listener failed: " + e.getCause(), e.getCause());
+                }
+            }
 
             @Override
             public void failed(Throwable error) { SwingUtilities.invokeLater(() -> fail(error, this)); }

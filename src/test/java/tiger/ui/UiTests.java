@@ -23,14 +23,5 @@ final class UiTests {
     }
 
     /** The first component of {@code type} inside {@code root}, depth first. */
-    static <T extends Component> T find(Container root, Class<T> type) {
-        for (Component c : root.getComponents()) {
-            if (type.isInstance(c)) return type.cast(c);
-            if (c instanceof Container inner) {
-                T found = find(inner, type);
-                if (found != null) return found;
-            }
-        }
-        return null;
-    }
+    static <T extends Component> T find(Container root, Class<T> type) { return InputScript.find(root, type); }
 }

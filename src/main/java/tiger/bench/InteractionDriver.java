@@ -1,0 +1,201 @@
+package tiger.bench;
+
+import java.awt.Component;
+import java.awt.Dimension;
+import java.awt.Point;
+import java.awt.Window;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.concurrent.Callable;
+import java.util.concurrent.FutureTask;
+import java.util.function.BooleanSupplier;
+import javax.swing.SwingUtilities;
+import tiger.math.Camera;
+import tiger.render.HeadlessRenderer;
+import tiger.render.ImageDifference;
+import tiger.render.RenderSettings;
+import tiger.tf.TransferFunctionPresets;
+import tiger.ui.EdtProbe;
+import tiger.ui.FrameStage;
+import tiger.ui.InputScript;
+import tiger.ui.LookAndFeels;
+import tiger.ui.ViewFrame;
+import tiger.ui.ViewerFrame;
+import tiger.ui.VolumeView;
+
+/**
+ * The interaction study's measuring process, which needs a display (the study starts it under Xvfb): the real
+ * viewer on each dataset with its default TF and shading, the 3D view at {@value #SIZE}², scripted drags at
+ * {@value #HZ} Hz, progressive refinement on and off. Writes one CSV row per drag:
+ * {@code dataset,interaction,progressive,repetition,fps_during,first_frame_ms,settle_ms,edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames}.
+ * <p>
+ * Arguments: the output CSV, the repetitions, then the dataset names.
+ */
+public final class InteractionDriver {
+    static final int SIZE = 640;
+    static final int EVENTS = 60;
+    static final double HZ = 60;
+    static final String HEADER = "dataset,interaction,progressive,repetition,fps_during,first_frame_ms,settle_ms,"
+            + "edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames";
+    private static final long TIMEOUT_NS = 300_000_000_000L;
+
+    /** A frame shown, and when (System.nanoTime on the EDT, as it went on screen). */
+    private record Shown(ViewFrame frame, long at) {}
+
+    private final ViewerFrame viewer;
+    private final VolumeView view;
+    private final List<Shown> shown = new ArrayList<>();
+
+    private InteractionDriver(ViewerFrame viewer) {
+        this.viewer = viewer;
+        this.view = viewer.volumeView();
+    }
+
+    public static void main(String[] args) throws Exception {
+        Path out = Path.of(args[0]);
+        int repetitions = Integer.parseInt(args[1]);
+        BenchDatasets datasets = BenchDatasets.shared();
+        List<String> rows = new ArrayList<>(List.of(HEADER));
+        for (String name : Arrays.asList(args).subList(2, args.length)) {
+            Dataset d = datasets.real(name).orElse(null);
+            if (d == null) continue;
+            System.out.println("interaction: " + name + " " + d.volume());
+            rows.addAll(measure(d, repetitions));
+            Files.write(out, rows);
+        }
+        Files.write(out, rows);
+        System.exit(0);
+    }
+
+    private static List<String> measure(Dataset d, int repetitions) throws Exception {
+        ViewerFrame viewer = onEdt(() -> {
+            LookAndFeels.install();
+            ViewerFrame f = new ViewerFrame(d.volume(), d.name(), TransferFunctionPresets.middleBand());
+            f.setVisible(true);
+            return f;
+        });
+        InteractionDriver driver = new InteractionDriver(viewer);
+        onEdt(() -> {
+            driver.view.addFrameListener(f -> driver.shown.add(new Shown(f, System.nanoTime())));
+            return null;
+        });
+        List<String> rows = new ArrayList<>();
+        try (HeadlessRenderer oneShot = HeadlessRenderer.open(d.volume())) {
+            driver.fitView();
+            driver.await(() -> Arrays.stream(viewer.getOwnedWindows()).noneMatch(Window::isShowing), "the histograms");
+            driver.run("orbit", true, oneShot); // warm-up: every shader compiled, the budget's model measured
+            for (int r = 1; r <= repetitions; r++) {
+                for (String interaction : List.of("orbit", "tf")) {
+                    for (boolean progressive : List.of(true, false)) {
+                        String row = d.name() + "," + interaction + "," + progressive + "," + r + "," + driver.run(interaction, progressive, oneShot);
+                        System.out.println("interaction: " + row);
+                        rows.add(row);
+                    }
+                }
+            }
+        } finally {
+            onEdt(() -> {
+                viewer.dispose();
+                return null;
+            });
+        }
+        return rows;
+    }
+
+    /** Sizes the window so that the 3D view's surface is SIZE×SIZE. */
+    private void fitView() throws Exception {
+        Component surface = onEdt(() -> InputScript.viewSurface(viewer));
+        for (int attempt = 0; attempt < 5; attempt++) {
+            Dimension have = onEdt(surface::getSize);
+            if (have.width == SIZE && have.height == SIZE) return;
+            onEdt(() -> {
+                Dimension f = viewer.getSize();
+                viewer.setSize(f.width + SIZE - have.width, f.height + SIZE - have.height);
+                viewer.validate();
+                return null;
+            });
+        }
+        throw new IllegalStateException("could not size the view to " + SIZE + "x" + SIZE + ": " + onEdt(surface::getSize));
+    }
+
+    /** One scripted drag from the viewer's start state; the CSV cells from fps_during on. */
+    private String run(String interaction, boolean progressive, HeadlessRenderer oneShot) throws Exception {
+        Point from = onEdt(() -> {
+            view.setProgressive(progressive);
+            viewer.editor().getModel().setValue(TransferFunctionPresets.middleBand());
+            view.setCamera(Camera.defaults());
+            return interaction.equals("orbit") ? new Point(SIZE / 2, SIZE / 2) : InputScript.thumbPoint(viewer, 1);
+        });
+        awaitFinal();
+        Component target = onEdt(() -> interaction.equals("orbit") ? InputScript.viewSurface(viewer) : InputScript.slider(viewer));
+        int before = onEdt(shown::size);
+        RenderSettings start = onEdt(view::settings);
+        long[] posted;
+        double stall;
+        ViewFrame settled;
+        long settledAt;
+        try (EdtProbe probe = new EdtProbe()) {
+            posted = interaction.equals("orbit") ? InputScript.drag(target, from, 4, 1, EVENTS, HZ)
+                    : InputScript.drag(target, from, 2, 0, EVENTS, HZ);
+            settled = awaitFinal();
+            settledAt = onEdt(() -> shown.get(shown.size() - 1).at());
+            probe.close();
+            stall = probe.maxStallMs();
+        }
+        List<Shown> during = onEdt(() -> List.copyOf(shown.subList(before, shown.size())));
+        long first = posted[0], last = posted[posted.length - 1];
+        long inDrag = during.stream().filter(s -> s.at() >= first && s.at() <= last).count();
+        double fps = inDrag / ((last - first) / 1e9);
+        double firstFrameMs = during.stream().filter(s -> !s.frame().settings().equals(start.toBuilder().size(SIZE, SIZE).build()))
+                .mapToDouble(s -> (s.at() - first) / 1e6).min().orElse(Double.NaN);
+        double settleMs = (settledAt - last) / 1e6;
+        boolean equal = ImageDifference.of(oneShot.image(settled.settings()), settled.image()).max() == 0;
+        double oneShotMs = Spread.of(oneShot.time(settled.settings(), 3)).median();
+        return String.join(",", Formats.fixed(fps, 1), Formats.fixed(firstFrameMs, 1), Formats.fixed(settleMs, 1),
+                Formats.fixed(stall, 1), String.valueOf(equal), Formats.fixed(oneShotMs, 1), String.valueOf(during.size()));
+    }
+
+    /** The final frame of the view's present settings, once shown. */
+    private ViewFrame awaitFinal() throws Exception {
+        ViewFrame[] f = new ViewFrame[1];
+        await(() -> {
+            f[0] = onEdtUnchecked(() -> {
+                ViewFrame s = view.shownFrame();
+                return s != null && s.stage() == FrameStage.FINAL && s.volume() == view.volume()
+                        && s.settings().equals(view.settings().toBuilder().size(SIZE, SIZE).build()) ? s : null;
+            });
+            return f[0] != null;
+        }, "the final frame");
+        return f[0];
+    }
+
+    private void await(BooleanSupplier condition, String what) {
+        long end = System.nanoTime() + TIMEOUT_NS;
+        while (!condition.getAsBoolean()) {
+            if (System.nanoTime() > end) throw new IllegalStateException("timed out waiting for " + what);
+            java.util.concurrent.locks.LockSupport.parkNanos(2_000_000);
+        }
+    }
+
+    private static <T> T onEdtUnchecked(Callable<T> call) {
+        try {
+            return onEdt(call);
+        } catch (Exception e) {
+            throw new IllegalStateException(e);
+        }
+    }
+
+    private static <T> T onEdt(Callable<T> call) throws Exception {
+        FutureTask<T> task = new FutureTask<>(call);
+        SwingUtilities.invokeAndWait(task);
+        return task.get();
+    }
+
+    static void checkHeader(List<String> lines, Path file) throws IOException {
+        if (lines.isEmpty() || !lines.get(0).equals(HEADER)) throw new IOException(file + ": not the interaction driver's output");
+    }
+}
