@@ -87,7 +87,9 @@ public final class InteractionDriver {
         try (HeadlessRenderer oneShot = HeadlessRenderer.open(d.volume())) {
             driver.fitView();
             driver.await(() -> Arrays.stream(viewer.getOwnedWindows()).noneMatch(Window::isShowing), "the histograms");
-            driver.run("orbit", true, oneShot); // warm-up: every shader compiled, the budget's model measured
+            // warm-up, untimed: every shader variant both drags reach compiled (a TF drag changes the TF's pieces),
+            // the code they run compiled by the JIT, the frame budget's model measured
+            for (String interaction : List.of("orbit", "tf")) driver.run(interaction, true, oneShot);
             for (int r = 1; r <= repetitions; r++) {
                 for (String interaction : List.of("orbit", "tf")) {
                     for (boolean progressive : List.of(true, false)) {

@@ -34,12 +34,13 @@ import java.util.function.DoubleConsumer;
  * Every method is for the EDT, and none waits for a frame. Frames render on a thread of the view's own, in an
  * offscreen GL context made when the view is added to a window and destroyed when it is removed: each change
  * posts a snapshot of the volume, gradients, model matrix and settings, which replaces a snapshot not yet started;
- * the frame in flight is finished, read back into an image, and painted on the EDT. The view renders only when
- * something changed. Every frame shown carries what it was rendered with ({@link #shownFrame()}).
+ * the frame in flight is finished, read back into an image, and painted on the EDT, and the render thread starts
+ * the next frame once the EDT has taken this one (so a busy EDT is never sent frames it can only queue). The view
+ * renders only when something changed. Every frame shown carries what it was rendered with ({@link #shownFrame()}).
  * <h2>Progressive refinement</h2>
  * On by default (RENDER_CONTRACT section 9): while the camera, the transfer function, the step or the value range
- * change, frames are rendered with fewer pixels (then a longer step) to hold a frame budget, default
- * {@value FrameBudget#DEFAULT_MS} ms, and upsampled; once the input rests the view refines and settles on the
+ * change, frames are rendered with fewer pixels (then a longer step) to hold a frame budget, default 50 ms
+ * ({@link #setFrameBudget}), and upsampled; once the input rests the view refines and settles on the
  * one-shot render of the same settings, bit for bit. Other changes (scheme, shading, ...) show their final image
  * at once.
  * <h2>Errors</h2>
@@ -131,7 +132,7 @@ public final class VolumeView extends JPanel {
         if (loop != null) loop.setProgressive(on);
     }
 
-    /** The time an interactive frame should take, in milliseconds (default {@value FrameBudget#DEFAULT_MS}). */
+    /** The time an interactive frame should take, in milliseconds (default 50, for the CPU rasterizer). */
     public void setFrameBudget(double ms) {
         budgetMs = FrameBudget.requireValid(ms);
         if (loop != null) loop.setBudget(ms);
