@@ -40,7 +40,7 @@ import java.util.Locale;
 /**
  * The interactive viewer: the 3D view and a slice view of the volume, its render controls, and the transfer-function
  * editor docked beside them; every edit is shown at once. Volumes open by file chooser or drag and drop, loading
- * in the background with progress and cancel ({@link VolumeLoader}). The status line shows each frame's time in
+ * in the background with progress and cancel ({@link VolumeLoader}). The status line shows each frame's stage and time in
  * milliseconds. EDT only.
  */
 public final class ViewerFrame extends JFrame {
