@@ -7,13 +7,15 @@ import tiger.render.RenderSettings;
  * frame holds a time budget: fewer pixels first (down to {@link #MIN_SCALE} of each side), then a longer step (up
  * to {@link #MAX_STEP_FACTOR} times). A frame's time is modelled as proportional to its pixels over its step, with
  * the factor smoothed over the frames measured, final ones included; the model is rough (empty space, early ray
- * termination and readback do not scale so), so each measurement corrects the next frame. Render thread only.
+ * termination and readback do not scale so), so each measurement corrects the next frame. On llvmpipe a small
+ * frame costs far more per pixel than a large one (CThead, 80² of a 640² view: 70–140 ms at twice the step, 18–30
+ * ms at 8 times, on a loaded machine), which is why the step may grow 8-fold. Render thread only.
  */
 final class FrameBudget {
     /** The default budget on the CPU rasterizer: 20 frames per second. */
     static final double DEFAULT_MS = 50;
     static final double MIN_SCALE = 1 / 8.0;
-    static final double MAX_STEP_FACTOR = 4;
+    static final double MAX_STEP_FACTOR = 8;
     /** The side of the first interactive frame, before any frame was measured. */
     private static final double FIRST_SCALE = 1 / 4.0;
     /** The weight of the newest measurement: a camera turn changes the cost within a few frames. */

@@ -39,7 +39,7 @@ class FrameBudgetTest {
         assertEquals(80, cheap.width(), "an eighth of the side, the smallest");
         assertEquals(2 * FULL.step(), cheap.step(), 1e-12);
         b.measured(FULL, 1e9);
-        assertEquals(FrameBudget.MAX_STEP_FACTOR * FULL.step(), b.interactive(FULL).step(), 1e-12, "the step grows 4x at most");
+        assertEquals(FrameBudget.MAX_STEP_FACTOR * FULL.step(), b.interactive(FULL).step(), 1e-12, "the step grows 8x at most");
     }
 
     @Test
