@@ -40,7 +40,7 @@ import java.util.Locale;
 /**
  * The interactive viewer: the 3D view and a slice view of the volume, its render controls, and the transfer-function
  * editor docked beside them; every edit is shown at once. Volumes open by file chooser or drag and drop, loading
- * in the background with progress and cancel ({@link VolumeLoader}). The status line shows each frame's time in
+ * in the background with progress and cancel ({@link VolumeLoader}). The status line shows each frame's stage and time in
  * milliseconds. EDT only.
  */
 public final class ViewerFrame extends JFrame {
@@ -62,7 +62,8 @@ public final class ViewerFrame extends JFrame {
     private boolean gradientsPending;
     private String name;
 
-    ViewerFrame(Volume volume, String name, TransferFunction initial) {
+    /** A viewer of {@code volume} with {@code initial} in the editor, not yet shown; on the EDT. */
+    public ViewerFrame(Volume volume, String name, TransferFunction initial) {
         super("Tiger DVR");
         editor = new TransferFunctionEditor(initial);
         view = new VolumeView(volume, RenderSettings.builder(1, 1)
@@ -100,9 +101,11 @@ public final class ViewerFrame extends JFrame {
         });
     }
 
-    VolumeView volumeView() { return view; }
+    /** The 3D view. */
+    public VolumeView volumeView() { return view; }
 
-    TransferFunctionEditor editor() { return editor; }
+    /** The transfer-function editor, whose every change the view shows. */
+    public TransferFunctionEditor editor() { return editor; }
 
     JComboBox<CompositingMode> modeChooser() { return mode; }
 
