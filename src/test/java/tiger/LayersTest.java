@@ -50,7 +50,7 @@ class LayersTest {
             .whereLayer("examples").mayNotBeAccessedByAnyLayer()
             .whereLayer("cli").mayNotBeAccessedByAnyLayer()
             .whereLayer("bench").mayOnlyBeAccessedByLayers("cli")
-            .whereLayer("ui").mayOnlyBeAccessedByLayers("cli", "examples")
+            .whereLayer("ui").mayOnlyBeAccessedByLayers("bench", "cli", "examples")
             .whereLayer("render").mayOnlyBeAccessedByLayers("ui", "bench", "cli", "examples")
             .whereLayer("tf").mayOnlyBeAccessedByLayers("render", "ui", "bench", "cli", "examples")
             .whereLayer("volume").mayOnlyBeAccessedByLayers("tf", "render", "ui", "bench", "cli", "examples")

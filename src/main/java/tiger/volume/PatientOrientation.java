@@ -14,6 +14,10 @@ public final class PatientOrientation {
 
     private PatientOrientation() { }
 
+    /**
+     * {@return the orientation code of {@code affine}: three letters, or {@code oblique}}
+     * @param affine voxel index to RAS+ millimetres
+     */
     public static String code(Mat4 affine) {
         StringBuilder code = new StringBuilder();
         for (int axis = 0; axis < 3; axis++) {
