@@ -79,6 +79,7 @@ record DicomImage(Path file, DicomSyntax syntax, DicomPixelData pixels, String s
             throw new VolumeException(file, "Number of Frames is " + frameCount);
         }
         int frames = (int) frameCount;
+        checkFrameCount(file, f.pixels(), frames, (long) rows * columns * bits);
         boolean signed = e.unsigned(PIXEL_REPRESENTATION, 0) == 1;
         DicomElements shared = e.item(SHARED_GROUPS);
         List<DicomElements> perFrame = e.items(PER_FRAME_GROUPS);
@@ -146,7 +147,8 @@ record DicomImage(Path file, DicomSyntax syntax, DicomPixelData pixels, String s
                                    boolean signed) throws VolumeException {
         DicomElements voi = group(e, shared, perFrame, FRAME_VOI_LUT, WINDOW_CENTER);
         double[] centers = voi.numbers(WINDOW_CENTER), widths = voi.numbers(WINDOW_WIDTH);
-        if (centers != null && widths != null && centers.length > 0 && widths.length > 0 && widths[0] >= 1) {
+        if (centers != null && widths != null && centers.length > 0 && widths.length > 0 && widths[0] >= 1
+                && Double.isFinite(centers[0]) && Double.isFinite(widths[0])) {
             // the standard's linear function: c - 0.5 ± (w - 1)/2
             double c = centers[0], w = widths[0];
             return new double[] {c - 0.5 - (w - 1) / 2, c - 0.5 + (w - 1) / 2};
@@ -157,6 +159,19 @@ record DicomImage(Path file, DicomSyntax syntax, DicomPixelData pixels, String s
         int entries = descriptor[0] == 0 ? 65536 : descriptor[0];
         double first = signed ? (short) descriptor[1] : descriptor[1]; // its first input, SS for signed data
         return new double[] {first, first + entries - 1};
+    }
+
+    /**
+     * Checks Number of Frames against the pixel data's size before anything is allocated per frame: native frames
+     * of {@code frameBits} each must fit, and an encapsulated frame takes at least one byte.
+     */
+    private static void checkFrameCount(Path file, DicomPixelData pixels, int frames, long frameBits) throws VolumeException {
+        long available = pixels.isEncapsulated()
+                ? pixels.fragments().stream().mapToLong(DicomPixelData.Fragment::length).sum() : pixels.length();
+        if (pixels.isEncapsulated() ? frames > available : (double) frames * frameBits > 8.0 * available) {
+            throw new VolumeException(file, "Number of Frames is " + frames + ", more than its " + available
+                    + " bytes of pixel data can hold");
+        }
     }
 
     /** Checks that the pixel data hold every frame the header promises, before anything is allocated from it. */

@@ -78,6 +78,23 @@ class DicomPixelMeaningTest {
     }
 
     @Test
+    void aNumberOfFramesThePixelDataCannotHoldIsRefusedBeforeAllocating() throws Exception {
+        Volume v = TestVolumes.random(NX, NY, 1, VoxelType.INT16, 1, 0);
+        DicomWriter.series(v, dir, DicomWriter.Syntax.EXPLICIT_LITTLE.uid, DicomWriter.Syntax.EXPLICIT_LITTLE, true,
+                DicomWriter.NATIVE, data -> data.text(0x00280008, "IS", "2000000000"));
+        VolumeException e = assertThrows(VolumeException.class, () -> Volumes.read(dir));
+        assertTrue(e.getMessage().contains("Number of Frames is 2000000000, more than its 60 bytes"), e.getMessage());
+    }
+
+    @Test
+    void aWindowThatIsNoNumberIsNotOffered() throws Exception {
+        Volume v = TestVolumes.random(NX, NY, NZ, VoxelType.INT16, 1, 0);
+        DicomWriter.series(v, dir, DicomWriter.Syntax.EXPLICIT_LITTLE.uid, DicomWriter.Syntax.EXPLICIT_LITTLE, true,
+                DicomWriter.NATIVE, data -> data.text(0x00281050, "DS", "NaN").text(0x00281051, "DS", "Infinity"));
+        assertTrue(Volumes.read(dir).window().isEmpty());
+    }
+
+    @Test
     void paletteColourIsRefusedAsColour() throws Exception {
         Volume v = TestVolumes.random(NX, NY, NZ, VoxelType.UINT8, 1, 0);
         DicomWriter.series(v, dir, DicomWriter.Syntax.EXPLICIT_LITTLE.uid, DicomWriter.Syntax.EXPLICIT_LITTLE, true,
