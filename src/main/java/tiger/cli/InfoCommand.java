@@ -3,7 +3,10 @@ package tiger.cli;
 import com.google.gson.JsonArray;
 import com.google.gson.JsonObject;
 import tiger.volume.PatientOrientation;
+import java.util.List;
 import tiger.volume.Volume;
+import tiger.volume.io.DicomSeriesSummary;
+import tiger.volume.io.Volumes;
 
 /** {@code ./tiger info}: one JSON line describing a volume. */
 final class InfoCommand implements Command {
@@ -36,6 +39,10 @@ final class InfoCommand implements Command {
             o.add("affine", rows);
             o.addProperty("orientation", PatientOrientation.code(m));
         });
+        if (java.nio.file.Files.isDirectory(source.path())) {
+            List<DicomSeriesSummary> series = Volumes.dicomSeries(source.path());
+            if (series.size() > 1) o.add("series", series(series));
+        }
         JsonArray warnings = new JsonArray();
         v.warnings().forEach(warnings::add);
         o.add("warnings", warnings);
@@ -49,6 +56,20 @@ final class InfoCommand implements Command {
         double sum = 0;
         for (long i = 0; i < n; i++) sum += v.stored(i);
         return v.slope() * (sum / n) + v.intercept();
+    }
+
+    /** Each series of a DICOM folder: UID, files, frames, and its refusal when it cannot be read. */
+    private static JsonArray series(List<DicomSeriesSummary> summaries) {
+        JsonArray list = new JsonArray();
+        for (DicomSeriesSummary s : summaries) {
+            JsonObject o = new JsonObject();
+            o.addProperty("uid", s.uid());
+            o.addProperty("files", s.files());
+            o.addProperty("frames", s.frames());
+            if (s.refusal() != null) o.addProperty("refused", s.refusal());
+            list.add(o);
+        }
+        return list;
     }
 
     private static JsonArray array(Number... values) {

@@ -50,6 +50,27 @@ class InfoCommandTest {
     }
 
     @Test
+    void aFolderOfTwoSeriesListsThemAndReadsTheLargest(@TempDir Path dir) throws Exception {
+        Path shared = Path.of(System.getProperty("tiger.shared", "../shared"), "datasets");
+        Path vhf = shared.resolve("vhf_head_ct/dicom"), tcia = shared.resolve("tcia_dicom_stack/dicom");
+        org.junit.jupiter.api.Assumptions.assumeTrue(Files.isDirectory(vhf) && Files.isDirectory(tcia),
+                "shared datasets vhf_head_ct and tcia_dicom_stack missing under " + shared.toAbsolutePath());
+        for (Path folder : new Path[] {vhf, tcia}) {
+            try (var files = Files.list(folder)) {
+                for (Path f : (Iterable<Path>) files::iterator) {
+                    Files.createSymbolicLink(dir.resolve(folder.getParent().getFileName() + "-" + f.getFileName()), f.toAbsolutePath());
+                }
+            }
+        }
+        JsonObject o = info(dir);
+        assertEquals(117, o.getAsJsonArray("dims").get(2).getAsInt(), "the largest series");
+        assertEquals(2, o.getAsJsonArray("series").size());
+        long frames = 0;
+        for (var s : o.getAsJsonArray("series")) frames += s.getAsJsonObject().get("frames").getAsLong();
+        assertEquals(120, frames);
+    }
+
+    @Test
     void frameAndSeriesOptionsAreCheckedAndPassedOn(@TempDir Path dir) throws Exception {
         assertEquals(2, CliRun.of("info", "--volume", "x.nii", "--frame", "-1").code());
         CliRun noSuchSeries = CliRun.of("info", "--volume", dir.toString(), "--series", "1.2.3");

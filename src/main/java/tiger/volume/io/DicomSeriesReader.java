@@ -58,7 +58,9 @@ final class DicomSeriesReader implements VolumeReader {
         boolean folder = Files.isDirectory(path);
         Path dir = folder ? path : path.toAbsolutePath().getParent();
         List<String> warnings = new ArrayList<>();
-        List<DicomImage> images = series(path, folder, readEntries(dir, options.progress()), options, warnings);
+        List<Entry> entries = readEntries(dir, options.progress());
+        if (entries.isEmpty()) throw new VolumeException(dir, "holds no DICOM images");
+        List<DicomImage> images = series(path, folder, entries, options, warnings);
         DicomImage first = images.get(0);
         for (DicomImage image : images) checkMatches(image, first);
         List<Slice> slices = timePoint(dir, slices(images), options.frame());
@@ -76,6 +78,24 @@ final class DicomSeriesReader implements VolumeReader {
         Mat4 affine = affine(slices);
         if (affine != null) volume = volume.withAffine(affine);
         return first.window() == null ? volume : volume.withWindow(new ValueRange(first.window()[0], first.window()[1]));
+    }
+
+    /**
+     * The series of {@code dir}, in UID order, each with its size and, if it cannot be read, its first file's
+     * refusal; empty for a folder without DICOM images.
+     */
+    static List<DicomSeriesSummary> summaries(Path dir) throws VolumeException {
+        List<DicomSeriesSummary> summaries = new ArrayList<>();
+        for (Map.Entry<String, List<Entry>> series : bySeries(readEntries(dir, ReadOptions.defaults().progress())).entrySet()) {
+            List<Entry> files = series.getValue();
+            String refusal = files.stream().filter(e -> e.failure() != null).map(e -> e.failure().getMessage()).findFirst().orElse(null);
+            summaries.add(new DicomSeriesSummary(series.getKey(), files.size(), files.stream().mapToLong(Entry::frames).sum(), refusal));
+        }
+        return summaries;
+    }
+
+    private static Map<String, List<Entry>> bySeries(List<Entry> entries) {
+        return entries.stream().collect(Collectors.groupingBy(Entry::seriesUid, TreeMap::new, Collectors.toList()));
     }
 
     private static List<Entry> readEntries(Path dir, TaskProgress progress) throws VolumeException {
@@ -97,7 +117,6 @@ final class DicomSeriesReader implements VolumeReader {
                 entries.add(new Entry(file.file(), uid, null, e)); // fails the read only if its series is the one read
             }
         }
-        if (entries.isEmpty()) throw new VolumeException(dir, "holds no DICOM images");
         return entries;
     }
 
@@ -107,8 +126,7 @@ final class DicomSeriesReader implements VolumeReader {
      */
     private static List<DicomImage> series(Path path, boolean folder, List<Entry> entries, ReadOptions options,
                                            List<String> warnings) throws VolumeException {
-        Map<String, List<Entry>> bySeries = entries.stream()
-                .collect(Collectors.groupingBy(Entry::seriesUid, TreeMap::new, Collectors.toList()));
+        Map<String, List<Entry>> bySeries = bySeries(entries);
         String chosen;
         if (!folder) {
             Path file = path.toAbsolutePath().normalize();

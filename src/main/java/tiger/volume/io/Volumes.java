@@ -57,6 +57,15 @@ public final class Volumes {
                 + " (--raw NX NY NZ TYPE ENDIAN [SX SY SZ] on the command line, ReadOptions.raw in the API)");
     }
 
+    /**
+     * The DICOM series in {@code folder}: UID, files, frames, and why one cannot be read; what {@code ./tiger info}
+     * lists for a folder of several. Empty for a folder without DICOM images.
+     * @throws VolumeException when the folder cannot be listed or a file's header is broken
+     */
+    public static List<DicomSeriesSummary> dicomSeries(Path folder) throws VolumeException {
+        return DicomSeriesReader.summaries(folder);
+    }
+
     private static byte[] head(Path path) {
         if (!Files.isRegularFile(path)) return new byte[0];
         try {

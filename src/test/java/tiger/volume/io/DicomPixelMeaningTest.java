@@ -122,6 +122,8 @@ class DicomPixelMeaningTest {
         assertTrue(largest.warnings().get(0).contains("1.2.3.4.5 (4 files, 4 frames), 9.9.9 (2 files, 2 frames)"),
                 largest.warnings().toString());
         assertEquals(small.data(), Volumes.read(mixed, ReadOptions.builder().series("9.9.9").build()).data());
+        assertEquals(List.of(new DicomSeriesSummary("1.2.3.4.5", 4, 4, null), new DicomSeriesSummary("9.9.9", 2, 2, null)),
+                Volumes.dicomSeries(mixed));
         VolumeException e = assertThrows(VolumeException.class,
                 () -> Volumes.read(mixed, ReadOptions.builder().series("1.1").build()));
         assertTrue(e.getMessage().contains("no series 1.1") && e.getMessage().contains("9.9.9"), e.getMessage());
