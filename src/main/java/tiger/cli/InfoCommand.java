@@ -15,7 +15,7 @@ final class InfoCommand implements Command {
 
     @Override
     public String usage() { return "info --volume PATH [raw/slice options]   print dims, spacing, type, min, max, mean,"
-                + " the file's display window, its index-to-RAS+ affine and orientation code (RAS, LPI, oblique)"
+                + " the file's display window, a DICOM folder's series, its index-to-RAS+ affine and orientation code (RAS, LPI, oblique)"
                 + " and what the reader warned of, as JSON"; }
 
     @Override
