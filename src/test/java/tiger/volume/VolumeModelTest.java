@@ -24,7 +24,11 @@ class VolumeModelTest {
         v.storedValues(0, all, all.length);
         float[] tail = new float[10];
         v.storedValues(v.voxelCount() - 10, tail, 10);
-        for (int n = 0; n < all.length; n++) assertEquals(v.stored(n), all[n], 0, type + " voxel " + n);
+        // the copy is in float: exact for the types a float holds, the nearest float for the wider ones
+        for (int n = 0; n < all.length; n++) assertEquals((float) v.stored(n), all[n], 0, type + " voxel " + n);
+        if (type.fitsFloat()) {
+            for (int n = 0; n < all.length; n++) assertEquals(v.stored(n), all[n], 0, type + " voxel " + n + " exactly");
+        }
         for (int n = 0; n < 10; n++) assertEquals(all[all.length - 10 + n], tail[n], 0, type + " tail " + n);
     }
 

@@ -68,6 +68,8 @@ public final class Volumes {
     /**
      * The DICOM series in {@code folder}: UID, files, frames, and why one cannot be read; what {@code ./tiger info}
      * lists for a folder of several. Empty for a folder without DICOM images.
+     * @param folder the folder to look in
+     * @return one summary per series
      * @throws VolumeException when the folder cannot be listed or a file's header is broken
      */
     public static List<DicomSeriesSummary> dicomSeries(Path folder) throws VolumeException {
