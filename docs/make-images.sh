@@ -32,3 +32,15 @@ for cut in crop clip; do
     --azimuth 40 --elevation 25 --distance 2.3 --out "$clip/engine-$cut.png" > /dev/null
   echo "rendered $cut"
 done
+iso=docs/images/iso
+mkdir -p "$iso"
+for cut in whole clip; do
+  ct=(); en=()
+  # CThead cut by the plane through the centre facing the camera, the engine as in the cuts above
+  [ $cut = clip ] && ct=(--clip 0.49 0.17 -0.85 0) && en=(--clip 1 0 1 0 --clip 0 -1 0 0.2)
+  ./tiger render "${cthead[@]}" --mode iso --iso 0.22 0.95 0.75 0.6 0.3 --iso 0.5 1 1 0.92 1 --shade "${ct[@]}" \
+    --size 320 320 --azimuth 150 --elevation 10 --distance 2.4 --out "$iso/cthead-$cut.png" > /dev/null
+  ./tiger render "${engine[@]}" --mode iso --iso 0.3 0.45 0.6 0.9 0.3 --iso 0.7 1 0.85 0.6 1 --shade "${en[@]}" \
+    --size 320 320 --azimuth 40 --elevation 25 --distance 2.3 --out "$iso/engine-$cut.png" > /dev/null
+  echo "rendered iso $cut"
+done

@@ -1,7 +1,9 @@
 package tiger.examples;
 
+import tiger.math.Rgba;
 import tiger.render.CompositingMode;
 import tiger.render.HeadlessRenderer;
+import tiger.render.IsoSurface;
 import tiger.render.RenderSettings;
 import tiger.tf.TransferFunction;
 import tiger.tf.TransferFunctionPresets;
@@ -14,6 +16,7 @@ import javax.imageio.ImageIO;
 import java.io.File;
 import java.nio.ByteOrder;
 import java.nio.file.Path;
+import java.util.List;
 
 /**
  * Every compositing scheme on the bundled engine CT, one PNG each: front-to-back and back-to-front through the
@@ -33,7 +36,9 @@ public final class SchemesExample {
         TransferFunction tf = TransferFunctionPresets.industrialCt();
         try (HeadlessRenderer renderer = HeadlessRenderer.open(engine)) {
             for (CompositingMode mode : CompositingMode.values()) {
-                RenderSettings.Builder s = RenderSettings.builder(384, 384).mode(mode);
+                // the isosurfaces show the engine's material, and the other schemes ignore them
+                RenderSettings.Builder s = RenderSettings.builder(384, 384).mode(mode).isoSurfaces(List.of(
+                        new IsoSurface(0.35, new Rgba(0.45, 0.6, 0.9, 0.3)), new IsoSurface(0.7, new Rgba(1, 0.85, 0.6, 1))));
                 if (!mode.isProjection()) s.transferFunction1D(tf.bake(TransferFunction.DEFAULT_RESOLUTION));
                 File out = new File(dir, mode.cliName() + ".png");
                 ImageIO.write(renderer.image(s.build()), "png", out);

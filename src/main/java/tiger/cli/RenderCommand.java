@@ -4,12 +4,14 @@ import com.google.gson.JsonArray;
 import com.google.gson.JsonObject;
 import tiger.math.Camera;
 import tiger.math.Rgb;
+import tiger.math.Rgba;
 import tiger.math.Vec3;
 import tiger.render.ClipPlane;
 import tiger.render.Clipping;
 import tiger.render.CompositingMode;
 import tiger.render.GradientSource;
 import tiger.render.HeadlessRenderer;
+import tiger.render.IsoSurface;
 import tiger.render.ReferenceRenderer;
 import tiger.render.ReferenceResult;
 import tiger.render.RenderSettings;
@@ -38,13 +40,15 @@ final class RenderCommand implements Command {
 
     @Override
     public String usage() {
-        return "render --volume PATH [raw/slice options] --mode ftb|btf|mip|aip|minip [--tf FILE.png | --tf2d FILE.png]\n"
+        return "render --volume PATH [raw/slice options] --mode ftb|btf|mip|aip|minip|iso [--tf FILE.png | --tf2d FILE.png]\n"
+                + "           [--iso VALUE R G B A]...\n"
                 + "           [--gradient shader|precomputed] --size W H [--azimuth A --elevation B --distance D]\n"
                 + "           [--fov DEG | --ortho HEIGHT] [--step S] [--ert T] [--jitter] [--shade] [--range LO HI]\n"
                 + "           [--background R G B] [--crop X0 X1 Y0 Y1 Z0 Z1] [--clip NX NY NZ E]... [--reference] [--frames N]\n"
                 + "           --out FILE.png\n"
                 + "  --crop keeps the box X0..X1, Y0..Y1, Z0..Z1 of the volume (texture coordinates in [0, 1]); each --clip\n"
-                + "  keeps the half-space NX*x + NY*y + NZ*z <= E of the world (the box centred at 0, largest side 1), up to 6";
+                + "  keeps the half-space NX*x + NY*y + NZ*z <= E of the world (the box centred at 0, largest side 1), up to 6;\n"
+                + "  --mode iso shows up to 4 isosurfaces, each --iso at a normalized VALUE in [0, 1] with colour and opacity";
     }
 
     @Override
@@ -109,7 +113,10 @@ final class RenderCommand implements Command {
         if (tf != null) b.transferFunction1D(TransferFunctionImage.read(Path.of(tf)));
         if (tf2d != null) b.transferFunction2D(TransferFunctionImage.read(Path.of(tf2d)));
         CompositingMode mode = CompositingMode.parse(args.required("mode"));
-        if (tf == null && tf2d == null && !mode.isProjection()) b.transferFunction1D(DEFAULT_TF.bake(TransferFunction.DEFAULT_RESOLUTION));
+        if (tf == null && tf2d == null && !mode.isProjection() && mode != CompositingMode.ISO) {
+            b.transferFunction1D(DEFAULT_TF.bake(TransferFunction.DEFAULT_RESOLUTION));
+        }
+        b.isoSurfaces(isoSurfaces(args));
         b.mode(mode);
         b.gradientSource(GradientSource.parse(args.string("gradient", "shader")));
         Camera camera = Camera.defaults().withOrbit(args.number("azimuth", Camera.DEFAULT_AZIMUTH),
@@ -131,6 +138,20 @@ final class RenderCommand implements Command {
                     Args.parseDouble("background", bg.get(2))));
         }
         return b.build();
+    }
+
+    /** The isosurfaces of {@code --iso VALUE R G B A}, repeatable. */
+    private static List<IsoSurface> isoSurfaces(Args args) {
+        List<IsoSurface> surfaces = new ArrayList<>();
+        for (List<String> iso : args.repeated("iso", 5)) {
+            double[] v = iso.stream().mapToDouble(x -> Args.parseDouble("iso", x)).toArray();
+            try {
+                surfaces.add(new IsoSurface(v[0], new Rgba(v[1], v[2], v[3], v[4])));
+            } catch (IllegalArgumentException e) {
+                throw new UsageException("--iso: " + e.getMessage());
+            }
+        }
+        return surfaces;
     }
 
     /** The crop box ({@code --crop}) and clip planes ({@code --clip}, repeatable) the options give. */
@@ -168,25 +189,21 @@ final class RenderCommand implements Command {
         o.addProperty("shading", s.isShaded());
         o.addProperty("tf", s.transferFunction2D() != null ? "2D" : s.transferFunction1D() != null ? "1D" : "none");
         o.addProperty("gradient", s.gradientSource().cliName());
+        if (s.mode() == CompositingMode.ISO) {
+            JsonArray surfaces = new JsonArray();
+            for (IsoSurface i : s.isoSurfaces()) {
+                surfaces.add(numbers(i.value(), i.colour().r(), i.colour().g(), i.colour().b(), i.colour().a()));
+            }
+            o.add("iso", surfaces);
+        }
         Clipping clip = s.clipping();
         if (!clip.cropsNothing()) {
-            JsonArray crop = new JsonArray();
-            for (int axis = 0; axis < 3; axis++) {
-                crop.add(clip.cropMin().get(axis));
-                crop.add(clip.cropMax().get(axis));
-            }
-            o.add("crop", crop);
+            Vec3 lo = clip.cropMin(), hi = clip.cropMax();
+            o.add("crop", numbers(lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z()));
         }
         if (!clip.planes().isEmpty()) {
             JsonArray planes = new JsonArray();
-            for (ClipPlane p : clip.planes()) {
-                JsonArray plane = new JsonArray();
-                plane.add(p.normal().x());
-                plane.add(p.normal().y());
-                plane.add(p.normal().z());
-                plane.add(p.offset());
-                planes.add(plane);
-            }
+            for (ClipPlane p : clip.planes()) planes.add(numbers(p.normal().x(), p.normal().y(), p.normal().z(), p.offset()));
             o.add("clip", planes);
         }
         Camera c = s.camera();
@@ -196,5 +213,11 @@ final class RenderCommand implements Command {
         if (c.orthographic()) o.addProperty("ortho", c.viewHeight());
         else o.addProperty("fov", c.fieldOfView());
         return o;
+    }
+
+    private static JsonArray numbers(double... values) {
+        JsonArray a = new JsonArray();
+        for (double v : values) a.add(v);
+        return a;
     }
 }

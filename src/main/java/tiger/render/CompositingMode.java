@@ -20,7 +20,9 @@ public enum CompositingMode {
     /** Average intensity projection: the mean normalized value over the ray's samples. */
     AIP("aip", "Average intensity", true, AverageProjectionCompositor::new),
     /** Minimum intensity projection: the smallest normalized value along the ray. */
-    MINIP("minip", "Minimum intensity", true, s -> new ExtremeProjectionCompositor(s, Math::min, Double.POSITIVE_INFINITY));
+    MINIP("minip", "Minimum intensity", true, s -> new ExtremeProjectionCompositor(s, Math::min, Double.POSITIVE_INFINITY)),
+    /** Isosurfaces: where the value crosses each of up to four iso-values, front to back, with early termination. */
+    ISO("iso", "Isosurfaces", false, IsoSurfaceCompositor::new);
 
     private final String cliName, label;
     private final boolean projection;
@@ -33,7 +35,7 @@ public enum CompositingMode {
         this.compositor = compositor;
     }
 
-    /** The spelling of {@code --mode}: ftb, btf, mip, aip or minip. */
+    /** The spelling of {@code --mode}: ftb, btf, mip, aip, minip or iso. */
     public String cliName() { return cliName; }
 
     /** The scheme's name in the viewer. */

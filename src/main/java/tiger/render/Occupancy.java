@@ -24,14 +24,54 @@ public final class Occupancy {
      * @param twoD whether {@code tf} is a 2D TF over (value, normalized gradient magnitude)
      */
     public Occupancy(BlockGrid grid, Volume volume, ValueRange range, TransferFunctionImage tf, boolean twoD, double gmax) {
-        int w = tf.width(), h = tf.height();
-        int[] nonZero = summedNonZeroOpacity(tf);
+        this(grid, volume, range, transferFunctionTest(tf, twoD, gmax));
+    }
+
+    /**
+     * Which blocks an isosurface can cross: those whose normalized value range holds one of {@code values}. A sample
+     * pair crosses {@code τ} only where the values on either side of it differ, so every block whose range lies
+     * below {@code τ} or above it holds no hit; {@link #ISO_MARGIN} covers float32's rounding of the values.
+     */
+    public static Occupancy ofIsoValues(BlockGrid grid, Volume volume, ValueRange range, double[] values) {
+        return new Occupancy(grid, volume, range, (vmin, vmax) -> {
+            for (double tau : values) {
+                if (vmin - ISO_MARGIN <= tau && tau <= vmax + ISO_MARGIN) return true;
+            }
+            return false;
+        });
+    }
+
+    /** How far outside a block's normalized range an iso-value still marks it, far above float32's rounding of v. */
+    static final double ISO_MARGIN = 1e-5;
+
+    /** Whether a block whose samples take normalized values in {@code [vmin, vmax]} can contribute. */
+    private interface BlockTest {
+        boolean occupied(double vmin, double vmax);
+    }
+
+    private Occupancy(BlockGrid grid, Volume volume, ValueRange range, BlockTest test) {
         occupied = new byte[grid.blockCount()];
         int count = 0;
         for (int b = 0; b < occupied.length; b++) {
             double a = range.normalize(volume.slope() * grid.min(b) + volume.intercept());
             double c = range.normalize(volume.slope() * grid.max(b) + volume.intercept());
-            double vmin = Math.min(a, c), vmax = Math.max(a, c);
+            if (test.occupied(Math.min(a, c), Math.max(a, c))) {
+                occupied[b] = 1;
+                count++;
+                int ib = b % grid.blocksX(), jb = (b / grid.blocksX()) % grid.blocksY(), kb = b / (grid.blocksX() * grid.blocksY());
+                include(0, ib);
+                include(1, jb);
+                include(2, kb);
+            }
+        }
+        occupiedCount = count;
+    }
+
+    /** Whether the TF has any opacity over the texels a block's values (and, in 2D, gradient magnitudes) can blend. */
+    private static BlockTest transferFunctionTest(TransferFunctionImage tf, boolean twoD, double gmax) {
+        int w = tf.width(), h = tf.height();
+        int[] nonZero = summedNonZeroOpacity(tf);
+        return (vmin, vmax) -> {
             int c0 = texel(vmin, w), c1 = texel(vmax, w) + 1;
             int r0, r1;
             if (twoD) {
@@ -42,16 +82,8 @@ public final class Occupancy {
                 r0 = texel(0.5, h); // the middle row, and the one linear filtering blends with it
                 r1 = r0 + 1;
             }
-            if (count(nonZero, w, h, c0, c1, r0, r1) > 0) {
-                occupied[b] = 1;
-                count++;
-                int ib = b % grid.blocksX(), jb = (b / grid.blocksX()) % grid.blocksY(), kb = b / (grid.blocksX() * grid.blocksY());
-                include(0, ib);
-                include(1, jb);
-                include(2, kb);
-            }
-        }
-        occupiedCount = count;
+            return count(nonZero, w, h, c0, c1, r0, r1) > 0;
+        };
     }
 
     /** The lower of the two texels linear filtering blends at coordinate {@code x} across {@code n} texels. */

@@ -87,10 +87,20 @@ final class RayIntegrator {
         /** The TF colour (straight) and opacity at sample {@code k}, shaded when the settings ask for it. */
         Rgba colour(int k) { return classify(world(k), ray.direction()); }
 
+        /**
+         * Colour {@code c} at fractional sample index {@code index} (between samples, where an isosurface is hit),
+         * shaded there when the settings ask for it.
+         */
+        Rgba shadedAt(double index, Rgba c) {
+            if (!settings.isShaded()) return c;
+            Vec3 p = box.toTexture(world(index));
+            return shaded(c, field.gradient(p.x(), p.y(), p.z()), ray.direction());
+        }
+
         /** Opacity correction: the TF's {@code α} is per reference step {@code δ}; a piece is {@code Δ'}. */
         double correctedOpacity(double alpha) { return 1 - Math.pow(1 - alpha, exponent); }
 
-        private Vec3 world(int k) { return ray.at(tIn + (k + offset) * piece); }
+        private Vec3 world(double k) { return ray.at(tIn + (k + offset) * piece); }
     }
 
     /**
@@ -109,7 +119,11 @@ final class RayIntegrator {
             double y = maxGradient > 0 ? Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]) / maxGradient : 0;
             c = tf2D.lookup2D(v, y);
         }
-        if (!settings.isShaded()) return c;
+        return settings.isShaded() ? shaded(c, g, direction) : c;
+    }
+
+    /** Colour {@code c} shaded for gradient {@code g} and a ray running along {@code direction}. */
+    private Rgba shaded(Rgba c, double[] g, Vec3 direction) {
         double d = Shading.facing(g[0], g[1], g[2], voxelSize, direction.times(-1));
         if (d < 0) return c;
         Shading s = settings.shading();

@@ -1,5 +1,6 @@
 package tiger.render;
 
+import java.util.List;
 import java.util.Objects;
 import tiger.math.Camera;
 import tiger.math.Rgb;
@@ -34,12 +35,14 @@ import tiger.volume.Volume;
  * @param shading           Blinn–Phong shading of the composite's samples ({@link Shading}), or null for none (the
  *                          default, and the contract's picture)
  * @param clipping          the crop box and clip planes of RENDER_CONTRACT section 8, default {@link Clipping#NONE}
+ * @param isoSurfaces       the surfaces of {@link CompositingMode#ISO}, one to {@link IsoSurface#MAX_SURFACES} of them
+ *                          there (it takes no TF); other schemes ignore them
  */
 public record RenderSettings(CompositingMode mode, double step, double ertThreshold, boolean jitter, int seed,
                              Rgb background, int width, int height, Camera camera, ValueRange valueRange,
                              TransferFunctionImage transferFunction1D, TransferFunctionImage transferFunction2D,
                              GradientSource gradientSource, boolean skipEmptySpace, boolean projectionEarlyExit,
-                             Shading shading, Clipping clipping) {
+                             Shading shading, Clipping clipping, List<IsoSurface> isoSurfaces) {
     public static final double DEFAULT_STEP = 0.5;
     public static final double DEFAULT_ERT_THRESHOLD = 0.99;
 
@@ -49,6 +52,7 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
         Objects.requireNonNull(camera, "camera");
         Objects.requireNonNull(gradientSource, "gradientSource");
         Objects.requireNonNull(clipping, "clipping");
+        isoSurfaces = List.copyOf(isoSurfaces);
         if (!(step > 0) || Double.isInfinite(step)) {
             throw new IllegalArgumentException("step must be positive and finite, got " + step);
         }
@@ -64,7 +68,11 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
         if (transferFunction1D != null && transferFunction2D != null) {
             throw new IllegalArgumentException("give a 1D or a 2D transfer function, not both");
         }
-        if (!mode.isProjection() && transferFunction1D == null && transferFunction2D == null) {
+        if (isoSurfaces.size() > IsoSurface.MAX_SURFACES || mode == CompositingMode.ISO && isoSurfaces.isEmpty()) {
+            throw new IllegalArgumentException("iso shows 1 to " + IsoSurface.MAX_SURFACES + " isosurfaces (--iso VALUE R G B A), got "
+                    + isoSurfaces.size());
+        }
+        if (!mode.isProjection() && mode != CompositingMode.ISO && transferFunction1D == null && transferFunction2D == null) {
             throw new IllegalArgumentException(mode.cliName() + " needs a 1D or 2D transfer function");
         }
         if (mode.isProjection() && transferFunction2D != null) {
@@ -109,6 +117,7 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
         private boolean projectionEarlyExit = true;
         private Shading shading;
         private Clipping clipping = Clipping.NONE;
+        private List<IsoSurface> isoSurfaces = List.of();
 
         private Builder(int width, int height) {
             this.width = width;
@@ -121,7 +130,7 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
             valueRange = s.valueRange; transferFunction1D = s.transferFunction1D;
             transferFunction2D = s.transferFunction2D; gradientSource = s.gradientSource;
             skipEmptySpace = s.skipEmptySpace; projectionEarlyExit = s.projectionEarlyExit; shading = s.shading;
-            clipping = s.clipping;
+            clipping = s.clipping; isoSurfaces = s.isoSurfaces;
         }
 
         public Builder mode(CompositingMode mode) { this.mode = mode; return this; }
@@ -184,9 +193,15 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
             return this;
         }
 
+        /** The isosurfaces of {@link CompositingMode#ISO}. */
+        public Builder isoSurfaces(List<IsoSurface> surfaces) {
+            isoSurfaces = surfaces;
+            return this;
+        }
+
         public RenderSettings build() {
             return new RenderSettings(mode, step, ertThreshold, jitter, seed, background, width, height, camera,
-                    valueRange, transferFunction1D, transferFunction2D, gradientSource, skipEmptySpace, projectionEarlyExit, shading, clipping);
+                    valueRange, transferFunction1D, transferFunction2D, gradientSource, skipEmptySpace, projectionEarlyExit, shading, clipping, isoSurfaces);
         }
     }
 }

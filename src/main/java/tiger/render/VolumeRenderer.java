@@ -100,7 +100,9 @@ public final class VolumeRenderer implements GLResource {
         TransferFunctionImage tf = s.transferFunction2D() != null ? s.transferFunction2D() : s.transferFunction1D();
         boolean composite = !s.mode().isProjection();
         int occupancyUpdates = s.skipEmptySpace() && composite ? updateOccupancy(gl, s, tf, range) : 0;
-        boolean skip = s.skipEmptySpace() && composite && occupancy.fraction() <= DENSE;
+        // an isosurface's leaps need consecutive samples in blocks that touch (see iso.glsl): pieces of at most a block
+        boolean skip = s.skipEmptySpace() && composite && occupancy.fraction() <= DENSE
+                && (s.mode() != CompositingMode.ISO || s.step() <= BlockGrid.BLOCK);
         selectVariant(gl, RaycastVariant.of(s, skip, composite ? piecesOf(s.transferFunction1D()) : 0));
         Camera camera = s.camera();
 
@@ -146,6 +148,7 @@ public final class VolumeRenderer implements GLResource {
                     (float) range.normalize(volume.volume().max()));
         }
         if (variant.emptySpaceSkipping()) setSkippingUniforms();
+        if (s.mode() == CompositingMode.ISO) setIsoUniforms(s.isoSurfaces());
         if (variant.tfPieces() > 0) setPieceUniforms(pieces.orElseThrow(), variant.tfPieces());
         int tfUploads = 0;
         if (tf != null && !tf.equals(uploadedTf)) {
@@ -194,12 +197,15 @@ public final class VolumeRenderer implements GLResource {
      * @return 1 if it was recomputed, else 0
      */
     private int updateOccupancy(GL3ES3 gl, RenderSettings s, TransferFunctionImage tf, ValueRange range) {
-        boolean twoD = s.transferFunction2D() != null;
-        List<Object> key = List.of(tf, range, twoD);
+        boolean iso = s.mode() == CompositingMode.ISO, twoD = !iso && s.transferFunction2D() != null;
+        // what makes a block matter: the TF's opacity, or for isosurfaces the iso-values of the visible surfaces
+        double[] isoValues = s.isoSurfaces().stream().filter(i -> i.colour().a() > 0).mapToDouble(IsoSurface::value).toArray();
+        List<Object> key = iso ? List.of(s.isoSurfaces(), range) : List.of(tf, range, twoD);
         if (key.equals(occupancyKey)) return 0;
         int margin = twoD ? BlockGrid.GRADIENT_MARGIN : BlockGrid.VALUE_MARGIN;
         BlockGrid blocks = blockGrids.computeIfAbsent(margin, m -> new BlockGrid(volume.volume(), m));
-        occupancy = new Occupancy(blocks, volume.volume(), range, tf, twoD, twoD ? maxGradient(range) : 0);
+        occupancy = iso ? Occupancy.ofIsoValues(blocks, volume.volume(), range, isoValues)
+                : new Occupancy(blocks, volume.volume(), range, tf, twoD, twoD ? maxGradient(range) : 0);
         ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount());
         for (byte b : occupancy.occupied()) texels.put((byte) (b == 0 ? 0 : 255));
         texels.flip();
@@ -211,6 +217,17 @@ public final class VolumeRenderer implements GLResource {
         }
         occupancyKey = key;
         return 1;
+    }
+
+    /** Up to four surfaces as {@code isoValues} and {@code isoColours}; the unused ones at -1, which no value crosses. */
+    private void setIsoUniforms(List<IsoSurface> surfaces) {
+        float[] values = {-1, -1, -1, -1};
+        for (int i = 0; i < IsoSurface.MAX_SURFACES; i++) {
+            Rgba c = i < surfaces.size() ? surfaces.get(i).colour() : new Rgba(0, 0, 0, 0);
+            if (i < surfaces.size()) values[i] = (float) surfaces.get(i).value();
+            raycast.uniforms().setFloat("isoColours[" + i + "]", (float) c.r(), (float) c.g(), (float) c.b(), (float) c.a());
+        }
+        raycast.uniforms().setFloat("isoValues", values);
     }
 
     private void setSkippingUniforms() {

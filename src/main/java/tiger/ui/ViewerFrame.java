@@ -57,6 +57,7 @@ public final class ViewerFrame extends JFrame {
     private final JCheckBox skipping = new JCheckBox("Skip empty space", true);
     private final JCheckBox shaded = new JCheckBox("Shading", true);
     private final JComboBox<GradientSource> gradient = new JComboBox<>(GradientSource.values());
+    private final CropClipPanel cuts = new CropClipPanel();
     private transient GradientVolume gradients;
     private boolean gradientsPending;
     private String name;
@@ -143,6 +144,8 @@ public final class ViewerFrame extends JFrame {
         checks.add(jitter);
         checks.add(skipping);
         p.add(checks);
+        p.add(cuts);
+        cuts.addChangeListener(e -> applySettings());
         mode.addActionListener(e -> applySettings());
         step.addChangeListener(e -> applySettings());
         ert.addChangeListener(e -> applySettings());
@@ -193,7 +196,8 @@ public final class ViewerFrame extends JFrame {
         TransferFunction tf = editor.getModel().getValue();
         RenderSettings.Builder b = view.settings().toBuilder().mode(m).step(step.getValue()).ertThreshold(ert.getValue())
                 .jitter(jitter.isSelected()).skipEmptySpace(skipping.isSelected()).gradientSource(g)
-                .shading(shaded.isSelected() ? Shading.DEFAULT : null);
+                .shading(shaded.isSelected() ? Shading.DEFAULT : null)
+                .clipping(cuts.clipping(view.camera())).isoSurfaces(cuts.isoSurfaces());
         TransferFunctionImage table = tf.bake(TransferFunction.DEFAULT_RESOLUTION);
         if (!tf.usesGradient()) {
             b.transferFunction1D(table);

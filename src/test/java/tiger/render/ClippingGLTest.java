@@ -29,7 +29,7 @@ class ClippingGLTest {
     private static final Clipping CROP = Clipping.NONE.withCrop(new Vec3(0.15, 0.1, 0.3), new Vec3(0.85, 0.75, 1));
     private static final Clipping PLANES = Clipping.NONE.withPlanes(List.of(
             new ClipPlane(new Vec3(1, 0.5, 0.2), 0.05), new ClipPlane(new Vec3(-0.3, 1, -0.6), 0.15)));
-    private static final Clipping BOTH = PLANES.withCrop(CROP.cropMin(), CROP.cropMax());
+    static final Clipping BOTH = PLANES.withCrop(CROP.cropMin(), CROP.cropMax());
 
     @Test
     void croppedAndClippedImagesMatchTheReference() throws Exception {

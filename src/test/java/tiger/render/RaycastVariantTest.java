@@ -45,7 +45,8 @@ class RaycastVariantTest {
     @Test
     void everySchemeBringsItsCompositingFunctionsToTheOneLoop() {
         for (CompositingMode mode : CompositingMode.values()) {
-            RenderSettings s = COMPOSITE.toBuilder().mode(mode).transferFunction1D(mode.isProjection() ? null : TestTransferFunctions.ramp1D()).build();
+            RenderSettings s = COMPOSITE.toBuilder().mode(mode).transferFunction1D(mode.isProjection() ? null : TestTransferFunctions.ramp1D())
+                    .isoSurfaces(TestTransferFunctions.isoSurfaces()).build();
             RaycastVariant v = RaycastVariant.of(s, false, 0);
             assertEquals("raycast/raycast.frag", v.fragmentShader());
             String text = ShaderSource.load(v.fragmentShader(), "", v.defines()).text();

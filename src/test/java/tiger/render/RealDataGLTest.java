@@ -58,7 +58,7 @@ class RealDataGLTest {
                         ? new TransferFunctionImage[] {null, TestTransferFunctions.ramp1D()}
                         : new TransferFunctionImage[] {TestTransferFunctions.ramp1D(), TestTransferFunctions.boundaries2D()};
                 for (int t = 0; t < tfs.length; t++) {
-                    RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode);
+                    RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode).isoSurfaces(TestTransferFunctions.isoSurfaces());
                     RenderSettings s = (t == 1 && !mode.isProjection() ? b.transferFunction2D(tfs[t]) : b.transferFunction1D(tfs[t])).build();
                     boolean[] ill = IllConditionedRays.mask(v, s);
                     ImageDifference d = ImageDifference.of(gpu(v, s), reference.render(s).toImage(), ill);

@@ -82,12 +82,26 @@ class RenderSettingsTest {
     void commandLineNames() {
         for (CompositingMode mode : CompositingMode.values()) assertEquals(mode, CompositingMode.parse(mode.cliName()));
         assertEquals(CompositingMode.MINIP, CompositingMode.parse("MinIP"));
-        assertEquals(List.of("ftb", "btf", "mip", "aip", "minip"),
+        assertEquals(List.of("ftb", "btf", "mip", "aip", "minip", "iso"),
                 Arrays.stream(CompositingMode.values()).map(CompositingMode::cliName).collect(Collectors.toList()));
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> CompositingMode.parse("dvr"));
         assertTrue(e.getMessage().contains("dvr"));
         assertEquals(GradientSource.PRECOMPUTED, GradientSource.parse("precomputed"));
         assertEquals(GradientSource.SHADER, GradientSource.parse("shader"));
         assertThrows(IllegalArgumentException.class, () -> GradientSource.parse("sobel"));
+    }
+
+    @Test
+    void isoTakesOneToFourSurfacesAndNoTransferFunction() {
+        IsoSurface s = new IsoSurface(0.5, new tiger.math.Rgba(1, 1, 1, 1));
+        RenderSettings iso = RenderSettings.builder(4, 4).mode(CompositingMode.ISO).isoSurfaces(List.of(s)).build();
+        assertNull(iso.transferFunction1D());
+        IllegalArgumentException none = assertThrows(IllegalArgumentException.class,
+                () -> RenderSettings.builder(4, 4).mode(CompositingMode.ISO).build());
+        assertTrue(none.getMessage().contains("--iso VALUE R G B A"), none.getMessage());
+        assertThrows(IllegalArgumentException.class, () -> iso.toBuilder().isoSurfaces(java.util.Collections.nCopies(5, s)).build());
+        IllegalArgumentException value = assertThrows(IllegalArgumentException.class, () -> new IsoSurface(1.5, s.colour()));
+        assertTrue(value.getMessage().contains("[0, 1]"), value.getMessage());
+        assertThrows(IllegalArgumentException.class, () -> new IsoSurface(0.5, new tiger.math.Rgba(1, 1, 2, 1)));
     }
 }

@@ -1,5 +1,7 @@
 package tiger.render;
 
+import java.util.List;
+import tiger.math.Rgba;
 import tiger.tf.TransferFunctionImage;
 
 /** Transfer functions made in code for the renderer tests. */
@@ -35,6 +37,14 @@ public final class TestTransferFunctions {
             }
         }
         return TransferFunctionImage.fromRgba(w, h, t);
+    }
+
+    /**
+     * Two isosurfaces for the tests that run every scheme (the others ignore them): a faint one low in the range and
+     * an opaque one higher up.
+     */
+    public static List<IsoSurface> isoSurfaces() {
+        return List.of(new IsoSurface(0.35, new Rgba(0.4, 0.6, 1, 0.3)), new IsoSurface(0.6, new Rgba(1, 0.86, 0.64, 1)));
     }
 
     /** The same straight colour and opacity at every value: a constant-density medium. */

@@ -41,7 +41,7 @@ class VolumeRendererGLTest {
                             ? new TransferFunctionImage[][] {{null, null}, {tf1, null}}
                             : new TransferFunctionImage[][] {{tf1, null}, {null, tf2}};
                     for (TransferFunctionImage[] tf : tfs) {
-                        RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode);
+                        RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode).isoSurfaces(TestTransferFunctions.isoSurfaces());
                         RenderSettings s = (tf[1] != null ? b.transferFunction2D(tf[1]) : b.transferFunction1D(tf[0])).build();
                         renderer.render(gl, s);
                         BufferedImage gpu = renderer.image(gl);

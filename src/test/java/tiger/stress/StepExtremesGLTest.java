@@ -141,7 +141,7 @@ class StepExtremesGLTest {
             try {
                 for (double step : new double[] {1 / 64.0, 1e-7}) {
                     for (CompositingMode mode : CompositingMode.values()) {
-                        RenderSettings.Builder b = base.toBuilder().step(step).mode(mode);
+                        RenderSettings.Builder b = base.toBuilder().step(step).mode(mode).isoSurfaces(TestTransferFunctions.isoSurfaces());
                         if (!mode.isProjection()) b.transferFunction1D(TestTransferFunctions.colourRamp(1e-3f));
                         RenderComparison c = both.compare(gl, mode.cliName() + ", step " + step, b.build());
                         // one pixel, whose RMSE is its difference: float sums of 65 000 samples may flip its level

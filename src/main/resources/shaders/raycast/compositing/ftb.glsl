@@ -1,22 +1,12 @@
-// Front-to-back (RENDER_CONTRACT section 5): from the eye outwards, stopping once the accumulated opacity reaches the
-// threshold (the thesis tested the sample's opacity instead, which never stops on faint material).
+// Front-to-back (RENDER_CONTRACT section 5): the samples' corrected opacities from the eye outwards, stopping early.
 #include "raycast/compositing/emission.glsl"
-
-uniform float ertThreshold;
+#include "raycast/compositing/front.glsl"
 
 const int walkStep = 1;
 
 void addSample(inout Composite c, Ray r, int k, vec3 p) {
     vec4 s = classify(p, r.direction);
-    float a = correctOpacity(s.a, r.exponent);
-    c.colour += (1.0 - c.alpha) * a * s.rgb;
-    c.alpha += (1.0 - c.alpha) * a;
+    under(c.colour, c.alpha, s.rgb, correctOpacity(s.a, r.exponent));
 }
 
-bool compositeDone(Composite c) {
-#ifdef EARLY_TERMINATION
-    return c.alpha >= ertThreshold;
-#else
-    return false;
-#endif
-}
+bool compositeDone(Composite c) { return terminates(c.alpha); }
