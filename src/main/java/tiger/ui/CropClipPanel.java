@@ -1,13 +1,10 @@
 package tiger.ui;
 
-import java.awt.BorderLayout;
-import java.awt.Component;
 import java.awt.GridLayout;
 import java.util.List;
 import javax.swing.BorderFactory;
 import javax.swing.BoxLayout;
 import javax.swing.JCheckBox;
-import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.event.ChangeEvent;
 import javax.swing.event.ChangeListener;
@@ -43,7 +40,7 @@ public final class CropClipPanel extends JPanel {
             crop[i] = new FloatSlider(0, 1, i % 2);
             crop[i].setName("crop" + "XYZ".charAt(i / 2) + i % 2);
             crop[i].addChangeListener(e -> fire(e));
-            box.add(labelled("XYZ".charAt(i / 2) + (i % 2 == 0 ? " from" : " to"), crop[i]));
+            box.add(ViewerFrame.row("XYZ".charAt(i / 2) + (i % 2 == 0 ? " from" : " to"), crop[i]));
         }
         add(box);
         plane.setName("clipPlane");
@@ -52,21 +49,13 @@ public final class CropClipPanel extends JPanel {
         isoValue.setName("isoValue");
         isoValue.setToolTipText("the iso scheme's surface: a normalized value in [0, 1]");
         add(plane);
-        add(labelled("Plane depth", depth));
-        add(labelled("Iso-value", isoValue));
-        add(labelled("Iso opacity", isoOpacity));
+        add(ViewerFrame.row("Plane depth", depth));
+        add(ViewerFrame.row("Iso-value", isoValue));
+        add(ViewerFrame.row("Iso opacity", isoOpacity));
         plane.addActionListener(e -> fire(new ChangeEvent(this)));
         depth.addChangeListener(this::fire);
         isoValue.addChangeListener(this::fire);
         isoOpacity.addChangeListener(this::fire);
-    }
-
-    private static JPanel labelled(String label, Component c) {
-        JPanel p = new JPanel(new BorderLayout(6, 0));
-        p.add(new JLabel(label), BorderLayout.WEST);
-        p.add(c, BorderLayout.CENTER);
-        p.setAlignmentX(Component.LEFT_ALIGNMENT);
-        return p;
     }
 
     /**

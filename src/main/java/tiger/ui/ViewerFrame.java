@@ -156,7 +156,8 @@ public final class ViewerFrame extends JFrame {
         return p;
     }
 
-    private static JPanel row(String label, Component c) {
+    /** A control with its label on the left, as the viewer's panels lay them out. */
+    static JPanel row(String label, Component c) {
         JPanel r = new JPanel(new BorderLayout(6, 0));
         r.add(new JLabel(label), BorderLayout.WEST);
         r.add(c, BorderLayout.CENTER);
