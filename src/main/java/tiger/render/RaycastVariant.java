@@ -5,11 +5,10 @@ import java.util.Map;
 
 /**
  * Which ray-casting shader a scene needs: the one ray loop with the scheme's compositing functions, and the
- * {@code #define}s that switch on
- * only the code the scene uses (no gradient code without a 2D TF or shading, no jitter code with jitter off, no early
- * termination test when it is disabled, no skipping code on dense scenes where it does not pay, no clip-plane code
- * without clip planes, the 1D TF as
- * arithmetic when a few linear pieces make it). Equal variants share one compiled program.
+ * {@code #define}s that switch on only the code the scene uses (no gradient code without a 2D TF or shading, no
+ * jitter code with jitter off, no early termination test when it is disabled, no skipping code on dense scenes where
+ * it does not pay, no clip-plane code without clip planes, the 1D TF as arithmetic when a few linear pieces make it).
+ * Equal variants share one compiled program.
  *
  * @param tfPieces the composite's 1D TF as this many linear pieces ({@link #PIECE_COUNTS}), or 0 for its texture
  */
