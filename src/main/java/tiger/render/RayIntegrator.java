@@ -8,12 +8,11 @@ import tiger.tf.TransferFunctionImage;
 
 /**
  * Integrates one ray through the volume as RENDER_CONTRACT sections 4–5 and 8 say, in double precision: clip to the
- * box, the crop box and the clip planes,
- * cut the segment into {@code n = min(ceil(L/Δ), N_max)} pieces of {@code Δ' = L/n}
- * ({@link ReferenceRenderer#MAX_SAMPLES_PER_RAY}), sample at {@code t_in + (k + j)·Δ'},
- * classify, correct opacity by {@code α' = 1 − (1 − α)^(Δ'/δ)}. The walk is written once: it hands the samples, in
- * the order the scheme asks for, to the scheme's {@link Compositor} until that is done. The result is premultiplied
- * colour and opacity before the background, which the renderer adds. Immutable and safe to share between threads.
+ * box, the crop box and the clip planes, cut the segment into {@code n = min(ceil(L/Δ), N_max)} pieces of
+ * {@code Δ' = L/n} ({@link ReferenceRenderer#MAX_SAMPLES_PER_RAY}), sample at {@code t_in + (k + j)·Δ'}, classify,
+ * correct opacity by {@code α' = 1 − (1 − α)^(Δ'/δ)}. The walk is written once: it hands the samples, in the order the
+ * scheme asks for, to the scheme's {@link Compositor} until that is done. The result is premultiplied colour and
+ * opacity before the background, which the renderer adds. Immutable and safe to share between threads.
  */
 final class RayIntegrator {
     /** Premultiplied colour {@code C}, opacity {@code A} and the number of samples taken along one ray. */
@@ -87,10 +86,20 @@ final class RayIntegrator {
         /** The TF colour (straight) and opacity at sample {@code k}, shaded when the settings ask for it. */
         Rgba colour(int k) { return classify(world(k), ray.direction()); }
 
+        /**
+         * Colour {@code c} at fractional sample index {@code index} (between samples, where an isosurface is hit),
+         * shaded there when the settings ask for it.
+         */
+        Rgba shadedAt(double index, Rgba c) {
+            if (!settings.isShaded()) return c;
+            Vec3 p = box.toTexture(world(index));
+            return shaded(c, field.gradient(p.x(), p.y(), p.z()), ray.direction());
+        }
+
         /** Opacity correction: the TF's {@code α} is per reference step {@code δ}; a piece is {@code Δ'}. */
         double correctedOpacity(double alpha) { return 1 - Math.pow(1 - alpha, exponent); }
 
-        private Vec3 world(int k) { return ray.at(tIn + (k + offset) * piece); }
+        private Vec3 world(double k) { return ray.at(tIn + (k + offset) * piece); }
     }
 
     /**
@@ -109,7 +118,11 @@ final class RayIntegrator {
             double y = maxGradient > 0 ? Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]) / maxGradient : 0;
             c = tf2D.lookup2D(v, y);
         }
-        if (!settings.isShaded()) return c;
+        return settings.isShaded() ? shaded(c, g, direction) : c;
+    }
+
+    /** Colour {@code c} shaded for gradient {@code g} and a ray running along {@code direction}. */
+    private Rgba shaded(Rgba c, double[] g, Vec3 direction) {
         double d = Shading.facing(g[0], g[1], g[2], voxelSize, direction.times(-1));
         if (d < 0) return c;
         Shading s = settings.shading();

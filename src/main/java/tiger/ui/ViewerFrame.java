@@ -58,6 +58,7 @@ public final class ViewerFrame extends JFrame {
     private final JCheckBox shaded = new JCheckBox("Shading", true);
     private final JCheckBox progressive = new JCheckBox("Progressive", true);
     private final JComboBox<GradientSource> gradient = new JComboBox<>(GradientSource.values());
+    private final CropClipPanel cuts = new CropClipPanel();
     private transient GradientVolume gradients;
     private boolean gradientsPending;
     private String name;
@@ -153,6 +154,8 @@ public final class ViewerFrame extends JFrame {
         shaded.setName("shading");
         jitter.setName("jitter");
         skipping.setName("skipping");
+        p.add(cuts);
+        cuts.addChangeListener(e -> applySettings());
         mode.addActionListener(e -> applySettings());
         step.addChangeListener(e -> applySettings());
         ert.addChangeListener(e -> applySettings());
@@ -164,7 +167,8 @@ public final class ViewerFrame extends JFrame {
         return p;
     }
 
-    private static JPanel row(String label, Component c) {
+    /** A control with its label on the left, as the viewer's panels lay them out. */
+    static JPanel row(String label, Component c) {
         JPanel r = new JPanel(new BorderLayout(6, 0));
         r.add(new JLabel(label), BorderLayout.WEST);
         r.add(c, BorderLayout.CENTER);
@@ -204,7 +208,8 @@ public final class ViewerFrame extends JFrame {
         TransferFunction tf = editor.getModel().getValue();
         RenderSettings.Builder b = view.settings().toBuilder().mode(m).step(step.getValue()).ertThreshold(ert.getValue())
                 .jitter(jitter.isSelected()).skipEmptySpace(skipping.isSelected()).gradientSource(g)
-                .shading(shaded.isSelected() ? Shading.DEFAULT : null);
+                .shading(shaded.isSelected() ? Shading.DEFAULT : null)
+                .clipping(cuts.clipping(view.camera())).isoSurfaces(cuts.isoSurfaces());
         TransferFunctionImage table = tf.bake(TransferFunction.DEFAULT_RESOLUTION);
         if (!tf.usesGradient()) {
             b.transferFunction1D(table);
