@@ -11,7 +11,7 @@ import java.util.Map;
 public final class Main {
     private static final List<Command> COMMANDS = List.of(
             new InfoCommand(), new SliceCommand(), new RenderCommand(), new ViewCommand(), new EditorCommand(), new PresetsCommand(),
-            new BenchCommand(), new DemoCommand());
+            new BenchCommand(), new DemoCommand(), new ConvertCommand());
 
     private Main() {}
 

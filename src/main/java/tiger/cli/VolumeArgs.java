@@ -18,13 +18,14 @@ import java.util.List;
 final class VolumeArgs {
     static final String HELP = "Volume options (every command that takes a volume):\n"
             + "  --volume PATH                       a self-describing file (.nrrd .nhdr .mhd .mha .nii .nii.gz .dat .vti .vtk)\n"
-            + "                                      or a DICOM folder; for a slice series a printf pattern (CThead.%d, %03d.raw)\n"
+            + "                                      or a DICOM or OME-Zarr folder; for a slice series a printf pattern (CThead.%d, %03d.raw)\n"
             + "  --raw NX NY NZ TYPE ENDIAN [SX SY SZ] headerless data: TYPE uint8|int8|uint16|int16|int32|uint32|\n"
             + "                                      float32|float64, ENDIAN le|be\n"
             + "  --slices FIRST LAST                 the index range of a slice series\n"
             + "  --replace-nan VALUE                 read NaN and infinite voxels as VALUE (else they fail the read)\n"
             + "  --series UID                        the DICOM series to read from a folder of several (default: the largest)\n"
-            + "  --frame T                           the time point of a 4D file (NIfTI, multi-frame DICOM), from 0";
+            + "  --frame T                           the time point of a 4D file (NIfTI, multi-frame DICOM), from 0\n"
+            + "  --level N                           the resolution level of an OME-Zarr folder, 0 the finest (default)";
 
     private final Path path;
     private final ReadOptions options;
@@ -65,6 +66,9 @@ final class VolumeArgs {
         int frame = args.integer("frame", 0);
         if (frame < 0) throw new UsageException("--frame must be 0 or more, got " + frame);
         b.frame(frame);
+        int level = args.integer("level", 0);
+        if (level < 0) throw new UsageException("--level must be 0 or more, got " + level);
+        b.level(level);
         return new VolumeArgs(path, b.build());
     }
 

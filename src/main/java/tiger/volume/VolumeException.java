@@ -27,4 +27,14 @@ public class VolumeException extends RuntimeException {
     public VolumeException(Path file, String problem, Throwable cause) {
         super(file + ": " + problem, cause);
     }
+
+    /**
+     * The problem {@code problem} with a source that is no local file, such as a key of a remote store.
+     * @param source the source at fault: a URL, or a store and key
+     * @param problem what is wrong with it, for the user
+     * @param cause the exception that revealed it, or null
+     */
+    public VolumeException(String source, String problem, Throwable cause) {
+        super(source + ": " + problem, cause);
+    }
 }

@@ -21,6 +21,7 @@ public final class ReadOptions {
     private final Double nonFiniteReplacement;
     private final String series;
     private final int frame;
+    private final int level;
     private final ProgressListener listener;
     private final BooleanSupplier cancelled;
 
@@ -30,6 +31,7 @@ public final class ReadOptions {
         this.nonFiniteReplacement = b.nonFiniteReplacement;
         this.series = b.series;
         this.frame = b.frame;
+        this.level = b.level;
         this.listener = b.listener;
         this.cancelled = b.cancelled;
     }
@@ -59,6 +61,9 @@ public final class ReadOptions {
     /** {@return the time point (frame) to read of a 4D file; 0 unless asked} */
     public int frame() { return frame; }
 
+    /** {@return the resolution level to read of a multi-resolution store (OME-Zarr), 0 the finest; 0 unless asked} */
+    public int level() { return level; }
+
     /** {@return the listener and cancellation flag, as a read consults them} */
     public TaskProgress progress() { return new TaskProgress(listener, cancelled); }
 
@@ -69,6 +74,7 @@ public final class ReadOptions {
         private Double nonFiniteReplacement;
         private String series;
         private int frame;
+        private int level;
         private ProgressListener listener = ProgressListener.NONE;
         private BooleanSupplier cancelled = () -> false;
 
@@ -132,6 +138,17 @@ public final class ReadOptions {
         public Builder frame(int t) {
             if (t < 0) throw new IllegalArgumentException("frame must be 0 or more, got " + t);
             this.frame = t;
+            return this;
+        }
+
+        /**
+         * Reads level {@code n} of a multi-resolution store (OME-Zarr), 0 the finest.
+         * @param n the level, from 0
+         * @return this builder
+         */
+        public Builder level(int n) {
+            if (n < 0) throw new IllegalArgumentException("level must be 0 or more, got " + n);
+            this.level = n;
             return this;
         }
 

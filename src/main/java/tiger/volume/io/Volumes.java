@@ -11,7 +11,8 @@ import tiger.volume.VolumeException;
  * options. Formats: headerless raw (plain or gzip) and slice series (raw slices, or 8/16-bit PNG/TIFF images) given
  * a {@link RawLayout} and {@link SliceRange}; volvis {@code .dat}; NRRD {@code .nrrd}/{@code .nhdr}; MetaImage
  * {@code .mhd}/{@code .mha}; NIfTI-1 {@code .nii}/{@code .nii.gz}; DICOM series (a folder, or one of its files);
- * VTK XML {@code .vti}; legacy VTK {@code .vtk} structured points; SLC {@code .slc}; vtk.js image folders.
+ * VTK XML {@code .vti}; legacy VTK {@code .vtk} structured points; SLC {@code .slc}; vtk.js image folders; OME-Zarr
+ * and Zarr v2 folders (one level, {@link ReadOptions#level()}).
  */
 public final class Volumes {
     /** Bytes of a file given to the readers to recognize it: enough for NIfTI's and DICOM's magic. */
@@ -24,7 +25,7 @@ public final class Volumes {
     private static final List<VolumeReader> READERS = List.of(
             new SliceSeriesReader(), new RawReader(),
             new NrrdReader(), new NiftiReader(), new VtiReader(), new LegacyVtkReader(), new SlcReader(),
-            new VtkJsReader(), new DicomSeriesReader(), new MetaImageReader(), new VolvisDatReader());
+            new VtkJsReader(), new OmeZarrReader(), new DicomSeriesReader(), new MetaImageReader(), new VolvisDatReader());
 
     private Volumes() { }
 
