@@ -20,7 +20,7 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class ApiDocumentationTest {
     /** The packages held to it; tiger.render and tiger.ui are to follow. */
-    private static final List<String> PACKAGES = List.of("tiger.math", "tiger.core", "tiger.volume", "tiger.volume.io", "tiger.tf");
+    private static final List<String> PACKAGES = List.of("tiger.math", "tiger.core", "tiger.volume", "tiger.volume.io", "tiger.volume.zarr", "tiger.tf");
 
     @Test
     void theApiPackagesHaveNoMissingDocumentation(@TempDir Path out) {

@@ -33,7 +33,13 @@ public final class HttpStore implements ZarrStore {
      * @param backoff the wait before the second try, doubled before each later one
      */
     public record Limits(Duration connect, Duration response, int attempts, Duration backoff) {
-        /** Checks the limits. */
+        /**
+         * Checks the limits.
+         * @param connect the most time a connection may take to open
+         * @param response the most time one request may take, body included
+         * @param attempts how many tries, at least 1
+         * @param backoff the first wait between tries
+         */
         public Limits {
             Objects.requireNonNull(connect);
             Objects.requireNonNull(response);
