@@ -4,10 +4,15 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
+import tiger.volume.zarr.ArrayMetadata;
 import tiger.volume.zarr.LocalStore;
 import tiger.volume.zarr.OmeZarr;
 
-/** A folder holding an OME-Zarr image or a Zarr v2 array: one level of it, read whole ({@link ReadOptions#level()}). */
+/**
+ * A folder holding an OME-Zarr image or a Zarr v2 array: one level of it ({@link ReadOptions#level()}), read whole
+ * into the sink every reader fills, so progress, cancellation and the replacement of NaN voxels (a NaN fill value
+ * included) work as for the other formats.
+ */
 final class OmeZarrReader implements VolumeReader {
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
@@ -16,6 +21,19 @@ final class OmeZarrReader implements VolumeReader {
 
     @Override
     public Volume read(Path path, ReadOptions options) throws VolumeException {
-        return OmeZarr.open(new LocalStore(path)).readVolume(options.level());
+        OmeZarr image = OmeZarr.open(new LocalStore(path));
+        OmeZarr.Level level = image.level(options.level());
+        ArrayMetadata m = level.array().metadata();
+        VoxelSink[] sink = new VoxelSink[1];
+        level.array().readRows((offset, row) -> {
+            if (sink[0] == null) { // allocated once the size is checked, which readRows does first
+                sink[0] = VoxelSink.allocate(path, VoxelGrid.checked(path, m.nx(), m.ny(), m.nz(), m.type(),
+                        level.scale()[0], level.scale()[1], level.scale()[2]), options);
+            }
+            byte[] bytes = new byte[row.remaining()];
+            row.get(bytes);
+            sink[0].put(offset, bytes);
+        });
+        return sink[0].build(image.slope(), image.intercept());
     }
 }

@@ -94,6 +94,12 @@ public final class OmeZarr {
         return new OmeZarr(store, levels, slope, intercept);
     }
 
+    /** {@return the rescale slope to physical values ({@code tiger-rescale}; 1 without one)} */
+    public double slope() { return slope; }
+
+    /** {@return the rescale intercept (0 without one)} */
+    public double intercept() { return intercept; }
+
     /** {@return the number of levels, at least 1} */
     public int levelCount() { return levels.size(); }
 

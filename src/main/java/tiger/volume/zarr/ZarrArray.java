@@ -71,9 +71,9 @@ public final class ZarrArray {
         } catch (IOException e) {
             throw new VolumeException(store.location(), "chunk '" + key + "' " + e.getMessage(), e);
         }
-        ByteBuffer chunk = ByteBuffer.wrap(decoded).order(ByteOrder.LITTLE_ENDIAN);
-        if (m.order() == ByteOrder.BIG_ENDIAN && m.type().bytes() > 1) swapToLittleEndian(decoded, m.type().bytes());
-        return chunk;
+        ByteBuffer chunk = ByteBuffer.wrap(decoded).order(m.order());
+        return m.order() == ByteOrder.LITTLE_ENDIAN || m.type().bytes() == 1 ? chunk.order(ByteOrder.LITTLE_ENDIAN)
+                : littleEndian(chunk, m.type().bytes());
     }
 
     /**
@@ -88,25 +88,30 @@ public final class ZarrArray {
         return CompletableFuture.supplyAsync(() -> readChunk(cz, cy, cx), executor);
     }
 
+    /** Receives an array's voxels a row at a time. */
+    public interface RowTarget {
+        /**
+         * Takes one row of voxels.
+         * @param offset where the row goes: its first byte's offset in the whole array, x fastest, then y, then z
+         * @param row the row's voxels, little-endian, from its position to its limit
+         */
+        void put(long offset, ByteBuffer row);
+    }
+
     /**
-     * Reads the whole array into a volume.
-     * @param sx the spacing along x
-     * @param sy along y
-     * @param sz along z
-     * @param slope the rescale slope to physical values
-     * @param intercept the rescale intercept
-     * @return the volume
-     * @throws VolumeException when the array exceeds what one volume holds, or a chunk cannot be read
+     * Reads the whole array, chunk by chunk, passing each row of each chunk (clipped to the array) to
+     * {@code target}: every voxel exactly once, in no particular order, from the calling thread.
+     * @param target where the rows go, a destination of one volume
+     * @throws VolumeException when the array exceeds the 2 GiB one volume holds (before anything is read), or a
+     *         chunk cannot be read
      */
-    public Volume readVolume(double sx, double sy, double sz, double slope, double intercept) throws VolumeException {
+    public void readRows(RowTarget target) throws VolumeException {
         ArrayMetadata m = metadata;
         if (m.byteCount() > Integer.MAX_VALUE - 8) {
             throw new VolumeException(location(), m.nx() + "x" + m.ny() + "x" + m.nz() + " " + m.type().label()
                     + " is " + m.byteCount() + " bytes, more than the 2 GiB one volume holds; pick a coarser level"
                     + " (--level N)", null);
         }
-        Volume.Builder b = Volume.builder(m.nx(), m.ny(), m.nz(), m.type()).spacing(sx, sy, sz).rescale(slope, intercept);
-        ByteBuffer volume = b.allocate();
         int voxel = m.type().bytes();
         for (int cz = 0; cz < m.chunksZ(); cz++) {
             for (int cy = 0; cy < m.chunksY(); cy++) {
@@ -118,12 +123,34 @@ public final class ZarrArray {
                         for (int y = 0; y < h; y++) {
                             int from = ((z * m.cy() + y) * m.cx()) * voxel;
                             long to = (x0 + (long) m.nx() * ((y0 + y) + (long) m.ny() * (z0 + z))) * voxel;
-                            volume.put((int) to, chunk, from, w * voxel);
+                            target.put(to, chunk.duplicate().position(from).limit(from + w * voxel).slice()
+                                    .order(ByteOrder.LITTLE_ENDIAN));
                         }
                     }
                 }
             }
         }
+    }
+
+    /**
+     * Reads the whole array into a volume.
+     * @param sx the spacing along x
+     * @param sy along y
+     * @param sz along z
+     * @param slope the rescale slope to physical values
+     * @param intercept the rescale intercept
+     * @return the volume
+     * @throws VolumeException when the array exceeds what one volume holds, a chunk cannot be read, or a float
+     *         voxel is not finite
+     */
+    public Volume readVolume(double sx, double sy, double sz, double slope, double intercept) throws VolumeException {
+        ArrayMetadata m = metadata;
+        Volume.Builder b = Volume.builder(m.nx(), m.ny(), m.nz(), m.type()).spacing(sx, sy, sz).rescale(slope, intercept);
+        ByteBuffer[] volume = new ByteBuffer[1];
+        readRows((offset, row) -> {
+            if (volume[0] == null) volume[0] = b.allocate();
+            volume[0].put((int) offset, row, 0, row.remaining());
+        });
         try {
             return b.build();
         } catch (IllegalArgumentException e) {
@@ -149,13 +176,15 @@ public final class ZarrArray {
         return chunk;
     }
 
-    private static void swapToLittleEndian(byte[] b, int width) {
-        for (int at = 0; at < b.length; at += width) {
-            for (int lo = at, hi = at + width - 1; lo < hi; lo++, hi--) {
-                byte t = b[lo];
-                b[lo] = b[hi];
-                b[hi] = t;
-            }
+    /** A little-endian copy of the big-endian voxels of {@code big}, converted by the view buffers. */
+    private static ByteBuffer littleEndian(ByteBuffer big, int width) {
+        ByteBuffer little = ByteBuffer.allocate(big.capacity()).order(ByteOrder.LITTLE_ENDIAN);
+        switch (width) {
+            case 2: little.asShortBuffer().put(big.asShortBuffer()); break;
+            case 4: little.asIntBuffer().put(big.asIntBuffer()); break;
+            case 8: little.asLongBuffer().put(big.asLongBuffer()); break;
+            default: throw new AssertionError(width);
         }
+        return little;
     }
 }

@@ -112,6 +112,17 @@ class ZarrArrayReadTest {
     }
 
     @Test
+    void aNaNFillFailsNamingTheOptionAndReadsAsTheReplacementWithIt() {
+        ZarrFixture.write(dir, "<f4", VoxelType.FLOAT32, "null", SHAPE, CHUNKS, Double.NaN, FIELD, MISSING);
+        VolumeException e = assertThrows(VolumeException.class, () -> Volumes.read(dir));
+        assertTrue(e.getMessage().contains("voxel (6, 0, 2) is NaN") && e.getMessage().contains("--replace-nan VALUE"),
+                e.getMessage());
+        Volume v = Volumes.read(dir, ReadOptions.builder().replaceNonFinite(-1).build());
+        assertEquals(-1, v.stored(v.index(6, 3, 3)));
+        assertEquals(ZarrFixture.stored(VoxelType.FLOAT32, FIELD, 5, 3, 3), v.stored(v.index(5, 3, 3)));
+    }
+
+    @Test
     void aLevelTooLargeForOneVolumeIsRefusedNamingTheOption() {
         ZarrFixture.text(dir.resolve(".zarray"), "{\"zarr_format\":2,\"shape\":[2048,2048,1024],\"chunks\":[64,64,64],"
                 + "\"dtype\":\"<u2\",\"compressor\":null,\"fill_value\":0,\"order\":\"C\",\"filters\":null}");

@@ -48,7 +48,7 @@ final class ZarrFixture {
             Files.createDirectories(dir);
             Files.writeString(dir.resolve(".zarray"), "{\"zarr_format\":2,\"shape\":[" + shape[0] + "," + shape[1] + ","
                     + shape[2] + "],\"chunks\":[" + chunks[0] + "," + chunks[1] + "," + chunks[2] + "],\"dtype\":\"" + dtype
-                    + "\",\"compressor\":" + compressor + ",\"fill_value\":" + (type.isInteger() ? Long.toString((long) fill) : Double.toString(fill))
+                    + "\",\"compressor\":" + compressor + ",\"fill_value\":" + (type.isInteger() ? Long.toString((long) fill) : Double.isFinite(fill) ? Double.toString(fill) : "\"" + fill + "\"")
                     + ",\"order\":\"C\",\"filters\":null}");
             ByteOrder order = dtype.charAt(0) == '>' ? ByteOrder.BIG_ENDIAN : ByteOrder.LITTLE_ENDIAN;
             for (int kz = 0; kz * chunks[0] < shape[0]; kz++) {
