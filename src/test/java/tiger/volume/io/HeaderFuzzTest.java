@@ -82,6 +82,19 @@ class HeaderFuzzTest {
         readDamaged(edits, "v.slc", f -> FormatWriters.slc(SEED_8BIT, f));
     }
 
+    @FuzzTest(maxDuration = "60s")
+    void omeZarr(FuzzedDataProvider edits) throws IOException {
+        Path folder = Files.createTempDirectory("fuzz-zarr");
+        try {
+            Path store = folder.resolve("v.ome.zarr");
+            tiger.volume.zarr.OmeZarrWriter.write(SEED, store);
+            damage(store.resolve(edits.pickValue(new String[] {".zattrs", "0/.zarray", "0/0.0.0"})), edits);
+            read(store);
+        } finally {
+            delete(folder);
+        }
+    }
+
     private static void readDamaged(FuzzedDataProvider edits, String name, SeedWriter seed) throws IOException {
         Path folder = Files.createTempDirectory("fuzz");
         try {
