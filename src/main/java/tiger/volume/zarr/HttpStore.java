@@ -45,6 +45,10 @@ public final class HttpStore implements ZarrStore {
             Objects.requireNonNull(response);
             Objects.requireNonNull(backoff);
             if (attempts < 1) throw new IllegalArgumentException("attempts must be at least 1, got " + attempts);
+            if (connect.isNegative() || connect.isZero() || response.isNegative() || response.isZero() || backoff.isNegative()) {
+                throw new IllegalArgumentException("timeouts must be positive and the back-off not negative, got "
+                        + connect + ", " + response + ", " + backoff);
+            }
         }
 
         /** {@return 10 s to connect, 60 s per response, 4 attempts, 0.25 s back-off doubling} */
