@@ -115,6 +115,14 @@ class HttpStoreTest {
     }
 
     @Test
+    void aServerThatIsGoneFailsAfterItsAttempts() {
+        HttpStore store = new HttpStore(server.base(), LIMITS);
+        server.close();
+        VolumeException e = assertThrows(VolumeException.class, () -> store.read(".zattrs", 100));
+        assertTrue(e.getMessage().startsWith(server.base() + ".zattrs: failed after 3 attempts"), e.getMessage());
+    }
+
+    @Test
     void aHugeShapeIsRefusedBeforeAnythingIsAllocated() {
         server.on("0/.zarray", (exchange, n) -> {
             byte[] body = ("{\"zarr_format\":2,\"shape\":[1000000,1000000,1000000],\"chunks\":[64,64,64],\"dtype\":\"<u2\","
