@@ -10,10 +10,14 @@ import tiger.render.RenderSettings;
  * leaps over the occupancy grid, and early ray termination at 0.99 — on the four real datasets with the thesis's
  * four TFs, over one orbit. Every arm renders the same picture (the skips are exact, and tests hold them to it);
  * the goal is at least 3× overall on the sparse data (engine, bunny, VHF head). Pass and upload skipping are
- * measured apart: a frame whose settings did not change, and a frame after a TF edit.
+ * measured apart: a frame whose settings did not change, and a frame after a TF edit; and an empty frame (a
+ * transparent TF), which should cost at most 5% of a full one (issue 13).
  */
 final class SkippingStudy implements Study {
     private static final List<String> SPARSE = List.of("engine", "bunny_ct", "vhf_head_ct");
+    /** Nothing anywhere: the empty frame's TF. */
+    private static final tiger.tf.TransferFunctionImage TRANSPARENT =
+            tiger.tf.TransferFunctionImage.fromRgba(1, 1, new float[] {1, 1, 1, 0});
 
     @Override
     public String name() { return "skipping"; }
@@ -31,6 +35,8 @@ final class SkippingStudy implements Study {
         Table idle = new Table("dataset", "unchanged frame ms", "TF edit frame ms", "full frame ms");
         DefaultCategoryDataset chart = new DefaultCategoryDataset();
         List<Double> sparseSpeedups = new ArrayList<>();
+        Table empty = new Table("dataset", "TF 1 frame ms", "empty frame ms", "empty / full");
+        double worstEmpty = 0;
         for (Dataset dataset : run.datasets().real(BenchDatasets.REAL)) {
             run.log("skipping: " + dataset.name() + ", " + size + "², " + tfs.size() + " TFs");
             double[][] medians = new double[tfs.size()][];
@@ -44,7 +50,8 @@ final class SkippingStudy implements Study {
                                 new Arm("none", scene.renderer(), base.toBuilder().skipEmptySpace(false).ertThreshold(1).build()),
                                 new Arm("leaps", scene.renderer(), base.toBuilder().ertThreshold(1).build()),
                                 new Arm("termination", scene.renderer(), base.toBuilder().skipEmptySpace(false).build()),
-                                new Arm("all", scene.renderer(), base));
+                                new Arm("all", scene.renderer(), base),
+                                new Arm("empty", scene.renderer(), base.toBuilder().transferFunction1D(TRANSPARENT).build()));
                         List<Measurement> ms = run.sampler().measure(gl, orbit, arms);
                         medians[t] = new double[ms.size()];
                         for (int a = 0; a < ms.size(); a++) {
@@ -62,6 +69,10 @@ final class SkippingStudy implements Study {
                 }
                 return null;
             });
+            double emptyShare = medians[0][4] / medians[0][3];
+            worstEmpty = Math.max(worstEmpty, emptyShare);
+            empty.row(dataset.name(), Formats.fixed(medians[0][3], 1), Formats.fixed(medians[0][4], 2),
+                    Formats.fixed(100 * emptyShare, 1) + "%");
             for (int t = 0; t < tfs.size(); t++) {
                 double[] m = medians[t];
                 double speedup = m[0] / m[3];
@@ -85,6 +96,11 @@ final class SkippingStudy implements Study {
         report.summary(summary);
         report.check("all skips at least 3x faster than none on the sparse data (geometric mean)", geometricMean >= 3,
                 Formats.fixed(geometricMean, 2) + "×");
+        report.paragraph("An empty frame: the same orbit with a fully transparent TF, which the ray pass draws on no pixel "
+                + "(it is restricted to the screen footprint of the occupied blocks), against TF 1's frame with every skip.");
+        report.table(empty);
+        report.check("an empty frame costs at most 5% of TF 1's frame", worstEmpty <= 0.05,
+                Formats.fixed(100 * worstEmpty, 1) + "% at most");
         report.paragraph("Pass and upload skipping, TF 1: an unchanged frame runs no pass; a TF edit uploads the TF and "
                 + "the occupancy and runs the ray pass; a full frame renders everything.");
         report.table(idle);

@@ -148,6 +148,9 @@ public final class Framebuffer implements GLResource {
     /** {@return the width of the attachments in pixels (0 before the first resize)} */
     public int width() { return width; }
 
+    /** {@return how many colour attachments the target has} */
+    public int colourCount() { return formats.size(); }
+
     /** {@return the height of the attachments in pixels (0 before the first resize)} */
     public int height() { return height; }
 

@@ -1,6 +1,7 @@
 package tiger.core;
 
 import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL2ES3;
 import com.jogamp.opengl.GL3ES3;
 
 import java.util.ArrayList;
@@ -36,6 +37,8 @@ public final class Pass {
     private final Uniforms uniforms = new Uniforms();
     private Cull cull = Cull.NONE;
     private float[] clearColour = {0, 0, 0, 0};
+    private final Map<Integer, float[]> attachmentClears = new LinkedHashMap<>();
+    private PixelRect scissor;
     private List<Object> lastRun;
     /** The target's {@link Framebuffer#contents()} right after this pass last drew. */
     private long drawnContents = -1;
@@ -101,6 +104,27 @@ public final class Pass {
         return this;
     }
 
+    /**
+     * The colour attachment {@code i} is cleared to, instead of {@link #clearColour}'s, when the target is cleared.
+     * @param i the colour attachment
+     * @param rgba four values
+     * @return this pass
+     */
+    public Pass clearColour(int i, float[] rgba) {
+        attachmentClears.put(i, rgba.clone());
+        return this;
+    }
+
+    /**
+     * Draws only inside {@code rect} (the target is still cleared whole); null, the default, draws everywhere.
+     * @param rect the pixels to draw, in window coordinates
+     * @return this pass
+     */
+    public Pass scissor(PixelRect rect) {
+        scissor = rect;
+        return this;
+    }
+
     /** {@return the debug name} */
     public String name() { return name; }
 
@@ -127,8 +151,14 @@ public final class Pass {
         if (isCurrent()) return false;
         target.bind(gl);
         if (clearColour != null) {
-            gl.glClearColor(clearColour[0], clearColour[1], clearColour[2], clearColour[3]);
-            gl.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT);
+            for (int i = 0; i < target.colourCount(); i++) {
+                gl.glClearBufferfv(GL2ES3.GL_COLOR, i, attachmentClears.getOrDefault(i, clearColour), 0);
+            }
+            gl.glClear(GL.GL_DEPTH_BUFFER_BIT);
+        }
+        if (scissor != null) {
+            gl.glEnable(GL.GL_SCISSOR_TEST);
+            gl.glScissor(scissor.x(), scissor.y(), scissor.width(), scissor.height());
         }
         program.use(gl);
         int unit = 0;
@@ -145,6 +175,7 @@ public final class Pass {
         }
         geometry.draw(gl);
         gl.glDisable(GL.GL_CULL_FACE); // leave the defaults for the next pass
+        gl.glDisable(GL.GL_SCISSOR_TEST);
         gl.glUseProgram(0);
         Framebuffer.bindDefault(gl);
         target.rendered();
@@ -164,6 +195,11 @@ public final class Pass {
         s.add(uniforms.revision());
         s.add(cull);
         s.add(clearColour == null ? List.of() : List.of(clearColour[0], clearColour[1], clearColour[2], clearColour[3]));
+        for (Map.Entry<Integer, float[]> c : attachmentClears.entrySet()) {
+            s.add(c.getKey());
+            for (float v : c.getValue()) s.add(v);
+        }
+        s.add(scissor == null ? List.of() : scissor);
         for (Supplier<Texture> in : inputs.values()) {
             Texture t = in.get();
             s.add(t);

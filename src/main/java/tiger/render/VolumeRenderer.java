@@ -8,6 +8,8 @@ import tiger.core.GLResource;
 import tiger.core.Geometry;
 import tiger.math.Mat4;
 import tiger.core.Pass;
+import tiger.core.PixelRect;
+import tiger.math.Rgb;
 import tiger.math.Rgba;
 import tiger.core.ShaderProgram;
 import tiger.core.Texture2D;
@@ -63,6 +65,9 @@ public final class VolumeRenderer implements GLResource {
     private TransferFunctionImage piecesTf;
     private Optional<PiecewiseLinearLookup> pieces = Optional.empty();
     private Mat4 model = Mat4.identity();
+    private Vec3[] rayOrigin, rayDirection; // the last frame's rays, for its footprint
+    private boolean footprint = true;
+    private PixelRect drawnRect; // where the last frame's ray pass drew; null for everywhere
     private Effect effect;
     private RaycastVariant variant;
     private Pass raycast;
@@ -169,6 +174,7 @@ public final class VolumeRenderer implements GLResource {
         if (variant.emptySpaceSkipping()) setSkippingUniforms();
         if (s.mode() == CompositingMode.ISO) setIsoUniforms(s.isoSurfaces());
         if (variant.tfPieces() > 0) setPieceUniforms(pieces.orElseThrow(), variant.tfPieces());
+        setFootprint(s, half);
         int tfUploads = 0;
         if (tf != null && !tf.equals(uploadedTf)) {
             transferFunction.loadRgba(gl, tf.width(), tf.height(), TextureFormat.RGBA32F, tf.texels());
@@ -249,6 +255,47 @@ public final class VolumeRenderer implements GLResource {
         raycast.uniforms().setFloat("isoValues", values);
     }
 
+    /**
+     * Restricts the ray pass to the pixels whose rays can reach the crop box, narrowed to the occupied blocks when
+     * the frame leaps ({@link ScreenFootprint}); the others are cleared to what a ray that misses writes: the
+     * background with opacity 0, and no samples or leaps. The image is the one without the restriction, bit for bit.
+     */
+    private void setFootprint(RenderSettings s, Vec3 half) {
+        Clipping c = s.clipping();
+        double[] lo = new double[3], hi = new double[3];
+        for (int axis = 0; axis < 3; axis++) {
+            lo[axis] = c.cropMin().get(axis);
+            hi[axis] = c.cropMax().get(axis);
+            if (variant.emptySpaceSkipping()) {
+                int n = axis == 0 ? volume.volume().nx() : axis == 1 ? volume.volume().ny() : volume.volume().nz();
+                if (occupancy.isEmpty()) {
+                    hi[axis] = lo[axis];
+                } else {
+                    lo[axis] = Math.max(lo[axis], (double) occupancy.boundsMin(axis) * BlockGrid.BLOCK / n);
+                    hi[axis] = Math.min(hi[axis], (double) (occupancy.boundsMax(axis) + 1) * BlockGrid.BLOCK / n);
+                }
+            }
+        }
+        PixelRect rect = new PixelRect(0, 0, 0, 0);
+        if (lo[0] < hi[0] && lo[1] < hi[1] && lo[2] < hi[2]) {
+            Vec3 min = new Vec3((2 * lo[0] - 1) * half.x(), (2 * lo[1] - 1) * half.y(), (2 * lo[2] - 1) * half.z());
+            Vec3 max = new Vec3((2 * hi[0] - 1) * half.x(), (2 * hi[1] - 1) * half.y(), (2 * hi[2] - 1) * half.z());
+            rect = ScreenFootprint.of(rayOrigin, rayDirection, s.camera().distance(), s.camera().orthographic(), min, max,
+                    s.width(), s.height());
+        }
+        Rgb b = s.background();
+        drawnRect = !footprint || rect.covers(s.width(), s.height()) ? null : rect;
+        raycast.scissor(drawnRect)
+                .clearColour(0, new float[] {(float) b.r(), (float) b.g(), (float) b.b(), 0})
+                .clearColour(1, new float[] {0, 0, 0, 1});
+    }
+
+    /** Turns the footprint off (on by default), to compare the pictures with and without it. */
+    void useFootprint(boolean on) { footprint = on; }
+
+    /** The pixels the last frame's ray pass drew, or null for all of them. */
+    PixelRect footprint() { return drawnRect; }
+
     private void setSkippingUniforms() {
         float[] perUnit = new float[3], lo = new float[3], hi = new float[3];
         int[] n = {volume.volume().nx(), volume.volume().ny(), volume.volume().nz()};
@@ -287,6 +334,8 @@ public final class VolumeRenderer implements GLResource {
             origin = new Vec3[] {target, right.times(d * tanHalf * aspect), up.times(d * tanHalf)};
             dir = new Vec3[] {forward, right.times(tanHalf * aspect), up.times(tanHalf)};
         }
+        rayOrigin = origin;
+        rayDirection = dir;
         for (int i = 0; i < 3; i++) {
             raycast.uniforms().setFloat("rayOrigin[" + i + "]", (float) origin[i].x(), (float) origin[i].y(), (float) origin[i].z());
             raycast.uniforms().setFloat("rayDirection[" + i + "]", (float) dir[i].x(), (float) dir[i].y(), (float) dir[i].z());

@@ -92,17 +92,17 @@ class CliGLTest {
         assumeTrue(Files.isRegularFile(ENGINE), "shared dataset missing: " + ENGINE);
         String[] volume = {"render", "--volume", ENGINE.toString(), "--raw", "256", "256", "128", "uint8", "le", "--mode", "iso",
                            "--size", "48", "48", "--out", dir.resolve("i.png").toString()};
-        Result iso = run(concat(volume, "--iso", "0.7", "1", "0.8", "0.6", "1", "--iso", "0.3", "0.4", "0.6", "1", "0.3", "--shade"));
-        assertEquals(0, iso.code, iso.err);
-        JsonObject settings = JsonParser.parseString(iso.out.strip()).getAsJsonObject().getAsJsonObject("settings");
+        CliRun iso = run(concat(volume, "--iso", "0.7", "1", "0.8", "0.6", "1", "--iso", "0.3", "0.4", "0.6", "1", "0.3", "--shade"));
+        assertEquals(0, iso.code(), iso.err());
+        JsonObject settings = JsonParser.parseString(iso.out().strip()).getAsJsonObject().getAsJsonObject("settings");
         assertEquals(2, settings.getAsJsonArray("iso").size());
         assertEquals("none", settings.get("tf").getAsString());
-        Result none = run(volume);
-        assertTrue(none.code == 2 && none.err.contains("--iso VALUE R G B A"), none.err);
-        Result tooFew = run(concat(volume, "--iso", "0.5", "1", "1"));
-        assertTrue(tooFew.code == 2 && tooFew.err.contains("--iso takes 5"), tooFew.err);
-        Result bright = run(concat(volume, "--iso", "0.5", "1", "1", "1.5", "1"));
-        assertTrue(bright.code == 2 && bright.err.contains("--iso") && bright.err.contains("R G B A"), bright.err);
+        CliRun none = run(volume);
+        assertTrue(none.code() == 2 && none.err().contains("--iso VALUE R G B A"), none.err());
+        CliRun tooFew = run(concat(volume, "--iso", "0.5", "1", "1"));
+        assertTrue(tooFew.code() == 2 && tooFew.err().contains("--iso takes 5"), tooFew.err());
+        CliRun bright = run(concat(volume, "--iso", "0.5", "1", "1", "1.5", "1"));
+        assertTrue(bright.code() == 2 && bright.err().contains("--iso") && bright.err().contains("R G B A"), bright.err());
     }
 
     private static String[] concat(String[] a, String... b) {
