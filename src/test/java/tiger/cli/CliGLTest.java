@@ -9,25 +9,29 @@ import org.junit.jupiter.api.io.TempDir;
 import javax.imageio.ImageIO;
 import java.awt.image.BufferedImage;
 import java.io.ByteArrayOutputStream;
+import java.io.InputStream;
 import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.zip.GZIPInputStream;
+import tiger.volume.io.BundledDatasets;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /** The launcher's commands, run in-process on real data, against an independent reading of the file. */
 @Tag("gl")
 class CliGLTest {
-    private static final Path ENGINE = Path.of(System.getProperty("tiger.shared", "../shared"),
-            "datasets/engine/engine_256x256x128_uint8.raw");
+    /** The bundled engine CT, gzip-compressed raw: the commands read it as a user would, the test unzips it. */
+    private static final Path ENGINE = BundledDatasets.ENGINE;
 
     @Test
     void sliceOfTheEngineIsTheFileItself(@TempDir Path dir) throws Exception {
-        assumeTrue(Files.isRegularFile(ENGINE), "shared dataset missing: " + ENGINE);
-        byte[] raw = Files.readAllBytes(ENGINE);
+        byte[] raw;
+        try (InputStream in = new GZIPInputStream(Files.newInputStream(ENGINE))) {
+            raw = in.readAllBytes();
+        }
         // v = (s - 0)/(255 - 0), written as round(255 v): the stored byte itself
         for (String[] c : new String[][] {{"z", "64"}, {"y", "0"}, {"x", "255"}}) {
             Path out = dir.resolve("slice-" + c[0] + ".png");
@@ -48,7 +52,6 @@ class CliGLTest {
 
     @Test
     void infoAndRenderPrintOneJsonLine(@TempDir Path dir) throws Exception {
-        assumeTrue(Files.isRegularFile(ENGINE), "shared dataset missing: " + ENGINE);
         Result info = run("info", "--volume", ENGINE.toString(), "--raw", "256", "256", "128", "uint8", "le");
         JsonObject o = JsonParser.parseString(info.out.strip()).getAsJsonObject();
         assertEquals(255, o.get("max").getAsDouble());

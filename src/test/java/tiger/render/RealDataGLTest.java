@@ -11,6 +11,7 @@ import tiger.tf.TransferFunctionPresets;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
+import tiger.volume.io.BundledDatasets;
 import tiger.volume.io.ReadOptions;
 import tiger.volume.io.Volumes;
 
@@ -43,11 +44,8 @@ class RealDataGLTest {
                 .raw(256, 256, 0, VoxelType.UINT16, ByteOrder.BIG_ENDIAN, 1, 1, 2).slices(1, 113).build());
     }
 
-    static Volume engine() throws VolumeException {
-        Path raw = DATA.resolve("engine/engine_256x256x128_uint8.raw");
-        assumeTrue(Files.isRegularFile(raw), "shared dataset missing: " + raw);
-        return Volumes.read(raw, ReadOptions.builder().raw(256, 256, 128, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 1, 1, 1).build());
-    }
+    /** The engine CT the repository bundles: no skip in a bare clone. */
+    static Volume engine() throws VolumeException { return BundledDatasets.engine(); }
 
     @Test
     void everySchemeMatchesTheReferenceOnCtheadAndTheEngine() throws Exception {

@@ -6,17 +6,12 @@ import tiger.core.GLTestContext;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.SyntheticVolumes;
 import tiger.volume.Volume;
-import tiger.volume.VoxelType;
 
 import java.awt.image.BufferedImage;
-import java.nio.ByteBuffer;
-import java.nio.file.Files;
-import java.nio.file.Path;
 import java.util.List;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /**
  * Every skip leaves the picture as it was, and does skip. Empty-space skipping and the projections' early exit are
@@ -101,11 +96,7 @@ class SkippingGLTest {
 
     @Test
     void emptySpaceSkippingOnTheEngine() throws Exception {
-        Path raw = Path.of(System.getProperty("tiger.shared", "../shared"), "datasets/engine/engine_256x256x128_uint8.raw");
-        assumeTrue(Files.isRegularFile(raw), "shared dataset missing: " + raw);
-        Volume.Builder vb = Volume.builder(256, 256, 128, VoxelType.UINT8);
-        vb.data(ByteBuffer.allocateDirect(256 * 256 * 128).put(Files.readAllBytes(raw)).flip());
-        Volume engine = vb.build();
+        Volume engine = RealDataGLTest.engine();
         for (TransferFunctionImage tf : new TransferFunctionImage[] {narrowBand(), TestTransferFunctions.ramp1D()}) {
             RenderSettings s = RenderSettings.builder(SIZE, SIZE).transferFunction1D(tf).build();
             assertSkips("engine", engine, s);
