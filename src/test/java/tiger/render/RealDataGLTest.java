@@ -47,9 +47,17 @@ class RealDataGLTest {
     /** The engine CT the repository bundles: no skip in a bare clone. */
     static Volume engine() throws VolumeException { return BundledDatasets.engine(); }
 
+    /** A dataset read when its turn comes: the bundled engine's cases run even where CThead then skips. */
+    private interface Dataset {
+        Volume load() throws VolumeException;
+    }
+
+    private static final Dataset[] ENGINE_THEN_CTHEAD = {RealDataGLTest::engine, RealDataGLTest::cthead};
+
     @Test
     void everySchemeMatchesTheReferenceOnCtheadAndTheEngine() throws Exception {
-        for (Volume v : new Volume[] {cthead(), engine()}) {
+        for (Dataset dataset : ENGINE_THEN_CTHEAD) {
+            Volume v = dataset.load();
             ReferenceRenderer reference = new ReferenceRenderer(v);
             for (CompositingMode mode : CompositingMode.values()) {
                 TransferFunctionImage[] tfs = mode.isProjection()
@@ -77,7 +85,8 @@ class RealDataGLTest {
     void everyEncodingAndTfPathMatchesTheReference() throws Exception {
         TransferFunctionImage pieces = TransferFunctionPresets.darkRampToWhite().bake(256), fetched = TestTransferFunctions.curved1D();
         assertTrue(PiecewiseLinearLookup.of(fetched, RaycastVariant.maxPieces()).isEmpty(), "a curve needs its texture");
-        for (Volume v : new Volume[] {cthead(), engine()}) {
+        for (Dataset dataset : ENGINE_THEN_CTHEAD) {
+            Volume v = dataset.load();
             ReferenceRenderer reference = new ReferenceRenderer(v);
             for (TextureFormat format : new TextureFormat[] {TextureFormat.R32F, TextureFormat.R16}) {
                 for (TransferFunctionImage tf : new TransferFunctionImage[] {pieces, fetched}) {
@@ -111,7 +120,8 @@ class RealDataGLTest {
     /** Shading (an extension both renderers implement, {@link Shading}) keeps the GPU at the reference too. */
     @Test
     void shadedCompositesMatchTheReference() throws Exception {
-        for (Volume v : new Volume[] {cthead(), engine()}) {
+        for (Dataset dataset : ENGINE_THEN_CTHEAD) {
+            Volume v = dataset.load();
             ReferenceRenderer reference = new ReferenceRenderer(v);
             for (CompositingMode mode : new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
                 for (boolean twoD : new boolean[] {false, true}) {
