@@ -8,23 +8,27 @@ import org.junit.jupiter.api.io.TempDir;
 
 import javax.imageio.ImageIO;
 import java.awt.image.BufferedImage;
+import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.zip.GZIPInputStream;
+import tiger.volume.io.BundledDatasets;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /** The launcher's commands, run in-process on real data, against an independent reading of the file. */
 @Tag("gl")
 class CliGLTest {
-    private static final Path ENGINE = Path.of(System.getProperty("tiger.shared", "../shared"),
-            "datasets/engine/engine_256x256x128_uint8.raw");
+    /** The bundled engine CT, gzip-compressed raw: the commands read it as a user would, the test unzips it. */
+    private static final Path ENGINE = BundledDatasets.ENGINE;
 
     @Test
     void sliceOfTheEngineIsTheFileItself(@TempDir Path dir) throws Exception {
-        assumeTrue(Files.isRegularFile(ENGINE), "shared dataset missing: " + ENGINE);
-        byte[] raw = Files.readAllBytes(ENGINE);
+        byte[] raw;
+        try (InputStream in = new GZIPInputStream(Files.newInputStream(ENGINE))) {
+            raw = in.readAllBytes();
+        }
         // v = (s - 0)/(255 - 0), written as round(255 v): the stored byte itself
         for (String[] c : new String[][] {{"z", "64"}, {"y", "0"}, {"x", "255"}}) {
             Path out = dir.resolve("slice-" + c[0] + ".png");
@@ -45,7 +49,6 @@ class CliGLTest {
 
     @Test
     void infoAndRenderPrintOneJsonLine(@TempDir Path dir) throws Exception {
-        assumeTrue(Files.isRegularFile(ENGINE), "shared dataset missing: " + ENGINE);
         CliRun info = run("info", "--volume", ENGINE.toString(), "--raw", "256", "256", "128", "uint8", "le");
         JsonObject o = JsonParser.parseString(info.out().strip()).getAsJsonObject();
         assertEquals(255, o.get("max").getAsDouble());
@@ -62,7 +65,6 @@ class CliGLTest {
 
     @Test
     void renderCropsAndClipsWithRepeatedPlanes(@TempDir Path dir) throws Exception {
-        assumeTrue(Files.isRegularFile(ENGINE), "shared dataset missing: " + ENGINE);
         String[] volume = {"render", "--volume", ENGINE.toString(), "--raw", "256", "256", "128", "uint8", "le", "--mode", "mip",
                            "--size", "48", "48", "--out", dir.resolve("c.png").toString()};
         CliRun whole = run(volume);
@@ -89,7 +91,6 @@ class CliGLTest {
 
     @Test
     void renderShowsIsosurfaces(@TempDir Path dir) throws Exception {
-        assumeTrue(Files.isRegularFile(ENGINE), "shared dataset missing: " + ENGINE);
         String[] volume = {"render", "--volume", ENGINE.toString(), "--raw", "256", "256", "128", "uint8", "le", "--mode", "iso",
                            "--size", "48", "48", "--out", dir.resolve("i.png").toString()};
         CliRun iso = run(concat(volume, "--iso", "0.7", "1", "0.8", "0.6", "1", "--iso", "0.3", "0.4", "0.6", "1", "0.3", "--shade"));

@@ -11,6 +11,7 @@ import tiger.tf.TransferFunctionPresets;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
+import tiger.volume.io.BundledDatasets;
 import tiger.volume.io.ReadOptions;
 import tiger.volume.io.Volumes;
 
@@ -43,15 +44,20 @@ class RealDataGLTest {
                 .raw(256, 256, 0, VoxelType.UINT16, ByteOrder.BIG_ENDIAN, 1, 1, 2).slices(1, 113).build());
     }
 
-    static Volume engine() throws VolumeException {
-        Path raw = DATA.resolve("engine/engine_256x256x128_uint8.raw");
-        assumeTrue(Files.isRegularFile(raw), "shared dataset missing: " + raw);
-        return Volumes.read(raw, ReadOptions.builder().raw(256, 256, 128, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 1, 1, 1).build());
+    /** The engine CT the repository bundles: no skip in a bare clone. */
+    static Volume engine() throws VolumeException { return BundledDatasets.engine(); }
+
+    /** A dataset read when its turn comes: the bundled engine's cases run even where CThead then skips. */
+    private interface Dataset {
+        Volume load() throws VolumeException;
     }
+
+    private static final Dataset[] ENGINE_THEN_CTHEAD = {RealDataGLTest::engine, RealDataGLTest::cthead};
 
     @Test
     void everySchemeMatchesTheReferenceOnCtheadAndTheEngine() throws Exception {
-        for (Volume v : new Volume[] {cthead(), engine()}) {
+        for (Dataset dataset : ENGINE_THEN_CTHEAD) {
+            Volume v = dataset.load();
             ReferenceRenderer reference = new ReferenceRenderer(v);
             for (CompositingMode mode : CompositingMode.values()) {
                 TransferFunctionImage[] tfs = mode.isProjection()
@@ -79,7 +85,8 @@ class RealDataGLTest {
     void everyEncodingAndTfPathMatchesTheReference() throws Exception {
         TransferFunctionImage pieces = TransferFunctionPresets.darkRampToWhite().bake(256), fetched = TestTransferFunctions.curved1D();
         assertTrue(PiecewiseLinearLookup.of(fetched, RaycastVariant.maxPieces()).isEmpty(), "a curve needs its texture");
-        for (Volume v : new Volume[] {cthead(), engine()}) {
+        for (Dataset dataset : ENGINE_THEN_CTHEAD) {
+            Volume v = dataset.load();
             ReferenceRenderer reference = new ReferenceRenderer(v);
             for (TextureFormat format : new TextureFormat[] {TextureFormat.R32F, TextureFormat.R16}) {
                 for (TransferFunctionImage tf : new TransferFunctionImage[] {pieces, fetched}) {
@@ -113,7 +120,8 @@ class RealDataGLTest {
     /** Shading (an extension both renderers implement, {@link Shading}) keeps the GPU at the reference too. */
     @Test
     void shadedCompositesMatchTheReference() throws Exception {
-        for (Volume v : new Volume[] {cthead(), engine()}) {
+        for (Dataset dataset : ENGINE_THEN_CTHEAD) {
+            Volume v = dataset.load();
             ReferenceRenderer reference = new ReferenceRenderer(v);
             for (CompositingMode mode : new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
                 for (boolean twoD : new boolean[] {false, true}) {
