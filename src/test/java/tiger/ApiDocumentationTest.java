@@ -19,8 +19,9 @@ import org.junit.jupiter.api.io.TempDir;
  * parameters, return value and checked exceptions: javadoc's doclint group "missing" reports nothing there.
  */
 class ApiDocumentationTest {
-    /** The packages held to it; tiger.render and tiger.ui are to follow. */
-    private static final List<String> PACKAGES = List.of("tiger.math", "tiger.core", "tiger.volume", "tiger.volume.io", "tiger.volume.zarr", "tiger.tf");
+    /** The packages held to it; tiger.ui is to follow. */
+    private static final List<String> PACKAGES = List.of("tiger.math", "tiger.core", "tiger.volume", "tiger.volume.io", "tiger.volume.zarr", "tiger.tf",
+            "tiger.render");
 
     @Test
     void theApiPackagesHaveNoMissingDocumentation(@TempDir Path out) {

@@ -23,6 +23,11 @@ public final class BlockGrid {
     private final int bx, by, bz;
     private final float[] min, max; // block index x fastest
 
+    /**
+     * Scans every block's range of stored values; GL-free, parallel over slabs.
+     * @param volume the volume
+     * @param margin voxels read beyond each block's edge, {@link #VALUE_MARGIN} or {@link #GRADIENT_MARGIN}
+     */
     public BlockGrid(Volume volume, int margin) {
         bx = blocks(volume.nx());
         by = blocks(volume.ny());
@@ -65,17 +70,27 @@ public final class BlockGrid {
         }
     }
 
+    /** {@return the number of blocks along x} */
     public int blocksX() { return bx; }
 
+    /** {@return the number of blocks along y} */
     public int blocksY() { return by; }
 
+    /** {@return the number of blocks along z} */
     public int blocksZ() { return bz; }
 
+    /** {@return the number of blocks in all} */
     public int blockCount() { return min.length; }
 
-    /** Smallest stored value any sample in block {@code b} can read. */
+    /**
+     * {@return the smallest stored value any sample in block {@code b} can read}
+     * @param b the block index, x fastest
+     */
     public float min(int b) { return min[b]; }
 
-    /** Largest stored value any sample in block {@code b} can read. */
+    /**
+     * {@return the largest stored value any sample in block {@code b} can read}
+     * @param b the block index, x fastest
+     */
     public float max(int b) { return max[b]; }
 }

@@ -10,6 +10,12 @@ import tiger.math.Vec3;
  * @param offset {@code e}, finite
  */
 public record ClipPlane(Vec3 normal, double offset) {
+    /**
+     * Checks that the normal is finite and not zero and the offset finite.
+     * @param normal {@code n}, finite and not zero
+     * @param offset {@code e}, finite
+     * @throws IllegalArgumentException when either is not
+     */
     public ClipPlane {
         if (!Double.isFinite(normal.x()) || !Double.isFinite(normal.y()) || !Double.isFinite(normal.z())
                 || normal.dot(normal) == 0 || !Double.isFinite(offset)) {
@@ -18,6 +24,9 @@ public record ClipPlane(Vec3 normal, double offset) {
         }
     }
 
-    /** Whether world point {@code x} is kept. */
+    /**
+     * {@return whether world point {@code x} is kept, {@code n·x ≤ e}}
+     * @param x the point in world coordinates
+     */
     public boolean keeps(Vec3 x) { return normal.dot(x) <= offset; }
 }

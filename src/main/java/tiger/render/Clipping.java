@@ -18,6 +18,13 @@ public record Clipping(Vec3 cropMin, Vec3 cropMax, List<ClipPlane> planes) {
     /** The whole volume, no planes: the contract's picture without section 8. */
     public static final Clipping NONE = new Clipping(Vec3.ZERO, new Vec3(1, 1, 1), List.of());
 
+    /**
+     * Checks the crop box and the number of planes; copies the planes.
+     * @param cropMin {@code c_0}, each coordinate in [0, 1)
+     * @param cropMax {@code c_1}, each coordinate above {@code c_0}'s and at most 1
+     * @param planes the clip half-spaces, at most {@link #MAX_PLANES}
+     * @throws IllegalArgumentException when the box is empty or leaves [0, 1]³, or there are too many planes
+     */
     public Clipping {
         planes = List.copyOf(planes);
         for (int axis = 0; axis < 3; axis++) {
@@ -32,12 +39,19 @@ public record Clipping(Vec3 cropMin, Vec3 cropMax, List<ClipPlane> planes) {
         }
     }
 
-    /** The crop box {@code [min, max]} in texture coordinates, the planes kept. */
+    /**
+     * {@return the crop box {@code [min, max]} in texture coordinates, the planes kept}
+     * @param min the new {@code c_0}
+     * @param max the new {@code c_1}
+     */
     public Clipping withCrop(Vec3 min, Vec3 max) { return new Clipping(min, max, planes); }
 
-    /** These clip planes, the crop box kept. */
+    /**
+     * {@return these clip planes, the crop box kept}
+     * @param planes the new clip half-spaces, at most {@link #MAX_PLANES}
+     */
     public Clipping withPlanes(List<ClipPlane> planes) { return new Clipping(cropMin, cropMax, planes); }
 
-    /** Whether the crop box is the whole volume. */
+    /** {@return whether the crop box is the whole volume} */
     public boolean cropsNothing() { return cropMin.equals(NONE.cropMin) && cropMax.equals(NONE.cropMax); }
 }

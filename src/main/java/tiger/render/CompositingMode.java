@@ -35,10 +35,10 @@ public enum CompositingMode {
         this.compositor = compositor;
     }
 
-    /** The spelling of {@code --mode}: ftb, btf, mip, aip, minip or iso. */
+    /** {@return the spelling of {@code --mode}: ftb, btf, mip, aip, minip or iso} */
     public String cliName() { return cliName; }
 
-    /** The scheme's name in the viewer. */
+    /** {@return the scheme's name in the viewer} */
     public String label() { return label; }
 
     /** The shader piece of the scheme's compositing functions, under the shaders folder. */
@@ -47,10 +47,17 @@ public enum CompositingMode {
     /** A new compositor of one ray for the CPU reference. */
     Compositor compositor(RenderSettings settings) { return compositor.apply(settings); }
 
-    /** Whether the mode reduces the ray to one value {@code m} (shown grey, or through a 1D TF) instead of compositing. */
+    /**
+     * {@return whether the mode reduces the ray to one value {@code m} (shown grey, or through a 1D TF) instead of compositing}
+     */
     public boolean isProjection() { return projection; }
 
-    /** Parses a {@link #cliName()}, ignoring case. */
+    /**
+     * Parses a {@link #cliName()}, ignoring case.
+     * @param name the spelling of {@code --mode}
+     * @return the mode
+     * @throws IllegalArgumentException when {@code name} is none of them
+     */
     public static CompositingMode parse(String name) {
         for (CompositingMode mode : values()) {
             if (mode.cliName.equals(name.toLowerCase(Locale.ROOT))) return mode;

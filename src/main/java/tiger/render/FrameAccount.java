@@ -9,7 +9,9 @@ import tiger.core.Effect;
  */
 public record FrameAccount(Effect.FrameReport passes, int tfUploads, int occupancyUpdates, boolean emptySpaceSkipping,
                            double occupiedFraction) {
+    /** {@return how many passes ran} */
     public int passesRun() { return passes.passesRun(); }
 
+    /** {@return how many passes were skipped because their inputs had not changed} */
     public int passesSkipped() { return passes.passesSkipped(); }
 }

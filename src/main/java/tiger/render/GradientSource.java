@@ -18,10 +18,15 @@ public enum GradientSource {
 
     GradientSource(String cliName) { this.cliName = cliName; }
 
-    /** The spelling of {@code --gradient}: shader or precomputed. */
+    /** {@return the spelling of {@code --gradient}: shader or precomputed} */
     public String cliName() { return cliName; }
 
-    /** Parses a {@link #cliName()}, ignoring case. */
+    /**
+     * Parses a {@link #cliName()}, ignoring case.
+     * @param name the spelling of {@code --gradient}
+     * @return the source
+     * @throws IllegalArgumentException when {@code name} is neither
+     */
     public static GradientSource parse(String name) {
         for (GradientSource source : values()) {
             if (source.cliName.equals(name.toLowerCase(Locale.ROOT))) return source;

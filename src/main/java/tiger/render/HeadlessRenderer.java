@@ -66,6 +66,9 @@ public final class HeadlessRenderer implements AutoCloseable {
 
     /**
      * Uploads {@code volume} (8-bit data as R8 when {@code eightBitAsR8}) into a new offscreen context.
+     * @param volume the volume to render
+     * @param eightBitAsR8 whether 8-bit data is uploaded as R8 instead of the default format
+     * @return the renderer; close it to free the context
      * @throws tiger.core.GLContextException when no GL context can be made
      */
     public static HeadlessRenderer open(Volume volume, boolean eightBitAsR8) {
@@ -81,7 +84,12 @@ public final class HeadlessRenderer implements AutoCloseable {
         }
     }
 
-    /** Uploads {@code volume} in its default format into a new offscreen context. */
+    /**
+     * Uploads {@code volume} in its default format into a new offscreen context.
+     * @param volume the volume to render
+     * @return the renderer; close it to free the context
+     * @throws tiger.core.GLContextException when no GL context can be made
+     */
     public static HeadlessRenderer open(Volume volume) { return open(volume, false); }
 
     private static VolumeTexture upload(com.jogamp.opengl.GL3ES3 gl, Volume volume, boolean eightBitAsR8) {
@@ -95,12 +103,13 @@ public final class HeadlessRenderer implements AutoCloseable {
         }
     }
 
-    /** The route, version and renderer of the context. */
+    /** {@return the route, version and renderer of the context} */
     public GLInfo info() { return resources.context.info(); }
 
     /**
      * Renders {@code volume} from now on in the same context: uploads it, then frees the previous volume's textures
      * (and its precomputed gradients). The next frame is the one a new renderer of {@code volume} would make.
+     * @param volume the volume to render from now on
      */
     public void setVolume(Volume volume) {
         resources.context.run(gl -> {
@@ -112,13 +121,24 @@ public final class HeadlessRenderer implements AutoCloseable {
         });
     }
 
-    /** Uploads precomputed gradients for {@link GradientSource#PRECOMPUTED}. */
+    /**
+     * Uploads precomputed gradients for {@link GradientSource#PRECOMPUTED}.
+     * @param g the gradients of the current volume
+     */
     public void setGradients(GradientVolume g) { resources.context.run(gl -> { resources.renderer.setGradients(gl, g); return null; }); }
 
-    /** Renders a frame (passes with unchanged inputs are skipped) and returns its account. */
+    /**
+     * Renders a frame (passes with unchanged inputs are skipped) and returns its account.
+     * @param s the settings
+     * @return what the frame ran and skipped
+     */
     public FrameAccount render(RenderSettings s) { return resources.context.call(gl -> resources.renderer.render(gl, s)); }
 
-    /** Renders {@code s} and returns the contract's 8-bit RGB image. */
+    /**
+     * Renders {@code s} and returns the contract's 8-bit RGB image.
+     * @param s the settings
+     * @return the image, {@code s}'s size
+     */
     public BufferedImage image(RenderSettings s) {
         return resources.context.call(gl -> {
             resources.renderer.render(gl, s);
@@ -126,7 +146,11 @@ public final class HeadlessRenderer implements AutoCloseable {
         });
     }
 
-    /** Renders {@code s} and returns the image with the composite's opacity as alpha ({@link VolumeRenderer#imageWithAlpha}). */
+    /**
+     * Renders {@code s} and returns the image with the composite's opacity as alpha ({@link VolumeRenderer#imageWithAlpha}).
+     * @param s the settings
+     * @return the premultiplied ARGB image
+     */
     public BufferedImage imageWithAlpha(RenderSettings s) {
         return resources.context.call(gl -> {
             resources.renderer.render(gl, s);
@@ -134,12 +158,14 @@ public final class HeadlessRenderer implements AutoCloseable {
         });
     }
 
-    /** The last frame's samples and empty-space leaps. */
+    /** {@return the last frame's samples and empty-space leaps} */
     public RayStatistics statistics() { return resources.context.call(resources.renderer::statistics); }
 
     /**
      * Times {@code frames} frames of {@code s} after one warm-up frame, each with every pass forced to run and
      * {@code glFinish} before the clock stops.
+     * @param s the settings
+     * @param frames how many frames to time
      * @return milliseconds per frame
      */
     public double[] time(RenderSettings s, int frames) {

@@ -7,11 +7,23 @@ import java.awt.image.BufferedImage;
  * 1/255 (RENDER_CONTRACT section 6), and where the maximum is.
  */
 public record ImageDifference(double rmse, int max, int worstX, int worstY) {
+    /**
+     * RMSE and maximum over every pixel.
+     * @param a one image
+     * @param b the other, the same size
+     * @return the difference
+     * @throws IllegalArgumentException when the sizes differ
+     */
     public static ImageDifference of(BufferedImage a, BufferedImage b) { return of(a, b, null); }
 
     /**
      * RMSE over every pixel, maximum over the pixels {@code excluded} does not mark (rows top first, null: none):
      * pixels whose value the contract leaves open, such as rays whose sample count float32 cannot decide.
+     * @param a one image
+     * @param b the other, the same size
+     * @param excluded one flag a pixel, rows top first, true where the maximum ignores it; or null
+     * @return the difference
+     * @throws IllegalArgumentException when the sizes differ
      */
     public static ImageDifference of(BufferedImage a, BufferedImage b, boolean[] excluded) {
         if (a.getWidth() != b.getWidth() || a.getHeight() != b.getHeight()) {

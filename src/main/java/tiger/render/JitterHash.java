@@ -8,7 +8,10 @@ package tiger.render;
 public final class JitterHash {
     private JitterHash() {}
 
-    /** The PCG hash of one 32-bit word (treated as unsigned). */
+    /**
+     * {@return the PCG hash of one 32-bit word (treated as unsigned)}
+     * @param v the word
+     */
     public static int pcg(int v) {
         int s = v * 747796405 + (int) 2891336453L;
         int w = ((s >>> ((s >>> 28) + 4)) ^ s) * 277803737;
@@ -18,6 +21,10 @@ public final class JitterHash {
     /**
      * The offset of pixel {@code (px, py)}, row 0 at the <em>top</em> of the image: the top 24 bits of
      * {@code pcg(px + 65536·py + 2654435769·seed)} over 2^24, exact in a float.
+     * @param px the pixel column
+     * @param py the pixel row, 0 at the top
+     * @param seed the seed
+     * @return the offset in [0, 1)
      */
     public static double offset(int px, int py, int seed) {
         int word = px + py * 65536 + seed * (int) 2654435769L;

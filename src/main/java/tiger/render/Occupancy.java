@@ -20,8 +20,14 @@ public final class Occupancy {
     private final int[] boundsMax = {-1, -1, -1};
 
     /**
-     * @param gmax the largest gradient magnitude over voxel centres (ignored without a 2D TF)
+     * Which blocks {@code tf} can make visible: those where some value (and, with a 2D TF, gradient magnitude) a sample
+     * can read there maps to a non-zero opacity.
+     * @param grid the volume's block ranges
+     * @param volume the volume
+     * @param range the normalization range
+     * @param tf the transfer function
      * @param twoD whether {@code tf} is a 2D TF over (value, normalized gradient magnitude)
+     * @param gmax the largest gradient magnitude over voxel centres (ignored without a 2D TF)
      */
     public Occupancy(BlockGrid grid, Volume volume, ValueRange range, TransferFunctionImage tf, boolean twoD, double gmax) {
         this(grid, volume, range, transferFunctionTest(tf, twoD, gmax));
@@ -31,6 +37,11 @@ public final class Occupancy {
      * Which blocks an isosurface can cross: those whose normalized value range holds one of {@code values}. A sample
      * pair crosses {@code τ} only where the values on either side of it differ, so every block whose range lies
      * below {@code τ} or above it holds no hit; {@link #ISO_MARGIN} covers float32's rounding of the values.
+     * @param grid the volume's block ranges
+     * @param volume the volume
+     * @param range the normalization range
+     * @param values the iso-values {@code τ}, normalized
+     * @return the occupancy
      */
     public static Occupancy ofIsoValues(BlockGrid grid, Volume volume, ValueRange range, double[] values) {
         return new Occupancy(grid, volume, range, (vmin, vmax) -> {
@@ -119,20 +130,27 @@ public final class Occupancy {
         boundsMax[axis] = Math.max(boundsMax[axis], b);
     }
 
-    /** One byte a block, 1 where it may contribute, block index x fastest. */
+    /** {@return one byte a block, 1 where it may contribute, block index x fastest} */
     public byte[] occupied() { return occupied; }
 
+    /** {@return how many blocks may contribute} */
     public int occupiedCount() { return occupiedCount; }
 
-    /** Fraction of blocks that may contribute. */
+    /** {@return the fraction of blocks that may contribute} */
     public double fraction() { return occupied.length == 0 ? 0 : (double) occupiedCount / occupied.length; }
 
-    /** Whether no block contributes (the composite is the background everywhere). */
+    /** {@return whether no block contributes (the composite is the background everywhere)} */
     public boolean isEmpty() { return occupiedCount == 0; }
 
-    /** Lowest occupied block index along {@code axis} (undefined when {@link #isEmpty}). */
+    /**
+     * {@return the lowest occupied block index along {@code axis} (undefined when {@link #isEmpty})}
+     * @param axis 0, 1 or 2 for x, y or z
+     */
     public int boundsMin(int axis) { return boundsMin[axis]; }
 
-    /** Highest occupied block index along {@code axis}. */
+    /**
+     * {@return the highest occupied block index along {@code axis} (undefined when {@link #isEmpty})}
+     * @param axis 0, 1 or 2 for x, y or z
+     */
     public int boundsMax(int axis) { return boundsMax[axis]; }
 }

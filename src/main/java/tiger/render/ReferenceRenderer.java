@@ -25,6 +25,10 @@ public final class ReferenceRenderer {
     private final Volume volume;
     private final VolumeBox box;
 
+    /**
+     * A reference renderer of {@code volume}; GL-free.
+     * @param volume the volume
+     */
     public ReferenceRenderer(Volume volume) {
         this.volume = volume;
         this.box = VolumeBox.of(volume);
@@ -33,6 +37,8 @@ public final class ReferenceRenderer {
     /**
      * Renders one image. Each call copies the voxels into a float field at the settings' value range (and, with a
      * 2D TF, scans it once for {@code gmax}) before the rays; calls may run concurrently.
+     * @param settings the settings
+     * @return the unquantized image and its sample count
      */
     public ReferenceResult render(RenderSettings settings) {
         int w = settings.width(), h = settings.height();

@@ -22,28 +22,36 @@ public final class ReferenceResult {
         this.samples = samples;
     }
 
-    /** The image's width in pixels. */
+    /** {@return the image's width in pixels} */
     public int width() { return width; }
 
-    /** The image's height in pixels. */
+    /** {@return the image's height in pixels} */
     public int height() { return height; }
 
-    /** Samples taken over all rays (those skipped by early termination not counted). */
+    /** {@return the samples taken over all rays (those skipped by early termination not counted)} */
     public long samples() { return samples; }
 
-    /** The unquantized colour of pixel {@code (px, py)}, row 0 at the top. */
+    /**
+     * {@return the unquantized colour of pixel {@code (px, py)}, row 0 at the top}
+     * @param px the column
+     * @param py the row, 0 at the top
+     */
     public Rgb pixel(int px, int py) {
         int at = (py * width + px) * 4;
         return new Rgb(rgba[at], rgba[at + 1], rgba[at + 2]);
     }
 
-    /** The unquantized opacity {@code A} of pixel {@code (px, py)}, row 0 at the top. */
+    /**
+     * {@return the unquantized opacity {@code A} of pixel {@code (px, py)}, row 0 at the top}
+     * @param px the column
+     * @param py the row, 0 at the top
+     */
     public double alpha(int px, int py) { return rgba[(py * width + px) * 4 + 3]; }
 
-    /** The final 8-bit RGB image, each channel {@link #quantize quantized}. */
+    /** {@return the final 8-bit RGB image, each channel {@link #quantize quantized}} */
     public BufferedImage toImage() { return quantized(width, height, i -> rgba[i], false); }
 
-    /** The final 8-bit image with the opacity as alpha, as {@link VolumeRenderer#imageWithAlpha} makes it. */
+    /** {@return the final 8-bit image with the opacity as alpha, as {@link VolumeRenderer#imageWithAlpha} makes it} */
     public BufferedImage toImageWithAlpha() { return quantized(width, height, i -> rgba[i], true); }
 
     /**
@@ -65,7 +73,10 @@ public final class ReferenceResult {
         return image;
     }
 
-    /** {@code round(255·clamp(c, 0, 1))}, halves rounded up as {@link Math#round(double)} does. */
+    /**
+     * {@return {@code round(255·clamp(c, 0, 1))}, halves rounded up as {@link Math#round(double)} does}
+     * @param channel {@code c}
+     */
     public static int quantize(double channel) {
         return (int) Math.round(255 * Math.min(1, Math.max(0, channel)));
     }

@@ -43,9 +43,35 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
                              TransferFunctionImage transferFunction1D, TransferFunctionImage transferFunction2D,
                              GradientSource gradientSource, boolean skipEmptySpace, boolean projectionEarlyExit,
                              Shading shading, Clipping clipping, List<IsoSurface> isoSurfaces) {
+    /** The default sampling step {@code s}, in voxels. */
     public static final double DEFAULT_STEP = 0.5;
+    /** The default early-termination threshold. */
     public static final double DEFAULT_ERT_THRESHOLD = 0.99;
 
+    /**
+     * Checks the settings against each other and copies the isosurfaces.
+     * @param mode compositing scheme
+     * @param step sampling step {@code s} in voxels, positive and finite
+     * @param ertThreshold early-termination threshold in (0, 1]
+     * @param jitter whether samples are jittered
+     * @param seed the jitter hash's seed
+     * @param background colour {@code B}, channels in [0, 1]
+     * @param width image width in pixels, positive
+     * @param height image height in pixels, positive
+     * @param camera the orbit camera
+     * @param valueRange the normalization range, or null for the volume's own
+     * @param transferFunction1D value → RGBA, or null
+     * @param transferFunction2D (value, normalized gradient magnitude) → RGBA, or null
+     * @param gradientSource where the GPU takes a 2D TF's gradient from
+     * @param skipEmptySpace whether the GPU leaps over empty blocks
+     * @param projectionEarlyExit whether MIP (MinIP) rays stop at the data's largest (smallest) value
+     * @param shading the shading, or null for none
+     * @param clipping the crop box and clip planes
+     * @param isoSurfaces the surfaces of {@link CompositingMode#ISO}
+     * @throws NullPointerException when the mode, background, camera, gradient source or clipping is null
+     * @throws IllegalArgumentException when a number lies outside its range, both TFs are set, a composite scheme has no
+     * TF, a projection has a 2D TF, or iso has no (or too many) surfaces
+     */
     public RenderSettings {
         Objects.requireNonNull(mode, "mode");
         Objects.requireNonNull(background, "background");
@@ -82,22 +108,31 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
 
     private static boolean inUnitInterval(double c) { return c >= 0 && c <= 1; }
 
-    /** Settings for a {@code width}×{@code height} image with the contract's defaults; set a TF before ftb or btf. */
+    /**
+     * {@return settings for a {@code width}×{@code height} image with the contract's defaults; set a TF before ftb or btf}
+     * @param width image width in pixels
+     * @param height image height in pixels
+     */
     public static Builder builder(int width, int height) { return new Builder(width, height); }
 
-    /** A builder that starts from these settings. */
+    /** {@return a builder that starts from these settings} */
     public Builder toBuilder() { return new Builder(this); }
 
-    /** The normalization range for {@code volume}: {@link #valueRange()} or, when that is null, the volume's own. */
+    /**
+     * {@return the normalization range for {@code volume}: {@link #valueRange()} or, when that is null, the volume's own}
+     * @param volume the volume rendered
+     */
     public ValueRange rangeFor(Volume volume) { return valueRange != null ? valueRange : ValueRange.of(volume); }
 
-    /** Whether samples need the gradient (a 2D TF, or shading); otherwise a GPU shader variant without gradient code will do. */
+    /**
+     * {@return whether samples need the gradient (a 2D TF, or shading); otherwise a GPU shader variant without gradient code will do}
+     */
     public boolean needsGradient() { return transferFunction2D != null || isShaded(); }
 
-    /** Whether composited samples are shaded: shading is set and the scheme composites. */
+    /** {@return whether composited samples are shaded: shading is set and the scheme composites} */
     public boolean isShaded() { return shading != null && !mode.isProjection(); }
 
-    /** Whether front-to-back may stop early: the threshold is below 1. */
+    /** {@return whether front-to-back may stop early: the threshold is below 1} */
     public boolean earlyTermination() { return ertThreshold < 1; }
 
     /** Collects settings; {@link #build()} validates them. Setting one transfer function replaces the other. */
@@ -133,72 +168,156 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
             clipping = s.clipping; isoSurfaces = s.isoSurfaces;
         }
 
+        /**
+         * Sets the compositing scheme.
+         * @param mode the scheme
+         * @return this builder
+         */
         public Builder mode(CompositingMode mode) { this.mode = mode; return this; }
 
+        /**
+         * Sets the sampling step.
+         * @param step {@code s} in voxels, positive
+         * @return this builder
+         */
         public Builder step(double step) { this.step = step; return this; }
 
+        /**
+         * Sets the early-termination threshold; 1 disables early termination.
+         * @param ertThreshold the threshold in (0, 1]
+         * @return this builder
+         */
         public Builder ertThreshold(double ertThreshold) { this.ertThreshold = ertThreshold; return this; }
 
+        /**
+         * Turns jittered sample offsets on or off.
+         * @param jitter whether each pixel offsets its samples by {@link JitterHash#offset}
+         * @return this builder
+         */
         public Builder jitter(boolean jitter) { this.jitter = jitter; return this; }
 
+        /**
+         * Sets the jitter hash's seed.
+         * @param seed the seed
+         * @return this builder
+         */
         public Builder seed(int seed) { this.seed = seed; return this; }
 
+        /**
+         * Sets the background colour.
+         * @param background {@code B}, channels in [0, 1]
+         * @return this builder
+         */
         public Builder background(Rgb background) { this.background = background; return this; }
 
+        /**
+         * Sets the image size.
+         * @param width width in pixels
+         * @param height height in pixels
+         * @return this builder
+         */
         public Builder size(int width, int height) { this.width = width; this.height = height; return this; }
 
+        /**
+         * Sets the camera.
+         * @param camera the orbit camera
+         * @return this builder
+         */
         public Builder camera(Camera camera) { this.camera = camera; return this; }
 
-        /** The normalization range, or null for the volume's own. */
+        /**
+         * Sets the normalization range.
+         * @param valueRange the range, or null for the volume's own
+         * @return this builder
+         */
         public Builder valueRange(ValueRange valueRange) { this.valueRange = valueRange; return this; }
 
-        /** A 1D TF, replacing any TF set before; null for none. */
+        /**
+         * Sets a 1D TF, replacing any TF set before.
+         * @param tf the TF, or null for none
+         * @return this builder
+         */
         public Builder transferFunction1D(TransferFunctionImage tf) {
             transferFunction1D = tf;
             transferFunction2D = null;
             return this;
         }
 
-        /** A 2D TF, replacing any TF set before; null for none. */
+        /**
+         * Sets a 2D TF, replacing any TF set before.
+         * @param tf the TF, or null for none
+         * @return this builder
+         */
         public Builder transferFunction2D(TransferFunctionImage tf) {
             transferFunction2D = tf;
             transferFunction1D = null;
             return this;
         }
 
+        /**
+         * Sets where the GPU takes a 2D TF's gradient from.
+         * @param gradientSource the source
+         * @return this builder
+         */
         public Builder gradientSource(GradientSource gradientSource) {
             this.gradientSource = gradientSource;
             return this;
         }
 
+        /**
+         * Turns empty-space skipping on or off.
+         * @param on whether the GPU leaps over blocks the TF makes fully transparent
+         * @return this builder
+         */
         public Builder skipEmptySpace(boolean on) {
             skipEmptySpace = on;
             return this;
         }
 
-        /** Shading for the composite schemes, or null for none. */
+        /**
+         * Sets shading for the composite schemes.
+         * @param s the shading, or null for none
+         * @return this builder
+         */
         public Builder shading(Shading s) {
             shading = s;
             return this;
         }
 
+        /**
+         * Turns the projections' early exit on or off.
+         * @param on whether MIP (MinIP) rays stop at the largest (smallest) value the data can take
+         * @return this builder
+         */
         public Builder projectionEarlyExit(boolean on) {
             projectionEarlyExit = on;
             return this;
         }
 
-        /** The crop box and clip planes; {@link Clipping#NONE} for the whole volume. */
+        /**
+         * Sets the crop box and clip planes.
+         * @param clipping the clipping; {@link Clipping#NONE} for the whole volume
+         * @return this builder
+         */
         public Builder clipping(Clipping clipping) {
             this.clipping = clipping;
             return this;
         }
 
-        /** The isosurfaces of {@link CompositingMode#ISO}. */
+        /**
+         * Sets the isosurfaces of {@link CompositingMode#ISO}.
+         * @param surfaces one to {@link IsoSurface#MAX_SURFACES} surfaces
+         * @return this builder
+         */
         public Builder isoSurfaces(List<IsoSurface> surfaces) {
             isoSurfaces = surfaces;
             return this;
         }
 
+        /**
+         * {@return the settings}
+         * @throws IllegalArgumentException when they do not fit together (see the record's constructor)
+         */
         public RenderSettings build() {
             return new RenderSettings(mode, step, ertThreshold, jitter, seed, background, width, height, camera,
                     valueRange, transferFunction1D, transferFunction2D, gradientSource, skipEmptySpace, projectionEarlyExit, shading, clipping, isoSurfaces);

@@ -15,6 +15,14 @@ public record Shading(double ambient, double diffuse, double specular, double sh
     /** A soft material: generous ambient, so dim faces stay readable, and a small highlight. */
     public static final Shading DEFAULT = new Shading(0.4, 0.7, 0.3, 24);
 
+    /**
+     * Checks the coefficients.
+     * @param ambient the ambient coefficient, at least 0
+     * @param diffuse the diffuse coefficient, at least 0
+     * @param specular the specular coefficient, at least 0
+     * @param shininess the specular exponent, at least 1
+     * @throws IllegalArgumentException when one is out of range or not finite
+     */
     public Shading {
         if (!(ambient >= 0 && diffuse >= 0 && specular >= 0 && shininess >= 1) || !Double.isFinite(ambient + diffuse + specular + shininess)) {
             throw new IllegalArgumentException("shading needs finite non-negative coefficients and shininess >= 1, got " + this);

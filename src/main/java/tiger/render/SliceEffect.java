@@ -26,7 +26,11 @@ public final class SliceEffect implements GLResource {
     private ShaderProgram program;
     private Pass pass;
 
-    /** Draws slices of {@code volume}, which must already be uploaded; call on the GL thread. */
+    /**
+     * Draws slices of {@code volume}, which must already be uploaded; call on the GL thread.
+     * @param gl the context's GL, current on this thread
+     * @param volume the uploaded volume
+     */
     public SliceEffect(GL3ES3 gl, VolumeTexture volume) {
         this.volume = volume;
         program = ShaderProgram.load(gl, "common/fullscreen.vert", "slice/slice.frag", Map.of());
@@ -36,12 +40,18 @@ public final class SliceEffect implements GLResource {
         setSlice(gl, SliceAxis.Z, (volume.volume().nz() - 1) / 2.0); // the middle slice, 0 of a single one
     }
 
-    /** The value range mapped to black..white. */
+    /**
+     * Sets the value range mapped to black..white.
+     * @param range the normalization range
+     */
     public void setRange(ValueRange range) { pass.uniforms().setFloat("valueMapping", volume.valueMapping(range)); }
 
     /**
      * Chooses the slice: {@code position} in voxel-index units along {@code axis} (an integer shows a voxel slice
      * exactly; between two, the slices are interpolated). Resizes the target to the slice's size.
+     * @param gl the context's GL, current on this thread
+     * @param axis the axis the slice is taken across
+     * @param position the voxel index along {@code axis}
      */
     public void setSlice(GL3ES3 gl, SliceAxis axis, double position) {
         int n = axis == SliceAxis.X ? volume.volume().nx() : axis == SliceAxis.Y ? volume.volume().ny() : volume.volume().nz();
@@ -54,10 +64,17 @@ public final class SliceEffect implements GLResource {
         pass.uniforms().setInt("axis", axis.ordinal()).setFloat("slice", (float) ((position + 0.5) / n));
     }
 
-    /** Renders if something changed; says which passes ran. */
+    /**
+     * Renders if something changed.
+     * @param gl the context's GL, current on this thread
+     * @return which passes ran
+     */
     public Effect.FrameReport render(GL3ES3 gl) { return effect.render(gl); }
 
-    /** The last slice as normalized values, row 0 at the top. */
+    /**
+     * {@return the last slice as normalized values, row 0 at the top}
+     * @param gl the context's GL, current on this thread
+     */
     public float[] values(GL3ES3 gl) {
         float[] rgba = target.readFloats(gl, 0);
         float[] v = new float[rgba.length / 4];
@@ -65,7 +82,10 @@ public final class SliceEffect implements GLResource {
         return v;
     }
 
-    /** The last slice as the contract's 8-bit grey: {@code round(255·v)}. */
+    /**
+     * {@return the last slice as the contract's 8-bit grey: {@code round(255·v)}}
+     * @param gl the context's GL, current on this thread
+     */
     public BufferedImage image(GL3ES3 gl) {
         float[] v = values(gl);
         BufferedImage img = new BufferedImage(target.width(), target.height(), BufferedImage.TYPE_BYTE_GRAY);
@@ -74,6 +94,7 @@ public final class SliceEffect implements GLResource {
         return img;
     }
 
+    /** {@return the framebuffer holding the last slice, for display} */
     public Framebuffer target() { return target; }
 
     @Override

@@ -25,7 +25,12 @@ public final class Upsampler implements GLResource {
     private final Effect effect;
     private final Framebuffer source;
 
-    /** An upsampler of {@code source}'s attachment 0 (resolved at each frame, so the source may be resized). */
+    /**
+     * An upsampler of {@code source}'s attachment 0 (resolved at each frame, so the source may be resized); call on
+     * the GL thread.
+     * @param gl the context's GL, current on this thread
+     * @param source the framebuffer to enlarge
+     */
     public Upsampler(GL3ES3 gl, Framebuffer source) {
         program = ShaderProgram.load(gl, "common/fullscreen.vert", "common/upsample.frag", Map.of());
         pass = new Pass("upsample", program, triangle, display).input("image", source, 0);
@@ -33,7 +38,12 @@ public final class Upsampler implements GLResource {
         this.source = source;
     }
 
-    /** The source enlarged to {@code width×height}, rows top first. */
+    /**
+     * {@return the source enlarged to {@code width×height}, rows top first}
+     * @param gl the context's GL, current on this thread
+     * @param width the width in pixels
+     * @param height the height in pixels
+     */
     public BufferedImage image(GL3ES3 gl, int width, int height) {
         display.resize(gl, width, height);
         pass.uniforms().setFloat("sourceSize", source.width(), source.height()).setFloat("targetSize", width, height);

@@ -18,13 +18,27 @@ public record VolumeBox(Vec3 halfSize, double referenceStep) {
 
     /** The part {@code [tIn, tOut]} of a ray inside the box, with {@code 0 ≤ tIn < tOut}. */
     public record Segment(double tIn, double tOut) {
+        /** {@return {@code tOut − tIn}, the segment's length in world units along a unit-direction ray} */
         public double length() { return tOut - tIn; }
     }
 
+    /**
+     * {@return the box of {@code volume}'s grid and voxel spacing}
+     * @param volume the volume
+     */
     public static VolumeBox of(Volume volume) {
         return of(volume.nx(), volume.ny(), volume.nz(), volume.sx(), volume.sy(), volume.sz());
     }
 
+    /**
+     * {@return the box of an {@code nx×ny×nz} grid with voxel spacing {@code (sx, sy, sz)}}
+     * @param nx voxels along x
+     * @param ny voxels along y
+     * @param nz voxels along z
+     * @param sx voxel spacing along x, in physical units
+     * @param sy voxel spacing along y
+     * @param sz voxel spacing along z
+     */
     public static VolumeBox of(int nx, int ny, int nz, double sx, double sy, double sz) {
         double ex = nx * sx, ey = ny * sy, ez = nz * sz;
         double scale = 2 * Math.max(ex, Math.max(ey, ez));
@@ -40,13 +54,18 @@ public record VolumeBox(Vec3 halfSize, double referenceStep) {
      * move it out of the box. A ray whose origin lies inside starts at its origin ({@code tIn = 0}), and a ray that
      * misses or only grazes the box (a segment no longer than {@link #grazingLength()}: across an edge or a corner)
      * gives nothing, so its pixel shows the background.
+     * @param ray the ray in world coordinates
+     * @return its segment inside the box, or empty
      */
     public Optional<Segment> clip(Ray ray) { return clip(ray, Clipping.NONE); }
 
     /**
-     * Clips a ray to the box, the crop box and the clip half-spaces of RENDER_CONTRACT section 8, as {@link #clip(Ray)}
+     * Clips a ray to the box, the crop box and the clip half-spaces of docs/rendering.md section 8, as {@link #clip(Ray)}
      * does to the box alone: the crop box is a smaller box, and a half-space {@code n·x ≤ e} bounds {@code t} from
      * above or below where the ray crosses its plane, or keeps or drops the whole ray that runs parallel to it.
+     * @param ray the ray in world coordinates
+     * @param clipping the crop box and clip planes
+     * @return its segment inside all of them, or empty
      */
     public Optional<Segment> clip(Ray ray, Clipping clipping) {
         double tIn = 0, tOut = Double.POSITIVE_INFINITY;
@@ -78,10 +97,14 @@ public record VolumeBox(Vec3 halfSize, double referenceStep) {
      * Rays that touch the box only within this distance graze it and show the background (see {@link #clip}): a
      * thousandth of {@code δ}, far below anything a sample could see, and far above float32 rounding of the entry and
      * exit points and of a ray's origin, so that the GPU and the reference agree about which pixels the box covers.
+     * @return the distance in world units
      */
     public double grazingLength() { return 1e-3 * referenceStep; }
 
-    /** The texture coordinate {@code p = x/(2h) + ½} of a world point {@code x}. */
+    /**
+     * {@return the texture coordinate {@code p = x/(2h) + ½} of a world point {@code x}}
+     * @param world {@code x}
+     */
     public Vec3 toTexture(Vec3 world) {
         return new Vec3(world.x() / (2 * halfSize.x()) + 0.5, world.y() / (2 * halfSize.y()) + 0.5,
                 world.z() / (2 * halfSize.z()) + 0.5);

@@ -16,7 +16,11 @@ public final class VolumeField {
     private final double slope, intercept;
     private final ValueRange range;
 
-    /** Copies the volume's stored voxels (every voxel type is exact in a float) and fixes the range. */
+    /**
+     * Copies the volume's stored voxels (every voxel type is exact in a float) and fixes the range.
+     * @param volume the volume
+     * @param range the normalization range of {@code v}
+     */
     public VolumeField(Volume volume, ValueRange range) {
         this.nx = volume.nx();
         this.ny = volume.ny();
@@ -28,13 +32,21 @@ public final class VolumeField {
         this.range = range;
     }
 
+    /** {@return the number of voxels along x} */
     public int nx() { return nx; }
 
+    /** {@return the number of voxels along y} */
     public int ny() { return ny; }
 
+    /** {@return the number of voxels along z} */
     public int nz() { return nz; }
 
-    /** {@code v} at texture coordinate {@code p ∈ [0,1]³} (outside it, the edge voxels' values continue). */
+    /**
+     * {@return {@code v} at texture coordinate {@code p ∈ [0,1]³} (outside it, the edge voxels' values continue)}
+     * @param px {@code p}'s x
+     * @param py {@code p}'s y
+     * @param pz {@code p}'s z
+     */
     public double value(double px, double py, double pz) {
         double u = px * nx - 0.5, s = py * ny - 0.5, t = pz * nz - 0.5;
         int i = (int) Math.floor(u), j = (int) Math.floor(s), k = (int) Math.floor(t);
@@ -53,13 +65,22 @@ public final class VolumeField {
     /**
      * {@code |g|} at {@code p}, with {@code g} the central difference of {@code v} one voxel away along each axis,
      * in voxel-index units: {@code g_x = (v(p + (1/nx, 0, 0)) − v(p − (1/nx, 0, 0)))/2}, likewise y and z.
+     * @param px {@code p}'s x, a texture coordinate
+     * @param py {@code p}'s y
+     * @param pz {@code p}'s z
+     * @return {@code |g|}
      */
     public double gradientMagnitude(double px, double py, double pz) {
         double[] g = gradient(px, py, pz);
         return Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
     }
 
-    /** The gradient {@code g} itself (see {@link #gradientMagnitude}), {x, y, z}. */
+    /**
+     * {@return the gradient {@code g} itself (see {@link #gradientMagnitude}), {x, y, z}}
+     * @param px {@code p}'s x, a texture coordinate
+     * @param py {@code p}'s y
+     * @param pz {@code p}'s z
+     */
     public double[] gradient(double px, double py, double pz) {
         double dx = 1.0 / nx, dy = 1.0 / ny, dz = 1.0 / nz;
         return new double[] {
@@ -73,6 +94,7 @@ public final class VolumeField {
      * {@code gmax}, the largest {@code |g|} over all voxel centres, where {@link #gradientMagnitude} reduces to the
      * grid's central difference with the edge voxels clamped; computed from the grid on each call (one pass over
      * the voxels, parallel over slices).
+     * @return {@code gmax}
      */
     public double maxGradientMagnitude() {
         return IntStream.range(0, nz).parallel().mapToDouble(this::maxGradientMagnitudeInSlice).max().orElse(0);

@@ -67,7 +67,11 @@ public final class VolumeRenderer implements GLResource {
     private RaycastVariant variant;
     private Pass raycast;
 
-    /** A renderer of {@code volume}, which must be uploaded; call on the GL thread. */
+    /**
+     * A renderer of {@code volume}, which must be uploaded; call on the GL thread.
+     * @param gl the context's GL, current on this thread
+     * @param volume the uploaded volume
+     */
     public VolumeRenderer(GL3ES3 gl, VolumeTexture volume) {
         this.volume = volume;
         this.box = VolumeBox.of(volume.volume());
@@ -79,6 +83,8 @@ public final class VolumeRenderer implements GLResource {
      * Renders {@code volume} (uploaded) from now on, in the same context with the same shaders and TF, as a new
      * renderer of it would: frees what belonged to the previous volume (its gradients and occupancy). The textures
      * are the caller's; free the previous one after this call.
+     * @param gl the context's GL, current on this thread
+     * @param volume the uploaded volume
      */
     public void setVolume(GL3ES3 gl, VolumeTexture volume) {
         this.volume = volume;
@@ -94,13 +100,18 @@ public final class VolumeRenderer implements GLResource {
         variant = null; // the next frame checks its variant's inputs again
     }
 
-    /** Moves the box (rigidly: lengths are measured in the box's own frame); the default is identity. */
+    /**
+     * Moves the box (rigidly: lengths are measured in the box's own frame); the default is identity.
+     * @param model the model matrix, a rigid motion
+     */
     public void setModelMatrix(Mat4 model) { this.model = model; }
 
     /**
      * Uploads precomputed gradients for {@link GradientSource#PRECOMPUTED} (RGBA16_SNORM: the gradient over gmax,
      * and its magnitude, with the grid's ghost layer). Compute them off the GL thread ({@link GradientVolume#compute}
      * reports progress and can be cancelled); the texture is the renderer's and is freed with it.
+     * @param gl the context's GL, current on this thread
+     * @param g the gradients of the current volume
      */
     public void setGradients(GL3ES3 gl, GradientVolume g) {
         Volume v = volume.volume();
@@ -111,7 +122,12 @@ public final class VolumeRenderer implements GLResource {
         gradientRange = g.range();
     }
 
-    /** Renders {@code s}; passes whose inputs did not change are skipped, and the account says what ran. */
+    /**
+     * Renders {@code s}; passes whose inputs did not change are skipped. Call on the GL thread.
+     * @param gl the context's GL, current on this thread
+     * @param s the settings
+     * @return what ran and what was skipped
+     */
     public FrameAccount render(GL3ES3 gl, RenderSettings s) {
         int w = s.width(), h = s.height();
         image.resize(gl, w, h);
@@ -351,7 +367,10 @@ public final class VolumeRenderer implements GLResource {
         if (effect != null) effect.invalidate();
     }
 
-    /** The last frame's composite as float RGB, {@code 3·w·h} values, rows top first, before quantization. */
+    /**
+     * {@return the last frame's composite as float RGB, {@code 3·w·h} values, rows top first, before quantization}
+     * @param gl the context's GL, current on this thread
+     */
     public float[] rgb(GL3ES3 gl) {
         float[] rgba = image.readFloats(gl, 0);
         float[] rgb = new float[rgba.length / 4 * 3];
@@ -363,13 +382,18 @@ public final class VolumeRenderer implements GLResource {
         return rgb;
     }
 
-    /** The last frame as the contract's 8-bit RGB image. */
+    /**
+     * {@return the last frame as the contract's 8-bit RGB image}
+     * @param gl the context's GL, current on this thread
+     */
     public BufferedImage image(GL3ES3 gl) { return quantized(gl, false); }
 
     /**
      * The last frame as {@link #image} with the composite's opacity as alpha, {@code round(255·clamp(A, 0, 1))}, in
      * a premultiplied ARGB image: over the default black background its colour is the composite's premultiplied
      * colour, so drawing it over another picture composites the volume there.
+     * @param gl the context's GL, current on this thread
+     * @return the image
      */
     public BufferedImage imageWithAlpha(GL3ES3 gl) { return quantized(gl, true); }
 
@@ -378,7 +402,10 @@ public final class VolumeRenderer implements GLResource {
         return ReferenceResult.quantized(image.width(), image.height(), i -> rgba[i], withAlpha);
     }
 
-    /** The last frame's samples and empty-space leaps over all rays, read back from the statistics target. */
+    /**
+     * {@return the last frame's samples and empty-space leaps over all rays, read back from the statistics target}
+     * @param gl the context's GL, current on this thread
+     */
     public RayStatistics statistics(GL3ES3 gl) {
         float[] stats = image.readFloats(gl, 1);
         long samples = 0, leaps = 0;
@@ -389,7 +416,7 @@ public final class VolumeRenderer implements GLResource {
         return new RayStatistics(samples, leaps);
     }
 
-    /** The target holding the composite (attachment 0), for display. */
+    /** {@return the target holding the composite (attachment 0), for display} */
     public Framebuffer target() { return image; }
 
     /** Frees every GL object the renderer made (not the volume's texture); a second call does nothing. */

@@ -42,6 +42,9 @@ public final class VolumeTexture implements GLResource {
     /**
      * A texture for {@code volume} in {@code format}: R32F for any type, R16 for integer types, R8 for 8-bit
      * types. Call {@link #upload}.
+     * @param volume the volume
+     * @param format R32F, R16 or R8
+     * @throws IllegalArgumentException when the volume's type does not fit {@code format}
      */
     public VolumeTexture(Volume volume, TextureFormat format) {
         VoxelType type = volume.type();
@@ -55,24 +58,38 @@ public final class VolumeTexture implements GLResource {
         floatScale = !type.isInteger() && largest > 0 ? Math.scalb(1.0, -Math.getExponent(largest)) : 1;
     }
 
-    /** A texture for {@code volume} in its {@link #defaultFormat}, or R8 for 8-bit data when {@code eightBitAsR8}. */
+    /**
+     * A texture for {@code volume} in its {@link #defaultFormat}, or R8 for 8-bit data when {@code eightBitAsR8}.
+     * @param volume the volume
+     * @param eightBitAsR8 whether 8-bit data is stored as R8
+     */
     public VolumeTexture(Volume volume, boolean eightBitAsR8) {
         this(volume, eightBitAsR8 && volume.type().bytes() == 1 ? TextureFormat.R8 : defaultFormat(volume));
     }
 
+    /**
+     * A texture for {@code volume} in its {@link #defaultFormat}.
+     * @param volume the volume
+     */
     public VolumeTexture(Volume volume) { this(volume, defaultFormat(volume)); }
 
-    /** R32F while the float texture fits {@link #FLOAT_BUDGET_BYTES} (and always for 32- and 64-bit data), else R16. */
+    /**
+     * {@return R32F while the float texture fits {@link #FLOAT_BUDGET_BYTES} (and always for 32- and 64-bit data), else R16}
+     * @param volume the volume
+     */
     public static TextureFormat defaultFormat(Volume volume) {
         return !volume.type().fitsFloat() || volume.type() == VoxelType.FLOAT32
                 || volume.voxelCount() * Float.BYTES <= FLOAT_BUDGET_BYTES
                 ? TextureFormat.R32F : TextureFormat.R16;
     }
 
-    /** The format the volume is uploaded as. */
+    /** {@return the format the volume is uploaded as} */
     public TextureFormat format() { return format; }
 
-    /** Allocates the texture and uploads the voxels slab by slab. */
+    /**
+     * Allocates the texture and uploads the voxels slab by slab; call on the GL thread.
+     * @param gl the context's GL, current on this thread
+     */
     public void upload(GL3ES3 gl) {
         TextureFormat f = format;
         texture.loadData(gl, volume.nx(), volume.ny(), volume.nz(), f);
@@ -152,6 +169,8 @@ public final class VolumeTexture implements GLResource {
      * The (scale, offset) that take a texture read to the normalized value for {@code range}: a read {@code t}
      * stands for the stored value {@code s = a·t + b} of the encoding, the physical value is
      * {@code slope·s + intercept}, and {@code v = (r − lo)/(hi − lo)}. A constant range maps to 0.
+     * @param range the normalization range
+     * @return {scale, offset}
      */
     public float[] valueMapping(ValueRange range) {
         double a, b;
@@ -167,11 +186,13 @@ public final class VolumeTexture implements GLResource {
         return new float[] {(float) (volume.slope() * a / w), (float) ((volume.slope() * b + volume.intercept() - range.lo()) / w)};
     }
 
+    /** {@return the GL texture} */
     public Texture3D texture() { return texture; }
 
+    /** {@return the volume it holds} */
     public Volume volume() { return volume; }
 
-    /** Bytes of texture memory held. */
+    /** {@return the bytes of texture memory held} */
     public long byteSize() { return texture.byteSize(); }
 
     @Override
