@@ -19,9 +19,9 @@ import org.junit.jupiter.api.io.TempDir;
  * parameters, return value and checked exceptions: javadoc's doclint group "missing" reports nothing there.
  */
 class ApiDocumentationTest {
-    /** The packages held to it; tiger.ui is to follow. */
+    /** The packages held to it. */
     private static final List<String> PACKAGES = List.of("tiger.math", "tiger.core", "tiger.volume", "tiger.volume.io", "tiger.volume.zarr", "tiger.tf",
-            "tiger.render");
+            "tiger.render", "tiger.ui");
 
     @Test
     void theApiPackagesHaveNoMissingDocumentation(@TempDir Path out) {

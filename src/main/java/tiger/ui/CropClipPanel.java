@@ -16,9 +16,11 @@ import tiger.render.Clipping;
 import tiger.render.IsoSurface;
 
 /**
- * The viewer's cuts (RENDER_CONTRACT section 8) and the iso scheme's surface: six sliders for the crop box in texture
+ * The viewer's cuts (docs/rendering.md section 8) and the iso scheme's surface: six sliders for the crop box in texture
  * coordinates, a clip plane facing the camera at an adjustable depth from the look-at point, and the iso-value with
  * its opacity. Every edit fires a change event, with {@code getValueIsAdjusting} as the sliders report it. EDT only.
+ *
+ * @serial exclude
  */
 public final class CropClipPanel extends JPanel {
     private static final long serialVersionUID = 1L;
@@ -32,6 +34,7 @@ public final class CropClipPanel extends JPanel {
     private final FloatSlider isoValue = new FloatSlider(0, 1, 0.5);
     private final FloatSlider isoOpacity = new FloatSlider(0, 1, 1);
 
+    /** The whole volume, no plane, the iso-value ½ at full opacity; on the EDT. */
     public CropClipPanel() {
         setLayout(new BoxLayout(this, BoxLayout.Y_AXIS));
         setBorder(BorderFactory.createTitledBorder("Cuts and isosurface"));
@@ -61,6 +64,8 @@ public final class CropClipPanel extends JPanel {
     /**
      * The crop box of the sliders and, when it is on, the plane through the point {@code depth} along the view
      * direction {@code f} from the look-at point, keeping what lies beyond it: {@code −f·x ≤ −depth}.
+     * @param camera the view's camera, whose direction the plane faces
+     * @return the clipping
      */
     public Clipping clipping(Camera camera) {
         double[] lo = new double[3], hi = new double[3];
@@ -78,11 +83,15 @@ public final class CropClipPanel extends JPanel {
         return new Clipping(new Vec3(lo[0], lo[1], lo[2]), new Vec3(hi[0], hi[1], hi[2]), planes);
     }
 
-    /** The iso scheme's one surface. */
+    /** {@return the iso scheme's one surface} */
     public List<IsoSurface> isoSurfaces() {
         return List.of(new IsoSurface(isoValue.getValue(), new Rgba(ISO_COLOUR.r(), ISO_COLOUR.g(), ISO_COLOUR.b(), isoOpacity.getValue())));
     }
 
+    /**
+     * Calls {@code l} on the EDT after every edit.
+     * @param l the listener
+     */
     public void addChangeListener(ChangeListener l) { listenerList.add(ChangeListener.class, l); }
 
     private void fire(ChangeEvent e) {

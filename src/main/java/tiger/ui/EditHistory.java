@@ -23,6 +23,10 @@ public final class EditHistory<T extends TransferFunction> {
     /** The value the next edit starts from: the model's value when it last stopped adjusting. */
     private T committed;
 
+    /**
+     * Records every finished edit of {@code model} from now on; undo stops at its current value.
+     * @param model the model whose edits are recorded
+     */
     public EditHistory(TransferFunctionModel<T> model) {
         this.model = model;
         committed = model.getValue();
@@ -33,8 +37,10 @@ public final class EditHistory<T extends TransferFunction> {
         updateActions();
     }
 
+    /** {@return the action that undoes the last edit (menu shortcut Z), enabled while there is one} */
     public Action undoAction() { return undo; }
 
+    /** {@return the action that redoes the last undone edit (menu shortcut Shift Z), enabled while there is one} */
     public Action redoAction() { return redo; }
 
     /** Forgets every edit, so that the model's current value is where undo stops (a newly opened file). */

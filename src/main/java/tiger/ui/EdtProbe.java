@@ -52,10 +52,10 @@ public final class EdtProbe implements AutoCloseable {
         probes++;
     }
 
-    /** The longest an event waited for the EDT so far, in milliseconds. */
+    /** {@return the longest an event waited for the EDT so far, in milliseconds} */
     public synchronized double maxStallMs() { return maxDelayNanos / 1e6; }
 
-    /** How many probes ran. */
+    /** {@return how many probes ran} */
     public synchronized long probes() { return probes; }
 
     /** Forgets what was measured, to start a new interval. */

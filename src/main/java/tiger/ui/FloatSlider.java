@@ -17,6 +17,8 @@ import javax.swing.text.NumberFormatter;
  * {@value #STEPS} steps; a typed number is kept exactly. Like {@code JSlider} it fires a {@link ChangeEvent} on
  * every change and reports {@link #getValueIsAdjusting()} while its knob is dragged, so listeners can wait for the
  * drag to end. EDT only.
+ *
+ * @serial exclude
  */
 public final class FloatSlider extends JPanel {
     static final int STEPS = 1000;
@@ -28,7 +30,13 @@ public final class FloatSlider extends JPanel {
     /** True while this class moves the knob itself, so that the knob's event is not taken for the user's. */
     private boolean movingKnob;
 
-    /** @param value the initial value, clamped into [minimum, maximum] */
+    /**
+     * A slider over {@code [minimum, maximum]}.
+     * @param minimum the lowest value
+     * @param maximum the highest value, above {@code minimum}
+     * @param value the initial value, clamped into [minimum, maximum]
+     * @throws IllegalArgumentException when the range is not finite or {@code minimum ≥ maximum}
+     */
     public FloatSlider(double minimum, double maximum, double value) {
         super(new BorderLayout(6, 0));
         checkRange(minimum, maximum);
@@ -49,9 +57,13 @@ public final class FloatSlider extends JPanel {
         showValue();
     }
 
+    /** {@return the value, in [minimum, maximum]} */
     public double getValue() { return value; }
 
-    /** Sets the value, clamped into [minimum, maximum]; fires a change if it differs. */
+    /**
+     * Sets the value, clamped into [minimum, maximum]; fires a change if it differs.
+     * @param newValue the value
+     */
     public void setValue(double newValue) {
         if (Double.isNaN(newValue)) throw new IllegalArgumentException("slider value must be a number");
         double clamped = clamp(newValue);
@@ -64,7 +76,12 @@ public final class FloatSlider extends JPanel {
         fireStateChanged();
     }
 
-    /** Sets the range; the value is clamped into it, firing a change if that moves it. */
+    /**
+     * Sets the range; the value is clamped into it, firing a change if that moves it.
+     * @param newMinimum the lowest value
+     * @param newMaximum the highest value, above {@code newMinimum}
+     * @throws IllegalArgumentException when the range is not finite or {@code newMinimum ≥ newMaximum}
+     */
     public void setRange(double newMinimum, double newMaximum) {
         checkRange(newMinimum, newMaximum);
         minimum = newMinimum;
@@ -72,14 +89,19 @@ public final class FloatSlider extends JPanel {
         setValue(value);
     }
 
+    /** {@return the lowest value} */
     public double getMinimum() { return minimum; }
 
+    /** {@return the highest value} */
     public double getMaximum() { return maximum; }
 
-    /** True while the user drags the knob. */
+    /** {@return true while the user drags the knob} */
     public boolean getValueIsAdjusting() { return slider.getValueIsAdjusting(); }
 
-    /** How many decimals the number shows and takes. */
+    /**
+     * Sets how many decimals the number shows and takes.
+     * @param digits the number of decimals
+     */
     public void setFractionDigits(int digits) {
         DecimalFormat format = new DecimalFormat("0", DecimalFormatSymbols.getInstance(Locale.ROOT));
         format.setMinimumFractionDigits(digits);
@@ -103,8 +125,16 @@ public final class FloatSlider extends JPanel {
         field.setToolTipText(text);
     }
 
+    /**
+     * Calls {@code l} on the EDT after every change of the value.
+     * @param l the listener
+     */
     public void addChangeListener(ChangeListener l) { listenerList.add(ChangeListener.class, l); }
 
+    /**
+     * Stops calling {@code l}.
+     * @param l a listener added before
+     */
     public void removeChangeListener(ChangeListener l) { listenerList.remove(ChangeListener.class, l); }
 
     private void knobMoved() {

@@ -13,6 +13,6 @@ public enum FrameStage {
 
     FrameStage(String label) { this.label = label; }
 
-    /** A lower-case word for a status line. */
+    /** {@return a lower-case word for a status line} */
     public String label() { return label; }
 }

@@ -36,6 +36,8 @@ import tiger.volume.ValueRange;
  *   <li>Ctrl+Tab / Ctrl+Shift+Tab: move the focus on, as Tab does elsewhere.</li>
  * </ul>
  * The last thumb stays: a TF needs one. EDT only.
+ *
+ * @serial exclude
  */
 public class GradientSlider extends JComponent {
     private final TransferFunctionModel<TransferFunction1D> model;
@@ -43,6 +45,10 @@ public class GradientSlider extends JComponent {
     private ValueRange dataRange = new ValueRange(0, 1);
     private Painter<? super GradientSlider> backdrop;
 
+    /**
+     * A slider showing and editing {@code model}'s 1D TF, no thumb selected; on the EDT.
+     * @param model the TF edited
+     */
     public GradientSlider(TransferFunctionModel<TransferFunction1D> model) {
         this.model = Objects.requireNonNull(model, "model");
         model.addChangeListener(e -> modelChanged());
@@ -51,12 +57,16 @@ public class GradientSlider extends JComponent {
         updateUI();
     }
 
+    /** {@return the model of the TF shown and edited} */
     public TransferFunctionModel<TransferFunction1D> getModel() { return model; }
 
-    /** The index (in the TF's list) of the selected thumb, or −1 for none. */
+    /** {@return the index (in the TF's list) of the selected thumb, or −1 for none} */
     public int getSelectedIndex() { return selectedIndex; }
 
-    /** Selects a thumb, or none with −1; fires a {@code "selectedIndex"} property change. */
+    /**
+     * Selects a thumb, or none with −1; fires a {@code "selectedIndex"} property change.
+     * @param index the thumb's index in the TF's list, or −1
+     */
     public void setSelectedIndex(int index) {
         if (index < -1 || index >= model.getValue().size()) {
             throw new IndexOutOfBoundsException("thumb " + index + " of " + model.getValue().size());
@@ -67,20 +77,26 @@ public class GradientSlider extends JComponent {
         repaint();
     }
 
-    /** The data values that normalized 0 and 1 stand for, in which tooltips give values. Default [0, 1]. */
+    /** {@return the data values that normalized 0 and 1 stand for, in which tooltips give values; default [0, 1]} */
     public ValueRange getDataRange() { return dataRange; }
 
+    /**
+     * Sets the data values that normalized 0 and 1 stand for; fires a {@code "dataRange"} property change.
+     * @param range the range, not null
+     */
     public void setDataRange(ValueRange range) {
         ValueRange old = dataRange;
         dataRange = Objects.requireNonNull(range, "range");
         firePropertyChange("dataRange", old, range);
     }
 
+    /** {@return what is painted behind the opacity curve, or null for nothing} */
     public Painter<? super GradientSlider> getBackdrop() { return backdrop; }
 
     /**
      * Sets what is painted behind the opacity curve, across the slider's value range (the 1D editor's histogram),
      * or null for nothing. The painter gets a graphics translated to the curve area and that area's size.
+     * @param painter the painter, or null
      */
     public void setBackdrop(Painter<? super GradientSlider> painter) {
         backdrop = painter;

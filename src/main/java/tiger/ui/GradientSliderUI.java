@@ -61,6 +61,11 @@ public class GradientSliderUI extends ComponentUI {
     private float[] bakedTexels;
     private BufferedImage bakedStrip;
 
+    /**
+     * The UI factory Swing calls for a {@link GradientSlider}.
+     * @param c the slider
+     * @return a new UI delegate
+     */
     public static GradientSliderUI createUI(JComponent c) { return new GradientSliderUI(); }
 
     @Override

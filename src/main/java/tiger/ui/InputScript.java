@@ -17,13 +17,25 @@ import java.util.concurrent.locks.LockSupport;
 public final class InputScript {
     private InputScript() {}
 
-    /** The component of {@code viewer}'s 3D view that takes the mouse. */
+    /**
+     * {@return the component of {@code viewer}'s 3D view that takes the mouse}
+     * @param viewer the viewer
+     */
     public static Component viewSurface(ViewerFrame viewer) { return viewer.volumeView().framePanel(); }
 
-    /** The 1D editor's gradient slider in {@code viewer}; on the EDT. */
+    /**
+     * {@return the 1D editor's gradient slider in {@code viewer}; on the EDT}
+     * @param viewer the viewer
+     * @throws IllegalStateException when the editor shows no 1D slider
+     */
     public static Component slider(ViewerFrame viewer) { return slider1D(viewer); }
 
-    /** Where a person grabs thumb {@code index} of {@code viewer}'s 1D editor; on the EDT. */
+    /**
+     * {@return where a person grabs thumb {@code index} of {@code viewer}'s 1D editor, in the slider's coordinates; on the EDT}
+     * @param viewer the viewer
+     * @param index the thumb's index in the TF's list
+     * @throws IllegalStateException when the editor shows no 1D slider
+     */
     public static Point thumbPoint(ViewerFrame viewer, int index) {
         return slider1D(viewer).getUI().thumbPoint(index);
     }
@@ -36,7 +48,13 @@ public final class InputScript {
 
     /**
      * A left-button drag on {@code target}: a press at {@code from}, {@code events} moves of {@code (dx, dy)}
-     * pixels each, {@code hz} per second, and a release.
+     * pixels each, {@code hz} per second, and a release; posted to the event queue, so call it off the EDT.
+     * @param target the component dragged on
+     * @param from the press, in {@code target}'s coordinates
+     * @param dx the step along x of each move, in pixels
+     * @param dy the step along y of each move, in pixels
+     * @param events how many moves
+     * @param hz moves per second
      * @return the {@link System#nanoTime} at which each move was posted
      */
     public static long[] drag(Component target, Point from, int dx, int dy, int events, double hz) {

@@ -19,6 +19,8 @@ import java.awt.FlowLayout;
  * One slice of the volume as stored, on the GPU (the thesis's Texture3DExample): an axis and a {@link FloatSlider}
  * for the position, in voxels; between two slices the texture interpolates. The slice is drawn at its own size,
  * centred. EDT only; the GL work happens in the view's scene.
+ *
+ * @serial exclude
  */
 public final class SliceViewerPanel extends JPanel {
     private static final long serialVersionUID = 1L;
@@ -28,6 +30,10 @@ public final class SliceViewerPanel extends JPanel {
     private final SwingGLView glView;
     private final transient Scene scene = new Scene();
 
+    /**
+     * A slice view of {@code volume}, across z at its middle slice; on the EDT.
+     * @param volume the volume
+     */
     public SliceViewerPanel(Volume volume) {
         super(new BorderLayout());
         glView = new SwingGLView(scene);
@@ -48,6 +54,10 @@ public final class SliceViewerPanel extends JPanel {
         setVolume(volume);
     }
 
+    /**
+     * Shows slices of another volume, starting at its middle slice along the current axis; on the EDT.
+     * @param v the volume
+     */
     public void setVolume(Volume v) {
         scene.volume = v;
         updateRange();

@@ -47,9 +47,13 @@ import tiger.volume.ValueRange;
  * Setting the model's value from outside is an edit that can be undone; {@link #open} starts afresh. The actions
  * (open, save, save as, undo, redo, presets) are public for a host's menus; their shortcuts work whenever the focus
  * is inside the editor. Fires {@value #FILE_PROPERTY} and {@value #MODIFIED_PROPERTY} property changes. EDT only.
+ *
+ * @serial exclude
  */
 public class TransferFunctionEditor extends JPanel {
+    /** The property fired when {@link #getFile()} changes. */
     public static final String FILE_PROPERTY = "file";
+    /** The property fired when {@link #isModified()} changes. */
     public static final String MODIFIED_PROPERTY = "modified";
 
     private static final String ONE_D = "1d", TWO_D = "2d", FIXED = "fixed";
@@ -78,6 +82,10 @@ public class TransferFunctionEditor extends JPanel {
     /** An editor of a plain grey ramp. */
     public TransferFunctionEditor() { this(newOneDimensional()); }
 
+    /**
+     * An editor of {@code initial}, with an empty undo history and no file; on the EDT.
+     * @param initial the TF to start from
+     */
     public TransferFunctionEditor(TransferFunction initial) {
         super(new BorderLayout());
         model = new TransferFunctionModel<>(initial);
@@ -108,18 +116,25 @@ public class TransferFunctionEditor extends JPanel {
         showPart(initial);
     }
 
-    /** The TF being edited; listen here for every edit. */
+    /** {@return the TF being edited; listen here for every edit} */
     public TransferFunctionModel<TransferFunction> getModel() { return model; }
 
-    /** See {@link TransferFunctionEditor1D#setHistogram}. */
+    /**
+     * Shows the volume's histogram behind the 1D curve; see {@link TransferFunctionEditor1D#setHistogram}.
+     * @param counts voxels a bin of normalized value, or null for none
+     */
     public void setHistogram(long[] counts) { editor1D.setHistogram(counts); }
 
-    /** See {@link TransferFunctionEditor2D#setHistogram}. */
+    /**
+     * Shows the volume's 2D histogram behind the 2D widgets; see {@link TransferFunctionEditor2D#setHistogram}.
+     * @param counts voxels a bin of (normalized value, normalized gradient magnitude), or null for none
+     */
     public void setHistogram2D(long[][] counts) { editor2D.setHistogram(counts); }
 
     /**
      * The data values that normalized 0 and 1 stand for: values are shown in these units, and the CT presets placed
      * by them (so give the volume's range in HU). Until set, {@link TransferFunctionPresets#CT_RANGE}.
+     * @param range the data range
      */
     public void setDataRange(ValueRange range) {
         dataRange = Objects.requireNonNull(range, "range");
@@ -127,7 +142,11 @@ public class TransferFunctionEditor extends JPanel {
         editor2D.setDataRange(range);
     }
 
-    /** Opens a TF PNG (with its sidecar if there is one) as a new start: the undo history is cleared. */
+    /**
+     * Opens a TF PNG (with its sidecar if there is one) as a new start: the undo history is cleared.
+     * @param png the PNG file
+     * @throws IOException naming the file, if the PNG or the sidecar cannot be read or the sidecar is malformed
+     */
     public void open(Path png) throws IOException {
         TransferFunction tf = TransferFunctionFiles.open(png);
         model.setValue(tf);
@@ -135,30 +154,42 @@ public class TransferFunctionEditor extends JPanel {
         setFile(png, tf);
     }
 
-    /** Saves the TF as a PNG baked at {@code resolution} with its sidecar ({@link TransferFunctionFiles#save}). */
+    /**
+     * Saves the TF as a PNG baked at {@code resolution} with its sidecar ({@link TransferFunctionFiles#save}).
+     * @param png the PNG file
+     * @param resolution texels along each axis of the baked image
+     * @param depth 8 or 16 bits a channel
+     * @throws IOException if the PNG or the sidecar cannot be written
+     */
     public void save(Path png, int resolution, PngDepth depth) throws IOException {
         TransferFunctionFiles.save(model.getValue(), png, resolution, depth);
         setFile(png, model.getValue());
     }
 
-    /** The file last opened or saved, or null. */
+    /** {@return the file last opened or saved, or null} */
     public Path getFile() { return file; }
 
-    /** Whether the TF differs from the one last opened or saved. */
+    /** {@return whether the TF differs from the one last opened or saved} */
     public boolean isModified() { return modified; }
 
+    /** {@return the action that asks for a TF PNG and opens it} */
     public Action getOpenAction() { return open; }
 
-    /** Saves to the current file, or asks for one as {@link #getSaveAsAction()} does. */
+    /** {@return the action that saves to the current file, or asks for one as {@link #getSaveAsAction()} does} */
     public Action getSaveAction() { return save; }
 
+    /** {@return the action that asks for a file and saves the TF there} */
     public Action getSaveAsAction() { return saveAs; }
 
+    /** {@return the undo action} */
     public Action getUndoAction() { return history.undoAction(); }
 
+    /** {@return the redo action} */
     public Action getRedoAction() { return history.redoAction(); }
 
-    /** "New 1D", "New 2D" and then every {@link TransferFunctionPresets preset}; each replaces the TF as an edit. */
+    /**
+     * {@return "New 1D", "New 2D" and then every {@link TransferFunctionPresets preset}; each replaces the TF as an edit}
+     */
     public List<Action> getPresetActions() { return List.copyOf(presets); }
 
     // ---- the document and its part editors ----

@@ -17,10 +17,16 @@ import tiger.volume.ValueRange;
  * The 2D transfer-function editor: widgets drawn over the volume's 2D histogram of value and gradient magnitude
  * (the gestures are on {@code WidgetCanvas}), a tool bar choosing what a press in the plot does, and the selected
  * widget in numbers beneath.
+ *
+ * @serial exclude
  */
 public class TransferFunctionEditor2D extends JPanel {
     private final WidgetCanvas canvas;
 
+    /**
+     * An editor of {@code model}'s 2D TF: a canvas of its widgets with an inspector of the selected one; on the EDT.
+     * @param model the TF edited
+     */
     public TransferFunctionEditor2D(TransferFunctionModel<TransferFunction2D> model) {
         super(new BorderLayout(0, 6));
         setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
@@ -64,9 +70,13 @@ public class TransferFunctionEditor2D extends JPanel {
      * Shows the volume's 2D histogram behind the widgets: {@code counts[i][j]} voxels have normalized values in bin
      * {@code i} of {@code counts.length} and normalized gradient magnitudes in bin {@code j} of
      * {@code counts[i].length}, bin 0 at gradient 0; null or empty shows none.
+     * @param counts the voxel counts, or null
      */
     public void setHistogram(long[][] counts) { canvas.setHistogram(counts); }
 
-    /** The data values normalized 0 and 1 stand for, in which the value axis is labelled. */
+    /**
+     * Sets the data values normalized 0 and 1 stand for, in which the value axis is labelled.
+     * @param range the data range
+     */
     public void setDataRange(ValueRange range) { canvas.setDataRange(range); }
 }

@@ -14,12 +14,18 @@ import javax.swing.SwingUtilities;
 /**
  * The stand-alone transfer-function editor, {@code ./tiger editor [TF.png]}: a {@link TransferFunctionEditor} in a
  * window with File, Edit and Presets menus, asking before it closes over unsaved changes.
+ *
+ * @serial exclude
  */
 public class TransferFunctionEditorFrame extends JFrame {
     private static final String TITLE = "Tiger DVR transfer function editor";
 
     private final TransferFunctionEditor editor = new TransferFunctionEditor();
 
+    /**
+     * A frame around a new {@link TransferFunctionEditor}, with its menus, not yet shown; asks before closing with
+     * unsaved changes. On the EDT.
+     */
     public TransferFunctionEditorFrame() {
         super(TITLE);
         setContentPane(editor);
@@ -35,9 +41,13 @@ public class TransferFunctionEditorFrame extends JFrame {
         setLocationByPlatform(true);
     }
 
+    /** {@return the editor the frame holds} */
     public TransferFunctionEditor getEditor() { return editor; }
 
-    /** Opens the optional TF PNG given, reporting a failure in a dialog. */
+    /**
+     * Opens the optional TF PNG given, reporting a failure in a dialog.
+     * @param args nothing, or the path of a TF PNG; more exits with status 2
+     */
     public static void main(String[] args) {
         if (args.length > 1) {
             System.err.println("usage: tiger editor [TF.png]");

@@ -24,11 +24,19 @@ public final class TransferFunctionModel<T extends TransferFunction> {
     private T value;
     private boolean valueIsAdjusting;
 
+    /**
+     * A model holding {@code initial}, not adjusting.
+     * @param initial the TF, not null
+     */
     public TransferFunctionModel(T initial) { value = Objects.requireNonNull(initial, "initial"); }
 
+    /** {@return the TF held} */
     public T getValue() { return value; }
 
-    /** Sets the TF, firing a change unless it equals the current one. */
+    /**
+     * Sets the TF, firing a change unless it equals the current one.
+     * @param newValue the TF, not null
+     */
     public void setValue(T newValue) {
         Objects.requireNonNull(newValue, "transfer function");
         if (newValue.equals(value)) return;
@@ -40,6 +48,8 @@ public final class TransferFunctionModel<T extends TransferFunction> {
      * Sets the TF and whether the edit goes on, in the order that lets listeners tell: a value that starts or
      * continues an edit arrives while adjusting; one that ends it arrives with the adjusting flag cleared, as a
      * finished change.
+     * @param newValue the TF, not null
+     * @param adjusting whether the edit goes on after this value
      */
     public void setValue(T newValue, boolean adjusting) {
         if (adjusting) {
@@ -51,17 +61,29 @@ public final class TransferFunctionModel<T extends TransferFunction> {
         }
     }
 
-    /** True while the user is in the middle of an edit, such as a drag. */
+    /** {@return true while the user is in the middle of an edit, such as a drag} */
     public boolean getValueIsAdjusting() { return valueIsAdjusting; }
 
+    /**
+     * Sets whether an edit is going on, firing a change if that differs.
+     * @param adjusting true while the user is in the middle of an edit
+     */
     public void setValueIsAdjusting(boolean adjusting) {
         if (adjusting == valueIsAdjusting) return;
         valueIsAdjusting = adjusting;
         fireStateChanged();
     }
 
+    /**
+     * Calls {@code l} after every change of the TF or of the adjusting flag, on the thread that made it.
+     * @param l the listener, not null
+     */
     public void addChangeListener(ChangeListener l) { listeners.add(Objects.requireNonNull(l, "listener")); }
 
+    /**
+     * Stops calling {@code l}.
+     * @param l a listener added before
+     */
     public void removeChangeListener(ChangeListener l) { listeners.remove(l); }
 
     /** Tells the listeners in the order they were added, over a copy, so that a listener may add or remove one. */

@@ -17,12 +17,12 @@ import java.util.Locale;
  */
 public record ViewFrame(BufferedImage image, Volume volume, Mat4 model, RenderSettings settings, RenderSettings rendered,
                         FrameStage stage, double milliseconds) {
-    /** The share of the shown pixels that were ray cast, in (0, 1]. */
+    /** {@return the share of the shown pixels that were ray cast, in (0, 1]} */
     public double pixelFraction() {
         return (double) rendered.width() * rendered.height() / ((double) settings.width() * settings.height());
     }
 
-    /** The stage and, before the final one, how it was made cheaper; for a status line. */
+    /** {@return the stage and, before the final one, how it was made cheaper; for a status line} */
     public String describe() {
         if (stage == FrameStage.FINAL) return stage.label();
         String s = String.format(Locale.ROOT, "%s, %d%% of the pixels", stage.label(), Math.round(100 * pixelFraction()));

@@ -42,6 +42,8 @@ import java.util.Locale;
  * editor docked beside them; every edit is shown at once. Volumes open by file chooser or drag and drop, loading
  * in the background with progress and cancel ({@link VolumeLoader}). The status line shows each frame's stage and time in
  * milliseconds. EDT only.
+ *
+ * @serial exclude
  */
 public final class ViewerFrame extends JFrame {
     private static final long serialVersionUID = 1L;
@@ -63,7 +65,12 @@ public final class ViewerFrame extends JFrame {
     private boolean gradientsPending;
     private String name;
 
-    /** A viewer of {@code volume} with {@code initial} in the editor, not yet shown; on the EDT. */
+    /**
+     * A viewer of {@code volume} with {@code initial} in the editor, not yet shown; on the EDT.
+     * @param volume the volume shown
+     * @param name the volume's name, for the title and the status line
+     * @param initial the TF the editor starts with
+     */
     public ViewerFrame(Volume volume, String name, TransferFunction initial) {
         super("Tiger DVR");
         editor = new TransferFunctionEditor(initial);
@@ -91,7 +98,13 @@ public final class ViewerFrame extends JFrame {
         pack();
     }
 
-    /** Opens a viewer on {@code volume} with {@code tf} in the editor; callable from any thread. */
+    /**
+     * Opens a viewer on {@code volume} with {@code tf} in the editor; callable from any thread. Closing it exits the
+     * JVM.
+     * @param volume the volume shown
+     * @param name the volume's name, for the title and the status line
+     * @param tf the TF the editor starts with
+     */
     public static void open(Volume volume, String name, TransferFunction tf) {
         SwingUtilities.invokeLater(() -> {
             LookAndFeels.install();
@@ -102,10 +115,10 @@ public final class ViewerFrame extends JFrame {
         });
     }
 
-    /** The 3D view. */
+    /** {@return the 3D view} */
     public VolumeView volumeView() { return view; }
 
-    /** The transfer-function editor, whose every change the view shows. */
+    /** {@return the transfer-function editor, whose every change the view shows} */
     public TransferFunctionEditor editor() { return editor; }
 
     JComboBox<CompositingMode> modeChooser() { return mode; }

@@ -38,7 +38,7 @@ import java.util.function.DoubleConsumer;
  * the next frame once the EDT has taken this one (so a busy EDT is never sent frames it can only queue). The view
  * renders only when something changed. Every frame shown carries what it was rendered with ({@link #shownFrame()}).
  * <h2>Progressive refinement</h2>
- * On by default (RENDER_CONTRACT section 9): while the camera, the transfer function, the step or the value range
+ * On by default (docs/rendering.md section 9): while the camera, the transfer function, the step or the value range
  * change, frames are rendered with fewer pixels (then a longer step) to hold a frame budget, default 50 ms
  * ({@link #setFrameBudget}), and upsampled; once the input rests the view refines and settles on the
  * one-shot render of the same settings, bit for bit. Other changes (scheme, shading, ...) show their final image
@@ -46,6 +46,8 @@ import java.util.function.DoubleConsumer;
  * <h2>Errors</h2>
  * A frame that fails (a GL or shader error, settings the volume cannot take) is reported once to the error
  * listeners, on the EDT, and its message is shown in the view until a frame renders again.
+ *
+ * @serial exclude
  */
 public final class VolumeView extends JPanel {
     private static final long serialVersionUID = 1L;
@@ -64,12 +66,20 @@ public final class VolumeView extends JPanel {
     private boolean progressive = true;
     private double budgetMs = FrameBudget.DEFAULT_MS;
 
-    /** A view of {@code volume} with a 1D transfer function, front-to-back, the contract's default camera. */
+    /**
+     * A view of {@code volume} with a 1D transfer function, front-to-back, the contract's default camera.
+     * @param volume the volume shown
+     * @param tf the 1D transfer function
+     */
     public VolumeView(Volume volume, TransferFunctionImage tf) {
         this(volume, RenderSettings.builder(1, 1).transferFunction1D(tf).build());
     }
 
-    /** A view with full render settings (their size is replaced by the component's). */
+    /**
+     * A view with full render settings (their size is replaced by the component's).
+     * @param volume the volume shown
+     * @param settings the settings to render
+     */
     public VolumeView(Volume volume, RenderSettings settings) {
         super(new BorderLayout());
         this.volume = volume;
@@ -86,37 +96,59 @@ public final class VolumeView extends JPanel {
         });
     }
 
+    /** {@return the settings last set; each frame renders them at the component's size instead of theirs} */
     public RenderSettings settings() { return settings; }
 
-    /** Changes the settings and renders them. */
+    /**
+     * Changes the settings and renders them.
+     * @param s the settings
+     */
     public void setSettings(RenderSettings s) {
         settings = s;
         requestFrame();
     }
 
-    /** A new 1D transfer function (a TF edit): only the TF is uploaded again. */
+    /**
+     * A new 1D transfer function (a TF edit): only the TF is uploaded again.
+     * @param tf the 1D transfer function
+     */
     public void setTransferFunction(TransferFunctionImage tf) { setSettings(settings().toBuilder().transferFunction1D(tf).build()); }
 
-    /** A new 2D transfer function over (value, normalized gradient magnitude). */
+    /**
+     * A new 2D transfer function over (value, normalized gradient magnitude).
+     * @param tf the 2D transfer function
+     */
     public void setTransferFunction2D(TransferFunctionImage tf) { setSettings(settings().toBuilder().transferFunction2D(tf).build()); }
 
-    /** Shows another volume, uploaded into the same GL context at the next frame; precomputed gradients are dropped. */
+    /**
+     * Shows another volume, uploaded into the same GL context at the next frame; precomputed gradients are dropped.
+     * @param v the volume
+     */
     public void setVolume(Volume v) {
         volume = v;
         gradients = null;
         requestFrame();
     }
 
+    /** {@return the volume shown} */
     public Volume volume() { return volume; }
 
-    /** Precomputed gradients for {@code GradientSource.PRECOMPUTED}, uploaded at the next frame. */
+    /**
+     * Precomputed gradients for {@code GradientSource.PRECOMPUTED}, uploaded at the next frame.
+     * @param g the gradients of the current volume
+     */
     public void setGradients(GradientVolume g) {
         gradients = g;
         requestFrame();
     }
 
+    /** {@return the camera of the settings} */
     public Camera camera() { return settings().camera(); }
 
+    /**
+     * Moves the camera and renders.
+     * @param c the camera
+     */
     public void setCamera(Camera c) { setSettings(settings().toBuilder().camera(c).build()); }
 
     /** Back to the contract's default camera, no pan. */
@@ -126,34 +158,53 @@ public final class VolumeView extends JPanel {
         setCamera(Camera.defaults().withPerspective(camera().fieldOfView()));
     }
 
-    /** Turns progressive refinement on (the default) or off; off, every frame is the final one. */
+    /**
+     * Turns progressive refinement on (the default) or off; off, every frame is the final one.
+     * @param on whether interactive frames are rendered cheaper first
+     */
     public void setProgressive(boolean on) {
         progressive = on;
         if (loop != null) loop.setProgressive(on);
     }
 
-    /** The time an interactive frame should take, in milliseconds (default 50, for the CPU rasterizer). */
+    /**
+     * Sets the time an interactive frame should take, in milliseconds (default 50, for the CPU rasterizer).
+     * @param ms the budget in milliseconds, positive and finite
+     * @throws IllegalArgumentException when {@code ms} is not
+     */
     public void setFrameBudget(double ms) {
         budgetMs = FrameBudget.requireValid(ms);
         if (loop != null) loop.setBudget(ms);
     }
 
-    /** Called on the EDT with the render time in milliseconds of each frame shown. */
+    /**
+     * Calls {@code l} on the EDT with the render time in milliseconds of each frame shown.
+     * @param l the listener
+     */
     public void addFrameTimeListener(DoubleConsumer l) { frameTimeListeners.add(l); }
 
-    /** Called on the EDT with each frame as it is shown. */
+    /**
+     * Calls {@code l} on the EDT with each frame as it is shown.
+     * @param l the listener
+     */
     public void addFrameListener(Consumer<ViewFrame> l) { frameListeners.add(l); }
 
-    /** Called on the EDT with each new error that stopped a frame (a repeat of the last one is not reported again). */
+    /**
+     * Calls {@code l} on the EDT with each new error that stopped a frame (a repeat of the last one is not reported again).
+     * @param l the listener
+     */
     public void addErrorListener(Consumer<Throwable> l) { errorListeners.add(l); }
 
-    /** The frame on screen, or null before the first. */
+    /** {@return the frame on screen, or null before the first} */
     public ViewFrame shownFrame() { return shown; }
 
     /** The component that paints the frames. */
     FramePanel framePanel() { return panel; }
 
-    /** Hands the frame on screen as an 8-bit image (null before the first) to {@code receiver}, later on the EDT. */
+    /**
+     * Hands the frame on screen as an 8-bit image (null before the first) to {@code receiver}, later on the EDT.
+     * @param receiver what takes the image
+     */
     public void snapshot(Consumer<BufferedImage> receiver) {
         ViewFrame f = shown;
         SwingUtilities.invokeLater(() -> receiver.accept(f == null ? null : f.image()));
