@@ -48,7 +48,8 @@ public enum CompositingMode {
     Compositor compositor(RenderSettings settings) { return compositor.apply(settings); }
 
     /**
-     * {@return whether the mode reduces the ray to one value {@code m} (shown grey, or through a 1D TF) instead of compositing}
+     * {@return whether the mode reduces the ray to one value {@code m} (shown grey, or through a 1D TF) instead of
+     * compositing}
      */
     public boolean isProjection() { return projection; }
 

@@ -147,7 +147,8 @@ public final class HeadlessRenderer implements AutoCloseable {
     }
 
     /**
-     * Renders {@code s} and returns the image with the composite's opacity as alpha ({@link VolumeRenderer#imageWithAlpha}).
+     * Renders {@code s} and returns the image with the composite's opacity as alpha
+     * ({@link VolumeRenderer#imageWithAlpha}).
      * @param s the settings
      * @return the premultiplied ARGB image
      */

@@ -69,8 +69,8 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
      * @param clipping the crop box and clip planes
      * @param isoSurfaces the surfaces of {@link CompositingMode#ISO}
      * @throws NullPointerException when the mode, background, camera, gradient source or clipping is null
-     * @throws IllegalArgumentException when a number lies outside its range, both TFs are set, a composite scheme has no
-     * TF, a projection has a 2D TF, or iso has no (or too many) surfaces
+     * @throws IllegalArgumentException when a number lies outside its range, both TFs are set, a composite scheme
+     *         has no TF, a projection has a 2D TF, or iso has no (or too many) surfaces
      */
     public RenderSettings {
         Objects.requireNonNull(mode, "mode");
@@ -109,7 +109,8 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
     private static boolean inUnitInterval(double c) { return c >= 0 && c <= 1; }
 
     /**
-     * {@return settings for a {@code width}×{@code height} image with the contract's defaults; set a TF before ftb or btf}
+     * {@return settings for a {@code width}×{@code height} image with the contract's defaults; set a TF before ftb or
+     * btf}
      * @param width image width in pixels
      * @param height image height in pixels
      */
@@ -119,13 +120,15 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
     public Builder toBuilder() { return new Builder(this); }
 
     /**
-     * {@return the normalization range for {@code volume}: {@link #valueRange()} or, when that is null, the volume's own}
+     * {@return the normalization range for {@code volume}: {@link #valueRange()} or, when that is null, the volume's
+     * own}
      * @param volume the volume rendered
      */
     public ValueRange rangeFor(Volume volume) { return valueRange != null ? valueRange : ValueRange.of(volume); }
 
     /**
-     * {@return whether samples need the gradient (a 2D TF, or shading); otherwise a GPU shader variant without gradient code will do}
+     * {@return whether samples need the gradient (a 2D TF, or shading); otherwise a GPU shader variant without gradient
+     * code will do}
      */
     public boolean needsGradient() { return transferFunction2D != null || isShaded(); }
 

@@ -60,9 +60,10 @@ public record VolumeBox(Vec3 halfSize, double referenceStep) {
     public Optional<Segment> clip(Ray ray) { return clip(ray, Clipping.NONE); }
 
     /**
-     * Clips a ray to the box, the crop box and the clip half-spaces of docs/rendering.md section 8, as {@link #clip(Ray)}
-     * does to the box alone: the crop box is a smaller box, and a half-space {@code n·x ≤ e} bounds {@code t} from
-     * above or below where the ray crosses its plane, or keeps or drops the whole ray that runs parallel to it.
+     * Clips a ray to the box, the crop box and the clip half-spaces of docs/rendering.md section 8, as
+     * {@link #clip(Ray)} does to the box alone: the crop box is a smaller box, and a half-space {@code n·x ≤ e}
+     * bounds {@code t} from above or below where the ray crosses its plane, or keeps or drops the whole ray that runs
+     * parallel to it.
      * @param ray the ray in world coordinates
      * @param clipping the crop box and clip planes
      * @return its segment inside all of them, or empty

@@ -74,7 +74,8 @@ public final class VolumeTexture implements GLResource {
     public VolumeTexture(Volume volume) { this(volume, defaultFormat(volume)); }
 
     /**
-     * {@return R32F while the float texture fits {@link #FLOAT_BUDGET_BYTES} (and always for 32- and 64-bit data), else R16}
+     * {@return R32F while the float texture fits {@link #FLOAT_BUDGET_BYTES} (and always for 32- and 64-bit data), else
+     * R16}
      * @param volume the volume
      */
     public static TextureFormat defaultFormat(Volume volume) {

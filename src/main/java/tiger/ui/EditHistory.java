@@ -40,7 +40,10 @@ public final class EditHistory<T extends TransferFunction> {
     /** {@return the action that undoes the last edit (menu shortcut key with Z), enabled while there is one} */
     public Action undoAction() { return undo; }
 
-    /** {@return the action that redoes the last undone edit (menu shortcut key with Shift Z), enabled while there is one} */
+    /**
+     * {@return the action that redoes the last undone edit (menu shortcut key with Shift Z), enabled while there is
+     * one}
+     */
     public Action redoAction() { return redo; }
 
     /** Forgets every edit, so that the model's current value is where undo stops (a newly opened file). */

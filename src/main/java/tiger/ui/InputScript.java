@@ -31,7 +31,8 @@ public final class InputScript {
     public static Component slider(ViewerFrame viewer) { return slider1D(viewer); }
 
     /**
-     * {@return where a person grabs thumb {@code index} of {@code viewer}'s 1D editor, in the slider's coordinates; on the EDT}
+     * {@return where a person grabs thumb {@code index} of {@code viewer}'s 1D editor, in the slider's coordinates; on
+     * the EDT}
      * @param viewer the viewer
      * @param index the thumb's index in the TF's list
      * @throws IllegalStateException when the editor shows no 1D slider

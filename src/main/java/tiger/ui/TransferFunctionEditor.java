@@ -188,7 +188,8 @@ public class TransferFunctionEditor extends JPanel {
     public Action getRedoAction() { return history.redoAction(); }
 
     /**
-     * {@return "New 1D", "New 2D" and then every {@link TransferFunctionPresets preset}; each replaces the TF as an edit}
+     * {@return "New 1D", "New 2D" and then every {@link TransferFunctionPresets preset}; each replaces the TF as an
+     * edit}
      */
     public List<Action> getPresetActions() { return List.copyOf(presets); }
 

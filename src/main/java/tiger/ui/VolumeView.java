@@ -190,7 +190,8 @@ public final class VolumeView extends JPanel {
     public void addFrameListener(Consumer<ViewFrame> l) { frameListeners.add(l); }
 
     /**
-     * Calls {@code l} on the EDT with each new error that stopped a frame (a repeat of the last one is not reported again).
+     * Calls {@code l} on the EDT with each new error that stopped a frame (a repeat of the last one is not reported
+     * again).
      * @param l the listener
      */
     public void addErrorListener(Consumer<Throwable> l) { errorListeners.add(l); }
