@@ -6,7 +6,7 @@ import tiger.volume.ValueRange;
 /**
  * A small CT-like volume for pictures of the editors: air around a body of fat, soft tissue and a bone core, with
  * blurred boundaries and noise, and its histograms of value and of value × gradient magnitude as the viewer would
- * compute them (RENDER_CONTRACT section 2).
+ * compute them (docs/rendering.md section 2).
  */
 final class SyntheticCt {
     static final double AIR = -1000, FAT = -100, TISSUE = 40, BONE = 1200;

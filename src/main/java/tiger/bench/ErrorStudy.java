@@ -24,7 +24,7 @@ import tiger.volume.Volume;
  * Study 2, run time against error: each scheme on the Marschner–Lobb signal and on real data, sweeping the step
  * and, one at a time from full precision, the precision choices the renderer offers (jitter, an 8-bit texture, a
  * precomputed gradient for the 2D TF). The error is against the CPU reference at step 1/16 voxel with the same
- * scheme and TF (RENDER_CONTRACT section 6: the error against the continuous integral). That reference costs
+ * scheme and TF (docs/rendering.md section 6: the error against the continuous integral). That reference costs
  * seconds per image on two cores, so this study renders small images. It checks that the error falls as the
  * step shrinks, plots frame time against error with each case's Pareto front, and recommends the cheapest
  * setting within {@value #TARGET_RMSE}/255 RMSE on every dataset.

@@ -5,7 +5,7 @@ import java.util.List;
 import tiger.render.ImageDifference;
 
 /**
- * The error of an 8-bit RGB image against a reference image, as RENDER_CONTRACT section 6 measures it: RMSE and
+ * The error of an 8-bit RGB image against a reference image, as docs/rendering.md section 6 measures it: RMSE and
  * maximum absolute difference over every channel of every pixel, in units of 1/255.
  */
 public record ImageError(double rmse, int max) {

@@ -7,7 +7,7 @@ import java.util.concurrent.atomic.AtomicLong;
 
 /**
  * A GL texture object of one target. {@link #init} creates it with linear filtering and clamp-to-edge wrapping
- * (RENDER_CONTRACT section 1); subclasses load texels. Every load takes a new {@link #revision()}, which is how an
+ * (docs/rendering.md section 1); subclasses load texels. Every load takes a new {@link #revision()}, which is how an
  * {@link Effect} knows that a pass reading this texture must run again.
  */
 public abstract class Texture implements GLResource {

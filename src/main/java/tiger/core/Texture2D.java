@@ -8,7 +8,7 @@ import java.nio.FloatBuffer;
 
 /**
  * A 2D texture. Rows are uploaded bottom first, as GL counts them, so texture coordinate {@code t = 0} is the
- * bottom row of an image (RENDER_CONTRACT section 3 reads 2D transfer functions that way).
+ * bottom row of an image (docs/rendering.md section 3 reads 2D transfer functions that way).
  */
 public final class Texture2D extends Texture {
     private int width, height;

@@ -1,7 +1,7 @@
 package tiger.math;
 
 /**
- * The orbit camera of RENDER_CONTRACT section 4, immutable: it circles the world origin at azimuth {@code a} and
+ * The orbit camera of docs/rendering.md section 4, immutable: it circles the world origin at azimuth {@code a} and
  * elevation {@code b} (degrees) and distance {@code d}, so the eye is {@code d·(cos b·sin a, sin b, cos b·cos a)},
  * and it looks at the origin with a perspective (vertical field of view) or an orthographic projection (view
  * height; the width follows the aspect W/H).

@@ -1,6 +1,6 @@
 package tiger.math;
 
-/** A ray {@code origin + t·direction} in world space, with a unit direction (RENDER_CONTRACT section 4). */
+/** A ray {@code origin + t·direction} in world space, with a unit direction (docs/rendering.md section 4). */
 public record Ray(Vec3 origin, Vec3 direction) {
     /**
      * {@return the point {@code origin + t·direction}}

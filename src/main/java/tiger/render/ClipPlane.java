@@ -3,7 +3,7 @@ package tiger.render;
 import tiger.math.Vec3;
 
 /**
- * A clip plane of RENDER_CONTRACT section 8: the half-space {@code {x : n·x ≤ e}} of the world that is kept. The
+ * A clip plane of docs/rendering.md section 8: the half-space {@code {x : n·x ≤ e}} of the world that is kept. The
  * normal need not be unit length (the half-space is the same at any scale); it points out of the kept side.
  *
  * @param normal {@code n}, finite and not zero

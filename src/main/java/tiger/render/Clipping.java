@@ -4,7 +4,7 @@ import java.util.List;
 import tiger.math.Vec3;
 
 /**
- * What RENDER_CONTRACT section 8 keeps of the volume: an axis-aligned crop box {@code [c_0, c_1]} in texture
+ * What docs/rendering.md section 8 keeps of the volume: an axis-aligned crop box {@code [c_0, c_1]} in texture
  * coordinates and up to {@link #MAX_PLANES} clip half-spaces in world coordinates. A ray's segment is its part
  * inside the volume's box, the crop box and every half-space; sampling and compositing then apply to that segment.
  *

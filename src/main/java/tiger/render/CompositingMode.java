@@ -6,7 +6,7 @@ import java.util.function.Function;
 import java.util.stream.Collectors;
 
 /**
- * How samples along a ray combine into a pixel (RENDER_CONTRACT section 5), with its command-line name. Each scheme is
+ * How samples along a ray combine into a pixel (docs/rendering.md section 5), with its command-line name. Each scheme is
  * one GLSL file of compositing functions, {@code shaders/raycast/compositing/<cliName>.glsl}, and one {@link Compositor}
  * for the CPU reference; the ray walk around them is written once on each side.
  */

@@ -1,7 +1,7 @@
 package tiger.render;
 
 /**
- * One scheme's compositing of one ray (RENDER_CONTRACT section 5), the CPU side of the shader's
+ * One scheme's compositing of one ray (docs/rendering.md section 5), the CPU side of the shader's
  * {@code raycast/compositing/<scheme>.glsl}: {@link RayIntegrator} walks the ray's samples once, in the order
  * {@link #walksBackwards} asks for, hands each to {@link #add} until {@link #done}, and takes the pixel from
  * {@link #finish}. A compositor holds one ray's state; {@link CompositingMode} makes a new one per ray.

@@ -4,7 +4,7 @@ import java.util.Locale;
 
 /**
  * Where a 2D transfer function's gradient comes from on the GPU, with its command-line name. The contract's
- * definition (RENDER_CONTRACT section 2) is the shader's central difference; a precomputed gradient texture
+ * definition (docs/rendering.md section 2) is the shader's central difference; a precomputed gradient texture
  * ({@link tiger.volume.GradientVolume}) filters to it up to 16-bit quantization, with one texture read per sample
  * instead of six; the CPU reference always evaluates the definition.
  */

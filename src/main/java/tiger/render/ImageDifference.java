@@ -4,7 +4,7 @@ import java.awt.image.BufferedImage;
 
 /**
  * RMSE and maximum absolute difference of two 8-bit RGB images over every channel of every pixel, in units of
- * 1/255 (RENDER_CONTRACT section 6), and where the maximum is.
+ * 1/255 (docs/rendering.md section 6), and where the maximum is.
  */
 public record ImageDifference(double rmse, int max, int worstX, int worstY) {
     /**

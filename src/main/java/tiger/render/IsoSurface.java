@@ -3,7 +3,7 @@ package tiger.render;
 import tiger.math.Rgba;
 
 /**
- * One isosurface of RENDER_CONTRACT section 5's {@code iso} scheme: where the normalized value crosses {@code value},
+ * One isosurface of docs/rendering.md section 5's {@code iso} scheme: where the normalized value crosses {@code value},
  * seen in {@code colour} (straight) with the surface's own opacity {@code colour.a()}, not corrected for the step.
  *
  * @param value  {@code τ} in normalized value units, in [0, 1]

@@ -1,7 +1,7 @@
 package tiger.render;
 
 /**
- * The per-pixel jitter offset {@code j ∈ [0, 1)} of RENDER_CONTRACT section 4, bit for bit the GLSL of
+ * The per-pixel jitter offset {@code j ∈ [0, 1)} of docs/rendering.md section 4, bit for bit the GLSL of
  * {@code shaders/common/hash.glsl}, so that a jittered GPU image can be compared with the CPU reference.
  * Java's {@code int} arithmetic wraps like GLSL's {@code uint}; only the shifts must be unsigned ({@code >>>}).
  */

@@ -7,7 +7,7 @@ import tiger.math.Vec3;
 import tiger.tf.TransferFunctionImage;
 
 /**
- * Integrates one ray through the volume as RENDER_CONTRACT sections 4–5 and 8 say, in double precision: clip to the
+ * Integrates one ray through the volume as docs/rendering.md sections 4–5 and 8 say, in double precision: clip to the
  * box, the crop box and the clip planes, cut the segment into {@code n = min(ceil(L/Δ), N_max)} pieces of
  * {@code Δ' = L/n} ({@link ReferenceRenderer#MAX_SAMPLES_PER_RAY}), sample at {@code t_in + (k + j)·Δ'}, classify,
  * correct opacity by {@code α' = 1 − (1 − α)^(Δ'/δ)}. The walk is written once: it hands the samples, in the order the

@@ -8,7 +8,7 @@ import tiger.math.Rgb;
 import tiger.volume.Volume;
 
 /**
- * The CPU reference of RENDER_CONTRACT sections 1–5: every pixel's ray integrated in double precision, the ground
+ * The CPU reference of docs/rendering.md sections 1–5: every pixel's ray integrated in double precision, the ground
  * truth that the GPU renderer, the tests and the benchmarks measure their error against (section 6). Rows are
  * rendered in parallel on the common fork–join pool. The volume's box has the identity model matrix.
  * {@link RenderSettings#gradientSource()} is ignored: the reference always evaluates the gradient's definition.

@@ -7,7 +7,7 @@ import tiger.math.Rgb;
 /**
  * A picture of the CPU reference renderer: the composited colour {@code out = C + (1 − A)·B} and the opacity
  * {@code A} of every pixel in double precision, before clamping and rounding, and the number of samples the rays
- * took. {@link #toImage()} quantizes it as RENDER_CONTRACT section 5 says. Immutable.
+ * took. {@link #toImage()} quantizes it as docs/rendering.md section 5 says. Immutable.
  */
 public final class ReferenceResult {
     private final int width, height;

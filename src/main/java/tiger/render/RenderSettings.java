@@ -10,7 +10,7 @@ import tiger.volume.Volume;
 
 /**
  * Everything that fixes a rendered image besides the volume, shared by the GPU renderer and the CPU reference so
- * that both render the same thing (RENDER_CONTRACT sections 2–5). Immutable; make one with {@link #builder}.
+ * that both render the same thing (docs/rendering.md sections 2–5). Immutable; make one with {@link #builder}.
  *
  * @param mode              compositing scheme
  * @param step              sampling step {@code s} in voxels ({@code Δ = s·δ}), default 0.5
@@ -34,7 +34,7 @@ import tiger.volume.Volume;
  *                          can take (exact), default on; the reference ignores it
  * @param shading           Blinn–Phong shading of the composite's samples ({@link Shading}), or null for none (the
  *                          default, and the contract's picture)
- * @param clipping          the crop box and clip planes of RENDER_CONTRACT section 8, default {@link Clipping#NONE}
+ * @param clipping          the crop box and clip planes of docs/rendering.md section 8, default {@link Clipping#NONE}
  * @param isoSurfaces       the surfaces of {@link CompositingMode#ISO}, one to {@link IsoSurface#MAX_SURFACES} of them
  *                          there (it takes no TF); other schemes ignore them
  */

@@ -3,7 +3,7 @@ package tiger.render;
 import tiger.math.Vec3;
 
 /**
- * Optional Blinn–Phong shading of composited samples with a headlight, an extension of RENDER_CONTRACT section 5
+ * Optional Blinn–Phong shading of composited samples with a headlight, an extension of docs/rendering.md section 5
  * that both renderers implement the same way. At a sample with TF colour {@code c}, the normal is the contract's
  * gradient (section 2) taken to world units, {@code N = normalize(g_x/w_x, g_y/w_y, g_z/w_z)} with {@code w} the
  * world size of a voxel along each axis; the light and the viewer sit at the eye, so with {@code L} the unit

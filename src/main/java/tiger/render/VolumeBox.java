@@ -6,7 +6,7 @@ import tiger.math.Vec3;
 import tiger.volume.Volume;
 
 /**
- * A volume's box in world space (RENDER_CONTRACT sections 1 and 4): centred at the origin with half-size
+ * A volume's box in world space (docs/rendering.md sections 1 and 4): centred at the origin with half-size
  * {@code h = e/(2·max e)} for the physical extent {@code e}, so that its largest side is 1, and the reference
  * step {@code δ}, the world length of one voxel along the finest axis. GL-free, so that the GPU renderer builds
  * its box geometry and step uniforms from the same numbers as the CPU reference.

@@ -6,7 +6,7 @@ import tiger.volume.Volume;
 
 /**
  * The continuous normalized field {@code v(p)} of a volume and its gradient, in double precision, exactly as
- * RENDER_CONTRACT sections 1–2 define them: trilinear reconstruction between voxel centres, clamped to the edge
+ * docs/rendering.md sections 1–2 define them: trilinear reconstruction between voxel centres, clamped to the edge
  * voxels ({@code GL_LINEAR} with {@code GL_CLAMP_TO_EDGE} on a texture uploaded as stored), then the file's
  * rescale and {@code v = clamp((r − lo)/(hi − lo), 0, 1)}. Immutable and safe to share between threads.
  */

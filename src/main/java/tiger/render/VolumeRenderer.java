@@ -31,7 +31,7 @@ import java.util.Map;
 import java.util.Optional;
 
 /**
- * The GPU ray caster of RENDER_CONTRACT sections 4–5 as a Tiger {@link Effect}: the scheme's ray-casting shader over
+ * The GPU ray caster of docs/rendering.md sections 4–5 as a Tiger {@link Effect}: the scheme's ray-casting shader over
  * a full-screen triangle, which writes the composite over the background and each ray's sample count and
  * empty-space leaps into float targets. A frame whose settings did not change runs no pass at all.
  * <p>

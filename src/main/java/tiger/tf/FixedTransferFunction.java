@@ -6,7 +6,7 @@ import tiger.math.Rgba;
 
 /**
  * A transfer function known only as an image — a PNG without a sidecar — so it cannot be edited, only shown and
- * used. It is looked up as the renderers look it up (RENDER_CONTRACT section 3).
+ * used. It is looked up as the renderers look it up (docs/rendering.md section 3).
  */
 public final class FixedTransferFunction implements TransferFunction {
     private final TransferFunctionImage image;

@@ -7,7 +7,7 @@ import java.util.Optional;
 import tiger.math.Rgba;
 
 /**
- * A 1D table's lookup (RENDER_CONTRACT section 3) written as a few linear pieces, so that a shader can evaluate it
+ * A 1D table's lookup (docs/rendering.md section 3) written as a few linear pieces, so that a shader can evaluate it
  * with arithmetic instead of a texture fetch. The lookup is linear between texel centres {@code (k + ½)/W} and
  * constant outside them; wherever consecutive texels lie on one line, the centres between them are no knots. A TF
  * made of control points with linear interpolation between them (every TF the editor makes) needs two knots per

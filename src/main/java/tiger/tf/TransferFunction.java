@@ -4,7 +4,7 @@ import tiger.math.Rgba;
 
 /**
  * A transfer function: straight colour and opacity over normalized value {@code v} and normalized gradient
- * magnitude {@code y} (RENDER_CONTRACT sections 2 and 3). Implementations are immutable, so that an editor keeps
+ * magnitude {@code y} (docs/rendering.md sections 2 and 3). Implementations are immutable, so that an editor keeps
  * earlier ones for undo and a renderer may hold one on another thread.
  */
 public sealed interface TransferFunction permits TransferFunction1D, TransferFunction2D, FixedTransferFunction {

@@ -22,7 +22,7 @@ import javax.imageio.stream.ImageInputStream;
 import tiger.math.Rgba;
 
 /**
- * A transfer function as the image it is stored in (RENDER_CONTRACT section 3): a W×H table of straight RGBA in
+ * A transfer function as the image it is stored in (docs/rendering.md section 3): a W×H table of straight RGBA in
  * [0, 1], whose alpha is the opacity of one reference step. Row 0 of the table is the image's <em>bottom</em> row,
  * so that the gradient coordinate y of a 2D TF runs up the picture and the table uploads with
  * {@code glTexImage2D}, which also takes rows bottom first. Immutable.

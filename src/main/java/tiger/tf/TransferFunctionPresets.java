@@ -6,7 +6,7 @@ import tiger.volume.ValueRange;
 
 /**
  * Ready-made TFs: the thesis's four test TFs, in normalized values, and CT presets placed by Hounsfield units.
- * A CT preset needs the range its volume was normalized with (RENDER_CONTRACT section 2); {@link #CT_RANGE} is the
+ * A CT preset needs the range its volume was normalized with (docs/rendering.md section 2); {@link #CT_RANGE} is the
  * usual one of 12-bit CT.
  */
 public final class TransferFunctionPresets {

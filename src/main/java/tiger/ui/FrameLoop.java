@@ -12,7 +12,7 @@ import java.util.Objects;
  * waits: a request replaces one not yet started, and the frame in flight is finished, then shown with the settings
  * it was rendered with (never as another request's picture).
  * <p>
- * Progressive (RENDER_CONTRACT section 9): a request that follows the previous one as an interaction does
+ * Progressive (docs/rendering.md section 9): a request that follows the previous one as an interaction does
  * ({@link FrameRequest#isInteractionAfter}) is first rendered cheaply to the {@link FrameBudget}; when no newer
  * request is waiting after it, a refining stage and then the final one-shot image follow, and a request posted in
  * between abandons the stages not yet started. Off, every request renders its final image only.

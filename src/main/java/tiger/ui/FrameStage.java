@@ -1,6 +1,6 @@
 package tiger.ui;
 
-/** Which image of a progressive view a frame is (RENDER_CONTRACT section 9). */
+/** Which image of a progressive view a frame is (docs/rendering.md section 9). */
 public enum FrameStage {
     /** A cheap image held to the frame budget while the input changes: fewer pixels, then a longer step. */
     INTERACTIVE("interactive"),

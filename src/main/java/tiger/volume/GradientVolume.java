@@ -11,7 +11,7 @@ import java.util.stream.IntStream;
 
 /**
  * Precomputed gradients of a volume's normalized values at its voxel centres, for a renderer that looks gradients
- * up instead of differencing on the fly. The gradient is RENDER_CONTRACT section 2's: the central difference of the
+ * up instead of differencing on the fly. The gradient is docs/rendering.md section 2's: the central difference of the
  * normalized value one voxel away along each axis, in voxel-index units, with edge voxels clamped.
  *
  * <p>Each voxel holds four signed 16-bit little-endian values, RGBA in texture terms (a signed normalized
@@ -128,7 +128,7 @@ public final class GradientVolume {
     }
 
     /**
-     * {@code gmax}, the largest gradient magnitude over all voxel centres (RENDER_CONTRACT section 2), without
+     * {@code gmax}, the largest gradient magnitude over all voxel centres (docs/rendering.md section 2), without
      * keeping the gradients: one parallel pass over the slices (stage {@code "gradient maximum"}).
      * @param volume the volume
      * @param range the value range it is normalized with

@@ -4,7 +4,7 @@ import java.util.concurrent.atomic.AtomicLongArray;
 
 /**
  * Counts of voxels over (normalized value, normalized gradient magnitude), the backdrop a 2D transfer function is
- * painted on: value bins across, gradient bins up, {@code y = |g|/gmax} as RENDER_CONTRACT section 2 defines it at
+ * painted on: value bins across, gradient bins up, {@code y = |g|/gmax} as docs/rendering.md section 2 defines it at
  * voxel centres. Two parallel passes over the slices ({@code gmax}, then the counts); nothing per voxel is kept.
  */
 public final class JointHistogram {

@@ -1,7 +1,7 @@
 package tiger.volume;
 
 /**
- * The physical range {@code [lo, hi]} that maps to normalized values 0..1 (RENDER_CONTRACT section 2):
+ * The physical range {@code [lo, hi]} that maps to normalized values 0..1 (docs/rendering.md section 2):
  * {@code v = clamp((r - lo)/(hi - lo), 0, 1)}, and {@code v = 0} everywhere when {@code hi == lo}.
  */
 public record ValueRange(double lo, double hi) {

@@ -10,10 +10,10 @@ import tiger.math.Mat4;
 
 /**
  * A scalar volume: dims, spacing, voxel type and the stored voxels in one direct little-endian buffer,
- * X fastest, then Y, then Z (RENDER_CONTRACT section 1). Stored values {@code s} become physical values
+ * X fastest, then Y, then Z (docs/rendering.md section 1). Stored values {@code s} become physical values
  * {@code r = slope·s + intercept} (DICOM rescale, NIfTI scl_slope/scl_inter); {@link #min()} and {@link #max()}
  * are physical. A reader may attach what it noticed but read anyway ({@link #warnings()}) and the window its file
- * suggests ({@link #window()}), and the index-to-patient affine ({@link #affine()}, RENDER_CONTRACT section 7) where
+ * suggests ({@link #window()}), and the index-to-patient affine ({@link #affine()}, docs/rendering.md section 7) where
  * the file has one. The object holds no GL handle and is immutable apart from the buffer's contents,
  * which callers must not change.
  */
@@ -113,7 +113,7 @@ public final class Volume {
 
     /**
      * {@return the map from voxel index (i, j, k), voxel centres at integers, to patient coordinates in millimetres,
-     * RAS+ (RENDER_CONTRACT section 7); empty when the file places the volume nowhere}
+     * RAS+ (docs/rendering.md section 7); empty when the file places the volume nowhere}
      */
     public Optional<Mat4> affine() { return Optional.ofNullable(affine); }
 

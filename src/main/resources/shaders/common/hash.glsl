@@ -1,4 +1,4 @@
-// Per-pixel jitter offset of RENDER_CONTRACT section 4, bit for bit tiger.render.JitterHash.
+// Per-pixel jitter offset of docs/rendering.md section 4, bit for bit tiger.render.JitterHash.
 // GLSL ES 3.00 / GLSL 3.30; the includer prepends #version.
 
 uint pcgHash(uint v) {

@@ -1,4 +1,4 @@
-// Transfer-function lookup of RENDER_CONTRACT section 3 (straight colour, the opacity of one reference step),
+// Transfer-function lookup of docs/rendering.md section 3 (straight colour, the opacity of one reference step),
 // and the optional shading of tiger.render.Shading.
 uniform highp sampler2D transferFunction;
 

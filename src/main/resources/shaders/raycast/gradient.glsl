@@ -1,4 +1,4 @@
-// The gradient of RENDER_CONTRACT section 2, for 2D transfer functions and shading.
+// The gradient of docs/rendering.md section 2, for 2D transfer functions and shading.
 #ifdef GRADIENT_PRECOMPUTED
 // The CPU's central differences at voxel centres over gmax, signed, with a ghost layer around them
 // (tiger.volume.GradientVolume); filtered, they are the definition's gradient at p over gmax, up to 16-bit

@@ -1,4 +1,4 @@
-// Ray set-up of RENDER_CONTRACT sections 4 and 8. Sample positions are the volume's texture coordinates p in [0,1]^3;
+// Ray set-up of docs/rendering.md sections 4 and 8. Sample positions are the volume's texture coordinates p in [0,1]^3;
 // lengths are in world units in the box's frame, x = (2p - 1) * halfSize.
 #ifdef JITTER
 #include "common/hash.glsl"

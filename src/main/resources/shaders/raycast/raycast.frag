@@ -1,4 +1,4 @@
-// The ray caster of RENDER_CONTRACT sections 4-5: one walk over a ray's samples for every scheme. The scheme's file
+// The ray caster of docs/rendering.md sections 4-5: one walk over a ray's samples for every scheme. The scheme's file
 // (raycast/compositing/<scheme>.glsl, which COMPOSITING names) says which way the walk goes (walkStep) and how the
 // samples combine: initComposite, addSample, compositeDone (its early exit) and finishComposite.
 #include "raycast/ray.glsl"

@@ -17,7 +17,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
- * The crop box and clip planes of RENDER_CONTRACT section 8 on the GPU against the CPU reference, on Marschner–Lobb
+ * The crop box and clip planes of docs/rendering.md section 8 on the GPU against the CPU reference, on Marschner–Lobb
  * 41³, CThead and the engine: a ray's segment is the box ∩ crop box ∩ half-spaces, and its samples are the
  * contract's on that segment, so the two renderers differ by float32 rounding as without clipping. Tolerance: the
  * contract's RMSE 0.5/255 and max 3/255 (the max leaving out the rays whose sample count float32 cannot decide,

@@ -13,7 +13,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
- * Isosurfaces (RENDER_CONTRACT section 5, {@code iso}) on the GPU against the CPU reference on Marschner–Lobb 41³,
+ * Isosurfaces (docs/rendering.md section 5, {@code iso}) on the GPU against the CPU reference on Marschner–Lobb 41³,
  * CThead and the engine: one to four surfaces, shaded and not, cropped and clipped. Both renderers find the same hits
  * between the same samples and interpolate them alike, so they differ by float32 rounding of the values, the hit
  * fractions and the shading. Tolerance: the contract's RMSE 0.5/255 and max 3/255 (the max leaving out the rays

@@ -4,7 +4,7 @@ import java.util.List;
 import tiger.render.CompositingMode;
 
 /**
- * The opacity recurrences of RENDER_CONTRACT section 5 on a ray of n samples of one corrected opacity α' and colour 1
+ * The opacity recurrences of docs/rendering.md section 5 on a ray of n samples of one corrected opacity α' and colour 1
  * (so that the colour follows the opacity exactly), in binary32 arithmetic as a shader does them, with the running
  * opacity stored after every step at a chosen precision: float32 (a register, or an RGBA32F target) or float16 (an
  * RGBA16F target between passes). Java's float arithmetic is IEEE binary32, round to nearest even; a GPU may fuse a

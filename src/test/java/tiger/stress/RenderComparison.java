@@ -9,7 +9,7 @@ import tiger.render.ImageEvidence;
 import tiger.render.ReferenceResult;
 
 /**
- * A GPU frame next to the CPU reference of the same settings (RENDER_CONTRACT section 6), and what every stress case
+ * A GPU frame next to the CPU reference of the same settings (docs/rendering.md section 6), and what every stress case
  * asks of a frame: no NaN or infinity in what the GPU wrote (either would quantize to a black pixel: a seam), a
  * reference that is not all black background (so that agreeing means something), and an 8-bit difference within a
  * tolerance.

@@ -21,7 +21,7 @@ import tiger.volume.SyntheticVolumes;
 /**
  * The viewer as a person uses it, under Xvfb: it opens a volume and shows it, a scheme switch changes the picture,
  * and so does a TF edit; a control toggled and toggled back shows the first picture again, bit for bit (the
- * renderer switches between cached shader variants that share one target, RENDER_CONTRACT section 9: never a
+ * renderer switches between cached shader variants that share one target, docs/rendering.md section 9: never a
  * stale frame). With {@code -Dtiger.screenshots=DIR} it also saves the window for the README.
  */
 @Tag("ui")

@@ -1,4 +1,4 @@
-// Back-to-front (RENDER_CONTRACT section 5): from the exit point towards the eye, "over" each sample.
+// Back-to-front (docs/rendering.md section 5): from the exit point towards the eye, "over" each sample.
 #include "raycast/compositing/emission.glsl"
 
 const int walkStep = -1;

@@ -1,4 +1,4 @@
-// What the emission-absorption schemes share (RENDER_CONTRACT section 5): classified samples, and the premultiplied
+// What the emission-absorption schemes share (docs/rendering.md section 5): classified samples, and the premultiplied
 // colour and opacity of the ray so far, which is the pixel.
 #include "raycast/classification.glsl"
 

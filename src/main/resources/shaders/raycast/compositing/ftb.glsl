@@ -1,4 +1,4 @@
-// Front-to-back (RENDER_CONTRACT section 5): the samples' corrected opacities from the eye outwards, stopping early.
+// Front-to-back (docs/rendering.md section 5): the samples' corrected opacities from the eye outwards, stopping early.
 #include "raycast/compositing/emission.glsl"
 #include "raycast/compositing/front.glsl"
 

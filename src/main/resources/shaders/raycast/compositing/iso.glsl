@@ -1,4 +1,4 @@
-// Isosurfaces (RENDER_CONTRACT section 5, iso): iso-value i is hit between samples k - 1 and k when the two lie on
+// Isosurfaces (docs/rendering.md section 5, iso): iso-value i is hit between samples k - 1 and k when the two lie on
 // either side of it, at the fraction (tau_i - v_(k-1)) / (v_k - v_(k-1)) of the piece; hits are composited front to
 // back in order of t (ties in order of i) with the surface's own opacity, shaded at the hit when shading is on.
 // Empty-space leaps pass over blocks whose values exclude every iso-value (Occupancy.ofIsoValues): two such blocks

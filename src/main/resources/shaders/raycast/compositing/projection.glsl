@@ -1,4 +1,4 @@
-// What the projections share: the walk from the eye, one value m per ray, shown as RENDER_CONTRACT section 5 says,
+// What the projections share: the walk from the eye, one value m per ray, shown as docs/rendering.md section 5 says,
 // grey with A = 1 without a TF, TF(m) uncorrected with one; the background where the ray misses the box.
 uniform highp sampler2D transferFunction;
 uniform vec2 valueBounds; // the smallest and largest normalized value in the volume, for the early exits

@@ -16,7 +16,7 @@ import tiger.volume.Volume;
 import tiger.volume.VoxelType;
 
 /**
- * The index-to-RAS+ affine the readers attach (RENDER_CONTRACT section 7), against the matrix worked out by hand
+ * The index-to-RAS+ affine the readers attach (docs/rendering.md section 7), against the matrix worked out by hand
  * from the header, with its orientation code: NIfTI's sform over its qform, the qform's quaternion and qfac,
  * DICOM's orientation and sorted positions (LPS negated to RAS), NRRD's space directions and origin; and none
  * for a file that places nothing.
