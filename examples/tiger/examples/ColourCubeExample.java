@@ -1,7 +1,10 @@
 package tiger.examples;
 
 import com.jogamp.opengl.GL3ES3;
-import tiger.math.Camera;
+import java.awt.image.BufferedImage;
+import java.io.File;
+import java.util.Map;
+import javax.imageio.ImageIO;
 import tiger.core.Effect;
 import tiger.core.Framebuffer;
 import tiger.core.Geometry;
@@ -9,11 +12,7 @@ import tiger.core.OffscreenContext;
 import tiger.core.Pass;
 import tiger.core.ShaderProgram;
 import tiger.core.TextureFormat;
-
-import javax.imageio.ImageIO;
-import java.awt.image.BufferedImage;
-import java.io.File;
-import java.util.Map;
+import tiger.math.Camera;
 
 /**
  * The thesis's colour-faced cube: the front faces (entry points) and the back faces (exit points) of a volume's

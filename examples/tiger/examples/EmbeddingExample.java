@@ -1,13 +1,12 @@
 package tiger.examples;
 
+import java.nio.file.Path;
+import javax.swing.JFrame;
+import javax.swing.SwingUtilities;
 import tiger.tf.TransferFunctionPresets;
 import tiger.ui.VolumeView;
 import tiger.volume.Volume;
 import tiger.volume.io.Volumes;
-
-import javax.swing.JFrame;
-import javax.swing.SwingUtilities;
-import java.nio.file.Path;
 
 /**
  * A complete application that embeds a volume view: read a volume, give it a transfer function, put the component
@@ -23,7 +22,8 @@ public final class EmbeddingExample {
         Volume volume = Volumes.read(file);
         SwingUtilities.invokeLater(() -> {
             JFrame frame = new JFrame("My application - " + file.getFileName());
-            frame.add(new VolumeView(volume, TransferFunctionPresets.middleBand().bake(256)));
+            frame.add(
+                    new VolumeView(volume, TransferFunctionPresets.middleBand().bake(256)));
             frame.pack();
             frame.setDefaultCloseOperation(JFrame.EXIT_ON_CLOSE);
             frame.setVisible(true);

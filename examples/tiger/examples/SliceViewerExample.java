@@ -1,11 +1,10 @@
 package tiger.examples;
 
+import javax.swing.JFrame;
+import javax.swing.SwingUtilities;
 import tiger.ui.SliceViewerPanel;
 import tiger.volume.SyntheticVolumes;
 import tiger.volume.Volume;
-
-import javax.swing.JFrame;
-import javax.swing.SwingUtilities;
 
 /**
  * The thesis's Texture3DExample: a volume in a 3D texture, one slice along x, y or z shown in a Swing window and

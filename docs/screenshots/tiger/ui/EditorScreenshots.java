@@ -5,10 +5,10 @@ import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.Consumer;
 import javax.imageio.ImageIO;
 import javax.swing.JComponent;
-import java.util.concurrent.atomic.AtomicReference;
 import javax.swing.SwingUtilities;
 import tiger.math.Rgba;
 import tiger.tf.ControlPoint;
@@ -55,9 +55,20 @@ final class EditorScreenshots {
     static void twoDimensionalEditor() throws Exception {
         ValueRange r = ct.range();
         TransferFunction2D tf = TransferFunction2D.of(
-                new TriangleWidget(r.normalize((SyntheticCt.AIR + SyntheticCt.FAT) / 2), 0.36, 1, new Rgba(1, 0.72, 0.55, 0.35), 0.6),
-                new TriangleWidget(r.normalize((SyntheticCt.TISSUE + SyntheticCt.BONE) / 2), 0.3, 0.9, new Rgba(0.55, 0.8, 1, 0.8), 0.5),
-                RectangleWidget.spanning(r.normalize(1000), 0, r.normalize(1500), 0.18, new Rgba(1, 0.95, 0.8, 0.9), 0.3));
+                new TriangleWidget(
+                        r.normalize((SyntheticCt.AIR + SyntheticCt.FAT) / 2),
+                        0.36,
+                        1,
+                        new Rgba(1, 0.72, 0.55, 0.35),
+                        0.6),
+                new TriangleWidget(
+                        r.normalize((SyntheticCt.TISSUE + SyntheticCt.BONE) / 2),
+                        0.3,
+                        0.9,
+                        new Rgba(0.55, 0.8, 1, 0.8),
+                        0.5),
+                RectangleWidget.spanning(
+                        r.normalize(1000), 0, r.normalize(1500), 0.18, new Rgba(1, 0.95, 0.8, 0.9), 0.3));
         shoot("editor-2d.png", tf, frame -> {
             frame.getEditor().setHistogram2D(ct.histogram2D(256, 160));
             UiTests.find(frame, WidgetCanvas.class).setSelectedIndex(1);
@@ -65,7 +76,8 @@ final class EditorScreenshots {
     }
 
     /** Opens the editor on {@code tf} over the synthetic CT's range, lets {@code setup} dress it, and prints it. */
-    private static void shoot(String name, TransferFunction tf, Consumer<TransferFunctionEditorFrame> setup) throws Exception {
+    private static void shoot(String name, TransferFunction tf, Consumer<TransferFunctionEditorFrame> setup)
+            throws Exception {
         AtomicReference<BufferedImage> shot = new AtomicReference<>();
         SwingUtilities.invokeAndWait(() -> {
             TransferFunctionEditorFrame frame = new TransferFunctionEditorFrame();

@@ -26,8 +26,11 @@ final class SyntheticCt {
                     double x = (i + 0.5) / n - 0.5, y = (j + 0.5) / n - 0.5, z = (k + 0.5) / n - 0.5;
                     double body = Math.sqrt(x * x / 0.17 + y * y / 0.12 + z * z / 0.2);
                     double core = Math.sqrt((x - 0.05) * (x - 0.05) + y * y + z * z / 2);
-                    double v = AIR + (FAT - AIR) * edge(1 - body, 0.012) + (TISSUE - FAT) * edge(0.86 - body, 0.02)
-                            + (BONE - TISSUE) * edge(0.16 - core, 0.012) + 12 * noise.nextGaussian();
+                    double v = AIR
+                            + (FAT - AIR) * edge(1 - body, 0.012)
+                            + (TISSUE - FAT) * edge(0.86 - body, 0.02)
+                            + (BONE - TISSUE) * edge(0.16 - core, 0.012)
+                            + 12 * noise.nextGaussian();
                     hu[(k * n + j) * n + i] = v;
                     min = Math.min(min, v);
                     max = Math.max(max, v);
@@ -37,7 +40,9 @@ final class SyntheticCt {
         range = new ValueRange(min, max);
     }
 
-    ValueRange range() { return range; }
+    ValueRange range() {
+        return range;
+    }
 
     long[] histogram(int bins) {
         long[] counts = new long[bins];
@@ -74,7 +79,11 @@ final class SyntheticCt {
         return range.normalize(hu[(k * n + j) * n + i]);
     }
 
-    private static double edge(double inside, double width) { return 0.5 * (1 + Math.tanh(inside / width)); }
+    private static double edge(double inside, double width) {
+        return 0.5 * (1 + Math.tanh(inside / width));
+    }
 
-    private static int bin(double normalized, int bins) { return Math.min(bins - 1, (int) (normalized * bins)); }
+    private static int bin(double normalized, int bins) {
+        return Math.min(bins - 1, (int) (normalized * bins));
+    }
 }

@@ -20,18 +20,34 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class ApiDocumentationTest {
     /** The packages held to it. */
-    private static final List<String> PACKAGES = List.of("tiger.math", "tiger.core", "tiger.volume", "tiger.volume.io", "tiger.volume.zarr", "tiger.tf",
-            "tiger.render", "tiger.ui");
+    private static final List<String> PACKAGES = List.of(
+            "tiger.math",
+            "tiger.core",
+            "tiger.volume",
+            "tiger.volume.io",
+            "tiger.volume.zarr",
+            "tiger.tf",
+            "tiger.render",
+            "tiger.ui");
 
     @Test
     void theApiPackagesHaveNoMissingDocumentation(@TempDir Path out) {
         DocumentationTool javadoc = ToolProvider.getSystemDocumentationTool();
         DiagnosticCollector<JavaFileObject> diagnostics = new DiagnosticCollector<>();
-        List<String> options = new java.util.ArrayList<>(List.of("-Xdoclint:missing", "-Xmaxwarns", "100000",
-                "-quiet", "-d", out.toString(), "-sourcepath", "src/main/java",
-                "-classpath", System.getProperty("java.class.path")));
+        List<String> options = new java.util.ArrayList<>(List.of(
+                "-Xdoclint:missing",
+                "-Xmaxwarns",
+                "100000",
+                "-quiet",
+                "-d",
+                out.toString(),
+                "-sourcepath",
+                "src/main/java",
+                "-classpath",
+                System.getProperty("java.class.path")));
         options.addAll(PACKAGES);
-        boolean ran = javadoc.getTask(null, null, diagnostics, null, options, null).call();
+        boolean ran =
+                javadoc.getTask(null, null, diagnostics, null, options, null).call();
         String problems = diagnostics.getDiagnostics().stream()
                 .filter(d -> d.getKind() == Diagnostic.Kind.WARNING || d.getKind() == Diagnostic.Kind.ERROR)
                 .map(d -> d.getSource().getName() + ":" + d.getLineNumber() + ": " + d.getMessage(null))

@@ -29,19 +29,34 @@ public final class BenchDatasets {
     record Source(String path, ReadOptions options, String origin) {}
 
     private static final Map<String, Source> SOURCES = Map.of(
-            "engine", new Source("engine/engine_256x256x128_uint8.raw",
-                    ReadOptions.builder().raw(256, 256, 128, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 1, 1, 1).build(),
-                    "volvis.org engine block CT (General Electric), via the Open SciVis Datasets"),
-            "cthead", new Source("cthead/slices/CThead.%d",
-                    ReadOptions.builder().raw(256, 256, 0, VoxelType.UINT16, ByteOrder.BIG_ENDIAN, 1, 1, 2)
-                            .slices(1, 113).build(),
-                    "Stanford CThead (Marc Levoy / UNC), as in the original thesis"),
-            "vhf_head_ct", new Source("vhf_head_ct/dicom", ReadOptions.defaults(),
-                    "Visible Human Female head CT (NLM), every second slice"),
-            "bunny_ct", new Source("bunny_ct/slices/%03d.raw.gz",
-                    ReadOptions.builder().raw(512, 512, 0, VoxelType.INT16, ByteOrder.BIG_ENDIAN, 0.337891, 0.337891, 0.5)
-                            .slices(1, 361).build(),
-                    "Stanford bunny CT (Terry Yoo / Stanford Radiology)"));
+            "engine",
+                    new Source(
+                            "engine/engine_256x256x128_uint8.raw",
+                            ReadOptions.builder()
+                                    .raw(256, 256, 128, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 1, 1, 1)
+                                    .build(),
+                            "volvis.org engine block CT (General Electric), via the Open SciVis Datasets"),
+            "cthead",
+                    new Source(
+                            "cthead/slices/CThead.%d",
+                            ReadOptions.builder()
+                                    .raw(256, 256, 0, VoxelType.UINT16, ByteOrder.BIG_ENDIAN, 1, 1, 2)
+                                    .slices(1, 113)
+                                    .build(),
+                            "Stanford CThead (Marc Levoy / UNC), as in the original thesis"),
+            "vhf_head_ct",
+                    new Source(
+                            "vhf_head_ct/dicom",
+                            ReadOptions.defaults(),
+                            "Visible Human Female head CT (NLM), every second slice"),
+            "bunny_ct",
+                    new Source(
+                            "bunny_ct/slices/%03d.raw.gz",
+                            ReadOptions.builder()
+                                    .raw(512, 512, 0, VoxelType.INT16, ByteOrder.BIG_ENDIAN, 0.337891, 0.337891, 0.5)
+                                    .slices(1, 361)
+                                    .build(),
+                            "Stanford bunny CT (Terry Yoo / Stanford Radiology)"));
 
     private final Path root;
     private final Map<String, Optional<Dataset>> loaded = new LinkedHashMap<>();
@@ -49,10 +64,14 @@ public final class BenchDatasets {
     private Dataset marschnerLobb;
 
     /** The datasets under {@code shared/datasets}. */
-    public BenchDatasets(Path shared) { this.root = shared.resolve("datasets"); }
+    public BenchDatasets(Path shared) {
+        this.root = shared.resolve("datasets");
+    }
 
     /** The datasets of the shared folder this JVM was pointed at ({@code -Dtiger.shared}, default {@code ../shared}). */
-    public static BenchDatasets shared() { return new BenchDatasets(Path.of(System.getProperty("tiger.shared", "../shared"))); }
+    public static BenchDatasets shared() {
+        return new BenchDatasets(Path.of(System.getProperty("tiger.shared", "../shared")));
+    }
 
     /** The real dataset {@code name} (one of {@link #REAL}), or empty when it is missing or unreadable. */
     public synchronized Optional<Dataset> real(String name) {
@@ -68,7 +87,10 @@ public final class BenchDatasets {
     /** The Marschner–Lobb signal on its usual 41³ grid. */
     public synchronized Dataset marschnerLobb() {
         if (marschnerLobb == null) {
-            marschnerLobb = new Dataset("marschner_lobb", SyntheticVolumes.marschnerLobb(), null,
+            marschnerLobb = new Dataset(
+                    "marschner_lobb",
+                    SyntheticVolumes.marschnerLobb(),
+                    null,
                     "Marschner–Lobb test signal (f_M = 6, α = 0.25), generated");
         }
         return marschnerLobb;
@@ -81,10 +103,14 @@ public final class BenchDatasets {
         return source;
     }
 
-    Path path(String name) { return root.resolve(source(name).path()); }
+    Path path(String name) {
+        return root.resolve(source(name).path());
+    }
 
     /** Why datasets were skipped, one message each. */
-    public synchronized List<String> skipped() { return List.copyOf(skipped); }
+    public synchronized List<String> skipped() {
+        return List.copyOf(skipped);
+    }
 
     private Optional<Dataset> read(String name, Source source) {
         Path path = root.resolve(source.path());

@@ -13,7 +13,8 @@ import java.util.List;
  * @param help    whether only the usage was asked for
  */
 public record BenchOptions(boolean quick, Path out, List<String> studies, boolean help) {
-    public static final String USAGE = String.join("\n",
+    public static final String USAGE = String.join(
+            "\n",
             "usage: tiger bench [--quick] [--out DIR] [--study NAME]...",
             "  --quick        a short run of every study (under three minutes on two cores)",
             "  --out DIR      results folder (default results/bench-<timestamp>)",

@@ -23,19 +23,31 @@ public final class BenchRun {
     }
 
     /** Runs {@code work} on the GL thread (see {@link OffscreenContext#call}). */
-    public <T> T onGl(GLCall<T> work) throws Exception { return context.call(work); }
+    public <T> T onGl(GLCall<T> work) throws Exception {
+        return context.call(work);
+    }
 
-    public RunProfile profile() { return profile; }
+    public RunProfile profile() {
+        return profile;
+    }
 
-    public BenchDatasets datasets() { return datasets; }
+    public BenchDatasets datasets() {
+        return datasets;
+    }
 
-    public FrameClock clock() { return clock; }
+    public FrameClock clock() {
+        return clock;
+    }
 
     /** The orbit of the profile. */
-    public Orbit orbit() { return Orbit.ring(profile.orbitPositions()); }
+    public Orbit orbit() {
+        return Orbit.ring(profile.orbitPositions());
+    }
 
     /** A sampler with the profile's warm-up and repetitions. */
-    public FrameSampler sampler() { return new FrameSampler(clock, profile.warmUp(), profile.repetitions()); }
+    public FrameSampler sampler() {
+        return new FrameSampler(clock, profile.warmUp(), profile.repetitions());
+    }
 
     /** Prints a progress line, stamped with the seconds since the run began. */
     public void log(String message) {

@@ -28,7 +28,9 @@ public record BenchTransferFunction(String id, String title, TransferFunction fu
                 of("tf4", "TF 4 boundaries (2D)", TransferFunctionPresets.gradientBoundaries()));
     }
 
-    public boolean twoD() { return function.usesGradient(); }
+    public boolean twoD() {
+        return function.usesGradient();
+    }
 
     /** {@code builder} with this TF set as 1D or 2D, as the function needs. */
     public RenderSettings.Builder applyTo(RenderSettings.Builder builder) {

@@ -16,12 +16,20 @@ import tiger.core.OffscreenContext;
  */
 public final class Benchmark {
     /** Every study, in the order a run without {@code --study} runs them. */
-    static final List<Study> STUDIES = List.of(new SchemeStudy(), new ErrorStudy(), new ScalingStudy(),
-            new SkippingStudy(), new LoadStudy(), new VtkPeerStudy(), new InteractionStudy());
+    static final List<Study> STUDIES = List.of(
+            new SchemeStudy(),
+            new ErrorStudy(),
+            new ScalingStudy(),
+            new SkippingStudy(),
+            new LoadStudy(),
+            new VtkPeerStudy(),
+            new InteractionStudy());
 
     private Benchmark() {}
 
-    public static void main(String[] args) { System.exit(run(args)); }
+    public static void main(String[] args) {
+        System.exit(run(args));
+    }
 
     /** Runs the benchmark as {@code tiger bench} would with {@code args}; returns the exit status. */
     public static int run(String[] args) {
@@ -39,8 +47,11 @@ public final class Benchmark {
             return 0;
         }
         System.setProperty("java.awt.headless", "true");
-        Path out = options.out() != null ? options.out()
-                : Path.of("results", "bench-" + LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss")));
+        Path out = options.out() != null
+                ? options.out()
+                : Path.of(
+                        "results",
+                        "bench-" + LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss")));
         try {
             return measure(options.quick() ? RunProfile.quickRun() : RunProfile.fullRun(), studies, out);
         } catch (Exception e) {
@@ -51,14 +62,17 @@ public final class Benchmark {
     }
 
     private static String usage() {
-        return BenchOptions.USAGE + "\nstudies: " + String.join(", ", STUDIES.stream().map(Study::name).toList());
+        return BenchOptions.USAGE + "\nstudies: "
+                + String.join(", ", STUDIES.stream().map(Study::name).toList());
     }
 
     private static List<Study> select(List<String> names) {
         if (names.isEmpty()) return STUDIES;
         List<Study> chosen = new ArrayList<>();
         for (String name : names) {
-            chosen.add(STUDIES.stream().filter(s -> s.name().equals(name)).findFirst()
+            chosen.add(STUDIES.stream()
+                    .filter(s -> s.name().equals(name))
+                    .findFirst()
                     .orElseThrow(() -> new IllegalArgumentException("unknown study '" + name + "'")));
         }
         return chosen;
@@ -72,7 +86,8 @@ public final class Benchmark {
             FrameClock clock = context.call(FrameClock::detect);
             Machine machine = Machine.detect(context.info());
             BenchRun run = new BenchRun(context, clock, profile, BenchDatasets.shared());
-            run.log("bench: " + machine.gl() + "; " + machine.cpu() + ", " + machine.cores() + " cores; load " + loadBefore);
+            run.log("bench: " + machine.gl() + "; " + machine.cpu() + ", " + machine.cores() + " cores; load "
+                    + loadBefore);
             run.log("bench: " + profile.describe() + "; frame time by " + clock.describe() + "; results in " + out);
             List<StudyReport> reports = new ArrayList<>();
             for (Study study : studies) {
@@ -96,21 +111,30 @@ public final class Benchmark {
             });
             double seconds = (System.nanoTime() - start) / 1e9;
             String loadAfter = Machine.loadAverage();
-            RunReport.write(out.resolve("report.md"), machine, profile, clock.describe(), loadBefore, loadAfter, seconds,
-                    run.datasets().skipped(), reports);
+            RunReport.write(
+                    out.resolve("report.md"),
+                    machine,
+                    profile,
+                    clock.describe(),
+                    loadBefore,
+                    loadAfter,
+                    seconds,
+                    run.datasets().skipped(),
+                    reports);
             return printSummary(reports, out, seconds, loadBefore, loadAfter);
         }
     }
 
-    private static int printSummary(List<StudyReport> reports, Path out, double seconds, String loadBefore, String loadAfter) {
+    private static int printSummary(
+            List<StudyReport> reports, Path out, double seconds, String loadBefore, String loadAfter) {
         boolean failed = false;
         for (StudyReport report : reports) {
             System.out.println("\n== " + report.study().title());
             for (Table table : report.summaries()) System.out.print(table.text());
             for (StudyReport.Check check : report.checks()) {
                 failed |= !check.passed();
-                System.out.println("check " + (check.passed() ? "passed" : "FAILED") + ": " + check.what()
-                        + " — " + check.detail());
+                System.out.println("check " + (check.passed() ? "passed" : "FAILED") + ": " + check.what() + " — "
+                        + check.detail());
             }
         }
         System.out.println("\nbench: " + Formats.fixed(seconds, 0) + " s, load average " + loadBefore + " before, "

@@ -32,9 +32,10 @@ final class Charts {
     private static final int WIDTH = 900, HEIGHT = 540;
     private static final Color[] PALETTE = {
         new Color(0x1f77b4), new Color(0xff7f0e), new Color(0x2ca02c), new Color(0xd62728),
-        new Color(0x9467bd), new Color(0x8c564b), new Color(0xe377c2), new Color(0x7f7f7f)};
-    private static final BasicStroke DASHED = new BasicStroke(1.5f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10,
-            new float[] {6, 4}, 0);
+        new Color(0x9467bd), new Color(0x8c564b), new Color(0xe377c2), new Color(0x7f7f7f)
+    };
+    private static final BasicStroke DASHED =
+            new BasicStroke(1.5f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10, new float[] {6, 4}, 0);
 
     private Charts() {}
 
@@ -42,7 +43,8 @@ final class Charts {
      * Box plots by category (boxes: quartiles and median; whiskers: the furthest values within 1.5 IQR; circles
      * beyond: outliers), one colour per series.
      */
-    static JFreeChart boxPlot(String title, String categoryLabel, String valueLabel, DefaultBoxAndWhiskerCategoryDataset data) {
+    static JFreeChart boxPlot(
+            String title, String categoryLabel, String valueLabel, DefaultBoxAndWhiskerCategoryDataset data) {
         JFreeChart chart = ChartFactory.createBoxAndWhiskerChart(title, categoryLabel, valueLabel, data, true);
         CategoryPlot plot = chart.getCategoryPlot();
         BoxAndWhiskerRenderer renderer = (BoxAndWhiskerRenderer) plot.getRenderer();
@@ -67,7 +69,8 @@ final class Charts {
      * Measured series on log-log axes, points joined, and power-law fits as dashed lines, each fit in the colour of
      * the measured series whose name its own name starts with.
      */
-    static JFreeChart scaling(String title, String xLabel, String yLabel, XYSeriesCollection measured, XYSeriesCollection fits) {
+    static JFreeChart scaling(
+            String title, String xLabel, String yLabel, XYSeriesCollection measured, XYSeriesCollection fits) {
         XYPlot plot = logLogPlot(xLabel, yLabel);
         plot.setDataset(0, measured);
         plot.setRenderer(0, coloured(new XYLineAndShapeRenderer(true, true), measured.getSeriesCount()));
@@ -88,8 +91,13 @@ final class Charts {
      * Configurations as points of cost against error on log-log axes, one colour per series, and their Pareto
      * front as a black line whose points carry {@code frontLabels} (an empty label draws none).
      */
-    static JFreeChart pareto(String title, String xLabel, String yLabel, XYSeriesCollection points, XYSeries front,
-                             List<String> frontLabels) {
+    static JFreeChart pareto(
+            String title,
+            String xLabel,
+            String yLabel,
+            XYSeriesCollection points,
+            XYSeries front,
+            List<String> frontLabels) {
         XYPlot plot = logLogPlot(xLabel, yLabel);
         plot.setDataset(0, new XYSeriesCollection(front));
         XYLineAndShapeRenderer line = new XYLineAndShapeRenderer(true, false);
@@ -101,7 +109,8 @@ final class Charts {
         for (int i = 0; i < front.getItemCount(); i++) {
             if (frontLabels.get(i).isEmpty()) continue;
             XYDataItem item = front.getDataItem(i);
-            XYTextAnnotation label = new XYTextAnnotation("  " + frontLabels.get(i), item.getXValue(), item.getYValue());
+            XYTextAnnotation label =
+                    new XYTextAnnotation("  " + frontLabels.get(i), item.getXValue(), item.getYValue());
             label.setFont(small);
             label.setTextAnchor(TextAnchor.BOTTOM_LEFT);
             plot.addAnnotation(label);
@@ -136,7 +145,9 @@ final class Charts {
         return renderer;
     }
 
-    private static Color colour(int series) { return PALETTE[series % PALETTE.length]; }
+    private static Color colour(int series) {
+        return PALETTE[series % PALETTE.length];
+    }
 
     private static JFreeChart styled(JFreeChart chart, Plot plot) {
         chart.setBackgroundPaint(Color.WHITE);

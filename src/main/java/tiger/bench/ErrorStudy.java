@@ -37,6 +37,7 @@ final class ErrorStudy implements Study {
     private static final double RISE_TOLERANCE = 0.1, RISE_TOLERANCE_SHARE = 0.05;
     /** Pareto labels closer than these factors (in time, in error) to the last label are left out. */
     private static final double LABEL_GAP_MS = 1.2, LABEL_GAP_ERROR = 1.5;
+
     private static final CompositingMode[] SCHEMES = {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT};
 
     /** The precision choices, each changed alone from the first. */
@@ -45,7 +46,6 @@ final class ErrorStudy implements Study {
         JITTER("jitter", "jitter on"),
         EIGHT_BIT("8-bit", "8-bit texture"),
         PRECOMPUTED("precomputed", "precomputed gradient texture");
-
         final String id, description;
 
         Precision(String id, String description) {
@@ -53,37 +53,51 @@ final class ErrorStudy implements Study {
             this.description = description;
         }
 
-        boolean appliesTo(BenchTransferFunction tf) { return this != PRECOMPUTED || tf.twoD(); }
+        boolean appliesTo(BenchTransferFunction tf) {
+            return this != PRECOMPUTED || tf.twoD();
+        }
     }
 
     /** One point of the sweep: what is rendered, apart from the dataset and camera. */
     private record Configuration(BenchTransferFunction tf, CompositingMode scheme, Precision precision, double step) {
         RenderSettings settings(int size, ValueRange range) {
-            return tf.applyTo(RenderSettings.builder(size, size)).mode(scheme).step(step).valueRange(range)
+            return tf.applyTo(RenderSettings.builder(size, size))
+                    .mode(scheme)
+                    .step(step)
+                    .valueRange(range)
                     .jitter(precision == Precision.JITTER)
-                    .gradientSource(precision == Precision.PRECOMPUTED ? GradientSource.PRECOMPUTED : GradientSource.SHADER)
+                    .gradientSource(
+                            precision == Precision.PRECOMPUTED ? GradientSource.PRECOMPUTED : GradientSource.SHADER)
                     .build();
         }
 
         /** The configuration across datasets, as the recommendation compares them. */
-        String label() { return scheme.cliName() + " step " + step + " " + precision.id; }
+        String label() {
+            return scheme.cliName() + " step " + step + " " + precision.id;
+        }
     }
 
     /** One configuration's outcome on one dataset. */
     private record Result(String dataset, Configuration c, Spread ms, double samplesPerRay, ImageError error) {}
 
     @Override
-    public String name() { return "error"; }
+    public String name() {
+        return "error";
+    }
 
     @Override
-    public String title() { return "Study 2: run time against error"; }
+    public String title() {
+        return "Study 2: run time against error";
+    }
 
     @Override
     public void run(BenchRun run, StudyReport report) throws Exception {
         boolean quick = run.profile().quick();
         int size = quick ? 64 : 128;
         Orbit orbit = Orbit.ring(quick ? 1 : 2);
-        List<BenchTransferFunction> tfs = List.of(BenchTransferFunction.thesis().get(0), BenchTransferFunction.thesis().get(3));
+        List<BenchTransferFunction> tfs = List.of(
+                BenchTransferFunction.thesis().get(0),
+                BenchTransferFunction.thesis().get(3));
         List<Dataset> datasets = new ArrayList<>(List.of(run.datasets().marschnerLobb()));
         datasets.addAll(run.datasets().real(quick ? List.of("engine") : List.of("engine", "cthead")));
 
@@ -91,9 +105,14 @@ final class ErrorStudy implements Study {
         for (Dataset dataset : datasets) results.addAll(sweep(run, dataset, tfs, orbit, size));
         report.paragraph("Images of " + size + "×" + size + " (small, because the CPU reference at step 1/16 takes "
                 + "seconds per image), " + orbit.size() + " camera position(s) for the error and the timing, "
-                + run.profile().repetitions() + " repetition(s). TFs: " + tfs.get(0).title() + " and " + tfs.get(1).title()
-                + ". Precision choices, each alone from the first: " + String.join("; ",
-                        Arrays.stream(Precision.values()).map(p -> p.id + " = " + p.description).toList())
+                + run.profile().repetitions() + " repetition(s). TFs: "
+                + tfs.get(0).title() + " and " + tfs.get(1).title()
+                + ". Precision choices, each alone from the first: "
+                + String.join(
+                        "; ",
+                        Arrays.stream(Precision.values())
+                                .map(p -> p.id + " = " + p.description)
+                                .toList())
                 + " (the 8-bit texture is R8 of the data itself for 8-bit data and of its values quantized to 256 "
                 + "levels otherwise). Error: RMSE and maximum in 1/255 against the CPU reference of the same scheme "
                 + "and TF at step 1/16 voxel without jitter, over all pixels of all positions.");
@@ -106,8 +125,8 @@ final class ErrorStudy implements Study {
     }
 
     /** Every configuration on {@code dataset}: the references first (CPU), then the timed and compared frames. */
-    private static List<Result> sweep(BenchRun run, Dataset dataset, List<BenchTransferFunction> tfs, Orbit orbit,
-                                      int size) throws Exception {
+    private static List<Result> sweep(
+            BenchRun run, Dataset dataset, List<BenchTransferFunction> tfs, Orbit orbit, int size) throws Exception {
         ValueRange range = ValueRange.of(dataset.volume());
         Map<String, BufferedImage> references = references(run, dataset, range, tfs, orbit, size);
         GradientVolume gradients = GradientVolume.compute(dataset.volume(), range);
@@ -125,7 +144,8 @@ final class ErrorStudy implements Study {
                             for (double step : STEPS) {
                                 Configuration c = new Configuration(tf, scheme, precision, step);
                                 GpuScene scene = precision == Precision.EIGHT_BIT ? eightBit : full;
-                                results.add(measure(run, gl, dataset, scene, c, c.settings(size, range), orbit, references));
+                                results.add(measure(
+                                        run, gl, dataset, scene, c, c.settings(size, range), orbit, references));
                             }
                         }
                     }
@@ -139,27 +159,39 @@ final class ErrorStudy implements Study {
     }
 
     /** Times {@code c} over the orbit, then renders it once per position and compares with the reference. */
-    private static Result measure(BenchRun run, GL3ES3 gl, Dataset dataset, GpuScene scene, Configuration c,
-                                  RenderSettings settings, Orbit orbit, Map<String, BufferedImage> references) {
+    private static Result measure(
+            BenchRun run,
+            GL3ES3 gl,
+            Dataset dataset,
+            GpuScene scene,
+            Configuration c,
+            RenderSettings settings,
+            Orbit orbit,
+            Map<String, BufferedImage> references) {
         Measurement m = run.sampler().measure(gl, orbit, new Arm(c.label(), scene.renderer(), settings));
         List<ImageError> errors = new ArrayList<>();
         for (int p = 0; p < orbit.size(); p++) {
-            scene.renderer().render(gl, settings.toBuilder().camera(orbit.camera(p)).build());
+            scene.renderer()
+                    .render(gl, settings.toBuilder().camera(orbit.camera(p)).build());
             errors.add(ImageError.between(scene.renderer().image(gl), references.get(key(c.tf(), c.scheme(), p))));
         }
         return new Result(dataset.name(), c, m.spread(), m.samplesPerRay(), ImageError.pooled(errors));
     }
 
-    private static Map<String, BufferedImage> references(BenchRun run, Dataset dataset, ValueRange range,
-                                                         List<BenchTransferFunction> tfs, Orbit orbit, int size) {
+    private static Map<String, BufferedImage> references(
+            BenchRun run, Dataset dataset, ValueRange range, List<BenchTransferFunction> tfs, Orbit orbit, int size) {
         ReferenceRenderer reference = new ReferenceRenderer(dataset.volume());
         Map<String, BufferedImage> images = new HashMap<>();
         long start = System.nanoTime();
         for (BenchTransferFunction tf : tfs) {
             for (CompositingMode scheme : SCHEMES) {
                 for (int p = 0; p < orbit.size(); p++) {
-                    RenderSettings settings = tf.applyTo(RenderSettings.builder(size, size)).mode(scheme)
-                            .step(REFERENCE_STEP).valueRange(range).camera(orbit.camera(p)).build();
+                    RenderSettings settings = tf.applyTo(RenderSettings.builder(size, size))
+                            .mode(scheme)
+                            .step(REFERENCE_STEP)
+                            .valueRange(range)
+                            .camera(orbit.camera(p))
+                            .build();
                     images.put(key(tf, scheme, p), reference.render(settings).toImage());
                 }
             }
@@ -178,11 +210,31 @@ final class ErrorStudy implements Study {
     }
 
     private static void writeTables(StudyReport report, List<Result> results) throws IOException {
-        Table csv = new Table("dataset", "tf", "scheme", "precision", "step_voxels", "median_ms", "q1_ms", "q3_ms",
-                "samples_per_ray", "rmse_255", "max_255");
+        Table csv = new Table(
+                "dataset",
+                "tf",
+                "scheme",
+                "precision",
+                "step_voxels",
+                "median_ms",
+                "q1_ms",
+                "q3_ms",
+                "samples_per_ray",
+                "rmse_255",
+                "max_255");
         for (Result r : results) {
-            csv.row(r.dataset, r.c.tf().id(), r.c.scheme().cliName(), r.c.precision().id, r.c.step(),
-                    r.ms.median(), r.ms.q1(), r.ms.q3(), r.samplesPerRay, r.error.rmse(), r.error.max());
+            csv.row(
+                    r.dataset,
+                    r.c.tf().id(),
+                    r.c.scheme().cliName(),
+                    r.c.precision().id,
+                    r.c.step(),
+                    r.ms.median(),
+                    r.ms.q1(),
+                    r.ms.q3(),
+                    r.samplesPerRay,
+                    r.error.rmse(),
+                    r.error.max());
         }
         report.csv("results.csv", csv);
     }
@@ -191,10 +243,14 @@ final class ErrorStudy implements Study {
     private static Map<List<String>, List<Result>> series(List<Result> results) {
         Map<List<String>, List<Result>> series = new LinkedHashMap<>();
         for (Result r : results) {
-            series.computeIfAbsent(List.of(r.dataset, r.c.tf().id(), r.c.scheme().cliName(), r.c.precision().id),
-                    k -> new ArrayList<>()).add(r);
+            series.computeIfAbsent(
+                            List.of(r.dataset, r.c.tf().id(), r.c.scheme().cliName(), r.c.precision().id),
+                            k -> new ArrayList<>())
+                    .add(r);
         }
-        series.values().forEach(s -> s.sort(Comparator.comparingDouble((Result r) -> r.c.step()).reversed()));
+        series.values()
+                .forEach(s -> s.sort(
+                        Comparator.comparingDouble((Result r) -> r.c.step()).reversed()));
         return series;
     }
 
@@ -210,7 +266,8 @@ final class ErrorStudy implements Study {
             List<Result> s = e.getValue();
             boolean falls = s.get(s.size() - 1).error.rmse() < s.get(0).error.rmse();
             for (int i = 1; i < s.size(); i++) {
-                double before = s.get(i - 1).error.rmse(), after = s.get(i).error.rmse();
+                double before = s.get(i - 1).error.rmse(),
+                        after = s.get(i).error.rmse();
                 falls &= after <= before + Math.max(RISE_TOLERANCE, RISE_TOLERANCE_SHARE * before);
             }
             if (!falls) failures.add(String.join(" ", e.getKey()));
@@ -221,11 +278,14 @@ final class ErrorStudy implements Study {
         }
         report.heading("RMSE (1/255) against the step");
         report.table(table);
-        report.check("error falls as the step shrinks", failures.isEmpty(), failures.isEmpty()
-                ? "in all " + series.size() + " series, RMSE at step " + STEPS[STEPS.length - 1]
-                        + " is below that at step " + STEPS[0] + " and no halving raises it by more than "
-                        + RISE_TOLERANCE + "/255 or " + Formats.fixed(100 * RISE_TOLERANCE_SHARE, 0) + "%"
-                : "not in " + failures.size() + " series: " + String.join("; ", failures));
+        report.check(
+                "error falls as the step shrinks",
+                failures.isEmpty(),
+                failures.isEmpty()
+                        ? "in all " + series.size() + " series, RMSE at step " + STEPS[STEPS.length - 1]
+                                + " is below that at step " + STEPS[0] + " and no halving raises it by more than "
+                                + RISE_TOLERANCE + "/255 or " + Formats.fixed(100 * RISE_TOLERANCE_SHARE, 0) + "%"
+                        : "not in " + failures.size() + " series: " + String.join("; ", failures));
     }
 
     private static String[] headerWithSteps() {
@@ -244,22 +304,33 @@ final class ErrorStudy implements Study {
         long datasets = results.stream().map(Result::dataset).distinct().count();
         for (BenchTransferFunction tf : tfs) {
             Map<String, List<Result>> byConfiguration = new LinkedHashMap<>();
-            results.stream().filter(r -> r.c.tf() == tf)
-                    .forEach(r -> byConfiguration.computeIfAbsent(r.c.label(), k -> new ArrayList<>()).add(r));
+            results.stream()
+                    .filter(r -> r.c.tf() == tf)
+                    .forEach(r -> byConfiguration
+                            .computeIfAbsent(r.c.label(), k -> new ArrayList<>())
+                            .add(r));
             byConfiguration.values().removeIf(rs -> rs.size() != datasets);
             String best = byConfiguration.entrySet().stream()
                     .filter(e -> worstRmse(e.getValue()) <= TARGET_RMSE)
                     .min(Comparator.comparingDouble(e -> totalMs(e.getValue())))
-                    .or(() -> byConfiguration.entrySet().stream().min(Comparator.comparingDouble(e -> worstRmse(e.getValue()))))
-                    .map(Map.Entry::getKey).orElseThrow();
-            String defaults = new Configuration(tf, CompositingMode.FRONT_TO_BACK, Precision.FULL,
-                    RenderSettings.DEFAULT_STEP).label();
+                    .or(() -> byConfiguration.entrySet().stream()
+                            .min(Comparator.comparingDouble(e -> worstRmse(e.getValue()))))
+                    .map(Map.Entry::getKey)
+                    .orElseThrow();
+            String defaults = new Configuration(
+                            tf, CompositingMode.FRONT_TO_BACK, Precision.FULL, RenderSettings.DEFAULT_STEP)
+                    .label();
             for (String configuration : best.equals(defaults) ? List.of(best) : List.of(best, defaults)) {
                 List<Result> rs = byConfiguration.get(configuration);
-                String label = configuration + (configuration.equals(best) ? " (recommended)" : "")
+                String label = configuration
+                        + (configuration.equals(best) ? " (recommended)" : "")
                         + (configuration.equals(defaults) ? " (default)" : "");
-                table.row(tf.title(), label, Formats.fixed(worstRmse(rs), 2),
-                        rs.stream().mapToInt(r -> r.error.max()).max().orElseThrow(), Formats.fixed(totalMs(rs), 1));
+                table.row(
+                        tf.title(),
+                        label,
+                        Formats.fixed(worstRmse(rs), 2),
+                        rs.stream().mapToInt(r -> r.error.max()).max().orElseThrow(),
+                        Formats.fixed(totalMs(rs), 1));
             }
         }
         report.heading("Recommended settings");
@@ -268,13 +339,20 @@ final class ErrorStudy implements Study {
         report.summary(table);
     }
 
-    private static double worstRmse(List<Result> rs) { return rs.stream().mapToDouble(r -> r.error.rmse()).max().orElseThrow(); }
+    private static double worstRmse(List<Result> rs) {
+        return rs.stream().mapToDouble(r -> r.error.rmse()).max().orElseThrow();
+    }
 
-    private static double totalMs(List<Result> rs) { return rs.stream().mapToDouble(r -> r.ms.median()).sum(); }
+    private static double totalMs(List<Result> rs) {
+        return rs.stream().mapToDouble(r -> r.ms.median()).sum();
+    }
 
-    private static void paretoFigure(StudyReport report, List<Result> results, String dataset, BenchTransferFunction tf,
-                                     int size) throws IOException {
-        List<Result> rs = results.stream().filter(r -> r.dataset.equals(dataset) && r.c.tf() == tf).toList();
+    private static void paretoFigure(
+            StudyReport report, List<Result> results, String dataset, BenchTransferFunction tf, int size)
+            throws IOException {
+        List<Result> rs = results.stream()
+                .filter(r -> r.dataset.equals(dataset) && r.c.tf() == tf)
+                .toList();
         if (rs.isEmpty()) return;
         XYSeriesCollection points = new XYSeriesCollection();
         for (Precision precision : Precision.values()) {
@@ -285,12 +363,15 @@ final class ErrorStudy implements Study {
         XYSeries front = new XYSeries("Pareto front (no setting both faster and more accurate)", false);
         List<String> labels = new ArrayList<>();
         double best = Double.POSITIVE_INFINITY, labelledMs = 0, labelledRmse = 0;
-        for (Result r : rs.stream().sorted(Comparator.comparingDouble((Result r) -> r.ms.median())).toList()) {
+        for (Result r : rs.stream()
+                .sorted(Comparator.comparingDouble((Result r) -> r.ms.median()))
+                .toList()) {
             if (r.error.rmse() < best) {
                 best = r.error.rmse();
                 front.add(r.ms.median(), r.error.rmse());
                 // a label only where it cannot overlap the last one: 20% further in time or 50% lower in error
-                boolean apart = r.ms.median() > LABEL_GAP_MS * labelledMs || r.error.rmse() * LABEL_GAP_ERROR < labelledRmse;
+                boolean apart =
+                        r.ms.median() > LABEL_GAP_MS * labelledMs || r.error.rmse() * LABEL_GAP_ERROR < labelledRmse;
                 labels.add(apart ? r.c.scheme().cliName() + " " + r.c.step() : "");
                 if (apart) {
                     labelledMs = r.ms.median();
@@ -298,9 +379,15 @@ final class ErrorStudy implements Study {
                 }
             }
         }
-        report.figure("pareto-" + dataset + "-" + tf.id() + ".png",
-                Charts.pareto("Frame time against error: " + dataset + ", " + tf.title() + ", " + size + "×" + size,
-                        "median frame time (ms)", "RMSE vs reference at step 1/16 (1/255)", points, front, labels),
+        report.figure(
+                "pareto-" + dataset + "-" + tf.id() + ".png",
+                Charts.pareto(
+                        "Frame time against error: " + dataset + ", " + tf.title() + ", " + size + "×" + size,
+                        "median frame time (ms)",
+                        "RMSE vs reference at step 1/16 (1/255)",
+                        points,
+                        front,
+                        labels),
                 dataset + ", " + tf.title() + ": every scheme × step × precision; the front's points are labelled "
                         + "with scheme and step (voxels)");
     }

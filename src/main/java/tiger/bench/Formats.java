@@ -18,5 +18,7 @@ public final class Formats {
     }
 
     /** Bytes in MiB with one decimal. */
-    public static String mebibytes(long bytes) { return fixed(bytes / (1024.0 * 1024.0), 1); }
+    public static String mebibytes(long bytes) {
+        return fixed(bytes / (1024.0 * 1024.0), 1);
+    }
 }

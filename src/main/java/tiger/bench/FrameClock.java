@@ -25,7 +25,9 @@ public final class FrameClock implements GLResource {
     private int disjointFrames, timedFrames;
     private double gpuTotalMs, wallTotalMs;
 
-    private FrameClock(String timerExtension) { this.timerExtension = timerExtension; }
+    private FrameClock(String timerExtension) {
+        this.timerExtension = timerExtension;
+    }
 
     /** A clock for the current context, with a timer query if it has one. */
     public static FrameClock detect(GL3ES3 gl) {
@@ -42,7 +44,8 @@ public final class FrameClock implements GLResource {
             if (!gl.isExtensionAvailable(name)) return null;
         } else {
             name = "GL_ARB_timer_query";
-            if (gl.getContext().getGLVersionNumber().compareTo(TIMER_QUERY_CORE) < 0 && !gl.isExtensionAvailable(name)) {
+            if (gl.getContext().getGLVersionNumber().compareTo(TIMER_QUERY_CORE) < 0
+                    && !gl.isExtensionAvailable(name)) {
                 return null;
             }
         }
@@ -52,14 +55,18 @@ public final class FrameClock implements GLResource {
     }
 
     /** Whether frames carry a timer query's time. */
-    public boolean hasTimerQuery() { return timerExtension != null; }
+    public boolean hasTimerQuery() {
+        return timerExtension != null;
+    }
 
     /** One line for the report: which clock gives the frame times, and how the two clocks compared so far. */
     public String describe() {
         if (!hasTimerQuery()) return "no timer query in this context: glFinish and System.nanoTime (wall time)";
         return "GL timer query (GL_TIME_ELAPSED, " + timerExtension + "); wall time to glFinish recorded beside it"
-                + (timedFrames > 0 ? "; over " + timedFrames + " frames the timer query counted "
-                        + Formats.fixed(100 * gpuTotalMs / wallTotalMs, 0) + "% of the wall time" : "")
+                + (timedFrames > 0
+                        ? "; over " + timedFrames + " frames the timer query counted "
+                                + Formats.fixed(100 * gpuTotalMs / wallTotalMs, 0) + "% of the wall time"
+                        : "")
                 + (disjointFrames > 0 ? "; " + disjointFrames + " disjoint frame(s) timed by the wall clock" : "");
     }
 

@@ -20,7 +20,8 @@ public final class FrameSampler {
 
     public FrameSampler(FrameClock clock, int warmUp, int repetitions) {
         if (warmUp < 0 || repetitions < 1) {
-            throw new IllegalArgumentException("need warm-up ≥ 0 and repetitions ≥ 1, got " + warmUp + ", " + repetitions);
+            throw new IllegalArgumentException(
+                    "need warm-up ≥ 0 and repetitions ≥ 1, got " + warmUp + ", " + repetitions);
         }
         this.clock = clock;
         this.warmUp = warmUp;
@@ -28,7 +29,9 @@ public final class FrameSampler {
     }
 
     /** Measures one arm. */
-    public Measurement measure(GL3ES3 gl, Orbit orbit, Arm arm) { return measure(gl, orbit, List.of(arm)).get(0); }
+    public Measurement measure(GL3ES3 gl, Orbit orbit, Arm arm) {
+        return measure(gl, orbit, List.of(arm)).get(0);
+    }
 
     /** Measures {@code arms} interleaved; the result is in the order of {@code arms}. */
     public List<Measurement> measure(GL3ES3 gl, Orbit orbit, List<Arm> arms) {
@@ -64,7 +67,9 @@ public final class FrameSampler {
         return result;
     }
 
-    private static RenderSettings at(Arm arm, Camera camera) { return arm.settings().toBuilder().camera(camera).build(); }
+    private static RenderSettings at(Arm arm, Camera camera) {
+        return arm.settings().toBuilder().camera(camera).build();
+    }
 
     private static void render(GL3ES3 gl, Arm arm, RenderSettings settings) {
         arm.renderer().invalidate();

@@ -9,5 +9,7 @@ package tiger.bench;
  */
 public record FrameTime(double gpuMs, double wallMs) {
     /** The frame time reports use: the timer query's where there is one, else the wall clock's. */
-    public double ms() { return Double.isNaN(gpuMs) ? wallMs : gpuMs; }
+    public double ms() {
+        return Double.isNaN(gpuMs) ? wallMs : gpuMs;
+    }
 }

@@ -26,9 +26,13 @@ public final class GpuScene implements GLResource {
         return new GpuScene(texture, new VolumeRenderer(gl, texture));
     }
 
-    public VolumeRenderer renderer() { return renderer; }
+    public VolumeRenderer renderer() {
+        return renderer;
+    }
 
-    public VolumeTexture texture() { return texture; }
+    public VolumeTexture texture() {
+        return texture;
+    }
 
     @Override
     public void dispose(GL3ES3 gl) {

@@ -18,7 +18,10 @@ public record ImageError(double rmse, int max) {
     /** The error over several images of one size taken together: the RMSE of all their pixels, the largest max. */
     public static ImageError pooled(List<ImageError> errors) {
         if (errors.isEmpty()) throw new IllegalArgumentException("no errors to pool");
-        double meanSquare = errors.stream().mapToDouble(e -> e.rmse * e.rmse).average().orElseThrow();
-        return new ImageError(Math.sqrt(meanSquare), errors.stream().mapToInt(ImageError::max).max().orElseThrow());
+        double meanSquare =
+                errors.stream().mapToDouble(e -> e.rmse * e.rmse).average().orElseThrow();
+        return new ImageError(
+                Math.sqrt(meanSquare),
+                errors.stream().mapToInt(ImageError::max).max().orElseThrow());
     }
 }

@@ -93,7 +93,8 @@ public final class InteractionDriver {
             for (int r = 1; r <= repetitions; r++) {
                 for (String interaction : List.of("orbit", "tf")) {
                     for (boolean progressive : List.of(true, false)) {
-                        String row = d.name() + "," + interaction + "," + progressive + "," + r + "," + driver.run(interaction, progressive, oneShot);
+                        String row = d.name() + "," + interaction + "," + progressive + "," + r + ","
+                                + driver.run(interaction, progressive, oneShot);
                         System.out.println("interaction: " + row);
                         rows.add(row);
                     }
@@ -121,7 +122,8 @@ public final class InteractionDriver {
                 return null;
             });
         }
-        throw new IllegalStateException("could not size the view to " + SIZE + "x" + SIZE + ": " + onEdt(surface::getSize));
+        throw new IllegalStateException(
+                "could not size the view to " + SIZE + "x" + SIZE + ": " + onEdt(surface::getSize));
     }
 
     /** One scripted drag from the viewer's start state; the CSV cells from fps_during on. */
@@ -133,7 +135,8 @@ public final class InteractionDriver {
             return interaction.equals("orbit") ? new Point(SIZE / 2, SIZE / 2) : InputScript.thumbPoint(viewer, 1);
         });
         awaitFinal();
-        Component target = onEdt(() -> interaction.equals("orbit") ? InputScript.viewSurface(viewer) : InputScript.slider(viewer));
+        Component target =
+                onEdt(() -> interaction.equals("orbit") ? InputScript.viewSurface(viewer) : InputScript.slider(viewer));
         int before = onEdt(shown::size);
         RenderSettings start = onEdt(view::settings);
         long[] posted;
@@ -141,7 +144,8 @@ public final class InteractionDriver {
         ViewFrame settled;
         long settledAt;
         try (EdtProbe probe = new EdtProbe()) {
-            posted = interaction.equals("orbit") ? InputScript.drag(target, from, 4, 1, EVENTS, HZ)
+            posted = interaction.equals("orbit")
+                    ? InputScript.drag(target, from, 4, 1, EVENTS, HZ)
                     : InputScript.drag(target, from, 2, 0, EVENTS, HZ);
             settled = awaitFinal();
             settledAt = onEdt(() -> shown.get(shown.size() - 1).at());
@@ -150,28 +154,52 @@ public final class InteractionDriver {
         }
         List<Shown> during = onEdt(() -> List.copyOf(shown.subList(before, shown.size())));
         long first = posted[0], last = posted[posted.length - 1];
-        long inDrag = during.stream().filter(s -> s.at() >= first && s.at() <= last).count();
+        long inDrag =
+                during.stream().filter(s -> s.at() >= first && s.at() <= last).count();
         double fps = inDrag / ((last - first) / 1e9);
-        double firstFrameMs = during.stream().filter(s -> !s.frame().settings().equals(start.toBuilder().size(SIZE, SIZE).build()))
-                .mapToDouble(s -> (s.at() - first) / 1e6).min().orElse(Double.NaN);
+        double firstFrameMs = during.stream()
+                .filter(s -> !s.frame()
+                        .settings()
+                        .equals(start.toBuilder().size(SIZE, SIZE).build()))
+                .mapToDouble(s -> (s.at() - first) / 1e6)
+                .min()
+                .orElse(Double.NaN);
         double settleMs = (settledAt - last) / 1e6;
-        boolean equal = ImageDifference.of(oneShot.image(settled.settings()), settled.image()).max() == 0;
+        boolean equal = ImageDifference.of(oneShot.image(settled.settings()), settled.image())
+                        .max()
+                == 0;
         double oneShotMs = Spread.of(oneShot.time(settled.settings(), 3)).median();
-        return String.join(",", Formats.fixed(fps, 1), Formats.fixed(firstFrameMs, 1), Formats.fixed(settleMs, 1),
-                Formats.fixed(stall, 1), String.valueOf(equal), Formats.fixed(oneShotMs, 1), String.valueOf(during.size()));
+        return String.join(
+                ",",
+                Formats.fixed(fps, 1),
+                Formats.fixed(firstFrameMs, 1),
+                Formats.fixed(settleMs, 1),
+                Formats.fixed(stall, 1),
+                String.valueOf(equal),
+                Formats.fixed(oneShotMs, 1),
+                String.valueOf(during.size()));
     }
 
     /** The final frame of the view's present settings, once shown. */
     private ViewFrame awaitFinal() throws Exception {
         ViewFrame[] f = new ViewFrame[1];
-        await(() -> {
-            f[0] = onEdtUnchecked(() -> {
-                ViewFrame s = view.shownFrame();
-                return s != null && s.stage() == FrameStage.FINAL && s.volume() == view.volume()
-                        && s.settings().equals(view.settings().toBuilder().size(SIZE, SIZE).build()) ? s : null;
-            });
-            return f[0] != null;
-        }, "the final frame");
+        await(
+                () -> {
+                    f[0] = onEdtUnchecked(() -> {
+                        ViewFrame s = view.shownFrame();
+                        return s != null
+                                        && s.stage() == FrameStage.FINAL
+                                        && s.volume() == view.volume()
+                                        && s.settings()
+                                                .equals(view.settings().toBuilder()
+                                                        .size(SIZE, SIZE)
+                                                        .build())
+                                ? s
+                                : null;
+                    });
+                    return f[0] != null;
+                },
+                "the final frame");
         return f[0];
     }
 
@@ -198,6 +226,7 @@ public final class InteractionDriver {
     }
 
     static void checkHeader(List<String> lines, Path file) throws IOException {
-        if (lines.isEmpty() || !lines.get(0).equals(HEADER)) throw new IOException(file + ": not the interaction driver's output");
+        if (lines.isEmpty() || !lines.get(0).equals(HEADER))
+            throw new IOException(file + ": not the interaction driver's output");
     }
 }

@@ -22,10 +22,14 @@ final class InteractionStudy implements Study {
     private static final String[] METRICS = {"fps_during", "first_frame_ms", "settle_ms", "edt_max_stall_ms"};
 
     @Override
-    public String name() { return "interaction"; }
+    public String name() {
+        return "interaction";
+    }
 
     @Override
-    public String title() { return "Interaction: scripted drags in the viewer, progressive refinement on and off"; }
+    public String title() {
+        return "Interaction: scripted drags in the viewer, progressive refinement on and off";
+    }
 
     @Override
     public void run(BenchRun run, StudyReport report) throws Exception {
@@ -37,13 +41,31 @@ final class InteractionStudy implements Study {
         Map<String, List<String[]>> byConfig = new LinkedHashMap<>();
         for (String line : lines.subList(1, lines.size())) {
             String[] cells = line.split(",");
-            byConfig.computeIfAbsent(cells[0] + "," + cells[1] + "," + cells[2], k -> new ArrayList<>()).add(cells);
+            byConfig.computeIfAbsent(cells[0] + "," + cells[1] + "," + cells[2], k -> new ArrayList<>())
+                    .add(cells);
         }
-        Table csv = new Table("dataset", "interaction", "progressive", "fps_during", "first_frame_ms", "settle_ms",
-                "edt_max_stall_ms", "final_equals_oneshot");
-        Table shown = new Table("dataset", "interaction", "progressive", "fps during", "first frame ms", "settle ms",
-                "one-shot ms", "settle / one-shot", "EDT max stall ms", "final = one-shot");
-        Table summary = new Table("dataset", "drag", "progr.", "fps", "first ms", "settle / one-shot", "EDT ms", "exact");
+        Table csv = new Table(
+                "dataset",
+                "interaction",
+                "progressive",
+                "fps_during",
+                "first_frame_ms",
+                "settle_ms",
+                "edt_max_stall_ms",
+                "final_equals_oneshot");
+        Table shown = new Table(
+                "dataset",
+                "interaction",
+                "progressive",
+                "fps during",
+                "first frame ms",
+                "settle ms",
+                "one-shot ms",
+                "settle / one-shot",
+                "EDT max stall ms",
+                "final = one-shot");
+        Table summary =
+                new Table("dataset", "drag", "progr.", "fps", "first ms", "settle / one-shot", "EDT ms", "exact");
         DefaultCategoryDataset fpsChart = new DefaultCategoryDataset(), settleChart = new DefaultCategoryDataset();
         for (List<String[]> runs : byConfig.values()) {
             String dataset = runs.get(0)[0], interaction = runs.get(0)[1];
@@ -51,15 +73,40 @@ final class InteractionStudy implements Study {
             Spread[] m = new Spread[METRICS.length];
             for (int i = 0; i < METRICS.length; i++) m[i] = column(runs, 4 + i);
             Spread oneShot = column(runs, 9);
-            double[] ratios = runs.stream().mapToDouble(r -> Double.parseDouble(r[6]) / Double.parseDouble(r[9])).toArray();
+            double[] ratios = runs.stream()
+                    .mapToDouble(r -> Double.parseDouble(r[6]) / Double.parseDouble(r[9]))
+                    .toArray();
             Spread ratio = Spread.of(ratios);
             boolean exact = runs.stream().allMatch(r -> Boolean.parseBoolean(r[8]));
-            csv.row(dataset, interaction, progressive, Formats.fixed(m[0].median(), 1), Formats.fixed(m[1].median(), 1),
-                    Formats.fixed(m[2].median(), 1), Formats.fixed(m[3].median(), 1), exact);
-            shown.row(dataset, interaction, progressive ? "on" : "off", m[0].describe(1), m[1].describe(0), m[2].describe(0),
-                    oneShot.describe(0), ratio.describe(2), m[3].describe(1), exact);
-            summary.row(dataset, interaction, progressive ? "on" : "off", Formats.fixed(m[0].median(), 1),
-                    Formats.fixed(m[1].median(), 0), Formats.fixed(ratio.median(), 2), Formats.fixed(m[3].median(), 1), exact);
+            csv.row(
+                    dataset,
+                    interaction,
+                    progressive,
+                    Formats.fixed(m[0].median(), 1),
+                    Formats.fixed(m[1].median(), 1),
+                    Formats.fixed(m[2].median(), 1),
+                    Formats.fixed(m[3].median(), 1),
+                    exact);
+            shown.row(
+                    dataset,
+                    interaction,
+                    progressive ? "on" : "off",
+                    m[0].describe(1),
+                    m[1].describe(0),
+                    m[2].describe(0),
+                    oneShot.describe(0),
+                    ratio.describe(2),
+                    m[3].describe(1),
+                    exact);
+            summary.row(
+                    dataset,
+                    interaction,
+                    progressive ? "on" : "off",
+                    Formats.fixed(m[0].median(), 1),
+                    Formats.fixed(m[1].median(), 0),
+                    Formats.fixed(ratio.median(), 2),
+                    Formats.fixed(m[3].median(), 1),
+                    exact);
             String series = "progressive " + (progressive ? "on" : "off"), category = dataset + " " + interaction;
             fpsChart.addValue(m[0].median(), series, category);
             settleChart.addValue(ratio.median(), series, category);
@@ -79,22 +126,37 @@ final class InteractionStudy implements Study {
                 + InteractionDriver.SIZE + "×" + InteractionDriver.SIZE + ", under Xvfb on desktop GL. Each drag is "
                 + InteractionDriver.EVENTS + " mouse events posted to the event queue at " + (int) InteractionDriver.HZ
                 + " Hz (orbit: 4 px right and 1 px down per event on the view; TF: the middle thumb 2 px right per event), "
-                + "after an untimed warm-up drag of each kind; " + repetitions + " repetition(s) per row, medians with [quartiles] where there "
+                + "after an untimed warm-up drag of each kind; " + repetitions
+                + " repetition(s) per row, medians with [quartiles] where there "
                 + "are several. fps during: frames shown while the events arrive over that time; first frame: from the "
                 + "first event to the first frame of a changed picture; settle: from the last event to the exact image "
                 + "on screen; one-shot: `HeadlessRenderer.time` of the settled settings in the same process; EDT stall: "
                 + "the longest delay of a probe event posted every " + tiger.ui.EdtProbe.PERIOD_MS + " ms from the "
                 + "first event to the settled frame. Medians of the per-run ratio for settle / one-shot.");
-        report.paragraph("Data: [`interaction.csv`](interaction.csv) (medians), [`" + raw.getFileName() + "`](" + raw.getFileName() + ") (every run).");
+        report.paragraph("Data: [`interaction.csv`](interaction.csv) (medians), [`" + raw.getFileName() + "`]("
+                + raw.getFileName() + ") (every run).");
         report.table(shown).summary(summary);
-        report.figure("fps.png", Charts.bars("Frames shown per second during a 60 Hz drag, 640×640", "dataset and drag",
-                "frames per second", fpsChart), "Frames per second during the drag (goal with progressive on: 15)");
-        report.figure("settle.png", Charts.bars("Time to the exact image after the last event, over one one-shot frame",
-                "dataset and drag", "settle / one-shot frame", settleChart), "Settle time over the one-shot frame time (goal: 1.5)");
+        report.figure(
+                "fps.png",
+                Charts.bars(
+                        "Frames shown per second during a 60 Hz drag, 640×640",
+                        "dataset and drag",
+                        "frames per second",
+                        fpsChart),
+                "Frames per second during the drag (goal with progressive on: 15)");
+        report.figure(
+                "settle.png",
+                Charts.bars(
+                        "Time to the exact image after the last event, over one one-shot frame",
+                        "dataset and drag",
+                        "settle / one-shot frame",
+                        settleChart),
+                "Settle time over the one-shot frame time (goal: 1.5)");
     }
 
     private static Spread column(List<String[]> runs, int index) {
-        return Spread.of(runs.stream().mapToDouble(r -> Double.parseDouble(r[index])).toArray());
+        return Spread.of(
+                runs.stream().mapToDouble(r -> Double.parseDouble(r[index])).toArray());
     }
 
     /** Runs {@link InteractionDriver} in a JVM of its own, on this display or under xvfb-run when there is none. */
@@ -102,14 +164,21 @@ final class InteractionStudy implements Study {
         List<String> cmd = new ArrayList<>();
         String display = System.getenv("DISPLAY");
         if (display == null || display.isEmpty()) cmd.addAll(List.of("xvfb-run", "-a", "-s", "-screen 0 1600x1000x24"));
-        cmd.addAll(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-Xmx8g",
+        cmd.addAll(List.of(
+                Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-Xmx8g",
                 "-Dtiger.shared=" + System.getProperty("tiger.shared", "../shared"),
-                "-cp", System.getProperty("java.class.path"), InteractionDriver.class.getName(), out.toString(),
+                "-cp",
+                System.getProperty("java.class.path"),
+                InteractionDriver.class.getName(),
+                out.toString(),
                 String.valueOf(repetitions)));
         cmd.addAll(DATASETS);
         ProcessBuilder pb = new ProcessBuilder(cmd).inheritIO();
         pb.environment().remove("EGL_PLATFORM"); // the driver renders on desktop GL under its display
         int status = pb.start().waitFor();
-        if (status != 0) throw new IllegalStateException("the interaction driver failed (exit status " + status + "): " + String.join(" ", cmd));
+        if (status != 0)
+            throw new IllegalStateException(
+                    "the interaction driver failed (exit status " + status + "): " + String.join(" ", cmd));
     }
 }

@@ -22,16 +22,29 @@ import tiger.volume.io.Volumes;
  */
 final class LoadStudy implements Study {
     @Override
-    public String name() { return "loading"; }
+    public String name() {
+        return "loading";
+    }
 
     @Override
-    public String title() { return "Loading: time and memory against cat"; }
+    public String title() {
+        return "Loading: time and memory against cat";
+    }
 
     @Override
     public void run(BenchRun run, StudyReport report) throws Exception {
         int repetitions = run.profile().quick() ? 1 : 3;
-        Table table = new Table("dataset", "files", "bytes_read", "voxel_bytes", "tiger_ms", "tool", "tool_ms", "ratio",
-                "peak_heap_bytes", "heap_ratio");
+        Table table = new Table(
+                "dataset",
+                "files",
+                "bytes_read",
+                "voxel_bytes",
+                "tiger_ms",
+                "tool",
+                "tool_ms",
+                "ratio",
+                "peak_heap_bytes",
+                "heap_ratio");
         Table summary = new Table("dataset", "Tiger ms", "cat ms", "ratio", "peak heap / voxels");
         List<String> missing = new ArrayList<>();
         for (String name : List.of("vhf_head_ct", "bunny_ct")) {
@@ -63,15 +76,31 @@ final class LoadStudy implements Study {
             }
             double tiger = Spread.of(tigerMs).median(), cat = Spread.of(toolMs).median();
             double ratio = tiger / cat, heapRatio = (double) peakHeap / voxelBytes;
-            table.row(name, files.size(), bytesRead, voxelBytes, fmt(tiger), tool, fmt(cat), fmt(ratio), peakHeap, fmt(heapRatio));
+            table.row(
+                    name,
+                    files.size(),
+                    bytesRead,
+                    voxelBytes,
+                    fmt(tiger),
+                    tool,
+                    fmt(cat),
+                    fmt(ratio),
+                    peakHeap,
+                    fmt(heapRatio));
             summary.row(name, fmt(tiger), fmt(cat) + " (" + tool + ")", fmt(ratio), fmt(heapRatio));
-            report.check(name + " loads within 1.5x of " + tool, ratio <= 1.5, String.format(Locale.ROOT, "%.2fx", ratio));
-            report.check(name + " peak heap under 1.5x the voxel bytes", heapRatio < 1.5, String.format(Locale.ROOT, "%.2fx", heapRatio));
+            report.check(
+                    name + " loads within 1.5x of " + tool, ratio <= 1.5, String.format(Locale.ROOT, "%.2fx", ratio));
+            report.check(
+                    name + " peak heap under 1.5x the voxel bytes",
+                    heapRatio < 1.5,
+                    String.format(Locale.ROOT, "%.2fx", heapRatio));
         }
         report.heading(title());
-        report.paragraph("Each arm read once to warm the page cache, then " + repetitions + " timed repetition(s), medians. "
-                + "Peak heap: the growth of the heap pools' peak usage over the load (the voxels themselves live in one "
-                + "direct buffer, outside the heap; direct memory in use after the load: " + directBytes() + " bytes).");
+        report.paragraph(
+                "Each arm read once to warm the page cache, then " + repetitions + " timed repetition(s), medians. "
+                        + "Peak heap: the growth of the heap pools' peak usage over the load (the voxels themselves live in one "
+                        + "direct buffer, outside the heap; direct memory in use after the load: " + directBytes()
+                        + " bytes).");
         if (!missing.isEmpty()) report.paragraph("Skipped (not in the shared datasets): " + String.join(", ", missing));
         report.csv("results.csv", table).table(table).summary(summary);
     }
@@ -81,7 +110,10 @@ final class LoadStudy implements Study {
         Path dir = path.toString().contains("%") ? path.getParent() : path;
         if (!Files.isDirectory(dir)) return List.of();
         try (Stream<Path> s = Files.list(dir)) {
-            return s.filter(Files::isRegularFile).filter(p -> !p.getFileName().toString().endsWith(".png")).sorted().toList();
+            return s.filter(Files::isRegularFile)
+                    .filter(p -> !p.getFileName().toString().endsWith(".png"))
+                    .sorted()
+                    .toList();
         }
     }
 
@@ -91,9 +123,12 @@ final class LoadStudy implements Study {
         cmd.add(tool);
         for (Path f : files) cmd.add(f.toString());
         long t0 = System.nanoTime();
-        Process p = new ProcessBuilder(cmd).redirectOutput(ProcessBuilder.Redirect.DISCARD)
-                .redirectError(ProcessBuilder.Redirect.INHERIT).start();
-        if (p.waitFor() != 0) throw new IllegalStateException(tool + " failed on " + files.get(0).getParent());
+        Process p = new ProcessBuilder(cmd)
+                .redirectOutput(ProcessBuilder.Redirect.DISCARD)
+                .redirectError(ProcessBuilder.Redirect.INHERIT)
+                .start();
+        if (p.waitFor() != 0)
+            throw new IllegalStateException(tool + " failed on " + files.get(0).getParent());
         return (System.nanoTime() - t0) / 1e6;
     }
 
@@ -111,7 +146,9 @@ final class LoadStudy implements Study {
         return sum;
     }
 
-    private static long heapUsed() { return ManagementFactory.getMemoryMXBean().getHeapMemoryUsage().getUsed(); }
+    private static long heapUsed() {
+        return ManagementFactory.getMemoryMXBean().getHeapMemoryUsage().getUsed();
+    }
 
     private static long directBytes() {
         for (BufferPoolMXBean b : ManagementFactory.getPlatformMXBeans(BufferPoolMXBean.class)) {
@@ -120,5 +157,7 @@ final class LoadStudy implements Study {
         return -1;
     }
 
-    private static String fmt(double x) { return String.format(Locale.ROOT, "%.2f", x); }
+    private static String fmt(double x) {
+        return String.format(Locale.ROOT, "%.2f", x);
+    }
 }

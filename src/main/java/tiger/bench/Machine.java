@@ -19,9 +19,13 @@ import tiger.core.GLInfo;
 public record Machine(String gl, String cpu, int cores, String jvm, String os, String date, String llvmpipeThreads) {
 
     public static Machine detect(GLInfo info) {
-        return new Machine(info.describe(), cpuModel(), Runtime.getRuntime().availableProcessors(),
+        return new Machine(
+                info.describe(),
+                cpuModel(),
+                Runtime.getRuntime().availableProcessors(),
                 System.getProperty("java.vm.name") + " " + System.getProperty("java.runtime.version"),
-                System.getProperty("os.name") + " " + System.getProperty("os.version") + " " + System.getProperty("os.arch"),
+                System.getProperty("os.name") + " " + System.getProperty("os.version") + " "
+                        + System.getProperty("os.arch"),
                 ZonedDateTime.now().truncatedTo(ChronoUnit.SECONDS).format(DateTimeFormatter.ISO_OFFSET_DATE_TIME),
                 System.getenv().getOrDefault("LP_NUM_THREADS", "unset"));
     }
@@ -39,8 +43,11 @@ public record Machine(String gl, String cpu, int cores, String jvm, String os, S
     private static String cpuModel() {
         try {
             List<String> lines = Files.readAllLines(Path.of("/proc/cpuinfo"));
-            return lines.stream().filter(l -> l.startsWith("model name")).map(l -> l.substring(l.indexOf(':') + 1).trim())
-                    .findFirst().orElse("unknown");
+            return lines.stream()
+                    .filter(l -> l.startsWith("model name"))
+                    .map(l -> l.substring(l.indexOf(':') + 1).trim())
+                    .findFirst()
+                    .orElse("unknown");
         } catch (IOException e) {
             return System.getProperty("os.arch") + " (no /proc/cpuinfo)";
         }

@@ -13,24 +13,36 @@ public record Measurement(Arm arm, Orbit orbit, List<Frame> frames, List<RayStat
     public record Frame(int position, int repetition, FrameTime time) {}
 
     /** Every frame's time in ms. */
-    public double[] ms() { return frames.stream().mapToDouble(f -> f.time().ms()).toArray(); }
+    public double[] ms() {
+        return frames.stream().mapToDouble(f -> f.time().ms()).toArray();
+    }
 
-    public Spread spread() { return Spread.of(ms()); }
+    public Spread spread() {
+        return Spread.of(ms());
+    }
 
     /** The spread of the wall times to glFinish, for comparisons with tools that only time the wall clock. */
-    public Spread wallSpread() { return Spread.of(frames.stream().mapToDouble(f -> f.time().wallMs()).toArray()); }
+    public Spread wallSpread() {
+        return Spread.of(frames.stream().mapToDouble(f -> f.time().wallMs()).toArray());
+    }
 
     /** The median frame time at each orbit position: the values a paired test pairs by position. */
     public double[] medianPerPosition() {
         return IntStream.range(0, orbit.size())
-                .mapToDouble(p -> Spread.of(frames.stream().filter(f -> f.position() == p)
-                        .mapToDouble(f -> f.time().ms()).toArray()).median())
+                .mapToDouble(p -> Spread.of(frames.stream()
+                                .filter(f -> f.position() == p)
+                                .mapToDouble(f -> f.time().ms())
+                                .toArray())
+                        .median())
                 .toArray();
     }
 
     /** Samples per frame, averaged over the orbit. */
     public double meanSamples() {
-        return statisticsPerPosition.stream().mapToLong(RayStatistics::samples).average().orElseThrow();
+        return statisticsPerPosition.stream()
+                .mapToLong(RayStatistics::samples)
+                .average()
+                .orElseThrow();
     }
 
     /** Samples per ray averaged over every pixel's ray (rays that miss the box count as 0). */

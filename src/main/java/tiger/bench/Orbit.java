@@ -23,13 +23,18 @@ public record Orbit(List<Camera> cameras) {
         if (n <= 0) throw new IllegalArgumentException("an orbit needs at least one position, got " + n);
         List<Camera> cameras = new ArrayList<>(n);
         for (int k = 0; k < n; k++) {
-            cameras.add(Camera.defaults().withOrbit(Camera.DEFAULT_AZIMUTH + k * 360.0 / n,
-                    Camera.DEFAULT_ELEVATION, Camera.DEFAULT_DISTANCE));
+            cameras.add(Camera.defaults()
+                    .withOrbit(
+                            Camera.DEFAULT_AZIMUTH + k * 360.0 / n, Camera.DEFAULT_ELEVATION, Camera.DEFAULT_DISTANCE));
         }
         return new Orbit(cameras);
     }
 
-    public int size() { return cameras.size(); }
+    public int size() {
+        return cameras.size();
+    }
 
-    public Camera camera(int position) { return cameras.get(position); }
+    public Camera camera(int position) {
+        return cameras.get(position);
+    }
 }

@@ -29,7 +29,12 @@ public record PairedTest(int n, double meanDifference, double low, double high, 
         for (int i = 0; i < n; i++) squares += (a[i] - b[i] - mean) * (a[i] - b[i] - mean);
         double standardError = Math.sqrt(squares / (n - 1) / n);
         if (standardError == 0) {
-            return new PairedTest(n, mean, mean, mean, mean == 0 ? 0 : Math.copySign(Double.POSITIVE_INFINITY, mean),
+            return new PairedTest(
+                    n,
+                    mean,
+                    mean,
+                    mean,
+                    mean == 0 ? 0 : Math.copySign(Double.POSITIVE_INFINITY, mean),
                     mean == 0 ? 1 : 0);
         }
         TDistribution distribution = new TDistribution(n - 1);
@@ -40,5 +45,7 @@ public record PairedTest(int n, double meanDifference, double low, double high, 
     }
 
     /** Whether the interval excludes zero, i.e. {@code p < 0.05}. */
-    public boolean significant() { return low > 0 || high < 0; }
+    public boolean significant() {
+        return low > 0 || high < 0;
+    }
 }

@@ -15,12 +15,14 @@ public record PowerLawFit(double exponent, double coefficient, double r2) {
     /** Fits {@code y} against {@code x}: at least two points, all positive. */
     public static PowerLawFit of(double[] x, double[] y) {
         if (x.length != y.length || x.length < 2) {
-            throw new IllegalArgumentException("a fit needs two or more (x, y) pairs, got " + x.length + " and " + y.length);
+            throw new IllegalArgumentException(
+                    "a fit needs two or more (x, y) pairs, got " + x.length + " and " + y.length);
         }
         SimpleRegression regression = new SimpleRegression();
         for (int i = 0; i < x.length; i++) {
             if (!(x[i] > 0 && y[i] > 0)) {
-                throw new IllegalArgumentException("a power law needs positive values, got (" + x[i] + ", " + y[i] + ")");
+                throw new IllegalArgumentException(
+                        "a power law needs positive values, got (" + x[i] + ", " + y[i] + ")");
             }
             regression.addData(Math.log(x[i]), Math.log(y[i]));
         }
@@ -28,5 +30,7 @@ public record PowerLawFit(double exponent, double coefficient, double r2) {
     }
 
     /** The fitted {@code y} at {@code x}. */
-    public double at(double x) { return coefficient * Math.pow(x, exponent); }
+    public double at(double x) {
+        return coefficient * Math.pow(x, exponent);
+    }
 }

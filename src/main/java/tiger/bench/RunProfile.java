@@ -8,10 +8,14 @@ package tiger.bench;
 public record RunProfile(boolean quick, int warmUp, int repetitions, int orbitPositions) {
 
     /** A smoke run of every study that finishes in minutes on two cores: spreads are rough, effects show. */
-    public static RunProfile quickRun() { return new RunProfile(true, 1, 1, 4); }
+    public static RunProfile quickRun() {
+        return new RunProfile(true, 1, 1, 4);
+    }
 
     /** The run the documentation reports. */
-    public static RunProfile fullRun() { return new RunProfile(false, 2, 3, 12); }
+    public static RunProfile fullRun() {
+        return new RunProfile(false, 2, 3, 12);
+    }
 
     public String describe() {
         return (quick ? "quick" : "full") + ": " + warmUp + " warm-up frame(s) per arm, " + repetitions

@@ -14,13 +14,26 @@ final class RunReport {
     private RunReport() {}
 
     /** @param timing how frames were timed ({@link FrameClock#describe()}) */
-    static void write(Path file, Machine machine, RunProfile profile, String timing, String loadBefore,
-                      String loadAfter, double seconds, List<String> skipped, List<StudyReport> studies) throws IOException {
+    static void write(
+            Path file,
+            Machine machine,
+            RunProfile profile,
+            String timing,
+            String loadBefore,
+            String loadAfter,
+            double seconds,
+            List<String> skipped,
+            List<StudyReport> studies)
+            throws IOException {
         StringBuilder md = new StringBuilder("# Tiger DVR benchmark\n\n");
         md.append(machine.table().markdown()).append('\n');
         md.append("- Profile: ").append(profile.describe()).append('\n');
         md.append("- Frame time: ").append(timing).append('\n');
-        md.append("- Load average (1, 5, 15 min) before: ").append(loadBefore).append("; after: ").append(loadAfter).append('\n');
+        md.append("- Load average (1, 5, 15 min) before: ")
+                .append(loadBefore)
+                .append("; after: ")
+                .append(loadAfter)
+                .append('\n');
         md.append("- Duration: ").append(Formats.fixed(seconds / 60, 1)).append(" min\n");
         for (String s : skipped) md.append("- Dataset ").append(s).append('\n');
         md.append('\n');
@@ -29,7 +42,8 @@ final class RunReport {
         }
         md.append("## Checks\n\n");
         Table checks = new Table("study", "check", "outcome", "detail");
-        studies.stream().flatMap(s -> s.checks().stream())
+        studies.stream()
+                .flatMap(s -> s.checks().stream())
                 .forEach(c -> checks.row(c.study(), c.what(), c.passed() ? "passed" : "FAILED", c.detail()));
         md.append(checks.rowCount() == 0 ? "None ran.\n" : checks.markdown());
         Files.writeString(file, md.toString());

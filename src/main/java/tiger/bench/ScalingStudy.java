@@ -21,10 +21,14 @@ import tiger.render.VolumeTexture;
  */
 final class ScalingStudy implements Study {
     @Override
-    public String name() { return "scaling"; }
+    public String name() {
+        return "scaling";
+    }
 
     @Override
-    public String title() { return "Study 3: scaling with pixels, samples and volume size"; }
+    public String title() {
+        return "Study 3: scaling with pixels, samples and volume size";
+    }
 
     /** One dataset's frame times along one axis. */
     private record Curve(String dataset, double[] x, double[] ms) {}
@@ -40,11 +44,21 @@ final class ScalingStudy implements Study {
         int stepSize = quick ? 128 : 256;
         BenchTransferFunction tf = BenchTransferFunction.thesis().get(0);
         Orbit orbit = run.orbit();
-        Table csv = new Table("dataset", "axis", "width", "height", "step_voxels", "pixels", "samples_per_ray",
-                "median_ms", "q1_ms", "q3_ms");
+        Table csv = new Table(
+                "dataset",
+                "axis",
+                "width",
+                "height",
+                "step_voxels",
+                "pixels",
+                "samples_per_ray",
+                "median_ms",
+                "q1_ms",
+                "q3_ms");
         List<Curve> byPixels = new ArrayList<>(), bySamples = new ArrayList<>();
         for (Dataset dataset : run.datasets().real(quick ? List.of("engine") : List.of("engine", "cthead"))) {
-            run.log("scaling: " + dataset.name() + " at " + sizes.length + " image sizes and " + steps.length + " steps");
+            run.log("scaling: " + dataset.name() + " at " + sizes.length + " image sizes and " + steps.length
+                    + " steps");
             run.onGl(gl -> {
                 GpuScene scene = GpuScene.upload(gl, dataset.volume(), false);
                 try {
@@ -77,31 +91,54 @@ final class ScalingStudy implements Study {
                 + "averaged over every pixel's ray (those that miss the volume count 0).");
         Table slopes = new Table("relation", "dataset", "log-log slope", "r²");
         if (!byPixels.isEmpty()) {
-            curveFigure(report, slopes, byPixels, "pixels", "frame time against image pixels",
-                    "image pixels (W·H)", "median frame time (ms)");
-            curveFigure(report, slopes, bySamples, "samples", "frame time against samples per ray",
-                    "samples per ray (mean over all pixels)", "median frame time (ms)");
+            curveFigure(
+                    report,
+                    slopes,
+                    byPixels,
+                    "pixels",
+                    "frame time against image pixels",
+                    "image pixels (W·H)",
+                    "median frame time (ms)");
+            curveFigure(
+                    report,
+                    slopes,
+                    bySamples,
+                    "samples",
+                    "frame time against samples per ray",
+                    "samples per ray (mean over all pixels)",
+                    "median frame time (ms)");
         }
         memory(run, report, slopes);
         report.summary(slopes);
         report.csv("frames.csv", csv);
     }
 
-    private static Measurement measure(BenchRun run, GL3ES3 gl, GpuScene scene, BenchTransferFunction tf,
-                                       Orbit orbit, int size, double step) {
-        RenderSettings settings = tf.applyTo(RenderSettings.builder(size, size)).step(step).build();
+    private static Measurement measure(
+            BenchRun run, GL3ES3 gl, GpuScene scene, BenchTransferFunction tf, Orbit orbit, int size, double step) {
+        RenderSettings settings =
+                tf.applyTo(RenderSettings.builder(size, size)).step(step).build();
         return run.sampler().measure(gl, orbit, new Arm(size + "² step " + step, scene.renderer(), settings));
     }
 
     private static void row(Table csv, Dataset dataset, String axis, Measurement m) {
         RenderSettings s = m.arm().settings();
         Spread spread = m.spread();
-        csv.row(dataset.name(), axis, s.width(), s.height(), s.step(), s.width() * s.height(), m.samplesPerRay(),
-                spread.median(), spread.q1(), spread.q3());
+        csv.row(
+                dataset.name(),
+                axis,
+                s.width(),
+                s.height(),
+                s.step(),
+                s.width() * s.height(),
+                m.samplesPerRay(),
+                spread.median(),
+                spread.q1(),
+                spread.q3());
     }
 
-    private static void curveFigure(StudyReport report, Table slopes, List<Curve> curves, String id, String title,
-                                    String xLabel, String yLabel) throws IOException {
+    private static void curveFigure(
+            StudyReport report, Table slopes, List<Curve> curves, String id, String title, String xLabel, String yLabel)
+            throws IOException {
         XYSeriesCollection measured = new XYSeriesCollection(), fits = new XYSeriesCollection();
         for (Curve c : curves) {
             PowerLawFit fit = PowerLawFit.of(c.x, c.ms);
@@ -109,7 +146,9 @@ final class ScalingStudy implements Study {
             measured.addSeries(series(c.dataset, c.x, c.ms));
             fits.addSeries(fitSeries(c.dataset, fit, c.x));
         }
-        report.figure(id + ".png", Charts.scaling("Tiger DVR: " + title, xLabel, yLabel, measured, fits),
+        report.figure(
+                id + ".png",
+                Charts.scaling("Tiger DVR: " + title, xLabel, yLabel, measured, fits),
                 title + " (log-log; dashed: fitted power law, slope in the legend)");
     }
 
@@ -125,7 +164,8 @@ final class ScalingStudy implements Study {
         Map<TextureFormat, XYSeries> byFormat = new TreeMap<>();
         List<double[]> uploads = new ArrayList<>();
         for (Dataset dataset : datasets) {
-            for (boolean r8 : dataset.volume().type().bytes() == 1 ? new boolean[] {false, true} : new boolean[] {false}) {
+            for (boolean r8 :
+                    dataset.volume().type().bytes() == 1 ? new boolean[] {false, true} : new boolean[] {false}) {
                 Upload upload = run.onGl(gl -> {
                     VolumeTexture texture = new VolumeTexture(dataset.volume(), r8);
                     try {
@@ -138,9 +178,20 @@ final class ScalingStudy implements Study {
                     }
                 });
                 long voxels = dataset.volume().voxelCount();
-                table.row(dataset.name(), voxels, dataset.volume().type().label(), upload.format(),
-                        Formats.mebibytes(upload.bytes()), Formats.fixed(upload.ms(), 0));
-                csv.row(dataset.name(), voxels, dataset.volume().type().label(), upload.format(), upload.bytes(), upload.ms());
+                table.row(
+                        dataset.name(),
+                        voxels,
+                        dataset.volume().type().label(),
+                        upload.format(),
+                        Formats.mebibytes(upload.bytes()),
+                        Formats.fixed(upload.ms(), 0));
+                csv.row(
+                        dataset.name(),
+                        voxels,
+                        dataset.volume().type().label(),
+                        upload.format(),
+                        upload.bytes(),
+                        upload.ms());
                 byFormat.computeIfAbsent(upload.format(), f -> new XYSeries(f + " texture", true))
                         .add(voxels, upload.bytes() / (1024.0 * 1024.0));
                 uploads.add(new double[] {upload.bytes(), upload.ms()});
@@ -156,12 +207,20 @@ final class ScalingStudy implements Study {
                 y[i] = s.getY(i).doubleValue();
             }
             PowerLawFit fit = PowerLawFit.of(x, y);
-            slopes.row("texture memory against voxels", s.getKey(), Formats.fixed(fit.exponent(), 2), Formats.fixed(fit.r2(), 3));
+            slopes.row(
+                    "texture memory against voxels",
+                    s.getKey(),
+                    Formats.fixed(fit.exponent(), 2),
+                    Formats.fixed(fit.r2(), 3));
             fits.addSeries(fitSeries(s.getKey().toString(), fit, x));
         }
-        PowerLawFit uploadFit = PowerLawFit.of(uploads.stream().mapToDouble(u -> u[0]).toArray(),
+        PowerLawFit uploadFit = PowerLawFit.of(
+                uploads.stream().mapToDouble(u -> u[0]).toArray(),
                 uploads.stream().mapToDouble(u -> u[1]).toArray());
-        slopes.row("texture upload time against bytes", "all", Formats.fixed(uploadFit.exponent(), 2),
+        slopes.row(
+                "texture upload time against bytes",
+                "all",
+                Formats.fixed(uploadFit.exponent(), 2),
                 Formats.fixed(uploadFit.r2(), 3));
         report.heading("Texture memory");
         report.paragraph("What VolumeTexture allocates for each dataset (16-bit data as R16, float as R32F, 8-bit data "
@@ -170,8 +229,14 @@ final class ScalingStudy implements Study {
                 + "uploading costs in proportion to the bytes.");
         report.table(table);
         report.csv("memory.csv", csv);
-        report.figure("memory.png", Charts.scaling("Tiger DVR: texture memory against volume size", "voxels",
-                        "texture memory (MiB)", measured, fits),
+        report.figure(
+                "memory.png",
+                Charts.scaling(
+                        "Tiger DVR: texture memory against volume size",
+                        "voxels",
+                        "texture memory (MiB)",
+                        measured,
+                        fits),
                 "Texture memory against voxels per texture format (log-log; dashed: fitted power law where a format "
                         + "has two datasets or more)");
     }
@@ -183,7 +248,8 @@ final class ScalingStudy implements Study {
     }
 
     private static XYSeries fitSeries(String name, PowerLawFit fit, double[] x) {
-        double lo = Arrays.stream(x).min().orElseThrow(), hi = Arrays.stream(x).max().orElseThrow();
+        double lo = Arrays.stream(x).min().orElseThrow(),
+                hi = Arrays.stream(x).max().orElseThrow();
         XYSeries s = new XYSeries(name + " fit, slope " + Formats.fixed(fit.exponent(), 2), true);
         s.add(lo, fit.at(lo));
         s.add(hi, fit.at(hi));

@@ -18,12 +18,19 @@ public record Spread(int n, double min, double q1, double median, double q3, dou
         Arrays.sort(sorted);
         Percentile p = new Percentile().withEstimationType(Percentile.EstimationType.R_7);
         p.setData(sorted);
-        return new Spread(sorted.length, sorted[0], p.evaluate(25), p.evaluate(50), p.evaluate(75),
-                sorted[sorted.length - 1], Arrays.stream(sorted).average().orElseThrow());
+        return new Spread(
+                sorted.length,
+                sorted[0],
+                p.evaluate(25),
+                p.evaluate(50),
+                p.evaluate(75),
+                sorted[sorted.length - 1],
+                Arrays.stream(sorted).average().orElseThrow());
     }
 
     /** Median with the interquartile range, e.g. {@code 61.2 [58.0–64.9]}, for tables. */
     public String describe(int decimals) {
-        return Formats.fixed(median, decimals) + " [" + Formats.fixed(q1, decimals) + "–" + Formats.fixed(q3, decimals) + "]";
+        return Formats.fixed(median, decimals) + " [" + Formats.fixed(q1, decimals) + "–" + Formats.fixed(q3, decimals)
+                + "]";
     }
 }

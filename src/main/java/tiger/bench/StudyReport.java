@@ -27,7 +27,9 @@ public final class StudyReport {
     }
 
     /** The path of the run's file {@code <study>-<suffix>}, e.g. {@code schemes-frames.csv}. */
-    public Path file(String suffix) { return folder.resolve(study.name() + "-" + suffix); }
+    public Path file(String suffix) {
+        return folder.resolve(study.name() + "-" + suffix);
+    }
 
     public StudyReport heading(String text) {
         markdown.append("### ").append(text).append("\n\n");
@@ -48,7 +50,11 @@ public final class StudyReport {
     public StudyReport csv(String suffix, Table table) throws IOException {
         Path file = file(suffix);
         table.writeCsv(file);
-        markdown.append("Data: [`").append(file.getFileName()).append("`](").append(file.getFileName()).append(")\n\n");
+        markdown.append("Data: [`")
+                .append(file.getFileName())
+                .append("`](")
+                .append(file.getFileName())
+                .append(")\n\n");
         return this;
     }
 
@@ -62,7 +68,13 @@ public final class StudyReport {
     /** Shows the image file {@code <study>-<suffix>}, written by the study or a peer, with {@code caption}. */
     public StudyReport image(String suffix, String caption) {
         String name = file(suffix).getFileName().toString();
-        markdown.append("![").append(caption).append("](").append(name).append(")\n\n*").append(caption).append("*\n\n");
+        markdown.append("![")
+                .append(caption)
+                .append("](")
+                .append(name)
+                .append(")\n\n*")
+                .append(caption)
+                .append("*\n\n");
         return this;
     }
 
@@ -75,16 +87,29 @@ public final class StudyReport {
     /** Records a check; its outcome goes to the report, the console and the exit status. */
     public StudyReport check(String what, boolean passed, String detail) {
         checks.add(new Check(study.name(), what, passed, detail));
-        markdown.append("**Check ").append(passed ? "passed" : "FAILED").append(":** ").append(what)
-                .append(" — ").append(detail).append("\n\n");
+        markdown.append("**Check ")
+                .append(passed ? "passed" : "FAILED")
+                .append(":** ")
+                .append(what)
+                .append(" — ")
+                .append(detail)
+                .append("\n\n");
         return this;
     }
 
-    public Study study() { return study; }
+    public Study study() {
+        return study;
+    }
 
-    public String markdown() { return markdown.toString(); }
+    public String markdown() {
+        return markdown.toString();
+    }
 
-    public List<Table> summaries() { return List.copyOf(summaries); }
+    public List<Table> summaries() {
+        return List.copyOf(summaries);
+    }
 
-    public List<Check> checks() { return List.copyOf(checks); }
+    public List<Check> checks() {
+        return List.copyOf(checks);
+    }
 }

@@ -24,23 +24,29 @@ public final class Table {
     /** Adds a row of exactly one cell per column. */
     public Table row(Object... cells) {
         if (cells.length != header.size()) {
-            throw new IllegalArgumentException("row of " + cells.length + " cells in a table of " + header.size() + " columns");
+            throw new IllegalArgumentException(
+                    "row of " + cells.length + " cells in a table of " + header.size() + " columns");
         }
         rows.add(Arrays.stream(cells).map(String::valueOf).toList());
         return this;
     }
 
-    public int rowCount() { return rows.size(); }
+    public int rowCount() {
+        return rows.size();
+    }
 
     public String csv() {
         StringBuilder out = new StringBuilder();
         for (List<String> line : lines()) {
-            out.append(String.join(",", line.stream().map(Table::csvCell).toList())).append('\n');
+            out.append(String.join(",", line.stream().map(Table::csvCell).toList()))
+                    .append('\n');
         }
         return out.toString();
     }
 
-    public void writeCsv(Path file) throws IOException { Files.writeString(file, csv()); }
+    public void writeCsv(Path file) throws IOException {
+        Files.writeString(file, csv());
+    }
 
     public String markdown() {
         StringBuilder out = new StringBuilder();
@@ -56,7 +62,8 @@ public final class Table {
     public String text() {
         int[] width = new int[header.size()];
         for (List<String> line : lines()) {
-            for (int c = 0; c < width.length; c++) width[c] = Math.max(width[c], line.get(c).length());
+            for (int c = 0; c < width.length; c++)
+                width[c] = Math.max(width[c], line.get(c).length());
         }
         StringBuilder out = new StringBuilder();
         textLine(out, header, width);
@@ -79,7 +86,8 @@ public final class Table {
 
     private static void markdownLine(StringBuilder out, List<String> cells) {
         out.append('|');
-        for (String cell : cells) out.append(' ').append(cell.replace("|", "\\|").replace("\n", " ")).append(" |");
+        for (String cell : cells)
+            out.append(' ').append(cell.replace("|", "\\|").replace("\n", " ")).append(" |");
         out.append('\n');
     }
 

@@ -88,7 +88,9 @@ final class Args {
         return v != null;
     }
 
-    List<String> positional() { return positional; }
+    List<String> positional() {
+        return positional;
+    }
 
     /** The words as given, for a command that parses its own. */
     List<String> words() {

@@ -10,7 +10,9 @@ import tiger.volume.zarr.OmeZarrWriter;
 /** {@code ./tiger convert}: any volume Tiger reads, written as an OME-Zarr pyramid; prints one JSON line of its levels. */
 final class ConvertCommand implements Command {
     @Override
-    public String name() { return "convert"; }
+    public String name() {
+        return "convert";
+    }
 
     @Override
     public String usage() {

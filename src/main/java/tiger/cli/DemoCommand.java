@@ -1,5 +1,10 @@
 package tiger.cli;
 
+import java.awt.GraphicsEnvironment;
+import java.awt.image.BufferedImage;
+import java.io.File;
+import java.nio.ByteOrder;
+import java.nio.file.Path;
 import tiger.math.Camera;
 import tiger.render.HeadlessRenderer;
 import tiger.render.RenderSettings;
@@ -12,12 +17,6 @@ import tiger.volume.VoxelType;
 import tiger.volume.io.ReadOptions;
 import tiger.volume.io.Volumes;
 
-import java.awt.GraphicsEnvironment;
-import java.awt.image.BufferedImage;
-import java.io.File;
-import java.nio.ByteOrder;
-import java.nio.file.Path;
-
 /**
  * {@code ./tiger demo}: the main job on the bundled engine CT. With a display, the viewer; with none, a rendered
  * PNG and where it was written.
@@ -29,13 +28,21 @@ final class DemoCommand implements Command {
     static final Camera DEMO_CAMERA = Camera.defaults().withOrbit(40, 25, 2.3);
 
     @Override
-    public String name() { return "demo"; }
+    public String name() {
+        return "demo";
+    }
 
     @Override
-    public String usage() { return "demo [--out FILE.png]     the viewer on the bundled engine CT, or with no display a rendered PNG"; }
+    public String usage() {
+        return "demo [--out FILE.png]     the viewer on the bundled engine CT, or with no display a rendered PNG";
+    }
 
     static Volume engine() throws tiger.volume.VolumeException {
-        return Volumes.read(DATASET, ReadOptions.builder().raw(256, 256, 128, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 1, 1, 1).build());
+        return Volumes.read(
+                DATASET,
+                ReadOptions.builder()
+                        .raw(256, 256, 128, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 1, 1, 1)
+                        .build());
     }
 
     @Override
@@ -47,12 +54,16 @@ final class DemoCommand implements Command {
             tiger.ui.ViewerFrame.open(volume, DATASET.toString(), DEMO_TF);
             return KEEP_RUNNING;
         }
-        RenderSettings settings = RenderSettings.builder(512, 512).camera(DEMO_CAMERA).shading(Shading.DEFAULT)
-                .transferFunction1D(DEMO_TF.bake(TransferFunction.DEFAULT_RESOLUTION)).build();
+        RenderSettings settings = RenderSettings.builder(512, 512)
+                .camera(DEMO_CAMERA)
+                .shading(Shading.DEFAULT)
+                .transferFunction1D(DEMO_TF.bake(TransferFunction.DEFAULT_RESOLUTION))
+                .build();
         try (HeadlessRenderer renderer = HeadlessRenderer.open(volume)) {
             BufferedImage image = renderer.image(settings);
             SliceCommand.write(image, out);
-            System.out.println("no display: rendered the engine CT front-to-back with " + renderer.info().describe());
+            System.out.println("no display: rendered the engine CT front-to-back with "
+                    + renderer.info().describe());
             System.out.println("wrote " + out.getAbsolutePath());
         }
         return 0;

@@ -1,16 +1,19 @@
 package tiger.cli;
 
-import tiger.ui.TransferFunctionEditorFrame;
-
 import java.util.List;
+import tiger.ui.TransferFunctionEditorFrame;
 
 /** {@code ./tiger editor [TF.png]}: the transfer-function editor on its own. */
 final class EditorCommand implements Command {
     @Override
-    public String name() { return "editor"; }
+    public String name() {
+        return "editor";
+    }
 
     @Override
-    public String usage() { return "editor [TF.png]          the transfer-function editor (1D and 2D), PNG + JSON sidecar"; }
+    public String usage() {
+        return "editor [TF.png]          the transfer-function editor (1D and 2D), PNG + JSON sidecar";
+    }
 
     @Override
     public int run(Args args) {

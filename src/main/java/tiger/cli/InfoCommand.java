@@ -2,8 +2,8 @@ package tiger.cli;
 
 import com.google.gson.JsonArray;
 import com.google.gson.JsonObject;
-import tiger.volume.PatientOrientation;
 import java.util.List;
+import tiger.volume.PatientOrientation;
 import tiger.volume.Volume;
 import tiger.volume.io.DicomSeriesSummary;
 import tiger.volume.io.Volumes;
@@ -11,12 +11,16 @@ import tiger.volume.io.Volumes;
 /** {@code ./tiger info}: one JSON line describing a volume. */
 final class InfoCommand implements Command {
     @Override
-    public String name() { return "info"; }
+    public String name() {
+        return "info";
+    }
 
     @Override
-    public String usage() { return "info --volume PATH [raw/slice options]   print dims, spacing, type, min, max, mean,"
+    public String usage() {
+        return "info --volume PATH [raw/slice options]   print dims, spacing, type, min, max, mean,"
                 + " the file's display window, a DICOM folder's series, its index-to-RAS+ affine and orientation code (RAS, LPI, oblique)"
-                + " and what the reader warned of, as JSON"; }
+                + " and what the reader warned of, as JSON";
+    }
 
     @Override
     public int run(Args args) throws Exception {
@@ -35,7 +39,8 @@ final class InfoCommand implements Command {
         v.affine().ifPresent(m -> {
             JsonArray rows = new JsonArray();
             // + 0.0 prints the -0.0 of a negated zero (DICOM's LPS turned to RAS) as 0.0
-            for (int r = 0; r < 4; r++) rows.add(array(m.get(r, 0) + 0.0, m.get(r, 1) + 0.0, m.get(r, 2) + 0.0, m.get(r, 3) + 0.0));
+            for (int r = 0; r < 4; r++)
+                rows.add(array(m.get(r, 0) + 0.0, m.get(r, 1) + 0.0, m.get(r, 2) + 0.0, m.get(r, 3) + 0.0));
             o.add("affine", rows);
             o.addProperty("orientation", PatientOrientation.code(m));
         });

@@ -1,17 +1,23 @@
 package tiger.cli;
 
-import tiger.volume.VolumeException;
-
 import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import tiger.volume.VolumeException;
 
 /** The {@code ./tiger} launcher's entry point: picks the subcommand and turns failures into one clear line. */
 public final class Main {
     private static final List<Command> COMMANDS = List.of(
-            new InfoCommand(), new SliceCommand(), new RenderCommand(), new ViewCommand(), new EditorCommand(), new PresetsCommand(),
-            new BenchCommand(), new DemoCommand(), new ConvertCommand());
+            new InfoCommand(),
+            new SliceCommand(),
+            new RenderCommand(),
+            new ViewCommand(),
+            new EditorCommand(),
+            new PresetsCommand(),
+            new BenchCommand(),
+            new DemoCommand(),
+            new ConvertCommand());
 
     private Main() {}
 
@@ -57,7 +63,8 @@ public final class Main {
         System.out.println("  ./tiger test            run every test (EGL/GLES headless, then desktop GL under Xvfb)");
         System.out.println("  ./tiger fuzz            a bounded fuzzing run of the volume header parsers (60 s each)");
         System.out.println("  ./tiger long-tests      the long stress cases");
-        System.out.println("  ./tiger mutation        mutation testing (PIT) of the GL-free code; report in target/pit-reports");
+        System.out.println(
+                "  ./tiger mutation        mutation testing (PIT) of the GL-free code; report in target/pit-reports");
         for (Command c : COMMANDS) System.out.println("  ./tiger " + c.usage());
         System.out.println();
         System.out.println(VolumeArgs.HELP);

@@ -2,6 +2,12 @@ package tiger.cli;
 
 import com.google.gson.JsonArray;
 import com.google.gson.JsonObject;
+import java.awt.image.BufferedImage;
+import java.io.File;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
 import tiger.math.Camera;
 import tiger.math.Rgb;
 import tiger.math.Rgba;
@@ -23,20 +29,15 @@ import tiger.volume.GradientVolume;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 
-import java.awt.image.BufferedImage;
-import java.io.File;
-import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.Arrays;
-import java.util.List;
-
 /** {@code ./tiger render}: one image on the GPU (or with the CPU reference), headless, and a JSON line about it. */
 final class RenderCommand implements Command {
     /** The composite's TF when none is given: the thesis's band in the middle of the range. */
     static final TransferFunction DEFAULT_TF = TransferFunctionPresets.middleBand();
 
     @Override
-    public String name() { return "render"; }
+    public String name() {
+        return "render";
+    }
 
     @Override
     public String usage() {
@@ -94,7 +95,8 @@ final class RenderCommand implements Command {
         SliceCommand.write(image, out);
         double[] sorted = ms.clone();
         Arrays.sort(sorted);
-        json.addProperty("frame_ms", frames % 2 == 1 ? sorted[frames / 2] : (sorted[frames / 2 - 1] + sorted[frames / 2]) / 2);
+        json.addProperty(
+                "frame_ms", frames % 2 == 1 ? sorted[frames / 2] : (sorted[frames / 2 - 1] + sorted[frames / 2]) / 2);
         json.addProperty("frames", frames);
         json.addProperty("samples", samples);
         json.add("settings", describe(settings));
@@ -107,7 +109,8 @@ final class RenderCommand implements Command {
     static RenderSettings settings(Args args) throws java.io.IOException {
         List<String> size = args.values("size", 2, 2);
         if (size == null) throw new UsageException("--size W H is required");
-        RenderSettings.Builder b = RenderSettings.builder(Args.parseInt("size", size.get(0)), Args.parseInt("size", size.get(1)));
+        RenderSettings.Builder b =
+                RenderSettings.builder(Args.parseInt("size", size.get(0)), Args.parseInt("size", size.get(1)));
         String tf = args.string("tf", null), tf2d = args.string("tf2d", null);
         if (tf != null && tf2d != null) throw new UsageException("give --tf or --tf2d, not both");
         if (tf != null) b.transferFunction1D(TransferFunctionImage.read(Path.of(tf)));
@@ -119,8 +122,11 @@ final class RenderCommand implements Command {
         b.isoSurfaces(isoSurfaces(args));
         b.mode(mode);
         b.gradientSource(GradientSource.parse(args.string("gradient", "shader")));
-        Camera camera = Camera.defaults().withOrbit(args.number("azimuth", Camera.DEFAULT_AZIMUTH),
-                args.number("elevation", Camera.DEFAULT_ELEVATION), args.number("distance", Camera.DEFAULT_DISTANCE));
+        Camera camera = Camera.defaults()
+                .withOrbit(
+                        args.number("azimuth", Camera.DEFAULT_AZIMUTH),
+                        args.number("elevation", Camera.DEFAULT_ELEVATION),
+                        args.number("distance", Camera.DEFAULT_DISTANCE));
         if (args.has("fov") && args.has("ortho")) throw new UsageException("give --fov or --ortho, not both");
         if (args.has("fov")) camera = camera.withPerspective(args.number("fov", Camera.DEFAULT_FIELD_OF_VIEW));
         if (args.has("ortho")) camera = camera.withOrthographic(args.number("ortho", Camera.DEFAULT_VIEW_HEIGHT));
@@ -130,11 +136,15 @@ final class RenderCommand implements Command {
         b.jitter(args.flag("jitter"));
         if (args.flag("shade")) b.shading(Shading.DEFAULT);
         List<String> range = args.values("range", 2, 2);
-        if (range != null) b.valueRange(new ValueRange(Args.parseDouble("range", range.get(0)), Args.parseDouble("range", range.get(1))));
+        if (range != null)
+            b.valueRange(
+                    new ValueRange(Args.parseDouble("range", range.get(0)), Args.parseDouble("range", range.get(1))));
         b.clipping(clipping(args));
         List<String> bg = args.values("background", 3, 3);
         if (bg != null) {
-            b.background(new Rgb(Args.parseDouble("background", bg.get(0)), Args.parseDouble("background", bg.get(1)),
+            b.background(new Rgb(
+                    Args.parseDouble("background", bg.get(0)),
+                    Args.parseDouble("background", bg.get(1)),
                     Args.parseDouble("background", bg.get(2))));
         }
         return b.build();
@@ -144,7 +154,8 @@ final class RenderCommand implements Command {
     private static List<IsoSurface> isoSurfaces(Args args) {
         List<IsoSurface> surfaces = new ArrayList<>();
         for (List<String> iso : args.repeated("iso", 5)) {
-            double[] v = iso.stream().mapToDouble(x -> Args.parseDouble("iso", x)).toArray();
+            double[] v =
+                    iso.stream().mapToDouble(x -> Args.parseDouble("iso", x)).toArray();
             try {
                 surfaces.add(new IsoSurface(v[0], new Rgba(v[1], v[2], v[3], v[4])));
             } catch (IllegalArgumentException e) {
@@ -159,7 +170,8 @@ final class RenderCommand implements Command {
         Clipping clipping = Clipping.NONE;
         List<String> crop = args.values("crop", 6, 6);
         if (crop != null) {
-            double[] c = crop.stream().mapToDouble(v -> Args.parseDouble("crop", v)).toArray();
+            double[] c =
+                    crop.stream().mapToDouble(v -> Args.parseDouble("crop", v)).toArray();
             try {
                 clipping = clipping.withCrop(new Vec3(c[0], c[2], c[4]), new Vec3(c[1], c[3], c[5]));
             } catch (IllegalArgumentException e) {
@@ -169,7 +181,8 @@ final class RenderCommand implements Command {
         List<ClipPlane> planes = new ArrayList<>();
         try {
             for (List<String> p : args.repeated("clip", 4)) {
-                double[] v = p.stream().mapToDouble(x -> Args.parseDouble("clip", x)).toArray();
+                double[] v =
+                        p.stream().mapToDouble(x -> Args.parseDouble("clip", x)).toArray();
                 planes.add(new ClipPlane(new Vec3(v[0], v[1], v[2]), v[3]));
             }
             return clipping.withPlanes(planes);
@@ -192,7 +205,12 @@ final class RenderCommand implements Command {
         if (s.mode() == CompositingMode.ISO) {
             JsonArray surfaces = new JsonArray();
             for (IsoSurface i : s.isoSurfaces()) {
-                surfaces.add(numbers(i.value(), i.colour().r(), i.colour().g(), i.colour().b(), i.colour().a()));
+                surfaces.add(numbers(
+                        i.value(),
+                        i.colour().r(),
+                        i.colour().g(),
+                        i.colour().b(),
+                        i.colour().a()));
             }
             o.add("iso", surfaces);
         }
@@ -203,7 +221,8 @@ final class RenderCommand implements Command {
         }
         if (!clip.planes().isEmpty()) {
             JsonArray planes = new JsonArray();
-            for (ClipPlane p : clip.planes()) planes.add(numbers(p.normal().x(), p.normal().y(), p.normal().z(), p.offset()));
+            for (ClipPlane p : clip.planes())
+                planes.add(numbers(p.normal().x(), p.normal().y(), p.normal().z(), p.offset()));
             o.add("clip", planes);
         }
         Camera c = s.camera();

@@ -1,20 +1,21 @@
 package tiger.cli;
 
+import java.awt.image.BufferedImage;
+import java.io.File;
+import java.io.IOException;
+import javax.imageio.ImageIO;
 import tiger.core.OffscreenContext;
 import tiger.render.SliceAxis;
 import tiger.render.SliceEffect;
 import tiger.render.VolumeTexture;
 import tiger.volume.Volume;
 
-import javax.imageio.ImageIO;
-import java.awt.image.BufferedImage;
-import java.io.File;
-import java.io.IOException;
-
 /** {@code ./tiger slice}: one slice as stored, drawn on the GPU, written as 8-bit grey {@code round(255·v)}. */
 final class SliceCommand implements Command {
     @Override
-    public String name() { return "slice"; }
+    public String name() {
+        return "slice";
+    }
 
     @Override
     public String usage() {
@@ -30,7 +31,8 @@ final class SliceCommand implements Command {
         args.rejectUnused();
         Volume volume = source.read();
         int n = axis == SliceAxis.X ? volume.nx() : axis == SliceAxis.Y ? volume.ny() : volume.nz();
-        if (index < 0 || index >= n) throw new UsageException("--index " + index + " outside 0.." + (n - 1) + " along " + axis);
+        if (index < 0 || index >= n)
+            throw new UsageException("--index " + index + " outside 0.." + (n - 1) + " along " + axis);
         BufferedImage image;
         try (OffscreenContext gl = OffscreenContext.create()) {
             image = gl.call(g -> {

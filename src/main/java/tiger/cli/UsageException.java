@@ -4,5 +4,7 @@ package tiger.cli;
 final class UsageException extends IllegalArgumentException {
     private static final long serialVersionUID = 1L;
 
-    UsageException(String message) { super(message); }
+    UsageException(String message) {
+        super(message);
+    }
 }

@@ -1,27 +1,34 @@
 package tiger.cli;
 
+import java.awt.GraphicsEnvironment;
+import java.nio.file.Path;
+import java.util.List;
 import tiger.tf.TransferFunctionPresets;
 import tiger.ui.ViewerFrame;
 import tiger.volume.Volume;
 
-import java.awt.GraphicsEnvironment;
-import java.nio.file.Path;
-import java.util.List;
-
 /** {@code ./tiger view [PATH]}: the interactive viewer on a volume (the bundled engine CT when none is given). */
 final class ViewCommand implements Command {
     @Override
-    public String name() { return "view"; }
+    public String name() {
+        return "view";
+    }
 
     @Override
-    public String usage() { return "view [PATH | --volume PATH] [raw/slice options]   the interactive viewer"; }
+    public String usage() {
+        return "view [PATH | --volume PATH] [raw/slice options]   the interactive viewer";
+    }
 
     @Override
     public int run(Args args) throws Exception {
         List<String> positional = args.positional();
         if (positional.size() > 1) throw new UsageException("one volume at a time, got " + positional);
-        Path path = positional.isEmpty() ? (args.has("volume") ? Path.of(args.required("volume")) : null) : Path.of(positional.get(0));
-        Volume volume = path == null ? DemoCommand.engine() : VolumeArgs.parse(args, path).read();
+        Path path = positional.isEmpty()
+                ? (args.has("volume") ? Path.of(args.required("volume")) : null)
+                : Path.of(positional.get(0));
+        Volume volume = path == null
+                ? DemoCommand.engine()
+                : VolumeArgs.parse(args, path).read();
         args.rejectUnused();
         requireDisplay();
         if (path == null) ViewerFrame.open(volume, DemoCommand.DATASET.toString(), DemoCommand.DEMO_TF);

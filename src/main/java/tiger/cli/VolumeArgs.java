@@ -1,14 +1,13 @@
 package tiger.cli;
 
+import java.nio.ByteOrder;
+import java.nio.file.Path;
+import java.util.List;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
 import tiger.volume.io.ReadOptions;
 import tiger.volume.io.Volumes;
-
-import java.nio.ByteOrder;
-import java.nio.file.Path;
-import java.util.List;
 
 /**
  * How every subcommand takes a volume: {@code --volume PATH} for a self-describing file or a DICOM folder;
@@ -35,15 +34,20 @@ final class VolumeArgs {
         this.options = options;
     }
 
-    static VolumeArgs parse(Args args) { return parse(args, Path.of(args.required("volume"))); }
+    static VolumeArgs parse(Args args) {
+        return parse(args, Path.of(args.required("volume")));
+    }
 
     /** The options for a volume whose path came another way (a positional argument). */
     static VolumeArgs parse(Args args, Path path) {
         ReadOptions.Builder b = ReadOptions.builder();
         List<String> raw = args.values("raw", 5, 8);
         if (raw != null) {
-            if (raw.size() != 5 && raw.size() != 8) throw new UsageException("--raw takes NX NY NZ TYPE ENDIAN [SX SY SZ]");
-            int nx = Args.parseInt("raw", raw.get(0)), ny = Args.parseInt("raw", raw.get(1)), nz = Args.parseInt("raw", raw.get(2));
+            if (raw.size() != 5 && raw.size() != 8)
+                throw new UsageException("--raw takes NX NY NZ TYPE ENDIAN [SX SY SZ]");
+            int nx = Args.parseInt("raw", raw.get(0)),
+                    ny = Args.parseInt("raw", raw.get(1)),
+                    nz = Args.parseInt("raw", raw.get(2));
             VoxelType type;
             try {
                 type = VoxelType.parse(raw.get(3));
@@ -74,13 +78,20 @@ final class VolumeArgs {
 
     private static ByteOrder endian(String s) {
         switch (s.toLowerCase(java.util.Locale.ROOT)) {
-            case "le": return ByteOrder.LITTLE_ENDIAN;
-            case "be": return ByteOrder.BIG_ENDIAN;
-            default: throw new UsageException("--raw: ENDIAN must be le or be, got '" + s + "'");
+            case "le":
+                return ByteOrder.LITTLE_ENDIAN;
+            case "be":
+                return ByteOrder.BIG_ENDIAN;
+            default:
+                throw new UsageException("--raw: ENDIAN must be le or be, got '" + s + "'");
         }
     }
 
-    Path path() { return path; }
+    Path path() {
+        return path;
+    }
 
-    Volume read() throws VolumeException { return Volumes.read(path, options); }
+    Volume read() throws VolumeException {
+        return Volumes.read(path, options);
+    }
 }

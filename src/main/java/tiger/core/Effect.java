@@ -1,7 +1,6 @@
 package tiger.core;
 
 import com.jogamp.opengl.GL3ES3;
-
 import java.util.ArrayList;
 import java.util.List;
 
@@ -14,10 +13,14 @@ public class Effect {
     /** What one frame ran. */
     public record FrameReport(List<String> ran, List<String> skipped) {
         /** {@return how many passes drew} */
-        public int passesRun() { return ran.size(); }
+        public int passesRun() {
+            return ran.size();
+        }
 
         /** {@return how many passes were skipped because nothing they read or draw had changed} */
-        public int passesSkipped() { return skipped.size(); }
+        public int passesSkipped() {
+            return skipped.size();
+        }
     }
 
     private final List<Pass> passes = new ArrayList<>();
@@ -37,7 +40,9 @@ public class Effect {
      * Turns the check for GL errors after every pass on or off (default: the system property {@code tiger.gl.debug}).
      * @param on whether to check
      */
-    public void setDebug(boolean on) { debug = on; }
+    public void setDebug(boolean on) {
+        debug = on;
+    }
 
     /** Makes every pass draw on the next frame, e.g. after the GL context was recreated. */
     public void invalidate() {

@@ -2,7 +2,6 @@ package tiger.core;
 
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL3ES3;
-
 import java.awt.image.BufferedImage;
 import java.nio.ByteBuffer;
 import java.nio.FloatBuffer;
@@ -28,7 +27,8 @@ public final class Framebuffer implements GLResource {
      * @param formats one colour attachment per format
      */
     public Framebuffer(String name, boolean depth, TextureFormat... formats) {
-        if (formats.length == 0) throw new IllegalArgumentException("framebuffer '" + name + "' needs a colour attachment");
+        if (formats.length == 0)
+            throw new IllegalArgumentException("framebuffer '" + name + "' needs a colour attachment");
         this.name = name;
         this.depth = depth;
         this.formats = List.of(formats);
@@ -41,7 +41,8 @@ public final class Framebuffer implements GLResource {
      * @param h the height in pixels
      */
     public void resize(GL3ES3 gl, int w, int h) {
-        if (w <= 0 || h <= 0) throw new IllegalArgumentException("framebuffer '" + name + "' size must be positive, got " + w + "x" + h);
+        if (w <= 0 || h <= 0)
+            throw new IllegalArgumentException("framebuffer '" + name + "' size must be positive, got " + w + "x" + h);
         if (id != 0 && w == width && h == height) return;
         dispose(gl);
         try {
@@ -56,7 +57,8 @@ public final class Framebuffer implements GLResource {
         for (TextureFormat f : formats) {
             String ext = f.renderExtension();
             if (gl.isGLES() && ext != null && !gl.isExtensionAvailable(ext)) {
-                throw new UnsupportedOperationException("framebuffer '" + name + "': rendering to " + f + " needs " + ext);
+                throw new UnsupportedOperationException(
+                        "framebuffer '" + name + "': rendering to " + f + " needs " + ext);
             }
         }
         int[] ids = new int[1];
@@ -74,7 +76,12 @@ public final class Framebuffer implements GLResource {
         gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, id);
         int[] drawBuffers = new int[colours.size()];
         for (int i = 0; i < colours.size(); i++) {
-            gl.glFramebufferTexture2D(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0 + i, GL.GL_TEXTURE_2D, colours.get(i).id(), 0);
+            gl.glFramebufferTexture2D(
+                    GL.GL_FRAMEBUFFER,
+                    GL.GL_COLOR_ATTACHMENT0 + i,
+                    GL.GL_TEXTURE_2D,
+                    colours.get(i).id(),
+                    0);
             drawBuffers[i] = GL.GL_COLOR_ATTACHMENT0 + i;
         }
         gl.glDrawBuffers(drawBuffers.length, drawBuffers, 0);
@@ -89,18 +96,24 @@ public final class Framebuffer implements GLResource {
         int status = gl.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER);
         bindDefault(gl);
         if (status != GL.GL_FRAMEBUFFER_COMPLETE) {
-            throw new IllegalStateException("framebuffer '" + name + "' " + formats + " " + w + "x" + h + " is incomplete: " + statusName(status));
+            throw new IllegalStateException("framebuffer '" + name + "' " + formats + " " + w + "x" + h
+                    + " is incomplete: " + statusName(status));
         }
         GLErrors.check(gl, "creation of framebuffer '" + name + "'");
     }
 
     private static String statusName(int status) {
         switch (status) {
-            case GL.GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT: return "incomplete attachment";
-            case GL.GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT: return "missing attachment";
-            case GL.GL_FRAMEBUFFER_UNSUPPORTED: return "format combination unsupported";
-            case GL3ES3.GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE: return "incomplete multisample";
-            default: return "status 0x" + Integer.toHexString(status);
+            case GL.GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT:
+                return "incomplete attachment";
+            case GL.GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT:
+                return "missing attachment";
+            case GL.GL_FRAMEBUFFER_UNSUPPORTED:
+                return "format combination unsupported";
+            case GL3ES3.GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE:
+                return "incomplete multisample";
+            default:
+                return "status 0x" + Integer.toHexString(status);
         }
     }
 
@@ -133,7 +146,9 @@ public final class Framebuffer implements GLResource {
      * contents of any target share one, so a pass that remembers the stamp its own draw left can tell whether
      * anything else drew here since.
      */
-    long contents() { return colours.isEmpty() ? 0 : colours.get(0).revision(); }
+    long contents() {
+        return colours.isEmpty() ? 0 : colours.get(0).revision();
+    }
 
     /**
      * Colour attachment {@code i}, readable by later passes.
@@ -146,19 +161,29 @@ public final class Framebuffer implements GLResource {
     }
 
     /** {@return the width of the attachments in pixels (0 before the first resize)} */
-    public int width() { return width; }
+    public int width() {
+        return width;
+    }
 
     /** {@return how many colour attachments the target has} */
-    public int colourCount() { return formats.size(); }
+    public int colourCount() {
+        return formats.size();
+    }
 
     /** {@return the height of the attachments in pixels (0 before the first resize)} */
-    public int height() { return height; }
+    public int height() {
+        return height;
+    }
 
     /** {@return the debug name} */
-    public String name() { return name; }
+    public String name() {
+        return name;
+    }
 
     /** {@return the GL framebuffer name, 0 before the first resize or after dispose} */
-    public int id() { return id; }
+    public int id() {
+        return id;
+    }
 
     /**
      * Reads attachment {@code i} as 8-bit RGB(A), rows top first.
@@ -171,7 +196,8 @@ public final class Framebuffer implements GLResource {
         requireBuilt();
         ByteBuffer px = ByteBuffer.allocateDirect(width * height * 4);
         readInto(gl, i, GL.GL_UNSIGNED_BYTE, px);
-        BufferedImage img = new BufferedImage(width, height, alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
+        BufferedImage img =
+                new BufferedImage(width, height, alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
         // straight into the image's pixels: setRGB converts each one through the colour model, which costs a
         // progressive view's frame more than its reduced ray pass
         int[] pixels = ((java.awt.image.DataBufferInt) img.getRaster().getDataBuffer()).getData();
@@ -180,7 +206,8 @@ public final class Framebuffer implements GLResource {
             px.get((height - 1 - y) * width * 4, rgba);
             for (int x = 0, o = 0; x < width; x++, o += 4) {
                 int a = alpha ? (rgba[o + 3] & 0xFF) : 0xFF;
-                pixels[y * width + x] = a << 24 | (rgba[o] & 0xFF) << 16 | (rgba[o + 1] & 0xFF) << 8 | (rgba[o + 2] & 0xFF);
+                pixels[y * width + x] =
+                        a << 24 | (rgba[o] & 0xFF) << 16 | (rgba[o + 1] & 0xFF) << 8 | (rgba[o + 2] & 0xFF);
             }
         }
         return img;
@@ -205,7 +232,9 @@ public final class Framebuffer implements GLResource {
             }
             return out;
         }
-        FloatBuffer px = ByteBuffer.allocateDirect(width * height * 16).order(java.nio.ByteOrder.nativeOrder()).asFloatBuffer();
+        FloatBuffer px = ByteBuffer.allocateDirect(width * height * 16)
+                .order(java.nio.ByteOrder.nativeOrder())
+                .asFloatBuffer();
         readInto(gl, i, GL.GL_FLOAT, px);
         float[] out = new float[width * height * 4];
         for (int y = 0; y < height; y++) {

@@ -12,5 +12,7 @@ public final class GLContextException extends RuntimeException {
      * @param message what failed
      * @param cause the exception behind it, or null
      */
-    public GLContextException(String message, Throwable cause) { super(message, cause); }
+    public GLContextException(String message, Throwable cause) {
+        super(message, cause);
+    }
 }

@@ -24,12 +24,18 @@ public final class GLErrors {
 
     private static String name(int error) {
         switch (error) {
-            case GL.GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-            case GL.GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-            case GL.GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-            case GL.GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-            case GL.GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
-            default: return "0x" + Integer.toHexString(error);
+            case GL.GL_INVALID_ENUM:
+                return "GL_INVALID_ENUM";
+            case GL.GL_INVALID_VALUE:
+                return "GL_INVALID_VALUE";
+            case GL.GL_INVALID_OPERATION:
+                return "GL_INVALID_OPERATION";
+            case GL.GL_OUT_OF_MEMORY:
+                return "GL_OUT_OF_MEMORY";
+            case GL.GL_INVALID_FRAMEBUFFER_OPERATION:
+                return "GL_INVALID_FRAMEBUFFER_OPERATION";
+            default:
+                return "0x" + Integer.toHexString(error);
         }
     }
 }

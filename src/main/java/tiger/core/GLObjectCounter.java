@@ -2,7 +2,6 @@ package tiger.core;
 
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GLContext;
-
 import java.util.EnumMap;
 import java.util.Map;
 
@@ -13,13 +12,20 @@ import java.util.Map;
 public final class GLObjectCounter {
     /** The kinds of GL object the toolkit creates. */
     public enum Kind {
-        /** A texture object. */ TEXTURE,
-        /** A framebuffer object. */ FRAMEBUFFER,
-        /** A renderbuffer (a framebuffer's depth attachment). */ RENDERBUFFER,
-        /** A linked program. */ PROGRAM,
-        /** A shader object, alive only while its program is built. */ SHADER,
-        /** A vertex or index buffer. */ BUFFER,
-        /** A vertex array object. */ VERTEX_ARRAY
+        /** A texture object. */
+        TEXTURE,
+        /** A framebuffer object. */
+        FRAMEBUFFER,
+        /** A renderbuffer (a framebuffer's depth attachment). */
+        RENDERBUFFER,
+        /** A linked program. */
+        PROGRAM,
+        /** A shader object, alive only while its program is built. */
+        SHADER,
+        /** A vertex or index buffer. */
+        BUFFER,
+        /** A vertex array object. */
+        VERTEX_ARRAY
     }
 
     private static final String KEY = GLObjectCounter.class.getName();
@@ -42,19 +48,29 @@ public final class GLObjectCounter {
         return c;
     }
 
-    synchronized void created(Kind kind) { live.merge(kind, 1, Integer::sum); }
+    synchronized void created(Kind kind) {
+        live.merge(kind, 1, Integer::sum);
+    }
 
-    synchronized void deleted(Kind kind) { live.merge(kind, -1, Integer::sum); }
+    synchronized void deleted(Kind kind) {
+        live.merge(kind, -1, Integer::sum);
+    }
 
     /**
      * {@return how many objects of {@code kind} are alive}
      * @param kind the kind of GL object
      */
-    public synchronized int live(Kind kind) { return live.getOrDefault(kind, 0); }
+    public synchronized int live(Kind kind) {
+        return live.getOrDefault(kind, 0);
+    }
 
     /** {@return how many objects of all kinds are alive} */
-    public synchronized int total() { return live.values().stream().mapToInt(Integer::intValue).sum(); }
+    public synchronized int total() {
+        return live.values().stream().mapToInt(Integer::intValue).sum();
+    }
 
     @Override
-    public synchronized String toString() { return "live GL objects " + live; }
+    public synchronized String toString() {
+        return "live GL objects " + live;
+    }
 }

@@ -22,10 +22,14 @@ public enum GLRoute {
 
     private final String glslHeader;
 
-    GLRoute(String glslHeader) { this.glslHeader = glslHeader; }
+    GLRoute(String glslHeader) {
+        this.glslHeader = glslHeader;
+    }
 
     /** {@return the {@code #version} line and precision statements for this route} */
-    public String glslHeader() { return glslHeader; }
+    public String glslHeader() {
+        return glslHeader;
+    }
 
     /** The JOGL profile this route asks for. */
     GLProfile profile() {

@@ -2,7 +2,6 @@ package tiger.core;
 
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL3ES3;
-
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.FloatBuffer;
@@ -35,7 +34,8 @@ public final class Geometry implements GLResource {
      */
     public Geometry(List<Vertex> vertices, short[] indices) {
         for (short i : indices) {
-            if (i < 0 || i >= vertices.size()) throw new IllegalArgumentException("index " + i + " outside " + vertices.size() + " vertices");
+            if (i < 0 || i >= vertices.size())
+                throw new IllegalArgumentException("index " + i + " outside " + vertices.size() + " vertices");
         }
         this.vertices = List.copyOf(vertices);
         this.indices = indices.clone();
@@ -59,14 +59,18 @@ public final class Geometry implements GLResource {
     }
 
     /** {@return the unit cube {@code [-1,1]³}} */
-    public static Geometry unitCube() { return box(1, 1, 1); }
+    public static Geometry unitCube() {
+        return box(1, 1, 1);
+    }
 
     /** {@return one triangle covering the viewport in clip space, texture coordinates 0..1 over the viewport} */
     public static Geometry fullScreenTriangle() {
-        return new Geometry(List.of(
-                new Vertex(-1, -1, 0).setTextureCoords(0, 0, 0),
-                new Vertex(3, -1, 0).setTextureCoords(2, 0, 0),
-                new Vertex(-1, 3, 0).setTextureCoords(0, 2, 0)), new short[] {0, 1, 2});
+        return new Geometry(
+                List.of(
+                        new Vertex(-1, -1, 0).setTextureCoords(0, 0, 0),
+                        new Vertex(3, -1, 0).setTextureCoords(2, 0, 0),
+                        new Vertex(-1, 3, 0).setTextureCoords(0, 2, 0)),
+                new short[] {0, 1, 2});
     }
 
     /**
@@ -81,10 +85,15 @@ public final class Geometry implements GLResource {
     }
 
     private void upload(GL3ES3 gl) {
-        FloatBuffer data = ByteBuffer.allocateDirect(vertices.size() * 6 * 4).order(ByteOrder.nativeOrder()).asFloatBuffer();
-        for (Vertex v : vertices) data.put(v.x()).put(v.y()).put(v.z()).put(v.s()).put(v.t()).put(v.r());
+        FloatBuffer data = ByteBuffer.allocateDirect(vertices.size() * 6 * 4)
+                .order(ByteOrder.nativeOrder())
+                .asFloatBuffer();
+        for (Vertex v : vertices)
+            data.put(v.x()).put(v.y()).put(v.z()).put(v.s()).put(v.t()).put(v.r());
         data.flip();
-        ShortBuffer idx = ByteBuffer.allocateDirect(indices.length * 2).order(ByteOrder.nativeOrder()).asShortBuffer();
+        ShortBuffer idx = ByteBuffer.allocateDirect(indices.length * 2)
+                .order(ByteOrder.nativeOrder())
+                .asShortBuffer();
         idx.put(indices).flip();
         GLObjectCounter counter = GLObjectCounter.of(gl);
         int[] ids = new int[2];

@@ -5,7 +5,6 @@ import com.jogamp.opengl.GLContext;
 import com.jogamp.opengl.GLDrawableFactory;
 import com.jogamp.opengl.GLOffscreenAutoDrawable;
 import com.jogamp.opengl.GLProfile;
-
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
@@ -40,8 +39,8 @@ public final class OffscreenContext implements AutoCloseable {
                 GLCapabilities caps = new GLCapabilities(profile);
                 caps.setOnscreen(false);
                 caps.setFBO(true);
-                GLOffscreenAutoDrawable d = GLDrawableFactory.getFactory(profile)
-                        .createOffscreenAutoDrawable(null, caps, null, 16, 16);
+                GLOffscreenAutoDrawable d =
+                        GLDrawableFactory.getFactory(profile).createOffscreenAutoDrawable(null, caps, null, 16, 16);
                 d.display(); // realizes the drawable and creates its context
                 if (d.getContext().makeCurrent() == GLContext.CONTEXT_NOT_CURRENT) {
                     d.destroy();
@@ -67,7 +66,9 @@ public final class OffscreenContext implements AutoCloseable {
     }
 
     /** {@return the route, version and renderer of this context} */
-    public GLInfo info() { return info; }
+    public GLInfo info() {
+        return info;
+    }
 
     /**
      * Runs {@code work} on the GL thread and waits for it. Unchecked exceptions thrown there are rethrown here as they
@@ -86,7 +87,9 @@ public final class OffscreenContext implements AutoCloseable {
      * Like {@link #call} for work with no result.
      * @param work what to run
      */
-    public void run(GLCall<?> work) { call(work); }
+    public void run(GLCall<?> work) {
+        call(work);
+    }
 
     private <T> T submit(java.util.concurrent.Callable<T> work) {
         Future<T> f = thread.submit(work);

@@ -3,7 +3,6 @@ package tiger.core;
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL2ES3;
 import com.jogamp.opengl.GL3ES3;
-
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -24,9 +23,12 @@ import java.util.function.Supplier;
 public final class Pass {
     /** Which faces to cull. */
     public enum Cull {
-        /** Draw both faces. */ NONE,
-        /** Cull back faces. */ BACK,
-        /** Cull front faces. */ FRONT
+        /** Draw both faces. */
+        NONE,
+        /** Cull back faces. */
+        BACK,
+        /** Cull front faces. */
+        FRONT
     }
 
     private final String name;
@@ -82,7 +84,9 @@ public final class Pass {
     }
 
     /** {@return the uniform values this pass sets before drawing} */
-    public Uniforms uniforms() { return uniforms; }
+    public Uniforms uniforms() {
+        return uniforms;
+    }
 
     /**
      * Sets the faces to cull (default none).
@@ -126,20 +130,29 @@ public final class Pass {
     }
 
     /** {@return the debug name} */
-    public String name() { return name; }
+    public String name() {
+        return name;
+    }
 
     /** {@return the framebuffer this pass draws into} */
-    public Framebuffer target() { return target; }
+    public Framebuffer target() {
+        return target;
+    }
 
     /** Forgets the last run, so the next {@link #render} draws. */
-    public void invalidate() { lastRun = null; }
+    public void invalidate() {
+        lastRun = null;
+    }
 
     /**
      * Whether {@link #render} would skip: the target still holds this pass's last draw of the same state.
      * @return whether the pass would skip
      */
     public boolean isCurrent() {
-        return lastRun != null && target.id() != 0 && target.contents() == drawnContents && readState().equals(lastRun);
+        return lastRun != null
+                && target.id() != 0
+                && target.contents() == drawnContents
+                && readState().equals(lastRun);
     }
 
     /**
@@ -194,7 +207,10 @@ public final class Pass {
         s.add(target.height());
         s.add(uniforms.revision());
         s.add(cull);
-        s.add(clearColour == null ? List.of() : List.of(clearColour[0], clearColour[1], clearColour[2], clearColour[3]));
+        s.add(
+                clearColour == null
+                        ? List.of()
+                        : List.of(clearColour[0], clearColour[1], clearColour[2], clearColour[3]));
         for (Map.Entry<Integer, float[]> c : attachmentClears.entrySet()) {
             s.add(c.getKey());
             for (float v : c.getValue()) s.add(v);

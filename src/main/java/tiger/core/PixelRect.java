@@ -16,12 +16,16 @@ public record PixelRect(int x, int y, int width, int height) {
     }
 
     /** {@return whether the rectangle holds no pixel} */
-    public boolean isEmpty() { return width == 0 || height == 0; }
+    public boolean isEmpty() {
+        return width == 0 || height == 0;
+    }
 
     /**
      * {@return whether this rectangle covers every pixel of a {@code w}×{@code h} target}
      * @param w the target's width
      * @param h the target's height
      */
-    public boolean covers(int w, int h) { return x <= 0 && y <= 0 && x + width >= w && y + height >= h; }
+    public boolean covers(int w, int h) {
+        return x <= 0 && y <= 0 && x + width >= w && y + height >= h;
+    }
 }

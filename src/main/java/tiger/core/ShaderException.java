@@ -8,5 +8,7 @@ public final class ShaderException extends RuntimeException {
      * An exception with {@code message}.
      * @param message the file, line and driver log
      */
-    public ShaderException(String message) { super(message); }
+    public ShaderException(String message) {
+        super(message);
+    }
 }

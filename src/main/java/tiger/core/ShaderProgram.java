@@ -2,7 +2,6 @@ package tiger.core;
 
 import com.jogamp.opengl.GL2ES2;
 import com.jogamp.opengl.GL3ES3;
-
 import java.util.HashMap;
 import java.util.Map;
 
@@ -57,8 +56,8 @@ public final class ShaderProgram implements GLResource {
             String log = programLog(gl, program);
             gl.glDeleteProgram(program);
             counter.deleted(GLObjectCounter.Kind.PROGRAM);
-            throw new ShaderException("link of shaders/" + vertex + " + shaders/" + fragment + " failed:\n"
-                    + fs.mapLog(log));
+            throw new ShaderException(
+                    "link of shaders/" + vertex + " + shaders/" + fragment + " failed:\n" + fs.mapLog(log));
         }
         return new ShaderProgram(vertex + "+" + fragment, program);
     }
@@ -76,7 +75,8 @@ public final class ShaderProgram implements GLResource {
             byte[] log = new byte[Math.max(1, len[0])];
             gl.glGetShaderInfoLog(shader, log.length, null, 0, log, 0);
             deleteShader(gl, shader);
-            String text = src.mapLog(new String(log, 0, Math.max(0, len[0] - 1), java.nio.charset.StandardCharsets.UTF_8));
+            String text =
+                    src.mapLog(new String(log, 0, Math.max(0, len[0] - 1), java.nio.charset.StandardCharsets.UTF_8));
             throw new ShaderException("compile of shaders/" + path + " failed:\n" + text.strip());
         }
         return shader;
@@ -115,7 +115,9 @@ public final class ShaderProgram implements GLResource {
     }
 
     /** {@return the debug name: the shader files it was built from} */
-    public String name() { return name; }
+    public String name() {
+        return name;
+    }
 
     @Override
     public void dispose(GL3ES3 gl) {

@@ -53,15 +53,25 @@ public final class ShaderSource {
             if (quoted.matches()) {
                 selected.put(d.getKey(), quoted.group(1));
             } else {
-                out.append("#define ").append(d.getKey()).append(' ').append(d.getValue()).append('\n');
+                out.append("#define ")
+                        .append(d.getKey())
+                        .append(' ')
+                        .append(d.getValue())
+                        .append('\n');
             }
         }
         expand(path, null, 0, selected, files, new HashSet<>(), out);
         return new ShaderSource(out.toString(), List.copyOf(files));
     }
 
-    private static void expand(String path, String includer, int includerLine, Map<String, String> selected,
-                               List<String> files, Set<String> seen, StringBuilder out) {
+    private static void expand(
+            String path,
+            String includer,
+            int includerLine,
+            Map<String, String> selected,
+            List<String> files,
+            Set<String> seen,
+            StringBuilder out) {
         if (!seen.add(path)) return; // each piece once, which also breaks include cycles
         String body = read(path, includer, includerLine);
         int index = files.size();
@@ -97,7 +107,9 @@ public final class ShaderSource {
     }
 
     /** {@return the text handed to the driver} */
-    public String text() { return text; }
+    public String text() {
+        return text;
+    }
 
     /**
      * Rewrites a driver log so that each {@code N:line} location reads {@code shaders/file:line}.

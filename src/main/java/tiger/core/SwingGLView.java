@@ -6,11 +6,10 @@ import com.jogamp.opengl.GLCapabilities;
 import com.jogamp.opengl.GLEventListener;
 import com.jogamp.opengl.GLProfile;
 import com.jogamp.opengl.awt.GLJPanel;
-
-import javax.swing.JPanel;
 import java.awt.BorderLayout;
 import java.util.Map;
 import java.util.function.Consumer;
+import javax.swing.JPanel;
 
 /**
  * A Swing component showing a {@link GLScene}: a {@link GLJPanel} on the desktop GL 3.3 core profile whose frame is
@@ -24,6 +23,7 @@ public final class SwingGLView extends JPanel {
     private final transient GLScene scene;
     /** The GL surface the frames are drawn on. */
     private final GLJPanel panel;
+
     private transient Consumer<Throwable> errorHandler = Throwable::printStackTrace;
 
     /**
@@ -47,16 +47,22 @@ public final class SwingGLView extends JPanel {
      * Where errors thrown on the GL thread go (they are printed by default).
      * @param handler receives each error, on the GL thread
      */
-    public void setErrorHandler(Consumer<Throwable> handler) { errorHandler = handler; }
+    public void setErrorHandler(Consumer<Throwable> handler) {
+        errorHandler = handler;
+    }
 
     /**
      * The component that receives the mouse and keyboard: listeners for the view go here.
      * @return the GL surface
      */
-    public java.awt.Component surface() { return panel; }
+    public java.awt.Component surface() {
+        return panel;
+    }
 
     /** Asks for a new frame; cheap to call often, Swing coalesces repaints. */
-    public void requestFrame() { panel.repaint(); }
+    public void requestFrame() {
+        panel.repaint();
+    }
 
     /**
      * Runs {@code work} on the GL thread with the context current, before the next frame.

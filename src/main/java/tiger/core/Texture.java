@@ -2,7 +2,6 @@ package tiger.core;
 
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL3ES3;
-
 import java.util.concurrent.atomic.AtomicLong;
 
 /**
@@ -74,21 +73,31 @@ public abstract class Texture implements GLResource {
     }
 
     /** {@return the GL texture name, 0 before init or after dispose} */
-    public int id() { return id; }
+    public int id() {
+        return id;
+    }
 
     /** {@return the GL target} */
-    public int target() { return target; }
+    public int target() {
+        return target;
+    }
 
     /** {@return the debug name} */
-    public String name() { return name; }
+    public String name() {
+        return name;
+    }
 
     /** {@return the texel format of the last load, or null before the first} */
-    public TextureFormat format() { return format; }
+    public TextureFormat format() {
+        return format;
+    }
 
     /**
      * {@return the stamp of the last load or draw; a new one, never used before, whenever the texels may have changed}
      */
-    public long revision() { return revision; }
+    public long revision() {
+        return revision;
+    }
 
     /**
      * Bytes of texture memory this texture holds.
@@ -97,7 +106,9 @@ public abstract class Texture implements GLResource {
     public abstract long byteSize();
 
     /** Takes a new revision: subclasses call it whenever the texels may have changed. */
-    protected void touched() { revision = REVISIONS.incrementAndGet(); }
+    protected void touched() {
+        revision = REVISIONS.incrementAndGet();
+    }
 
     /**
      * Checks that the texture exists.
@@ -115,7 +126,8 @@ public abstract class Texture implements GLResource {
     protected static void requireSupport(GL3ES3 gl, TextureFormat f) {
         String ext = f.requiredExtension();
         if (gl.isGLES() && ext != null && !gl.isExtensionAvailable(ext)) {
-            throw new UnsupportedOperationException("texture format " + f + " needs " + ext + ", which this GLES context lacks");
+            throw new UnsupportedOperationException(
+                    "texture format " + f + " needs " + ext + ", which this GLES context lacks");
         }
     }
 

@@ -2,7 +2,6 @@ package tiger.core;
 
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL3ES3;
-
 import java.nio.Buffer;
 import java.nio.FloatBuffer;
 
@@ -17,7 +16,9 @@ public final class Texture2D extends Texture {
      * A 2D texture; a load creates it.
      * @param name the debug name
      */
-    public Texture2D(String name) { super(GL.GL_TEXTURE_2D, name); }
+    public Texture2D(String name) {
+        super(GL.GL_TEXTURE_2D, name);
+    }
 
     /**
      * Uploads float RGBA texels, rows bottom first, {@code 4·w·h} values.
@@ -28,7 +29,8 @@ public final class Texture2D extends Texture {
      * @param rgba the values
      */
     public void loadRgba(GL3ES3 gl, int w, int h, TextureFormat f, float[] rgba) {
-        if (rgba.length != 4 * w * h) throw new IllegalArgumentException("need " + 4 * w * h + " floats, got " + rgba.length);
+        if (rgba.length != 4 * w * h)
+            throw new IllegalArgumentException("need " + 4 * w * h + " floats, got " + rgba.length);
         load(gl, w, h, f, FloatBuffer.wrap(rgba));
     }
 
@@ -42,7 +44,8 @@ public final class Texture2D extends Texture {
      * @param texels the texels, rows bottom first
      */
     public void load(GL3ES3 gl, int w, int h, TextureFormat f, Buffer texels) {
-        if (w <= 0 || h <= 0) throw new IllegalArgumentException("texture '" + name() + "' size must be positive, got " + w + "x" + h);
+        if (w <= 0 || h <= 0)
+            throw new IllegalArgumentException("texture '" + name() + "' size must be positive, got " + w + "x" + h);
         requireSupport(gl, f);
         init(gl);
         bind(gl, 0);
@@ -60,13 +63,19 @@ public final class Texture2D extends Texture {
     }
 
     /** {@return the width of the last load in texels} */
-    public int width() { return width; }
+    public int width() {
+        return width;
+    }
 
     /** {@return the height of the last load in texels} */
-    public int height() { return height; }
+    public int height() {
+        return height;
+    }
 
     @Override
-    public long byteSize() { return format == null ? 0 : (long) width * height * format.bytesPerTexel(); }
+    public long byteSize() {
+        return format == null ? 0 : (long) width * height * format.bytesPerTexel();
+    }
 
     @Override
     public void dispose(GL3ES3 gl) {

@@ -2,7 +2,6 @@ package tiger.core;
 
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL3ES3;
-
 import java.nio.Buffer;
 
 /**
@@ -17,7 +16,9 @@ public final class Texture3D extends Texture {
      * A 3D texture; a load creates it.
      * @param name the debug name
      */
-    public Texture3D(String name) { super(GL3ES3.GL_TEXTURE_3D, name); }
+    public Texture3D(String name) {
+        super(GL3ES3.GL_TEXTURE_3D, name);
+    }
 
     /**
      * {@return the largest edge this context allows}
@@ -53,7 +54,8 @@ public final class Texture3D extends Texture {
     public void loadData(GL3ES3 gl, int nx, int ny, int nz, TextureFormat f, Buffer texels) {
         int max = maxSize(gl);
         if (nx <= 0 || ny <= 0 || nz <= 0) {
-            throw new IllegalArgumentException("3D texture '" + name() + "' dims must be positive, got " + nx + "x" + ny + "x" + nz);
+            throw new IllegalArgumentException(
+                    "3D texture '" + name() + "' dims must be positive, got " + nx + "x" + ny + "x" + nz);
         }
         if (nx > max || ny > max || nz > max) {
             throw new IllegalArgumentException("volume " + nx + "x" + ny + "x" + nz + " is too large for this GL: "
@@ -93,16 +95,24 @@ public final class Texture3D extends Texture {
     }
 
     /** {@return the size of the last load along x, in texels} */
-    public int nx() { return nx; }
+    public int nx() {
+        return nx;
+    }
 
     /** {@return the size of the last load along y, in texels} */
-    public int ny() { return ny; }
+    public int ny() {
+        return ny;
+    }
 
     /** {@return the size of the last load along z, in texels} */
-    public int nz() { return nz; }
+    public int nz() {
+        return nz;
+    }
 
     @Override
-    public long byteSize() { return format == null ? 0 : (long) nx * ny * nz * format.bytesPerTexel(); }
+    public long byteSize() {
+        return format == null ? 0 : (long) nx * ny * nz * format.bytesPerTexel();
+    }
 
     @Override
     public void dispose(GL3ES3 gl) {

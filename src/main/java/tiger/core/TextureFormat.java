@@ -39,17 +39,26 @@ public enum TextureFormat {
     }
 
     /** {@return the bytes a texel takes in client memory} */
-    public int bytesPerTexel() { return bytesPerTexel; }
+    public int bytesPerTexel() {
+        return bytesPerTexel;
+    }
 
     /** {@return whether reads from this format come back as floats wider than 8 bits} */
-    public boolean isFloat() { return this == R16F || this == R32F || this == RGBA16F || this == RGBA32F; }
+    public boolean isFloat() {
+        return this == R16F || this == R32F || this == RGBA16F || this == RGBA32F;
+    }
 
     /** {@return the GLES extension this format needs to be sampled with linear filtering, or null} */
     public String requiredExtension() {
         switch (this) {
-            case R16: case RGBA16_SNORM: return "GL_EXT_texture_norm16";
-            case R32F: case RGBA32F: return "GL_OES_texture_float_linear";
-            default: return null;
+            case R16:
+            case RGBA16_SNORM:
+                return "GL_EXT_texture_norm16";
+            case R32F:
+            case RGBA32F:
+                return "GL_OES_texture_float_linear";
+            default:
+                return null;
         }
     }
 

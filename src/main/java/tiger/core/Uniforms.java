@@ -1,7 +1,6 @@
 package tiger.core;
 
 import com.jogamp.opengl.GL3ES3;
-
 import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.Map;
@@ -11,7 +10,12 @@ import java.util.Map;
  * value again does not, which is what lets an {@link Effect} skip a pass whose uniforms are unchanged.
  */
 public final class Uniforms {
-    private enum Kind { FLOAT, INT, UINT, MAT4 }
+    private enum Kind {
+        FLOAT,
+        INT,
+        UINT,
+        MAT4
+    }
 
     private record Value(Kind kind, float[] floats, int[] ints) {
         boolean same(Value o) {
@@ -62,7 +66,8 @@ public final class Uniforms {
      * @return these uniforms
      */
     public Uniforms setMatrix(String name, float[] columnMajor) {
-        if (columnMajor.length != 16) throw new IllegalArgumentException(name + ": a mat4 takes 16 values, got " + columnMajor.length);
+        if (columnMajor.length != 16)
+            throw new IllegalArgumentException(name + ": a mat4 takes 16 values, got " + columnMajor.length);
         return put(name, new Value(Kind.MAT4, columnMajor.clone(), null));
     }
 
@@ -79,7 +84,9 @@ public final class Uniforms {
     }
 
     /** {@return a stamp that changes whenever any value changes} */
-    public long revision() { return revision; }
+    public long revision() {
+        return revision;
+    }
 
     /** Uploads every value to {@code program}, which must be in use. */
     void apply(GL3ES3 gl, ShaderProgram program) {
@@ -88,29 +95,52 @@ public final class Uniforms {
             if (loc < 0) continue;
             Value v = e.getValue();
             switch (v.kind) {
-                case MAT4: gl.glUniformMatrix4fv(loc, 1, false, v.floats, 0); break;
+                case MAT4:
+                    gl.glUniformMatrix4fv(loc, 1, false, v.floats, 0);
+                    break;
                 case FLOAT:
                     switch (v.floats.length) {
-                        case 1: gl.glUniform1fv(loc, 1, v.floats, 0); break;
-                        case 2: gl.glUniform2fv(loc, 1, v.floats, 0); break;
-                        case 3: gl.glUniform3fv(loc, 1, v.floats, 0); break;
-                        default: gl.glUniform4fv(loc, 1, v.floats, 0);
+                        case 1:
+                            gl.glUniform1fv(loc, 1, v.floats, 0);
+                            break;
+                        case 2:
+                            gl.glUniform2fv(loc, 1, v.floats, 0);
+                            break;
+                        case 3:
+                            gl.glUniform3fv(loc, 1, v.floats, 0);
+                            break;
+                        default:
+                            gl.glUniform4fv(loc, 1, v.floats, 0);
                     }
                     break;
                 case INT:
                     switch (v.ints.length) {
-                        case 1: gl.glUniform1iv(loc, 1, v.ints, 0); break;
-                        case 2: gl.glUniform2iv(loc, 1, v.ints, 0); break;
-                        case 3: gl.glUniform3iv(loc, 1, v.ints, 0); break;
-                        default: gl.glUniform4iv(loc, 1, v.ints, 0);
+                        case 1:
+                            gl.glUniform1iv(loc, 1, v.ints, 0);
+                            break;
+                        case 2:
+                            gl.glUniform2iv(loc, 1, v.ints, 0);
+                            break;
+                        case 3:
+                            gl.glUniform3iv(loc, 1, v.ints, 0);
+                            break;
+                        default:
+                            gl.glUniform4iv(loc, 1, v.ints, 0);
                     }
                     break;
                 default:
                     switch (v.ints.length) {
-                        case 1: gl.glUniform1uiv(loc, 1, v.ints, 0); break;
-                        case 2: gl.glUniform2uiv(loc, 1, v.ints, 0); break;
-                        case 3: gl.glUniform3uiv(loc, 1, v.ints, 0); break;
-                        default: gl.glUniform4uiv(loc, 1, v.ints, 0);
+                        case 1:
+                            gl.glUniform1uiv(loc, 1, v.ints, 0);
+                            break;
+                        case 2:
+                            gl.glUniform2uiv(loc, 1, v.ints, 0);
+                            break;
+                        case 3:
+                            gl.glUniform3uiv(loc, 1, v.ints, 0);
+                            break;
+                        default:
+                            gl.glUniform4uiv(loc, 1, v.ints, 0);
                     }
             }
         }

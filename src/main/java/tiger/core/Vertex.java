@@ -32,15 +32,27 @@ public final class Vertex {
     }
 
     /** {@return the position's x} */
-    public float x() { return x; }
+    public float x() {
+        return x;
+    }
     /** {@return the position's y} */
-    public float y() { return y; }
+    public float y() {
+        return y;
+    }
     /** {@return the position's z} */
-    public float z() { return z; }
+    public float z() {
+        return z;
+    }
     /** {@return the texture coordinate s} */
-    public float s() { return s; }
+    public float s() {
+        return s;
+    }
     /** {@return the texture coordinate t} */
-    public float t() { return t; }
+    public float t() {
+        return t;
+    }
     /** {@return the texture coordinate r} */
-    public float r() { return r; }
+    public float r() {
+        return r;
+    }
 }

@@ -14,8 +14,13 @@ package tiger.math;
  * @param orthographic whether {@code viewHeight} (orthographic) or {@code fieldOfView} (perspective) applies;
  *                     the other is kept, so that switching back restores it
  */
-public record Camera(double azimuth, double elevation, double distance, boolean orthographic,
-                     double fieldOfView, double viewHeight) {
+public record Camera(
+        double azimuth,
+        double elevation,
+        double distance,
+        boolean orthographic,
+        double fieldOfView,
+        double viewHeight) {
     /** Default azimuth in degrees. */
     public static final double DEFAULT_AZIMUTH = 30;
     /** Default elevation in degrees. */
@@ -27,8 +32,8 @@ public record Camera(double azimuth, double elevation, double distance, boolean 
     /** Default view height of the orthographic projection, in world units. */
     public static final double DEFAULT_VIEW_HEIGHT = 1.2;
 
-    private static final Camera DEFAULTS = new Camera(DEFAULT_AZIMUTH, DEFAULT_ELEVATION, DEFAULT_DISTANCE,
-            false, DEFAULT_FIELD_OF_VIEW, DEFAULT_VIEW_HEIGHT);
+    private static final Camera DEFAULTS = new Camera(
+            DEFAULT_AZIMUTH, DEFAULT_ELEVATION, DEFAULT_DISTANCE, false, DEFAULT_FIELD_OF_VIEW, DEFAULT_VIEW_HEIGHT);
 
     /**
      * Checks the components: a finite azimuth, an elevation in [−90°, 90°], a positive finite distance and view
@@ -57,7 +62,9 @@ public record Camera(double azimuth, double elevation, double distance, boolean 
     }
 
     /** {@return the contract's default camera: a = 30, b = 20, d = 3, perspective with a 30° vertical field of view} */
-    public static Camera defaults() { return DEFAULTS; }
+    public static Camera defaults() {
+        return DEFAULTS;
+    }
 
     /**
      * This camera moved to another orbit position, keeping its projection.
@@ -89,10 +96,14 @@ public record Camera(double azimuth, double elevation, double distance, boolean 
     }
 
     /** {@return the eye position, {@code d·(cos b·sin a, sin b, cos b·cos a)}} */
-    public Vec3 eye() { return towardsEye().times(distance); }
+    public Vec3 eye() {
+        return towardsEye().times(distance);
+    }
 
     /** {@return the unit view direction, from the eye to the origin} */
-    public Vec3 forward() { return towardsEye().times(-1); }
+    public Vec3 forward() {
+        return towardsEye().times(-1);
+    }
 
     /** The unit vector from the origin to the eye. */
     private Vec3 towardsEye() {
@@ -112,10 +123,14 @@ public record Camera(double azimuth, double elevation, double distance, boolean 
     }
 
     /** {@return the unit right vector of the image, {@code forward × up}} */
-    public Vec3 right() { return forward().cross(up()).normalized(); }
+    public Vec3 right() {
+        return forward().cross(up()).normalized();
+    }
 
     /** {@return the view matrix: world to eye coordinates, looking at the origin with {@link #up()} up} */
-    public Mat4 view() { return Mat4.lookAt(eye(), Vec3.ZERO, up()); }
+    public Mat4 view() {
+        return Mat4.lookAt(eye(), Vec3.ZERO, up());
+    }
 
     /**
      * The projection for an image of aspect {@code width/height}, with the given depth range in world units.

@@ -8,7 +8,9 @@ package tiger.math;
 public final class Mat4 {
     private final double[] m;
 
-    private Mat4(double[] columnMajor) { this.m = columnMajor; }
+    private Mat4(double[] columnMajor) {
+        this.m = columnMajor;
+    }
 
     /** {@return the identity matrix} */
     public static Mat4 identity() {
@@ -22,7 +24,8 @@ public final class Mat4 {
      * @param rowMajor the elements, row 0 first
      */
     public static Mat4 ofRows(double... rowMajor) {
-        if (rowMajor.length != 16) throw new IllegalArgumentException("a 4x4 matrix takes 16 values, got " + rowMajor.length);
+        if (rowMajor.length != 16)
+            throw new IllegalArgumentException("a 4x4 matrix takes 16 values, got " + rowMajor.length);
         double[] m = new double[16];
         for (int r = 0; r < 4; r++) {
             for (int c = 0; c < 4; c++) m[c * 4 + r] = rowMajor[r * 4 + c];
@@ -36,7 +39,9 @@ public final class Mat4 {
      * @param col 0 to 3
      * @return the element
      */
-    public double get(int row, int col) { return m[col * 4 + row]; }
+    public double get(int row, int col) {
+        return m[col * 4 + row];
+    }
 
     /**
      * {@return a translation by {@code t}}
@@ -63,10 +68,22 @@ public final class Mat4 {
         Vec3 r = f.cross(up).normalized();
         Vec3 u = r.cross(f);
         double[] m = {
-            r.x(), u.x(), -f.x(), 0,
-            r.y(), u.y(), -f.y(), 0,
-            r.z(), u.z(), -f.z(), 0,
-            -r.dot(eye), -u.dot(eye), f.dot(eye), 1,
+            r.x(),
+            u.x(),
+            -f.x(),
+            0,
+            r.y(),
+            u.y(),
+            -f.y(),
+            0,
+            r.z(),
+            u.z(),
+            -f.z(),
+            0,
+            -r.dot(eye),
+            -u.dot(eye),
+            f.dot(eye),
+            1,
         };
         return new Mat4(m);
     }
@@ -148,7 +165,9 @@ public final class Mat4 {
                 if (Math.abs(a[row][col]) > Math.abs(a[pivot][col])) pivot = row;
             }
             if (a[pivot][col] == 0) throw new ArithmeticException("matrix is singular");
-            double[] swap = a[col]; a[col] = a[pivot]; a[pivot] = swap;
+            double[] swap = a[col];
+            a[col] = a[pivot];
+            a[pivot] = swap;
             double inv = 1 / a[col][col];
             for (int k = 0; k < 8; k++) a[col][k] *= inv;
             for (int row = 0; row < 4; row++) {

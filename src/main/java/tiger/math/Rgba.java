@@ -1,5 +1,4 @@
 package tiger.math;
 
 /** A straight (not premultiplied) colour with opacity, as a transfer function gives it (docs/rendering.md section 3). */
-public record Rgba(double r, double g, double b, double a) {
-}
+public record Rgba(double r, double g, double b, double a) {}

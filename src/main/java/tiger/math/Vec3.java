@@ -9,34 +9,46 @@ public record Vec3(double x, double y, double z) {
      * {@return the sum {@code this + o}}
      * @param o the vector to add
      */
-    public Vec3 plus(Vec3 o) { return new Vec3(x + o.x, y + o.y, z + o.z); }
+    public Vec3 plus(Vec3 o) {
+        return new Vec3(x + o.x, y + o.y, z + o.z);
+    }
 
     /**
      * {@return the difference {@code this − o}}
      * @param o the vector to subtract
      */
-    public Vec3 minus(Vec3 o) { return new Vec3(x - o.x, y - o.y, z - o.z); }
+    public Vec3 minus(Vec3 o) {
+        return new Vec3(x - o.x, y - o.y, z - o.z);
+    }
 
     /**
      * {@return this vector scaled by {@code s}}
      * @param s the factor
      */
-    public Vec3 times(double s) { return new Vec3(x * s, y * s, z * s); }
+    public Vec3 times(double s) {
+        return new Vec3(x * s, y * s, z * s);
+    }
 
     /**
      * {@return the dot product {@code this·o}}
      * @param o the other vector
      */
-    public double dot(Vec3 o) { return x * o.x + y * o.y + z * o.z; }
+    public double dot(Vec3 o) {
+        return x * o.x + y * o.y + z * o.z;
+    }
 
     /**
      * {@return the cross product {@code this × o}}
      * @param o the other vector
      */
-    public Vec3 cross(Vec3 o) { return new Vec3(y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x); }
+    public Vec3 cross(Vec3 o) {
+        return new Vec3(y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x);
+    }
 
     /** {@return the Euclidean length} */
-    public double length() { return Math.sqrt(dot(this)); }
+    public double length() {
+        return Math.sqrt(dot(this));
+    }
 
     /**
      * This vector scaled to unit length; the zero vector has no direction and is rejected.
@@ -57,10 +69,14 @@ public record Vec3(double x, double y, double z) {
      */
     public double get(int axis) {
         switch (axis) {
-            case 0: return x;
-            case 1: return y;
-            case 2: return z;
-            default: throw new IndexOutOfBoundsException("axis " + axis);
+            case 0:
+                return x;
+            case 1:
+                return y;
+            case 2:
+                return z;
+            default:
+                throw new IndexOutOfBoundsException("axis " + axis);
         }
     }
 }

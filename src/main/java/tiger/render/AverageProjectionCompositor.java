@@ -4,11 +4,17 @@ package tiger.render;
 final class AverageProjectionCompositor extends ProjectionCompositor {
     private double sum;
 
-    AverageProjectionCompositor(RenderSettings settings) { super(settings); }
+    AverageProjectionCompositor(RenderSettings settings) {
+        super(settings);
+    }
 
     @Override
-    void add(double v) { sum += v; }
+    void add(double v) {
+        sum += v;
+    }
 
     @Override
-    double value(int taken, int count) { return sum / count; }
+    double value(int taken, int count) {
+        return sum / count;
+    }
 }

@@ -6,10 +6,12 @@ import tiger.math.Rgba;
 final class BackToFrontCompositor implements Compositor {
     private double r, g, b, a;
 
-    BackToFrontCompositor(RenderSettings settings) { }
+    BackToFrontCompositor(RenderSettings settings) {}
 
     @Override
-    public boolean walksBackwards() { return true; }
+    public boolean walksBackwards() {
+        return true;
+    }
 
     @Override
     public void add(RayIntegrator.Samples samples, int k) {

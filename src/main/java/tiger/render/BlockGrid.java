@@ -1,8 +1,7 @@
 package tiger.render;
 
-import tiger.volume.Volume;
-
 import java.util.stream.IntStream;
+import tiger.volume.Volume;
 
 /**
  * The value range of every block of {@value #BLOCK}³ voxels, over every voxel a sample inside the block can read.
@@ -37,7 +36,9 @@ public final class BlockGrid {
         IntStream.range(0, bz).parallel().forEach(kb -> scanSlab(volume, kb, margin));
     }
 
-    private static int blocks(int n) { return (n + BLOCK - 1) / BLOCK; }
+    private static int blocks(int n) {
+        return (n + BLOCK - 1) / BLOCK;
+    }
 
     /** Ranges of the blocks of slab {@code kb}, reading each block's voxels plus the margin, rows at a time. */
     private void scanSlab(Volume volume, int kb, int margin) {
@@ -71,26 +72,38 @@ public final class BlockGrid {
     }
 
     /** {@return the number of blocks along x} */
-    public int blocksX() { return bx; }
+    public int blocksX() {
+        return bx;
+    }
 
     /** {@return the number of blocks along y} */
-    public int blocksY() { return by; }
+    public int blocksY() {
+        return by;
+    }
 
     /** {@return the number of blocks along z} */
-    public int blocksZ() { return bz; }
+    public int blocksZ() {
+        return bz;
+    }
 
     /** {@return the number of blocks in all} */
-    public int blockCount() { return min.length; }
+    public int blockCount() {
+        return min.length;
+    }
 
     /**
      * {@return the smallest stored value any sample in block {@code b} can read}
      * @param b the block index, x fastest
      */
-    public float min(int b) { return min[b]; }
+    public float min(int b) {
+        return min[b];
+    }
 
     /**
      * {@return the largest stored value any sample in block {@code b} can read}
      * @param b the block index, x fastest
      */
-    public float max(int b) { return max[b]; }
+    public float max(int b) {
+        return max[b];
+    }
 }

@@ -17,10 +17,14 @@ public record ClipPlane(Vec3 normal, double offset) {
      * @throws IllegalArgumentException when either is not
      */
     public ClipPlane {
-        if (!Double.isFinite(normal.x()) || !Double.isFinite(normal.y()) || !Double.isFinite(normal.z())
-                || normal.dot(normal) == 0 || !Double.isFinite(offset)) {
-            throw new IllegalArgumentException("a clip plane needs a finite, non-zero normal NX NY NZ and a finite E, got "
-                    + normal.x() + " " + normal.y() + " " + normal.z() + " " + offset);
+        if (!Double.isFinite(normal.x())
+                || !Double.isFinite(normal.y())
+                || !Double.isFinite(normal.z())
+                || normal.dot(normal) == 0
+                || !Double.isFinite(offset)) {
+            throw new IllegalArgumentException(
+                    "a clip plane needs a finite, non-zero normal NX NY NZ and a finite E, got " + normal.x() + " "
+                            + normal.y() + " " + normal.z() + " " + offset);
         }
     }
 
@@ -28,5 +32,7 @@ public record ClipPlane(Vec3 normal, double offset) {
      * {@return whether world point {@code x} is kept, {@code n·x ≤ e}}
      * @param x the point in world coordinates
      */
-    public boolean keeps(Vec3 x) { return normal.dot(x) <= offset; }
+    public boolean keeps(Vec3 x) {
+        return normal.dot(x) <= offset;
+    }
 }

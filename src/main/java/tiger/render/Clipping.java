@@ -30,8 +30,9 @@ public record Clipping(Vec3 cropMin, Vec3 cropMax, List<ClipPlane> planes) {
         for (int axis = 0; axis < 3; axis++) {
             double lo = cropMin.get(axis), hi = cropMax.get(axis);
             if (!(lo >= 0 && lo < hi && hi <= 1)) {
-                throw new IllegalArgumentException("the crop box along " + "XYZ".charAt(axis) + " must satisfy 0 <= "
-                        + "XYZ".charAt(axis) + "0 < " + "XYZ".charAt(axis) + "1 <= 1 (texture coordinates), got " + lo + " " + hi);
+                throw new IllegalArgumentException(
+                        "the crop box along " + "XYZ".charAt(axis) + " must satisfy 0 <= " + "XYZ".charAt(axis) + "0 < "
+                                + "XYZ".charAt(axis) + "1 <= 1 (texture coordinates), got " + lo + " " + hi);
             }
         }
         if (planes.size() > MAX_PLANES) {
@@ -44,14 +45,20 @@ public record Clipping(Vec3 cropMin, Vec3 cropMax, List<ClipPlane> planes) {
      * @param min the new {@code c_0}
      * @param max the new {@code c_1}
      */
-    public Clipping withCrop(Vec3 min, Vec3 max) { return new Clipping(min, max, planes); }
+    public Clipping withCrop(Vec3 min, Vec3 max) {
+        return new Clipping(min, max, planes);
+    }
 
     /**
      * {@return these clip planes, the crop box kept}
      * @param planes the new clip half-spaces, at most {@link #MAX_PLANES}
      */
-    public Clipping withPlanes(List<ClipPlane> planes) { return new Clipping(cropMin, cropMax, planes); }
+    public Clipping withPlanes(List<ClipPlane> planes) {
+        return new Clipping(cropMin, cropMax, planes);
+    }
 
     /** {@return whether the crop box is the whole volume} */
-    public boolean cropsNothing() { return cropMin.equals(NONE.cropMin) && cropMax.equals(NONE.cropMax); }
+    public boolean cropsNothing() {
+        return cropMin.equals(NONE.cropMin) && cropMax.equals(NONE.cropMax);
+    }
 }

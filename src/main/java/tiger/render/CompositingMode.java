@@ -20,10 +20,13 @@ public enum CompositingMode {
     /** Average intensity projection: the mean normalized value over the ray's samples. */
     AIP("aip", "Average intensity", true, AverageProjectionCompositor::new),
     /** Minimum intensity projection: the smallest normalized value along the ray. */
-    MINIP("minip", "Minimum intensity", true, s -> new ExtremeProjectionCompositor(s, Math::min, Double.POSITIVE_INFINITY)),
+    MINIP(
+            "minip",
+            "Minimum intensity",
+            true,
+            s -> new ExtremeProjectionCompositor(s, Math::min, Double.POSITIVE_INFINITY)),
     /** Isosurfaces: where the value crosses each of up to four iso-values, front to back, with early termination. */
     ISO("iso", "Isosurfaces", false, IsoSurfaceCompositor::new);
-
     private final String cliName, label;
     private final boolean projection;
     private final Function<RenderSettings, Compositor> compositor;
@@ -36,22 +39,32 @@ public enum CompositingMode {
     }
 
     /** {@return the spelling of {@code --mode}: ftb, btf, mip, aip, minip or iso} */
-    public String cliName() { return cliName; }
+    public String cliName() {
+        return cliName;
+    }
 
     /** {@return the scheme's name in the viewer} */
-    public String label() { return label; }
+    public String label() {
+        return label;
+    }
 
     /** The shader piece of the scheme's compositing functions, under the shaders folder. */
-    String compositingShader() { return "raycast/compositing/" + cliName + ".glsl"; }
+    String compositingShader() {
+        return "raycast/compositing/" + cliName + ".glsl";
+    }
 
     /** A new compositor of one ray for the CPU reference. */
-    Compositor compositor(RenderSettings settings) { return compositor.apply(settings); }
+    Compositor compositor(RenderSettings settings) {
+        return compositor.apply(settings);
+    }
 
     /**
      * {@return whether the mode reduces the ray to one value {@code m} (shown grey, or through a 1D TF) instead of
      * compositing}
      */
-    public boolean isProjection() { return projection; }
+    public boolean isProjection() {
+        return projection;
+    }
 
     /**
      * Parses a {@link #cliName()}, ignoring case.

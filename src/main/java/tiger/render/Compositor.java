@@ -8,13 +8,17 @@ package tiger.render;
  */
 interface Compositor {
     /** Whether the walk runs from the exit point towards the eye; else from the eye outwards. */
-    default boolean walksBackwards() { return false; }
+    default boolean walksBackwards() {
+        return false;
+    }
 
     /** Takes sample {@code k} of {@code samples} into the composite. */
     void add(RayIntegrator.Samples samples, int k);
 
     /** Whether no later sample can change the pixel (the scheme's early exit). */
-    default boolean done() { return false; }
+    default boolean done() {
+        return false;
+    }
 
     /** The composite after {@code taken} samples of {@code samples} (all of them unless {@link #done} stopped the walk). */
     RayIntegrator.Composite finish(RayIntegrator.Samples samples, int taken);

@@ -15,8 +15,12 @@ final class ExtremeProjectionCompositor extends ProjectionCompositor {
     }
 
     @Override
-    void add(double v) { m = extreme.applyAsDouble(m, v); }
+    void add(double v) {
+        m = extreme.applyAsDouble(m, v);
+    }
 
     @Override
-    double value(int taken, int count) { return m; }
+    double value(int taken, int count) {
+        return m;
+    }
 }

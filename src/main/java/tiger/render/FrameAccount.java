@@ -7,11 +7,19 @@ import tiger.core.Effect;
  * passes ran or were skipped, whether the transfer function was uploaded and the occupancy grid recomputed, and
  * whether the frame's shader leaps over empty space (and how much of the volume is occupied).
  */
-public record FrameAccount(Effect.FrameReport passes, int tfUploads, int occupancyUpdates, boolean emptySpaceSkipping,
-                           double occupiedFraction) {
+public record FrameAccount(
+        Effect.FrameReport passes,
+        int tfUploads,
+        int occupancyUpdates,
+        boolean emptySpaceSkipping,
+        double occupiedFraction) {
     /** {@return how many passes ran} */
-    public int passesRun() { return passes.passesRun(); }
+    public int passesRun() {
+        return passes.passesRun();
+    }
 
     /** {@return how many passes were skipped because their inputs had not changed} */
-    public int passesSkipped() { return passes.passesSkipped(); }
+    public int passesSkipped() {
+        return passes.passesSkipped();
+    }
 }

@@ -6,7 +6,9 @@ import tiger.math.Rgba;
 final class FrontToBackCompositor implements Compositor {
     private final FrontToBackSum sum;
 
-    FrontToBackCompositor(RenderSettings settings) { sum = new FrontToBackSum(settings); }
+    FrontToBackCompositor(RenderSettings settings) {
+        sum = new FrontToBackSum(settings);
+    }
 
     @Override
     public void add(RayIntegrator.Samples samples, int k) {
@@ -15,8 +17,12 @@ final class FrontToBackCompositor implements Compositor {
     }
 
     @Override
-    public boolean done() { return sum.done(); }
+    public boolean done() {
+        return sum.done();
+    }
 
     @Override
-    public RayIntegrator.Composite finish(RayIntegrator.Samples samples, int taken) { return sum.composite(taken); }
+    public RayIntegrator.Composite finish(RayIntegrator.Samples samples, int taken) {
+        return sum.composite(taken);
+    }
 }

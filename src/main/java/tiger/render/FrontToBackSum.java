@@ -26,7 +26,11 @@ final class FrontToBackSum {
         a += weight;
     }
 
-    boolean done() { return mayStop && a >= threshold; }
+    boolean done() {
+        return mayStop && a >= threshold;
+    }
 
-    RayIntegrator.Composite composite(int taken) { return new RayIntegrator.Composite(r, g, b, a, taken); }
+    RayIntegrator.Composite composite(int taken) {
+        return new RayIntegrator.Composite(r, g, b, a, taken);
+    }
 }

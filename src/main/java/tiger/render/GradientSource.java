@@ -16,10 +16,14 @@ public enum GradientSource {
 
     private final String cliName;
 
-    GradientSource(String cliName) { this.cliName = cliName; }
+    GradientSource(String cliName) {
+        this.cliName = cliName;
+    }
 
     /** {@return the spelling of {@code --gradient}: shader or precomputed} */
-    public String cliName() { return cliName; }
+    public String cliName() {
+        return cliName;
+    }
 
     /**
      * Parses a {@link #cliName()}, ignoring case.

@@ -1,14 +1,13 @@
 package tiger.render;
 
-import tiger.core.GLInfo;
-import tiger.core.OffscreenContext;
-import tiger.volume.GradientVolume;
-import tiger.volume.Volume;
-
 import java.awt.image.BufferedImage;
 import java.lang.ref.Cleaner;
 import java.util.logging.Level;
 import java.util.logging.Logger;
+import tiger.core.GLInfo;
+import tiger.core.OffscreenContext;
+import tiger.volume.GradientVolume;
+import tiger.volume.Volume;
 
 /**
  * A volume on the GPU with no window: an {@link OffscreenContext} with the volume uploaded and a
@@ -76,7 +75,8 @@ public final class HeadlessRenderer implements AutoCloseable {
         try {
             return context.call(gl -> {
                 VolumeTexture texture = upload(gl, volume, eightBitAsR8);
-                return new HeadlessRenderer(new Resources(context, texture, new VolumeRenderer(gl, texture), eightBitAsR8));
+                return new HeadlessRenderer(
+                        new Resources(context, texture, new VolumeRenderer(gl, texture), eightBitAsR8));
             });
         } catch (RuntimeException | Error e) {
             context.close();
@@ -90,7 +90,9 @@ public final class HeadlessRenderer implements AutoCloseable {
      * @return the renderer; close it to free the context
      * @throws tiger.core.GLContextException when no GL context can be made
      */
-    public static HeadlessRenderer open(Volume volume) { return open(volume, false); }
+    public static HeadlessRenderer open(Volume volume) {
+        return open(volume, false);
+    }
 
     private static VolumeTexture upload(com.jogamp.opengl.GL3ES3 gl, Volume volume, boolean eightBitAsR8) {
         VolumeTexture texture = new VolumeTexture(volume, eightBitAsR8);
@@ -104,7 +106,9 @@ public final class HeadlessRenderer implements AutoCloseable {
     }
 
     /** {@return the route, version and renderer of the context} */
-    public GLInfo info() { return resources.context.info(); }
+    public GLInfo info() {
+        return resources.context.info();
+    }
 
     /**
      * Renders {@code volume} from now on in the same context: uploads it, then frees the previous volume's textures
@@ -125,14 +129,21 @@ public final class HeadlessRenderer implements AutoCloseable {
      * Uploads precomputed gradients for {@link GradientSource#PRECOMPUTED}.
      * @param g the gradients of the current volume
      */
-    public void setGradients(GradientVolume g) { resources.context.run(gl -> { resources.renderer.setGradients(gl, g); return null; }); }
+    public void setGradients(GradientVolume g) {
+        resources.context.run(gl -> {
+            resources.renderer.setGradients(gl, g);
+            return null;
+        });
+    }
 
     /**
      * Renders a frame (passes with unchanged inputs are skipped) and returns its account.
      * @param s the settings
      * @return what the frame ran and skipped
      */
-    public FrameAccount render(RenderSettings s) { return resources.context.call(gl -> resources.renderer.render(gl, s)); }
+    public FrameAccount render(RenderSettings s) {
+        return resources.context.call(gl -> resources.renderer.render(gl, s));
+    }
 
     /**
      * Renders {@code s} and returns the contract's 8-bit RGB image.
@@ -160,7 +171,9 @@ public final class HeadlessRenderer implements AutoCloseable {
     }
 
     /** {@return the last frame's samples and empty-space leaps} */
-    public RayStatistics statistics() { return resources.context.call(resources.renderer::statistics); }
+    public RayStatistics statistics() {
+        return resources.context.call(resources.renderer::statistics);
+    }
 
     /**
      * Times {@code frames} frames of {@code s} after one warm-up frame, each with every pass forced to run and

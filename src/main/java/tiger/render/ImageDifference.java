@@ -14,7 +14,9 @@ public record ImageDifference(double rmse, int max, int worstX, int worstY) {
      * @return the difference
      * @throws IllegalArgumentException when the sizes differ
      */
-    public static ImageDifference of(BufferedImage a, BufferedImage b) { return of(a, b, null); }
+    public static ImageDifference of(BufferedImage a, BufferedImage b) {
+        return of(a, b, null);
+    }
 
     /**
      * RMSE over every pixel, maximum over the pixels {@code excluded} does not mark (rows top first, null: none):

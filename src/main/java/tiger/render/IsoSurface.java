@@ -26,8 +26,8 @@ public record IsoSurface(double value, Rgba colour) {
         double[] channels = {colour.r(), colour.g(), colour.b(), colour.a()};
         for (double c : channels) {
             if (!(c >= 0 && c <= 1)) {
-                throw new IllegalArgumentException("an isosurface's R G B A must lie in [0, 1], got "
-                        + colour.r() + " " + colour.g() + " " + colour.b() + " " + colour.a());
+                throw new IllegalArgumentException("an isosurface's R G B A must lie in [0, 1], got " + colour.r() + " "
+                        + colour.g() + " " + colour.b() + " " + colour.a());
             }
         }
     }

@@ -13,7 +13,8 @@ import java.util.List;
 final class IsoSurfaceCompositor implements Compositor {
     private record Hit(double fraction, int surface) {}
 
-    private static final Comparator<Hit> IN_ORDER = Comparator.comparingDouble(Hit::fraction).thenComparingInt(Hit::surface);
+    private static final Comparator<Hit> IN_ORDER =
+            Comparator.comparingDouble(Hit::fraction).thenComparingInt(Hit::surface);
 
     private final List<IsoSurface> surfaces;
     private final FrontToBackSum sum;
@@ -42,13 +43,19 @@ final class IsoSurfaceCompositor implements Compositor {
         for (Hit hit : hits) {
             if (done()) return;
             IsoSurface s = surfaces.get(hit.surface());
-            sum.add(samples.shadedAt(k - 1 + hit.fraction(), s.colour()), s.colour().a());
+            sum.add(
+                    samples.shadedAt(k - 1 + hit.fraction(), s.colour()),
+                    s.colour().a());
         }
     }
 
     @Override
-    public boolean done() { return sum.done(); }
+    public boolean done() {
+        return sum.done();
+    }
 
     @Override
-    public RayIntegrator.Composite finish(RayIntegrator.Samples samples, int taken) { return sum.composite(taken); }
+    public RayIntegrator.Composite finish(RayIntegrator.Samples samples, int taken) {
+        return sum.composite(taken);
+    }
 }

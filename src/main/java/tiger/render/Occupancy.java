@@ -29,7 +29,8 @@ public final class Occupancy {
      * @param twoD whether {@code tf} is a 2D TF over (value, normalized gradient magnitude)
      * @param gmax the largest gradient magnitude over voxel centres (ignored without a 2D TF)
      */
-    public Occupancy(BlockGrid grid, Volume volume, ValueRange range, TransferFunctionImage tf, boolean twoD, double gmax) {
+    public Occupancy(
+            BlockGrid grid, Volume volume, ValueRange range, TransferFunctionImage tf, boolean twoD, double gmax) {
         this(grid, volume, range, transferFunctionTest(tf, twoD, gmax));
     }
 
@@ -69,7 +70,9 @@ public final class Occupancy {
             if (test.occupied(Math.min(a, c), Math.max(a, c))) {
                 occupied[b] = 1;
                 count++;
-                int ib = b % grid.blocksX(), jb = (b / grid.blocksX()) % grid.blocksY(), kb = b / (grid.blocksX() * grid.blocksY());
+                int ib = b % grid.blocksX(),
+                        jb = (b / grid.blocksX()) % grid.blocksY(),
+                        kb = b / (grid.blocksX() * grid.blocksY());
                 include(0, ib);
                 include(1, jb);
                 include(2, kb);
@@ -111,7 +114,8 @@ public final class Occupancy {
         for (int r = 0; r < h; r++) {
             for (int c = 0; c < w; c++) {
                 int one = rgba[4 * (r * w + c) + 3] > 0 ? 1 : 0;
-                s[(r + 1) * (w + 1) + c + 1] = one + s[r * (w + 1) + c + 1] + s[(r + 1) * (w + 1) + c] - s[r * (w + 1) + c];
+                s[(r + 1) * (w + 1) + c + 1] =
+                        one + s[r * (w + 1) + c + 1] + s[(r + 1) * (w + 1) + c] - s[r * (w + 1) + c];
             }
         }
         return s;
@@ -131,26 +135,38 @@ public final class Occupancy {
     }
 
     /** {@return one byte a block, 1 where it may contribute, block index x fastest} */
-    public byte[] occupied() { return occupied; }
+    public byte[] occupied() {
+        return occupied;
+    }
 
     /** {@return how many blocks may contribute} */
-    public int occupiedCount() { return occupiedCount; }
+    public int occupiedCount() {
+        return occupiedCount;
+    }
 
     /** {@return the fraction of blocks that may contribute} */
-    public double fraction() { return occupied.length == 0 ? 0 : (double) occupiedCount / occupied.length; }
+    public double fraction() {
+        return occupied.length == 0 ? 0 : (double) occupiedCount / occupied.length;
+    }
 
     /** {@return whether no block contributes (the composite is the background everywhere)} */
-    public boolean isEmpty() { return occupiedCount == 0; }
+    public boolean isEmpty() {
+        return occupiedCount == 0;
+    }
 
     /**
      * {@return the lowest occupied block index along {@code axis} (undefined when {@link #isEmpty})}
      * @param axis 0, 1 or 2 for x, y or z
      */
-    public int boundsMin(int axis) { return boundsMin[axis]; }
+    public int boundsMin(int axis) {
+        return boundsMin[axis];
+    }
 
     /**
      * {@return the highest occupied block index along {@code axis} (undefined when {@link #isEmpty})}
      * @param axis 0, 1 or 2 for x, y or z
      */
-    public int boundsMax(int axis) { return boundsMax[axis]; }
+    public int boundsMax(int axis) {
+        return boundsMax[axis];
+    }
 }

@@ -10,10 +10,14 @@ import tiger.tf.TransferFunctionImage;
 abstract class ProjectionCompositor implements Compositor {
     private final TransferFunctionImage tf;
 
-    ProjectionCompositor(RenderSettings settings) { tf = settings.transferFunction1D(); }
+    ProjectionCompositor(RenderSettings settings) {
+        tf = settings.transferFunction1D();
+    }
 
     @Override
-    public void add(RayIntegrator.Samples samples, int k) { add(samples.value(k)); }
+    public void add(RayIntegrator.Samples samples, int k) {
+        add(samples.value(k));
+    }
 
     /** Takes a sample's normalized value. */
     abstract void add(double v);

@@ -44,7 +44,8 @@ final class RayIntegrator {
         Optional<VolumeBox.Segment> clipped = box.clip(ray, settings.clipping());
         if (clipped.isEmpty()) return Composite.EMPTY;
         VolumeBox.Segment segment = clipped.get();
-        int n = (int) Math.min(Math.ceil(segment.length() / (settings.step() * box.referenceStep())),
+        int n = (int) Math.min(
+                Math.ceil(segment.length() / (settings.step() * box.referenceStep())),
                 ReferenceRenderer.MAX_SAMPLES_PER_RAY);
         Samples samples = new Samples(ray, segment.tIn(), segment.length() / n, j, n);
         Compositor compositor = settings.mode().compositor(settings);
@@ -75,7 +76,9 @@ final class RayIntegrator {
             this.exponent = piece / box.referenceStep();
         }
 
-        int count() { return count; }
+        int count() {
+            return count;
+        }
 
         /** The normalized value at sample {@code k}. */
         double value(int k) {
@@ -84,7 +87,9 @@ final class RayIntegrator {
         }
 
         /** The TF colour (straight) and opacity at sample {@code k}, shaded when the settings ask for it. */
-        Rgba colour(int k) { return classify(world(k), ray.direction()); }
+        Rgba colour(int k) {
+            return classify(world(k), ray.direction());
+        }
 
         /**
          * Colour {@code c} at fractional sample index {@code index} (between samples, where an isosurface is hit),
@@ -97,9 +102,13 @@ final class RayIntegrator {
         }
 
         /** Opacity correction: the TF's {@code α} is per reference step {@code δ}; a piece is {@code Δ'}. */
-        double correctedOpacity(double alpha) { return 1 - Math.pow(1 - alpha, exponent); }
+        double correctedOpacity(double alpha) {
+            return 1 - Math.pow(1 - alpha, exponent);
+        }
 
-        private Vec3 world(double k) { return ray.at(tIn + (k + offset) * piece); }
+        private Vec3 world(double k) {
+            return ray.at(tIn + (k + offset) * piece);
+        }
     }
 
     /**

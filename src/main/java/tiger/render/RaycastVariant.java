@@ -12,9 +12,18 @@ import java.util.Map;
  *
  * @param tfPieces the composite's 1D TF as this many linear pieces ({@link #PIECE_COUNTS}), or 0 for its texture
  */
-record RaycastVariant(CompositingMode mode, boolean tf1D, boolean tf2D, int tfPieces, boolean precomputedGradient,
-                      boolean jitter, boolean earlyTermination, boolean emptySpaceSkipping, boolean projectionEarlyExit,
-                      boolean shading, boolean clipPlanes) {
+record RaycastVariant(
+        CompositingMode mode,
+        boolean tf1D,
+        boolean tf2D,
+        int tfPieces,
+        boolean precomputedGradient,
+        boolean jitter,
+        boolean earlyTermination,
+        boolean emptySpaceSkipping,
+        boolean projectionEarlyExit,
+        boolean shading,
+        boolean clipPlanes) {
     /**
      * The piece counts a shader is compiled for; a TF with fewer pieces pads to the next, so that dragging or
      * adding a control point rarely compiles a new variant. Beyond the last the texture fetch is cheaper. On
@@ -44,19 +53,29 @@ record RaycastVariant(CompositingMode mode, boolean tf1D, boolean tf2D, int tfPi
                 }
             }
         }
-        return new RaycastVariant(s.mode(), s.transferFunction1D() != null, tf2D, padded,
-                s.needsGradient() && s.gradientSource() == GradientSource.PRECOMPUTED, s.jitter(),
+        return new RaycastVariant(
+                s.mode(),
+                s.transferFunction1D() != null,
+                tf2D,
+                padded,
+                s.needsGradient() && s.gradientSource() == GradientSource.PRECOMPUTED,
+                s.jitter(),
                 composite && s.earlyTermination(),
                 composite && skipEmptySpace,
                 s.mode().isProjection() && s.projectionEarlyExit(),
-                s.isShaded(), !s.clipping().planes().isEmpty());
+                s.isShaded(),
+                !s.clipping().planes().isEmpty());
     }
 
     /** The most pieces any variant evaluates. */
-    static int maxPieces() { return PIECE_COUNTS[PIECE_COUNTS.length - 1]; }
+    static int maxPieces() {
+        return PIECE_COUNTS[PIECE_COUNTS.length - 1];
+    }
 
     /** The one ray-casting shader; the scheme's compositing functions come in through {@code COMPOSITING}. */
-    String fragmentShader() { return "raycast/raycast.frag"; }
+    String fragmentShader() {
+        return "raycast/raycast.frag";
+    }
 
     Map<String, String> defines() {
         Map<String, String> d = new LinkedHashMap<>();

@@ -23,13 +23,19 @@ public final class ReferenceResult {
     }
 
     /** {@return the image's width in pixels} */
-    public int width() { return width; }
+    public int width() {
+        return width;
+    }
 
     /** {@return the image's height in pixels} */
-    public int height() { return height; }
+    public int height() {
+        return height;
+    }
 
     /** {@return the samples taken over all rays (those skipped by early termination not counted)} */
-    public long samples() { return samples; }
+    public long samples() {
+        return samples;
+    }
 
     /**
      * {@return the unquantized colour of pixel {@code (px, py)}, row 0 at the top}
@@ -46,13 +52,19 @@ public final class ReferenceResult {
      * @param px the column
      * @param py the row, 0 at the top
      */
-    public double alpha(int px, int py) { return rgba[(py * width + px) * 4 + 3]; }
+    public double alpha(int px, int py) {
+        return rgba[(py * width + px) * 4 + 3];
+    }
 
     /** {@return the final 8-bit RGB image, each channel {@link #quantize quantized}} */
-    public BufferedImage toImage() { return quantized(width, height, i -> rgba[i], false); }
+    public BufferedImage toImage() {
+        return quantized(width, height, i -> rgba[i], false);
+    }
 
     /** {@return the final 8-bit image with the opacity as alpha, as {@link VolumeRenderer#imageWithAlpha} makes it} */
-    public BufferedImage toImageWithAlpha() { return quantized(width, height, i -> rgba[i], true); }
+    public BufferedImage toImageWithAlpha() {
+        return quantized(width, height, i -> rgba[i], true);
+    }
 
     /**
      * Quantizes {@code width·height} pixels whose channel {@code c} of pixel {@code i} (rows top first) is
@@ -60,12 +72,13 @@ public final class ReferenceResult {
      * quantized opacity (over a black background the colour is the composite's premultiplied colour).
      */
     static BufferedImage quantized(int width, int height, IntToDoubleFunction rgba, boolean withAlpha) {
-        BufferedImage image = new BufferedImage(width, height,
-                withAlpha ? BufferedImage.TYPE_INT_ARGB_PRE : BufferedImage.TYPE_INT_RGB);
+        BufferedImage image = new BufferedImage(
+                width, height, withAlpha ? BufferedImage.TYPE_INT_ARGB_PRE : BufferedImage.TYPE_INT_RGB);
         int[] pixels = new int[width * height];
         for (int i = 0; i < pixels.length; i++) {
             int at = 4 * i;
-            pixels[i] = quantize(rgba.applyAsDouble(at)) << 16 | quantize(rgba.applyAsDouble(at + 1)) << 8
+            pixels[i] = quantize(rgba.applyAsDouble(at)) << 16
+                    | quantize(rgba.applyAsDouble(at + 1)) << 8
                     | quantize(rgba.applyAsDouble(at + 2));
             if (withAlpha) pixels[i] |= quantize(rgba.applyAsDouble(at + 3)) << 24;
         }

@@ -38,11 +38,25 @@ import tiger.volume.Volume;
  * @param isoSurfaces       the surfaces of {@link CompositingMode#ISO}, one to {@link IsoSurface#MAX_SURFACES} of them
  *                          there (it takes no TF); other schemes ignore them
  */
-public record RenderSettings(CompositingMode mode, double step, double ertThreshold, boolean jitter, int seed,
-                             Rgb background, int width, int height, Camera camera, ValueRange valueRange,
-                             TransferFunctionImage transferFunction1D, TransferFunctionImage transferFunction2D,
-                             GradientSource gradientSource, boolean skipEmptySpace, boolean projectionEarlyExit,
-                             Shading shading, Clipping clipping, List<IsoSurface> isoSurfaces) {
+public record RenderSettings(
+        CompositingMode mode,
+        double step,
+        double ertThreshold,
+        boolean jitter,
+        int seed,
+        Rgb background,
+        int width,
+        int height,
+        Camera camera,
+        ValueRange valueRange,
+        TransferFunctionImage transferFunction1D,
+        TransferFunctionImage transferFunction2D,
+        GradientSource gradientSource,
+        boolean skipEmptySpace,
+        boolean projectionEarlyExit,
+        Shading shading,
+        Clipping clipping,
+        List<IsoSurface> isoSurfaces) {
     /** The default sampling step {@code s}, in voxels. */
     public static final double DEFAULT_STEP = 0.5;
     /** The default early-termination threshold. */
@@ -95,10 +109,13 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
             throw new IllegalArgumentException("give a 1D or a 2D transfer function, not both");
         }
         if (isoSurfaces.size() > IsoSurface.MAX_SURFACES || mode == CompositingMode.ISO && isoSurfaces.isEmpty()) {
-            throw new IllegalArgumentException("iso shows 1 to " + IsoSurface.MAX_SURFACES + " isosurfaces (--iso VALUE R G B A), got "
-                    + isoSurfaces.size());
+            throw new IllegalArgumentException("iso shows 1 to " + IsoSurface.MAX_SURFACES
+                    + " isosurfaces (--iso VALUE R G B A), got " + isoSurfaces.size());
         }
-        if (!mode.isProjection() && mode != CompositingMode.ISO && transferFunction1D == null && transferFunction2D == null) {
+        if (!mode.isProjection()
+                && mode != CompositingMode.ISO
+                && transferFunction1D == null
+                && transferFunction2D == null) {
             throw new IllegalArgumentException(mode.cliName() + " needs a 1D or 2D transfer function");
         }
         if (mode.isProjection() && transferFunction2D != null) {
@@ -106,7 +123,9 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
         }
     }
 
-    private static boolean inUnitInterval(double c) { return c >= 0 && c <= 1; }
+    private static boolean inUnitInterval(double c) {
+        return c >= 0 && c <= 1;
+    }
 
     /**
      * {@return settings for a {@code width}×{@code height} image with the contract's defaults; set a TF before ftb or
@@ -114,29 +133,41 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
      * @param width image width in pixels
      * @param height image height in pixels
      */
-    public static Builder builder(int width, int height) { return new Builder(width, height); }
+    public static Builder builder(int width, int height) {
+        return new Builder(width, height);
+    }
 
     /** {@return a builder that starts from these settings} */
-    public Builder toBuilder() { return new Builder(this); }
+    public Builder toBuilder() {
+        return new Builder(this);
+    }
 
     /**
      * {@return the normalization range for {@code volume}: {@link #valueRange()} or, when that is null, the volume's
      * own}
      * @param volume the volume rendered
      */
-    public ValueRange rangeFor(Volume volume) { return valueRange != null ? valueRange : ValueRange.of(volume); }
+    public ValueRange rangeFor(Volume volume) {
+        return valueRange != null ? valueRange : ValueRange.of(volume);
+    }
 
     /**
      * {@return whether samples need the gradient (a 2D TF, or shading); otherwise a GPU shader variant without gradient
      * code will do}
      */
-    public boolean needsGradient() { return transferFunction2D != null || isShaded(); }
+    public boolean needsGradient() {
+        return transferFunction2D != null || isShaded();
+    }
 
     /** {@return whether composited samples are shaded: shading is set and the scheme composites} */
-    public boolean isShaded() { return shading != null && !mode.isProjection(); }
+    public boolean isShaded() {
+        return shading != null && !mode.isProjection();
+    }
 
     /** {@return whether front-to-back may stop early: the threshold is below 1} */
-    public boolean earlyTermination() { return ertThreshold < 1; }
+    public boolean earlyTermination() {
+        return ertThreshold < 1;
+    }
 
     /** Collects settings; {@link #build()} validates them. Setting one transfer function replaces the other. */
     public static final class Builder {
@@ -163,12 +194,24 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
         }
 
         private Builder(RenderSettings s) {
-            mode = s.mode; step = s.step; ertThreshold = s.ertThreshold; jitter = s.jitter; seed = s.seed;
-            background = s.background; width = s.width; height = s.height; camera = s.camera;
-            valueRange = s.valueRange; transferFunction1D = s.transferFunction1D;
-            transferFunction2D = s.transferFunction2D; gradientSource = s.gradientSource;
-            skipEmptySpace = s.skipEmptySpace; projectionEarlyExit = s.projectionEarlyExit; shading = s.shading;
-            clipping = s.clipping; isoSurfaces = s.isoSurfaces;
+            mode = s.mode;
+            step = s.step;
+            ertThreshold = s.ertThreshold;
+            jitter = s.jitter;
+            seed = s.seed;
+            background = s.background;
+            width = s.width;
+            height = s.height;
+            camera = s.camera;
+            valueRange = s.valueRange;
+            transferFunction1D = s.transferFunction1D;
+            transferFunction2D = s.transferFunction2D;
+            gradientSource = s.gradientSource;
+            skipEmptySpace = s.skipEmptySpace;
+            projectionEarlyExit = s.projectionEarlyExit;
+            shading = s.shading;
+            clipping = s.clipping;
+            isoSurfaces = s.isoSurfaces;
         }
 
         /**
@@ -176,42 +219,60 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
          * @param mode the scheme
          * @return this builder
          */
-        public Builder mode(CompositingMode mode) { this.mode = mode; return this; }
+        public Builder mode(CompositingMode mode) {
+            this.mode = mode;
+            return this;
+        }
 
         /**
          * Sets the sampling step.
          * @param step {@code s} in voxels, positive
          * @return this builder
          */
-        public Builder step(double step) { this.step = step; return this; }
+        public Builder step(double step) {
+            this.step = step;
+            return this;
+        }
 
         /**
          * Sets the early-termination threshold; 1 disables early termination.
          * @param ertThreshold the threshold in (0, 1]
          * @return this builder
          */
-        public Builder ertThreshold(double ertThreshold) { this.ertThreshold = ertThreshold; return this; }
+        public Builder ertThreshold(double ertThreshold) {
+            this.ertThreshold = ertThreshold;
+            return this;
+        }
 
         /**
          * Turns jittered sample offsets on or off.
          * @param jitter whether each pixel offsets its samples by {@link JitterHash#offset}
          * @return this builder
          */
-        public Builder jitter(boolean jitter) { this.jitter = jitter; return this; }
+        public Builder jitter(boolean jitter) {
+            this.jitter = jitter;
+            return this;
+        }
 
         /**
          * Sets the jitter hash's seed.
          * @param seed the seed
          * @return this builder
          */
-        public Builder seed(int seed) { this.seed = seed; return this; }
+        public Builder seed(int seed) {
+            this.seed = seed;
+            return this;
+        }
 
         /**
          * Sets the background colour.
          * @param background {@code B}, channels in [0, 1]
          * @return this builder
          */
-        public Builder background(Rgb background) { this.background = background; return this; }
+        public Builder background(Rgb background) {
+            this.background = background;
+            return this;
+        }
 
         /**
          * Sets the image size.
@@ -219,21 +280,31 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
          * @param height height in pixels
          * @return this builder
          */
-        public Builder size(int width, int height) { this.width = width; this.height = height; return this; }
+        public Builder size(int width, int height) {
+            this.width = width;
+            this.height = height;
+            return this;
+        }
 
         /**
          * Sets the camera.
          * @param camera the orbit camera
          * @return this builder
          */
-        public Builder camera(Camera camera) { this.camera = camera; return this; }
+        public Builder camera(Camera camera) {
+            this.camera = camera;
+            return this;
+        }
 
         /**
          * Sets the normalization range.
          * @param valueRange the range, or null for the volume's own
          * @return this builder
          */
-        public Builder valueRange(ValueRange valueRange) { this.valueRange = valueRange; return this; }
+        public Builder valueRange(ValueRange valueRange) {
+            this.valueRange = valueRange;
+            return this;
+        }
 
         /**
          * Sets a 1D TF, replacing any TF set before.
@@ -322,8 +393,25 @@ public record RenderSettings(CompositingMode mode, double step, double ertThresh
          * @throws IllegalArgumentException when they do not fit together (see the record's constructor)
          */
         public RenderSettings build() {
-            return new RenderSettings(mode, step, ertThreshold, jitter, seed, background, width, height, camera,
-                    valueRange, transferFunction1D, transferFunction2D, gradientSource, skipEmptySpace, projectionEarlyExit, shading, clipping, isoSurfaces);
+            return new RenderSettings(
+                    mode,
+                    step,
+                    ertThreshold,
+                    jitter,
+                    seed,
+                    background,
+                    width,
+                    height,
+                    camera,
+                    valueRange,
+                    transferFunction1D,
+                    transferFunction2D,
+                    gradientSource,
+                    skipEmptySpace,
+                    projectionEarlyExit,
+                    shading,
+                    clipping,
+                    isoSurfaces);
         }
     }
 }

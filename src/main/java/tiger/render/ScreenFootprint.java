@@ -28,13 +28,15 @@ final class ScreenFootprint {
      * @param eyeDistance the eye's distance from {@code o0} against {@code d0}, for a perspective camera
      * @param orthographic whether the rays are parallel
      */
-    static PixelRect of(Vec3[] origin, Vec3[] direction, double eyeDistance, boolean orthographic, Vec3 lo, Vec3 hi,
-                        int w, int h) {
+    static PixelRect of(
+            Vec3[] origin, Vec3[] direction, double eyeDistance, boolean orthographic, Vec3 lo, Vec3 hi, int w, int h) {
         double minX = Double.POSITIVE_INFINITY, maxX = Double.NEGATIVE_INFINITY;
         double minY = Double.POSITIVE_INFINITY, maxY = Double.NEGATIVE_INFINITY;
         Vec3 eye = origin[0].minus(direction[0].times(eyeDistance));
         for (int corner = 0; corner < 8; corner++) {
-            Vec3 p = new Vec3((corner & 1) == 0 ? lo.x() : hi.x(), (corner & 2) == 0 ? lo.y() : hi.y(),
+            Vec3 p = new Vec3(
+                    (corner & 1) == 0 ? lo.x() : hi.x(),
+                    (corner & 2) == 0 ? lo.y() : hi.y(),
                     (corner & 4) == 0 ? lo.z() : hi.z());
             double x, y;
             if (orthographic) {
@@ -62,5 +64,7 @@ final class ScreenFootprint {
         return new PixelRect(x0, y0, Math.max(0, x1 - x0), Math.max(0, y1 - y0));
     }
 
-    private static int clamp(double v, int size) { return (int) Math.max(0, Math.min(size, v)); }
+    private static int clamp(double v, int size) {
+        return (int) Math.max(0, Math.min(size, v));
+    }
 }

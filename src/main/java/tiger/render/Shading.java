@@ -24,8 +24,10 @@ public record Shading(double ambient, double diffuse, double specular, double sh
      * @throws IllegalArgumentException when one is out of range or not finite
      */
     public Shading {
-        if (!(ambient >= 0 && diffuse >= 0 && specular >= 0 && shininess >= 1) || !Double.isFinite(ambient + diffuse + specular + shininess)) {
-            throw new IllegalArgumentException("shading needs finite non-negative coefficients and shininess >= 1, got " + this);
+        if (!(ambient >= 0 && diffuse >= 0 && specular >= 0 && shininess >= 1)
+                || !Double.isFinite(ambient + diffuse + specular + shininess)) {
+            throw new IllegalArgumentException(
+                    "shading needs finite non-negative coefficients and shininess >= 1, got " + this);
         }
     }
 

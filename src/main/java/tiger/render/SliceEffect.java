@@ -1,6 +1,8 @@
 package tiger.render;
 
 import com.jogamp.opengl.GL3ES3;
+import java.awt.image.BufferedImage;
+import java.util.Map;
 import tiger.core.Effect;
 import tiger.core.Framebuffer;
 import tiger.core.GLResource;
@@ -9,9 +11,6 @@ import tiger.core.Pass;
 import tiger.core.ShaderProgram;
 import tiger.core.TextureFormat;
 import tiger.volume.ValueRange;
-
-import java.awt.image.BufferedImage;
-import java.util.Map;
 
 /**
  * The thesis's Texture3DExample as an Effect: one pass that draws a slice of a {@link VolumeTexture}, as stored,
@@ -44,7 +43,9 @@ public final class SliceEffect implements GLResource {
      * Sets the value range mapped to black..white.
      * @param range the normalization range
      */
-    public void setRange(ValueRange range) { pass.uniforms().setFloat("valueMapping", volume.valueMapping(range)); }
+    public void setRange(ValueRange range) {
+        pass.uniforms().setFloat("valueMapping", volume.valueMapping(range));
+    }
 
     /**
      * Chooses the slice: {@code position} in voxel-index units along {@code axis} (an integer shows a voxel slice
@@ -54,7 +55,9 @@ public final class SliceEffect implements GLResource {
      * @param position the voxel index along {@code axis}
      */
     public void setSlice(GL3ES3 gl, SliceAxis axis, double position) {
-        int n = axis == SliceAxis.X ? volume.volume().nx() : axis == SliceAxis.Y ? volume.volume().ny() : volume.volume().nz();
+        int n = axis == SliceAxis.X
+                ? volume.volume().nx()
+                : axis == SliceAxis.Y ? volume.volume().ny() : volume.volume().nz();
         if (!(position >= 0 && position <= n - 1)) {
             throw new IllegalArgumentException("slice " + position + " outside 0.." + (n - 1) + " along " + axis);
         }
@@ -69,7 +72,9 @@ public final class SliceEffect implements GLResource {
      * @param gl the context's GL, current on this thread
      * @return which passes ran
      */
-    public Effect.FrameReport render(GL3ES3 gl) { return effect.render(gl); }
+    public Effect.FrameReport render(GL3ES3 gl) {
+        return effect.render(gl);
+    }
 
     /**
      * {@return the last slice as normalized values, row 0 at the top}
@@ -95,7 +100,9 @@ public final class SliceEffect implements GLResource {
     }
 
     /** {@return the framebuffer holding the last slice, for display} */
-    public Framebuffer target() { return target; }
+    public Framebuffer target() {
+        return target;
+    }
 
     @Override
     public void dispose(GL3ES3 gl) {

@@ -1,6 +1,8 @@
 package tiger.render;
 
 import com.jogamp.opengl.GL3ES3;
+import java.awt.image.BufferedImage;
+import java.util.Map;
 import tiger.core.Effect;
 import tiger.core.Framebuffer;
 import tiger.core.GLResource;
@@ -8,9 +10,6 @@ import tiger.core.Geometry;
 import tiger.core.Pass;
 import tiger.core.ShaderProgram;
 import tiger.core.TextureFormat;
-
-import java.awt.image.BufferedImage;
-import java.util.Map;
 
 /**
  * The upsampling pass of a progressive view: a reduced-resolution composite (colour attachment 0 of a

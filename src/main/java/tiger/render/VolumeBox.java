@@ -19,7 +19,9 @@ public record VolumeBox(Vec3 halfSize, double referenceStep) {
     /** The part {@code [tIn, tOut]} of a ray inside the box, with {@code 0 ≤ tIn < tOut}. */
     public record Segment(double tIn, double tOut) {
         /** {@return {@code tOut − tIn}, the segment's length in world units along a unit-direction ray} */
-        public double length() { return tOut - tIn; }
+        public double length() {
+            return tOut - tIn;
+        }
     }
 
     /**
@@ -57,7 +59,9 @@ public record VolumeBox(Vec3 halfSize, double referenceStep) {
      * @param ray the ray in world coordinates
      * @return its segment inside the box, or empty
      */
-    public Optional<Segment> clip(Ray ray) { return clip(ray, Clipping.NONE); }
+    public Optional<Segment> clip(Ray ray) {
+        return clip(ray, Clipping.NONE);
+    }
 
     /**
      * Clips a ray to the box, the crop box and the clip half-spaces of docs/rendering.md section 8, as
@@ -72,7 +76,8 @@ public record VolumeBox(Vec3 halfSize, double referenceStep) {
         double tIn = 0, tOut = Double.POSITIVE_INFINITY;
         for (int axis = 0; axis < 3; axis++) {
             double o = ray.origin().get(axis), d = ray.direction().get(axis), h = halfSize.get(axis);
-            double lo = (2 * clipping.cropMin().get(axis) - 1) * h, hi = (2 * clipping.cropMax().get(axis) - 1) * h;
+            double lo = (2 * clipping.cropMin().get(axis) - 1) * h,
+                    hi = (2 * clipping.cropMax().get(axis) - 1) * h;
             if (d == 0) {
                 if (o < lo - grazingLength() || o > hi + grazingLength()) return Optional.empty();
                 continue;
@@ -82,7 +87,8 @@ public record VolumeBox(Vec3 halfSize, double referenceStep) {
             tOut = Math.min(tOut, Math.max(t1, t2));
         }
         for (ClipPlane plane : clipping.planes()) {
-            double along = plane.normal().dot(ray.direction()), room = plane.offset() - plane.normal().dot(ray.origin());
+            double along = plane.normal().dot(ray.direction()),
+                    room = plane.offset() - plane.normal().dot(ray.origin());
             if (along == 0) {
                 if (room < 0) return Optional.empty();
             } else if (along > 0) {
@@ -100,14 +106,18 @@ public record VolumeBox(Vec3 halfSize, double referenceStep) {
      * exit points and of a ray's origin, so that the GPU and the reference agree about which pixels the box covers.
      * @return the distance in world units
      */
-    public double grazingLength() { return 1e-3 * referenceStep; }
+    public double grazingLength() {
+        return 1e-3 * referenceStep;
+    }
 
     /**
      * {@return the texture coordinate {@code p = x/(2h) + ½} of a world point {@code x}}
      * @param world {@code x}
      */
     public Vec3 toTexture(Vec3 world) {
-        return new Vec3(world.x() / (2 * halfSize.x()) + 0.5, world.y() / (2 * halfSize.y()) + 0.5,
+        return new Vec3(
+                world.x() / (2 * halfSize.x()) + 0.5,
+                world.y() / (2 * halfSize.y()) + 0.5,
                 world.z() / (2 * halfSize.z()) + 0.5);
     }
 }

@@ -33,13 +33,19 @@ public final class VolumeField {
     }
 
     /** {@return the number of voxels along x} */
-    public int nx() { return nx; }
+    public int nx() {
+        return nx;
+    }
 
     /** {@return the number of voxels along y} */
-    public int ny() { return ny; }
+    public int ny() {
+        return ny;
+    }
 
     /** {@return the number of voxels along z} */
-    public int nz() { return nz; }
+    public int nz() {
+        return nz;
+    }
 
     /**
      * {@return {@code v} at texture coordinate {@code p ∈ [0,1]³} (outside it, the edge voxels' values continue)}
@@ -97,7 +103,11 @@ public final class VolumeField {
      * @return {@code gmax}
      */
     public double maxGradientMagnitude() {
-        return IntStream.range(0, nz).parallel().mapToDouble(this::maxGradientMagnitudeInSlice).max().orElse(0);
+        return IntStream.range(0, nz)
+                .parallel()
+                .mapToDouble(this::maxGradientMagnitudeInSlice)
+                .max()
+                .orElse(0);
     }
 
     private double maxGradientMagnitudeInSlice(int k) {
@@ -119,7 +129,11 @@ public final class VolumeField {
         return range.normalize(slope * stored[n] + intercept);
     }
 
-    private static int clamp(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
+    private static int clamp(int i, int n) {
+        return i < 0 ? 0 : (i >= n ? n - 1 : i);
+    }
 
-    private static double lerp(double a, double b, double f) { return a + (b - a) * f; }
+    private static double lerp(double a, double b, double f) {
+        return a + (b - a) * f;
+    }
 }

@@ -1,20 +1,26 @@
 package tiger.render;
 
 import com.jogamp.opengl.GL3ES3;
-import tiger.math.Camera;
+import java.awt.image.BufferedImage;
+import java.nio.ByteBuffer;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
 import tiger.core.Effect;
 import tiger.core.Framebuffer;
 import tiger.core.GLResource;
 import tiger.core.Geometry;
-import tiger.math.Mat4;
 import tiger.core.Pass;
 import tiger.core.PixelRect;
-import tiger.math.Rgb;
-import tiger.math.Rgba;
 import tiger.core.ShaderProgram;
 import tiger.core.Texture2D;
 import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
+import tiger.math.Camera;
+import tiger.math.Mat4;
+import tiger.math.Rgb;
+import tiger.math.Rgba;
 import tiger.math.Vec3;
 import tiger.tf.PiecewiseLinearLookup;
 import tiger.tf.TransferFunctionImage;
@@ -22,13 +28,6 @@ import tiger.volume.GradientVolume;
 import tiger.volume.TaskProgress;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
-
-import java.awt.image.BufferedImage;
-import java.nio.ByteBuffer;
-import java.util.HashMap;
-import java.util.List;
-import java.util.Map;
-import java.util.Optional;
 
 /**
  * The GPU ray caster of docs/rendering.md sections 4–5 as a Tiger {@link Effect}: the scheme's ray-casting shader over
@@ -83,7 +82,6 @@ public final class VolumeRenderer implements GLResource {
         transferFunction.init(gl);
     }
 
-
     /**
      * Renders {@code volume} (uploaded) from now on, in the same context with the same shaders and TF, as a new
      * renderer of it would: frees what belonged to the previous volume (its gradients and occupancy). The textures
@@ -109,7 +107,9 @@ public final class VolumeRenderer implements GLResource {
      * Moves the box (rigidly: lengths are measured in the box's own frame); the default is identity.
      * @param model the model matrix, a rigid motion
      */
-    public void setModelMatrix(Mat4 model) { this.model = model; }
+    public void setModelMatrix(Mat4 model) {
+        this.model = model;
+    }
 
     /**
      * Uploads precomputed gradients for {@link GradientSource#PRECOMPUTED} (RGBA16_SNORM: the gradient over gmax,
@@ -121,7 +121,8 @@ public final class VolumeRenderer implements GLResource {
     public void setGradients(GL3ES3 gl, GradientVolume g) {
         Volume v = volume.volume();
         if (g.nx() != v.nx() || g.ny() != v.ny() || g.nz() != v.nz()) {
-            throw new IllegalArgumentException("gradients of " + g.nx() + "x" + g.ny() + "x" + g.nz() + " do not fit the volume " + v);
+            throw new IllegalArgumentException(
+                    "gradients of " + g.nx() + "x" + g.ny() + "x" + g.nz() + " do not fit the volume " + v);
         }
         gradients.loadData(gl, g.gridX(), g.gridY(), g.gridZ(), TextureFormat.RGBA16_SNORM, g.data());
         gradientRange = g.range();
@@ -141,7 +142,9 @@ public final class VolumeRenderer implements GLResource {
         boolean composite = !s.mode().isProjection();
         int occupancyUpdates = s.skipEmptySpace() && composite ? updateOccupancy(gl, s, tf, range) : 0;
         // an isosurface's leaps need consecutive samples in blocks that touch (see iso.glsl): pieces of at most a block
-        boolean skip = s.skipEmptySpace() && composite && occupancy.fraction() <= DENSE
+        boolean skip = s.skipEmptySpace()
+                && composite
+                && occupancy.fraction() <= DENSE
                 && (s.mode() != CompositingMode.ISO || s.step() <= BlockGrid.BLOCK);
         selectVariant(gl, RaycastVariant.of(s, skip, composite ? piecesOf(s.transferFunction1D()) : 0));
         Camera camera = s.camera();
@@ -149,7 +152,8 @@ public final class VolumeRenderer implements GLResource {
         double spacing = s.step() * box.referenceStep();
         Vec3 half = box.halfSize();
         // n never exceeds the diagonal's pieces, nor the reference's bound
-        int maxSamples = (int) Math.min(Math.ceil(2 * half.length() / spacing) + 1, ReferenceRenderer.MAX_SAMPLES_PER_RAY);
+        int maxSamples =
+                (int) Math.min(Math.ceil(2 * half.length() / spacing) + 1, ReferenceRenderer.MAX_SAMPLES_PER_RAY);
         setRays(camera, (double) w / h);
         setClipping(s.clipping(), half);
         raycast.uniforms()
@@ -162,21 +166,35 @@ public final class VolumeRenderer implements GLResource {
                 .setFloat("valueMapping", volume.valueMapping(range))
                 .setFloat("ertThreshold", (float) s.ertThreshold())
                 .setUint("jitterSeed", s.seed())
-                .setFloat("background", (float) s.background().r(), (float) s.background().g(), (float) s.background().b());
+                .setFloat(
+                        "background",
+                        (float) s.background().r(),
+                        (float) s.background().g(),
+                        (float) s.background().b());
         if (variant.precomputedGradient() && !range.equals(gradientRange)) {
-            throw new IllegalStateException("the precomputed gradients were normalized with " + gradientRange + ", the frame uses " + range);
+            throw new IllegalStateException(
+                    "the precomputed gradients were normalized with " + gradientRange + ", the frame uses " + range);
         }
         if (variant.shading()) {
             Shading sh = s.shading();
-            raycast.uniforms().setFloat("shading", (float) sh.ambient(), (float) sh.diffuse(), (float) sh.specular(), (float) sh.shininess())
-                    .setFloat("voxelSize", (float) (2 * half.x() / volume.volume().nx()), (float) (2 * half.y() / volume.volume().ny()),
+            raycast.uniforms()
+                    .setFloat("shading", (float) sh.ambient(), (float) sh.diffuse(), (float) sh.specular(), (float)
+                            sh.shininess())
+                    .setFloat(
+                            "voxelSize",
+                            (float) (2 * half.x() / volume.volume().nx()),
+                            (float) (2 * half.y() / volume.volume().ny()),
                             (float) (2 * half.z() / volume.volume().nz()));
         }
         if (variant.precomputedGradient()) {
             // the ghost layer's texel centres lie half a voxel outside the box: p maps to (p·n + 1)/(n + 2)
             Volume v = volume.volume();
             raycast.uniforms()
-                    .setFloat("gradientScale", (float) v.nx() / (v.nx() + 2), (float) v.ny() / (v.ny() + 2), (float) v.nz() / (v.nz() + 2))
+                    .setFloat(
+                            "gradientScale",
+                            (float) v.nx() / (v.nx() + 2),
+                            (float) v.ny() / (v.ny() + 2),
+                            (float) v.nz() / (v.nz() + 2))
                     .setFloat("gradientOffset", 1f / (v.nx() + 2), 1f / (v.ny() + 2), 1f / (v.nz() + 2));
         }
         if (variant.tf2D() && !variant.precomputedGradient()) {
@@ -184,8 +202,11 @@ public final class VolumeRenderer implements GLResource {
             raycast.uniforms().setFloat("inverseMaxGradient", gmax > 0 ? (float) (1 / gmax) : 0f);
         }
         if (variant.projectionEarlyExit()) {
-            raycast.uniforms().setFloat("valueBounds", (float) range.normalize(volume.volume().min()),
-                    (float) range.normalize(volume.volume().max()));
+            raycast.uniforms()
+                    .setFloat(
+                            "valueBounds",
+                            (float) range.normalize(volume.volume().min()),
+                            (float) range.normalize(volume.volume().max()));
         }
         if (variant.emptySpaceSkipping()) setSkippingUniforms();
         if (s.mode() == CompositingMode.ISO) setIsoUniforms(s.isoSurfaces());
@@ -197,7 +218,11 @@ public final class VolumeRenderer implements GLResource {
             uploadedTf = tf;
             tfUploads = 1;
         }
-        return new FrameAccount(effect.render(gl), tfUploads, occupancyUpdates, variant.emptySpaceSkipping(),
+        return new FrameAccount(
+                effect.render(gl),
+                tfUploads,
+                occupancyUpdates,
+                variant.emptySpaceSkipping(),
                 occupancy == null || !composite ? 1 : occupancy.fraction()); // a projection skips nothing
     }
 
@@ -214,13 +239,15 @@ public final class VolumeRenderer implements GLResource {
     /** The TF's pieces, padded to the variant's {@code count} with pieces that add nothing. */
     private void setPieceUniforms(PiecewiseLinearLookup p, int count) {
         Rgba start = p.start();
-        raycast.uniforms().setFloat("tfStart", (float) start.r(), (float) start.g(), (float) start.b(), (float) start.a());
+        raycast.uniforms()
+                .setFloat("tfStart", (float) start.r(), (float) start.g(), (float) start.b(), (float) start.a());
         for (int i = 0; i < count; i++) {
             boolean used = i < p.pieces();
             Rgba rise = used ? p.rise(i) : new Rgba(0, 0, 0, 0);
             raycast.uniforms()
                     .setFloat("tfRamp[" + i + "]", used ? (float) p.scale(i) : 0f, used ? (float) p.offset(i) : 0f)
-                    .setFloat("tfRise[" + i + "]", (float) rise.r(), (float) rise.g(), (float) rise.b(), (float) rise.a());
+                    .setFloat("tfRise[" + i + "]", (float) rise.r(), (float) rise.g(), (float) rise.b(), (float)
+                            rise.a());
         }
     }
 
@@ -240,18 +267,23 @@ public final class VolumeRenderer implements GLResource {
     private int updateOccupancy(GL3ES3 gl, RenderSettings s, TransferFunctionImage tf, ValueRange range) {
         boolean iso = s.mode() == CompositingMode.ISO, twoD = !iso && s.transferFunction2D() != null;
         // what makes a block matter: the TF's opacity, or for isosurfaces the iso-values of the visible surfaces
-        double[] isoValues = s.isoSurfaces().stream().filter(i -> i.colour().a() > 0).mapToDouble(IsoSurface::value).toArray();
+        double[] isoValues = s.isoSurfaces().stream()
+                .filter(i -> i.colour().a() > 0)
+                .mapToDouble(IsoSurface::value)
+                .toArray();
         List<Object> key = iso ? List.of(s.isoSurfaces(), range) : List.of(tf, range, twoD);
         if (key.equals(occupancyKey)) return 0;
         int margin = twoD ? BlockGrid.GRADIENT_MARGIN : BlockGrid.VALUE_MARGIN;
         BlockGrid blocks = blockGrids.computeIfAbsent(margin, m -> new BlockGrid(volume.volume(), m));
-        occupancy = iso ? Occupancy.ofIsoValues(blocks, volume.volume(), range, isoValues)
+        occupancy = iso
+                ? Occupancy.ofIsoValues(blocks, volume.volume(), range, isoValues)
                 : new Occupancy(blocks, volume.volume(), range, tf, twoD, twoD ? maxGradient(range) : 0);
         ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount());
         for (byte b : occupancy.occupied()) texels.put((byte) (b == 0 ? 0 : 255));
         texels.flip();
         if (occupancyTexture.id() == 0) {
-            occupancyTexture.loadData(gl, blocks.blocksX(), blocks.blocksY(), blocks.blocksZ(), TextureFormat.R8, texels);
+            occupancyTexture.loadData(
+                    gl, blocks.blocksX(), blocks.blocksY(), blocks.blocksZ(), TextureFormat.R8, texels);
             occupancyTexture.setNearestFilter(gl);
         } else {
             occupancyTexture.loadSlices(gl, 0, blocks.blocksZ(), texels);
@@ -266,7 +298,8 @@ public final class VolumeRenderer implements GLResource {
         for (int i = 0; i < IsoSurface.MAX_SURFACES; i++) {
             Rgba c = i < surfaces.size() ? surfaces.get(i).colour() : new Rgba(0, 0, 0, 0);
             if (i < surfaces.size()) values[i] = (float) surfaces.get(i).value();
-            raycast.uniforms().setFloat("isoColours[" + i + "]", (float) c.r(), (float) c.g(), (float) c.b(), (float) c.a());
+            raycast.uniforms()
+                    .setFloat("isoColours[" + i + "]", (float) c.r(), (float) c.g(), (float) c.b(), (float) c.a());
         }
         raycast.uniforms().setFloat("isoValues", values);
     }
@@ -283,7 +316,9 @@ public final class VolumeRenderer implements GLResource {
             lo[axis] = c.cropMin().get(axis);
             hi[axis] = c.cropMax().get(axis);
             if (variant.emptySpaceSkipping()) {
-                int n = axis == 0 ? volume.volume().nx() : axis == 1 ? volume.volume().ny() : volume.volume().nz();
+                int n = axis == 0
+                        ? volume.volume().nx()
+                        : axis == 1 ? volume.volume().ny() : volume.volume().nz();
                 if (occupancy.isEmpty()) {
                     hi[axis] = lo[axis];
                 } else {
@@ -296,8 +331,15 @@ public final class VolumeRenderer implements GLResource {
         if (lo[0] < hi[0] && lo[1] < hi[1] && lo[2] < hi[2]) {
             Vec3 min = new Vec3((2 * lo[0] - 1) * half.x(), (2 * lo[1] - 1) * half.y(), (2 * lo[2] - 1) * half.z());
             Vec3 max = new Vec3((2 * hi[0] - 1) * half.x(), (2 * hi[1] - 1) * half.y(), (2 * hi[2] - 1) * half.z());
-            rect = ScreenFootprint.of(rayOrigin, rayDirection, s.camera().distance(), s.camera().orthographic(), min, max,
-                    s.width(), s.height());
+            rect = ScreenFootprint.of(
+                    rayOrigin,
+                    rayDirection,
+                    s.camera().distance(),
+                    s.camera().orthographic(),
+                    min,
+                    max,
+                    s.width(),
+                    s.height());
         }
         Rgb b = s.background();
         drawnRect = !footprint || rect.covers(s.width(), s.height()) ? null : rect;
@@ -307,10 +349,14 @@ public final class VolumeRenderer implements GLResource {
     }
 
     /** Turns the footprint off (on by default), to compare the pictures with and without it. */
-    void useFootprint(boolean on) { footprint = on; }
+    void useFootprint(boolean on) {
+        footprint = on;
+    }
 
     /** The pixels the last frame's ray pass drew, or null for all of them. */
-    PixelRect footprint() { return drawnRect; }
+    PixelRect footprint() {
+        return drawnRect;
+    }
 
     private void setSkippingUniforms() {
         float[] perUnit = new float[3], lo = new float[3], hi = new float[3];
@@ -325,7 +371,10 @@ public final class VolumeRenderer implements GLResource {
                 hi[axis] = Math.min(1f, (float) (occupancy.boundsMax(axis) + 1) * BlockGrid.BLOCK / n[axis]);
             }
         }
-        raycast.uniforms().setFloat("blocksPerUnit", perUnit).setFloat("occupiedMin", lo).setFloat("occupiedMax", hi);
+        raycast.uniforms()
+                .setFloat("blocksPerUnit", perUnit)
+                .setFloat("occupiedMin", lo)
+                .setFloat("occupiedMax", hi);
     }
 
     /**
@@ -353,8 +402,10 @@ public final class VolumeRenderer implements GLResource {
         rayOrigin = origin;
         rayDirection = dir;
         for (int i = 0; i < 3; i++) {
-            raycast.uniforms().setFloat("rayOrigin[" + i + "]", (float) origin[i].x(), (float) origin[i].y(), (float) origin[i].z());
-            raycast.uniforms().setFloat("rayDirection[" + i + "]", (float) dir[i].x(), (float) dir[i].y(), (float) dir[i].z());
+            raycast.uniforms().setFloat("rayOrigin[" + i + "]", (float) origin[i].x(), (float) origin[i].y(), (float)
+                    origin[i].z());
+            raycast.uniforms()
+                    .setFloat("rayDirection[" + i + "]", (float) dir[i].x(), (float) dir[i].y(), (float) dir[i].z());
         }
         raycast.uniforms().setFloat("eyeDistance", (float) d);
     }
@@ -373,7 +424,11 @@ public final class VolumeRenderer implements GLResource {
         raycast.uniforms().setFloat("cropMin", lo).setFloat("cropMax", hi);
         if (!variant.clipPlanes()) return;
         Vec3 b = model.transformPoint(Vec3.ZERO);
-        Vec3[] columns = {direction(model, new Vec3(1, 0, 0)), direction(model, new Vec3(0, 1, 0)), direction(model, new Vec3(0, 0, 1))};
+        Vec3[] columns = {
+            direction(model, new Vec3(1, 0, 0)),
+            direction(model, new Vec3(0, 1, 0)),
+            direction(model, new Vec3(0, 0, 1))
+        };
         for (int i = 0; i < Clipping.MAX_PLANES; i++) {
             float[] plane = {0, 0, 0, 1};
             if (i < c.planes().size()) {
@@ -385,7 +440,9 @@ public final class VolumeRenderer implements GLResource {
         }
     }
 
-    private static Vec3 direction(Mat4 m, Vec3 v) { return m.transformPoint(v).minus(m.transformPoint(Vec3.ZERO)); }
+    private static Vec3 direction(Mat4 m, Vec3 v) {
+        return m.transformPoint(v).minus(m.transformPoint(Vec3.ZERO));
+    }
 
     private void selectVariant(GL3ES3 gl, RaycastVariant v) {
         if (v.equals(variant)) return;
@@ -409,7 +466,9 @@ public final class VolumeRenderer implements GLResource {
     }
 
     /** The shader variant of the last frame (null before the first). */
-    RaycastVariant variant() { return variant; }
+    RaycastVariant variant() {
+        return variant;
+    }
 
     /** Makes the next {@link #render} run every pass even if nothing changed (to time frames, or after a context loss). */
     public void invalidate() {
@@ -435,7 +494,9 @@ public final class VolumeRenderer implements GLResource {
      * {@return the last frame as the contract's 8-bit RGB image}
      * @param gl the context's GL, current on this thread
      */
-    public BufferedImage image(GL3ES3 gl) { return quantized(gl, false); }
+    public BufferedImage image(GL3ES3 gl) {
+        return quantized(gl, false);
+    }
 
     /**
      * The last frame as {@link #image} with the composite's opacity as alpha, {@code round(255·clamp(A, 0, 1))}, in
@@ -444,7 +505,9 @@ public final class VolumeRenderer implements GLResource {
      * @param gl the context's GL, current on this thread
      * @return the image
      */
-    public BufferedImage imageWithAlpha(GL3ES3 gl) { return quantized(gl, true); }
+    public BufferedImage imageWithAlpha(GL3ES3 gl) {
+        return quantized(gl, true);
+    }
 
     private BufferedImage quantized(GL3ES3 gl, boolean withAlpha) {
         float[] rgba = image.readFloats(gl, 0);
@@ -466,7 +529,9 @@ public final class VolumeRenderer implements GLResource {
     }
 
     /** {@return the target holding the composite (attachment 0), for display} */
-    public Framebuffer target() { return image; }
+    public Framebuffer target() {
+        return image;
+    }
 
     /** Frees every GL object the renderer made (not the volume's texture); a second call does nothing. */
     @Override

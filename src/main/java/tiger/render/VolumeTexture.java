@@ -1,15 +1,14 @@
 package tiger.render;
 
 import com.jogamp.opengl.GL3ES3;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
 import tiger.core.GLResource;
 import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 import tiger.volume.VoxelType;
-
-import java.nio.ByteBuffer;
-import java.nio.ByteOrder;
 
 /**
  * A {@link Volume} uploaded to a {@link Texture3D} without losing precision, and the affine map from a texture
@@ -48,13 +47,15 @@ public final class VolumeTexture implements GLResource {
      */
     public VolumeTexture(Volume volume, TextureFormat format) {
         VoxelType type = volume.type();
-        boolean fits = format == TextureFormat.R32F || (format == TextureFormat.R16 && type.isInteger() && type.bytes() <= 2)
+        boolean fits = format == TextureFormat.R32F
+                || (format == TextureFormat.R16 && type.isInteger() && type.bytes() <= 2)
                 || (format == TextureFormat.R8 && type.bytes() == 1);
         if (!fits) throw new IllegalArgumentException(type.label() + " data cannot be uploaded as " + format);
         this.volume = volume;
         this.format = format;
-        double largest = Math.max(Math.abs(volume.min() - volume.intercept()), Math.abs(volume.max() - volume.intercept()))
-                / Math.abs(volume.slope()); // the largest stored magnitude
+        double largest =
+                Math.max(Math.abs(volume.min() - volume.intercept()), Math.abs(volume.max() - volume.intercept()))
+                        / Math.abs(volume.slope()); // the largest stored magnitude
         floatScale = !type.isInteger() && largest > 0 ? Math.scalb(1.0, -Math.getExponent(largest)) : 1;
     }
 
@@ -71,7 +72,9 @@ public final class VolumeTexture implements GLResource {
      * A texture for {@code volume} in its {@link #defaultFormat}.
      * @param volume the volume
      */
-    public VolumeTexture(Volume volume) { this(volume, defaultFormat(volume)); }
+    public VolumeTexture(Volume volume) {
+        this(volume, defaultFormat(volume));
+    }
 
     /**
      * {@return R32F while the float texture fits {@link #FLOAT_BUDGET_BYTES} (and always for 32- and 64-bit data), else
@@ -79,13 +82,17 @@ public final class VolumeTexture implements GLResource {
      * @param volume the volume
      */
     public static TextureFormat defaultFormat(Volume volume) {
-        return !volume.type().fitsFloat() || volume.type() == VoxelType.FLOAT32
-                || volume.voxelCount() * Float.BYTES <= FLOAT_BUDGET_BYTES
-                ? TextureFormat.R32F : TextureFormat.R16;
+        return !volume.type().fitsFloat()
+                        || volume.type() == VoxelType.FLOAT32
+                        || volume.voxelCount() * Float.BYTES <= FLOAT_BUDGET_BYTES
+                ? TextureFormat.R32F
+                : TextureFormat.R16;
     }
 
     /** {@return the format the volume is uploaded as} */
-    public TextureFormat format() { return format; }
+    public TextureFormat format() {
+        return format;
+    }
 
     /**
      * Allocates the texture and uploads the voxels slab by slab; call on the GL thread.
@@ -99,8 +106,8 @@ public final class VolumeTexture implements GLResource {
         int slab = Math.max(1, Math.min(volume.nz(), SLAB_BYTES / Math.max(1, sliceBytesOut)));
         ByteBuffer src = volume.data();
         boolean direct = encodingIsIdentity(f);
-        ByteBuffer converted = direct ? null
-                : ByteBuffer.allocateDirect(slab * sliceBytesOut).order(ByteOrder.nativeOrder());
+        ByteBuffer converted =
+                direct ? null : ByteBuffer.allocateDirect(slab * sliceBytesOut).order(ByteOrder.nativeOrder());
         int inBytes = volume.type().bytes();
         for (int k = 0; k < volume.nz(); k += slab) {
             int count = Math.min(slab, volume.nz() - k);
@@ -119,7 +126,8 @@ public final class VolumeTexture implements GLResource {
 
     private boolean encodingIsIdentity(TextureFormat f) {
         VoxelType t = volume.type();
-        return (t == VoxelType.FLOAT32 && floatScale == 1) || (t == VoxelType.UINT16 && f == TextureFormat.R16)
+        return (t == VoxelType.FLOAT32 && floatScale == 1)
+                || (t == VoxelType.UINT16 && f == TextureFormat.R16)
                 || (t == VoxelType.UINT8 && f == TextureFormat.R8);
     }
 
@@ -156,13 +164,26 @@ public final class VolumeTexture implements GLResource {
     /** The stored integers as floats (exact for 8 and 16 bits and 32-bit values up to 2^24 in magnitude). */
     private void encodeIntegersAsFloat(ByteBuffer in, int voxels, ByteBuffer out) {
         switch (volume.type()) {
-            case UINT8: for (int i = 0; i < voxels; i++) out.putFloat(in.get(i) & 0xFF); break;
-            case INT8: for (int i = 0; i < voxels; i++) out.putFloat(in.get(i)); break;
-            case UINT16: for (int i = 0; i < voxels; i++) out.putFloat(in.getShort(2 * i) & 0xFFFF); break;
-            case INT16: for (int i = 0; i < voxels; i++) out.putFloat(in.getShort(2 * i)); break;
-            case INT32: for (int i = 0; i < voxels; i++) out.putFloat(in.getInt(4 * i)); break;
-            case UINT32: for (int i = 0; i < voxels; i++) out.putFloat(in.getInt(4 * i) & 0xFFFFFFFFL); break;
-            default: throw new AssertionError(volume.type());
+            case UINT8:
+                for (int i = 0; i < voxels; i++) out.putFloat(in.get(i) & 0xFF);
+                break;
+            case INT8:
+                for (int i = 0; i < voxels; i++) out.putFloat(in.get(i));
+                break;
+            case UINT16:
+                for (int i = 0; i < voxels; i++) out.putFloat(in.getShort(2 * i) & 0xFFFF);
+                break;
+            case INT16:
+                for (int i = 0; i < voxels; i++) out.putFloat(in.getShort(2 * i));
+                break;
+            case INT32:
+                for (int i = 0; i < voxels; i++) out.putFloat(in.getInt(4 * i));
+                break;
+            case UINT32:
+                for (int i = 0; i < voxels; i++) out.putFloat(in.getInt(4 * i) & 0xFFFFFFFFL);
+                break;
+            default:
+                throw new AssertionError(volume.type());
         }
     }
 
@@ -176,26 +197,50 @@ public final class VolumeTexture implements GLResource {
     public float[] valueMapping(ValueRange range) {
         double a, b;
         switch (format == TextureFormat.R32F ? VoxelType.FLOAT32 : volume.type()) {
-            case UINT8: a = 255; b = 0; break;
-            case INT8: a = 255; b = -128; break;
-            case UINT16: a = 65535; b = 0; break;
-            case INT16: a = 65535; b = -32768; break;
-            default: a = 1 / floatScale; b = 0;
+            case UINT8:
+                a = 255;
+                b = 0;
+                break;
+            case INT8:
+                a = 255;
+                b = -128;
+                break;
+            case UINT16:
+                a = 65535;
+                b = 0;
+                break;
+            case INT16:
+                a = 65535;
+                b = -32768;
+                break;
+            default:
+                a = 1 / floatScale;
+                b = 0;
         }
         if (range.isEmpty()) return new float[] {0, 0};
         double w = range.hi() - range.lo();
-        return new float[] {(float) (volume.slope() * a / w), (float) ((volume.slope() * b + volume.intercept() - range.lo()) / w)};
+        return new float[] {
+            (float) (volume.slope() * a / w), (float) ((volume.slope() * b + volume.intercept() - range.lo()) / w)
+        };
     }
 
     /** {@return the GL texture} */
-    public Texture3D texture() { return texture; }
+    public Texture3D texture() {
+        return texture;
+    }
 
     /** {@return the volume it holds} */
-    public Volume volume() { return volume; }
+    public Volume volume() {
+        return volume;
+    }
 
     /** {@return the bytes of texture memory held} */
-    public long byteSize() { return texture.byteSize(); }
+    public long byteSize() {
+        return texture.byteSize();
+    }
 
     @Override
-    public void dispose(GL3ES3 gl) { texture.dispose(gl); }
+    public void dispose(GL3ES3 gl) {
+        texture.dispose(gl);
+    }
 }

@@ -23,11 +23,15 @@ public record ControlPoint(double position, Rgba colour) {
      * {@return this point moved to {@code newPosition}, its colour kept}
      * @param newPosition the new position in [0, 1]
      */
-    public ControlPoint withPosition(double newPosition) { return new ControlPoint(newPosition, colour); }
+    public ControlPoint withPosition(double newPosition) {
+        return new ControlPoint(newPosition, colour);
+    }
 
     /**
      * {@return this point with {@code newColour}, its position kept}
      * @param newColour the new straight colour and opacity
      */
-    public ControlPoint withColour(Rgba newColour) { return new ControlPoint(position, newColour); }
+    public ControlPoint withColour(Rgba newColour) {
+        return new ControlPoint(position, newColour);
+    }
 }

@@ -22,14 +22,20 @@ public final class FixedTransferFunction implements TransferFunction {
     }
 
     /** {@return the table this TF is} */
-    public TransferFunctionImage image() { return image; }
+    public TransferFunctionImage image() {
+        return image;
+    }
 
     /** True when the image's rows differ; an image of identical rows is a 1D TF of any height. */
     @Override
-    public boolean usesGradient() { return usesGradient; }
+    public boolean usesGradient() {
+        return usesGradient;
+    }
 
     @Override
-    public Rgba evaluate(double value, double gradient) { return image.lookup2D(value, gradient); }
+    public Rgba evaluate(double value, double gradient) {
+        return image.lookup2D(value, gradient);
+    }
 
     private static boolean rowsDiffer(TransferFunctionImage image) {
         float[] texels = image.texels();
@@ -41,11 +47,17 @@ public final class FixedTransferFunction implements TransferFunction {
     }
 
     @Override
-    public boolean equals(Object o) { return o instanceof FixedTransferFunction f && f.image.equals(image); }
+    public boolean equals(Object o) {
+        return o instanceof FixedTransferFunction f && f.image.equals(image);
+    }
 
     @Override
-    public int hashCode() { return image.hashCode(); }
+    public int hashCode() {
+        return image.hashCode();
+    }
 
     @Override
-    public String toString() { return "FixedTransferFunction[" + image.width() + "x" + image.height() + "]"; }
+    public String toString() {
+        return "FixedTransferFunction[" + image.width() + "x" + image.height() + "]";
+    }
 }

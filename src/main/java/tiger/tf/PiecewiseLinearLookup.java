@@ -65,7 +65,10 @@ public final class PiecewiseLinearLookup {
             double ua = (a + 0.5) / w, width = (double) (b - a) / w;
             scale[i] = 1 / width;
             offset[i] = ua / width;
-            rise.add(new Rgba(texel[b][0] - texel[a][0], texel[b][1] - texel[a][1], texel[b][2] - texel[a][2],
+            rise.add(new Rgba(
+                    texel[b][0] - texel[a][0],
+                    texel[b][1] - texel[a][1],
+                    texel[b][2] - texel[a][2],
                     texel[b][3] - texel[a][3]));
         }
         return Optional.of(new PiecewiseLinearLookup(rgba(texel[0]), scale, offset, rise));
@@ -84,28 +87,38 @@ public final class PiecewiseLinearLookup {
     }
 
     /** {@return how many linear pieces make the table} */
-    public int pieces() { return scale.length; }
+    public int pieces() {
+        return scale.length;
+    }
 
     /** {@return the RGBA at and below the first texel centre} */
-    public Rgba start() { return start; }
+    public Rgba start() {
+        return start;
+    }
 
     /**
      * {@return piece i's {@code 1/(u_b − u_a)}, from its first knot {@code a} to its last {@code b}}
      * @param i the piece, from 0
      */
-    public double scale(int i) { return scale[i]; }
+    public double scale(int i) {
+        return scale[i];
+    }
 
     /**
      * {@return piece i's {@code u_a/(u_b − u_a)}}
      * @param i the piece, from 0
      */
-    public double offset(int i) { return offset[i]; }
+    public double offset(int i) {
+        return offset[i];
+    }
 
     /**
      * {@return piece i's RGBA at its last knot minus that at its first}
      * @param i the piece, from 0
      */
-    public Rgba rise(int i) { return rise.get(i); }
+    public Rgba rise(int i) {
+        return rise.get(i);
+    }
 
     /**
      * The lookup at {@code v}, as the shader evaluates it (in double here).
@@ -122,7 +135,11 @@ public final class PiecewiseLinearLookup {
         return rgba(c);
     }
 
-    private static double[] channels(Rgba c) { return new double[] {c.r(), c.g(), c.b(), c.a()}; }
+    private static double[] channels(Rgba c) {
+        return new double[] {c.r(), c.g(), c.b(), c.a()};
+    }
 
-    private static Rgba rgba(double[] c) { return new Rgba(c[0], c[1], c[2], c[3]); }
+    private static Rgba rgba(double[] c) {
+        return new Rgba(c[0], c[1], c[2], c[3]);
+    }
 }

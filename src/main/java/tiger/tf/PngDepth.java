@@ -21,11 +21,17 @@ public enum PngDepth {
     }
 
     /** {@return the bits per channel} */
-    public int bits() { return bits; }
+    public int bits() {
+        return bits;
+    }
 
     /** {@return the largest sample, {@code 2^bits − 1}: the divisor that maps samples to [0, 1]} */
-    public int maxSample() { return (1 << bits) - 1; }
+    public int maxSample() {
+        return (1 << bits) - 1;
+    }
 
     /** The {@link DataBuffer} type holding one sample. */
-    int dataType() { return dataType; }
+    int dataType() {
+        return dataType;
+    }
 }

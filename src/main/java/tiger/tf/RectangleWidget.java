@@ -33,8 +33,8 @@ public record RectangleWidget(double left, double bottom, double right, double t
         UnitInterval.requireFinite(right, "right");
         UnitInterval.requireFinite(top, "top");
         if (right < left || top < bottom) {
-            throw new IllegalArgumentException("rectangle needs left <= right and bottom <= top, got [" + left + ", " + right
-                    + "] x [" + bottom + ", " + top + "]");
+            throw new IllegalArgumentException("rectangle needs left <= right and bottom <= top, got [" + left + ", "
+                    + right + "] x [" + bottom + ", " + top + "]");
         }
         UnitInterval.requireColour(colour, "colour");
         UnitInterval.require(softness, "softness");
@@ -50,10 +50,15 @@ public record RectangleWidget(double left, double bottom, double right, double t
      * @param softness in [0, 1]
      * @return the rectangle
      */
-    public static RectangleWidget spanning(double value0, double gradient0, double value1, double gradient1, Rgba colour,
-                                           double softness) {
-        return new RectangleWidget(Math.min(value0, value1), Math.min(gradient0, gradient1), Math.max(value0, value1),
-                Math.max(gradient0, gradient1), colour, softness);
+    public static RectangleWidget spanning(
+            double value0, double gradient0, double value1, double gradient1, Rgba colour, double softness) {
+        return new RectangleWidget(
+                Math.min(value0, value1),
+                Math.min(gradient0, gradient1),
+                Math.max(value0, value1),
+                Math.max(gradient0, gradient1),
+                colour,
+                softness);
     }
 
     @Override
@@ -65,13 +70,18 @@ public record RectangleWidget(double left, double bottom, double right, double t
     }
 
     @Override
-    public Shape outline() { return new Rectangle2D.Double(left, bottom, right - left, top - bottom); }
+    public Shape outline() {
+        return new Rectangle2D.Double(left, bottom, right - left, top - bottom);
+    }
 
     /** Corners counter-clockwise from bottom-left: (left, bottom), (right, bottom), (right, top), (left, top). */
     @Override
     public List<Point2D> handles() {
-        return List.of(new Point2D.Double(left, bottom), new Point2D.Double(right, bottom),
-                new Point2D.Double(right, top), new Point2D.Double(left, top));
+        return List.of(
+                new Point2D.Double(left, bottom),
+                new Point2D.Double(right, bottom),
+                new Point2D.Double(right, top),
+                new Point2D.Double(left, top));
     }
 
     /** Moves one corner; the opposite corner stays, and dragging past it flips the rectangle. */
@@ -83,12 +93,17 @@ public record RectangleWidget(double left, double bottom, double right, double t
 
     @Override
     public RectangleWidget translated(double dValue, double dGradient) {
-        return new RectangleWidget(left + dValue, bottom + dGradient, right + dValue, top + dGradient, colour, softness);
+        return new RectangleWidget(
+                left + dValue, bottom + dGradient, right + dValue, top + dGradient, colour, softness);
     }
 
     @Override
-    public RectangleWidget withColour(Rgba newColour) { return new RectangleWidget(left, bottom, right, top, newColour, softness); }
+    public RectangleWidget withColour(Rgba newColour) {
+        return new RectangleWidget(left, bottom, right, top, newColour, softness);
+    }
 
     @Override
-    public RectangleWidget withSoftness(double newSoftness) { return new RectangleWidget(left, bottom, right, top, colour, newSoftness); }
+    public RectangleWidget withSoftness(double newSoftness) {
+        return new RectangleWidget(left, bottom, right, top, colour, newSoftness);
+    }
 }

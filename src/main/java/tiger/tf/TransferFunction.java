@@ -32,7 +32,8 @@ public sealed interface TransferFunction permits TransferFunction1D, TransferFun
      * @return the table
      */
     default TransferFunctionImage bake(int width, int height) {
-        if (width <= 0 || height <= 0) throw new IllegalArgumentException("bake size must be positive, got " + width + "x" + height);
+        if (width <= 0 || height <= 0)
+            throw new IllegalArgumentException("bake size must be positive, got " + width + "x" + height);
         float[] rgba = new float[Math.multiplyExact(Math.multiplyExact(width, height), 4)];
         int at = 0;
         for (int row = 0; row < height; row++) {

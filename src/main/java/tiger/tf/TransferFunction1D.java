@@ -24,32 +24,45 @@ public final class TransferFunction1D implements TransferFunction {
      */
     public TransferFunction1D(List<ControlPoint> points) {
         this.points = List.copyOf(points);
-        if (this.points.isEmpty()) throw new IllegalArgumentException("a 1D transfer function needs at least one control point");
-        order = IntStream.range(0, this.points.size()).boxed()
+        if (this.points.isEmpty())
+            throw new IllegalArgumentException("a 1D transfer function needs at least one control point");
+        order = IntStream.range(0, this.points.size())
+                .boxed()
                 .sorted(Comparator.comparingDouble(i -> this.points.get(i).position()))
-                .mapToInt(Integer::intValue).toArray();
+                .mapToInt(Integer::intValue)
+                .toArray();
     }
 
     /**
      * {@return a TF of {@code points}}
      * @param points the control points, at least one
      */
-    public static TransferFunction1D of(ControlPoint... points) { return new TransferFunction1D(List.of(points)); }
+    public static TransferFunction1D of(ControlPoint... points) {
+        return new TransferFunction1D(List.of(points));
+    }
 
     /** {@return the control points in the editor's order} */
-    public List<ControlPoint> points() { return points; }
+    public List<ControlPoint> points() {
+        return points;
+    }
 
     /** {@return how many control points there are} */
-    public int size() { return points.size(); }
+    public int size() {
+        return points.size();
+    }
 
     /**
      * {@return control point {@code index} in the editor's order}
      * @param index from 0
      */
-    public ControlPoint point(int index) { return points.get(index); }
+    public ControlPoint point(int index) {
+        return points.get(index);
+    }
 
     /** {@return the point indices ordered by position, ties in list order: the order thumbs lie along the slider} */
-    public int[] indicesByPosition() { return order.clone(); }
+    public int[] indicesByPosition() {
+        return order.clone();
+    }
 
     /**
      * This TF with the point at {@code index} replaced; the point keeps its index wherever it moves.
@@ -80,17 +93,22 @@ public final class TransferFunction1D implements TransferFunction {
      * @return the changed TF
      */
     public TransferFunction1D withoutPoint(int index) {
-        if (points.size() == 1) throw new IllegalStateException("a 1D transfer function keeps at least one control point");
+        if (points.size() == 1)
+            throw new IllegalStateException("a 1D transfer function keeps at least one control point");
         List<ControlPoint> changed = new ArrayList<>(points);
         changed.remove(index);
         return new TransferFunction1D(changed);
     }
 
     @Override
-    public boolean usesGradient() { return false; }
+    public boolean usesGradient() {
+        return false;
+    }
 
     @Override
-    public Rgba evaluate(double value, double gradient) { return evaluate(value); }
+    public Rgba evaluate(double value, double gradient) {
+        return evaluate(value);
+    }
 
     /**
      * The colour at normalized value {@code value}.
@@ -104,10 +122,13 @@ public final class TransferFunction1D implements TransferFunction {
         ControlPoint a = byRank(after - 1), b = byRank(after);
         double t = (value - a.position()) / (b.position() - a.position());
         Rgba ca = a.colour(), cb = b.colour();
-        return new Rgba(lerp(ca.r(), cb.r(), t), lerp(ca.g(), cb.g(), t), lerp(ca.b(), cb.b(), t), lerp(ca.a(), cb.a(), t));
+        return new Rgba(
+                lerp(ca.r(), cb.r(), t), lerp(ca.g(), cb.g(), t), lerp(ca.b(), cb.b(), t), lerp(ca.a(), cb.a(), t));
     }
 
-    private ControlPoint byRank(int rank) { return points.get(order[rank]); }
+    private ControlPoint byRank(int rank) {
+        return points.get(order[rank]);
+    }
 
     /** How many points lie at or below {@code value}; the point of that rank is the first one above it. */
     private int countAtOrBelow(double value) {
@@ -127,11 +148,17 @@ public final class TransferFunction1D implements TransferFunction {
     }
 
     @Override
-    public boolean equals(Object o) { return o instanceof TransferFunction1D t && t.points.equals(points); }
+    public boolean equals(Object o) {
+        return o instanceof TransferFunction1D t && t.points.equals(points);
+    }
 
     @Override
-    public int hashCode() { return points.hashCode(); }
+    public int hashCode() {
+        return points.hashCode();
+    }
 
     @Override
-    public String toString() { return "TransferFunction1D" + points; }
+    public String toString() {
+        return "TransferFunction1D" + points;
+    }
 }

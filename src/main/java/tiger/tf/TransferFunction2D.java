@@ -26,7 +26,9 @@ public record TransferFunction2D(List<Widget> widgets) implements TransferFuncti
      * {@return a TF of {@code widgets}}
      * @param widgets the widgets, bottom first
      */
-    public static TransferFunction2D of(Widget... widgets) { return new TransferFunction2D(List.of(widgets)); }
+    public static TransferFunction2D of(Widget... widgets) {
+        return new TransferFunction2D(List.of(widgets));
+    }
 
     /**
      * {@return this TF with widget {@code index} replaced by {@code widget}}
@@ -61,7 +63,9 @@ public record TransferFunction2D(List<Widget> widgets) implements TransferFuncti
     }
 
     @Override
-    public boolean usesGradient() { return true; }
+    public boolean usesGradient() {
+        return true;
+    }
 
     @Override
     public Rgba evaluate(double value, double gradient) {

@@ -19,7 +19,9 @@ public final class TransferFunctionFiles {
      * {@return where the sidecar of {@code png} lies}
      * @param png the TF's PNG
      */
-    public static Path sidecarOf(Path png) { return png.resolveSibling(png.getFileName() + ".json"); }
+    public static Path sidecarOf(Path png) {
+        return png.resolveSibling(png.getFileName() + ".json");
+    }
 
     /**
      * Bakes {@code tf} at {@code resolution} ({@link TransferFunction#bake(int)}) into {@code png} and writes its

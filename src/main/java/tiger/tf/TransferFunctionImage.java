@@ -33,6 +33,7 @@ import tiger.math.Rgba;
 public final class TransferFunctionImage {
     /** More texels than any sensible TF texture; larger files are refused before they are decoded. */
     private static final long MAX_TEXELS = 1 << 24;
+
     private static final byte[] PNG_SIGNATURE = {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
 
     private final int width, height;
@@ -57,8 +58,8 @@ public final class TransferFunctionImage {
             throw new IllegalArgumentException("transfer function size must be positive, got " + width + "x" + height);
         }
         if ((long) width * height > MAX_TEXELS) {
-            throw new IllegalArgumentException("transfer function of " + width + "x" + height + " exceeds "
-                    + MAX_TEXELS + " texels");
+            throw new IllegalArgumentException(
+                    "transfer function of " + width + "x" + height + " exceeds " + MAX_TEXELS + " texels");
         }
         if (rgba.length != width * height * 4) {
             throw new IllegalArgumentException("a " + width + "x" + height + " RGBA table needs " + width * height * 4
@@ -171,8 +172,8 @@ public final class TransferFunctionImage {
             ImageReader reader = readers.next();
             try {
                 if (!"png".equalsIgnoreCase(reader.getFormatName())) {
-                    throw new IOException(file + ": a " + reader.getFormatName()
-                            + " image; a transfer function must be a PNG");
+                    throw new IOException(
+                            file + ": a " + reader.getFormatName() + " image; a transfer function must be a PNG");
                 }
                 reader.setInput(in, true, true);
                 long texels;
@@ -241,10 +242,14 @@ public final class TransferFunctionImage {
     }
 
     /** {@return the table's width W in texels (the value axis)} */
-    public int width() { return width; }
+    public int width() {
+        return width;
+    }
 
     /** {@return the table's height H in texels (1 for a 1D TF; the gradient axis of a 2D one)} */
-    public int height() { return height; }
+    public int height() {
+        return height;
+    }
 
     /**
      * {@return the texel in column {@code x} and table row {@code row} (0 = the image's bottom row)}
@@ -261,14 +266,18 @@ public final class TransferFunctionImage {
      * {@code glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, W, H, 0, GL_RGBA, GL_FLOAT, …)}.
      * @return the copy
      */
-    public float[] texels() { return rgba.clone(); }
+    public float[] texels() {
+        return rgba.clone();
+    }
 
     /**
      * {@return the 1D lookup at value {@code v}: across the width at the vertical middle, {@code texture(tf, vec2(v,
      * 0.5))}}
      * @param v the normalized value
      */
-    public Rgba lookup1D(double v) { return lookup2D(v, 0.5); }
+    public Rgba lookup1D(double v) {
+        return lookup2D(v, 0.5);
+    }
 
     /**
      * {@return the 2D lookup at value {@code v} (across) and gradient magnitude {@code y} (up from the bottom row)}
@@ -282,8 +291,11 @@ public final class TransferFunctionImage {
         int left = clamp(x0, width) * 4, right = clamp(x0 + 1, width) * 4;
         int bottom = clamp(r0, height) * width * 4, top = clamp(r0 + 1, height) * width * 4;
         int a = bottom + left, b = bottom + right, c = top + left, d = top + right;
-        return new Rgba(bilinear(a, b, c, d, fx, fy), bilinear(a + 1, b + 1, c + 1, d + 1, fx, fy),
-                bilinear(a + 2, b + 2, c + 2, d + 2, fx, fy), bilinear(a + 3, b + 3, c + 3, d + 3, fx, fy));
+        return new Rgba(
+                bilinear(a, b, c, d, fx, fy),
+                bilinear(a + 1, b + 1, c + 1, d + 1, fx, fy),
+                bilinear(a + 2, b + 2, c + 2, d + 2, fx, fy),
+                bilinear(a + 3, b + 3, c + 3, d + 3, fx, fy));
     }
 
     /** Interpolates table entries at the bottom-left, bottom-right, top-left and top-right texels. */
@@ -291,18 +303,26 @@ public final class TransferFunctionImage {
         return lerp(lerp(rgba[bottomLeft], rgba[bottomRight], fx), lerp(rgba[topLeft], rgba[topRight], fx), fy);
     }
 
-    private static int clamp(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
+    private static int clamp(int i, int n) {
+        return i < 0 ? 0 : (i >= n ? n - 1 : i);
+    }
 
-    private static double lerp(double a, double b, double f) { return a + (b - a) * f; }
+    private static double lerp(double a, double b, double f) {
+        return a + (b - a) * f;
+    }
 
     @Override
     public boolean equals(Object o) {
         // the renderer asks every frame whether its TF changed; an unchanged frame holds the same table
         if (o == this) return true;
-        return o instanceof TransferFunctionImage t && t.width == width && t.height == height
+        return o instanceof TransferFunctionImage t
+                && t.width == width
+                && t.height == height
                 && Arrays.equals(t.rgba, rgba);
     }
 
     @Override
-    public int hashCode() { return 31 * (31 * width + height) + Arrays.hashCode(rgba); }
+    public int hashCode() {
+        return 31 * (31 * width + height) + Arrays.hashCode(rgba);
+    }
 }

@@ -69,9 +69,12 @@ final class TransferFunctionJson {
         if (version != VERSION) throw new IllegalArgumentException("version " + version + " is not " + VERSION);
         String kind = string(root, "kind", "the sidecar");
         switch (kind) {
-            case "1d": return readPoints(array(root, "points", "the sidecar"));
-            case "2d": return readWidgets(array(root, "widgets", "the sidecar"));
-            default: throw new IllegalArgumentException("\"kind\" is \"" + kind + "\", not \"1d\" or \"2d\"");
+            case "1d":
+                return readPoints(array(root, "points", "the sidecar"));
+            case "2d":
+                return readWidgets(array(root, "widgets", "the sidecar"));
+            default:
+                throw new IllegalArgumentException("\"kind\" is \"" + kind + "\", not \"1d\" or \"2d\"");
         }
     }
 
@@ -83,7 +86,9 @@ final class TransferFunctionJson {
         return root;
     }
 
-    private static String toText(JsonObject root) { return new GsonBuilder().setPrettyPrinting().create().toJson(root) + "\n"; }
+    private static String toText(JsonObject root) {
+        return new GsonBuilder().setPrettyPrinting().create().toJson(root) + "\n";
+    }
 
     private static JsonObject widget(Widget w) {
         JsonObject o = new JsonObject();
@@ -133,15 +138,25 @@ final class TransferFunctionJson {
             String shape = string(o, "shape", where);
             switch (shape) {
                 case "rectangle":
-                    widgets.add(new RectangleWidget(number(o, "left", where), number(o, "bottom", where),
-                            number(o, "right", where), number(o, "top", where), colour, softness));
+                    widgets.add(new RectangleWidget(
+                            number(o, "left", where),
+                            number(o, "bottom", where),
+                            number(o, "right", where),
+                            number(o, "top", where),
+                            colour,
+                            softness));
                     break;
                 case "triangle":
-                    widgets.add(new TriangleWidget(number(o, "apex", where), number(o, "width", where),
-                            number(o, "height", where), colour, softness));
+                    widgets.add(new TriangleWidget(
+                            number(o, "apex", where),
+                            number(o, "width", where),
+                            number(o, "height", where),
+                            colour,
+                            softness));
                     break;
                 default:
-                    throw new IllegalArgumentException(where + ": \"shape\" is \"" + shape + "\", not \"rectangle\" or \"triangle\"");
+                    throw new IllegalArgumentException(
+                            where + ": \"shape\" is \"" + shape + "\", not \"rectangle\" or \"triangle\"");
             }
         }
         return new TransferFunction2D(widgets);
@@ -162,7 +177,8 @@ final class TransferFunctionJson {
 
     private static JsonArray array(JsonObject o, String name, String where) {
         JsonElement e = o.get(name);
-        if (e == null || !e.isJsonArray()) throw new IllegalArgumentException(where + ": \"" + name + "\" must be an array");
+        if (e == null || !e.isJsonArray())
+            throw new IllegalArgumentException(where + ": \"" + name + "\" must be an array");
         return e.getAsJsonArray();
     }
 
@@ -179,7 +195,8 @@ final class TransferFunctionJson {
     }
 
     private static double numberValue(JsonElement e, String what) {
-        if (!(e instanceof JsonPrimitive p) || !p.isNumber()) throw new IllegalArgumentException(what + " must be a number");
+        if (!(e instanceof JsonPrimitive p) || !p.isNumber())
+            throw new IllegalArgumentException(what + " must be a number");
         return p.getAsDouble();
     }
 }

@@ -26,8 +26,8 @@ public final class TransferFunctionPngWriter {
      * @return the image
      */
     public static BufferedImage toImage(TransferFunctionImage table, PngDepth depth) {
-        ComponentColorModel model = new ComponentColorModel(ColorSpace.getInstance(ColorSpace.CS_sRGB), true, false,
-                Transparency.TRANSLUCENT, depth.dataType());
+        ComponentColorModel model = new ComponentColorModel(
+                ColorSpace.getInstance(ColorSpace.CS_sRGB), true, false, Transparency.TRANSLUCENT, depth.dataType());
         int w = table.width(), h = table.height();
         WritableRaster raster = model.createCompatibleWritableRaster(w, h);
         float[] texels = table.texels();

@@ -53,10 +53,7 @@ public final class TransferFunctionPresets {
      * @return the preset
      */
     public static TransferFunction1D darkRampToWhite() {
-        return TransferFunction1D.of(
-                point(0, 0, 0, 0, 0),
-                point(0.6, 0.25, 0.22, 0.2, 0.3),
-                point(1, 1, 1, 1, 1));
+        return TransferFunction1D.of(point(0, 0, 0, 0, 0), point(0.6, 0.25, 0.22, 0.2, 0.3), point(1, 1, 1, 1, 1));
     }
 
     /**
@@ -65,9 +62,7 @@ public final class TransferFunctionPresets {
      */
     public static TransferFunction1D highBand() {
         return TransferFunction1D.of(
-                point(0.76, 1, 0.95, 0.85, 0),
-                point(0.82, 1, 0.95, 0.85, 0.9),
-                point(0.88, 1, 0.95, 0.85, 0));
+                point(0.76, 1, 0.95, 0.85, 0), point(0.82, 1, 0.95, 0.85, 0.9), point(0.88, 1, 0.95, 0.85, 0));
     }
 
     /**

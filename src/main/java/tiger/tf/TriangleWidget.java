@@ -29,7 +29,8 @@ public record TriangleWidget(double apex, double width, double height, Rgba colo
     public TriangleWidget {
         UnitInterval.requireFinite(apex, "apex");
         if (!(width >= 0) || !(height >= 0) || Double.isInfinite(width) || Double.isInfinite(height)) {
-            throw new IllegalArgumentException("triangle width and height must be finite and >= 0, got " + width + ", " + height);
+            throw new IllegalArgumentException(
+                    "triangle width and height must be finite and >= 0, got " + width + ", " + height);
         }
         UnitInterval.requireColour(colour, "colour");
         UnitInterval.require(softness, "softness");
@@ -73,8 +74,12 @@ public record TriangleWidget(double apex, double width, double height, Rgba colo
     }
 
     @Override
-    public TriangleWidget withColour(Rgba newColour) { return new TriangleWidget(apex, width, height, newColour, softness); }
+    public TriangleWidget withColour(Rgba newColour) {
+        return new TriangleWidget(apex, width, height, newColour, softness);
+    }
 
     @Override
-    public TriangleWidget withSoftness(double newSoftness) { return new TriangleWidget(apex, width, height, colour, newSoftness); }
+    public TriangleWidget withSoftness(double newSoftness) {
+        return new TriangleWidget(apex, width, height, colour, newSoftness);
+    }
 }

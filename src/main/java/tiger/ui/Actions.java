@@ -1,9 +1,9 @@
 package tiger.ui;
 
+import java.awt.event.ActionEvent;
 import javax.swing.AbstractAction;
 import javax.swing.Action;
 import javax.swing.KeyStroke;
-import java.awt.event.ActionEvent;
 
 /** Swing actions made from a name, a shortcut and what they do. */
 final class Actions {
@@ -12,7 +12,9 @@ final class Actions {
     static Action of(String name, KeyStroke accelerator, Runnable run) {
         Action action = new AbstractAction(name) {
             @Override
-            public void actionPerformed(ActionEvent e) { run.run(); }
+            public void actionPerformed(ActionEvent e) {
+                run.run();
+            }
         };
         action.putValue(Action.ACCELERATOR_KEY, accelerator);
         return action;

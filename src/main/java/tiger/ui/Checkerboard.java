@@ -15,7 +15,9 @@ final class Checkerboard {
     private Checkerboard() {}
 
     /** A paint of mid-grey cells, anchored at the origin, that shows both dark and light colours. */
-    static Paint paint() { return PAINT; }
+    static Paint paint() {
+        return PAINT;
+    }
 
     private static Paint createPaint() {
         BufferedImage tile = new BufferedImage(2 * CELL, 2 * CELL, BufferedImage.TYPE_INT_RGB);

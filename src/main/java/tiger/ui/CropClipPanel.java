@@ -26,6 +26,7 @@ public final class CropClipPanel extends JPanel {
     private static final long serialVersionUID = 1L;
     /** The thinnest crop box the sliders give: a pair that meets or crosses keeps this much. */
     static final double THINNEST = 0.01;
+
     private static final Rgba ISO_COLOUR = new Rgba(1, 0.9, 0.75, 1);
 
     private final FloatSlider[] crop = new FloatSlider[6]; // X0 X1 Y0 Y1 Z0 Z1
@@ -48,7 +49,8 @@ public final class CropClipPanel extends JPanel {
         add(box);
         plane.setName("clipPlane");
         depth.setName("clipDepth");
-        depth.setToolTipText("where the plane crosses the view direction, from the look-at point; what lies nearer is cut");
+        depth.setToolTipText(
+                "where the plane crosses the view direction, from the look-at point; what lies nearer is cut");
         isoValue.setName("isoValue");
         isoValue.setToolTipText("the iso scheme's surface: a normalized value in [0, 1]");
         add(plane);
@@ -78,32 +80,43 @@ public final class CropClipPanel extends JPanel {
                 lo[axis] = hi[axis] - THINNEST;
             }
         }
-        List<ClipPlane> planes = plane.isSelected()
-                ? List.of(new ClipPlane(camera.forward().times(-1), -depth.getValue())) : List.of();
+        List<ClipPlane> planes =
+                plane.isSelected() ? List.of(new ClipPlane(camera.forward().times(-1), -depth.getValue())) : List.of();
         return new Clipping(new Vec3(lo[0], lo[1], lo[2]), new Vec3(hi[0], hi[1], hi[2]), planes);
     }
 
     /** {@return the iso scheme's one surface} */
     public List<IsoSurface> isoSurfaces() {
-        return List.of(new IsoSurface(isoValue.getValue(), new Rgba(ISO_COLOUR.r(), ISO_COLOUR.g(), ISO_COLOUR.b(), isoOpacity.getValue())));
+        return List.of(new IsoSurface(
+                isoValue.getValue(), new Rgba(ISO_COLOUR.r(), ISO_COLOUR.g(), ISO_COLOUR.b(), isoOpacity.getValue())));
     }
 
     /**
      * Calls {@code l} on the EDT after every edit.
      * @param l the listener
      */
-    public void addChangeListener(ChangeListener l) { listenerList.add(ChangeListener.class, l); }
+    public void addChangeListener(ChangeListener l) {
+        listenerList.add(ChangeListener.class, l);
+    }
 
     private void fire(ChangeEvent e) {
         for (ChangeListener l : listenerList.getListeners(ChangeListener.class)) l.stateChanged(e);
     }
 
     /** The sliders in the order X0 X1 Y0 Y1 Z0 Z1, the plane's switch and depth, for tests. */
-    FloatSlider cropSlider(int i) { return crop[i]; }
+    FloatSlider cropSlider(int i) {
+        return crop[i];
+    }
 
-    JCheckBox planeSwitch() { return plane; }
+    JCheckBox planeSwitch() {
+        return plane;
+    }
 
-    FloatSlider planeDepth() { return depth; }
+    FloatSlider planeDepth() {
+        return depth;
+    }
 
-    FloatSlider isoValueSlider() { return isoValue; }
+    FloatSlider isoValueSlider() {
+        return isoValue;
+    }
 }

@@ -7,7 +7,9 @@ import tiger.volume.ValueRange;
 final class DataValues {
     private DataValues() {}
 
-    static double toData(ValueRange range, double normalized) { return range.lo() + normalized * (range.hi() - range.lo()); }
+    static double toData(ValueRange range, double normalized) {
+        return range.lo() + normalized * (range.hi() - range.lo());
+    }
 
     static String format(ValueRange range, double normalized) {
         return String.format(Locale.ROOT, "%." + decimals(range) + "f", toData(range, normalized));

@@ -32,19 +32,24 @@ public final class EditHistory<T extends TransferFunction> {
         committed = model.getValue();
         int shortcut = Toolkit.getDefaultToolkit().getMenuShortcutKeyMaskEx();
         undo = Actions.of("Undo", KeyStroke.getKeyStroke(KeyEvent.VK_Z, shortcut), edits::undo);
-        redo = Actions.of("Redo", KeyStroke.getKeyStroke(KeyEvent.VK_Z, shortcut | InputEvent.SHIFT_DOWN_MASK), edits::redo);
+        redo = Actions.of(
+                "Redo", KeyStroke.getKeyStroke(KeyEvent.VK_Z, shortcut | InputEvent.SHIFT_DOWN_MASK), edits::redo);
         model.addChangeListener(e -> record());
         updateActions();
     }
 
     /** {@return the action that undoes the last edit (menu shortcut key with Z), enabled while there is one} */
-    public Action undoAction() { return undo; }
+    public Action undoAction() {
+        return undo;
+    }
 
     /**
      * {@return the action that redoes the last undone edit (menu shortcut key with Shift Z), enabled while there is
      * one}
      */
-    public Action redoAction() { return redo; }
+    public Action redoAction() {
+        return redo;
+    }
 
     /** Forgets every edit, so that the model's current value is where undo stops (a newly opened file). */
     public void reset() {
@@ -71,7 +76,6 @@ public final class EditHistory<T extends TransferFunction> {
         undo.setEnabled(edits.canUndo());
         redo.setEnabled(edits.canRedo());
     }
-
 
     private final class Change extends AbstractUndoableEdit {
         private final T before, after;

@@ -53,10 +53,14 @@ public final class EdtProbe implements AutoCloseable {
     }
 
     /** {@return the longest an event waited for the EDT so far, in milliseconds} */
-    public synchronized double maxStallMs() { return maxDelayNanos / 1e6; }
+    public synchronized double maxStallMs() {
+        return maxDelayNanos / 1e6;
+    }
 
     /** {@return how many probes ran} */
-    public synchronized long probes() { return probes; }
+    public synchronized long probes() {
+        return probes;
+    }
 
     /** Forgets what was measured, to start a new interval. */
     public synchronized void reset() {

@@ -25,18 +25,24 @@ final class FixedTransferFunctionView extends JPanel {
         super(new BorderLayout(0, 8));
         setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
         add(picture, BorderLayout.CENTER);
-        add(new JLabel("<html>This PNG has no sidecar (<i>NAME.png.json</i>), so it holds no control points or widgets to "
-                + "edit: it is used as the fixed image it is. Pick a preset to start an editable transfer function.</html>"),
+        add(
+                new JLabel(
+                        "<html>This PNG has no sidecar (<i>NAME.png.json</i>), so it holds no control points or widgets to "
+                                + "edit: it is used as the fixed image it is. Pick a preset to start an editable transfer function.</html>"),
                 BorderLayout.SOUTH);
     }
 
-    void setTransferFunction(FixedTransferFunction tf) { picture.show(tf); }
+    void setTransferFunction(FixedTransferFunction tf) {
+        picture.show(tf);
+    }
 
     private static final class Picture extends JComponent {
         private BufferedImage image;
         private boolean usesGradient;
 
-        Picture() { setPreferredSize(new Dimension(480, 240)); }
+        Picture() {
+            setPreferredSize(new Dimension(480, 240));
+        }
 
         void show(FixedTransferFunction tf) {
             TransferFunctionImage table = tf.image();
@@ -46,7 +52,10 @@ final class FixedTransferFunctionView extends JPanel {
             for (int row = 0; row < h; row++) {
                 for (int x = 0; x < w; x++) {
                     int at = (row * w + x) * 4;
-                    image.setRGB(x, h - 1 - row, RgbaColors.argb(texels[at], texels[at + 1], texels[at + 2], texels[at + 3]));
+                    image.setRGB(
+                            x,
+                            h - 1 - row,
+                            RgbaColors.argb(texels[at], texels[at + 1], texels[at + 2], texels[at + 3]));
                 }
             }
             usesGradient = tf.usesGradient();
@@ -57,7 +66,8 @@ final class FixedTransferFunctionView extends JPanel {
         protected void paintComponent(Graphics graphics) {
             if (image == null) return;
             Graphics2D g = (Graphics2D) graphics.create();
-            Rectangle area = usesGradient ? new Rectangle(0, 0, getWidth(), getHeight())
+            Rectangle area = usesGradient
+                    ? new Rectangle(0, 0, getWidth(), getHeight())
                     : new Rectangle(0, getHeight() / 2 - 24, getWidth(), 48);
             g.setPaint(Checkerboard.paint());
             g.fill(area);

@@ -58,7 +58,9 @@ public final class FloatSlider extends JPanel {
     }
 
     /** {@return the value, in [minimum, maximum]} */
-    public double getValue() { return value; }
+    public double getValue() {
+        return value;
+    }
 
     /**
      * Sets the value, clamped into [minimum, maximum]; fires a change if it differs.
@@ -90,13 +92,19 @@ public final class FloatSlider extends JPanel {
     }
 
     /** {@return the lowest value} */
-    public double getMinimum() { return minimum; }
+    public double getMinimum() {
+        return minimum;
+    }
 
     /** {@return the highest value} */
-    public double getMaximum() { return maximum; }
+    public double getMaximum() {
+        return maximum;
+    }
 
     /** {@return true while the user drags the knob} */
-    public boolean getValueIsAdjusting() { return slider.getValueIsAdjusting(); }
+    public boolean getValueIsAdjusting() {
+        return slider.getValueIsAdjusting();
+    }
 
     /**
      * Sets how many decimals the number shows and takes.
@@ -129,13 +137,17 @@ public final class FloatSlider extends JPanel {
      * Calls {@code l} on the EDT after every change of the value.
      * @param l the listener
      */
-    public void addChangeListener(ChangeListener l) { listenerList.add(ChangeListener.class, l); }
+    public void addChangeListener(ChangeListener l) {
+        listenerList.add(ChangeListener.class, l);
+    }
 
     /**
      * Stops calling {@code l}.
      * @param l a listener added before
      */
-    public void removeChangeListener(ChangeListener l) { listenerList.remove(ChangeListener.class, l); }
+    public void removeChangeListener(ChangeListener l) {
+        listenerList.remove(ChangeListener.class, l);
+    }
 
     private void knobMoved() {
         if (movingKnob) return;
@@ -162,11 +174,14 @@ public final class FloatSlider extends JPanel {
 
     private static void checkRange(double min, double max) {
         if (!(min < max) || Double.isInfinite(min) || Double.isInfinite(max)) {
-            throw new IllegalArgumentException("slider range must be finite with minimum < maximum, got [" + min + ", " + max + "]");
+            throw new IllegalArgumentException(
+                    "slider range must be finite with minimum < maximum, got [" + min + ", " + max + "]");
         }
     }
 
-    private double clamp(double x) { return Math.max(minimum, Math.min(maximum, x)); }
+    private double clamp(double x) {
+        return Math.max(minimum, Math.min(maximum, x));
+    }
 
     private void fireStateChanged() {
         ChangeEvent event = new ChangeEvent(this);

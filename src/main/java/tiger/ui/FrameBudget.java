@@ -14,6 +14,7 @@ import tiger.render.RenderSettings;
 final class FrameBudget {
     /** The default budget on the CPU rasterizer: 20 frames per second. */
     static final double DEFAULT_MS = 50;
+
     static final double MIN_SCALE = 1 / 8.0;
     static final double MAX_STEP_FACTOR = 8;
     /** The side of the first interactive frame, before any frame was measured. */
@@ -24,7 +25,9 @@ final class FrameBudget {
     private final double budgetMs;
     private double msPerUnit = Double.NaN;
 
-    FrameBudget(double budgetMs) { this.budgetMs = requireValid(budgetMs); }
+    FrameBudget(double budgetMs) {
+        this.budgetMs = requireValid(budgetMs);
+    }
 
     /** {@code ms} if it is a usable budget, else an error saying what is wrong. */
     static double requireValid(double ms) {
@@ -34,7 +37,9 @@ final class FrameBudget {
         return ms;
     }
 
-    double budgetMs() { return budgetMs; }
+    double budgetMs() {
+        return budgetMs;
+    }
 
     /** The settings of an interactive frame of {@code full}: {@code full} itself when that already fits the budget. */
     RenderSettings interactive(RenderSettings full) {
@@ -43,7 +48,8 @@ final class FrameBudget {
         if (predicted <= budgetMs) return full;
         double scale = Math.max(MIN_SCALE, Math.sqrt(budgetMs / predicted));
         // a longer step only once the fewest pixels are not cheap enough
-        double stepFactor = scale > MIN_SCALE ? 1 : Math.min(MAX_STEP_FACTOR, Math.max(1, predicted * scale * scale / budgetMs));
+        double stepFactor =
+                scale > MIN_SCALE ? 1 : Math.min(MAX_STEP_FACTOR, Math.max(1, predicted * scale * scale / budgetMs));
         return scaled(full, scale, stepFactor);
     }
 
@@ -61,10 +67,13 @@ final class FrameBudget {
         msPerUnit = Double.isNaN(msPerUnit) ? unit : SMOOTHING * unit + (1 - SMOOTHING) * msPerUnit;
     }
 
-    private static double units(int width, int height, double step) { return (double) width * height / step; }
+    private static double units(int width, int height, double step) {
+        return (double) width * height / step;
+    }
 
     private static RenderSettings scaled(RenderSettings full, double scale, double stepFactor) {
-        int w = Math.max(1, (int) Math.round(full.width() * scale)), h = Math.max(1, (int) Math.round(full.height() * scale));
+        int w = Math.max(1, (int) Math.round(full.width() * scale)),
+                h = Math.max(1, (int) Math.round(full.height() * scale));
         return full.toBuilder().size(w, h).step(full.step() * stepFactor).build();
     }
 }

@@ -1,10 +1,9 @@
 package tiger.ui;
 
 import com.jogamp.opengl.GL3ES3;
+import java.util.Objects;
 import tiger.core.OffscreenContext;
 import tiger.render.RenderSettings;
-
-import java.util.Objects;
 
 /**
  * A {@link VolumeView}'s render thread: it owns an {@link OffscreenContext} and renders the latest
@@ -45,11 +44,17 @@ final class FrameLoop {
         owner.start();
     }
 
-    Listener listener() { return listener; }
+    Listener listener() {
+        return listener;
+    }
 
-    void setProgressive(boolean on) { progressive = on; }
+    void setProgressive(boolean on) {
+        progressive = on;
+    }
 
-    void setBudget(double ms) { budget = new FrameBudget(ms); }
+    void setBudget(double ms) {
+        budget = new FrameBudget(ms);
+    }
 
     /** Asks for {@code r}, replacing a request not yet started; returns at once. */
     synchronized void post(FrameRequest r) {
@@ -70,7 +75,9 @@ final class FrameLoop {
         return r;
     }
 
-    private synchronized boolean superseded() { return pending != null || closed; }
+    private synchronized boolean superseded() {
+        return pending != null || closed;
+    }
 
     private void run() {
         try (OffscreenContext context = OffscreenContext.create()) {

@@ -1,6 +1,5 @@
 package tiger.ui;
 
-import javax.swing.JComponent;
 import java.awt.Color;
 import java.awt.Font;
 import java.awt.FontMetrics;
@@ -10,6 +9,7 @@ import java.awt.RenderingHints;
 import java.awt.image.BufferedImage;
 import java.util.ArrayList;
 import java.util.List;
+import javax.swing.JComponent;
 
 /**
  * Paints a {@link VolumeView}'s frames on the EDT: the latest image, centred and scaled to fit (a frame of the
@@ -39,7 +39,9 @@ final class FramePanel extends JComponent {
     }
 
     /** The message shown instead of a frame, or null. */
-    String error() { return error; }
+    String error() {
+        return error;
+    }
 
     @Override
     protected void paintComponent(Graphics g) {
@@ -55,7 +57,8 @@ final class FramePanel extends JComponent {
 
     private void paintMessage(Graphics2D g) {
         g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-        g.setFont(getFont() != null ? getFont().deriveFont(Font.PLAIN, 13f) : new Font(Font.SANS_SERIF, Font.PLAIN, 13));
+        g.setFont(
+                getFont() != null ? getFont().deriveFont(Font.PLAIN, 13f) : new Font(Font.SANS_SERIF, Font.PLAIN, 13));
         FontMetrics fm = g.getFontMetrics();
         List<String> lines = wrap("The view cannot render: " + error, fm, Math.max(100, getWidth() - 40));
         g.setColor(new Color(255, 140, 120));

@@ -20,7 +20,8 @@ record FrameRequest(Volume volume, GradientVolume gradients, Mat4 model, RenderS
         RenderSettings p = previous.settings, s = settings;
         if ((s.transferFunction1D() == null) != (p.transferFunction1D() == null)
                 || (s.transferFunction2D() == null) != (p.transferFunction2D() == null)) return false;
-        RenderSettings.Builder b = s.toBuilder().camera(p.camera()).step(p.step()).valueRange(p.valueRange());
+        RenderSettings.Builder b =
+                s.toBuilder().camera(p.camera()).step(p.step()).valueRange(p.valueRange());
         if (p.transferFunction1D() != null) b.transferFunction1D(p.transferFunction1D());
         if (p.transferFunction2D() != null) b.transferFunction2D(p.transferFunction2D());
         return b.build().equals(p);

@@ -11,8 +11,12 @@ public enum FrameStage {
 
     private final String label;
 
-    FrameStage(String label) { this.label = label; }
+    FrameStage(String label) {
+        this.label = label;
+    }
 
     /** {@return a lower-case word for a status line} */
-    public String label() { return label; }
+    public String label() {
+        return label;
+    }
 }

@@ -58,10 +58,14 @@ public class GradientSlider extends JComponent {
     }
 
     /** {@return the model of the TF shown and edited} */
-    public TransferFunctionModel<TransferFunction1D> getModel() { return model; }
+    public TransferFunctionModel<TransferFunction1D> getModel() {
+        return model;
+    }
 
     /** {@return the index (in the TF's list) of the selected thumb, or −1 for none} */
-    public int getSelectedIndex() { return selectedIndex; }
+    public int getSelectedIndex() {
+        return selectedIndex;
+    }
 
     /**
      * Selects a thumb, or none with −1; fires a {@code "selectedIndex"} property change.
@@ -69,7 +73,8 @@ public class GradientSlider extends JComponent {
      */
     public void setSelectedIndex(int index) {
         if (index < -1 || index >= model.getValue().size()) {
-            throw new IndexOutOfBoundsException("thumb " + index + " of " + model.getValue().size());
+            throw new IndexOutOfBoundsException(
+                    "thumb " + index + " of " + model.getValue().size());
         }
         int old = selectedIndex;
         selectedIndex = index;
@@ -78,7 +83,9 @@ public class GradientSlider extends JComponent {
     }
 
     /** {@return the data values that normalized 0 and 1 stand for, in which tooltips give values; default [0, 1]} */
-    public ValueRange getDataRange() { return dataRange; }
+    public ValueRange getDataRange() {
+        return dataRange;
+    }
 
     /**
      * Sets the data values that normalized 0 and 1 stand for; fires a {@code "dataRange"} property change.
@@ -91,7 +98,9 @@ public class GradientSlider extends JComponent {
     }
 
     /** {@return what is painted behind the opacity curve, or null for nothing} */
-    public Painter<? super GradientSlider> getBackdrop() { return backdrop; }
+    public Painter<? super GradientSlider> getBackdrop() {
+        return backdrop;
+    }
 
     /**
      * Sets what is painted behind the opacity curve, across the slider's value range (the 1D editor's histogram),
@@ -103,11 +112,15 @@ public class GradientSlider extends JComponent {
         repaint();
     }
 
-    public GradientSliderUI getUI() { return (GradientSliderUI) ui; }
+    public GradientSliderUI getUI() {
+        return (GradientSliderUI) ui;
+    }
 
     /** The delegate is set directly, not looked up in UIManager: no look and feel knows this component. */
     @Override
-    public void updateUI() { setUI(GradientSliderUI.createUI(this)); }
+    public void updateUI() {
+        setUI(GradientSliderUI.createUI(this));
+    }
 
     /** Keeps the selection on a thumb that still exists when an edit or an undo removed thumbs. */
     private void modelChanged() {

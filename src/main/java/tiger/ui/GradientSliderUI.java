@@ -52,12 +52,14 @@ public class GradientSliderUI extends ComponentUI {
     private static final int GAP = 5;
     /** How far beyond the slider's top or bottom a dragged thumb must go to count as removed. */
     private static final int REMOVE_DISTANCE = 40;
+
     private static final double STEP = 0.01, FINE_STEP = 0.001, OPACITY_STEP = 0.05, FINE_OPACITY_STEP = 0.01;
 
     private GradientSlider slider;
     private final Handler handler = new Handler();
     /** The TF baked across the track, one texel per pixel column, kept until the TF or the width changes. */
     private TransferFunction1D bakedSource;
+
     private float[] bakedTexels;
     private BufferedImage bakedStrip;
 
@@ -66,7 +68,9 @@ public class GradientSliderUI extends ComponentUI {
      * @param c the slider
      * @return a new UI delegate
      */
-    public static GradientSliderUI createUI(JComponent c) { return new GradientSliderUI(); }
+    public static GradientSliderUI createUI(JComponent c) {
+        return new GradientSliderUI();
+    }
 
     @Override
     public void installUI(JComponent c) {
@@ -74,8 +78,10 @@ public class GradientSliderUI extends ComponentUI {
         slider.addMouseListener(handler);
         slider.addMouseMotionListener(handler);
         int ctrl = InputEvent.CTRL_DOWN_MASK;
-        slider.setFocusTraversalKeys(KeyboardFocusManager.FORWARD_TRAVERSAL_KEYS, Set.of(KeyStroke.getKeyStroke(KeyEvent.VK_TAB, ctrl)));
-        slider.setFocusTraversalKeys(KeyboardFocusManager.BACKWARD_TRAVERSAL_KEYS,
+        slider.setFocusTraversalKeys(
+                KeyboardFocusManager.FORWARD_TRAVERSAL_KEYS, Set.of(KeyStroke.getKeyStroke(KeyEvent.VK_TAB, ctrl)));
+        slider.setFocusTraversalKeys(
+                KeyboardFocusManager.BACKWARD_TRAVERSAL_KEYS,
                 Set.of(KeyStroke.getKeyStroke(KeyEvent.VK_TAB, ctrl | InputEvent.SHIFT_DOWN_MASK)));
         installKeys();
     }
@@ -93,10 +99,14 @@ public class GradientSliderUI extends ComponentUI {
     }
 
     @Override
-    public Dimension getPreferredSize(JComponent c) { return new Dimension(480, 150); }
+    public Dimension getPreferredSize(JComponent c) {
+        return new Dimension(480, 150);
+    }
 
     @Override
-    public Dimension getMinimumSize(JComponent c) { return new Dimension(160, 90); }
+    public Dimension getMinimumSize(JComponent c) {
+        return new Dimension(160, 90);
+    }
 
     /** The centre of thumb {@code index}'s pointer, where a user grabs it to move it sideways. */
     Point thumbPoint(int index) {
@@ -140,7 +150,10 @@ public class GradientSliderUI extends ComponentUI {
         bakedStrip = new BufferedImage(width, 1, BufferedImage.TYPE_INT_ARGB);
         for (int x = 0; x < width; x++) {
             int at = 4 * x;
-            bakedStrip.setRGB(x, 0, RgbaColors.argb(bakedTexels[at], bakedTexels[at + 1], bakedTexels[at + 2], bakedTexels[at + 3]));
+            bakedStrip.setRGB(
+                    x,
+                    0,
+                    RgbaColors.argb(bakedTexels[at], bakedTexels[at + 1], bakedTexels[at + 2], bakedTexels[at + 3]));
         }
         bakedSource = tf;
     }
@@ -168,8 +181,11 @@ public class GradientSliderUI extends ComponentUI {
         Path2D.Double curve = new Path2D.Double();
         int[] order = tf.indicesByPosition();
         curve.moveTo(l.left, l.y(tf.point(order[0]).colour().a()));
-        for (int i : order) curve.lineTo(l.xExact(tf.point(i).position()), l.y(tf.point(i).colour().a()));
-        curve.lineTo(l.left + l.width, l.y(tf.point(order[order.length - 1]).colour().a()));
+        for (int i : order)
+            curve.lineTo(
+                    l.xExact(tf.point(i).position()), l.y(tf.point(i).colour().a()));
+        curve.lineTo(
+                l.left + l.width, l.y(tf.point(order[order.length - 1]).colour().a()));
         g.setStroke(new BasicStroke(3.5f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
         g.setColor(EditorColors.halo());
         g.draw(curve);
@@ -196,7 +212,9 @@ public class GradientSliderUI extends ComponentUI {
         g.setColor(EditorColors.withAlpha(EditorColors.foreground(), 150));
         for (int k = 0; k <= 4; k++) {
             String label = DataValues.format(slider.getDataRange(), k / 4.0);
-            int x = k == 0 ? l.left + 3 : k == 4 ? l.left + l.width - fm.stringWidth(label) - 3 : l.x(k / 4.0) - fm.stringWidth(label) / 2;
+            int x = k == 0
+                    ? l.left + 3
+                    : k == 4 ? l.left + l.width - fm.stringWidth(label) - 3 : l.x(k / 4.0) - fm.stringWidth(label) / 2;
             g.drawString(label, x, box.y + fm.getAscent() + 2);
         }
     }
@@ -268,18 +286,25 @@ public class GradientSliderUI extends ComponentUI {
         return painted;
     }
 
-    private static Shape circle(double x, double y, double r) { return new Ellipse2D.Double(x - r, y - r, 2 * r, 2 * r); }
+    private static Shape circle(double x, double y, double r) {
+        return new Ellipse2D.Double(x - r, y - r, 2 * r, 2 * r);
+    }
 
     // ---- geometry ----
 
-    private TransferFunction1D tf() { return slider.getModel().getValue(); }
+    private TransferFunction1D tf() {
+        return slider.getModel().getValue();
+    }
 
-    private Layout layout() { return new Layout(slider); }
+    private Layout layout() {
+        return new Layout(slider);
+    }
 
     /** Where the parts lie at the slider's current size. */
     private static final class Layout {
         /** The track: x of value 0, and the pixels to value 1. */
         final int left, width;
+
         final Rectangle curveBox;
         final int stripTop, thumbTop, thumbBottom;
 
@@ -292,32 +317,59 @@ public class GradientSliderUI extends ComponentUI {
             thumbTop = thumbBottom - THUMB_HEIGHT;
             stripTop = thumbTop - STRIP_HEIGHT;
             int top = in.top + 1;
-            curveBox = new Rectangle(in.left + 1, top, c.getWidth() - in.left - in.right - 2, Math.max(2 * margin, stripTop - GAP - top));
+            curveBox = new Rectangle(
+                    in.left + 1,
+                    top,
+                    c.getWidth() - in.left - in.right - 2,
+                    Math.max(2 * margin, stripTop - GAP - top));
         }
 
-        int x(double position) { return (int) Math.round(xExact(position)); }
+        int x(double position) {
+            return (int) Math.round(xExact(position));
+        }
 
-        double xExact(double position) { return left + position * width; }
+        double xExact(double position) {
+            return left + position * width;
+        }
 
-        double position(int x) { return clamp((x - left) / (double) width); }
+        double position(int x) {
+            return clamp((x - left) / (double) width);
+        }
 
-        private int opacityBottom() { return curveBox.y + curveBox.height - DOT_RADIUS - 2; }
+        private int opacityBottom() {
+            return curveBox.y + curveBox.height - DOT_RADIUS - 2;
+        }
 
-        private int opacityTop() { return curveBox.y + DOT_RADIUS + 2; }
+        private int opacityTop() {
+            return curveBox.y + DOT_RADIUS + 2;
+        }
 
-        int y(double alpha) { return opacityBottom() - (int) Math.round(alpha * (opacityBottom() - opacityTop())); }
+        int y(double alpha) {
+            return opacityBottom() - (int) Math.round(alpha * (opacityBottom() - opacityTop()));
+        }
 
-        double alpha(int y) { return clamp((opacityBottom() - y) / (double) (opacityBottom() - opacityTop())); }
+        double alpha(int y) {
+            return clamp((opacityBottom() - y) / (double) (opacityBottom() - opacityTop()));
+        }
 
-        boolean inCurveBox(Point p) { return p.y < curveBox.y + curveBox.height; }
+        boolean inCurveBox(Point p) {
+            return p.y < curveBox.y + curveBox.height;
+        }
 
         /** Whether a dragged thumb is far enough above or below the slider to be removed. */
-        boolean isFarOff(int y) { return y < curveBox.y - REMOVE_DISTANCE || y > thumbBottom + REMOVE_DISTANCE; }
+        boolean isFarOff(int y) {
+            return y < curveBox.y - REMOVE_DISTANCE || y > thumbBottom + REMOVE_DISTANCE;
+        }
     }
 
-    private static double clamp(double x) { return x < 0 ? 0 : (x > 1 ? 1 : x); }
+    private static double clamp(double x) {
+        return x < 0 ? 0 : (x > 1 ? 1 : x);
+    }
 
-    private enum Part { THUMB, DOT }
+    private enum Part {
+        THUMB,
+        DOT
+    }
 
     private record Hit(int index, Part part) {}
 
@@ -345,7 +397,9 @@ public class GradientSliderUI extends ComponentUI {
 
     // ---- editing ----
 
-    private void edit(TransferFunction1D changed) { slider.getModel().setValue(changed); }
+    private void edit(TransferFunction1D changed) {
+        slider.getModel().setValue(changed);
+    }
 
     private void moveSelected(double delta) {
         int i = slider.getSelectedIndex();
@@ -358,7 +412,10 @@ public class GradientSliderUI extends ComponentUI {
         int i = slider.getSelectedIndex();
         if (i < 0) return;
         ControlPoint p = tf().point(i);
-        edit(tf().withPoint(i, p.withColour(RgbaColors.withAlpha(p.colour(), clamp(p.colour().a() + delta)))));
+        edit(tf().withPoint(
+                        i,
+                        p.withColour(RgbaColors.withAlpha(
+                                p.colour(), clamp(p.colour().a() + delta)))));
     }
 
     /** Removes the selected thumb and selects its neighbour along the slider, so that Delete can be repeated. */
@@ -381,7 +438,8 @@ public class GradientSliderUI extends ComponentUI {
         int[] order = tf.indicesByPosition();
         int rank = rankOf(order, i);
         double here = tf.point(i).position();
-        double there = rank + 1 < order.length ? tf.point(order[rank + 1]).position()
+        double there = rank + 1 < order.length
+                ? tf.point(order[rank + 1]).position()
                 : rank > 0 ? tf.point(order[rank - 1]).position() : (here < 0.5 ? 1 : 0);
         double at = (here + there) / 2;
         edit(tf.withAddedPoint(new ControlPoint(at, tf.evaluate(at))));
@@ -409,7 +467,12 @@ public class GradientSliderUI extends ComponentUI {
     void editColour(int index) {
         TransferFunction1D start = tf();
         ControlPoint p = start.point(index);
-        RgbaChooser.edit(slider, "Thumb colour and opacity", slider.getModel(), p.colour(), c -> start.withPoint(index, p.withColour(c)));
+        RgbaChooser.edit(
+                slider,
+                "Thumb colour and opacity",
+                slider.getModel(),
+                p.colour(),
+                c -> start.withPoint(index, p.withColour(c)));
     }
 
     private void editSelectedColour() {
@@ -424,28 +487,78 @@ public class GradientSliderUI extends ComponentUI {
         bind(keys, actions, "previousThumb", () -> selectAlong(-1), key(KeyEvent.VK_TAB, shift));
         bind(keys, actions, "firstThumb", () -> selectRank(false), key(KeyEvent.VK_HOME, 0));
         bind(keys, actions, "lastThumb", () -> selectRank(true), key(KeyEvent.VK_END, 0));
-        bind(keys, actions, "moveLeft", () -> moveSelected(-STEP), key(KeyEvent.VK_LEFT, 0), key(KeyEvent.VK_KP_LEFT, 0));
-        bind(keys, actions, "moveRight", () -> moveSelected(STEP), key(KeyEvent.VK_RIGHT, 0), key(KeyEvent.VK_KP_RIGHT, 0));
+        bind(
+                keys,
+                actions,
+                "moveLeft",
+                () -> moveSelected(-STEP),
+                key(KeyEvent.VK_LEFT, 0),
+                key(KeyEvent.VK_KP_LEFT, 0));
+        bind(
+                keys,
+                actions,
+                "moveRight",
+                () -> moveSelected(STEP),
+                key(KeyEvent.VK_RIGHT, 0),
+                key(KeyEvent.VK_KP_RIGHT, 0));
         bind(keys, actions, "moveLeftFine", () -> moveSelected(-FINE_STEP), key(KeyEvent.VK_LEFT, shift));
         bind(keys, actions, "moveRightFine", () -> moveSelected(FINE_STEP), key(KeyEvent.VK_RIGHT, shift));
-        bind(keys, actions, "raiseOpacity", () -> changeSelectedOpacity(OPACITY_STEP), key(KeyEvent.VK_UP, 0), key(KeyEvent.VK_KP_UP, 0));
-        bind(keys, actions, "lowerOpacity", () -> changeSelectedOpacity(-OPACITY_STEP), key(KeyEvent.VK_DOWN, 0), key(KeyEvent.VK_KP_DOWN, 0));
-        bind(keys, actions, "raiseOpacityFine", () -> changeSelectedOpacity(FINE_OPACITY_STEP), key(KeyEvent.VK_UP, shift));
-        bind(keys, actions, "lowerOpacityFine", () -> changeSelectedOpacity(-FINE_OPACITY_STEP), key(KeyEvent.VK_DOWN, shift));
-        bind(keys, actions, "removeThumb", this::removeSelected, key(KeyEvent.VK_DELETE, 0), key(KeyEvent.VK_BACK_SPACE, 0));
+        bind(
+                keys,
+                actions,
+                "raiseOpacity",
+                () -> changeSelectedOpacity(OPACITY_STEP),
+                key(KeyEvent.VK_UP, 0),
+                key(KeyEvent.VK_KP_UP, 0));
+        bind(
+                keys,
+                actions,
+                "lowerOpacity",
+                () -> changeSelectedOpacity(-OPACITY_STEP),
+                key(KeyEvent.VK_DOWN, 0),
+                key(KeyEvent.VK_KP_DOWN, 0));
+        bind(
+                keys,
+                actions,
+                "raiseOpacityFine",
+                () -> changeSelectedOpacity(FINE_OPACITY_STEP),
+                key(KeyEvent.VK_UP, shift));
+        bind(
+                keys,
+                actions,
+                "lowerOpacityFine",
+                () -> changeSelectedOpacity(-FINE_OPACITY_STEP),
+                key(KeyEvent.VK_DOWN, shift));
+        bind(
+                keys,
+                actions,
+                "removeThumb",
+                this::removeSelected,
+                key(KeyEvent.VK_DELETE, 0),
+                key(KeyEvent.VK_BACK_SPACE, 0));
         bind(keys, actions, "insertThumb", this::insertBesideSelected, key(KeyEvent.VK_INSERT, 0));
-        bind(keys, actions, "editColour", this::editSelectedColour, key(KeyEvent.VK_ENTER, 0), key(KeyEvent.VK_SPACE, 0));
+        bind(
+                keys,
+                actions,
+                "editColour",
+                this::editSelectedColour,
+                key(KeyEvent.VK_ENTER, 0),
+                key(KeyEvent.VK_SPACE, 0));
         SwingUtilities.replaceUIInputMap(slider, JComponent.WHEN_FOCUSED, keys);
         SwingUtilities.replaceUIActionMap(slider, actions);
     }
 
-    private static KeyStroke key(int code, int modifiers) { return KeyStroke.getKeyStroke(code, modifiers); }
+    private static KeyStroke key(int code, int modifiers) {
+        return KeyStroke.getKeyStroke(code, modifiers);
+    }
 
     private static void bind(InputMap keys, ActionMap actions, String name, Runnable run, KeyStroke... strokes) {
         for (KeyStroke stroke : strokes) keys.put(stroke, name);
         actions.put(name, new AbstractAction(name) {
             @Override
-            public void actionPerformed(ActionEvent e) { run.run(); }
+            public void actionPerformed(ActionEvent e) {
+                run.run();
+            }
         });
     }
 
@@ -467,7 +580,9 @@ public class GradientSliderUI extends ComponentUI {
             if (hit == null) {
                 double position = l.position(e.getX());
                 boolean inCurve = l.inCurveBox(e.getPoint());
-                Rgba colour = inCurve ? RgbaColors.withAlpha(tf.evaluate(position), l.alpha(e.getY())) : tf.evaluate(position);
+                Rgba colour = inCurve
+                        ? RgbaColors.withAlpha(tf.evaluate(position), l.alpha(e.getY()))
+                        : tf.evaluate(position);
                 tf = tf.withAddedPoint(new ControlPoint(position, colour));
                 model.setValue(tf);
                 hit = new Hit(tf.size() - 1, inCurve ? Part.DOT : Part.THUMB);
@@ -485,7 +600,8 @@ public class GradientSliderUI extends ComponentUI {
             ControlPoint p = drag.start.point(drag.index).withPosition(l.position(e.getX() - drag.grabX));
             TransferFunction1D changed;
             if (drag.part == Part.DOT) {
-                changed = drag.start.withPoint(drag.index, p.withColour(RgbaColors.withAlpha(p.colour(), l.alpha(e.getY() - drag.grabY))));
+                changed = drag.start.withPoint(
+                        drag.index, p.withColour(RgbaColors.withAlpha(p.colour(), l.alpha(e.getY() - drag.grabY))));
             } else if (l.isFarOff(e.getY()) && drag.start.size() > 1) {
                 changed = drag.start.withoutPoint(drag.index);
             } else {
@@ -516,9 +632,15 @@ public class GradientSliderUI extends ComponentUI {
             Hit hit = hitTest(l, tf, e.getPoint());
             double position = hit != null ? tf.point(hit.index).position() : l.position(e.getX());
             Rgba c = hit != null ? tf.point(hit.index).colour() : tf.evaluate(position);
-            slider.setToolTipText(String.format(Locale.ROOT, "%s %s · opacity %.3f · rgb %d %d %d", hit != null ? "Thumb at" : "Value",
-                    DataValues.format(slider.getDataRange(), position), c.a(),
-                    Math.round(c.r() * 255), Math.round(c.g() * 255), Math.round(c.b() * 255)));
+            slider.setToolTipText(String.format(
+                    Locale.ROOT,
+                    "%s %s · opacity %.3f · rgb %d %d %d",
+                    hit != null ? "Thumb at" : "Value",
+                    DataValues.format(slider.getDataRange(), position),
+                    c.a(),
+                    Math.round(c.r() * 255),
+                    Math.round(c.g() * 255),
+                    Math.round(c.b() * 255)));
             slider.setCursor(hit != null ? Cursor.getPredefinedCursor(Cursor.HAND_CURSOR) : Cursor.getDefaultCursor());
         }
     }

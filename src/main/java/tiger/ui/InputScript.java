@@ -21,14 +21,18 @@ public final class InputScript {
      * {@return the component of {@code viewer}'s 3D view that takes the mouse}
      * @param viewer the viewer
      */
-    public static Component viewSurface(ViewerFrame viewer) { return viewer.volumeView().framePanel(); }
+    public static Component viewSurface(ViewerFrame viewer) {
+        return viewer.volumeView().framePanel();
+    }
 
     /**
      * {@return the 1D editor's gradient slider in {@code viewer}; on the EDT}
      * @param viewer the viewer
      * @throws IllegalStateException when the editor shows no 1D slider
      */
-    public static Component slider(ViewerFrame viewer) { return slider1D(viewer); }
+    public static Component slider(ViewerFrame viewer) {
+        return slider1D(viewer);
+    }
 
     /**
      * {@return where a person grabs thumb {@code index} of {@code viewer}'s 1D editor, in the slider's coordinates; on
@@ -60,17 +64,24 @@ public final class InputScript {
      */
     public static long[] drag(Component target, Point from, int dx, int dy, int events, double hz) {
         EventQueue queue = Toolkit.getDefaultToolkit().getSystemEventQueue();
-        queue.postEvent(mouse(target, MouseEvent.MOUSE_PRESSED, InputEvent.BUTTON1_DOWN_MASK, from.x, from.y, MouseEvent.BUTTON1));
+        queue.postEvent(mouse(
+                target, MouseEvent.MOUSE_PRESSED, InputEvent.BUTTON1_DOWN_MASK, from.x, from.y, MouseEvent.BUTTON1));
         long[] posted = new long[events];
         long start = System.nanoTime(), period = Math.round(1e9 / hz);
         for (int i = 0; i < events; i++) {
             long due = start + (i + 1) * period;
-            for (long wait; (wait = due - System.nanoTime()) > 0;) LockSupport.parkNanos(wait);
+            for (long wait; (wait = due - System.nanoTime()) > 0; ) LockSupport.parkNanos(wait);
             posted[i] = System.nanoTime();
-            queue.postEvent(mouse(target, MouseEvent.MOUSE_DRAGGED, InputEvent.BUTTON1_DOWN_MASK,
-                    from.x + (i + 1) * dx, from.y + (i + 1) * dy, MouseEvent.NOBUTTON));
+            queue.postEvent(mouse(
+                    target,
+                    MouseEvent.MOUSE_DRAGGED,
+                    InputEvent.BUTTON1_DOWN_MASK,
+                    from.x + (i + 1) * dx,
+                    from.y + (i + 1) * dy,
+                    MouseEvent.NOBUTTON));
         }
-        queue.postEvent(mouse(target, MouseEvent.MOUSE_RELEASED, 0, from.x + events * dx, from.y + events * dy, MouseEvent.BUTTON1));
+        queue.postEvent(mouse(
+                target, MouseEvent.MOUSE_RELEASED, 0, from.x + events * dx, from.y + events * dy, MouseEvent.BUTTON1));
         return posted;
     }
 

@@ -7,7 +7,9 @@ package tiger.ui;
 final class LogScale {
     private final double logMax;
 
-    LogScale(long maxCount) { logMax = Math.log1p(maxCount); }
+    LogScale(long maxCount) {
+        logMax = Math.log1p(maxCount);
+    }
 
     static long max(long[] counts) {
         long max = 0;
@@ -21,5 +23,7 @@ final class LogScale {
         return max;
     }
 
-    double of(long count) { return logMax == 0 ? 0 : Math.log1p(Math.max(0, count)) / logMax; }
+    double of(long count) {
+        return logMax == 0 ? 0 : Math.log1p(Math.max(0, count)) / logMax;
+    }
 }

@@ -14,7 +14,8 @@ public final class LookAndFeels {
         try {
             UIManager.setLookAndFeel(UIManager.getSystemLookAndFeelClassName());
         } catch (ReflectiveOperationException | UnsupportedLookAndFeelException e) {
-            System.err.println("Tiger DVR: neither FlatLaf nor the system look and feel started, keeping Swing's default: " + e);
+            System.err.println(
+                    "Tiger DVR: neither FlatLaf nor the system look and feel started, keeping Swing's default: " + e);
         }
     }
 }

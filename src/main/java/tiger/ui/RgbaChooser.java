@@ -49,7 +49,8 @@ final class RgbaChooser {
         chooser = new JColorChooser(RgbaColors.opaque(initial));
         chooser.setName("colour");
         chooser.setPreviewPanel(new JPanel());
-        for (AbstractColorChooserPanel panel : chooser.getChooserPanels()) panel.setColorTransparencySelectionEnabled(false);
+        for (AbstractColorChooserPanel panel : chooser.getChooserPanels())
+            panel.setColorTransparencySelectionEnabled(false);
         opacity = new FloatSlider(0, 1, initial.a());
         opacity.setName("opacity");
         opacity.setFractionDigits(3);
@@ -74,8 +75,11 @@ final class RgbaChooser {
         JButton cancel = new JButton("Cancel");
         cancel.addActionListener(e -> dialog.dispose());
         dialog.getRootPane().setDefaultButton(ok);
-        dialog.getRootPane().registerKeyboardAction(e -> dialog.dispose(), KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0),
-                JComponent.WHEN_IN_FOCUSED_WINDOW);
+        dialog.getRootPane()
+                .registerKeyboardAction(
+                        e -> dialog.dispose(),
+                        KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0),
+                        JComponent.WHEN_IN_FOCUSED_WINDOW);
 
         JPanel controls = new JPanel(new GridBagLayout());
         GridBagConstraints c = new GridBagConstraints();
@@ -114,8 +118,12 @@ final class RgbaChooser {
      *
      * @param withColour the TF with the edited colour replaced by the given one
      */
-    static <T extends TransferFunction> void edit(Component parent, String title, TransferFunctionModel<T> model, Rgba initial,
-                                                  Function<Rgba, T> withColour) {
+    static <T extends TransferFunction> void edit(
+            Component parent,
+            String title,
+            TransferFunctionModel<T> model,
+            Rgba initial,
+            Function<Rgba, T> withColour) {
         T start = model.getValue();
         model.setValueIsAdjusting(true);
         try {
@@ -127,7 +135,9 @@ final class RgbaChooser {
         }
     }
 
-    private Rgba current() { return RgbaColors.of(chooser.getColor(), opacity.getValue()); }
+    private Rgba current() {
+        return RgbaColors.of(chooser.getColor(), opacity.getValue());
+    }
 
     private void changed() {
         Rgba colour = current();
@@ -144,5 +154,7 @@ final class RgbaChooser {
         else hex.setText(hexOf(chooser.getColor()));
     }
 
-    private static String hexOf(Color c) { return String.format("#%06x", c.getRGB() & 0xFFFFFF); }
+    private static String hexOf(Color c) {
+        return String.format("#%06x", c.getRGB() & 0xFFFFFF);
+    }
 }

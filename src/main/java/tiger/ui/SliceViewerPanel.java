@@ -1,6 +1,11 @@
 package tiger.ui;
 
 import com.jogamp.opengl.GL3ES3;
+import java.awt.BorderLayout;
+import java.awt.FlowLayout;
+import javax.swing.JComboBox;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
 import tiger.core.Framebuffer;
 import tiger.core.GLScene;
 import tiger.core.SwingGLView;
@@ -8,12 +13,6 @@ import tiger.render.SliceAxis;
 import tiger.render.SliceEffect;
 import tiger.render.VolumeTexture;
 import tiger.volume.Volume;
-
-import javax.swing.JComboBox;
-import javax.swing.JLabel;
-import javax.swing.JPanel;
-import java.awt.BorderLayout;
-import java.awt.FlowLayout;
 
 /**
  * One slice of the volume as stored, on the GPU (the thesis's Texture3DExample): an axis and a {@link FloatSlider}
@@ -90,7 +89,9 @@ public final class SliceViewerPanel extends JPanel {
         private SliceEffect slice;
 
         @Override
-        public void init(GL3ES3 gl) { uploaded = null; }
+        public void init(GL3ES3 gl) {
+            uploaded = null;
+        }
 
         @Override
         public Framebuffer render(GL3ES3 gl, int width, int height) {

@@ -22,7 +22,9 @@ final class SwatchIcon implements Icon {
         this.colour = colour;
     }
 
-    void setColour(Rgba newColour) { colour = newColour; }
+    void setColour(Rgba newColour) {
+        colour = newColour;
+    }
 
     @Override
     public void paintIcon(Component c, Graphics graphics, int x, int y) {
@@ -46,8 +48,12 @@ final class SwatchIcon implements Icon {
     }
 
     @Override
-    public int getIconWidth() { return width; }
+    public int getIconWidth() {
+        return width;
+    }
 
     @Override
-    public int getIconHeight() { return height; }
+    public int getIconHeight() {
+        return height;
+    }
 }

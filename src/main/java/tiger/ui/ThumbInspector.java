@@ -5,13 +5,13 @@ import java.awt.FlowLayout;
 import java.awt.GridBagConstraints;
 import java.awt.GridBagLayout;
 import java.awt.Insets;
+import java.util.function.UnaryOperator;
 import javax.swing.JButton;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import tiger.math.Rgba;
 import tiger.tf.ControlPoint;
 import tiger.tf.TransferFunction1D;
-import java.util.function.UnaryOperator;
 import tiger.volume.ValueRange;
 
 /**
@@ -40,8 +40,10 @@ final class ThumbInspector extends JPanel {
         colour.setToolTipText("Edit the selected thumb's colour and opacity");
         remove.setToolTipText("Remove the selected thumb (Delete)");
 
-        value.addChangeListener(e -> apply(value, p -> p.withPosition(slider.getDataRange().normalize(value.getValue()))));
-        opacity.addChangeListener(e -> apply(opacity, p -> p.withColour(RgbaColors.withAlpha(p.colour(), opacity.getValue()))));
+        value.addChangeListener(e ->
+                apply(value, p -> p.withPosition(slider.getDataRange().normalize(value.getValue()))));
+        opacity.addChangeListener(e ->
+                apply(opacity, p -> p.withColour(RgbaColors.withAlpha(p.colour(), opacity.getValue()))));
         colour.addActionListener(e -> slider.getUI().editColour(slider.getSelectedIndex()));
         remove.addActionListener(e -> slider.getUI().removeSelected());
         slider.getModel().addChangeListener(e -> refresh());

@@ -61,7 +61,8 @@ public class TransferFunctionEditor extends JPanel {
     private final TransferFunctionModel<TransferFunction> model;
     private final EditHistory<TransferFunction> history;
     private final TransferFunctionModel<TransferFunction1D> model1D = new TransferFunctionModel<>(newOneDimensional());
-    private final TransferFunctionModel<TransferFunction2D> model2D = new TransferFunctionModel<>(TransferFunction2D.of());
+    private final TransferFunctionModel<TransferFunction2D> model2D =
+            new TransferFunctionModel<>(TransferFunction2D.of());
     private final TransferFunctionEditor1D editor1D = new TransferFunctionEditor1D(model1D);
     private final TransferFunctionEditor2D editor2D = new TransferFunctionEditor2D(model2D);
     private final FixedTransferFunctionView fixedView = new FixedTransferFunctionView();
@@ -72,15 +73,19 @@ public class TransferFunctionEditor extends JPanel {
     private final List<Action> presets = new ArrayList<>();
     /** Where CT presets are placed: the volume's data range once given. */
     private ValueRange dataRange = TransferFunctionPresets.CT_RANGE;
+
     private Path file;
     /** The TF as last opened or saved, which {@link #isModified()} compares with. */
     private TransferFunction saved;
+
     private boolean modified;
     /** True while {@link #showPart} hands the document to a part editor, so that the part does not hand it back. */
     private boolean showing;
 
     /** An editor of a plain grey ramp. */
-    public TransferFunctionEditor() { this(newOneDimensional()); }
+    public TransferFunctionEditor() {
+        this(newOneDimensional());
+    }
 
     /**
      * An editor of {@code initial}, with an empty undo history and no file; on the EDT.
@@ -94,13 +99,18 @@ public class TransferFunctionEditor extends JPanel {
         int shortcut = Toolkit.getDefaultToolkit().getMenuShortcutKeyMaskEx();
         open = Actions.of("Open…", KeyStroke.getKeyStroke(KeyEvent.VK_O, shortcut), this::chooseAndOpen);
         save = Actions.of("Save", KeyStroke.getKeyStroke(KeyEvent.VK_S, shortcut), this::saveToFile);
-        saveAs = Actions.of("Save As…", KeyStroke.getKeyStroke(KeyEvent.VK_S, shortcut | InputEvent.SHIFT_DOWN_MASK), this::chooseAndSave);
+        saveAs = Actions.of(
+                "Save As…",
+                KeyStroke.getKeyStroke(KeyEvent.VK_S, shortcut | InputEvent.SHIFT_DOWN_MASK),
+                this::chooseAndSave);
         presets.add(preset("New 1D", TransferFunctionEditor::newOneDimensional));
         presets.add(preset("New 2D", TransferFunction2D::of));
         List<TransferFunctionPresets.Preset> named = TransferFunctionPresets.all(dataRange);
         for (int i = 0; i < named.size(); i++) {
             int index = i;
-            presets.add(preset(named.get(i).name(), () -> TransferFunctionPresets.all(dataRange).get(index).transferFunction()));
+            presets.add(preset(
+                    named.get(i).name(),
+                    () -> TransferFunctionPresets.all(dataRange).get(index).transferFunction()));
         }
 
         cards.add(editor1D, ONE_D);
@@ -117,19 +127,25 @@ public class TransferFunctionEditor extends JPanel {
     }
 
     /** {@return the TF being edited; listen here for every edit} */
-    public TransferFunctionModel<TransferFunction> getModel() { return model; }
+    public TransferFunctionModel<TransferFunction> getModel() {
+        return model;
+    }
 
     /**
      * Shows the volume's histogram behind the 1D curve; see {@link TransferFunctionEditor1D#setHistogram}.
      * @param counts voxels a bin of normalized value, or null for none
      */
-    public void setHistogram(long[] counts) { editor1D.setHistogram(counts); }
+    public void setHistogram(long[] counts) {
+        editor1D.setHistogram(counts);
+    }
 
     /**
      * Shows the volume's 2D histogram behind the 2D widgets; see {@link TransferFunctionEditor2D#setHistogram}.
      * @param counts voxels a bin of (normalized value, normalized gradient magnitude), or null for none
      */
-    public void setHistogram2D(long[][] counts) { editor2D.setHistogram(counts); }
+    public void setHistogram2D(long[][] counts) {
+        editor2D.setHistogram(counts);
+    }
 
     /**
      * The data values that normalized 0 and 1 stand for: values are shown in these units, and the CT presets placed
@@ -167,31 +183,47 @@ public class TransferFunctionEditor extends JPanel {
     }
 
     /** {@return the file last opened or saved, or null} */
-    public Path getFile() { return file; }
+    public Path getFile() {
+        return file;
+    }
 
     /** {@return whether the TF differs from the one last opened or saved} */
-    public boolean isModified() { return modified; }
+    public boolean isModified() {
+        return modified;
+    }
 
     /** {@return the action that asks for a TF PNG and opens it} */
-    public Action getOpenAction() { return open; }
+    public Action getOpenAction() {
+        return open;
+    }
 
     /** {@return the action that saves to the current file, or asks for one as {@link #getSaveAsAction()} does} */
-    public Action getSaveAction() { return save; }
+    public Action getSaveAction() {
+        return save;
+    }
 
     /** {@return the action that asks for a file and saves the TF there} */
-    public Action getSaveAsAction() { return saveAs; }
+    public Action getSaveAsAction() {
+        return saveAs;
+    }
 
     /** {@return the undo action} */
-    public Action getUndoAction() { return history.undoAction(); }
+    public Action getUndoAction() {
+        return history.undoAction();
+    }
 
     /** {@return the redo action} */
-    public Action getRedoAction() { return history.redoAction(); }
+    public Action getRedoAction() {
+        return history.redoAction();
+    }
 
     /**
      * {@return "New 1D", "New 2D" and then every {@link TransferFunctionPresets preset}; each replaces the TF as an
      * edit}
      */
-    public List<Action> getPresetActions() { return List.copyOf(presets); }
+    public List<Action> getPresetActions() {
+        return List.copyOf(presets);
+    }
 
     // ---- the document and its part editors ----
 
@@ -237,7 +269,8 @@ public class TransferFunctionEditor extends JPanel {
     }
 
     private static TransferFunction1D newOneDimensional() {
-        return TransferFunction1D.of(new ControlPoint(0, new Rgba(0, 0, 0, 0)), new ControlPoint(1, new Rgba(1, 1, 1, 1)));
+        return TransferFunction1D.of(
+                new ControlPoint(0, new Rgba(0, 0, 0, 0)), new ControlPoint(1, new Rgba(1, 1, 1, 1)));
     }
 
     // ---- actions ----
@@ -247,7 +280,8 @@ public class TransferFunctionEditor extends JPanel {
             try {
                 open(png);
             } catch (IOException e) {
-                JOptionPane.showMessageDialog(this, e.getMessage(), "Could not open transfer function", JOptionPane.ERROR_MESSAGE);
+                JOptionPane.showMessageDialog(
+                        this, e.getMessage(), "Could not open transfer function", JOptionPane.ERROR_MESSAGE);
             }
         });
     }
@@ -257,13 +291,16 @@ public class TransferFunctionEditor extends JPanel {
         else saveReporting(file);
     }
 
-    private void chooseAndSave() { files.chooseToSave(this, file).ifPresent(this::saveReporting); }
+    private void chooseAndSave() {
+        files.chooseToSave(this, file).ifPresent(this::saveReporting);
+    }
 
     private void saveReporting(Path png) {
         try {
             save(png, files.resolution(), files.depth());
         } catch (IOException e) {
-            JOptionPane.showMessageDialog(this, e.getMessage(), "Could not save transfer function", JOptionPane.ERROR_MESSAGE);
+            JOptionPane.showMessageDialog(
+                    this, e.getMessage(), "Could not save transfer function", JOptionPane.ERROR_MESSAGE);
         }
     }
 
@@ -299,6 +336,8 @@ public class TransferFunctionEditor extends JPanel {
             getActionMap().put(name, a);
         }
         int shortcut = Toolkit.getDefaultToolkit().getMenuShortcutKeyMaskEx();
-        keys.put(KeyStroke.getKeyStroke(KeyEvent.VK_Y, shortcut), history.redoAction().getValue(Action.NAME));
+        keys.put(
+                KeyStroke.getKeyStroke(KeyEvent.VK_Y, shortcut),
+                history.redoAction().getValue(Action.NAME));
     }
 }

@@ -29,7 +29,9 @@ public class TransferFunctionEditor1D extends JPanel {
     }
 
     /** {@return the gradient slider that shows and edits the TF} */
-    public GradientSlider getSlider() { return slider; }
+    public GradientSlider getSlider() {
+        return slider;
+    }
 
     /**
      * Shows the volume's histogram behind the curve: {@code counts[i]} voxels have normalized values in
@@ -44,5 +46,7 @@ public class TransferFunctionEditor1D extends JPanel {
      * Sets the data values normalized 0 and 1 stand for, in which values are shown.
      * @param range the data range
      */
-    public void setDataRange(ValueRange range) { slider.setDataRange(range); }
+    public void setDataRange(ValueRange range) {
+        slider.setDataRange(range);
+    }
 }

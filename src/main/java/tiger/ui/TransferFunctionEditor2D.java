@@ -43,11 +43,23 @@ public class TransferFunctionEditor2D extends JPanel {
         ButtonGroup group = new ButtonGroup();
         Map<WidgetCanvas.Tool, JToggleButton> buttons = new EnumMap<>(WidgetCanvas.Tool.class);
         tool(bar, group, buttons, WidgetCanvas.Tool.SELECT, "Select", "Select, move and reshape widgets");
-        tool(bar, group, buttons, WidgetCanvas.Tool.RECTANGLE, "Rectangle", "Drag out a rectangle: a value range at a range of gradients");
-        tool(bar, group, buttons, WidgetCanvas.Tool.TRIANGLE, "Triangle",
+        tool(
+                bar,
+                group,
+                buttons,
+                WidgetCanvas.Tool.RECTANGLE,
+                "Rectangle",
+                "Drag out a rectangle: a value range at a range of gradients");
+        tool(
+                bar,
+                group,
+                buttons,
+                WidgetCanvas.Tool.TRIANGLE,
+                "Triangle",
                 "Press at a boundary's value and drag out a triangle that widens with gradient magnitude");
         buttons.get(canvas.getTool()).setSelected(true);
-        canvas.addPropertyChangeListener("tool", e -> buttons.get(canvas.getTool()).setSelected(true));
+        canvas.addPropertyChangeListener(
+                "tool", e -> buttons.get(canvas.getTool()).setSelected(true));
         JLabel hint = new JLabel("drag to move · squares reshape · double-click to recolour · Delete removes");
         hint.setEnabled(false);
         hint.setBorder(BorderFactory.createEmptyBorder(0, 12, 0, 0));
@@ -55,8 +67,13 @@ public class TransferFunctionEditor2D extends JPanel {
         return bar;
     }
 
-    private void tool(JPanel bar, ButtonGroup group, Map<WidgetCanvas.Tool, JToggleButton> buttons, WidgetCanvas.Tool tool,
-                      String name, String tip) {
+    private void tool(
+            JPanel bar,
+            ButtonGroup group,
+            Map<WidgetCanvas.Tool, JToggleButton> buttons,
+            WidgetCanvas.Tool tool,
+            String name,
+            String tip) {
         JToggleButton button = new JToggleButton(name);
         button.setName(name.toLowerCase(Locale.ROOT) + "Tool");
         button.setToolTipText(tip);
@@ -72,11 +89,15 @@ public class TransferFunctionEditor2D extends JPanel {
      * {@code counts[i].length}, bin 0 at gradient 0; null or empty shows none.
      * @param counts the voxel counts, or null
      */
-    public void setHistogram(long[][] counts) { canvas.setHistogram(counts); }
+    public void setHistogram(long[][] counts) {
+        canvas.setHistogram(counts);
+    }
 
     /**
      * Sets the data values normalized 0 and 1 stand for, in which the value axis is labelled.
      * @param range the data range
      */
-    public void setDataRange(ValueRange range) { canvas.setDataRange(range); }
+    public void setDataRange(ValueRange range) {
+        canvas.setDataRange(range);
+    }
 }

@@ -33,7 +33,9 @@ public class TransferFunctionEditorFrame extends JFrame {
         setDefaultCloseOperation(DO_NOTHING_ON_CLOSE);
         addWindowListener(new WindowAdapter() {
             @Override
-            public void windowClosing(WindowEvent e) { closeUnlessUnsaved(); }
+            public void windowClosing(WindowEvent e) {
+                closeUnlessUnsaved();
+            }
         });
         editor.addPropertyChangeListener(TransferFunctionEditor.FILE_PROPERTY, e -> updateTitle());
         editor.addPropertyChangeListener(TransferFunctionEditor.MODIFIED_PROPERTY, e -> updateTitle());
@@ -42,7 +44,9 @@ public class TransferFunctionEditorFrame extends JFrame {
     }
 
     /** {@return the editor the frame holds} */
-    public TransferFunctionEditor getEditor() { return editor; }
+    public TransferFunctionEditor getEditor() {
+        return editor;
+    }
 
     /**
      * Opens the optional TF PNG given, reporting a failure in a dialog.
@@ -61,7 +65,8 @@ public class TransferFunctionEditorFrame extends JFrame {
                 try {
                     frame.editor.open(Path.of(args[0]));
                 } catch (IOException e) {
-                    JOptionPane.showMessageDialog(frame, e.getMessage(), "Could not open transfer function", JOptionPane.ERROR_MESSAGE);
+                    JOptionPane.showMessageDialog(
+                            frame, e.getMessage(), "Could not open transfer function", JOptionPane.ERROR_MESSAGE);
                 }
             }
         });
@@ -93,8 +98,12 @@ public class TransferFunctionEditorFrame extends JFrame {
 
     private void closeUnlessUnsaved() {
         if (editor.isModified()) {
-            int answer = JOptionPane.showConfirmDialog(this, "Save the changes to the transfer function?", "Unsaved changes",
-                    JOptionPane.YES_NO_CANCEL_OPTION, JOptionPane.WARNING_MESSAGE);
+            int answer = JOptionPane.showConfirmDialog(
+                    this,
+                    "Save the changes to the transfer function?",
+                    "Unsaved changes",
+                    JOptionPane.YES_NO_CANCEL_OPTION,
+                    JOptionPane.WARNING_MESSAGE);
             if (answer == JOptionPane.CANCEL_OPTION || answer == JOptionPane.CLOSED_OPTION) return;
             if (answer == JOptionPane.YES_OPTION) {
                 editor.getSaveAction().actionPerformed(null);

@@ -55,7 +55,9 @@ final class TransferFunctionFileChooser {
     Optional<Path> chooseToOpen(Component parent) {
         chooser.setAccessory(null);
         chooser.setDialogTitle("Open transfer function");
-        return chooser.showOpenDialog(parent) == JFileChooser.APPROVE_OPTION ? Optional.of(chooser.getSelectedFile().toPath()) : Optional.empty();
+        return chooser.showOpenDialog(parent) == JFileChooser.APPROVE_OPTION
+                ? Optional.of(chooser.getSelectedFile().toPath())
+                : Optional.empty();
     }
 
     /** Asks where to save, adding {@code .png} if the name lacks it and asking before replacing a file. */
@@ -68,14 +70,24 @@ final class TransferFunctionFileChooser {
         if (!chosen.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png")) {
             chosen = chosen.resolveSibling(chosen.getFileName() + ".png");
         }
-        if (Files.exists(chosen) && JOptionPane.showConfirmDialog(parent, chosen.getFileName() + " exists. Replace it and its sidecar?",
-                "Replace file", JOptionPane.OK_CANCEL_OPTION, JOptionPane.WARNING_MESSAGE) != JOptionPane.OK_OPTION) {
+        if (Files.exists(chosen)
+                && JOptionPane.showConfirmDialog(
+                                parent,
+                                chosen.getFileName() + " exists. Replace it and its sidecar?",
+                                "Replace file",
+                                JOptionPane.OK_CANCEL_OPTION,
+                                JOptionPane.WARNING_MESSAGE)
+                        != JOptionPane.OK_OPTION) {
             return Optional.empty();
         }
         return Optional.of(chosen);
     }
 
-    int resolution() { return (Integer) resolution.getSelectedItem(); }
+    int resolution() {
+        return (Integer) resolution.getSelectedItem();
+    }
 
-    PngDepth depth() { return sixteenBit.isSelected() ? PngDepth.BITS_16 : PngDepth.BITS_8; }
+    PngDepth depth() {
+        return sixteenBit.isSelected() ? PngDepth.BITS_16 : PngDepth.BITS_8;
+    }
 }

@@ -28,10 +28,14 @@ public final class TransferFunctionModel<T extends TransferFunction> {
      * A model holding {@code initial}, not adjusting.
      * @param initial the TF, not null
      */
-    public TransferFunctionModel(T initial) { value = Objects.requireNonNull(initial, "initial"); }
+    public TransferFunctionModel(T initial) {
+        value = Objects.requireNonNull(initial, "initial");
+    }
 
     /** {@return the TF held} */
-    public T getValue() { return value; }
+    public T getValue() {
+        return value;
+    }
 
     /**
      * Sets the TF, firing a change unless it equals the current one.
@@ -62,7 +66,9 @@ public final class TransferFunctionModel<T extends TransferFunction> {
     }
 
     /** {@return true while the user is in the middle of an edit, such as a drag} */
-    public boolean getValueIsAdjusting() { return valueIsAdjusting; }
+    public boolean getValueIsAdjusting() {
+        return valueIsAdjusting;
+    }
 
     /**
      * Sets whether an edit is going on, firing a change if that differs.
@@ -78,13 +84,17 @@ public final class TransferFunctionModel<T extends TransferFunction> {
      * Calls {@code l} after every change of the TF or of the adjusting flag, on the thread that made it.
      * @param l the listener, not null
      */
-    public void addChangeListener(ChangeListener l) { listeners.add(Objects.requireNonNull(l, "listener")); }
+    public void addChangeListener(ChangeListener l) {
+        listeners.add(Objects.requireNonNull(l, "listener"));
+    }
 
     /**
      * Stops calling {@code l}.
      * @param l a listener added before
      */
-    public void removeChangeListener(ChangeListener l) { listeners.remove(l); }
+    public void removeChangeListener(ChangeListener l) {
+        listeners.remove(l);
+    }
 
     /** Tells the listeners in the order they were added, over a copy, so that a listener may add or remove one. */
     private void fireStateChanged() {

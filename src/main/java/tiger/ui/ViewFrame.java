@@ -1,11 +1,10 @@
 package tiger.ui;
 
+import java.awt.image.BufferedImage;
+import java.util.Locale;
 import tiger.math.Mat4;
 import tiger.render.RenderSettings;
 import tiger.volume.Volume;
-
-import java.awt.image.BufferedImage;
-import java.util.Locale;
 
 /**
  * A frame a {@link VolumeView} shows, with everything it was rendered from, so that no picture is ever taken for
@@ -15,8 +14,14 @@ import java.util.Locale;
  *
  * @param milliseconds the frame's time on the render thread: ray casting, upsampling and readback
  */
-public record ViewFrame(BufferedImage image, Volume volume, Mat4 model, RenderSettings settings, RenderSettings rendered,
-                        FrameStage stage, double milliseconds) {
+public record ViewFrame(
+        BufferedImage image,
+        Volume volume,
+        Mat4 model,
+        RenderSettings settings,
+        RenderSettings rendered,
+        FrameStage stage,
+        double milliseconds) {
     /** {@return the share of the shown pixels that were ray cast, in (0, 1]} */
     public double pixelFraction() {
         return (double) rendered.width() * rendered.height() / ((double) settings.width() * settings.height());
@@ -25,7 +30,8 @@ public record ViewFrame(BufferedImage image, Volume volume, Mat4 model, RenderSe
     /** {@return the stage and, before the final one, how it was made cheaper; for a status line} */
     public String describe() {
         if (stage == FrameStage.FINAL) return stage.label();
-        String s = String.format(Locale.ROOT, "%s, %d%% of the pixels", stage.label(), Math.round(100 * pixelFraction()));
+        String s =
+                String.format(Locale.ROOT, "%s, %d%% of the pixels", stage.label(), Math.round(100 * pixelFraction()));
         double stepFactor = rendered.step() / settings.step();
         return stepFactor > 1 ? s + String.format(Locale.ROOT, ", step x%.1f", stepFactor) : s;
     }

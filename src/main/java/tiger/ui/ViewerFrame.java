@@ -1,18 +1,13 @@
 package tiger.ui;
 
-import tiger.render.CompositingMode;
-import tiger.render.GradientSource;
-import tiger.render.RenderSettings;
-import tiger.render.Shading;
-import tiger.tf.TransferFunction;
-import tiger.tf.TransferFunctionImage;
-import tiger.tf.TransferFunctionPresets;
-import tiger.volume.GradientVolume;
-import tiger.volume.JointHistogram;
-import tiger.volume.TaskProgress;
-import tiger.volume.ValueRange;
-import tiger.volume.Volume;
-
+import java.awt.BorderLayout;
+import java.awt.Component;
+import java.awt.datatransfer.DataFlavor;
+import java.io.File;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
 import javax.imageio.ImageIO;
 import javax.swing.BorderFactory;
 import javax.swing.BoxLayout;
@@ -28,14 +23,18 @@ import javax.swing.JPanel;
 import javax.swing.JTabbedPane;
 import javax.swing.SwingUtilities;
 import javax.swing.TransferHandler;
-import java.awt.BorderLayout;
-import java.awt.Component;
-import java.awt.datatransfer.DataFlavor;
-import java.io.File;
-import java.io.IOException;
-import java.nio.file.Path;
-import java.util.List;
-import java.util.Locale;
+import tiger.render.CompositingMode;
+import tiger.render.GradientSource;
+import tiger.render.RenderSettings;
+import tiger.render.Shading;
+import tiger.tf.TransferFunction;
+import tiger.tf.TransferFunctionImage;
+import tiger.tf.TransferFunctionPresets;
+import tiger.volume.GradientVolume;
+import tiger.volume.JointHistogram;
+import tiger.volume.TaskProgress;
+import tiger.volume.ValueRange;
+import tiger.volume.Volume;
 
 /**
  * The interactive viewer: the 3D view and a slice view of the volume, its render controls, and the transfer-function
@@ -74,11 +73,15 @@ public final class ViewerFrame extends JFrame {
     public ViewerFrame(Volume volume, String name, TransferFunction initial) {
         super("Tiger DVR");
         editor = new TransferFunctionEditor(initial);
-        view = new VolumeView(volume, RenderSettings.builder(1, 1)
-                .transferFunction1D(TransferFunctionPresets.middleBand().bake(TransferFunction.DEFAULT_RESOLUTION)).build());
+        view = new VolumeView(
+                volume,
+                RenderSettings.builder(1, 1)
+                        .transferFunction1D(
+                                TransferFunctionPresets.middleBand().bake(TransferFunction.DEFAULT_RESOLUTION))
+                        .build());
         slices = new SliceViewerPanel(volume);
-        view.addFrameListener(f -> status.setText(String.format(Locale.ROOT, "%s   last frame %.1f ms (%s)", this.name,
-                f.milliseconds(), f.describe())));
+        view.addFrameListener(f -> status.setText(
+                String.format(Locale.ROOT, "%s   last frame %.1f ms (%s)", this.name, f.milliseconds(), f.describe())));
         editor.getModel().addChangeListener(e -> applySettings());
         JTabbedPane views = new JTabbedPane();
         views.addTab("3D", view);
@@ -116,12 +119,18 @@ public final class ViewerFrame extends JFrame {
     }
 
     /** {@return the 3D view} */
-    public VolumeView volumeView() { return view; }
+    public VolumeView volumeView() {
+        return view;
+    }
 
     /** {@return the transfer-function editor, whose every change the view shows} */
-    public TransferFunctionEditor editor() { return editor; }
+    public TransferFunctionEditor editor() {
+        return editor;
+    }
 
-    JComboBox<CompositingMode> modeChooser() { return mode; }
+    JComboBox<CompositingMode> modeChooser() {
+        return mode;
+    }
 
     private Component controls() {
         JPanel p = new JPanel();
@@ -132,8 +141,8 @@ public final class ViewerFrame extends JFrame {
             private static final long serialVersionUID = 1L;
 
             @Override
-            public Component getListCellRendererComponent(javax.swing.JList<?> list, Object value, int index,
-                                                          boolean selected, boolean focus) {
+            public Component getListCellRendererComponent(
+                    javax.swing.JList<?> list, Object value, int index, boolean selected, boolean focus) {
                 String label = value instanceof CompositingMode m ? m.label() : String.valueOf(value);
                 return super.getListCellRendererComponent(list, label, index, selected, focus);
             }
@@ -149,8 +158,8 @@ public final class ViewerFrame extends JFrame {
             private static final long serialVersionUID = 1L;
 
             @Override
-            public Component getListCellRendererComponent(javax.swing.JList<?> list, Object value, int index,
-                                                          boolean selected, boolean focus) {
+            public Component getListCellRendererComponent(
+                    javax.swing.JList<?> list, Object value, int index, boolean selected, boolean focus) {
                 String label = value == GradientSource.PRECOMPUTED ? "precomputed (CPU)" : "on the fly (shader)";
                 return super.getListCellRendererComponent(list, label, index, selected, focus);
             }
@@ -219,10 +228,16 @@ public final class ViewerFrame extends JFrame {
         CompositingMode m = (CompositingMode) mode.getSelectedItem();
         GradientSource g = (GradientSource) gradient.getSelectedItem();
         TransferFunction tf = editor.getModel().getValue();
-        RenderSettings.Builder b = view.settings().toBuilder().mode(m).step(step.getValue()).ertThreshold(ert.getValue())
-                .jitter(jitter.isSelected()).skipEmptySpace(skipping.isSelected()).gradientSource(g)
+        RenderSettings.Builder b = view.settings().toBuilder()
+                .mode(m)
+                .step(step.getValue())
+                .ertThreshold(ert.getValue())
+                .jitter(jitter.isSelected())
+                .skipEmptySpace(skipping.isSelected())
+                .gradientSource(g)
                 .shading(shaded.isSelected() ? Shading.DEFAULT : null)
-                .clipping(cuts.clipping(view.camera())).isoSurfaces(cuts.isoSurfaces());
+                .clipping(cuts.clipping(view.camera()))
+                .isoSurfaces(cuts.isoSurfaces());
         TransferFunctionImage table = tf.bake(TransferFunction.DEFAULT_RESOLUTION);
         if (!tf.usesGradient()) {
             b.transferFunction1D(table);
@@ -242,13 +257,18 @@ public final class ViewerFrame extends JFrame {
         if (gradientsPending) return;
         gradientsPending = true;
         Volume v = view.volume();
-        VolumeLoader.run(this, "Computing gradients", (listener, cancelled) -> GradientVolume.compute(v, ValueRange.of(v), new TaskProgress(listener, cancelled)), g -> {
-            gradientsPending = false;
-            if (g == null || view.volume() != v) return;
-            gradients = g;
-            view.setGradients(g);
-            applySettings();
-        });
+        VolumeLoader.run(
+                this,
+                "Computing gradients",
+                (listener, cancelled) ->
+                        GradientVolume.compute(v, ValueRange.of(v), new TaskProgress(listener, cancelled)),
+                g -> {
+                    gradientsPending = false;
+                    if (g == null || view.volume() != v) return;
+                    gradients = g;
+                    view.setGradients(g);
+                    applySettings();
+                });
     }
 
     void showVolume(Volume v, String displayName) {
@@ -259,8 +279,11 @@ public final class ViewerFrame extends JFrame {
         ValueRange range = ValueRange.of(v);
         editor.setDataRange(range);
         editor.setHistogram(v.histogram(256));
-        VolumeLoader.run(this, "Histogram of value and gradient",
-                (listener, cancelled) -> JointHistogram.compute(v, range, 256, 128, new TaskProgress(listener, cancelled)),
+        VolumeLoader.run(
+                this,
+                "Histogram of value and gradient",
+                (listener, cancelled) ->
+                        JointHistogram.compute(v, range, 256, 128, new TaskProgress(listener, cancelled)),
                 counts -> {
                     if (counts != null && view.volume() == v) editor.setHistogram2D(counts);
                 });
@@ -273,14 +296,19 @@ public final class ViewerFrame extends JFrame {
         JFileChooser chooser = new JFileChooser();
         chooser.setFileSelectionMode(JFileChooser.FILES_AND_DIRECTORIES);
         chooser.setDialogTitle("Open a volume (a file, or a DICOM folder)");
-        if (chooser.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) load(chooser.getSelectedFile().toPath());
+        if (chooser.showOpenDialog(this) == JFileChooser.APPROVE_OPTION)
+            load(chooser.getSelectedFile().toPath());
     }
 
     /** Loads {@code path} in the background with progress and cancel, then shows it. */
     void load(Path path) {
-        VolumeLoader.run(this, "Loading " + path.getFileName(), (listener, cancelled) -> VolumeLoader.read(path, listener, cancelled), v -> {
-            if (v != null) showVolume(v, path.getFileName().toString());
-        });
+        VolumeLoader.run(
+                this,
+                "Loading " + path.getFileName(),
+                (listener, cancelled) -> VolumeLoader.read(path, listener, cancelled),
+                v -> {
+                    if (v != null) showVolume(v, path.getFileName().toString());
+                });
     }
 
     private void screenshot() {
@@ -293,7 +321,8 @@ public final class ViewerFrame extends JFrame {
                 if (image == null || !ImageIO.write(image, "png", out)) throw new IOException("nothing rendered yet");
                 status.setText("saved " + out);
             } catch (IOException e) {
-                JOptionPane.showMessageDialog(this, out + ": " + e.getMessage(), "Screenshot failed", JOptionPane.ERROR_MESSAGE);
+                JOptionPane.showMessageDialog(
+                        this, out + ": " + e.getMessage(), "Screenshot failed", JOptionPane.ERROR_MESSAGE);
             }
         });
     }
@@ -303,7 +332,9 @@ public final class ViewerFrame extends JFrame {
         private static final long serialVersionUID = 1L;
 
         @Override
-        public boolean canImport(TransferSupport support) { return support.isDataFlavorSupported(DataFlavor.javaFileListFlavor); }
+        public boolean canImport(TransferSupport support) {
+            return support.isDataFlavorSupported(DataFlavor.javaFileListFlavor);
+        }
 
         @Override
         public boolean importData(TransferSupport support) {

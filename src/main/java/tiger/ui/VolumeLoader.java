@@ -1,18 +1,5 @@
 package tiger.ui;
 
-import tiger.volume.ProgressListener;
-import tiger.volume.Volume;
-import tiger.volume.VolumeException;
-import tiger.volume.io.ReadOptions;
-import tiger.volume.io.Volumes;
-
-import javax.swing.JButton;
-import javax.swing.JDialog;
-import javax.swing.JLabel;
-import javax.swing.JOptionPane;
-import javax.swing.JPanel;
-import javax.swing.JProgressBar;
-import javax.swing.SwingWorker;
 import java.awt.BorderLayout;
 import java.awt.Window;
 import java.nio.file.Path;
@@ -22,6 +9,18 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.function.BooleanSupplier;
 import java.util.function.Consumer;
+import javax.swing.JButton;
+import javax.swing.JDialog;
+import javax.swing.JLabel;
+import javax.swing.JOptionPane;
+import javax.swing.JPanel;
+import javax.swing.JProgressBar;
+import javax.swing.SwingWorker;
+import tiger.volume.ProgressListener;
+import tiger.volume.Volume;
+import tiger.volume.VolumeException;
+import tiger.volume.io.ReadOptions;
+import tiger.volume.io.Volumes;
 
 /**
  * Runs a long task (a volume load, a gradient computation) off the EDT behind a small dialog with a progress bar
@@ -38,7 +37,9 @@ final class VolumeLoader {
 
     /** Reads a self-describing volume file or a DICOM folder. */
     static Volume read(Path path, ProgressListener listener, BooleanSupplier cancelled) throws VolumeException {
-        return Volumes.read(path, ReadOptions.builder().progress(listener).cancelled(cancelled).build());
+        return Volumes.read(
+                path,
+                ReadOptions.builder().progress(listener).cancelled(cancelled).build());
     }
 
     /** Starts {@code task}; {@code done} runs on the EDT with its result, or null if it was cancelled or failed. */
@@ -81,7 +82,8 @@ final class VolumeLoader {
                 } catch (ExecutionException e) {
                     Throwable cause = e.getCause();
                     if (!(cause instanceof CancellationException)) {
-                        JOptionPane.showMessageDialog(owner, cause.getMessage(), title + " failed", JOptionPane.ERROR_MESSAGE);
+                        JOptionPane.showMessageDialog(
+                                owner, cause.getMessage(), title + " failed", JOptionPane.ERROR_MESSAGE);
                     }
                     done.accept(null);
                 } catch (InterruptedException | CancellationException e) {

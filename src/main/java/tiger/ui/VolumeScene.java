@@ -1,6 +1,7 @@
 package tiger.ui;
 
 import com.jogamp.opengl.GL3ES3;
+import java.awt.image.BufferedImage;
 import tiger.core.GLErrors;
 import tiger.core.GLResource;
 import tiger.render.RenderSettings;
@@ -9,8 +10,6 @@ import tiger.render.VolumeRenderer;
 import tiger.render.VolumeTexture;
 import tiger.volume.GradientVolume;
 import tiger.volume.Volume;
-
-import java.awt.image.BufferedImage;
 
 /**
  * The GL side of a {@link VolumeView}, on its render thread: the volume uploaded into a {@link VolumeRenderer}
@@ -65,5 +64,7 @@ final class VolumeScene implements GLResource {
     }
 
     @Override
-    public void dispose(GL3ES3 gl) { freeVolume(gl); }
+    public void dispose(GL3ES3 gl) {
+        freeVolume(gl);
+    }
 }

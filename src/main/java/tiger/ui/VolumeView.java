@@ -1,15 +1,5 @@
 package tiger.ui;
 
-import tiger.math.Camera;
-import tiger.math.Mat4;
-import tiger.math.Vec3;
-import tiger.render.RenderSettings;
-import tiger.tf.TransferFunctionImage;
-import tiger.volume.GradientVolume;
-import tiger.volume.Volume;
-
-import javax.swing.JPanel;
-import javax.swing.SwingUtilities;
 import java.awt.BorderLayout;
 import java.awt.Dimension;
 import java.awt.event.ComponentAdapter;
@@ -22,6 +12,15 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Consumer;
 import java.util.function.DoubleConsumer;
+import javax.swing.JPanel;
+import javax.swing.SwingUtilities;
+import tiger.math.Camera;
+import tiger.math.Mat4;
+import tiger.math.Vec3;
+import tiger.render.RenderSettings;
+import tiger.tf.TransferFunctionImage;
+import tiger.volume.GradientVolume;
+import tiger.volume.Volume;
 
 /**
  * The embeddable volume view: a Swing component that shows a {@link Volume} through a transfer function and lets
@@ -92,12 +91,16 @@ public final class VolumeView extends JPanel {
         panel.addMouseWheelListener(mouse);
         panel.addComponentListener(new ComponentAdapter() {
             @Override
-            public void componentResized(ComponentEvent e) { requestFrame(); }
+            public void componentResized(ComponentEvent e) {
+                requestFrame();
+            }
         });
     }
 
     /** {@return the settings last set; each frame renders them at the component's size instead of theirs} */
-    public RenderSettings settings() { return settings; }
+    public RenderSettings settings() {
+        return settings;
+    }
 
     /**
      * Changes the settings and renders them.
@@ -112,13 +115,17 @@ public final class VolumeView extends JPanel {
      * A new 1D transfer function (a TF edit): only the TF is uploaded again.
      * @param tf the 1D transfer function
      */
-    public void setTransferFunction(TransferFunctionImage tf) { setSettings(settings().toBuilder().transferFunction1D(tf).build()); }
+    public void setTransferFunction(TransferFunctionImage tf) {
+        setSettings(settings().toBuilder().transferFunction1D(tf).build());
+    }
 
     /**
      * A new 2D transfer function over (value, normalized gradient magnitude).
      * @param tf the 2D transfer function
      */
-    public void setTransferFunction2D(TransferFunctionImage tf) { setSettings(settings().toBuilder().transferFunction2D(tf).build()); }
+    public void setTransferFunction2D(TransferFunctionImage tf) {
+        setSettings(settings().toBuilder().transferFunction2D(tf).build());
+    }
 
     /**
      * Shows another volume, uploaded into the same GL context at the next frame; precomputed gradients are dropped.
@@ -131,7 +138,9 @@ public final class VolumeView extends JPanel {
     }
 
     /** {@return the volume shown} */
-    public Volume volume() { return volume; }
+    public Volume volume() {
+        return volume;
+    }
 
     /**
      * Precomputed gradients for {@code GradientSource.PRECOMPUTED}, uploaded at the next frame.
@@ -143,13 +152,17 @@ public final class VolumeView extends JPanel {
     }
 
     /** {@return the camera of the settings} */
-    public Camera camera() { return settings().camera(); }
+    public Camera camera() {
+        return settings().camera();
+    }
 
     /**
      * Moves the camera and renders.
      * @param c the camera
      */
-    public void setCamera(Camera c) { setSettings(settings().toBuilder().camera(c).build()); }
+    public void setCamera(Camera c) {
+        setSettings(settings().toBuilder().camera(c).build());
+    }
 
     /** Back to the contract's default camera, no pan. */
     public void resetView() {
@@ -181,26 +194,36 @@ public final class VolumeView extends JPanel {
      * Calls {@code l} on the EDT with the render time in milliseconds of each frame shown.
      * @param l the listener
      */
-    public void addFrameTimeListener(DoubleConsumer l) { frameTimeListeners.add(l); }
+    public void addFrameTimeListener(DoubleConsumer l) {
+        frameTimeListeners.add(l);
+    }
 
     /**
      * Calls {@code l} on the EDT with each frame as it is shown.
      * @param l the listener
      */
-    public void addFrameListener(Consumer<ViewFrame> l) { frameListeners.add(l); }
+    public void addFrameListener(Consumer<ViewFrame> l) {
+        frameListeners.add(l);
+    }
 
     /**
      * Calls {@code l} on the EDT with each new error that stopped a frame (a repeat of the last one is not reported
      * again).
      * @param l the listener
      */
-    public void addErrorListener(Consumer<Throwable> l) { errorListeners.add(l); }
+    public void addErrorListener(Consumer<Throwable> l) {
+        errorListeners.add(l);
+    }
 
     /** {@return the frame on screen, or null before the first} */
-    public ViewFrame shownFrame() { return shown; }
+    public ViewFrame shownFrame() {
+        return shown;
+    }
 
     /** The component that paints the frames. */
-    FramePanel framePanel() { return panel; }
+    FramePanel framePanel() {
+        return panel;
+    }
 
     /**
      * Hands the frame on screen as an 8-bit image (null before the first) to {@code receiver}, later on the EDT.
@@ -214,23 +237,29 @@ public final class VolumeView extends JPanel {
     @Override
     public void addNotify() {
         super.addNotify();
-        FrameLoop l = new FrameLoop(new FrameLoop.Listener() {
-            @Override
-            public void shown(ViewFrame frame) {
-                // waits until the EDT has put the frame on screen: the render thread then starts no frame the EDT
-                // would only queue, and leaves a busy EDT the processor time it needs to catch up
-                try {
-                    SwingUtilities.invokeAndWait(() -> show(frame, this));
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                } catch (java.lang.reflect.InvocationTargetException e) {
-                    throw new IllegalStateException("a frame listener failed: " + e.getCause(), e.getCause());
-                }
-            }
+        FrameLoop l = new FrameLoop(
+                new FrameLoop.Listener() {
+                    @Override
+                    public void shown(ViewFrame frame) {
+                        // waits until the EDT has put the frame on screen: the render thread then starts no frame the
+                        // EDT
+                        // would only queue, and leaves a busy EDT the processor time it needs to catch up
+                        try {
+                            SwingUtilities.invokeAndWait(() -> show(frame, this));
+                        } catch (InterruptedException e) {
+                            Thread.currentThread().interrupt();
+                        } catch (java.lang.reflect.InvocationTargetException e) {
+                            throw new IllegalStateException("a frame listener failed: " + e.getCause(), e.getCause());
+                        }
+                    }
 
-            @Override
-            public void failed(Throwable error) { SwingUtilities.invokeLater(() -> fail(error, this)); }
-        }, progressive, budgetMs);
+                    @Override
+                    public void failed(Throwable error) {
+                        SwingUtilities.invokeLater(() -> fail(error, this));
+                    }
+                },
+                progressive,
+                budgetMs);
         loop = l;
         requestFrame();
     }
@@ -245,7 +274,8 @@ public final class VolumeView extends JPanel {
     private void requestFrame() {
         int w = panel.getWidth(), h = panel.getHeight();
         if (loop == null || w <= 0 || h <= 0) return;
-        loop.post(new FrameRequest(volume, gradients, model, settings.toBuilder().size(w, h).build()));
+        loop.post(new FrameRequest(
+                volume, gradients, model, settings.toBuilder().size(w, h).build()));
     }
 
     private void show(ViewFrame frame, FrameLoop.Listener from) {
@@ -287,7 +317,10 @@ public final class VolumeView extends JPanel {
                 setCamera(c.withOrbit(c.azimuth() - dx * 0.5, elevation, c.distance()));
             } else {
                 // pan in the image plane: the box moves, the camera keeps looking at the origin
-                double scale = c.distance() * Math.tan(Math.toRadians(c.fieldOfView()) / 2) * 2 / Math.max(1, panel.getHeight());
+                double scale = c.distance()
+                        * Math.tan(Math.toRadians(c.fieldOfView()) / 2)
+                        * 2
+                        / Math.max(1, panel.getHeight());
                 pan = pan.plus(c.right().times(dx * scale)).plus(c.up().times(-dy * scale));
                 model = Mat4.translation(pan);
                 requestFrame();

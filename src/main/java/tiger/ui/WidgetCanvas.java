@@ -59,7 +59,11 @@ import tiger.volume.ValueRange;
  */
 final class WidgetCanvas extends JComponent {
     /** What a press in the plot does. */
-    enum Tool { SELECT, RECTANGLE, TRIANGLE }
+    enum Tool {
+        SELECT,
+        RECTANGLE,
+        TRIANGLE
+    }
 
     private static final Insets PLOT_MARGIN = new Insets(10, 48, 34, 14);
     private static final int HANDLE_HALF_SIZE = 4;
@@ -67,8 +71,13 @@ final class WidgetCanvas extends JComponent {
     private static final double STEP = 0.01, FINE_STEP = 0.001;
     private static final double NEW_OPACITY = 0.6, NEW_SOFTNESS = 0.3;
     private static final Color[] NEW_COLOURS = {
-            new Color(0xff9a4d), new Color(0x59b8ff), new Color(0x7ee07e), new Color(0xff6fb0), new Color(0xffe066),
-            new Color(0xb18cff)};
+        new Color(0xff9a4d),
+        new Color(0x59b8ff),
+        new Color(0x7ee07e),
+        new Color(0xff6fb0),
+        new Color(0xffe066),
+        new Color(0xb18cff)
+    };
 
     private final TransferFunctionModel<TransferFunction2D> model;
     private int selectedIndex = -1;
@@ -77,16 +86,20 @@ final class WidgetCanvas extends JComponent {
     private BufferedImage histogram;
     /** The TF baked at a quarter of the plot's pixels, kept until the TF or the plot's size changes. */
     private TransferFunction2D bakedSource;
+
     private BufferedImage baked;
 
     WidgetCanvas(TransferFunctionModel<TransferFunction2D> model) {
         this.model = Objects.requireNonNull(model, "model");
         model.addChangeListener(e -> modelChanged());
         setFocusable(true);
-        setFocusTraversalKeys(KeyboardFocusManager.FORWARD_TRAVERSAL_KEYS,
+        setFocusTraversalKeys(
+                KeyboardFocusManager.FORWARD_TRAVERSAL_KEYS,
                 Set.of(KeyStroke.getKeyStroke(KeyEvent.VK_TAB, InputEvent.CTRL_DOWN_MASK)));
-        setFocusTraversalKeys(KeyboardFocusManager.BACKWARD_TRAVERSAL_KEYS,
-                Set.of(KeyStroke.getKeyStroke(KeyEvent.VK_TAB, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK)));
+        setFocusTraversalKeys(
+                KeyboardFocusManager.BACKWARD_TRAVERSAL_KEYS,
+                Set.of(KeyStroke.getKeyStroke(
+                        KeyEvent.VK_TAB, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK)));
         Mouse mouse = new Mouse();
         addMouseListener(mouse);
         addMouseMotionListener(mouse);
@@ -96,20 +109,28 @@ final class WidgetCanvas extends JComponent {
         setMinimumSize(new Dimension(200, 150));
     }
 
-    TransferFunctionModel<TransferFunction2D> getModel() { return model; }
+    TransferFunctionModel<TransferFunction2D> getModel() {
+        return model;
+    }
 
-    int getSelectedIndex() { return selectedIndex; }
+    int getSelectedIndex() {
+        return selectedIndex;
+    }
 
     /** Selects a widget, or none with −1; fires a {@code "selectedIndex"} property change. */
     void setSelectedIndex(int index) {
-        if (index < -1 || index >= widgets().size()) throw new IndexOutOfBoundsException("widget " + index + " of " + widgets().size());
+        if (index < -1 || index >= widgets().size())
+            throw new IndexOutOfBoundsException(
+                    "widget " + index + " of " + widgets().size());
         int old = selectedIndex;
         selectedIndex = index;
         firePropertyChange("selectedIndex", old, index);
         repaint();
     }
 
-    Tool getTool() { return tool; }
+    Tool getTool() {
+        return tool;
+    }
 
     /** Sets what a press does; fires a {@code "tool"} property change. */
     void setTool(Tool newTool) {
@@ -134,7 +155,8 @@ final class WidgetCanvas extends JComponent {
     void editColour(int index) {
         TransferFunction2D start = model.getValue();
         Widget w = start.widgets().get(index);
-        RgbaChooser.edit(this, "Widget colour and opacity", model, w.colour(), c -> start.withWidget(index, w.withColour(c)));
+        RgbaChooser.edit(
+                this, "Widget colour and opacity", model, w.colour(), c -> start.withWidget(index, w.withColour(c)));
     }
 
     void removeSelected() {
@@ -150,7 +172,9 @@ final class WidgetCanvas extends JComponent {
         return new Point((int) Math.round(p.getX()), (int) Math.round(p.getY()));
     }
 
-    private List<Widget> widgets() { return model.getValue().widgets(); }
+    private List<Widget> widgets() {
+        return model.getValue().widgets();
+    }
 
     private void modelChanged() {
         if (selectedIndex >= widgets().size()) setSelectedIndex(widgets().size() - 1);
@@ -161,7 +185,9 @@ final class WidgetCanvas extends JComponent {
 
     private Rectangle plot() {
         Insets in = getInsets();
-        return new Rectangle(in.left + PLOT_MARGIN.left, in.top + PLOT_MARGIN.top,
+        return new Rectangle(
+                in.left + PLOT_MARGIN.left,
+                in.top + PLOT_MARGIN.top,
                 Math.max(1, getWidth() - in.left - in.right - PLOT_MARGIN.left - PLOT_MARGIN.right),
                 Math.max(1, getHeight() - in.top - in.bottom - PLOT_MARGIN.top - PLOT_MARGIN.bottom));
     }
@@ -177,10 +203,14 @@ final class WidgetCanvas extends JComponent {
     /** The plot point under pixel {@code p}, clamped into the plot. */
     private Point2D.Double plotPoint(Point p) {
         Rectangle plot = plot();
-        return new Point2D.Double(clamp((p.x - plot.x) / (double) plot.width), clamp((plot.y + plot.height - p.y) / (double) plot.height));
+        return new Point2D.Double(
+                clamp((p.x - plot.x) / (double) plot.width),
+                clamp((plot.y + plot.height - p.y) / (double) plot.height));
     }
 
-    private static double clamp(double x) { return x < 0 ? 0 : (x > 1 ? 1 : x); }
+    private static double clamp(double x) {
+        return x < 0 ? 0 : (x > 1 ? 1 : x);
+    }
 
     /** A widget index and, if a handle was hit, its index (else −1, the body). */
     private record Hit(int index, int handle) {}
@@ -196,7 +226,10 @@ final class WidgetCanvas extends JComponent {
         }
         for (int i = widgets().size() - 1; i >= 0; i--) {
             Shape outline = t.createTransformedShape(widgets().get(i).outline());
-            if (outline.contains(p) || new BasicStroke(2 * PICK_DISTANCE).createStrokedShape(outline).contains(p)) return new Hit(i, -1);
+            if (outline.contains(p)
+                    || new BasicStroke(2 * PICK_DISTANCE)
+                            .createStrokedShape(outline)
+                            .contains(p)) return new Hit(i, -1);
         }
         return null;
     }
@@ -209,12 +242,15 @@ final class WidgetCanvas extends JComponent {
         return w.translated(v, g);
     }
 
-    private Rgba newColour() { return RgbaColors.of(NEW_COLOURS[widgets().size() % NEW_COLOURS.length], NEW_OPACITY); }
+    private Rgba newColour() {
+        return RgbaColors.of(NEW_COLOURS[widgets().size() % NEW_COLOURS.length], NEW_OPACITY);
+    }
 
     /** What a click with a drawing tool makes: a widget of default size at {@code p}. */
     private Widget defaultWidget(Tool drawing, Point2D p, Rgba colour) {
         if (drawing == Tool.TRIANGLE) return new TriangleWidget(p.getX(), 0.2, 1, colour, NEW_SOFTNESS);
-        return RectangleWidget.spanning(p.getX() - 0.08, p.getY() - 0.15, p.getX() + 0.08, p.getY() + 0.15, colour, NEW_SOFTNESS);
+        return RectangleWidget.spanning(
+                p.getX() - 0.08, p.getY() - 0.15, p.getX() + 0.08, p.getY() + 0.15, colour, NEW_SOFTNESS);
     }
 
     // ---- painting ----
@@ -245,7 +281,8 @@ final class WidgetCanvas extends JComponent {
         for (int row = 0; row < h; row++) {
             for (int x = 0; x < w; x++) {
                 int at = (row * w + x) * 4;
-                baked.setRGB(x, h - 1 - row, RgbaColors.argb(texels[at], texels[at + 1], texels[at + 2], texels[at + 3]));
+                baked.setRGB(
+                        x, h - 1 - row, RgbaColors.argb(texels[at], texels[at + 1], texels[at + 2], texels[at + 3]));
             }
         }
         bakedSource = tf;
@@ -259,7 +296,9 @@ final class WidgetCanvas extends JComponent {
         Color ink = EditorColors.foreground();
         BufferedImage image = new BufferedImage(nv, ng, BufferedImage.TYPE_INT_ARGB);
         for (int i = 0; i < nv; i++) {
-            if (counts[i].length != ng) throw new IllegalArgumentException("histogram column " + i + " has " + counts[i].length + " bins, not " + ng);
+            if (counts[i].length != ng)
+                throw new IllegalArgumentException(
+                        "histogram column " + i + " has " + counts[i].length + " bins, not " + ng);
             for (int j = 0; j < ng; j++) {
                 int alpha = (int) Math.round(230 * scale.of(counts[i][j]));
                 image.setRGB(i, ng - 1 - j, EditorColors.withAlpha(ink, alpha).getRGB());
@@ -273,18 +312,25 @@ final class WidgetCanvas extends JComponent {
         FontMetrics fm = g.getFontMetrics();
         for (int k = 0; k <= 4; k++) {
             double t = k / 4.0;
-            int x = plot.x + (int) Math.round(t * plot.width), y = plot.y + plot.height - (int) Math.round(t * plot.height);
+            int x = plot.x + (int) Math.round(t * plot.width),
+                    y = plot.y + plot.height - (int) Math.round(t * plot.height);
             g.setColor(EditorColors.grid());
             g.drawLine(x, plot.y, x, plot.y + plot.height);
             g.drawLine(plot.x, y, plot.x + plot.width, y);
             g.setColor(EditorColors.foreground());
             String value = DataValues.format(dataRange, t);
-            g.drawString(value, Math.max(0, Math.min(getWidth() - fm.stringWidth(value), x - fm.stringWidth(value) / 2)), plot.y + plot.height + fm.getAscent() + 3);
+            g.drawString(
+                    value,
+                    Math.max(0, Math.min(getWidth() - fm.stringWidth(value), x - fm.stringWidth(value) / 2)),
+                    plot.y + plot.height + fm.getAscent() + 3);
             String gradient = String.format(Locale.ROOT, "%.2f", t);
             g.drawString(gradient, plot.x - fm.stringWidth(gradient) - 5, y + fm.getAscent() / 2 - 1);
         }
         String across = "value";
-        g.drawString(across, plot.x + (plot.width - fm.stringWidth(across)) / 2, plot.y + plot.height + 2 * fm.getHeight() + 2);
+        g.drawString(
+                across,
+                plot.x + (plot.width - fm.stringWidth(across)) / 2,
+                plot.y + plot.height + 2 * fm.getHeight() + 2);
         Graphics2D rotated = (Graphics2D) g.create();
         rotated.rotate(-Math.PI / 2);
         String up = "gradient magnitude";
@@ -313,7 +359,11 @@ final class WidgetCanvas extends JComponent {
         g.setStroke(new BasicStroke(1));
         for (Point2D h : w.handles()) {
             Point2D p = t.transform(h, null);
-            Rectangle2D square = new Rectangle2D.Double(p.getX() - HANDLE_HALF_SIZE, p.getY() - HANDLE_HALF_SIZE, 2 * HANDLE_HALF_SIZE, 2 * HANDLE_HALF_SIZE);
+            Rectangle2D square = new Rectangle2D.Double(
+                    p.getX() - HANDLE_HALF_SIZE,
+                    p.getY() - HANDLE_HALF_SIZE,
+                    2 * HANDLE_HALF_SIZE,
+                    2 * HANDLE_HALF_SIZE);
             g.setColor(EditorColors.accent());
             g.fill(square);
             g.setColor(Color.WHITE);
@@ -340,26 +390,58 @@ final class WidgetCanvas extends JComponent {
         bind(keys, actions, "moveRight", () -> nudge(STEP, 0), KeyStroke.getKeyStroke(KeyEvent.VK_RIGHT, 0));
         bind(keys, actions, "moveUp", () -> nudge(0, STEP), KeyStroke.getKeyStroke(KeyEvent.VK_UP, 0));
         bind(keys, actions, "moveDown", () -> nudge(0, -STEP), KeyStroke.getKeyStroke(KeyEvent.VK_DOWN, 0));
-        bind(keys, actions, "moveLeftFine", () -> nudge(-FINE_STEP, 0), KeyStroke.getKeyStroke(KeyEvent.VK_LEFT, shift));
-        bind(keys, actions, "moveRightFine", () -> nudge(FINE_STEP, 0), KeyStroke.getKeyStroke(KeyEvent.VK_RIGHT, shift));
+        bind(
+                keys,
+                actions,
+                "moveLeftFine",
+                () -> nudge(-FINE_STEP, 0),
+                KeyStroke.getKeyStroke(KeyEvent.VK_LEFT, shift));
+        bind(
+                keys,
+                actions,
+                "moveRightFine",
+                () -> nudge(FINE_STEP, 0),
+                KeyStroke.getKeyStroke(KeyEvent.VK_RIGHT, shift));
         bind(keys, actions, "moveUpFine", () -> nudge(0, FINE_STEP), KeyStroke.getKeyStroke(KeyEvent.VK_UP, shift));
-        bind(keys, actions, "moveDownFine", () -> nudge(0, -FINE_STEP), KeyStroke.getKeyStroke(KeyEvent.VK_DOWN, shift));
-        bind(keys, actions, "removeWidget", this::removeSelected, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0),
+        bind(
+                keys,
+                actions,
+                "moveDownFine",
+                () -> nudge(0, -FINE_STEP),
+                KeyStroke.getKeyStroke(KeyEvent.VK_DOWN, shift));
+        bind(
+                keys,
+                actions,
+                "removeWidget",
+                this::removeSelected,
+                KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0),
                 KeyStroke.getKeyStroke(KeyEvent.VK_BACK_SPACE, 0));
-        bind(keys, actions, "editColour", () -> {
-            if (selectedIndex >= 0) editColour(selectedIndex);
-        }, KeyStroke.getKeyStroke(KeyEvent.VK_ENTER, 0));
-        bind(keys, actions, "escape", () -> {
-            if (tool != Tool.SELECT) setTool(Tool.SELECT);
-            else setSelectedIndex(-1);
-        }, KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0));
+        bind(
+                keys,
+                actions,
+                "editColour",
+                () -> {
+                    if (selectedIndex >= 0) editColour(selectedIndex);
+                },
+                KeyStroke.getKeyStroke(KeyEvent.VK_ENTER, 0));
+        bind(
+                keys,
+                actions,
+                "escape",
+                () -> {
+                    if (tool != Tool.SELECT) setTool(Tool.SELECT);
+                    else setSelectedIndex(-1);
+                },
+                KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0));
     }
 
     private static void bind(InputMap keys, ActionMap actions, String name, Runnable run, KeyStroke... strokes) {
         for (KeyStroke stroke : strokes) keys.put(stroke, name);
         actions.put(name, new AbstractAction(name) {
             @Override
-            public void actionPerformed(ActionEvent e) { run.run(); }
+            public void actionPerformed(ActionEvent e) {
+                run.run();
+            }
         });
     }
 
@@ -395,7 +477,8 @@ final class WidgetCanvas extends JComponent {
                 return;
             }
             Rgba colour = newColour();
-            Widget seed = tool == Tool.TRIANGLE ? new TriangleWidget(p.x, 0, 0, colour, NEW_SOFTNESS)
+            Widget seed = tool == Tool.TRIANGLE
+                    ? new TriangleWidget(p.x, 0, 0, colour, NEW_SOFTNESS)
                     : new RectangleWidget(p.x, p.y, p.x, p.y, colour, NEW_SOFTNESS);
             TransferFunction2D drawn = tf.withAddedWidget(seed);
             model.setValue(drawn, true);
@@ -409,7 +492,9 @@ final class WidgetCanvas extends JComponent {
             if (drag == null) return;
             Point2D.Double p = plotPoint(e.getPoint());
             Widget w = drag.start.widgets().get(drag.index);
-            Widget changed = drag.handle < 0 ? movedWithin(w, p.x - drag.grab.x, p.y - drag.grab.y) : w.withHandle(drag.handle, p.x, p.y);
+            Widget changed = drag.handle < 0
+                    ? movedWithin(w, p.x - drag.grab.x, p.y - drag.grab.y)
+                    : w.withHandle(drag.handle, p.x, p.y);
             model.setValue(drag.start.withWidget(drag.index, changed));
         }
 
@@ -418,7 +503,8 @@ final class WidgetCanvas extends JComponent {
             if (drag == null) return;
             if (drag.drawing != null) {
                 Widget drawn = widgets().get(drag.index);
-                Rectangle bounds = toPixels().createTransformedShape(drawn.outline()).getBounds();
+                Rectangle bounds =
+                        toPixels().createTransformedShape(drawn.outline()).getBounds();
                 if (bounds.width < 3 || bounds.height < 3) {
                     model.setValue(drag.before.withAddedWidget(defaultWidget(drag.drawing, drag.grab, drawn.colour())));
                 }
@@ -439,11 +525,17 @@ final class WidgetCanvas extends JComponent {
         public void mouseMoved(MouseEvent e) {
             Point2D.Double p = plotPoint(e.getPoint());
             Rgba c = model.getValue().evaluate(p.x, p.y);
-            setToolTipText(String.format(Locale.ROOT, "Value %s · gradient %.3f · opacity %.3f",
-                    DataValues.format(dataRange, p.x), p.y, c.a()));
+            setToolTipText(String.format(
+                    Locale.ROOT,
+                    "Value %s · gradient %.3f · opacity %.3f",
+                    DataValues.format(dataRange, p.x),
+                    p.y,
+                    c.a()));
             if (tool != Tool.SELECT) return;
             Hit hit = hitTest(e.getPoint());
-            int cursor = hit == null ? Cursor.DEFAULT_CURSOR : hit.handle >= 0 ? Cursor.CROSSHAIR_CURSOR : Cursor.MOVE_CURSOR;
+            int cursor = hit == null
+                    ? Cursor.DEFAULT_CURSOR
+                    : hit.handle >= 0 ? Cursor.CROSSHAIR_CURSOR : Cursor.MOVE_CURSOR;
             setCursor(Cursor.getPredefinedCursor(cursor));
         }
     }
@@ -453,5 +545,11 @@ final class WidgetCanvas extends JComponent {
      * applies to (with the widget being drawn, if any), {@code handle} the handle dragged or −1 to move the whole
      * widget from where it was grabbed, and {@code drawing} the tool drawing it, or null.
      */
-    private record Drag(TransferFunction2D before, TransferFunction2D start, int index, int handle, Point2D.Double grab, Tool drawing) {}
+    private record Drag(
+            TransferFunction2D before,
+            TransferFunction2D start,
+            int index,
+            int handle,
+            Point2D.Double grab,
+            Tool drawing) {}
 }

@@ -35,12 +35,14 @@ final class WidgetInspector extends JPanel {
         opacity.setFractionDigits(3);
         opacity.setToolTipText("The selected widget's full opacity, per reference step");
         softness.setName("widgetSoftness");
-        softness.setToolTipText("How far in from its edges the selected widget fades in: 0 hard, 1 all the way to its centre");
+        softness.setToolTipText(
+                "How far in from its edges the selected widget fades in: 0 hard, 1 all the way to its centre");
         colour.setName("widgetColour");
         colour.setToolTipText("Edit the selected widget's colour and opacity");
         remove.setToolTipText("Remove the selected widget (Delete)");
 
-        opacity.addChangeListener(e -> apply(opacity, w -> w.withColour(RgbaColors.withAlpha(w.colour(), opacity.getValue()))));
+        opacity.addChangeListener(e ->
+                apply(opacity, w -> w.withColour(RgbaColors.withAlpha(w.colour(), opacity.getValue()))));
         softness.addChangeListener(e -> apply(softness, w -> w.withSoftness(softness.getValue())));
         colour.addActionListener(e -> canvas.editColour(canvas.getSelectedIndex()));
         remove.addActionListener(e -> canvas.removeSelected());

@@ -32,6 +32,7 @@ import java.util.stream.IntStream;
 public final class GradientVolume {
     /** Values per voxel: the gradient's x, y, z over gmax, and its magnitude over gmax. */
     public static final int CHANNELS = 4;
+
     private static final int VOXEL_BYTES = CHANNELS * Short.BYTES;
     private static final double FULL_SCALE = 32767;
 
@@ -41,7 +42,9 @@ public final class GradientVolume {
     private final ByteBuffer data;
 
     private GradientVolume(int nx, int ny, int nz, ValueRange range, double gmax, ByteBuffer data) {
-        this.nx = nx; this.ny = ny; this.nz = nz;
+        this.nx = nx;
+        this.ny = ny;
+        this.nz = nz;
         this.range = range;
         this.gmax = gmax;
         this.data = data;
@@ -73,8 +76,8 @@ public final class GradientVolume {
         int nx = volume.nx(), ny = volume.ny(), nz = volume.nz();
         long bytes = (long) (nx + 2) * (ny + 2) * (nz + 2) * VOXEL_BYTES;
         if (bytes > Integer.MAX_VALUE) {
-            throw new IllegalArgumentException("gradients of " + volume + " need " + bytes
-                    + " bytes, more than the 2 GiB one buffer holds");
+            throw new IllegalArgumentException(
+                    "gradients of " + volume + " need " + bytes + " bytes, more than the 2 GiB one buffer holds");
         }
         double gmax = maxMagnitude(volume, range, progress);
         ByteBuffer data = ByteBuffer.allocateDirect((int) bytes).order(ByteOrder.LITTLE_ENDIAN);
@@ -151,34 +154,54 @@ public final class GradientVolume {
     }
 
     /** {@return the volume's size along x, in voxels} */
-    public int nx() { return nx; }
+    public int nx() {
+        return nx;
+    }
     /** {@return the volume's size along y, in voxels} */
-    public int ny() { return ny; }
+    public int ny() {
+        return ny;
+    }
     /** {@return the volume's size along z, in voxels} */
-    public int nz() { return nz; }
+    public int nz() {
+        return nz;
+    }
 
     /** {@return the range the gradients were normalized with} */
-    public ValueRange range() { return range; }
+    public ValueRange range() {
+        return range;
+    }
 
     /** {@return the largest gradient magnitude over all voxel centres, in normalized value per voxel} */
-    public double gmax() { return gmax; }
+    public double gmax() {
+        return gmax;
+    }
 
     /** {@return the grid's size along x, ghost layer included: the volume's plus 2} */
-    public int gridX() { return nx + 2; }
+    public int gridX() {
+        return nx + 2;
+    }
     /** {@return the grid's size along y, ghost layer included} */
-    public int gridY() { return ny + 2; }
+    public int gridY() {
+        return ny + 2;
+    }
     /** {@return the grid's size along z, ghost layer included} */
-    public int gridZ() { return nz + 2; }
+    public int gridZ() {
+        return nz + 2;
+    }
 
     /** {@return the bytes the grid holds} */
-    public long byteCount() { return (long) gridX() * gridY() * gridZ() * VOXEL_BYTES; }
+    public long byteCount() {
+        return (long) gridX() * gridY() * gridZ() * VOXEL_BYTES;
+    }
 
     /**
      * A read-only little-endian view of the grid's texels, ghost layer included, {@link #CHANNELS} signed shorts per
      * voxel, positioned at 0.
      * @return the view
      */
-    public ByteBuffer data() { return data.asReadOnlyBuffer().order(ByteOrder.LITTLE_ENDIAN); }
+    public ByteBuffer data() {
+        return data.asReadOnlyBuffer().order(ByteOrder.LITTLE_ENDIAN);
+    }
 
     /**
      * The stored value −32767..32767 of channel {@code c} (0..3: g/gmax along x, y, z; |g|/gmax) of voxel (i, j, k),
@@ -189,7 +212,9 @@ public final class GradientVolume {
      * @param c the channel, 0 to 3
      * @return the stored value
      */
-    public int texel(int i, int j, int k, int c) { return data.getShort(offset(i, j, k, c)); }
+    public int texel(int i, int j, int k, int c) {
+        return data.getShort(offset(i, j, k, c));
+    }
 
     /** Work on one slice with its normalized neighbours; below and above repeat the slice itself at the edges. */
     interface SliceWork {

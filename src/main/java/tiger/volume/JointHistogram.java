@@ -19,7 +19,8 @@ public final class JointHistogram {
      * @param progress where progress goes and cancellation comes from
      * @return the counts
      */
-    public static long[][] compute(Volume volume, ValueRange range, int valueBins, int gradientBins, TaskProgress progress) {
+    public static long[][] compute(
+            Volume volume, ValueRange range, int valueBins, int gradientBins, TaskProgress progress) {
         if (valueBins <= 0 || gradientBins <= 0) {
             throw new IllegalArgumentException("bins must be positive, got " + valueBins + "x" + gradientBins);
         }

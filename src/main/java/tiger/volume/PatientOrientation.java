@@ -10,9 +10,10 @@ import tiger.math.Mat4;
 public final class PatientOrientation {
     /** How far an axis' largest direction cosine may fall short of 1 and still count as along that patient axis. */
     static final double TOLERANCE = 1e-4;
+
     private static final String POSITIVE = "RAS", NEGATIVE = "LPI";
 
-    private PatientOrientation() { }
+    private PatientOrientation() {}
 
     /**
      * {@return the orientation code of {@code affine}: three letters, or {@code oblique}}
@@ -23,7 +24,8 @@ public final class PatientOrientation {
         for (int axis = 0; axis < 3; axis++) {
             double length = Math.sqrt(sq(affine.get(0, axis)) + sq(affine.get(1, axis)) + sq(affine.get(2, axis)));
             int along = 0;
-            for (int r = 1; r < 3; r++) if (Math.abs(affine.get(r, axis)) > Math.abs(affine.get(along, axis))) along = r;
+            for (int r = 1; r < 3; r++)
+                if (Math.abs(affine.get(r, axis)) > Math.abs(affine.get(along, axis))) along = r;
             double cosine = affine.get(along, axis) / length;
             if (!(Math.abs(cosine) >= 1 - TOLERANCE)) return "oblique";
             code.append((cosine > 0 ? POSITIVE : NEGATIVE).charAt(along));
@@ -31,5 +33,7 @@ public final class PatientOrientation {
         return code.toString();
     }
 
-    private static double sq(double x) { return x * x; }
+    private static double sq(double x) {
+        return x * x;
+    }
 }

@@ -7,7 +7,7 @@ package tiger.volume;
 @FunctionalInterface
 public interface ProgressListener {
     /** Ignores all progress. */
-    ProgressListener NONE = (stage, fraction) -> { };
+    ProgressListener NONE = (stage, fraction) -> {};
 
     /**
      * @param stage    what the task is doing now, e.g. {@code "reading"}; a task may pass through several stages

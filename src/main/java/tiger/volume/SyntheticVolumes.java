@@ -46,7 +46,9 @@ public final class SyntheticVolumes {
     }
 
     /** {@return the Marschner–Lobb test signal on the default 41³ grid} */
-    public static Volume marschnerLobb() { return marschnerLobb(MARSCHNER_LOBB_SIZE); }
+    public static Volume marschnerLobb() {
+        return marschnerLobb(MARSCHNER_LOBB_SIZE);
+    }
 
     /**
      * The Marschner–Lobb signal (Marschner and Lobb 1994, f_M = 6, α = 0.25) sampled at the voxel centres
@@ -87,8 +89,8 @@ public final class SyntheticVolumes {
      */
     public static Volume brightVoxel(int nx, int ny, int nz, int bi, int bj, int bk) {
         if (bi < 0 || bi >= nx || bj < 0 || bj >= ny || bk < 0 || bk >= nz) {
-            throw new IllegalArgumentException("voxel (" + bi + ", " + bj + ", " + bk + ") is outside "
-                    + nx + "x" + ny + "x" + nz);
+            throw new IllegalArgumentException(
+                    "voxel (" + bi + ", " + bj + ", " + bk + ") is outside " + nx + "x" + ny + "x" + nz);
         }
         return generate(nx, ny, nz, (i, j, k) -> i == bi && j == bj && k == bk ? 1 : 0);
     }
@@ -104,10 +106,14 @@ public final class SyntheticVolumes {
      */
     public static Volume ramp(int nx, int ny, int nz, int axis) {
         switch (axis) {
-            case 0: return generate(nx, ny, nz, (i, j, k) -> i);
-            case 1: return generate(nx, ny, nz, (i, j, k) -> j);
-            case 2: return generate(nx, ny, nz, (i, j, k) -> k);
-            default: throw new IllegalArgumentException("axis must be 0, 1 or 2, got " + axis);
+            case 0:
+                return generate(nx, ny, nz, (i, j, k) -> i);
+            case 1:
+                return generate(nx, ny, nz, (i, j, k) -> j);
+            case 2:
+                return generate(nx, ny, nz, (i, j, k) -> k);
+            default:
+                throw new IllegalArgumentException("axis must be 0, 1 or 2, got " + axis);
         }
     }
 
@@ -125,5 +131,7 @@ public final class SyntheticVolumes {
     }
 
     /** The coordinate in [−1, 1] of the centre of cell {@code i} of {@code n}. */
-    private static double centre(int i, int n) { return -1 + (2 * i + 1) / (double) n; }
+    private static double centre(int i, int n) {
+        return -1 + (2 * i + 1) / (double) n;
+    }
 }

@@ -12,7 +12,8 @@ public record ValueRange(double lo, double hi) {
      */
     public ValueRange {
         if (!Double.isFinite(lo) || !Double.isFinite(hi) || hi < lo) {
-            throw new IllegalArgumentException("value range must be finite with lo <= hi, got [" + lo + ", " + hi + "]");
+            throw new IllegalArgumentException(
+                    "value range must be finite with lo <= hi, got [" + lo + ", " + hi + "]");
         }
     }
 
@@ -20,10 +21,14 @@ public record ValueRange(double lo, double hi) {
      * {@return the volume's own data range, the contract's default}
      * @param volume the volume
      */
-    public static ValueRange of(Volume volume) { return new ValueRange(volume.min(), volume.max()); }
+    public static ValueRange of(Volume volume) {
+        return new ValueRange(volume.min(), volume.max());
+    }
 
     /** {@return whether the range is a single value, which normalizes everything to 0} */
-    public boolean isEmpty() { return hi == lo; }
+    public boolean isEmpty() {
+        return hi == lo;
+    }
 
     /**
      * Normalizes a physical value.

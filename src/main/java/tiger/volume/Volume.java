@@ -29,13 +29,19 @@ public final class Volume {
     private final Mat4 affine;
 
     private Volume(Builder b, double min, double max) {
-        this.nx = b.nx; this.ny = b.ny; this.nz = b.nz;
-        this.sx = b.sx; this.sy = b.sy; this.sz = b.sz;
+        this.nx = b.nx;
+        this.ny = b.ny;
+        this.nz = b.nz;
+        this.sx = b.sx;
+        this.sy = b.sy;
+        this.sz = b.sz;
         this.type = b.type;
         this.data = b.data.duplicate().order(ByteOrder.LITTLE_ENDIAN);
         this.data.clear();
-        this.slope = b.slope; this.intercept = b.intercept;
-        this.min = min; this.max = max;
+        this.slope = b.slope;
+        this.intercept = b.intercept;
+        this.min = min;
+        this.max = max;
         this.warnings = List.of();
         this.window = null;
         this.affine = null;
@@ -43,54 +49,86 @@ public final class Volume {
 
     /** {@code v} with other notes, sharing its voxels. */
     private Volume(Volume v, List<String> warnings, ValueRange window, Mat4 affine) {
-        this.nx = v.nx; this.ny = v.ny; this.nz = v.nz;
-        this.sx = v.sx; this.sy = v.sy; this.sz = v.sz;
+        this.nx = v.nx;
+        this.ny = v.ny;
+        this.nz = v.nz;
+        this.sx = v.sx;
+        this.sy = v.sy;
+        this.sz = v.sz;
         this.type = v.type;
         this.data = v.data;
-        this.slope = v.slope; this.intercept = v.intercept;
-        this.min = v.min; this.max = v.max;
+        this.slope = v.slope;
+        this.intercept = v.intercept;
+        this.min = v.min;
+        this.max = v.max;
         this.warnings = List.copyOf(warnings);
         this.window = window;
         this.affine = affine;
     }
 
     /** {@return the size along x, in voxels} */
-    public int nx() { return nx; }
+    public int nx() {
+        return nx;
+    }
     /** {@return the size along y, in voxels} */
-    public int ny() { return ny; }
+    public int ny() {
+        return ny;
+    }
     /** {@return the size along z (the slice count)} */
-    public int nz() { return nz; }
+    public int nz() {
+        return nz;
+    }
     /** {@return the voxel spacing along x} */
-    public double sx() { return sx; }
+    public double sx() {
+        return sx;
+    }
     /** {@return the voxel spacing along y} */
-    public double sy() { return sy; }
+    public double sy() {
+        return sy;
+    }
     /** {@return the voxel spacing along z} */
-    public double sz() { return sz; }
+    public double sz() {
+        return sz;
+    }
     /** {@return the stored voxel type} */
-    public VoxelType type() { return type; }
+    public VoxelType type() {
+        return type;
+    }
     /** {@return the rescale slope: physical = slope·stored + intercept} */
-    public double slope() { return slope; }
+    public double slope() {
+        return slope;
+    }
     /** {@return the rescale intercept} */
-    public double intercept() { return intercept; }
+    public double intercept() {
+        return intercept;
+    }
 
     /** {@return the smallest physical value over all voxels} */
-    public double min() { return min; }
+    public double min() {
+        return min;
+    }
 
     /** {@return the largest physical value over all voxels} */
-    public double max() { return max; }
+    public double max() {
+        return max;
+    }
 
     /**
      * What the reader read past but a user should know (a spacing of 0 read as 1, a scale factor ignored), worded
      * for the user and naming the field; empty for a clean read.
      * @return the warnings, unmodifiable
      */
-    public List<String> warnings() { return warnings; }
+    public List<String> warnings() {
+        return warnings;
+    }
 
     /**
      * {@return the display window the file suggests (DICOM Window Center and Width, or its VOI LUT), in physical
      * values}
      */
-    public Optional<ValueRange> window() { return Optional.ofNullable(window); }
+    public Optional<ValueRange> window() {
+        return Optional.ofNullable(window);
+    }
 
     /**
      * This volume, sharing its voxels, with {@code warnings} added to its own.
@@ -109,29 +147,41 @@ public final class Volume {
      * @param window the window, in physical values
      * @return the volume with it
      */
-    public Volume withWindow(ValueRange window) { return new Volume(this, warnings, Objects.requireNonNull(window), affine); }
+    public Volume withWindow(ValueRange window) {
+        return new Volume(this, warnings, Objects.requireNonNull(window), affine);
+    }
 
     /**
      * {@return the map from voxel index (i, j, k), voxel centres at integers, to patient coordinates in millimetres,
      * RAS+ (docs/rendering.md section 7); empty when the file places the volume nowhere}
      */
-    public Optional<Mat4> affine() { return Optional.ofNullable(affine); }
+    public Optional<Mat4> affine() {
+        return Optional.ofNullable(affine);
+    }
 
     /**
      * This volume, sharing its voxels, placed in the patient by {@code affine}.
      * @param affine index to RAS+ millimetres
      * @return the volume with it
      */
-    public Volume withAffine(Mat4 affine) { return new Volume(this, warnings, window, Objects.requireNonNull(affine)); }
+    public Volume withAffine(Mat4 affine) {
+        return new Volume(this, warnings, window, Objects.requireNonNull(affine));
+    }
 
     /** {@return the number of voxels, {@code nx·ny·nz}} */
-    public long voxelCount() { return (long) nx * ny * nz; }
+    public long voxelCount() {
+        return (long) nx * ny * nz;
+    }
 
     /** {@return the bytes of the stored voxels} */
-    public long byteCount() { return voxelCount() * type.bytes(); }
+    public long byteCount() {
+        return voxelCount() * type.bytes();
+    }
 
     /** {@return a read-only little-endian view of the stored voxels, positioned at 0} */
-    public ByteBuffer data() { return data.asReadOnlyBuffer().order(ByteOrder.LITTLE_ENDIAN); }
+    public ByteBuffer data() {
+        return data.asReadOnlyBuffer().order(ByteOrder.LITTLE_ENDIAN);
+    }
 
     /**
      * {@return the linear index of voxel (i, j, k)}
@@ -139,7 +189,9 @@ public final class Volume {
      * @param j the y index
      * @param k the z index
      */
-    public long index(int i, int j, int k) { return i + (long) nx * (j + (long) ny * k); }
+    public long index(int i, int j, int k) {
+        return i + (long) nx * (j + (long) ny * k);
+    }
 
     /**
      * {@return the stored (not rescaled) value of voxel at linear index {@code n}}
@@ -148,15 +200,24 @@ public final class Volume {
     public double stored(long n) {
         int at = Math.toIntExact(n * type.bytes());
         switch (type) {
-            case UINT8: return data.get(at) & 0xFF;
-            case INT8: return data.get(at);
-            case UINT16: return data.getShort(at) & 0xFFFF;
-            case INT16: return data.getShort(at);
-            case INT32: return data.getInt(at);
-            case UINT32: return data.getInt(at) & 0xFFFFFFFFL;
-            case FLOAT32: return data.getFloat(at);
-            case FLOAT64: return data.getDouble(at);
-            default: throw new AssertionError(type);
+            case UINT8:
+                return data.get(at) & 0xFF;
+            case INT8:
+                return data.get(at);
+            case UINT16:
+                return data.getShort(at) & 0xFFFF;
+            case INT16:
+                return data.getShort(at);
+            case INT32:
+                return data.getInt(at);
+            case UINT32:
+                return data.getInt(at) & 0xFFFFFFFFL;
+            case FLOAT32:
+                return data.getFloat(at);
+            case FLOAT64:
+                return data.getDouble(at);
+            default:
+                throw new AssertionError(type);
         }
     }
 
@@ -168,7 +229,9 @@ public final class Volume {
      * @param dst where the values go
      * @param count how many voxels
      */
-    public void storedValues(long first, float[] dst, int count) { copyStored(data, type, first, dst, count); }
+    public void storedValues(long first, float[] dst, int count) {
+        copyStored(data, type, first, dst, count);
+    }
 
     /**
      * {@return the physical value of voxel (i, j, k)}
@@ -176,7 +239,9 @@ public final class Volume {
      * @param j the y index
      * @param k the z index
      */
-    public double value(int i, int j, int k) { return slope * stored(index(i, j, k)) + intercept; }
+    public double value(int i, int j, int k) {
+        return slope * stored(index(i, j, k)) + intercept;
+    }
 
     /**
      * Counts the voxels' physical values in {@code bins} equal bins spanning {@code [min(), max()]}; the maximum
@@ -209,7 +274,9 @@ public final class Volume {
      * @param nz the size along z (slices), positive
      * @param type the stored voxel type
      */
-    public static Builder builder(int nx, int ny, int nz, VoxelType type) { return new Builder(nx, ny, nz, type); }
+    public static Builder builder(int nx, int ny, int nz, VoxelType type) {
+        return new Builder(nx, ny, nz, type);
+    }
 
     /** Collects a volume's description; {@link #build} scans the voxels once for their range. */
     public static final class Builder {
@@ -223,7 +290,9 @@ public final class Volume {
             if (nx <= 0 || ny <= 0 || nz <= 0) {
                 throw new IllegalArgumentException("dims must be positive, got " + nx + "x" + ny + "x" + nz);
             }
-            this.nx = nx; this.ny = ny; this.nz = nz;
+            this.nx = nx;
+            this.ny = ny;
+            this.nz = nz;
             this.type = Objects.requireNonNull(type);
         }
 
@@ -235,10 +304,16 @@ public final class Volume {
          * @return this builder
          */
         public Builder spacing(double sx, double sy, double sz) {
-            if (!(sx > 0 && sy > 0 && sz > 0) || Double.isInfinite(sx) || Double.isInfinite(sy) || Double.isInfinite(sz)) {
-                throw new IllegalArgumentException("spacing must be positive and finite, got " + sx + "x" + sy + "x" + sz);
+            if (!(sx > 0 && sy > 0 && sz > 0)
+                    || Double.isInfinite(sx)
+                    || Double.isInfinite(sy)
+                    || Double.isInfinite(sz)) {
+                throw new IllegalArgumentException(
+                        "spacing must be positive and finite, got " + sx + "x" + sy + "x" + sz);
             }
-            this.sx = sx; this.sy = sy; this.sz = sz;
+            this.sx = sx;
+            this.sy = sy;
+            this.sz = sz;
             return this;
         }
 
@@ -250,9 +325,11 @@ public final class Volume {
          */
         public Builder rescale(double slope, double intercept) {
             if (slope == 0 || !Double.isFinite(slope) || !Double.isFinite(intercept)) {
-                throw new IllegalArgumentException("rescale must be finite with a non-zero slope, got " + slope + ", " + intercept);
+                throw new IllegalArgumentException(
+                        "rescale must be finite with a non-zero slope, got " + slope + ", " + intercept);
             }
-            this.slope = slope; this.intercept = intercept;
+            this.slope = slope;
+            this.intercept = intercept;
             return this;
         }
 
@@ -292,16 +369,21 @@ public final class Volume {
             if (data == null) throw new IllegalStateException("no voxel data");
             // in parallel over runs of chunks: the scan is a third of a DICOM series' load on one core
             long count = (long) nx * ny * nz;
-            int runs = (int) Math.max(1, Math.min(4L * java.util.concurrent.ForkJoinPool.getCommonPoolParallelism(), count / SCAN_CHUNK));
-            StoredRange range = java.util.stream.IntStream.range(0, runs).parallel().mapToObj(r -> {
-                long first = count * r / runs, end = count * (r + 1) / runs;
-                StoredRange part = new StoredRange(first);
-                ByteBuffer view = data.duplicate().order(ByteOrder.LITTLE_ENDIAN);
-                if (type == VoxelType.FLOAT32) scanStored(view, type, first, end - first, part);
-                else if (type.bytes() <= 2) part.scanIntegers(view, type, first, end - first);
-                else part.scanWide(view, type, first, end - first);
-                return part;
-            }).reduce(StoredRange::merge).orElseThrow();
+            int runs = (int) Math.max(
+                    1, Math.min(4L * java.util.concurrent.ForkJoinPool.getCommonPoolParallelism(), count / SCAN_CHUNK));
+            StoredRange range = java.util.stream.IntStream.range(0, runs)
+                    .parallel()
+                    .mapToObj(r -> {
+                        long first = count * r / runs, end = count * (r + 1) / runs;
+                        StoredRange part = new StoredRange(first);
+                        ByteBuffer view = data.duplicate().order(ByteOrder.LITTLE_ENDIAN);
+                        if (type == VoxelType.FLOAT32) scanStored(view, type, first, end - first, part);
+                        else if (type.bytes() <= 2) part.scanIntegers(view, type, first, end - first);
+                        else part.scanWide(view, type, first, end - first);
+                        return part;
+                    })
+                    .reduce(StoredRange::merge)
+                    .orElseThrow();
             double a = slope * range.lo + intercept, b = slope * range.hi + intercept;
             return new Volume(this, Math.min(a, b), Math.max(a, b));
         }
@@ -313,7 +395,9 @@ public final class Volume {
         long scanned;
 
         /** A range of the voxels from linear index {@code first} on. */
-        StoredRange(long first) { scanned = first; }
+        StoredRange(long first) {
+            scanned = first;
+        }
 
         /**
          * The range of {@code count} integer voxels from linear index {@code first} on, read in bulk into a small
@@ -356,7 +440,8 @@ public final class Volume {
         void scanWide(ByteBuffer data, VoxelType type, long first, long count) {
             int at = Math.toIntExact(first * type.bytes());
             for (long n = 0; n < count; n++, at += type.bytes()) {
-                double s = type == VoxelType.FLOAT64 ? data.getDouble(at)
+                double s = type == VoxelType.FLOAT64
+                        ? data.getDouble(at)
                         : type == VoxelType.INT32 ? data.getInt(at) : data.getInt(at) & 0xFFFFFFFFL;
                 if (!Double.isFinite(s)) throw nonFinite(first + n, s);
                 if (s < lo) lo = s;
@@ -365,8 +450,8 @@ public final class Volume {
         }
 
         private static IllegalArgumentException nonFinite(long voxel, double s) {
-            return new IllegalArgumentException("voxel " + voxel + " is " + s
-                    + " (non-finite values need replacement: --replace-nan VALUE)");
+            return new IllegalArgumentException(
+                    "voxel " + voxel + " is " + s + " (non-finite values need replacement: --replace-nan VALUE)");
         }
 
         StoredRange merge(StoredRange other) {
@@ -388,7 +473,9 @@ public final class Volume {
     }
 
     /** Receives stored values chunk by chunk: {@code values[0..count)}. */
-    private interface StoredChunk { void accept(float[] values, int count); }
+    private interface StoredChunk {
+        void accept(float[] values, int count);
+    }
 
     /** Voxels converted per chunk: large enough to amortize the calls, small enough to stay in cache. */
     private static final int SCAN_CHUNK = 1 << 14;
@@ -411,15 +498,32 @@ public final class Volume {
     private static void copyStored(ByteBuffer data, VoxelType type, long first, float[] dst, int count) {
         int at = Math.toIntExact(first * type.bytes());
         switch (type) {
-            case UINT8: for (int v = 0; v < count; v++) dst[v] = data.get(at + v) & 0xFF; break;
-            case INT8: for (int v = 0; v < count; v++) dst[v] = data.get(at + v); break;
-            case UINT16: for (int v = 0; v < count; v++) dst[v] = data.getShort(at + 2 * v) & 0xFFFF; break;
-            case INT16: for (int v = 0; v < count; v++) dst[v] = data.getShort(at + 2 * v); break;
-            case INT32: for (int v = 0; v < count; v++) dst[v] = data.getInt(at + 4 * v); break;
-            case UINT32: for (int v = 0; v < count; v++) dst[v] = data.getInt(at + 4 * v) & 0xFFFFFFFFL; break;
-            case FLOAT32: for (int v = 0; v < count; v++) dst[v] = data.getFloat(at + 4 * v); break;
-            case FLOAT64: for (int v = 0; v < count; v++) dst[v] = (float) data.getDouble(at + 8 * v); break;
-            default: throw new AssertionError(type);
+            case UINT8:
+                for (int v = 0; v < count; v++) dst[v] = data.get(at + v) & 0xFF;
+                break;
+            case INT8:
+                for (int v = 0; v < count; v++) dst[v] = data.get(at + v);
+                break;
+            case UINT16:
+                for (int v = 0; v < count; v++) dst[v] = data.getShort(at + 2 * v) & 0xFFFF;
+                break;
+            case INT16:
+                for (int v = 0; v < count; v++) dst[v] = data.getShort(at + 2 * v);
+                break;
+            case INT32:
+                for (int v = 0; v < count; v++) dst[v] = data.getInt(at + 4 * v);
+                break;
+            case UINT32:
+                for (int v = 0; v < count; v++) dst[v] = data.getInt(at + 4 * v) & 0xFFFFFFFFL;
+                break;
+            case FLOAT32:
+                for (int v = 0; v < count; v++) dst[v] = data.getFloat(at + 4 * v);
+                break;
+            case FLOAT64:
+                for (int v = 0; v < count; v++) dst[v] = (float) data.getDouble(at + 8 * v);
+                break;
+            default:
+                throw new AssertionError(type);
         }
     }
 }

@@ -30,13 +30,19 @@ public enum VoxelType {
     }
 
     /** {@return the bytes one voxel takes} */
-    public int bytes() { return bytes; }
+    public int bytes() {
+        return bytes;
+    }
 
     /** {@return whether the type holds negative values} */
-    public boolean isSigned() { return signed; }
+    public boolean isSigned() {
+        return signed;
+    }
 
     /** {@return whether the type is an integer type} */
-    public boolean isInteger() { return integer; }
+    public boolean isInteger() {
+        return integer;
+    }
 
     /**
      * Parses the command-line and sidecar spelling ({@code uint8}, {@code int16}, {@code float32}, ...).
@@ -53,8 +59,12 @@ public enum VoxelType {
     }
 
     /** {@return whether a float, the renderer's precision, holds every value of the type: not so for 32-bit integers and float64} */
-    public boolean fitsFloat() { return bytes <= 2 || this == FLOAT32; }
+    public boolean fitsFloat() {
+        return bytes <= 2 || this == FLOAT32;
+    }
 
     /** {@return the command-line and sidecar spelling, e.g. {@code uint16}} */
-    public String label() { return name().toLowerCase(java.util.Locale.ROOT); }
+    public String label() {
+        return name().toLowerCase(java.util.Locale.ROOT);
+    }
 }

@@ -22,7 +22,8 @@ class BenchOptionsTest {
 
     @Test
     void parsesQuickOutAndRepeatedOrCommaSeparatedStudies() {
-        BenchOptions o = BenchOptions.parse(new String[] {"--quick", "--out", "r/x", "--study", "schemes,error", "--study", "vtk"});
+        BenchOptions o = BenchOptions.parse(
+                new String[] {"--quick", "--out", "r/x", "--study", "schemes,error", "--study", "vtk"});
         assertTrue(o.quick());
         assertEquals(Path.of("r/x"), o.out());
         assertEquals(List.of("schemes", "error", "vtk"), o.studies());

@@ -18,7 +18,8 @@ class EightBitVolumeTest {
         double halfStep = (ml.max() - ml.min()) / 255 / 2;
         for (int k = 0; k < ml.nz(); k++) {
             for (int j = 0; j < ml.ny(); j++) {
-                for (int i = 0; i < ml.nx(); i++) assertEquals(ml.value(i, j, k), eight.value(i, j, k), halfStep + 1e-9);
+                for (int i = 0; i < ml.nx(); i++)
+                    assertEquals(ml.value(i, j, k), eight.value(i, j, k), halfStep + 1e-9);
             }
         }
     }

@@ -10,7 +10,8 @@ import org.junit.jupiter.api.Test;
 class ImageErrorTest {
     @Test
     void rmseAndMaxOverEveryChannelInUnitsOf255() {
-        BufferedImage a = new BufferedImage(2, 1, BufferedImage.TYPE_INT_RGB), b = new BufferedImage(2, 1, BufferedImage.TYPE_INT_RGB);
+        BufferedImage a = new BufferedImage(2, 1, BufferedImage.TYPE_INT_RGB),
+                b = new BufferedImage(2, 1, BufferedImage.TYPE_INT_RGB);
         a.setRGB(0, 0, 0x0A0000); // red differs by 10 in one of six channels
         ImageError e = ImageError.between(a, b);
         assertEquals(Math.sqrt(100 / 6.0), e.rmse(), 1e-12);
@@ -27,7 +28,10 @@ class ImageErrorTest {
 
     @Test
     void imagesMustBeOfOneSize() {
-        assertThrows(IllegalArgumentException.class, () -> ImageError.between(
-                new BufferedImage(2, 2, BufferedImage.TYPE_INT_RGB), new BufferedImage(2, 1, BufferedImage.TYPE_INT_RGB)));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> ImageError.between(
+                        new BufferedImage(2, 2, BufferedImage.TYPE_INT_RGB),
+                        new BufferedImage(2, 1, BufferedImage.TYPE_INT_RGB)));
     }
 }

@@ -10,7 +10,9 @@ import org.junit.jupiter.api.io.TempDir;
 
 class TableTest {
     private static Table sample() {
-        return new Table("dataset", "note", "ms").row("engine", "plain", 61.25).row("bunny_ct", "a, \"quoted\" | cell", 7);
+        return new Table("dataset", "note", "ms")
+                .row("engine", "plain", 61.25)
+                .row("bunny_ct", "a, \"quoted\" | cell", 7);
     }
 
     @Test
@@ -25,13 +27,17 @@ class TableTest {
 
     @Test
     void markdownEscapesPipes() {
-        assertEquals("| dataset | note | ms |\n|---|---|---|\n| engine | plain | 61.25 |\n"
-                + "| bunny_ct | a, \"quoted\" \\| cell | 7 |\n", sample().markdown());
+        assertEquals(
+                "| dataset | note | ms |\n|---|---|---|\n| engine | plain | 61.25 |\n"
+                        + "| bunny_ct | a, \"quoted\" \\| cell | 7 |\n",
+                sample().markdown());
     }
 
     @Test
     void textAlignsColumnsUnderAnUnderlinedHeader() {
-        assertEquals("a     bb\n----  --\nlong  1\nx     22\n", new Table("a", "bb").row("long", 1).row("x", 22).text());
+        assertEquals(
+                "a     bb\n----  --\nlong  1\nx     22\n",
+                new Table("a", "bb").row("long", 1).row("x", 22).text());
     }
 
     @Test

@@ -36,8 +36,11 @@ class ConvertCommandTest {
         assertEquals(0, convert.code(), convert.err());
         JsonObject o = JsonParser.parseString(convert.out()).getAsJsonObject();
         assertEquals("[[150,97,71],[75,49,36],[38,25,18]]", o.get("levels").toString());
-        Volume source = Volumes.read(in, ReadOptions.builder().raw(nx, ny, nz, tiger.volume.VoxelType.UINT16,
-                ByteOrder.BIG_ENDIAN, 0.5, 0.7, 1.3).build());
+        Volume source = Volumes.read(
+                in,
+                ReadOptions.builder()
+                        .raw(nx, ny, nz, tiger.volume.VoxelType.UINT16, ByteOrder.BIG_ENDIAN, 0.5, 0.7, 1.3)
+                        .build());
         Volume level0 = Volumes.read(out);
         assertEquals(source.toString(), level0.toString());
         assertEquals(source.data(), level0.data());
@@ -52,8 +55,18 @@ class ConvertCommandTest {
     @Test
     void theEngineConvertsAndReadsBackExact() throws Exception {
         Path out = dir.resolve("engine.ome.zarr");
-        CliRun convert = CliRun.of("convert", "--volume", DemoCommand.DATASET.toString(), "--raw", "256", "256", "128",
-                "uint8", "le", "--out", out.toString());
+        CliRun convert = CliRun.of(
+                "convert",
+                "--volume",
+                DemoCommand.DATASET.toString(),
+                "--raw",
+                "256",
+                "256",
+                "128",
+                "uint8",
+                "le",
+                "--out",
+                out.toString());
         assertEquals(0, convert.code(), convert.err());
         assertTrue(convert.out().contains("\"levels\":[[256,256,128],[128,128,64],[64,64,32]]"), convert.out());
         Volume engine = DemoCommand.engine();
@@ -78,11 +91,13 @@ class ConvertCommandTest {
                     int n = 0;
                     for (int z = 2 * k; z < Math.min(2 * k + 2, fine.nz()); z++) {
                         for (int y = 2 * j; y < Math.min(2 * j + 2, fine.ny()); y++) {
-                            for (int x = 2 * i; x < Math.min(2 * i + 2, fine.nx()); x++, n++) sum += (long) fine.stored(fine.index(x, y, z));
+                            for (int x = 2 * i; x < Math.min(2 * i + 2, fine.nx()); x++, n++)
+                                sum += (long) fine.stored(fine.index(x, y, z));
                         }
                     }
                     long expected = (2 * sum + n) / (2L * n); // round half up, in integers
-                    assertEquals(expected, (long) coarse.stored(coarse.index(i, j, k)), "voxel " + i + "," + j + "," + k);
+                    assertEquals(
+                            expected, (long) coarse.stored(coarse.index(i, j, k)), "voxel " + i + "," + j + "," + k);
                 }
             }
         }

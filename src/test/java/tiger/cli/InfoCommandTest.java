@@ -37,28 +37,39 @@ class InfoCommandTest {
     @Test
     void aNiftiPixdimOfZeroIsAWarningInTheJson(@TempDir Path dir) throws Exception {
         JsonObject o = info(oneVoxelNifti(dir, h -> h.putFloat(80, 0)));
-        assertEquals("pixdim[1] is 0.0: spacing read as 1", o.getAsJsonArray("warnings").get(0).getAsString());
+        assertEquals(
+                "pixdim[1] is 0.0: spacing read as 1",
+                o.getAsJsonArray("warnings").get(0).getAsString());
         assertTrue(o.get("affine") == null, "no qform or sform, no affine");
     }
 
     @Test
     void anAffineIsPrintedWithItsOrientationCode(@TempDir Path dir) throws Exception {
-        JsonObject o = info(oneVoxelNifti(dir,
-                h -> h.putShort(254, (short) 1).putFloat(280, -2).putFloat(300, 3).putFloat(320, -4).putFloat(324, 9)));
+        JsonObject o = info(oneVoxelNifti(
+                dir,
+                h -> h.putShort(254, (short) 1)
+                        .putFloat(280, -2)
+                        .putFloat(300, 3)
+                        .putFloat(320, -4)
+                        .putFloat(324, 9)));
         assertEquals("LAI", o.get("orientation").getAsString());
-        assertEquals("[[-2.0,0.0,0.0,0.0],[0.0,3.0,0.0,0.0],[0.0,0.0,-4.0,9.0],[0.0,0.0,0.0,1.0]]", o.get("affine").toString());
+        assertEquals(
+                "[[-2.0,0.0,0.0,0.0],[0.0,3.0,0.0,0.0],[0.0,0.0,-4.0,9.0],[0.0,0.0,0.0,1.0]]",
+                o.get("affine").toString());
     }
 
     @Test
     void aFolderOfTwoSeriesListsThemAndReadsTheLargest(@TempDir Path dir) throws Exception {
         Path shared = Path.of(System.getProperty("tiger.shared", "../shared"), "datasets");
         Path vhf = shared.resolve("vhf_head_ct/dicom"), tcia = shared.resolve("tcia_dicom_stack/dicom");
-        org.junit.jupiter.api.Assumptions.assumeTrue(Files.isDirectory(vhf) && Files.isDirectory(tcia),
+        org.junit.jupiter.api.Assumptions.assumeTrue(
+                Files.isDirectory(vhf) && Files.isDirectory(tcia),
                 "shared datasets vhf_head_ct and tcia_dicom_stack missing under " + shared.toAbsolutePath());
         for (Path folder : new Path[] {vhf, tcia}) {
             try (var files = Files.list(folder)) {
                 for (Path f : (Iterable<Path>) files::iterator) {
-                    Files.createSymbolicLink(dir.resolve(folder.getParent().getFileName() + "-" + f.getFileName()), f.toAbsolutePath());
+                    Files.createSymbolicLink(
+                            dir.resolve(folder.getParent().getFileName() + "-" + f.getFileName()), f.toAbsolutePath());
                 }
             }
         }
@@ -66,7 +77,8 @@ class InfoCommandTest {
         assertEquals(117, o.getAsJsonArray("dims").get(2).getAsInt(), "the largest series");
         assertEquals(2, o.getAsJsonArray("series").size());
         long frames = 0;
-        for (var s : o.getAsJsonArray("series")) frames += s.getAsJsonObject().get("frames").getAsLong();
+        for (var s : o.getAsJsonArray("series"))
+            frames += s.getAsJsonObject().get("frames").getAsLong();
         assertEquals(120, frames);
     }
 
@@ -78,10 +90,12 @@ class InfoCommandTest {
         assertTrue(noSuchSeries.err().contains("holds no DICOM images"), noSuchSeries.err());
         Path raw = dir.resolve("v.raw");
         Files.write(raw, new byte[8]);
-        CliRun frame = CliRun.of("info", "--volume", raw.toString(), "--raw", "2", "2", "2", "uint8", "le", "--frame", "1");
+        CliRun frame =
+                CliRun.of("info", "--volume", raw.toString(), "--raw", "2", "2", "2", "uint8", "le", "--frame", "1");
         assertEquals(1, frame.code());
         assertTrue(frame.err().contains("holds one volume; --frame 1"), frame.err());
-        CliRun series = CliRun.of("info", "--volume", raw.toString(), "--raw", "2", "2", "2", "uint8", "le", "--series", "1.2");
+        CliRun series =
+                CliRun.of("info", "--volume", raw.toString(), "--raw", "2", "2", "2", "uint8", "le", "--series", "1.2");
         assertTrue(series.err().contains("--series 1.2 picks a series"), series.err());
     }
 
@@ -89,8 +103,16 @@ class InfoCommandTest {
     private static Path oneVoxelNifti(Path dir, java.util.function.Consumer<ByteBuffer> patch) throws Exception {
         Path file = dir.resolve("v.nii");
         ByteBuffer h = ByteBuffer.allocate(352 + 2).order(ByteOrder.LITTLE_ENDIAN);
-        h.putInt(0, 348).putShort(40, (short) 3).putShort(42, (short) 1).putShort(44, (short) 1).putShort(46, (short) 1);
-        h.putShort(70, (short) 2).putShort(72, (short) 8).putFloat(80, 1).putFloat(84, 1).putFloat(88, 1);
+        h.putInt(0, 348)
+                .putShort(40, (short) 3)
+                .putShort(42, (short) 1)
+                .putShort(44, (short) 1)
+                .putShort(46, (short) 1);
+        h.putShort(70, (short) 2)
+                .putShort(72, (short) 8)
+                .putFloat(80, 1)
+                .putFloat(84, 1)
+                .putFloat(88, 1);
         h.putFloat(108, 352).put(344, (byte) 'n').put(345, (byte) '+').put(346, (byte) '1');
         patch.accept(h);
         Files.write(file, java.util.Arrays.copyOf(h.array(), 353));
@@ -98,7 +120,8 @@ class InfoCommandTest {
     }
 
     private static JsonObject info(Path file) {
-        return JsonParser.parseString(runOk("info", "--volume", file.toString())).getAsJsonObject();
+        return JsonParser.parseString(runOk("info", "--volume", file.toString()))
+                .getAsJsonObject();
     }
 
     private static String runOk(String... argv) {

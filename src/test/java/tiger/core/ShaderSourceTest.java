@@ -10,7 +10,9 @@ import org.junit.jupiter.api.Test;
 class ShaderSourceTest {
     @Test
     void aQuotedDefineNamesTheFileOfAnIncludeAndIsNotWritten() {
-        ShaderSource s = ShaderSource.load("raycast/raycast.frag", "#version 330 core\n",
+        ShaderSource s = ShaderSource.load(
+                "raycast/raycast.frag",
+                "#version 330 core\n",
                 Map.of("COMPOSITING", "\"raycast/compositing/mip.glsl\"", "TF_1D", "1"));
         assertTrue(s.text().contains("c.m = max(c.m, sampleValue(p));"), "the named piece is included");
         assertTrue(s.text().contains("#define TF_1D 1"));
@@ -20,7 +22,10 @@ class ShaderSourceTest {
 
     @Test
     void anIncludeOfAnUndefinedNameSaysWhereAndWhatToDefine() {
-        ShaderException e = assertThrows(ShaderException.class, () -> ShaderSource.load("raycast/raycast.frag", "", Map.of()));
-        assertTrue(e.getMessage().matches("shaders/raycast/raycast\\.frag:\\d+: #include COMPOSITING names no file.*"), e.getMessage());
+        ShaderException e =
+                assertThrows(ShaderException.class, () -> ShaderSource.load("raycast/raycast.frag", "", Map.of()));
+        assertTrue(
+                e.getMessage().matches("shaders/raycast/raycast\\.frag:\\d+: #include COMPOSITING names no file.*"),
+                e.getMessage());
     }
 }

@@ -1,15 +1,14 @@
 package tiger.core;
 
-import com.jogamp.opengl.GL3ES3;
-import org.junit.jupiter.api.Tag;
-import org.junit.jupiter.api.Test;
-
-import java.util.Map;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.jogamp.opengl.GL3ES3;
+import java.util.Map;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
 
 /** The toolkit rendering for real on Mesa, on whichever route this JVM has (./tiger test runs both). */
 @Tag("gl")
@@ -47,23 +46,31 @@ class ToolkitGLTest {
 
     @Test
     void syntaxErrorNamesFileAndLine() throws Exception {
-        ShaderException e = assertThrows(ShaderException.class, () -> GLTestContext.get().run(
-                gl -> ShaderProgram.load(gl, "common/fullscreen.vert", "test/syntax_error.frag", Map.of())));
+        ShaderException e = assertThrows(
+                ShaderException.class,
+                () -> GLTestContext.get()
+                        .run(gl ->
+                                ShaderProgram.load(gl, "common/fullscreen.vert", "test/syntax_error.frag", Map.of())));
         assertTrue(e.getMessage().contains("shaders/test/syntax_error.frag:"), e.getMessage());
         assertTrue(e.getMessage().matches("(?s).*shaders/test/syntax_error\\.frag:[45]\\b.*"), e.getMessage());
     }
 
     @Test
     void errorInIncludedPieceNamesThePiece() throws Exception {
-        ShaderException e = assertThrows(ShaderException.class, () -> GLTestContext.get().run(
-                gl -> ShaderProgram.load(gl, "common/fullscreen.vert", "test/broken_main.frag", Map.of("UNUSED", "1"))));
+        ShaderException e = assertThrows(
+                ShaderException.class,
+                () -> GLTestContext.get()
+                        .run(gl -> ShaderProgram.load(
+                                gl, "common/fullscreen.vert", "test/broken_main.frag", Map.of("UNUSED", "1"))));
         assertTrue(e.getMessage().contains("shaders/test/broken_piece.glsl:4"), e.getMessage());
     }
 
     @Test
     void missingShaderFileIsNamed() throws Exception {
-        ShaderException e = assertThrows(ShaderException.class, () -> GLTestContext.get().run(
-                gl -> ShaderProgram.load(gl, "common/fullscreen.vert", "test/no_such.frag", Map.of())));
+        ShaderException e = assertThrows(
+                ShaderException.class,
+                () -> GLTestContext.get()
+                        .run(gl -> ShaderProgram.load(gl, "common/fullscreen.vert", "test/no_such.frag", Map.of())));
         assertTrue(e.getMessage().contains("shaders/test/no_such.frag"), e.getMessage());
     }
 
@@ -162,15 +169,17 @@ class ToolkitGLTest {
 
     @Test
     void tooLargeVolumeIsRefusedClearly() throws Exception {
-        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> GLTestContext.get().run(gl -> {
-            Texture3D t = new Texture3D("huge");
-            try {
-                t.loadData(gl, Texture3D.maxSize(gl) + 1, 1, 1, TextureFormat.R8);
-            } finally {
-                t.dispose(gl);
-            }
-            return null;
-        }));
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class,
+                () -> GLTestContext.get().run(gl -> {
+                    Texture3D t = new Texture3D("huge");
+                    try {
+                        t.loadData(gl, Texture3D.maxSize(gl) + 1, 1, 1, TextureFormat.R8);
+                    } finally {
+                        t.dispose(gl);
+                    }
+                    return null;
+                }));
         assertTrue(e.getMessage().contains("GL_MAX_3D_TEXTURE_SIZE"), e.getMessage());
     }
 

@@ -98,8 +98,12 @@ class CameraTest {
 
     @Test
     void originProjectsToTheImageCentre() {
-        for (Camera c : new Camera[] {Camera.defaults(), Camera.defaults().withOrthographic(1.2),
-                Camera.defaults().withOrbit(-120, 75, 2.5), Camera.defaults().withOrbit(10, 90, 4)}) {
+        for (Camera c : new Camera[] {
+            Camera.defaults(),
+            Camera.defaults().withOrthographic(1.2),
+            Camera.defaults().withOrbit(-120, 75, 2.5),
+            Camera.defaults().withOrbit(10, 90, 4)
+        }) {
             for (double aspect : new double[] {0.5, 1, 16.0 / 9}) {
                 Vec3 ndc = c.projection(aspect, 0.1, 10).times(c.view()).transformPoint(Vec3.ZERO);
                 assertEquals(0, ndc.x(), EPS, c + " aspect " + aspect);

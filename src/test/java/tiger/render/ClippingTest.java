@@ -14,17 +14,23 @@ class ClippingTest {
     void theDefaultKeepsEverything() {
         assertTrue(Clipping.NONE.cropsNothing());
         assertTrue(Clipping.NONE.planes().isEmpty());
-        assertEquals(Clipping.NONE, RenderSettings.builder(4, 4).mode(CompositingMode.MIP).build().clipping());
+        assertEquals(
+                Clipping.NONE,
+                RenderSettings.builder(4, 4).mode(CompositingMode.MIP).build().clipping());
     }
 
     @Test
     void aCropBoxMustLieInTheVolumeAndHaveVolume() {
-        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> Clipping.NONE.withCrop(new Vec3(0, 0.6, 0), new Vec3(1, 0.6, 1)));
+        IllegalArgumentException e = assertThrows(
+                IllegalArgumentException.class, () -> Clipping.NONE.withCrop(new Vec3(0, 0.6, 0), new Vec3(1, 0.6, 1)));
         assertTrue(e.getMessage().contains("along Y") && e.getMessage().contains("0.6 0.6"), e.getMessage());
-        assertThrows(IllegalArgumentException.class, () -> Clipping.NONE.withCrop(new Vec3(-0.1, 0, 0), new Vec3(1, 1, 1)));
-        assertThrows(IllegalArgumentException.class, () -> Clipping.NONE.withCrop(new Vec3(0, 0, 0), new Vec3(1, 1, 1.5)));
-        assertThrows(IllegalArgumentException.class, () -> Clipping.NONE.withCrop(new Vec3(0, 0, Double.NaN), new Vec3(1, 1, 1)));
+        assertThrows(
+                IllegalArgumentException.class, () -> Clipping.NONE.withCrop(new Vec3(-0.1, 0, 0), new Vec3(1, 1, 1)));
+        assertThrows(
+                IllegalArgumentException.class, () -> Clipping.NONE.withCrop(new Vec3(0, 0, 0), new Vec3(1, 1, 1.5)));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> Clipping.NONE.withCrop(new Vec3(0, 0, Double.NaN), new Vec3(1, 1, 1)));
     }
 
     @Test
@@ -34,7 +40,8 @@ class ClippingTest {
         assertThrows(IllegalArgumentException.class, () -> new ClipPlane(new Vec3(1, 0, 0), Double.POSITIVE_INFINITY));
         ClipPlane p = new ClipPlane(new Vec3(0, 1, 0), 0.25);
         assertTrue(p.keeps(new Vec3(0, 0.25, 0)) && !p.keeps(new Vec3(0, 0.26, 0)));
-        assertEquals(6, Clipping.NONE.withPlanes(Collections.nCopies(6, p)).planes().size());
+        assertEquals(
+                6, Clipping.NONE.withPlanes(Collections.nCopies(6, p)).planes().size());
         e = assertThrows(IllegalArgumentException.class, () -> Clipping.NONE.withPlanes(Collections.nCopies(7, p)));
         assertTrue(e.getMessage().contains("at most 6"), e.getMessage());
         List<ClipPlane> mutable = new java.util.ArrayList<>(List.of(p));

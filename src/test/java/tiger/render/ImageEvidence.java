@@ -29,21 +29,27 @@ public final class ImageEvidence {
     private ImageEvidence() {}
 
     /** Asserts the contract's bound, and the tight one on llvmpipe; returns the difference for reports. */
-    public static ImageDifference assertMatchesReference(String label, BufferedImage gpu, BufferedImage reference,
-                                                         boolean[] excluded) {
+    public static ImageDifference assertMatchesReference(
+            String label, BufferedImage gpu, BufferedImage reference, boolean[] excluded) {
         ImageDifference d = ImageDifference.of(gpu, reference, excluded);
         if (d.rmse() > CONTRACT_RMSE || d.max() > CONTRACT_MAX) {
-            fail(label + ": " + d + " exceeds the contract's RMSE " + CONTRACT_RMSE + ", max " + CONTRACT_MAX + "; " + write(label, gpu, reference));
+            fail(label + ": " + d + " exceeds the contract's RMSE " + CONTRACT_RMSE + ", max " + CONTRACT_MAX + "; "
+                    + write(label, gpu, reference));
         }
         if (onLlvmpipe() && (d.rmse() > LLVMPIPE_RMSE || d.max() > LLVMPIPE_MAX)) {
-            fail(label + ": " + d + " exceeds llvmpipe's RMSE " + LLVMPIPE_RMSE + ", max " + LLVMPIPE_MAX + "; " + write(label, gpu, reference));
+            fail(label + ": " + d + " exceeds llvmpipe's RMSE " + LLVMPIPE_RMSE + ", max " + LLVMPIPE_MAX + "; "
+                    + write(label, gpu, reference));
         }
         return d;
     }
 
     private static boolean onLlvmpipe() {
         try {
-            return GLTestContext.get().info().renderer().toLowerCase(Locale.ROOT).contains("llvmpipe");
+            return GLTestContext.get()
+                    .info()
+                    .renderer()
+                    .toLowerCase(Locale.ROOT)
+                    .contains("llvmpipe");
         } catch (Exception e) {
             throw new IllegalStateException("no GL context to ask for its renderer", e);
         }

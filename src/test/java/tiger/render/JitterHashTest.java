@@ -53,8 +53,17 @@ class JitterHashTest {
             assertNotNull(in, "shaders/common/hash.glsl on the class path");
             glsl = new String(in.readAllBytes(), StandardCharsets.UTF_8);
         }
-        for (String piece : new String[] {"float jitterOffset(uvec2 pixel, uint seed)", "747796405u", "2891336453u",
-                "277803737u", "(s >> 28u) + 4u", "(w >> 22u) ^ w", "65536u", "2654435769u", ">> 8u) / 16777216.0"}) {
+        for (String piece : new String[] {
+            "float jitterOffset(uvec2 pixel, uint seed)",
+            "747796405u",
+            "2891336453u",
+            "277803737u",
+            "(s >> 28u) + 4u",
+            "(w >> 22u) ^ w",
+            "65536u",
+            "2654435769u",
+            ">> 8u) / 16777216.0"
+        }) {
             assertTrue(glsl.contains(piece), "hash.glsl contains " + piece);
         }
     }

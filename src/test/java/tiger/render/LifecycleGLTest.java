@@ -35,7 +35,11 @@ class LifecycleGLTest {
             VolumeTexture texture = new VolumeTexture(v);
             texture.upload(gl);
             VolumeRenderer renderer = new VolumeRenderer(gl, texture);
-            renderer.render(gl, RenderSettings.builder(SIZE, SIZE).transferFunction1D(TestTransferFunctions.ramp1D()).build());
+            renderer.render(
+                    gl,
+                    RenderSettings.builder(SIZE, SIZE)
+                            .transferFunction1D(TestTransferFunctions.ramp1D())
+                            .build());
             SliceEffect slice = new SliceEffect(gl, texture);
             slice.render(gl);
             for (int i = 0; i < 2; i++) {
@@ -64,9 +68,16 @@ class LifecycleGLTest {
     void aForgottenRendererIsFreedAndLogged() throws InterruptedException {
         List<LogRecord> warnings = new CopyOnWriteArrayList<>();
         Handler handler = new Handler() {
-            @Override public void publish(LogRecord r) { if (r.getLevel() == Level.WARNING) warnings.add(r); }
-            @Override public void flush() { }
-            @Override public void close() { }
+            @Override
+            public void publish(LogRecord r) {
+                if (r.getLevel() == Level.WARNING) warnings.add(r);
+            }
+
+            @Override
+            public void flush() {}
+
+            @Override
+            public void close() {}
         };
         Logger log = Logger.getLogger(HeadlessRenderer.class.getName());
         log.addHandler(handler);
@@ -81,7 +92,9 @@ class LifecycleGLTest {
                 Thread.sleep(100);
             }
             assertEquals(1, warnings.size(), "warnings logged");
-            assertTrue(warnings.get(0).getMessage().contains("not closed"), warnings.get(0).getMessage());
+            assertTrue(
+                    warnings.get(0).getMessage().contains("not closed"),
+                    warnings.get(0).getMessage());
             assertEquals(glThreads, glThreads(), "GL threads once the cleaner ran");
         } finally {
             log.removeHandler(handler);
@@ -93,10 +106,14 @@ class LifecycleGLTest {
         r.render(mip());
     }
 
-    private static RenderSettings mip() { return RenderSettings.builder(SIZE, SIZE).mode(CompositingMode.MIP).build(); }
+    private static RenderSettings mip() {
+        return RenderSettings.builder(SIZE, SIZE).mode(CompositingMode.MIP).build();
+    }
 
     private static int glThreads() {
-        return (int) Thread.getAllStackTraces().keySet().stream().filter(t -> t.getName().equals("tiger-gl") && t.isAlive()).count();
+        return (int) Thread.getAllStackTraces().keySet().stream()
+                .filter(t -> t.getName().equals("tiger-gl") && t.isAlive())
+                .count();
     }
 
     /**
@@ -109,8 +126,12 @@ class LifecycleGLTest {
     void aSwappedVolumeRendersLikeAFreshRenderer() {
         Volume first = SyntheticVolumes.marschnerLobb(), second = SyntheticVolumes.sphere(30, 0.4);
         RenderSettings[] frames = {
-            RenderSettings.builder(SIZE, SIZE).transferFunction1D(TestTransferFunctions.ramp1D()).build(),
-            RenderSettings.builder(SIZE, SIZE).transferFunction2D(TestTransferFunctions.boundaries2D()).build(),
+            RenderSettings.builder(SIZE, SIZE)
+                    .transferFunction1D(TestTransferFunctions.ramp1D())
+                    .build(),
+            RenderSettings.builder(SIZE, SIZE)
+                    .transferFunction2D(TestTransferFunctions.boundaries2D())
+                    .build(),
         };
         GLTestContext.get().run(gl -> {
             GLObjectCounter counter = GLObjectCounter.of(gl);
@@ -139,7 +160,10 @@ class LifecycleGLTest {
                 renderer.render(gl, frames[f]);
                 assertArrayEquals(expected[f], pixels(renderer.image(gl)), "frame " + f + " after the swap");
             }
-            assertEquals(freshTextures, counter.live(GLObjectCounter.Kind.TEXTURE) - texturesBefore, "textures after the swap: " + counter);
+            assertEquals(
+                    freshTextures,
+                    counter.live(GLObjectCounter.Kind.TEXTURE) - texturesBefore,
+                    "textures after the swap: " + counter);
             renderer.dispose(gl);
             swapped.dispose(gl);
             assertEquals(before, counter.total(), "GL objects at the end");
@@ -154,7 +178,9 @@ class LifecycleGLTest {
     @Test
     void theImageWithAlphaCarriesTheCompositesOpacity() {
         Volume v = SyntheticVolumes.marschnerLobb();
-        RenderSettings s = RenderSettings.builder(SIZE, SIZE).transferFunction1D(TestTransferFunctions.ramp1D()).build();
+        RenderSettings s = RenderSettings.builder(SIZE, SIZE)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .build();
         BufferedImage[] gpu = GLTestContext.get().call(gl -> {
             VolumeTexture texture = new VolumeTexture(v);
             texture.upload(gl);
@@ -175,7 +201,9 @@ class LifecycleGLTest {
             if (a > 0 && a < 255) partial++;
         }
         assertTrue(partial > argb.length / 10, "pixels of partial opacity: " + partial);
-        ImageDifference d = ImageDifference.of(alphaAsGrey(gpu[0]), alphaAsGrey(new ReferenceRenderer(v).render(s).toImageWithAlpha()),
+        ImageDifference d = ImageDifference.of(
+                alphaAsGrey(gpu[0]),
+                alphaAsGrey(new ReferenceRenderer(v).render(s).toImageWithAlpha()),
                 IllConditionedRays.mask(v, s));
         System.out.println("alpha against the reference: " + d + ", partially opaque pixels " + partial);
         assertTrue(d.rmse() <= 0.5 && d.max() <= 3, "alpha: " + d);

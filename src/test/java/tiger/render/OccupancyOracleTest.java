@@ -17,10 +17,12 @@ import tiger.volume.Volume;
  * uses prefix sums; random sparse TFs and a partial last block, for both. Also the grid's bounding box and fraction.
  */
 class OccupancyOracleTest {
-    private static int lower(double x, int n) { return Math.max(0, Math.min(n - 1, (int) Math.floor(x * n - 0.5))); }
+    private static int lower(double x, int n) {
+        return Math.max(0, Math.min(n - 1, (int) Math.floor(x * n - 0.5)));
+    }
 
-    private static boolean oracle(BlockGrid g, Volume v, ValueRange range, TransferFunctionImage tf, boolean twoD,
-                                  double gmax, int b) {
+    private static boolean oracle(
+            BlockGrid g, Volume v, ValueRange range, TransferFunctionImage tf, boolean twoD, double gmax, int b) {
         double a = range.normalize(v.slope() * g.min(b) + v.intercept());
         double c = range.normalize(v.slope() * g.max(b) + v.intercept());
         double lo = Math.min(a, c), hi = Math.max(a, c);
@@ -80,7 +82,12 @@ class OccupancyOracleTest {
         Random random = new Random(11);
         for (int trial = 0; trial < 12; trial++) {
             int w = 8 + random.nextInt(120), h = 1 + random.nextInt(3);
-            check(ml, sparse(random, w, h, 0.02 + 0.1 * random.nextDouble()), false, 0, "1D trial " + trial + " " + w + "x" + h);
+            check(
+                    ml,
+                    sparse(random, w, h, 0.02 + 0.1 * random.nextDouble()),
+                    false,
+                    0,
+                    "1D trial " + trial + " " + w + "x" + h);
         }
     }
 
@@ -91,7 +98,12 @@ class OccupancyOracleTest {
         Random random = new Random(12);
         for (int trial = 0; trial < 12; trial++) {
             int w = 8 + random.nextInt(60), h = 4 + random.nextInt(60);
-            check(ml, sparse(random, w, h, 0.01 + 0.05 * random.nextDouble()), true, gmax, "2D trial " + trial + " " + w + "x" + h);
+            check(
+                    ml,
+                    sparse(random, w, h, 0.01 + 0.05 * random.nextDouble()),
+                    true,
+                    gmax,
+                    "2D trial " + trial + " " + w + "x" + h);
         }
         check(ml, sparse(random, 16, 16, 0.5), true, 0, "2D with gmax 0: the two bottom rows");
     }
@@ -100,7 +112,8 @@ class OccupancyOracleTest {
     void theFractionOfAnEmptyGridIsZero() {
         Volume ml = SyntheticVolumes.marschnerLobb(17);
         BlockGrid g = new BlockGrid(ml, BlockGrid.VALUE_MARGIN);
-        Occupancy o = new Occupancy(g, ml, ValueRange.of(ml), TransferFunctionImage.fromRgba(2, 1, new float[8]), false, 0);
+        Occupancy o =
+                new Occupancy(g, ml, ValueRange.of(ml), TransferFunctionImage.fromRgba(2, 1, new float[8]), false, 0);
         assertEquals(0, o.fraction(), 0);
         assertEquals(0, o.occupiedCount());
     }

@@ -1,13 +1,13 @@
 package tiger.render;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
 import org.junit.jupiter.api.Test;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.SyntheticVolumes;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
-
-import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
 
 class OccupancyTest {
     @Test

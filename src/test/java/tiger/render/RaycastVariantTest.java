@@ -11,7 +11,8 @@ import tiger.math.Vec3;
 
 class RaycastVariantTest {
     private static final RenderSettings COMPOSITE = RenderSettings.builder(8, 8)
-            .transferFunction1D(TestTransferFunctions.ramp1D()).build();
+            .transferFunction1D(TestTransferFunctions.ramp1D())
+            .build();
 
     @Test
     void theTfsPiecesPadToTheNextCompiledCount() {
@@ -24,14 +25,23 @@ class RaycastVariantTest {
     @Test
     void tooManyPiecesOrNoneFetchTheTexture() {
         assertEquals(0, RaycastVariant.of(COMPOSITE, false, 0).tfPieces());
-        assertEquals(0, RaycastVariant.of(COMPOSITE, false, RaycastVariant.maxPieces() + 1).tfPieces());
+        assertEquals(
+                0,
+                RaycastVariant.of(COMPOSITE, false, RaycastVariant.maxPieces() + 1)
+                        .tfPieces());
         assertFalse(RaycastVariant.of(COMPOSITE, false, 0).defines().containsKey("TF_PIECES"));
     }
 
     @Test
     void skippingScenesTakeFewerPieces() {
-        assertEquals(4, RaycastVariant.of(COMPOSITE, true, RaycastVariant.MAX_PIECES_WHEN_SKIPPING).tfPieces());
-        assertEquals(0, RaycastVariant.of(COMPOSITE, true, RaycastVariant.MAX_PIECES_WHEN_SKIPPING + 1).tfPieces());
+        assertEquals(
+                4,
+                RaycastVariant.of(COMPOSITE, true, RaycastVariant.MAX_PIECES_WHEN_SKIPPING)
+                        .tfPieces());
+        assertEquals(
+                0,
+                RaycastVariant.of(COMPOSITE, true, RaycastVariant.MAX_PIECES_WHEN_SKIPPING + 1)
+                        .tfPieces());
         assertTrue(RaycastVariant.of(COMPOSITE, true, 3).emptySpaceSkipping());
     }
 
@@ -45,12 +55,21 @@ class RaycastVariantTest {
     @Test
     void everySchemeBringsItsCompositingFunctionsToTheOneLoop() {
         for (CompositingMode mode : CompositingMode.values()) {
-            RenderSettings s = COMPOSITE.toBuilder().mode(mode).transferFunction1D(mode.isProjection() ? null : TestTransferFunctions.ramp1D())
-                    .isoSurfaces(TestTransferFunctions.isoSurfaces()).build();
+            RenderSettings s = COMPOSITE.toBuilder()
+                    .mode(mode)
+                    .transferFunction1D(mode.isProjection() ? null : TestTransferFunctions.ramp1D())
+                    .isoSurfaces(TestTransferFunctions.isoSurfaces())
+                    .build();
             RaycastVariant v = RaycastVariant.of(s, false, 0);
             assertEquals("raycast/raycast.frag", v.fragmentShader());
             String text = ShaderSource.load(v.fragmentShader(), "", v.defines()).text();
-            for (String function : new String[] {"initComposite()", "void addSample(", "bool compositeDone(", "vec4 finishComposite(", "const int walkStep"}) {
+            for (String function : new String[] {
+                "initComposite()",
+                "void addSample(",
+                "bool compositeDone(",
+                "vec4 finishComposite(",
+                "const int walkStep"
+            }) {
                 assertTrue(text.contains(function), mode + " defines " + function);
             }
         }
@@ -59,10 +78,18 @@ class RaycastVariantTest {
     @Test
     void clipPlanesCompileTheirCodeOnlyWhenThereAreAny() {
         assertFalse(RaycastVariant.of(COMPOSITE, false, 0).defines().containsKey("CLIP_PLANES"));
-        RenderSettings clipped = COMPOSITE.toBuilder().clipping(Clipping.NONE.withPlanes(
-                List.of(new ClipPlane(new Vec3(0, 0, 1), 0)))).build();
-        assertEquals(Integer.toString(Clipping.MAX_PLANES), RaycastVariant.of(clipped, false, 0).defines().get("CLIP_PLANES"));
-        RenderSettings cropped = COMPOSITE.toBuilder().clipping(Clipping.NONE.withCrop(Vec3.ZERO, new Vec3(1, 1, 0.5))).build();
-        assertEquals(RaycastVariant.of(COMPOSITE, false, 0), RaycastVariant.of(cropped, false, 0), "a crop box is uniforms only");
+        RenderSettings clipped = COMPOSITE.toBuilder()
+                .clipping(Clipping.NONE.withPlanes(List.of(new ClipPlane(new Vec3(0, 0, 1), 0))))
+                .build();
+        assertEquals(
+                Integer.toString(Clipping.MAX_PLANES),
+                RaycastVariant.of(clipped, false, 0).defines().get("CLIP_PLANES"));
+        RenderSettings cropped = COMPOSITE.toBuilder()
+                .clipping(Clipping.NONE.withCrop(Vec3.ZERO, new Vec3(1, 1, 0.5)))
+                .build();
+        assertEquals(
+                RaycastVariant.of(COMPOSITE, false, 0),
+                RaycastVariant.of(cropped, false, 0),
+                "a crop box is uniforms only");
     }
 }

@@ -1,10 +1,18 @@
 package tiger.render;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.awt.image.BufferedImage;
+import java.nio.ByteOrder;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
-import tiger.math.Camera;
 import tiger.core.GLTestContext;
 import tiger.core.TextureFormat;
+import tiger.math.Camera;
 import tiger.tf.PiecewiseLinearLookup;
 import tiger.tf.TransferFunctionImage;
 import tiger.tf.TransferFunctionPresets;
@@ -14,15 +22,6 @@ import tiger.volume.VoxelType;
 import tiger.volume.io.BundledDatasets;
 import tiger.volume.io.ReadOptions;
 import tiger.volume.io.Volumes;
-
-import java.awt.image.BufferedImage;
-import java.nio.ByteOrder;
-import java.nio.file.Files;
-import java.nio.file.Path;
-
-import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /**
  * The GPU ray caster on real data against the CPU reference, and the properties the contract promises: ftb
@@ -40,12 +39,18 @@ class RealDataGLTest {
     static Volume cthead() throws VolumeException {
         Path dir = DATA.resolve("cthead/slices");
         assumeTrue(Files.isDirectory(dir), "shared dataset missing: " + dir);
-        return Volumes.read(dir.resolve("CThead.%d"), ReadOptions.builder()
-                .raw(256, 256, 0, VoxelType.UINT16, ByteOrder.BIG_ENDIAN, 1, 1, 2).slices(1, 113).build());
+        return Volumes.read(
+                dir.resolve("CThead.%d"),
+                ReadOptions.builder()
+                        .raw(256, 256, 0, VoxelType.UINT16, ByteOrder.BIG_ENDIAN, 1, 1, 2)
+                        .slices(1, 113)
+                        .build());
     }
 
     /** The engine CT the repository bundles: no skip in a bare clone. */
-    static Volume engine() throws VolumeException { return BundledDatasets.engine(); }
+    static Volume engine() throws VolumeException {
+        return BundledDatasets.engine();
+    }
 
     /** A dataset read when its turn comes: the bundled engine's cases run even where CThead then skips. */
     private interface Dataset {
@@ -62,14 +67,26 @@ class RealDataGLTest {
             for (CompositingMode mode : CompositingMode.values()) {
                 TransferFunctionImage[] tfs = mode.isProjection()
                         ? new TransferFunctionImage[] {null, TestTransferFunctions.ramp1D()}
-                        : new TransferFunctionImage[] {TestTransferFunctions.ramp1D(), TestTransferFunctions.boundaries2D()};
+                        : new TransferFunctionImage[] {
+                            TestTransferFunctions.ramp1D(), TestTransferFunctions.boundaries2D()
+                        };
                 for (int t = 0; t < tfs.length; t++) {
-                    RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode).isoSurfaces(TestTransferFunctions.isoSurfaces());
-                    RenderSettings s = (t == 1 && !mode.isProjection() ? b.transferFunction2D(tfs[t]) : b.transferFunction1D(tfs[t])).build();
+                    RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE)
+                            .mode(mode)
+                            .isoSurfaces(TestTransferFunctions.isoSurfaces());
+                    RenderSettings s = (t == 1 && !mode.isProjection()
+                                    ? b.transferFunction2D(tfs[t])
+                                    : b.transferFunction1D(tfs[t]))
+                            .build();
                     boolean[] ill = IllConditionedRays.mask(v, s);
-                    String label = v + " " + mode.cliName() + (t == 0 ? (mode.isProjection() ? " grey" : " 1D") : (mode.isProjection() ? " 1D" : " 2D"));
-                    ImageDifference d = ImageEvidence.assertMatchesReference(label, gpu(v, s), reference.render(s).toImage(), ill);
-                    System.out.println(label + ": " + d + " (max over all but " + IllConditionedRays.count(ill) + " ill-conditioned rays)");
+                    String label = v + " " + mode.cliName()
+                            + (t == 0
+                                    ? (mode.isProjection() ? " grey" : " 1D")
+                                    : (mode.isProjection() ? " 1D" : " 2D"));
+                    ImageDifference d = ImageEvidence.assertMatchesReference(
+                            label, gpu(v, s), reference.render(s).toImage(), ill);
+                    System.out.println(label + ": " + d + " (max over all but " + IllConditionedRays.count(ill)
+                            + " ill-conditioned rays)");
                     assertTrue(IllConditionedRays.count(ill) < ill.length / 1000, "ill-conditioned rays are rare");
                 }
             }
@@ -83,15 +100,21 @@ class RealDataGLTest {
      */
     @Test
     void everyEncodingAndTfPathMatchesTheReference() throws Exception {
-        TransferFunctionImage pieces = TransferFunctionPresets.darkRampToWhite().bake(256), fetched = TestTransferFunctions.curved1D();
-        assertTrue(PiecewiseLinearLookup.of(fetched, RaycastVariant.maxPieces()).isEmpty(), "a curve needs its texture");
+        TransferFunctionImage pieces = TransferFunctionPresets.darkRampToWhite().bake(256),
+                fetched = TestTransferFunctions.curved1D();
+        assertTrue(
+                PiecewiseLinearLookup.of(fetched, RaycastVariant.maxPieces()).isEmpty(), "a curve needs its texture");
         for (Dataset dataset : ENGINE_THEN_CTHEAD) {
             Volume v = dataset.load();
             ReferenceRenderer reference = new ReferenceRenderer(v);
             for (TextureFormat format : new TextureFormat[] {TextureFormat.R32F, TextureFormat.R16}) {
                 for (TransferFunctionImage tf : new TransferFunctionImage[] {pieces, fetched}) {
-                    for (CompositingMode mode : new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
-                        RenderSettings s = RenderSettings.builder(SIZE, SIZE).mode(mode).transferFunction1D(tf).build();
+                    for (CompositingMode mode :
+                            new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
+                        RenderSettings s = RenderSettings.builder(SIZE, SIZE)
+                                .mode(mode)
+                                .transferFunction1D(tf)
+                                .build();
                         int[] tfPieces = new int[1];
                         BufferedImage gpu = GLTestContext.get().call(gl -> {
                             VolumeTexture texture = new VolumeTexture(v, format);
@@ -106,10 +129,11 @@ class RealDataGLTest {
                                 texture.dispose(gl);
                             }
                         });
-                        String label = v + " " + format + " " + mode.cliName() + (tf == pieces ? " TF as pieces" : " TF texture");
+                        String label = v + " " + format + " " + mode.cliName()
+                                + (tf == pieces ? " TF as pieces" : " TF texture");
                         assertEquals(tf == pieces, tfPieces[0] > 0, label + ": the variant's TF path");
-                        ImageDifference d = ImageEvidence.assertMatchesReference(label, gpu, reference.render(s).toImage(),
-                                IllConditionedRays.mask(v, s));
+                        ImageDifference d = ImageEvidence.assertMatchesReference(
+                                label, gpu, reference.render(s).toImage(), IllConditionedRays.mask(v, s));
                         System.out.println(label + ": " + d);
                     }
                 }
@@ -123,14 +147,19 @@ class RealDataGLTest {
         for (Dataset dataset : ENGINE_THEN_CTHEAD) {
             Volume v = dataset.load();
             ReferenceRenderer reference = new ReferenceRenderer(v);
-            for (CompositingMode mode : new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
+            for (CompositingMode mode :
+                    new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
                 for (boolean twoD : new boolean[] {false, true}) {
-                    RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode).shading(Shading.DEFAULT);
-                    RenderSettings s = (twoD ? b.transferFunction2D(TestTransferFunctions.boundaries2D())
-                            : b.transferFunction1D(TestTransferFunctions.ramp1D())).build();
+                    RenderSettings.Builder b =
+                            RenderSettings.builder(SIZE, SIZE).mode(mode).shading(Shading.DEFAULT);
+                    RenderSettings s = (twoD
+                                    ? b.transferFunction2D(TestTransferFunctions.boundaries2D())
+                                    : b.transferFunction1D(TestTransferFunctions.ramp1D()))
+                            .build();
                     boolean[] ill = IllConditionedRays.mask(v, s);
                     String label = v + " shaded " + mode.cliName() + (twoD ? " 2D" : " 1D");
-                    ImageDifference d = ImageEvidence.assertMatchesReference(label, gpu(v, s), reference.render(s).toImage(), ill);
+                    ImageDifference d = ImageEvidence.assertMatchesReference(
+                            label, gpu(v, s), reference.render(s).toImage(), ill);
                     System.out.println(label + ": " + d);
                 }
             }
@@ -140,7 +169,10 @@ class RealDataGLTest {
     @Test
     void frontToBackWithoutTerminationEqualsBackToFront() throws Exception {
         Volume v = engine();
-        RenderSettings ftb = RenderSettings.builder(SIZE, SIZE).transferFunction1D(TestTransferFunctions.ramp1D()).ertThreshold(1).build();
+        RenderSettings ftb = RenderSettings.builder(SIZE, SIZE)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .ertThreshold(1)
+                .build();
         RenderSettings btf = ftb.toBuilder().mode(CompositingMode.BACK_TO_FRONT).build();
         ImageDifference d = ImageDifference.of(gpu(v, ftb), gpu(v, btf));
         System.out.println("ftb (ert 1) against btf: " + d);
@@ -150,7 +182,9 @@ class RealDataGLTest {
     @Test
     void earlyTerminationChangesLittleAndSavesSamples() throws Exception {
         Volume v = engine();
-        RenderSettings on = RenderSettings.builder(SIZE, SIZE).transferFunction1D(TestTransferFunctions.ramp1D()).build();
+        RenderSettings on = RenderSettings.builder(SIZE, SIZE)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .build();
         RenderSettings off = on.toBuilder().ertThreshold(1).build();
         long[] samples = new long[2];
         BufferedImage a = GLTestContext.get().call(gl -> render(gl, v, on, samples, 0));
@@ -165,8 +199,13 @@ class RealDataGLTest {
     @Test
     void opacityCorrectionConverges() throws Exception {
         Volume v = cthead();
-        RenderSettings base = RenderSettings.builder(128, 128).transferFunction1D(TestTransferFunctions.ramp1D()).ertThreshold(1).build();
-        BufferedImage truth = new ReferenceRenderer(v).render(base.toBuilder().step(1.0 / 16).build()).toImage();
+        RenderSettings base = RenderSettings.builder(128, 128)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .ertThreshold(1)
+                .build();
+        BufferedImage truth = new ReferenceRenderer(v)
+                .render(base.toBuilder().step(1.0 / 16).build())
+                .toImage();
         double[] steps = {1, 0.5, 0.25};
         BufferedImage[] img = new BufferedImage[steps.length];
         double previous = Double.POSITIVE_INFINITY;
@@ -184,10 +223,13 @@ class RealDataGLTest {
     @Test
     void eyeInsideTheVolumeMatchesTheReference() throws Exception {
         Volume v = engine();
-        RenderSettings s = RenderSettings.builder(SIZE, SIZE).transferFunction1D(TestTransferFunctions.ramp1D())
-                .camera(Camera.defaults().withOrbit(30, 20, 0.2)).build();
+        RenderSettings s = RenderSettings.builder(SIZE, SIZE)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .camera(Camera.defaults().withOrbit(30, 20, 0.2))
+                .build();
         BufferedImage gpu = gpu(v, s);
-        ImageDifference d = ImageEvidence.assertMatchesReference("eye inside", gpu, new ReferenceRenderer(v).render(s).toImage(), null);
+        ImageDifference d = ImageEvidence.assertMatchesReference(
+                "eye inside", gpu, new ReferenceRenderer(v).render(s).toImage(), null);
         System.out.println("eye inside: " + d);
         assertTrue(VolumeRendererGLTest.nonBlank(gpu));
     }
@@ -199,9 +241,16 @@ class RealDataGLTest {
     @Test
     void ctheadHasItsPhysicalAspect() throws Exception {
         Volume v = cthead();
-        RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(CompositingMode.MIP).background(new tiger.math.Rgb(0, 0, 1));
-        double[] front = silhouette(gpu(v, b.camera(Camera.defaults().withOrbit(0, 0, 3).withOrthographic(1.2)).build()));
-        double[] side = silhouette(gpu(v, b.camera(Camera.defaults().withOrbit(90, 0, 3).withOrthographic(1.2)).build()));
+        RenderSettings.Builder b =
+                RenderSettings.builder(SIZE, SIZE).mode(CompositingMode.MIP).background(new tiger.math.Rgb(0, 0, 1));
+        double[] front = silhouette(gpu(
+                v,
+                b.camera(Camera.defaults().withOrbit(0, 0, 3).withOrthographic(1.2))
+                        .build()));
+        double[] side = silhouette(gpu(
+                v,
+                b.camera(Camera.defaults().withOrbit(90, 0, 3).withOrthographic(1.2))
+                        .build()));
         double pixel = 1.2 / SIZE;
         assertEquals(1.0, front[0] * pixel, 2 * pixel, "front width");
         assertEquals(1.0, front[1] * pixel, 2 * pixel, "front height");
@@ -229,7 +278,8 @@ class RealDataGLTest {
         return GLTestContext.get().call(gl -> render(gl, v, s, new long[1], 0));
     }
 
-    private static BufferedImage render(com.jogamp.opengl.GL3ES3 gl, Volume v, RenderSettings s, long[] samples, int slot) {
+    private static BufferedImage render(
+            com.jogamp.opengl.GL3ES3 gl, Volume v, RenderSettings s, long[] samples, int slot) {
         VolumeTexture texture = new VolumeTexture(v);
         texture.upload(gl);
         VolumeRenderer renderer = new VolumeRenderer(gl, texture);

@@ -14,7 +14,9 @@ import tiger.volume.Volume;
 class ReferenceRendererTest {
     private static final double EPS = 1e-9;
     /** Looking down −z at the box, every ray parallel to the z axis. */
-    private static final Camera STRAIGHT_ON = Camera.defaults().withOrbit(0, 0, 3).withOrthographic(1.2);
+    private static final Camera STRAIGHT_ON =
+            Camera.defaults().withOrbit(0, 0, 3).withOrthographic(1.2);
+
     private static final Rgb GREY_BLUE = new Rgb(0.2, 0.4, 0.6);
 
     private static TransferFunctionImage uniformTf(float r, float g, float b, float alpha) {
@@ -50,14 +52,23 @@ class ReferenceRendererTest {
         float alpha = 0.3f;
         double expectedA = 1 - Math.pow(1.0 - alpha, 4);
         Rgb colour = new Rgb(1, 0.5, 0.25);
-        Rgb expected = new Rgb(expectedA * colour.r() + (1 - expectedA) * GREY_BLUE.r(),
-                expectedA * colour.g() + (1 - expectedA) * GREY_BLUE.g(), expectedA * colour.b() + (1 - expectedA) * GREY_BLUE.b());
-        for (CompositingMode mode : new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
+        Rgb expected = new Rgb(
+                expectedA * colour.r() + (1 - expectedA) * GREY_BLUE.r(),
+                expectedA * colour.g() + (1 - expectedA) * GREY_BLUE.g(),
+                expectedA * colour.b() + (1 - expectedA) * GREY_BLUE.b());
+        for (CompositingMode mode :
+                new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
             for (double step : new double[] {0.5, 0.3, 1.7}) {
                 for (boolean jitter : new boolean[] {false, true}) {
-                    RenderSettings settings = RenderSettings.builder(10, 10).mode(mode).camera(STRAIGHT_ON).step(step)
-                            .jitter(jitter).ertThreshold(1).background(GREY_BLUE)
-                            .transferFunction1D(uniformTf(1, 0.5f, 0.25f, alpha)).build();
+                    RenderSettings settings = RenderSettings.builder(10, 10)
+                            .mode(mode)
+                            .camera(STRAIGHT_ON)
+                            .step(step)
+                            .jitter(jitter)
+                            .ertThreshold(1)
+                            .background(GREY_BLUE)
+                            .transferFunction1D(uniformTf(1, 0.5f, 0.25f, alpha))
+                            .build();
                     ReferenceResult result = new ReferenceRenderer(slab).render(settings);
                     // pixel centres at x = −0.54 + 0.12·px: columns and rows 1..8 hit the box, 0 and 9 miss it
                     for (int py = 0; py < 10; py++) {
@@ -80,7 +91,11 @@ class ReferenceRendererTest {
         double[] expected = {1, 0.5, 0};
         CompositingMode[] modes = {CompositingMode.MIP, CompositingMode.AIP, CompositingMode.MINIP};
         for (int m = 0; m < 3; m++) {
-            RenderSettings settings = RenderSettings.builder(4, 4).mode(modes[m]).camera(STRAIGHT_ON).background(GREY_BLUE).build();
+            RenderSettings settings = RenderSettings.builder(4, 4)
+                    .mode(modes[m])
+                    .camera(STRAIGHT_ON)
+                    .background(GREY_BLUE)
+                    .build();
             ReferenceResult result = new ReferenceRenderer(ramp).render(settings);
             double v = expected[m];
             assertPixel(new Rgb(v, v, v), result.pixel(1, 2), 1e-12);
@@ -92,8 +107,13 @@ class ReferenceRendererTest {
     void projectionThroughATransferFunctionShowsTfOfTheValueUncorrected() {
         Volume ramp = SyntheticVolumes.ramp(8, 8, 8, 2);
         TransferFunctionImage tf = TransferFunctionImage.fromRgba(2, 1, new float[] {0, 0, 0, 0, 1, 0.5f, 0, 0.8f});
-        RenderSettings settings = RenderSettings.builder(4, 4).mode(CompositingMode.MIP).camera(STRAIGHT_ON)
-                .background(GREY_BLUE).transferFunction1D(tf).step(0.1).build();
+        RenderSettings settings = RenderSettings.builder(4, 4)
+                .mode(CompositingMode.MIP)
+                .camera(STRAIGHT_ON)
+                .background(GREY_BLUE)
+                .transferFunction1D(tf)
+                .step(0.1)
+                .build();
         Rgb pixel = new ReferenceRenderer(ramp).render(settings).pixel(2, 1);
         assertPixel(new Rgb(0.8 + 0.2 * 0.2, 0.4 + 0.2 * 0.4, 0.2 * 0.6), pixel, 1e-7);
     }
@@ -102,11 +122,17 @@ class ReferenceRendererTest {
     void frontToBackWithoutTerminationEqualsBackToFront() {
         Volume ml = SyntheticVolumes.marschnerLobb();
         for (RenderSettings.Builder b : new RenderSettings.Builder[] {
-                RenderSettings.builder(24, 24).transferFunction1D(rampTf(64, 1)),
-                RenderSettings.builder(24, 24).transferFunction2D(rampTf(16, 8)).jitter(true).seed(3)}) {
+            RenderSettings.builder(24, 24).transferFunction1D(rampTf(64, 1)),
+            RenderSettings.builder(24, 24)
+                    .transferFunction2D(rampTf(16, 8))
+                    .jitter(true)
+                    .seed(3)
+        }) {
             ReferenceRenderer renderer = new ReferenceRenderer(ml);
-            ReferenceResult ftb = renderer.render(b.mode(CompositingMode.FRONT_TO_BACK).ertThreshold(1).build());
-            ReferenceResult btf = renderer.render(b.mode(CompositingMode.BACK_TO_FRONT).build());
+            ReferenceResult ftb = renderer.render(
+                    b.mode(CompositingMode.FRONT_TO_BACK).ertThreshold(1).build());
+            ReferenceResult btf =
+                    renderer.render(b.mode(CompositingMode.BACK_TO_FRONT).build());
             assertEquals(ftb.samples(), btf.samples());
             double maxChannel = 0;
             for (int py = 0; py < 24; py++) {
@@ -139,13 +165,19 @@ class ReferenceRendererTest {
         Volume cube = SyntheticVolumes.constant(8, 8, 8, 1);
         float alpha = 0.2f;
         Camera inside = Camera.defaults().withOrbit(0, 0, 0.2);
-        RenderSettings.Builder b = RenderSettings.builder(1, 1).camera(inside).transferFunction1D(uniformTf(1, 1, 1, alpha));
+        RenderSettings.Builder b =
+                RenderSettings.builder(1, 1).camera(inside).transferFunction1D(uniformTf(1, 1, 1, alpha));
         double expected = 1 - Math.pow(1.0 - alpha, 0.7 * 8);
-        assertPixel(new Rgb(expected, expected, expected), new ReferenceRenderer(cube).render(b.build()).pixel(0, 0), EPS);
+        assertPixel(
+                new Rgb(expected, expected, expected),
+                new ReferenceRenderer(cube).render(b.build()).pixel(0, 0),
+                EPS);
 
-        ReferenceResult wide = new ReferenceRenderer(cube).render(b.size(32, 24).camera(inside.withPerspective(90)).build());
+        ReferenceResult wide = new ReferenceRenderer(cube)
+                .render(b.size(32, 24).camera(inside.withPerspective(90)).build());
         for (int py = 0; py < 24; py++) {
-            for (int px = 0; px < 32; px++) assertTrue(wide.pixel(px, py).r() > 0.5, "pixel " + px + ", " + py + " not blank");
+            for (int px = 0; px < 32; px++)
+                assertTrue(wide.pixel(px, py).r() > 0.5, "pixel " + px + ", " + py + " not blank");
         }
     }
 
@@ -154,7 +186,7 @@ class ReferenceRendererTest {
         Volume ml = SyntheticVolumes.marschnerLobb(9);
         TransferFunctionImage tf = rampTf(32, 4);
         Camera[] cameras = {
-            Camera.defaults().withOrbit(0, 0, 3).withOrthographic(2),  // 2×2 rays exactly along the box's edges
+            Camera.defaults().withOrbit(0, 0, 3).withOrthographic(2), // 2×2 rays exactly along the box's edges
             Camera.defaults().withOrbit(0, 0, 3).withOrthographic(1.2),
             Camera.defaults().withOrbit(90, 0, 3).withOrthographic(1),
             Camera.defaults().withOrbit(0, 90, 3),
@@ -163,20 +195,32 @@ class ReferenceRendererTest {
         for (Camera camera : cameras) {
             for (int size : new int[] {2, 33}) {
                 for (RenderSettings s : new RenderSettings[] {
-                        RenderSettings.builder(size, size).camera(camera).transferFunction2D(tf).build(),
-                        RenderSettings.builder(size, size).camera(camera).mode(CompositingMode.AIP).build()}) {
+                    RenderSettings.builder(size, size)
+                            .camera(camera)
+                            .transferFunction2D(tf)
+                            .build(),
+                    RenderSettings.builder(size, size)
+                            .camera(camera)
+                            .mode(CompositingMode.AIP)
+                            .build()
+                }) {
                     ReferenceResult result = new ReferenceRenderer(ml).render(s);
                     for (int py = 0; py < size; py++) {
                         for (int px = 0; px < size; px++) {
                             Rgb p = result.pixel(px, py);
-                            assertTrue(Double.isFinite(p.r() + p.g() + p.b()), camera + " pixel " + px + ", " + py + ": " + p);
+                            assertTrue(
+                                    Double.isFinite(p.r() + p.g() + p.b()),
+                                    camera + " pixel " + px + ", " + py + ": " + p);
                         }
                     }
                 }
             }
         }
-        ReferenceResult edges = new ReferenceRenderer(ml).render(RenderSettings.builder(2, 2).camera(cameras[0])
-                .mode(CompositingMode.MIP).build());
+        ReferenceResult edges = new ReferenceRenderer(ml)
+                .render(RenderSettings.builder(2, 2)
+                        .camera(cameras[0])
+                        .mode(CompositingMode.MIP)
+                        .build());
         assertEquals(4 * 18, edges.samples(), "rays along the edges lie in the box and are sampled");
     }
 
@@ -187,11 +231,18 @@ class ReferenceRendererTest {
         assertEquals(255, ReferenceResult.quantize(1.7));
         assertEquals(1, ReferenceResult.quantize(0.5 / 255 + 1e-12));
         Volume ramp = SyntheticVolumes.ramp(8, 8, 8, 2);
-        RenderSettings s = RenderSettings.builder(10, 10).mode(CompositingMode.AIP).camera(STRAIGHT_ON).background(GREY_BLUE).build();
+        RenderSettings s = RenderSettings.builder(10, 10)
+                .mode(CompositingMode.AIP)
+                .camera(STRAIGHT_ON)
+                .background(GREY_BLUE)
+                .build();
         BufferedImage image = new ReferenceRenderer(ramp).render(s).toImage();
         assertEquals(BufferedImage.TYPE_INT_RGB, image.getType());
         assertEquals(0x808080, image.getRGB(5, 4) & 0xFFFFFF);
-        assertEquals(ReferenceResult.quantize(0.2) << 16 | ReferenceResult.quantize(0.4) << 8 | ReferenceResult.quantize(0.6),
+        assertEquals(
+                ReferenceResult.quantize(0.2) << 16
+                        | ReferenceResult.quantize(0.4) << 8
+                        | ReferenceResult.quantize(0.6),
                 image.getRGB(0, 0) & 0xFFFFFF);
     }
 }

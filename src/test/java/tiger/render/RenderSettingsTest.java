@@ -22,7 +22,8 @@ class RenderSettingsTest {
 
     @Test
     void defaultsAreTheContracts() {
-        RenderSettings s = RenderSettings.builder(256, 128).transferFunction1D(TF).build();
+        RenderSettings s =
+                RenderSettings.builder(256, 128).transferFunction1D(TF).build();
         assertEquals(CompositingMode.FRONT_TO_BACK, s.mode());
         assertEquals(0.5, s.step());
         assertEquals(0.99, s.ertThreshold());
@@ -39,22 +40,41 @@ class RenderSettingsTest {
 
     @Test
     void thresholdOneDisablesEarlyTermination() {
-        assertFalse(RenderSettings.builder(4, 4).transferFunction1D(TF).ertThreshold(1).build().earlyTermination());
-        assertThrows(IllegalArgumentException.class, () -> RenderSettings.builder(4, 4).transferFunction1D(TF).ertThreshold(1.01).build());
+        assertFalse(RenderSettings.builder(4, 4)
+                .transferFunction1D(TF)
+                .ertThreshold(1)
+                .build()
+                .earlyTermination());
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> RenderSettings.builder(4, 4)
+                        .transferFunction1D(TF)
+                        .ertThreshold(1.01)
+                        .build());
     }
 
     @Test
     void compositingNeedsATransferFunctionAndProjectionsTakeAtMostA1DOne() {
-        assertThrows(IllegalArgumentException.class, () -> RenderSettings.builder(4, 4).build());
-        RenderSettings grey = RenderSettings.builder(4, 4).mode(CompositingMode.MIP).build();
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> RenderSettings.builder(4, 4).build());
+        RenderSettings grey =
+                RenderSettings.builder(4, 4).mode(CompositingMode.MIP).build();
         assertNull(grey.transferFunction1D());
-        assertThrows(IllegalArgumentException.class,
-                () -> RenderSettings.builder(4, 4).mode(CompositingMode.AIP).transferFunction2D(TF).build());
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> RenderSettings.builder(4, 4)
+                        .mode(CompositingMode.AIP)
+                        .transferFunction2D(TF)
+                        .build());
     }
 
     @Test
     void settingOneTransferFunctionReplacesTheOther() {
-        RenderSettings twoD = RenderSettings.builder(4, 4).transferFunction1D(TF).transferFunction2D(TF).build();
+        RenderSettings twoD = RenderSettings.builder(4, 4)
+                .transferFunction1D(TF)
+                .transferFunction2D(TF)
+                .build();
         assertNull(twoD.transferFunction1D());
         assertTrue(twoD.needsGradient());
         RenderSettings oneD = twoD.toBuilder().transferFunction1D(TF).build();
@@ -64,26 +84,43 @@ class RenderSettingsTest {
 
     @Test
     void rejectsBadValues() {
-        assertThrows(IllegalArgumentException.class, () -> RenderSettings.builder(0, 4).transferFunction1D(TF).build());
-        assertThrows(IllegalArgumentException.class, () -> RenderSettings.builder(4, 4).transferFunction1D(TF).step(0).build());
-        assertThrows(IllegalArgumentException.class,
-                () -> RenderSettings.builder(4, 4).transferFunction1D(TF).background(new Rgb(0, 1.5, 0)).build());
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> RenderSettings.builder(0, 4).transferFunction1D(TF).build());
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> RenderSettings.builder(4, 4)
+                        .transferFunction1D(TF)
+                        .step(0)
+                        .build());
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> RenderSettings.builder(4, 4)
+                        .transferFunction1D(TF)
+                        .background(new Rgb(0, 1.5, 0))
+                        .build());
     }
 
     @Test
     void rangeDefaultsToTheVolumesOwn() {
         Volume ramp = SyntheticVolumes.ramp(2, 2, 5, 2);
-        RenderSettings s = RenderSettings.builder(4, 4).mode(CompositingMode.MIP).build();
+        RenderSettings s =
+                RenderSettings.builder(4, 4).mode(CompositingMode.MIP).build();
         assertEquals(new ValueRange(0, 4), s.rangeFor(ramp));
-        assertEquals(new ValueRange(1, 2), s.toBuilder().valueRange(new ValueRange(1, 2)).build().rangeFor(ramp));
+        assertEquals(
+                new ValueRange(1, 2),
+                s.toBuilder().valueRange(new ValueRange(1, 2)).build().rangeFor(ramp));
     }
 
     @Test
     void commandLineNames() {
         for (CompositingMode mode : CompositingMode.values()) assertEquals(mode, CompositingMode.parse(mode.cliName()));
         assertEquals(CompositingMode.MINIP, CompositingMode.parse("MinIP"));
-        assertEquals(List.of("ftb", "btf", "mip", "aip", "minip", "iso"),
-                Arrays.stream(CompositingMode.values()).map(CompositingMode::cliName).collect(Collectors.toList()));
+        assertEquals(
+                List.of("ftb", "btf", "mip", "aip", "minip", "iso"),
+                Arrays.stream(CompositingMode.values())
+                        .map(CompositingMode::cliName)
+                        .collect(Collectors.toList()));
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> CompositingMode.parse("dvr"));
         assertTrue(e.getMessage().contains("dvr"));
         assertEquals(GradientSource.PRECOMPUTED, GradientSource.parse("precomputed"));
@@ -94,13 +131,22 @@ class RenderSettingsTest {
     @Test
     void isoTakesOneToFourSurfacesAndNoTransferFunction() {
         IsoSurface s = new IsoSurface(0.5, new tiger.math.Rgba(1, 1, 1, 1));
-        RenderSettings iso = RenderSettings.builder(4, 4).mode(CompositingMode.ISO).isoSurfaces(List.of(s)).build();
+        RenderSettings iso = RenderSettings.builder(4, 4)
+                .mode(CompositingMode.ISO)
+                .isoSurfaces(List.of(s))
+                .build();
         assertNull(iso.transferFunction1D());
-        IllegalArgumentException none = assertThrows(IllegalArgumentException.class,
+        IllegalArgumentException none = assertThrows(
+                IllegalArgumentException.class,
                 () -> RenderSettings.builder(4, 4).mode(CompositingMode.ISO).build());
         assertTrue(none.getMessage().contains("--iso VALUE R G B A"), none.getMessage());
-        assertThrows(IllegalArgumentException.class, () -> iso.toBuilder().isoSurfaces(java.util.Collections.nCopies(5, s)).build());
-        IllegalArgumentException value = assertThrows(IllegalArgumentException.class, () -> new IsoSurface(1.5, s.colour()));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> iso.toBuilder()
+                        .isoSurfaces(java.util.Collections.nCopies(5, s))
+                        .build());
+        IllegalArgumentException value =
+                assertThrows(IllegalArgumentException.class, () -> new IsoSurface(1.5, s.colour()));
         assertTrue(value.getMessage().contains("[0, 1]"), value.getMessage());
         assertThrows(IllegalArgumentException.class, () -> new IsoSurface(0.5, new tiger.math.Rgba(1, 1, 2, 1)));
     }

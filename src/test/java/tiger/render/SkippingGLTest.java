@@ -1,17 +1,16 @@
 package tiger.render;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.util.List;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import tiger.core.GLTestContext;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.SyntheticVolumes;
 import tiger.volume.Volume;
-
-import java.awt.image.BufferedImage;
-import java.util.List;
-
-import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
  * Every skip leaves the picture as it was, and does skip. Empty-space skipping and the projections' early exit are
@@ -83,9 +82,11 @@ class SkippingGLTest {
                 new Case("narrow band, Marschner-Lobb", ml, narrowBand(), false),
                 new Case("2D narrow boundaries, Marschner-Lobb", ml, narrowBoundaries2D(), true));
         for (Case c : cases) {
-            for (CompositingMode mode : new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
+            for (CompositingMode mode :
+                    new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
                 for (double azimuth : new double[] {30, 97}) {
-                    RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode)
+                    RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE)
+                            .mode(mode)
                             .camera(tiger.math.Camera.defaults().withOrbit(azimuth, 20, 2.2));
                     b = c.twoD ? b.transferFunction2D(c.tf) : b.transferFunction1D(c.tf);
                     assertSkips(c.name + " " + mode.cliName() + " az " + azimuth, c.volume, b.build());
@@ -98,7 +99,8 @@ class SkippingGLTest {
     void emptySpaceSkippingOnTheEngine() throws Exception {
         Volume engine = RealDataGLTest.engine();
         for (TransferFunctionImage tf : new TransferFunctionImage[] {narrowBand(), TestTransferFunctions.ramp1D()}) {
-            RenderSettings s = RenderSettings.builder(SIZE, SIZE).transferFunction1D(tf).build();
+            RenderSettings s =
+                    RenderSettings.builder(SIZE, SIZE).transferFunction1D(tf).build();
             assertSkips("engine", engine, s);
         }
     }
@@ -117,9 +119,12 @@ class SkippingGLTest {
             for (Volume v : new Volume[] {plateau, SyntheticVolumes.marschnerLobb()}) {
                 RenderSettings s = RenderSettings.builder(SIZE, SIZE).mode(mode).build();
                 String label = mode.cliName() + " early exit" + (v == plateau ? " on a plateau" : ", Marschner-Lobb");
-                long[] samples = render(v, s, s.toBuilder().projectionEarlyExit(false).build(), label).samples;
+                long[] samples =
+                        render(v, s, s.toBuilder().projectionEarlyExit(false).build(), label).samples;
                 if (v == plateau) {
-                    assertTrue(samples[0] < samples[1], label + ": the exit takes fewer samples, " + samples[0] + " vs " + samples[1]);
+                    assertTrue(
+                            samples[0] < samples[1],
+                            label + ": the exit takes fewer samples, " + samples[0] + " vs " + samples[1]);
                 }
             }
         }
@@ -128,14 +133,18 @@ class SkippingGLTest {
     /** Renders with and without empty-space skipping: the same image, skipping engaged, strictly fewer samples. */
     private static void assertSkips(String label, Volume v, RenderSettings s) throws Exception {
         Rendered r = render(v, s, s.toBuilder().skipEmptySpace(false).build(), label);
-        assertTrue(r.with.emptySpaceSkipping(), label + ": skipping engaged (occupied " + r.with.occupiedFraction() + ")");
-        assertTrue(r.samples[0] < r.samples[1], label + ": skipping takes fewer samples, " + r.samples[0] + " vs " + r.samples[1]);
+        assertTrue(
+                r.with.emptySpaceSkipping(), label + ": skipping engaged (occupied " + r.with.occupiedFraction() + ")");
+        assertTrue(
+                r.samples[0] < r.samples[1],
+                label + ": skipping takes fewer samples, " + r.samples[0] + " vs " + r.samples[1]);
     }
 
     /** The sample counts {with, without} and what the frame with the skip did. */
     private record Rendered(long[] samples, FrameAccount with) {}
 
-    private static Rendered render(Volume v, RenderSettings with, RenderSettings without, String label) throws Exception {
+    private static Rendered render(Volume v, RenderSettings with, RenderSettings without, String label)
+            throws Exception {
         return GLTestContext.get().call(gl -> {
             VolumeTexture texture = new VolumeTexture(v);
             texture.upload(gl);
@@ -169,7 +178,9 @@ class SkippingGLTest {
             texture.upload(gl);
             VolumeRenderer renderer = new VolumeRenderer(gl, texture);
             try {
-                RenderSettings s = RenderSettings.builder(64, 64).transferFunction1D(TestTransferFunctions.ramp1D()).build();
+                RenderSettings s = RenderSettings.builder(64, 64)
+                        .transferFunction1D(TestTransferFunctions.ramp1D())
+                        .build();
                 FrameAccount first = renderer.render(gl, s);
                 assertEquals(1, first.passesRun());
                 assertEquals(1, first.tfUploads());
@@ -178,12 +189,17 @@ class SkippingGLTest {
                 assertEquals(0, unchanged.passesRun(), "an unchanged frame renders nothing");
                 assertEquals(0, unchanged.tfUploads());
                 assertEquals(0, unchanged.occupancyUpdates());
-                FrameAccount edited = renderer.render(gl, s.toBuilder().transferFunction1D(narrowBand()).build());
+                FrameAccount edited = renderer.render(
+                        gl, s.toBuilder().transferFunction1D(narrowBand()).build());
                 assertEquals(1, edited.tfUploads(), "a TF edit uploads the TF once");
                 assertEquals(1, edited.occupancyUpdates(), "and recomputes occupancy once");
                 assertEquals(List.of("raycast ftb"), edited.passes().ran());
-                FrameAccount moved = renderer.render(gl, s.toBuilder().transferFunction1D(narrowBand())
-                        .camera(tiger.math.Camera.defaults().withOrbit(40, 20, 3)).build());
+                FrameAccount moved = renderer.render(
+                        gl,
+                        s.toBuilder()
+                                .transferFunction1D(narrowBand())
+                                .camera(tiger.math.Camera.defaults().withOrbit(40, 20, 3))
+                                .build());
                 assertEquals(1, moved.passesRun(), "a camera move renders again");
                 assertEquals(0, moved.tfUploads());
             } finally {

@@ -1,5 +1,11 @@
 package tiger.render;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+
+import java.nio.ByteBuffer;
+import java.util.List;
+import java.util.Random;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -10,13 +16,6 @@ import tiger.core.TextureFormat;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 import tiger.volume.VoxelType;
-
-import java.nio.ByteBuffer;
-import java.util.List;
-import java.util.Random;
-
-import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertThrows;
 
 /**
  * A volume of odd size uploaded to a 3D texture and drawn through the slice pass comes back exact: every voxel of
@@ -32,11 +31,23 @@ class SliceEffectGLTest {
         Random r = new Random(seed);
         for (int i = 0; i < NX * NY * NZ; i++) {
             switch (type) {
-                case UINT8: case INT8: d.put((byte) r.nextInt(256)); break;
-                case UINT16: case INT16: d.putShort((short) r.nextInt(65536)); break;
-                case INT32: case UINT32: d.putInt(r.nextInt()); break;
-                case FLOAT64: d.putDouble(r.nextGaussian() * 1e200); break;
-                default: d.putFloat((float) r.nextGaussian() * 1000f);
+                case UINT8:
+                case INT8:
+                    d.put((byte) r.nextInt(256));
+                    break;
+                case UINT16:
+                case INT16:
+                    d.putShort((short) r.nextInt(65536));
+                    break;
+                case INT32:
+                case UINT32:
+                    d.putInt(r.nextInt());
+                    break;
+                case FLOAT64:
+                    d.putDouble(r.nextGaussian() * 1e200);
+                    break;
+                default:
+                    d.putFloat((float) r.nextGaussian() * 1000f);
             }
         }
         return b.build();
@@ -69,10 +80,15 @@ class SliceEffectGLTest {
                                 double expected = range.normalize(vol.value(i, j, k));
                                 // float32 data keeps float precision; integers must round back to the stored value;
                                 // 32-bit integers and float64 are rounded to floats on upload: 2^-24 of their range
-                                double tol = !type.fitsFloat() ? 1.2e-7 + 2e-6 : type == VoxelType.FLOAT32 ? 2e-6
-                                        : 0.25 / (range.hi() - range.lo());
-                                assertEquals(expected, v[p], tol, type + " as " + format + " " + axis + "=" + index
-                                        + " voxel (" + i + "," + j + "," + k + ")");
+                                double tol = !type.fitsFloat()
+                                        ? 1.2e-7 + 2e-6
+                                        : type == VoxelType.FLOAT32 ? 2e-6 : 0.25 / (range.hi() - range.lo());
+                                assertEquals(
+                                        expected,
+                                        v[p],
+                                        tol,
+                                        type + " as " + format + " " + axis + "=" + index + " voxel (" + i + "," + j
+                                                + "," + k + ")");
                             }
                         }
                     }
@@ -130,10 +146,14 @@ class SliceEffectGLTest {
     private static double encode(VoxelType type, TextureFormat format, Volume vol, double s) {
         if (format == TextureFormat.R32F && type.isInteger()) return s;
         switch (type) {
-            case UINT8: return s / 255;
-            case INT8: return (s + 128) / 255;
-            case UINT16: return s / 65535;
-            case INT16: return (s + 32768) / 65535;
+            case UINT8:
+                return s / 255;
+            case INT8:
+                return (s + 128) / 255;
+            case UINT16:
+                return s / 65535;
+            case INT16:
+                return (s + 32768) / 65535;
             default: // float32 is scaled by the power of two that brings its largest magnitude to [1, 2)
                 return s * Math.scalb(1.0, -Math.getExponent(Math.max(Math.abs(vol.min()), Math.abs(vol.max()))));
         }

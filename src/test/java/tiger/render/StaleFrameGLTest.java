@@ -1,5 +1,13 @@
 package tiger.render;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import tiger.core.GLTestContext;
@@ -10,16 +18,6 @@ import tiger.volume.GradientVolume;
 import tiger.volume.SyntheticVolumes;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
-
-import java.util.ArrayList;
-import java.util.Arrays;
-import java.util.LinkedHashMap;
-import java.util.List;
-import java.util.Map;
-
-import static org.junit.jupiter.api.Assertions.assertArrayEquals;
-import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
  * A frame is never another setting's picture. The renderer keeps a cached pass per shader variant, all drawing into
@@ -54,7 +52,9 @@ class StaleFrameGLTest {
                 }
                 assertTrue(variants.get("ftb skipping high band").emptySpaceSkipping(), "the high band leaps");
                 assertTrue(!variants.get("ftb no skipping").emptySpaceSkipping());
-                assertTrue(variants.get("ftb 1D pieces").tfPieces() > 0, "a ramp of control points is evaluated as pieces");
+                assertTrue(
+                        variants.get("ftb 1D pieces").tfPieces() > 0,
+                        "a ramp of control points is evaluated as pieces");
                 assertEquals(0, variants.get("ftb 1D texture").tfPieces(), "a curve is fetched from the texture");
                 for (String a : settings.keySet()) {
                     for (String b : settings.keySet()) {
@@ -66,7 +66,8 @@ class StaleFrameGLTest {
                         float[] again = renderer.rgb(gl);
                         triples[0]++;
                         if (!Arrays.equals(alone.get(a), again)) {
-                            failures.add(a + " after " + b + (Arrays.equals(bImage, again) ? " showed " + b + "'s image" : " differs")
+                            failures.add(a + " after " + b
+                                    + (Arrays.equals(bImage, again) ? " showed " + b + "'s image" : " differs")
                                     + " (passes run " + third.passesRun() + ")");
                         }
                     }
@@ -79,14 +80,18 @@ class StaleFrameGLTest {
             }
             return null;
         });
-        assertTrue(failures.isEmpty(), failures.size() + " of " + triples[0] + " A-B-A triples wrong:\n" + String.join("\n", failures));
+        assertTrue(
+                failures.isEmpty(),
+                failures.size() + " of " + triples[0] + " A-B-A triples wrong:\n" + String.join("\n", failures));
     }
 
     /** An unchanged frame still runs no pass: the rule skips what it may. */
     @Test
     void anUnchangedFrameRunsNoPass() throws Exception {
         Volume ml = SyntheticVolumes.marschnerLobb();
-        RenderSettings s = RenderSettings.builder(SIZE, SIZE).transferFunction1D(TestTransferFunctions.ramp1D()).build();
+        RenderSettings s = RenderSettings.builder(SIZE, SIZE)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .build();
         GLTestContext.get().run(gl -> {
             VolumeTexture texture = new VolumeTexture(ml);
             texture.upload(gl);
@@ -124,23 +129,67 @@ class StaleFrameGLTest {
                 .transferFunction1D(TransferFunctionPresets.darkRampToWhite().bake(256));
         Map<String, RenderSettings> s = new LinkedHashMap<>();
         s.put("ftb 1D pieces", base.build());
-        s.put("ftb 1D texture", base.build().toBuilder().transferFunction1D(TestTransferFunctions.curved1D()).build());
-        s.put("ftb 2D", base.build().toBuilder().transferFunction2D(TestTransferFunctions.boundaries2D()).build());
-        s.put("ftb 2D precomputed", base.build().toBuilder().transferFunction2D(TestTransferFunctions.boundaries2D())
-                .gradientSource(GradientSource.PRECOMPUTED).build());
+        s.put(
+                "ftb 1D texture",
+                base.build().toBuilder()
+                        .transferFunction1D(TestTransferFunctions.curved1D())
+                        .build());
+        s.put(
+                "ftb 2D",
+                base.build().toBuilder()
+                        .transferFunction2D(TestTransferFunctions.boundaries2D())
+                        .build());
+        s.put(
+                "ftb 2D precomputed",
+                base.build().toBuilder()
+                        .transferFunction2D(TestTransferFunctions.boundaries2D())
+                        .gradientSource(GradientSource.PRECOMPUTED)
+                        .build());
         s.put("ftb shaded", base.build().toBuilder().shading(Shading.DEFAULT).build());
         s.put("ftb jitter", base.build().toBuilder().jitter(true).build());
         // skipping leaves the picture as it was, so this one differs by its background to show a stale frame
-        s.put("ftb no skipping", base.build().toBuilder().transferFunction1D(TransferFunctionPresets.highBand().bake(256))
-                .skipEmptySpace(false).background(new Rgb(0, 0, 0.25)).build());
-        s.put("ftb skipping high band", base.build().toBuilder().transferFunction1D(TransferFunctionPresets.highBand().bake(256)).build());
-        s.put("btf", base.build().toBuilder().mode(CompositingMode.BACK_TO_FRONT).build());
-        s.put("mip grey", base.build().toBuilder().mode(CompositingMode.MIP).transferFunction1D(null).build());
+        s.put(
+                "ftb no skipping",
+                base.build().toBuilder()
+                        .transferFunction1D(TransferFunctionPresets.highBand().bake(256))
+                        .skipEmptySpace(false)
+                        .background(new Rgb(0, 0, 0.25))
+                        .build());
+        s.put(
+                "ftb skipping high band",
+                base.build().toBuilder()
+                        .transferFunction1D(TransferFunctionPresets.highBand().bake(256))
+                        .build());
+        s.put(
+                "btf",
+                base.build().toBuilder().mode(CompositingMode.BACK_TO_FRONT).build());
+        s.put(
+                "mip grey",
+                base.build().toBuilder()
+                        .mode(CompositingMode.MIP)
+                        .transferFunction1D(null)
+                        .build());
         s.put("mip 1D", base.build().toBuilder().mode(CompositingMode.MIP).build());
-        s.put("aip grey", base.build().toBuilder().mode(CompositingMode.AIP).transferFunction1D(null).build());
-        s.put("minip grey", base.build().toBuilder().mode(CompositingMode.MINIP).transferFunction1D(null).build());
-        s.put("ftb other camera", base.build().toBuilder().camera(Camera.defaults().withOrbit(75, -10, 2.5)).build());
-        s.put("ftb other size", base.build().toBuilder().size(SIZE + 8, SIZE - 4).build());
+        s.put(
+                "aip grey",
+                base.build().toBuilder()
+                        .mode(CompositingMode.AIP)
+                        .transferFunction1D(null)
+                        .build());
+        s.put(
+                "minip grey",
+                base.build().toBuilder()
+                        .mode(CompositingMode.MINIP)
+                        .transferFunction1D(null)
+                        .build());
+        s.put(
+                "ftb other camera",
+                base.build().toBuilder()
+                        .camera(Camera.defaults().withOrbit(75, -10, 2.5))
+                        .build());
+        s.put(
+                "ftb other size",
+                base.build().toBuilder().size(SIZE + 8, SIZE - 4).build());
         return s;
     }
 }

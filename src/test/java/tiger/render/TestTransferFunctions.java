@@ -44,7 +44,8 @@ public final class TestTransferFunctions {
      * an opaque one higher up.
      */
     public static List<IsoSurface> isoSurfaces() {
-        return List.of(new IsoSurface(0.35, new Rgba(0.4, 0.6, 1, 0.3)), new IsoSurface(0.6, new Rgba(1, 0.86, 0.64, 1)));
+        return List.of(
+                new IsoSurface(0.35, new Rgba(0.4, 0.6, 1, 0.3)), new IsoSurface(0.6, new Rgba(1, 0.86, 0.64, 1)));
     }
 
     /** The same straight colour and opacity at every value: a constant-density medium. */
@@ -53,7 +54,9 @@ public final class TestTransferFunctions {
     }
 
     /** A 1D TF of one opacity at every value and a colour that changes with it, so a pixel shows where it sampled. */
-    public static TransferFunctionImage colourRamp(float alpha) { return colourRamp(v -> alpha); }
+    public static TransferFunctionImage colourRamp(float alpha) {
+        return colourRamp(v -> alpha);
+    }
 
     /** 256 texels of a colour ramp over the value (red up, green peaking mid-way, blue down) with the given opacity. */
     private static TransferFunctionImage colourRamp(java.util.function.DoubleUnaryOperator opacity) {

@@ -19,6 +19,7 @@ class TrilinearFieldTest {
     private static final Volume LINEAR = linear();
     /** Physical range: 2·0 − 10 to 2·(2 + 24 + 256) − 10. */
     private static final ValueRange RANGE = new ValueRange(-10, 2 * (2 + 8 * 3 + 64 * 4) - 10);
+
     private static final double EPS = 1e-12;
 
     private static Volume linear() {
@@ -44,8 +45,19 @@ class TrilinearFieldTest {
         assertEquals(NX, f.nx());
         assertEquals(NY, f.ny());
         assertEquals(NZ, f.nz());
-        double[][] points = {{0.5, 0.5, 0.5}, {0.3, 0.71, 0.44}, {0.2, 0.2, 0.9}, {0.8, 0.15, 0.25}, {0.61, 0.87, 0.12},
-            {0, 0, 0}, {1, 1, 1}, {-0.2, 0.5, 0.5}, {0.5, 1.3, 0.5}, {0.5, 0.5, -1}, {0.95, 0.05, 0.95}};
+        double[][] points = {
+            {0.5, 0.5, 0.5},
+            {0.3, 0.71, 0.44},
+            {0.2, 0.2, 0.9},
+            {0.8, 0.15, 0.25},
+            {0.61, 0.87, 0.12},
+            {0, 0, 0},
+            {1, 1, 1},
+            {-0.2, 0.5, 0.5},
+            {0.5, 1.3, 0.5},
+            {0.5, 0.5, -1},
+            {0.95, 0.05, 0.95}
+        };
         for (double[] p : points) {
             double u = p[0] * NX - 0.5, s = p[1] * NY - 0.5, t = p[2] * NZ - 0.5;
             assertEquals(expected(u, s, t), f.value(p[0], p[1], p[2]), EPS, "at " + java.util.Arrays.toString(p));

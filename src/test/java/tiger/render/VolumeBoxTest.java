@@ -48,7 +48,10 @@ class VolumeBoxTest {
         assertEquals(2.5, onFace.tOut(), 1e-15);
         double g = CUBE.grazingLength();
         assertTrue(CUBE.clip(ray(0.5 + 2 * g, 0, 2, 0, 0, -1)).isEmpty());
-        assertEquals(1.5, CUBE.clip(ray(0.5 + g / 2, 0, 2, 0, 0, -1)).orElseThrow().tIn(), 1e-15,
+        assertEquals(
+                1.5,
+                CUBE.clip(ray(0.5 + g / 2, 0, 2, 0, 0, -1)).orElseThrow().tIn(),
+                1e-15,
                 "a float32 rounding of the origin outside the face keeps the ray on it");
     }
 
@@ -79,7 +82,9 @@ class VolumeBoxTest {
         VolumeBox.Segment s = CUBE.clip(ray(0.1, -0.2, 3, 0, 0, -1), crop).orElseThrow();
         assertEquals(2.75, s.tIn(), 1e-15);
         assertEquals(3.25, s.tOut(), 1e-15);
-        assertTrue(CUBE.clip(ray(0.1, -0.2, 3, 0, 0, -1), crop.withCrop(new Vec3(0.7, 0, 0), new Vec3(1, 1, 1))).isEmpty(),
+        assertTrue(
+                CUBE.clip(ray(0.1, -0.2, 3, 0, 0, -1), crop.withCrop(new Vec3(0.7, 0, 0), new Vec3(1, 1, 1)))
+                        .isEmpty(),
                 "x = 0.1 lies left of the crop box's x = 0.2");
     }
 
@@ -87,11 +92,15 @@ class VolumeBoxTest {
     void clipPlanesBoundTheSegmentFromEitherSide() {
         Ray down = ray(0.1, -0.2, 3, 0, 0, -1);
         // keep z <= 0.1: the ray enters at z = 0.1, t = 2.9
-        VolumeBox.Segment near = CUBE.clip(down, Clipping.NONE.withPlanes(List.of(new ClipPlane(new Vec3(0, 0, 2), 0.2)))).orElseThrow();
+        VolumeBox.Segment near = CUBE.clip(
+                        down, Clipping.NONE.withPlanes(List.of(new ClipPlane(new Vec3(0, 0, 2), 0.2))))
+                .orElseThrow();
         assertEquals(2.9, near.tIn(), 1e-15);
         assertEquals(3.5, near.tOut(), 1e-15);
         // keep z >= -0.3 (-z <= 0.3): the ray leaves at t = 3.3
-        VolumeBox.Segment far = CUBE.clip(down, Clipping.NONE.withPlanes(List.of(new ClipPlane(new Vec3(0, 0, -1), 0.3)))).orElseThrow();
+        VolumeBox.Segment far = CUBE.clip(
+                        down, Clipping.NONE.withPlanes(List.of(new ClipPlane(new Vec3(0, 0, -1), 0.3))))
+                .orElseThrow();
         assertEquals(2.5, far.tIn(), 1e-15);
         assertEquals(3.3, far.tOut(), 1e-15);
         // parallel to x <= 0: kept at x = -0.2, dropped at x = 0.1
@@ -99,7 +108,8 @@ class VolumeBoxTest {
         assertTrue(CUBE.clip(ray(-0.2, 0, 3, 0, 0, -1), left).isPresent());
         assertTrue(CUBE.clip(down, left).isEmpty());
         // two half-spaces that keep nothing together
-        Clipping none = Clipping.NONE.withPlanes(List.of(new ClipPlane(new Vec3(0, 0, 1), -0.1), new ClipPlane(new Vec3(0, 0, -1), -0.1)));
+        Clipping none = Clipping.NONE.withPlanes(
+                List.of(new ClipPlane(new Vec3(0, 0, 1), -0.1), new ClipPlane(new Vec3(0, 0, -1), -0.1)));
         assertTrue(CUBE.clip(down, none).isEmpty());
     }
 }

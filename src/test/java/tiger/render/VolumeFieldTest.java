@@ -11,7 +11,9 @@ class VolumeFieldTest {
     /** A ramp 0..7 along Z: v = k/7 at the centre of slice k. */
     private static final Volume RAMP = SyntheticVolumes.ramp(4, 4, 8, 2);
 
-    private static double centre(int i, int n) { return (i + 0.5) / n; }
+    private static double centre(int i, int n) {
+        return (i + 0.5) / n;
+    }
 
     @Test
     void voxelCentresGiveTheNormalizedVoxels() {

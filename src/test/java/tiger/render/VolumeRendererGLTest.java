@@ -1,5 +1,9 @@
 package tiger.render;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import tiger.core.GLObjectCounter;
@@ -7,11 +11,6 @@ import tiger.core.GLTestContext;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.SyntheticVolumes;
 import tiger.volume.Volume;
-
-import java.awt.image.BufferedImage;
-
-import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
  * The GPU ray caster against the CPU reference at the same settings on the Marschner–Lobb signal (41³, fM = 6,
@@ -41,13 +40,17 @@ class VolumeRendererGLTest {
                             ? new TransferFunctionImage[][] {{null, null}, {tf1, null}}
                             : new TransferFunctionImage[][] {{tf1, null}, {null, tf2}};
                     for (TransferFunctionImage[] tf : tfs) {
-                        RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE).mode(mode).isoSurfaces(TestTransferFunctions.isoSurfaces());
-                        RenderSettings s = (tf[1] != null ? b.transferFunction2D(tf[1]) : b.transferFunction1D(tf[0])).build();
+                        RenderSettings.Builder b = RenderSettings.builder(SIZE, SIZE)
+                                .mode(mode)
+                                .isoSurfaces(TestTransferFunctions.isoSurfaces());
+                        RenderSettings s =
+                                (tf[1] != null ? b.transferFunction2D(tf[1]) : b.transferFunction1D(tf[0])).build();
                         renderer.render(gl, s);
                         BufferedImage gpu = renderer.image(gl);
                         BufferedImage cpu = reference.render(s).toImage();
                         String label = mode.cliName() + (tf[0] != null ? " 1D" : tf[1] != null ? " 2D" : " grey");
-                        ImageDifference d = ImageEvidence.assertMatchesReference(label, gpu, cpu, IllConditionedRays.mask(ml, s));
+                        ImageDifference d =
+                                ImageEvidence.assertMatchesReference(label, gpu, cpu, IllConditionedRays.mask(ml, s));
                         report.append(label).append(": ").append(d).append('\n');
                         assertTrue(nonBlank(gpu), label + " rendered nothing");
                     }
@@ -73,8 +76,10 @@ class VolumeRendererGLTest {
     void precomputedGradientsMatchTheReference() throws Exception {
         Volume v = SyntheticVolumes.marschnerLobb();
         tiger.volume.GradientVolume g = tiger.volume.GradientVolume.compute(v, tiger.volume.ValueRange.of(v));
-        RenderSettings s = RenderSettings.builder(SIZE, SIZE).transferFunction2D(TestTransferFunctions.boundaries2D())
-                .gradientSource(GradientSource.PRECOMPUTED).build();
+        RenderSettings s = RenderSettings.builder(SIZE, SIZE)
+                .transferFunction2D(TestTransferFunctions.boundaries2D())
+                .gradientSource(GradientSource.PRECOMPUTED)
+                .build();
         BufferedImage gpu = GLTestContext.get().call(gl -> {
             VolumeTexture texture = new VolumeTexture(v);
             texture.upload(gl);
@@ -89,8 +94,8 @@ class VolumeRendererGLTest {
             }
         });
         String label = v + " 2D, precomputed gradients";
-        ImageDifference d = ImageEvidence.assertMatchesReference(label, gpu, new ReferenceRenderer(v).render(s).toImage(),
-                IllConditionedRays.mask(v, s));
+        ImageDifference d = ImageEvidence.assertMatchesReference(
+                label, gpu, new ReferenceRenderer(v).render(s).toImage(), IllConditionedRays.mask(v, s));
         System.out.println(label + ": " + d);
     }
 

@@ -26,8 +26,13 @@ class WideVoxelTypesGLTest {
     private static final int NX = 33, NY = 17, NZ = 5;
 
     @ParameterizedTest
-    @CsvSource({"INT32, 0, 2147483647", "UINT32, 0, 4294967295", "INT32, 16777216, 1000", "FLOAT64, 0, 1e200",
-            "FLOAT64, 1000, 1"})
+    @CsvSource({
+        "INT32, 0, 2147483647",
+        "UINT32, 0, 4294967295",
+        "INT32, 16777216, 1000",
+        "FLOAT64, 0, 1e200",
+        "FLOAT64, 1000, 1"
+    })
     void slicesKeepTheValuesToFloatPrecision(VoxelType type, double offset, double spread) throws Exception {
         Volume.Builder b = Volume.builder(NX, NY, NZ, type);
         ByteBuffer d = b.allocate();
@@ -35,9 +40,14 @@ class WideVoxelTypesGLTest {
         for (int n = 0; n < NX * NY * NZ; n++) {
             double g = r.nextDouble() * 2 - 1;
             switch (type) {
-                case INT32: d.putInt((int) Math.round(offset + spread * g)); break;
-                case UINT32: d.putInt((int) (long) (spread * (g + 1) / 2)); break;
-                default: d.putDouble(offset + spread * g);
+                case INT32:
+                    d.putInt((int) Math.round(offset + spread * g));
+                    break;
+                case UINT32:
+                    d.putInt((int) (long) (spread * (g + 1) / 2));
+                    break;
+                default:
+                    d.putDouble(offset + spread * g);
             }
         }
         Volume v = b.build();
@@ -67,7 +77,8 @@ class WideVoxelTypesGLTest {
                 tex.dispose(gl);
             }
         });
-        System.out.printf("%s offset %g spread %g: worst %.3g of the range (bound %.3g)%n", type, offset, spread, worst, bound);
+        System.out.printf(
+                "%s offset %g spread %g: worst %.3g of the range (bound %.3g)%n", type, offset, spread, worst, bound);
         assertTrue(worst <= bound, type + ": worst " + worst + " of the range, bound " + bound);
     }
 }

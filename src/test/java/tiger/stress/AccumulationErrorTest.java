@@ -50,8 +50,12 @@ class AccumulationErrorTest {
     void backToFrontDriftsFasterThanFrontToBackAndHalfFloatStalls() {
         List<Row> rows = new ArrayList<>();
         for (int n : SAMPLE_COUNTS) {
-            rows.add(new Row(n, worst(FRONT_TO_BACK, FLOAT32, n), worst(BACK_TO_FRONT, FLOAT32, n),
-                    worstOfBothOrders(FLOAT16, n), worstOfBothOrders(FLOAT16_TOWARD_ZERO, n)));
+            rows.add(new Row(
+                    n,
+                    worst(FRONT_TO_BACK, FLOAT32, n),
+                    worst(BACK_TO_FRONT, FLOAT32, n),
+                    worstOfBothOrders(FLOAT16, n),
+                    worstOfBothOrders(FLOAT16_TOWARD_ZERO, n)));
         }
         System.out.println("| samples | ftb float32 | btf float32 | float16 nearest | float16 toward zero |");
         rows.forEach(System.out::println);

@@ -20,15 +20,21 @@ final class CompositingEmulator {
     enum Storage {
         FLOAT32 {
             @Override
-            float store(float x) { return x; }
+            float store(float x) {
+                return x;
+            }
         },
         FLOAT16 {
             @Override
-            float store(float x) { return toHalf(x); }
+            float store(float x) {
+                return toHalf(x);
+            }
         },
         FLOAT16_TOWARD_ZERO {
             @Override
-            float store(float x) { return toHalfTowardZero(x); }
+            float store(float x) {
+                return toHalfTowardZero(x);
+            }
         };
 
         abstract float store(float x);
@@ -44,7 +50,9 @@ final class CompositingEmulator {
     }
 
     /** The exact opacity of {@code n} samples of opacity {@code alpha}, {@code 1 − (1 − α)^n}, in double. */
-    static double exact(double alpha, double n) { return -Math.expm1(n * Math.log1p(-alpha)); }
+    static double exact(double alpha, double n) {
+        return -Math.expm1(n * Math.log1p(-alpha));
+    }
 
     /** {@code x} rounded to the nearest binary16 value, ties to even, with subnormals, and infinite past 65504. */
     static float toHalf(float x) {
@@ -61,5 +69,7 @@ final class CompositingEmulator {
     }
 
     /** The spacing of binary16 values around {@code x}: 2^(e − 10), subnormals sharing e = −14. */
-    private static double halfUlp(float x) { return Math.scalb(1.0, Math.max(Math.getExponent(x), -14) - 10); }
+    private static double halfUlp(float x) {
+        return Math.scalb(1.0, Math.max(Math.getExponent(x), -14) - 10);
+    }
 }

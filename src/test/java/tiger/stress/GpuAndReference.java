@@ -45,9 +45,13 @@ final class GpuAndReference {
         }
     }
 
-    VolumeRenderer renderer() { return renderer; }
+    VolumeRenderer renderer() {
+        return renderer;
+    }
 
-    ReferenceRenderer reference() { return reference; }
+    ReferenceRenderer reference() {
+        return reference;
+    }
 
     void dispose(GL3ES3 gl) {
         renderer.dispose(gl);

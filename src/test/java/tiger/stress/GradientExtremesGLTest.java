@@ -33,7 +33,10 @@ class GradientExtremesGLTest {
         VolumeField field = new VolumeField(RAMP, ValueRange.of(RAMP));
         assertEquals(1.0 / 8, field.gradientMagnitude(4.5 / N, 0.5, 0.5), 1e-12);
         assertEquals(1.0 / 16, field.gradientMagnitude(0.5 / N, 0.5, 0.5), 1e-12, "one-sided at the edge voxel");
-        assertEquals(1.0 / 32, field.gradientMagnitude(0, 0.5, 0.5), 1e-12,
+        assertEquals(
+                1.0 / 32,
+                field.gradientMagnitude(0, 0.5, 0.5),
+                1e-12,
                 "half a voxel outside: v(p + 1/9) is halfway to voxel 1, v(p − 1/9) clamps to voxel 0");
         assertEquals(1.0 / 8, field.maxGradientMagnitude(), 1e-12);
     }
@@ -42,16 +45,29 @@ class GradientExtremesGLTest {
 
     @Test
     void zeroGradientsAndTheBorderMatchTheReferenceWithEitherGradientSource() throws Exception {
-        RenderSettings base = RenderSettings.builder(40, 40).transferFunction2D(gradientColours()).build();
+        RenderSettings base = RenderSettings.builder(40, 40)
+                .transferFunction2D(gradientColours())
+                .build();
         List<Case> cases = List.of(
-                new Case("a step: zero gradient on both sides",
-                        filled(FLOAT32, 16, 16, 16, (i, j, k) -> i < 8 ? 0 : 1).build(), base),
-                new Case("a constant volume: gmax = 0", filled(FLOAT32, 8, 8, 8, (i, j, k) -> 5).build(), base),
-                new Case("a 1×12×12 plate: no gradient along x",
-                        filled(FLOAT32, 1, 12, 12, StressVolumes.random(12, 0, 1, false)).build(), base),
+                new Case(
+                        "a step: zero gradient on both sides",
+                        filled(FLOAT32, 16, 16, 16, (i, j, k) -> i < 8 ? 0 : 1).build(),
+                        base),
+                new Case(
+                        "a constant volume: gmax = 0",
+                        filled(FLOAT32, 8, 8, 8, (i, j, k) -> 5).build(),
+                        base),
+                new Case(
+                        "a 1×12×12 plate: no gradient along x",
+                        filled(FLOAT32, 1, 12, 12, StressVolumes.random(12, 0, 1, false))
+                                .build(),
+                        base),
                 // straight at the x = 1 face: the first samples lie in the outer half voxel, where the gradient
                 // across the face falls to half the edge voxel's
-                new Case("a ramp seen at its border", RAMP, base.toBuilder().camera(StressVolumes.ALONG_X).build()));
+                new Case(
+                        "a ramp seen at its border",
+                        RAMP,
+                        base.toBuilder().camera(StressVolumes.ALONG_X).build()));
         GLTestContext.get().run(gl -> {
             for (Case c : cases) {
                 GpuAndReference both = new GpuAndReference(gl, c.volume());
@@ -59,9 +75,12 @@ class GradientExtremesGLTest {
                     both.renderer().setGradients(gl, GradientVolume.compute(c.volume(), ValueRange.of(c.volume())));
                     System.out.println(both.compare(gl, c.label() + ", shader gradient", c.settings())
                             .assertMatches());
-                    RenderSettings pre = c.settings().toBuilder().gradientSource(GradientSource.PRECOMPUTED).build();
+                    RenderSettings pre = c.settings().toBuilder()
+                            .gradientSource(GradientSource.PRECOMPUTED)
+                            .build();
                     // the texture's gradient vectors, ghost layer included, filter to the definition's
-                    System.out.println(both.compare(gl, c.label() + ", precomputed gradient", pre).assertMatches());
+                    System.out.println(both.compare(gl, c.label() + ", precomputed gradient", pre)
+                            .assertMatches());
                 } finally {
                     both.dispose(gl);
                 }

@@ -34,23 +34,32 @@ import tiger.volume.Volume;
 class LoadAndFaultsGLTest {
     private static final Volume ML = SyntheticVolumes.marschnerLobb(17);
     private static final RenderSettings SMALL = RenderSettings.builder(16, 16)
-            .transferFunction1D(TestTransferFunctions.ramp1D()).build();
+            .transferFunction1D(TestTransferFunctions.ramp1D())
+            .build();
     /** Footprints taken over a run: the first after a tenth of it, the rest spread over the remainder. */
     private static final int FOOTPRINTS = 10;
 
     @Test
-    void tenThousandFramesWithATransferFunctionEditEach() throws Exception { framesWithEdits(10_000); }
+    void tenThousandFramesWithATransferFunctionEditEach() throws Exception {
+        framesWithEdits(10_000);
+    }
 
     @Test
     @Tag("long")
-    void aHundredThousandFramesWithATransferFunctionEditEach() throws Exception { framesWithEdits(100_000); }
+    void aHundredThousandFramesWithATransferFunctionEditEach() throws Exception {
+        framesWithEdits(100_000);
+    }
 
     @Test
-    void aThousandRenderersMadeAndDisposed() throws Exception { renderersMadeAndDisposed(1_000); }
+    void aThousandRenderersMadeAndDisposed() throws Exception {
+        renderersMadeAndDisposed(1_000);
+    }
 
     @Test
     @Tag("long")
-    void tenThousandRenderersMadeAndDisposed() throws Exception { renderersMadeAndDisposed(10_000); }
+    void tenThousandRenderersMadeAndDisposed() throws Exception {
+        renderersMadeAndDisposed(10_000);
+    }
 
     private static void framesWithEdits(int frames) throws Exception {
         GLTestContext.get().run(gl -> {
@@ -70,10 +79,15 @@ class LoadAndFaultsGLTest {
                     if (f >= frames / 10 && f % (frames / FOOTPRINTS) == 0) footprints.add(Footprint.measure(gl));
                 }
                 renderer.image(gl); // waits for the last frame
-                System.out.printf("%d frames with a TF edit each, %.2f ms a frame; %s%n", frames,
-                        (System.nanoTime() - start) / 1e6 / frames, Footprint.assertFlat(footprints, gl));
-                RenderComparison.of("the last frame, after all the edits", renderer.image(gl), renderer.rgb(gl),
-                        new ReferenceRenderer(ML).render(s)).assertMatches();
+                System.out.printf(
+                        "%d frames with a TF edit each, %.2f ms a frame; %s%n",
+                        frames, (System.nanoTime() - start) / 1e6 / frames, Footprint.assertFlat(footprints, gl));
+                RenderComparison.of(
+                                "the last frame, after all the edits",
+                                renderer.image(gl),
+                                renderer.rgb(gl),
+                                new ReferenceRenderer(ML).render(s))
+                        .assertMatches();
             } finally {
                 renderer.dispose(gl);
                 texture.dispose(gl);
@@ -107,8 +121,9 @@ class LoadAndFaultsGLTest {
                 assertEquals(objects, GLObjectCounter.of(gl).total(), "cycle " + c + " left " + GLObjectCounter.of(gl));
                 if (c >= cycles / 10 && c % (cycles / FOOTPRINTS) == 0) footprints.add(Footprint.measure(gl));
             }
-            System.out.printf("%d renderers made, rendered and disposed, %.1f ms each; %s%n", cycles,
-                    (System.nanoTime() - start) / 1e6 / cycles, Footprint.assertFlat(footprints, gl));
+            System.out.printf(
+                    "%d renderers made, rendered and disposed, %.1f ms each; %s%n",
+                    cycles, (System.nanoTime() - start) / 1e6 / cycles, Footprint.assertFlat(footprints, gl));
             return null;
         });
     }
@@ -127,14 +142,19 @@ class LoadAndFaultsGLTest {
         static Footprint measure(GL3ES3 gl) {
             gl.glFinish();
             for (int i = 0; i < 3; i++) System.gc();
-            return new Footprint(GLObjectCounter.of(gl).total(),
-                    ManagementFactory.getMemoryMXBean().getHeapMemoryUsage().getUsed(), readResident());
+            return new Footprint(
+                    GLObjectCounter.of(gl).total(),
+                    ManagementFactory.getMemoryMXBean().getHeapMemoryUsage().getUsed(),
+                    readResident());
         }
 
         /** The resident set size from /proc/self/statm (pages of 4 KiB), or 0 where there is none. */
         private static long readResident() {
             try {
-                return Long.parseLong(Files.readString(Path.of("/proc/self/statm")).trim().split("\\s+")[1]) * 4096;
+                return Long.parseLong(Files.readString(Path.of("/proc/self/statm"))
+                                .trim()
+                                .split("\\s+")[1])
+                        * 4096;
             } catch (IOException e) {
                 return 0;
             }
@@ -145,13 +165,19 @@ class LoadAndFaultsGLTest {
             Footprint first = footprints.get(0);
             List<Footprint> tail = footprints.subList(footprints.size() - 3, footprints.size());
             long heap = tail.stream().mapToLong(Footprint::heapBytes).min().orElseThrow() - first.heapBytes;
-            long resident = tail.stream().mapToLong(Footprint::residentBytes).min().orElseThrow()
+            long resident =
+                    tail.stream().mapToLong(Footprint::residentBytes).min().orElseThrow() - first.residentBytes;
+            long peak = footprints.stream()
+                            .mapToLong(Footprint::residentBytes)
+                            .max()
+                            .orElseThrow()
                     - first.residentBytes;
-            long peak = footprints.stream().mapToLong(Footprint::residentBytes).max().orElseThrow()
-                    - first.residentBytes;
-            String measured = String.format("after the first tenth: GL objects %+d, heap %+.1f MiB, resident "
-                    + "%+.1f MiB (peak %+.1f MiB)", GLObjectCounter.of(gl).total() - first.glObjects,
-                    heap / 1048576.0, resident / 1048576.0, peak / 1048576.0);
+            String measured = String.format(
+                    "after the first tenth: GL objects %+d, heap %+.1f MiB, resident " + "%+.1f MiB (peak %+.1f MiB)",
+                    GLObjectCounter.of(gl).total() - first.glObjects,
+                    heap / 1048576.0,
+                    resident / 1048576.0,
+                    peak / 1048576.0);
             for (Footprint f : footprints) assertEquals(first.glObjects, f.glObjects, "live GL objects: " + measured);
             assertTrue(heap < HEAP_SLACK, "heap grew: " + measured);
             assertTrue(resident < RESIDENT_SLACK, "resident memory grew: " + measured);

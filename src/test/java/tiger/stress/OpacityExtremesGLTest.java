@@ -14,11 +14,11 @@ import tiger.core.Framebuffer;
 import tiger.core.GLTestContext;
 import tiger.core.Geometry;
 import tiger.core.Pass;
-import tiger.math.Ray;
-import tiger.math.Rgba;
 import tiger.core.ShaderProgram;
 import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
+import tiger.math.Ray;
+import tiger.math.Rgba;
 import tiger.math.Vec3;
 import tiger.render.CompositingMode;
 import tiger.render.ImageDifference;
@@ -48,18 +48,26 @@ class OpacityExtremesGLTest {
     @Test
     void opaqueEverywhereTheFirstSampleDecides() throws Exception {
         Volume ml = SyntheticVolumes.marschnerLobb();
-        RenderSettings opaque = RenderSettings.builder(64, 64).transferFunction1D(TestTransferFunctions.colourRamp(1))
+        RenderSettings opaque = RenderSettings.builder(64, 64)
+                .transferFunction1D(TestTransferFunctions.colourRamp(1))
                 .build();
         BufferedImage firstSamples = firstSampleColours(ml, opaque);
         GLTestContext.get().run(gl -> {
             GpuAndReference both = new GpuAndReference(gl, ml);
             try {
                 for (CompositingMode order : CompositingEmulator.ORDERS) {
-                    RenderComparison c = both.compare(gl, "α = 1, " + order.cliName(),
-                            opaque.toBuilder().mode(order).build()).assertMatches();
+                    RenderComparison c = both.compare(
+                                    gl,
+                                    "α = 1, " + order.cliName(),
+                                    opaque.toBuilder().mode(order).build())
+                            .assertMatches();
                     System.out.println(c);
                     // the reference composites exactly the first-sample formula, in the same double operations
-                    assertEquals(0, ImageDifference.of(c.reference().toImage(), firstSamples).max(), c.label());
+                    assertEquals(
+                            0,
+                            ImageDifference.of(c.reference().toImage(), firstSamples)
+                                    .max(),
+                            c.label());
                     if (order == CompositingMode.FRONT_TO_BACK) {
                         long hit = RenderComparison.nonBlackPixels(firstSamples);
                         assertEquals(hit, c.reference().samples(), "one sample a ray, then early termination");
@@ -86,8 +94,12 @@ class OpacityExtremesGLTest {
                 int n = (int) Math.ceil(segment.length() / (s.step() * box.referenceStep()));
                 Vec3 p = box.toTexture(ray.at(segment.tIn() + 0.5 * (segment.length() / n)));
                 Rgba c = s.transferFunction1D().lookup1D(field.value(p.x(), p.y(), p.z()));
-                img.setRGB(px, py, ReferenceResult.quantize(c.r()) << 16 | ReferenceResult.quantize(c.g()) << 8
-                        | ReferenceResult.quantize(c.b()));
+                img.setRGB(
+                        px,
+                        py,
+                        ReferenceResult.quantize(c.r()) << 16
+                                | ReferenceResult.quantize(c.g()) << 8
+                                | ReferenceResult.quantize(c.b()));
             }
         }
         return img;
@@ -98,15 +110,20 @@ class OpacityExtremesGLTest {
         Volume rod = StressVolumes.rodCube(ROD, (i, j, k) -> i);
         double step = 1 / 8.0;
         float alpha = 1e-4f;
-        RenderSettings s = RenderSettings.builder(24, 24).step(step).ertThreshold(1)
-                .transferFunction1D(TestTransferFunctions.colourRamp(alpha)).build();
+        RenderSettings s = RenderSettings.builder(24, 24)
+                .step(step)
+                .ertThreshold(1)
+                .transferFunction1D(TestTransferFunctions.colourRamp(alpha))
+                .build();
         GLTestContext.get().run(gl -> {
             assumeTrue(Texture3D.maxSize(gl) >= ROD, "needs 3D textures " + ROD + " wide");
             GpuAndReference both = new GpuAndReference(gl, rod);
             try {
                 RenderComparison ftb = both.compare(gl, "α = 1e-4 ftb", s).assertMatches();
-                RenderSettings backToFront = s.toBuilder().mode(CompositingMode.BACK_TO_FRONT).build();
-                RenderComparison btf = both.compare(gl, "α = 1e-4 btf", backToFront).assertMatches();
+                RenderSettings backToFront =
+                        s.toBuilder().mode(CompositingMode.BACK_TO_FRONT).build();
+                RenderComparison btf =
+                        both.compare(gl, "α = 1e-4 btf", backToFront).assertMatches();
                 long rays = RenderComparison.nonBlackPixels(ftb.reference().toImage());
                 assertTrue(ftb.reference().samples() >= 10_000 * rays, "over 10⁴ samples a ray on average");
                 double worst = 0, orders = 0;
@@ -116,8 +133,9 @@ class OpacityExtremesGLTest {
                     worst = Math.max(worst, Math.abs(btf.gpuRgb()[i] - reference));
                     orders = Math.max(orders, Math.abs(ftb.gpuRgb()[i] - btf.gpuRgb()[i]));
                 }
-                System.out.printf("α = 1e-4, %d samples a ray: %s; %s; largest float error %.1e, ftb against "
-                        + "btf %.1e%n", ftb.reference().samples() / rays, ftb, btf, worst, orders);
+                System.out.printf(
+                        "α = 1e-4, %d samples a ray: %s; %s; largest float error %.1e, ftb against " + "btf %.1e%n",
+                        ftb.reference().samples() / rays, ftb, btf, worst, orders);
                 // The float opacity correction (its float 1 − α, and pow = exp2(e·log2(·)) with e = Δ'/δ) puts an
                 // error ε of up to about (1 + e)·2^-24 on every α', the same on every sample, which moves
                 // A = 1 − (1 − α')^n by n·(1 − A)·ε = (1 − A)·ln(1/(1 − A))·ε/α' ≤ ε/(2.718·α'), in either order
@@ -135,15 +153,20 @@ class OpacityExtremesGLTest {
     /** Float channel {@code i} of the reference, in the GPU's layout of 3 floats a pixel, rows top first. */
     private static double channel(ReferenceResult r, int i) {
         int px = i / 3 % r.width(), py = i / 3 / r.width();
-        return i % 3 == 0 ? r.pixel(px, py).r() : i % 3 == 1 ? r.pixel(px, py).g() : r.pixel(px, py).b();
+        return i % 3 == 0
+                ? r.pixel(px, py).r()
+                : i % 3 == 1 ? r.pixel(px, py).g() : r.pixel(px, py).b();
     }
 
     @Test
     void rendererAccumulatesTheSlabIntegralInFloat32() throws Exception {
         Volume rod = StressVolumes.rodCube(ROD, (i, j, k) -> 0);
         double exact = CompositingEmulator.exact(ALPHA_DEPTH_ONE, ROD);
-        RenderSettings base = RenderSettings.builder(1, 1).camera(StressVolumes.ALONG_X).ertThreshold(1)
-                .transferFunction1D(TestTransferFunctions.constant(1, 1, 1, ALPHA_DEPTH_ONE)).build();
+        RenderSettings base = RenderSettings.builder(1, 1)
+                .camera(StressVolumes.ALONG_X)
+                .ertThreshold(1)
+                .transferFunction1D(TestTransferFunctions.constant(1, 1, 1, ALPHA_DEPTH_ONE))
+                .build();
         GLTestContext.get().run(gl -> {
             assumeTrue(Texture3D.maxSize(gl) >= ROD, "needs 3D textures " + ROD + " wide");
             GpuAndReference both = new GpuAndReference(gl, rod);
@@ -153,7 +176,10 @@ class OpacityExtremesGLTest {
                     StringBuilder row = new StringBuilder(String.format("| %,9d |", n));
                     double referenceError = 0;
                     for (CompositingMode order : CompositingEmulator.ORDERS) {
-                        RenderSettings s = base.toBuilder().step((double) ROD / n).mode(order).build();
+                        RenderSettings s = base.toBuilder()
+                                .step((double) ROD / n)
+                                .mode(order)
+                                .build();
                         RenderComparison c = both.compare(gl, n + " samples " + order.cliName(), s);
                         assertEquals(n, both.renderer().statistics(gl).samples(), c.label() + " took every sample");
                         referenceError = c.reference().pixel(0, 0).r() - exact;
@@ -177,8 +203,8 @@ class OpacityExtremesGLTest {
 
     @Test
     void float32TargetsKeepWhatFloat16TargetsLose() throws Exception {
-        System.out.println("| samples | order | float32 target | float16 target | float16 model: nearest "
-                + "| toward zero |");
+        System.out.println(
+                "| samples | order | float32 target | float16 target | float16 model: nearest " + "| toward zero |");
         GLTestContext.get().run(gl -> {
             for (CompositingMode order : CompositingEmulator.ORDERS) {
                 for (int n : new int[] {1 << 7, 1 << 10, 1 << 13}) {
@@ -187,10 +213,11 @@ class OpacityExtremesGLTest {
                     double full = accumulateThroughTargets(gl, order, TextureFormat.RGBA32F, alpha, n) - exact;
                     double half = accumulateThroughTargets(gl, order, TextureFormat.RGBA16F, alpha, n) - exact;
                     double nearest = CompositingEmulator.accumulate(order, Storage.FLOAT16, alpha, n) - exact;
-                    double towardZero = CompositingEmulator.accumulate(order, Storage.FLOAT16_TOWARD_ZERO, alpha, n)
-                            - exact;
-                    System.out.printf("| %,9d | %s | %+.1e | %+.1e | %+.1e | %+.1e |%n", n, order.cliName(), full,
-                            half, nearest, towardZero);
+                    double towardZero =
+                            CompositingEmulator.accumulate(order, Storage.FLOAT16_TOWARD_ZERO, alpha, n) - exact;
+                    System.out.printf(
+                            "| %,9d | %s | %+.1e | %+.1e | %+.1e | %+.1e |%n",
+                            n, order.cliName(), full, half, nearest, towardZero);
                     String label = order.cliName() + ", " + n + " samples";
                     // float32 storage: the CPU model's bound n·2^-25 (AccumulationErrorTest)
                     assertTrue(Math.abs(full) <= n * 0x1p-25, label + ", float32: " + full);
@@ -198,7 +225,8 @@ class OpacityExtremesGLTest {
                     // (nearest, or toward zero as llvmpipe), within one float16 ulp of A (2^-11), since a fused
                     // multiply-add may move single roundings; from 2^10 samples both are visibly wrong
                     // (AccumulationErrorTest)
-                    assertTrue(Math.abs(half - nearest) <= 0x1p-11 || Math.abs(half - towardZero) <= 0x1p-11,
+                    assertTrue(
+                            Math.abs(half - nearest) <= 0x1p-11 || Math.abs(half - towardZero) <= 0x1p-11,
                             label + ", float16 " + half + ", models " + nearest + ", " + towardZero);
                     if (n >= 1 << 10) assertTrue(Math.abs(half) > 1 / 255.0, label + ", float16: " + half);
                 }
@@ -211,13 +239,14 @@ class OpacityExtremesGLTest {
      * Composites {@code n} samples of opacity {@code alpha} one pass each, the running opacity kept in a 1×1 target
      * of {@code format} between passes (two targets in turn), and reads it back.
      */
-    private static float accumulateThroughTargets(GL3ES3 gl, CompositingMode order, TextureFormat format, float alpha,
-                                                  int n) {
+    private static float accumulateThroughTargets(
+            GL3ES3 gl, CompositingMode order, TextureFormat format, float alpha, int n) {
         Map<String, String> defines = order == CompositingMode.BACK_TO_FRONT ? Map.of("BACK_TO_FRONT", "1") : Map.of();
         ShaderProgram program = ShaderProgram.load(gl, "common/fullscreen.vert", "test/accumulate.frag", defines);
         Geometry triangle = Geometry.fullScreenTriangle();
-        Framebuffer[] targets = {new Framebuffer("running.a", false, format),
-            new Framebuffer("running.b", false, format)};
+        Framebuffer[] targets = {
+            new Framebuffer("running.a", false, format), new Framebuffer("running.b", false, format)
+        };
         try {
             Pass[] steps = new Pass[2];
             for (int t = 0; t < 2; t++) {
@@ -225,7 +254,8 @@ class OpacityExtremesGLTest {
                 targets[t].bind(gl);
                 gl.glClearColor(0, 0, 0, 0);
                 gl.glClear(GL.GL_COLOR_BUFFER_BIT);
-                steps[t] = new Pass("step", program, triangle, targets[1 - t]).input("previous", targets[t], 0)
+                steps[t] = new Pass("step", program, triangle, targets[1 - t])
+                        .input("previous", targets[t], 0)
                         .clearColour(null);
                 steps[t].uniforms().setFloat("alpha", alpha);
             }

@@ -17,14 +17,15 @@ import tiger.render.ReferenceResult;
  * @param gpuRgb     the GPU's composite before quantization, {@code 3·w·h} floats
  * @param difference the GPU's 8-bit image against the reference's
  */
-record RenderComparison(String label, BufferedImage gpu, float[] gpuRgb, ReferenceResult reference,
-                        ImageDifference difference) {
+record RenderComparison(
+        String label, BufferedImage gpu, float[] gpuRgb, ReferenceResult reference, ImageDifference difference) {
     /**
      * The tolerance of a frame whose settings the renderer handles as the contract says: the GPU differs from the
      * reference by float32 arithmetic only (sample positions about 1e-7 apart) and by n = ceil(L/Δ) flipping by one
      * on a few pixels, which moves a ray's samples by under half a step (VolumeRendererGLTest's bound).
      */
     static final double CONTRACT_RMSE = ImageEvidence.CONTRACT_RMSE;
+
     static final int CONTRACT_MAX = ImageEvidence.CONTRACT_MAX;
 
     static RenderComparison of(String label, BufferedImage gpu, float[] gpuRgb, ReferenceResult reference) {
@@ -41,15 +42,20 @@ record RenderComparison(String label, BufferedImage gpu, float[] gpuRgb, Referen
     }
 
     /** Asserts a finite GPU frame of a non-blank reference within {@link #CONTRACT_RMSE} and {@link #CONTRACT_MAX}. */
-    RenderComparison assertMatches() { return assertWithin(CONTRACT_RMSE, CONTRACT_MAX); }
+    RenderComparison assertMatches() {
+        return assertWithin(CONTRACT_RMSE, CONTRACT_MAX);
+    }
 
     /** Asserts a finite GPU frame of a non-blank reference within {@code rmse} and {@code max} (in 1/255). */
     RenderComparison assertWithin(double rmse, int max) {
         assertEquals(0, nonFinite(), label + ": NaN or infinite GPU values");
-        assertTrue(nonBlackPixels(reference.toImage()) > 0, label + ": the reference is all black, so agreeing "
-                + "proves nothing");
-        assertTrue(difference.rmse() <= rmse && difference.max() <= max,
-                () -> this + " exceeds RMSE " + rmse + ", max " + max + "; " + ImageEvidence.write(label, gpu, reference.toImage()));
+        assertTrue(
+                nonBlackPixels(reference.toImage()) > 0,
+                label + ": the reference is all black, so agreeing " + "proves nothing");
+        assertTrue(
+                difference.rmse() <= rmse && difference.max() <= max,
+                () -> this + " exceeds RMSE " + rmse + ", max " + max + "; "
+                        + ImageEvidence.write(label, gpu, reference.toImage()));
         return this;
     }
 
@@ -65,5 +71,7 @@ record RenderComparison(String label, BufferedImage gpu, float[] gpuRgb, Referen
     }
 
     @Override
-    public String toString() { return label + ": " + difference; }
+    public String toString() {
+        return label + ": " + difference;
+    }
 }

@@ -18,8 +18,8 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import tiger.core.GLTestContext;
-import tiger.math.Ray;
 import tiger.core.Texture3D;
+import tiger.math.Ray;
 import tiger.render.CompositingMode;
 import tiger.render.ReferenceRenderer;
 import tiger.render.ReferenceResult;
@@ -43,14 +43,18 @@ class StepExtremesGLTest {
     @Test
     void everyStepFromFourVoxelsToOneSixtyFourthMatchesTheReference() throws Exception {
         Volume ml = SyntheticVolumes.marschnerLobb();
-        RenderSettings base = RenderSettings.builder(32, 32).transferFunction1D(TestTransferFunctions.ramp1D()).build();
+        RenderSettings base = RenderSettings.builder(32, 32)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .build();
         GLTestContext.get().run(gl -> {
             GpuAndReference both = new GpuAndReference(gl, ml);
             try {
                 for (double step : STEPS) {
                     for (CompositingMode order : CompositingEmulator.ORDERS) {
-                        RenderSettings s = base.toBuilder().step(step).mode(order).build();
-                        System.out.println(both.compare(gl, "step " + step + " " + order.cliName(), s).assertMatches());
+                        RenderSettings s =
+                                base.toBuilder().step(step).mode(order).build();
+                        System.out.println(both.compare(gl, "step " + step + " " + order.cliName(), s)
+                                .assertMatches());
                     }
                 }
             } finally {
@@ -72,8 +76,11 @@ class StepExtremesGLTest {
                 for (double step : STEPS) {
                     StringBuilder row = new StringBuilder(String.format("| %s |", step));
                     for (float alpha : alphas) {
-                        RenderSettings s = RenderSettings.builder(10, 10).step(step).ertThreshold(1)
-                                .transferFunction1D(TestTransferFunctions.constant(1, 1, 1, alpha)).build();
+                        RenderSettings s = RenderSettings.builder(10, 10)
+                                .step(step)
+                                .ertThreshold(1)
+                                .transferFunction1D(TestTransferFunctions.constant(1, 1, 1, alpha))
+                                .build();
                         RenderComparison c = both.compare(gl, "slab α = " + alpha + ", step " + step, s);
                         row.append(String.format(" %.1e |", checkSlab(c, box, s, alpha)));
                     }
@@ -107,8 +114,9 @@ class StepExtremesGLTest {
                 double depthError = 0x1p-20 / box.referenceStep() * -Math.log1p(-alpha);
                 double bound = (1 - exact) * (n * (1 + depth / Math.max(n, 1)) * 0x1p-24 + depthError) + n * 0x1p-24;
                 double error = Math.abs(c.gpuRgb()[3 * (py * s.width() + px)] - exact);
-                assertTrue(error <= bound, c.label() + " at (" + px + ", " + py + "): error " + error + ", bound "
-                        + bound);
+                assertTrue(
+                        error <= bound,
+                        c.label() + " at (" + px + ", " + py + "): error " + error + ", bound " + bound);
                 worst = Math.max(worst, error);
             }
         }
@@ -119,13 +127,17 @@ class StepExtremesGLTest {
     void theReferenceBoundsTheSamplesOfAVanishinglySmallStep() {
         Volume slab = StressVolumes.rodCube(64, (i, j, k) -> 0);
         float alpha = 0.05f;
-        RenderSettings s = RenderSettings.builder(1, 1).camera(StressVolumes.ALONG_X).step(1e-7).ertThreshold(1)
-                .transferFunction1D(TestTransferFunctions.constant(1, 1, 1, alpha)).build();
-        ReferenceResult r = assertTimeoutPreemptively(Duration.ofSeconds(10),
-                () -> new ReferenceRenderer(slab).render(s));
+        RenderSettings s = RenderSettings.builder(1, 1)
+                .camera(StressVolumes.ALONG_X)
+                .step(1e-7)
+                .ertThreshold(1)
+                .transferFunction1D(TestTransferFunctions.constant(1, 1, 1, alpha))
+                .build();
+        ReferenceResult r =
+                assertTimeoutPreemptively(Duration.ofSeconds(10), () -> new ReferenceRenderer(slab).render(s));
         assertEquals(ReferenceRenderer.MAX_SAMPLES_PER_RAY, r.samples(), "6.4e8 samples asked for, the bound taken");
-        assertEquals(CompositingEmulator.exact(alpha, 64), r.pixel(0, 0).r(), 1e-12,
-                "the longer pieces still integrate");
+        assertEquals(
+                CompositingEmulator.exact(alpha, 64), r.pixel(0, 0).r(), 1e-12, "the longer pieces still integrate");
     }
 
     @Test
@@ -133,27 +145,41 @@ class StepExtremesGLTest {
         Volume rod = StressVolumes.rodCube(2048, StressVolumes.random(14, 0, 1, false));
         // every mode, without early exits, so that each takes all the samples the reference takes; the range keeps
         // the projections of the rod's whole range, 0 and 1, off black and white
-        RenderSettings base = RenderSettings.builder(1, 1).mode(CompositingMode.MIP).camera(StressVolumes.ALONG_X)
-                .ertThreshold(1).projectionEarlyExit(false).valueRange(new ValueRange(-0.5, 1.5)).build();
-        assertTimeoutPreemptively(Duration.ofSeconds(60), () -> GLTestContext.get().run(gl -> {
-            assumeTrue(Texture3D.maxSize(gl) >= 2048, "needs 3D textures 2048 wide");
-            GpuAndReference both = new GpuAndReference(gl, rod);
-            try {
-                for (double step : new double[] {1 / 64.0, 1e-7}) {
-                    for (CompositingMode mode : CompositingMode.values()) {
-                        RenderSettings.Builder b = base.toBuilder().step(step).mode(mode).isoSurfaces(TestTransferFunctions.isoSurfaces());
-                        if (!mode.isProjection()) b.transferFunction1D(TestTransferFunctions.colourRamp(1e-3f));
-                        RenderComparison c = both.compare(gl, mode.cliName() + ", step " + step, b.build());
-                        // one pixel, whose RMSE is its difference: float sums of 65 000 samples may flip its level
-                        System.out.println(c.assertWithin(1, 1));
-                        assertEquals(c.reference().samples(), both.renderer().statistics(gl).samples(), c.label());
+        RenderSettings base = RenderSettings.builder(1, 1)
+                .mode(CompositingMode.MIP)
+                .camera(StressVolumes.ALONG_X)
+                .ertThreshold(1)
+                .projectionEarlyExit(false)
+                .valueRange(new ValueRange(-0.5, 1.5))
+                .build();
+        assertTimeoutPreemptively(
+                Duration.ofSeconds(60),
+                () -> GLTestContext.get().run(gl -> {
+                    assumeTrue(Texture3D.maxSize(gl) >= 2048, "needs 3D textures 2048 wide");
+                    GpuAndReference both = new GpuAndReference(gl, rod);
+                    try {
+                        for (double step : new double[] {1 / 64.0, 1e-7}) {
+                            for (CompositingMode mode : CompositingMode.values()) {
+                                RenderSettings.Builder b = base.toBuilder()
+                                        .step(step)
+                                        .mode(mode)
+                                        .isoSurfaces(TestTransferFunctions.isoSurfaces());
+                                if (!mode.isProjection()) b.transferFunction1D(TestTransferFunctions.colourRamp(1e-3f));
+                                RenderComparison c = both.compare(gl, mode.cliName() + ", step " + step, b.build());
+                                // one pixel, whose RMSE is its difference: float sums of 65 000 samples may flip its
+                                // level
+                                System.out.println(c.assertWithin(1, 1));
+                                assertEquals(
+                                        c.reference().samples(),
+                                        both.renderer().statistics(gl).samples(),
+                                        c.label());
+                            }
+                        }
+                    } finally {
+                        both.dispose(gl);
                     }
-                }
-            } finally {
-                both.dispose(gl);
-            }
-            return null;
-        }));
+                    return null;
+                }));
     }
 
     /** A loop of a shader file: its header (the parenthesized part) and its body. */
@@ -182,22 +208,30 @@ class StepExtremesGLTest {
                 Matcher m = BOUND.matcher(conjunct.strip());
                 if (m.matches()) counter = m.group(1);
             }
-            assertTrue(counter != null, loop.where() + ": no conjunct bounds the loop by r.n or a constant: "
-                    + condition);
-            boolean stepsInHeader = loop.keyword().equals("for") && parts[2].strip().equals(counter + "++");
-            boolean stepsInBody = loop.keyword().equals("while") && topLevel(loop.body()).contains(counter + "++;")
+            assertTrue(
+                    counter != null, loop.where() + ": no conjunct bounds the loop by r.n or a constant: " + condition);
+            boolean stepsInHeader =
+                    loop.keyword().equals("for") && parts[2].strip().equals(counter + "++");
+            boolean stepsInBody = loop.keyword().equals("while")
+                    && topLevel(loop.body()).contains(counter + "++;")
                     && !loop.body().contains("continue");
-            assertTrue(stepsInHeader || stepsInBody, loop.where() + ": " + counter
-                    + " does not step once an iteration");
-            assertFalse(Pattern.compile("\\b" + counter + "\\s*([-+*/]?=[^=]|--|\\+\\+)").matcher(
-                    stepsInBody ? loop.body().replaceFirst(Pattern.quote(counter + "++;"), "") : loop.body()).find(),
+            assertTrue(
+                    stepsInHeader || stepsInBody, loop.where() + ": " + counter + " does not step once an iteration");
+            assertFalse(
+                    Pattern.compile("\\b" + counter + "\\s*([-+*/]?=[^=]|--|\\+\\+)")
+                            .matcher(
+                                    stepsInBody
+                                            ? loop.body().replaceFirst(Pattern.quote(counter + "++;"), "")
+                                            : loop.body())
+                            .find(),
                     loop.where() + ": the body changes the counter " + counter);
         }
         String ray = Files.readString(Path.of("src/main/resources/shaders/raycast/ray.glsl"));
         Matcher n = Pattern.compile("r\\.n\\s*=\\s*([^;]*);").matcher(ray);
         while (n.find()) {
             String value = n.group(1).strip();
-            assertTrue(value.equals("0") || value.matches(".*\\bclamp\\(.*\\bmaxSamples\\b.*"),
+            assertTrue(
+                    value.equals("0") || value.matches(".*\\bclamp\\(.*\\bmaxSamples\\b.*"),
                     "r.n is set to 0 or clamped to maxSamples, not to " + value);
         }
         System.out.println(loops.size() + " shader loops, each bounded by r.n <= maxSamples or a constant");
@@ -209,7 +243,8 @@ class StepExtremesGLTest {
         List<Loop> loops = new ArrayList<>();
         Matcher m = LOOP.matcher(text);
         while (m.find()) {
-            String where = file.getFileName() + ":" + (text.substring(0, m.start()).split("\n", -1).length);
+            String where =
+                    file.getFileName() + ":" + (text.substring(0, m.start()).split("\n", -1).length);
             int open = m.start(2);
             String header = "", body;
             if (m.group(2).equals("(")) {
@@ -217,7 +252,8 @@ class StepExtremesGLTest {
                 header = text.substring(open + 1, close);
                 int start = close + 1;
                 while (Character.isWhitespace(text.charAt(start))) start++;
-                body = text.charAt(start) == '{' ? text.substring(start + 1, matching(text, start))
+                body = text.charAt(start) == '{'
+                        ? text.substring(start + 1, matching(text, start))
                         : text.substring(start, text.indexOf(';', start) + 1);
             } else {
                 body = text.substring(open + 1, matching(text, open));

@@ -30,9 +30,16 @@ final class StressVolumes {
                 for (int i = 0; i < nx; i++) {
                     float v = f.at(i, j, k);
                     switch (type) {
-                        case UINT8: case INT8: data.put((byte) v); break;
-                        case UINT16: case INT16: data.putShort((short) v); break;
-                        default: data.putFloat(v);
+                        case UINT8:
+                        case INT8:
+                            data.put((byte) v);
+                            break;
+                        case UINT16:
+                        case INT16:
+                            data.putShort((short) v);
+                            break;
+                        default:
+                            data.putFloat(v);
                     }
                 }
             }

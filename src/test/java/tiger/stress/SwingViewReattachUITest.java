@@ -52,6 +52,7 @@ class SwingViewReattachUITest {
         final AtomicInteger inits = new AtomicInteger(), frames = new AtomicInteger(), disposals = new AtomicInteger();
         /** Each context's live GL objects just after the scene freed its own, when more than the view's are left. */
         final List<String> leftAtDispose = new CopyOnWriteArrayList<>();
+
         private VolumeTexture texture;
         private VolumeRenderer renderer;
 
@@ -65,8 +66,11 @@ class SwingViewReattachUITest {
 
         @Override
         public Framebuffer render(GL3ES3 gl, int width, int height) {
-            renderer.render(gl, RenderSettings.builder(width, height)
-                    .transferFunction1D(TestTransferFunctions.ramp1D()).build());
+            renderer.render(
+                    gl,
+                    RenderSettings.builder(width, height)
+                            .transferFunction1D(TestTransferFunctions.ramp1D())
+                            .build());
             frames.incrementAndGet();
             return renderer.target();
         }
@@ -78,7 +82,8 @@ class SwingViewReattachUITest {
             // what the view itself keeps until after this call: its one program and its triangle's vertex array
             GLObjectCounter left = GLObjectCounter.of(gl);
             if (left.live(Kind.TEXTURE) + left.live(Kind.FRAMEBUFFER) + left.live(Kind.SHADER) != 0
-                    || left.live(Kind.PROGRAM) != 1 || left.live(Kind.VERTEX_ARRAY) != 1) {
+                    || left.live(Kind.PROGRAM) != 1
+                    || left.live(Kind.VERTEX_ARRAY) != 1) {
                 leftAtDispose.add(left.toString());
             }
             disposals.incrementAndGet();

@@ -43,14 +43,17 @@ import tiger.volume.io.Volumes;
 class VolumeLoadingStressTest {
     private static final int NX = 128, NY = 128, NZ = 64;
     private static final int TRIALS = 20;
-    private static final Volume DATA = StressVolumes.filled(VoxelType.UINT16, NX, NY, NZ,
-            StressVolumes.random(13, 0, 65536, true)).build();
+    private static final Volume DATA = StressVolumes.filled(
+                    VoxelType.UINT16, NX, NY, NZ, StressVolumes.random(13, 0, 65536, true))
+            .build();
 
     @TempDir
     Path dir;
 
     /** {@link #DATA} in one headerless file, which {@link #rawLayout()} reads. */
-    private Path rawFile() throws IOException { return Files.write(dir.resolve("volume.raw"), bytes(DATA)); }
+    private Path rawFile() throws IOException {
+        return Files.write(dir.resolve("volume.raw"), bytes(DATA));
+    }
 
     private static ReadOptions.Builder rawLayout() {
         return ReadOptions.builder().raw(NX, NY, NZ, VoxelType.UINT16, ByteOrder.LITTLE_ENDIAN, 1, 1, 1);
@@ -93,8 +96,10 @@ class VolumeLoadingStressTest {
         long direct = directBytes();
         for (int trial = 0; trial < TRIALS; trial++) {
             DoubleAccumulator reached = new DoubleAccumulator(Math::max, 0);
-            ReadOptions cancelled = options.get().progress((stage, f) -> reached.accumulate(f))
-                    .cancelled(() -> reached.get() >= 0.5).build();
+            ReadOptions cancelled = options.get()
+                    .progress((stage, f) -> reached.accumulate(f))
+                    .cancelled(() -> reached.get() >= 0.5)
+                    .build();
             assertThrows(CancellationException.class, () -> Volumes.read(path, cancelled), label);
             assertTrue(reached.get() >= 0.5 && reached.get() < 1, label + " stopped half-way, at " + reached.get());
             assertEquals(0, openFilesIn(dir), label + ", read " + trial + ": files open once the read returned");
@@ -103,8 +108,10 @@ class VolumeLoadingStressTest {
         // The reads' buffers are DATA's 2 MiB each, so 1 MiB of slack tells one from the JVM's own small buffers.
         long end = System.currentTimeMillis() + 5000;
         while (Thread.activeCount() > threads || directBytes() > direct + (1 << 20)) {
-            assertTrue(System.currentTimeMillis() < end, label + " kept " + (Thread.activeCount() - threads)
-                    + " threads and " + (directBytes() - direct) + " bytes of direct memory");
+            assertTrue(
+                    System.currentTimeMillis() < end,
+                    label + " kept " + (Thread.activeCount() - threads) + " threads and " + (directBytes() - direct)
+                            + " bytes of direct memory");
             System.gc();
             Thread.sleep(50);
         }
@@ -128,7 +135,9 @@ class VolumeLoadingStressTest {
 
     private static long directBytes() {
         return ManagementFactory.getPlatformMXBeans(BufferPoolMXBean.class).stream()
-                .filter(p -> p.getName().equals("direct")).mapToLong(BufferPoolMXBean::getMemoryUsed).sum();
+                .filter(p -> p.getName().equals("direct"))
+                .mapToLong(BufferPoolMXBean::getMemoryUsed)
+                .sum();
     }
 
     @Test
@@ -136,13 +145,17 @@ class VolumeLoadingStressTest {
     void loadingOnABackgroundThreadWhileRendering() throws Exception {
         Path raw = rawFile();
         Volume shown = SyntheticVolumes.marschnerLobb(33);
-        RenderSettings s = RenderSettings.builder(48, 48).transferFunction1D(TestTransferFunctions.ramp1D()).build();
+        RenderSettings s = RenderSettings.builder(48, 48)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .build();
         AtomicReference<Thread> reader = new AtomicReference<>();
         // a slow disk: each progress report of the reading thread waits a little, so the read spans many frames
-        ReadOptions slow = rawLayout().progress((stage, f) -> {
-            reader.set(Thread.currentThread());
-            sleep(2);
-        }).build();
+        ReadOptions slow = rawLayout()
+                .progress((stage, f) -> {
+                    reader.set(Thread.currentThread());
+                    sleep(2);
+                })
+                .build();
         GLTestContext.get().run(gl -> {
             GpuAndReference view = new GpuAndReference(gl, shown);
             try {
@@ -161,7 +174,8 @@ class VolumeLoadingStressTest {
                 assertTrue(reader.get() != Thread.currentThread(), "the read ran off the GL thread");
                 assertArrayEquals(bytes(DATA), bytes(loaded));
                 System.out.println(during + " frames rendered while the volume loaded; "
-                        + GpuAndReference.compareOnce(gl, "the loaded volume", loaded, s).assertMatches());
+                        + GpuAndReference.compareOnce(gl, "the loaded volume", loaded, s)
+                                .assertMatches());
             } finally {
                 view.dispose(gl);
             }

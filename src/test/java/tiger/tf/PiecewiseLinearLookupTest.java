@@ -32,8 +32,9 @@ class PiecewiseLinearLookupTest {
     void aRampBetweenControlPointsNeedsTwoPiecesPerInnerPointAndLeavesFlatOnesOut() {
         // clear up to 0.3 (flat, left out), a ramp to 0.6, then constant: the knot at 0.6 falls between texel
         // centres, so the centres on either side of it make a short piece of its own
-        TransferFunctionImage table = TransferFunction1D.of(point(0.3, 0, 0, 0, 0), point(0.6, 1, 0.5, 0.25, 0.8),
-                point(1, 1, 0.5, 0.25, 0.8)).bake(256);
+        TransferFunctionImage table = TransferFunction1D.of(
+                        point(0.3, 0, 0, 0, 0), point(0.6, 1, 0.5, 0.25, 0.8), point(1, 1, 0.5, 0.25, 0.8))
+                .bake(256);
         PiecewiseLinearLookup pieces = PiecewiseLinearLookup.of(table, 8).orElseThrow();
         assertEquals(3, pieces.pieces(), "the ramp, the short piece over 0.6's knot, and the one before 0.3's");
         assertSameLookup(table, pieces);
@@ -41,8 +42,12 @@ class PiecewiseLinearLookupTest {
 
     @Test
     void thePresetsThatAreLinearPiecesMatchTheirTables() {
-        for (TransferFunction1D tf : new TransferFunction1D[] {TransferFunctionPresets.darkRampToWhite(),
-                TransferFunctionPresets.highBand(), TransferFunctionPresets.middleBand(), TransferFunctionPresets.industrialCt()}) {
+        for (TransferFunction1D tf : new TransferFunction1D[] {
+            TransferFunctionPresets.darkRampToWhite(),
+            TransferFunctionPresets.highBand(),
+            TransferFunctionPresets.middleBand(),
+            TransferFunctionPresets.industrialCt()
+        }) {
             for (int width : new int[] {2, 17, 256, 4096}) {
                 TransferFunctionImage table = tf.bake(width);
                 assertSameLookup(table, PiecewiseLinearLookup.of(table, width).orElseThrow());
@@ -80,7 +85,8 @@ class PiecewiseLinearLookupTest {
 
     @Test
     void aTableWiderThanTheSearchIsNotSearched() {
-        TransferFunctionImage table = TransferFunctionPresets.darkRampToWhite().bake(PiecewiseLinearLookup.MAX_WIDTH + 1);
+        TransferFunctionImage table =
+                TransferFunctionPresets.darkRampToWhite().bake(PiecewiseLinearLookup.MAX_WIDTH + 1);
         assertTrue(PiecewiseLinearLookup.of(table, 8).isEmpty());
     }
 

@@ -38,7 +38,10 @@ class TransferFunction1DTest {
     @Test
     void pointsSharingAPositionMakeAStepTakingTheLaterOne() {
         TransferFunction1D step = TransferFunction1D.of(
-                new ControlPoint(0, RED), new ControlPoint(0.5, RED), new ControlPoint(0.5, BLUE), new ControlPoint(1, BLUE));
+                new ControlPoint(0, RED),
+                new ControlPoint(0.5, RED),
+                new ControlPoint(0.5, BLUE),
+                new ControlPoint(1, BLUE));
         assertEquals(RED, step.evaluate(0.4999));
         assertEquals(BLUE, step.evaluate(0.5));
     }
@@ -60,7 +63,8 @@ class TransferFunction1DTest {
 
     @Test
     void bakesTheValuesAtTexelCentres() {
-        TransferFunction1D atCentres = TransferFunction1D.of(new ControlPoint(0.125, RED), new ControlPoint(0.625, BLUE));
+        TransferFunction1D atCentres =
+                TransferFunction1D.of(new ControlPoint(0.125, RED), new ControlPoint(0.625, BLUE));
         TransferFunctionImage baked = atCentres.bake(4);
         assertEquals(4, baked.width());
         assertEquals(1, baked.height());
@@ -75,18 +79,28 @@ class TransferFunction1DTest {
         assertThrows(IllegalArgumentException.class, () -> new TransferFunction1D(List.of()));
         assertThrows(IllegalArgumentException.class, () -> new ControlPoint(1.5, RED));
         assertThrows(IllegalArgumentException.class, () -> new ControlPoint(0.5, new Rgba(0, 0, 0, 2)));
-        assertThrows(IllegalStateException.class, () -> TransferFunction1D.of(new ControlPoint(0, RED)).withoutPoint(0));
+        assertThrows(
+                IllegalStateException.class,
+                () -> TransferFunction1D.of(new ControlPoint(0, RED)).withoutPoint(0));
     }
 
     static Rgba mix(Rgba a, Rgba b, double t) {
-        return new Rgba(a.r() + (b.r() - a.r()) * t, a.g() + (b.g() - a.g()) * t, a.b() + (b.b() - a.b()) * t,
+        return new Rgba(
+                a.r() + (b.r() - a.r()) * t,
+                a.g() + (b.g() - a.g()) * t,
+                a.b() + (b.b() - a.b()) * t,
                 a.a() + (b.a() - a.a()) * t);
     }
 
-    static void assertRgba(Rgba expected, Rgba actual) { assertRgba(expected, actual, 1e-12); }
+    static void assertRgba(Rgba expected, Rgba actual) {
+        assertRgba(expected, actual, 1e-12);
+    }
 
     static void assertRgba(Rgba expected, Rgba actual, double tolerance) {
-        assertArrayEquals(new double[] {expected.r(), expected.g(), expected.b(), expected.a()},
-                new double[] {actual.r(), actual.g(), actual.b(), actual.a()}, tolerance, () -> "expected " + expected + ", got " + actual);
+        assertArrayEquals(
+                new double[] {expected.r(), expected.g(), expected.b(), expected.a()},
+                new double[] {actual.r(), actual.g(), actual.b(), actual.a()},
+                tolerance,
+                () -> "expected " + expected + ", got " + actual);
     }
 }

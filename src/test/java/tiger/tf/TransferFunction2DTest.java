@@ -17,6 +17,7 @@ class TransferFunction2DTest {
 
     /** A hard rectangle over low gradients and a soft triangle on the boundary at 0.7. */
     private final RectangleWidget box = new RectangleWidget(0.1, 0.0, 0.4, 0.5, ORANGE, 0);
+
     private final TriangleWidget boundary = new TriangleWidget(0.7, 0.4, 1, CYAN, 1);
     private final TransferFunction2D tf = TransferFunction2D.of(box, boundary);
 
@@ -51,7 +52,13 @@ class TransferFunction2DTest {
         RectangleWidget under = new RectangleWidget(0, 0, 1, 1, CYAN, 0);
         Rgba both = TransferFunction2D.of(box, under).evaluate(0.25, 0.25);
         double wo = ORANGE.a(), wc = CYAN.a();
-        assertRgba(new Rgba((wo * 1 + wc * 0) / (wo + wc), (wo * 0.5 + wc * 0.8) / (wo + wc), (wo * 0 + wc * 1) / (wo + wc), 0.8), both);
+        assertRgba(
+                new Rgba(
+                        (wo * 1 + wc * 0) / (wo + wc),
+                        (wo * 0.5 + wc * 0.8) / (wo + wc),
+                        (wo * 0 + wc * 1) / (wo + wc),
+                        0.8),
+                both);
     }
 
     @Test

@@ -51,14 +51,17 @@ class TransferFunctionFilesTest {
         FixedTransferFunction fixed = assertInstanceOf(FixedTransferFunction.class, TransferFunctionFiles.open(png));
         assertEquals(TransferFunctionImage.read(png), fixed.image());
         assertFalse(fixed.usesGradient(), "identical rows are a 1D TF");
-        assertTrue(new FixedTransferFunction(TransferFunctionPresets.gradientBoundaries().bake(16)).usesGradient());
+        assertTrue(new FixedTransferFunction(
+                        TransferFunctionPresets.gradientBoundaries().bake(16))
+                .usesGradient());
     }
 
     @Test
     void savingAFixedTfDropsTheSidecarThatWouldContradictIt() throws IOException {
         Path png = dir.resolve("tf.png");
         TransferFunctionFiles.save(TransferFunctionPresets.middleBand(), png, 64, PngDepth.BITS_8);
-        TransferFunction fixed = new FixedTransferFunction(TransferFunctionPresets.highBand().bake(64));
+        TransferFunction fixed =
+                new FixedTransferFunction(TransferFunctionPresets.highBand().bake(64));
         TransferFunctionFiles.save(fixed, png, 64, PngDepth.BITS_8);
         assertFalse(Files.exists(TransferFunctionFiles.sidecarOf(png)));
         assertEquals(new FixedTransferFunction(TransferFunctionImage.read(png)), TransferFunctionFiles.open(png));

@@ -29,7 +29,9 @@ class TransferFunctionImageIdentityTest {
         assertNotEquals(a, TransferFunctionImage.fromRgba(2, 2, one), "one value differs");
         assertNotEquals(a, TransferFunctionImage.fromRgba(4, 1, table(4, 0.5f)), "same texels, other shape");
         assertNotEquals(a, TransferFunctionImage.fromRgba(1, 4, table(4, 0.5f)));
-        assertNotEquals(a.hashCode(), TransferFunctionImage.fromRgba(4, 1, table(4, 0.5f)).hashCode());
+        assertNotEquals(
+                a.hashCode(),
+                TransferFunctionImage.fromRgba(4, 1, table(4, 0.5f)).hashCode());
         assertNotEquals(a.hashCode(), TransferFunctionImage.fromRgba(2, 2, one).hashCode());
         assertNotEquals(a, "not a table");
     }
@@ -41,10 +43,18 @@ class TransferFunctionImageIdentityTest {
         assertThrows(IllegalArgumentException.class, () -> TransferFunctionImage.fromRgba(1, 0, new float[0]));
         assertThrows(IllegalArgumentException.class, () -> TransferFunctionImage.fromRgba(1, 1, new float[3]));
         assertThrows(IllegalArgumentException.class, () -> TransferFunctionImage.fromRgba(1, 1, new float[5]));
-        assertThrows(IllegalArgumentException.class, () -> TransferFunctionImage.fromRgba(1, 1, new float[] {0, 0, 0, 1.0001f}));
-        assertThrows(IllegalArgumentException.class, () -> TransferFunctionImage.fromRgba(1, 1, new float[] {-0.0001f, 0, 0, 1}));
-        assertThrows(IllegalArgumentException.class, () -> TransferFunctionImage.fromRgba(1, 1, new float[] {Float.NaN, 0, 0, 1}));
-        assertThrows(IllegalArgumentException.class, () -> TransferFunctionImage.fromRgba((1 << 12) + 1, 1 << 12, new float[4]),
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> TransferFunctionImage.fromRgba(1, 1, new float[] {0, 0, 0, 1.0001f}));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> TransferFunctionImage.fromRgba(1, 1, new float[] {-0.0001f, 0, 0, 1}));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> TransferFunctionImage.fromRgba(1, 1, new float[] {Float.NaN, 0, 0, 1}));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> TransferFunctionImage.fromRgba((1 << 12) + 1, 1 << 12, new float[4]),
                 "past the texel limit, refused before the table is read");
     }
 }

@@ -11,7 +11,6 @@ import java.awt.image.BufferedImage;
 import java.awt.image.ComponentColorModel;
 import java.awt.image.DataBuffer;
 import java.awt.image.IndexColorModel;
-import java.awt.image.WritableRaster;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -31,14 +30,20 @@ class TransferFunctionImageTest {
         int bands = space.getNumComponents() + (alpha ? 1 : 0);
         int[] sizes = new int[bands];
         Arrays.fill(sizes, bits);
-        ComponentColorModel model = new ComponentColorModel(space, sizes, alpha, false,
-                alpha ? Transparency.TRANSLUCENT : Transparency.OPAQUE, bits == 16 ? DataBuffer.TYPE_USHORT : DataBuffer.TYPE_BYTE);
+        ComponentColorModel model = new ComponentColorModel(
+                space,
+                sizes,
+                alpha,
+                false,
+                alpha ? Transparency.TRANSLUCENT : Transparency.OPAQUE,
+                bits == 16 ? DataBuffer.TYPE_USHORT : DataBuffer.TYPE_BYTE);
         return new BufferedImage(model, model.createCompatibleWritableRaster(w, h), false, null);
     }
 
     private Path write(BufferedImage image, String name) throws IOException {
         Path file = dir.resolve(name);
-        assertTrue(ImageIO.write(image, name.substring(name.lastIndexOf('.') + 1), file.toFile()), "writer for " + name);
+        assertTrue(
+                ImageIO.write(image, name.substring(name.lastIndexOf('.') + 1), file.toFile()), "writer for " + name);
         return file;
     }
 
@@ -81,18 +86,33 @@ class TransferFunctionImageTest {
     void greyGreyAlphaRgbAndPaletteConvertAsDocumented() throws IOException {
         BufferedImage grey = componentImage(1, 1, ColorSpace.getInstance(ColorSpace.CS_GRAY), 16, false);
         grey.getRaster().setPixel(0, 0, new int[] {1000});
-        assertRgba(1000 / 65535.0, 1000 / 65535.0, 1000 / 65535.0, 1, TransferFunctionImage.read(write(grey, "grey.png")).texel(0, 0));
+        assertRgba(
+                1000 / 65535.0,
+                1000 / 65535.0,
+                1000 / 65535.0,
+                1,
+                TransferFunctionImage.read(write(grey, "grey.png")).texel(0, 0));
 
         BufferedImage greyAlpha = componentImage(1, 1, ColorSpace.getInstance(ColorSpace.CS_GRAY), 8, true);
         greyAlpha.getRaster().setPixel(0, 0, new int[] {51, 204});
-        assertRgba(0.2, 0.2, 0.2, 0.8, TransferFunctionImage.read(write(greyAlpha, "greyalpha.png")).texel(0, 0));
+        assertRgba(
+                0.2,
+                0.2,
+                0.2,
+                0.8,
+                TransferFunctionImage.read(write(greyAlpha, "greyalpha.png")).texel(0, 0));
 
         BufferedImage rgb = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB);
         rgb.setRGB(0, 0, 0x336699);
-        assertRgba(0.2, 0.4, 0.6, 1, TransferFunctionImage.read(write(rgb, "rgb.png")).texel(0, 0));
+        assertRgba(
+                0.2,
+                0.4,
+                0.6,
+                1,
+                TransferFunctionImage.read(write(rgb, "rgb.png")).texel(0, 0));
 
-        IndexColorModel palette = new IndexColorModel(8, 2, new byte[] {0, (byte) 255}, new byte[] {0, 51},
-                new byte[] {0, 102}, new byte[] {0, (byte) 153});
+        IndexColorModel palette = new IndexColorModel(
+                8, 2, new byte[] {0, (byte) 255}, new byte[] {0, 51}, new byte[] {0, 102}, new byte[] {0, (byte) 153});
         BufferedImage indexed = new BufferedImage(2, 1, BufferedImage.TYPE_BYTE_INDEXED, palette);
         indexed.getRaster().setSample(1, 0, 0, 1);
         TransferFunctionImage tf = TransferFunctionImage.read(write(indexed, "palette.png"));
@@ -136,7 +156,8 @@ class TransferFunctionImageTest {
 
     @Test
     void lookupIsLinearBetweenCentresAndClampedOutside() {
-        TransferFunctionImage tf = TransferFunctionImage.fromRgba(2, 1, new float[] {0, 0.5f, 1, 0.25f, 1, 0.5f, 0, 0.75f});
+        TransferFunctionImage tf =
+                TransferFunctionImage.fromRgba(2, 1, new float[] {0, 0.5f, 1, 0.25f, 1, 0.5f, 0, 0.75f});
         assertRgba(0.5, 0.5, 0.5, 0.5, tf.lookup1D(0.5));
         assertRgba(0.25, 0.5, 0.75, 0.375, tf.lookup1D(0.375));
         assertRgba(0, 0.5, 1, 0.25, tf.lookup1D(0));
@@ -148,7 +169,8 @@ class TransferFunctionImageTest {
     void oneDimensionalLookupIsAtTheVerticalMiddle() {
         TransferFunctionImage two = TransferFunctionImage.fromRgba(1, 2, new float[] {0, 0, 0, 0, 1, 1, 1, 1});
         assertRgba(0.5, 0.5, 0.5, 0.5, two.lookup1D(0.3));
-        TransferFunctionImage three = TransferFunctionImage.fromRgba(1, 3, new float[] {0, 0, 0, 0, 0.2f, 0.2f, 0.2f, 0.2f, 1, 1, 1, 1});
+        TransferFunctionImage three =
+                TransferFunctionImage.fromRgba(1, 3, new float[] {0, 0, 0, 0, 0.2f, 0.2f, 0.2f, 0.2f, 1, 1, 1, 1});
         assertRgba(0.2, 0.2, 0.2, 0.2, three.lookup1D(0.9));
     }
 
@@ -178,8 +200,12 @@ class TransferFunctionImageTest {
     void programmaticTablesAreValidated() {
         assertThrows(IllegalArgumentException.class, () -> TransferFunctionImage.fromRgba(2, 1, new float[4]));
         assertThrows(IllegalArgumentException.class, () -> TransferFunctionImage.fromRgba(0, 1, new float[0]));
-        assertThrows(IllegalArgumentException.class, () -> TransferFunctionImage.fromRgba(1, 1, new float[] {0, 0, 0, 1.5f}));
-        assertThrows(IllegalArgumentException.class, () -> TransferFunctionImage.fromRgba(1, 1, new float[] {0, Float.NaN, 0, 1}));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> TransferFunctionImage.fromRgba(1, 1, new float[] {0, 0, 0, 1.5f}));
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> TransferFunctionImage.fromRgba(1, 1, new float[] {0, Float.NaN, 0, 1}));
     }
 
     @Test

@@ -13,8 +13,9 @@ import org.junit.jupiter.api.io.TempDir;
 class TransferFunctionPngWriterTest {
     /** Two rows that differ, with colour kept under zero opacity and values between the 8-bit steps. */
     private static final TransferFunctionImage TABLE = TransferFunctionImage.fromRgba(3, 2, new float[] {
-            0.2f, 0.4f, 0.6f, 0f, 1f, 0f, 0.5f, 0.001f, 0.123456f, 0.5f, 0.999f, 1f,
-            0f, 0f, 0f, 1f, 0.75f, 0.25f, 0.01f, 0.3333f, 1f, 1f, 1f, 0.5f});
+        0.2f, 0.4f, 0.6f, 0f, 1f, 0f, 0.5f, 0.001f, 0.123456f, 0.5f, 0.999f, 1f,
+        0f, 0f, 0f, 1f, 0.75f, 0.25f, 0.01f, 0.3333f, 1f, 1f, 1f, 0.5f
+    });
 
     @Test
     void eightBitPngsHoldEachChannelRoundedToTheNearest255th(@TempDir Path dir) throws IOException {
@@ -39,7 +40,8 @@ class TransferFunctionPngWriterTest {
     private static void assertRoundTrip(Path png, PngDepth depth) throws IOException {
         TransferFunctionPngWriter.write(TABLE, depth, png);
         BufferedImage image = ImageIO.read(png.toFile());
-        for (int band = 0; band < 4; band++) assertEquals(depth.bits(), image.getColorModel().getComponentSize(band));
+        for (int band = 0; band < 4; band++)
+            assertEquals(depth.bits(), image.getColorModel().getComponentSize(band));
         float[] written = TABLE.texels(), read = TransferFunctionImage.read(png).texels();
         int max = depth.maxSample();
         for (int i = 0; i < written.length; i++) {

@@ -31,7 +31,10 @@ class TransferFunctionPresetsTest {
 
         TransferFunction2D boundaries = TransferFunctionPresets.gradientBoundaries();
         assertEquals(0, boundaries.evaluate(0.47, 0.9).a(), "between boundaries");
-        assertTrue(boundaries.evaluate(0.38, 0.2).a() < boundaries.evaluate(0.38, 0.9).a(), "rises with gradient");
+        assertTrue(
+                boundaries.evaluate(0.38, 0.2).a()
+                        < boundaries.evaluate(0.38, 0.9).a(),
+                "rises with gradient");
     }
 
     @Test
@@ -45,14 +48,20 @@ class TransferFunctionPresetsTest {
         assertTrue(skin.evaluate(CT.normalize(-200)).a() > 0.3);
 
         ValueRange narrow = new ValueRange(-200, 1800);
-        TransferFunction1DTest.assertRgba(TransferFunctionPresets.ctBone(CT).evaluate(CT.normalize(500)),
+        TransferFunction1DTest.assertRgba(
+                TransferFunctionPresets.ctBone(CT).evaluate(CT.normalize(500)),
                 TransferFunctionPresets.ctBone(narrow).evaluate(narrow.normalize(500)));
     }
 
     @Test
     void everyPresetHasItsOwnName() {
         List<TransferFunctionPresets.Preset> all = TransferFunctionPresets.all(CT);
-        assertEquals(all.size(), all.stream().map(TransferFunctionPresets.Preset::name).collect(Collectors.toSet()).size());
+        assertEquals(
+                all.size(),
+                all.stream()
+                        .map(TransferFunctionPresets.Preset::name)
+                        .collect(Collectors.toSet())
+                        .size());
         assertTrue(all.size() >= 6, "the thesis's four and CT bone and skin");
     }
 }

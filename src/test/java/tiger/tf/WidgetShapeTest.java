@@ -34,7 +34,11 @@ class WidgetShapeTest {
         assertEquals(0, t.opacityAt(0.5, 0.5000001), "nothing above the top edge");
         assertEquals(0, t.opacityAt(0.5, -0.0000001), "nothing below gradient 0");
         assertEquals(0, new TriangleWidget(0.5, 0.5, 0, HALF, 0.5).opacityAt(0.5, 0), "a flat triangle is empty");
-        assertEquals(0.5, new TriangleWidget(0.5, 0.5, 0.5, HALF, 0).opacityAt(0.5 + 0.12, 0.25), EPS, "softness 0 is a hard edge");
+        assertEquals(
+                0.5,
+                new TriangleWidget(0.5, 0.5, 0.5, HALF, 0).opacityAt(0.5 + 0.12, 0.25),
+                EPS,
+                "softness 0 is a hard edge");
     }
 
     @Test
@@ -48,9 +52,15 @@ class WidgetShapeTest {
         assertEquals(new java.awt.geom.Rectangle2D.Double(0.25, 0, 0.5, 0.75), s.getBounds2D());
         assertEquals(List.of(new Point2D.Double(0.25, 0.75), new Point2D.Double(0.75, 0.75)), t.handles());
         TriangleWidget dragged = t.withHandle(1, 0.875, 0.5);
-        assertEquals(new TriangleWidget(0.5, 0.75, 0.5, HALF, 0.25), dragged, "a corner sets width about the apex and height");
+        assertEquals(
+                new TriangleWidget(0.5, 0.75, 0.5, HALF, 0.25),
+                dragged,
+                "a corner sets width about the apex and height");
         assertEquals(new TriangleWidget(0.5, 0.25, 0, HALF, 0.25), t.withHandle(0, 0.375, -1), "the height stops at 0");
-        assertEquals(new TriangleWidget(0.625, 0.5, 0.75, HALF, 0.25), t.translated(0.125, 0.3), "the apex stays at gradient 0");
+        assertEquals(
+                new TriangleWidget(0.625, 0.5, 0.75, HALF, 0.25),
+                t.translated(0.125, 0.3),
+                "the apex stays at gradient 0");
         Rgba red = new Rgba(1, 0, 0, 1);
         assertEquals(new TriangleWidget(0.5, 0.5, 0.75, red, 0.25), t.withColour(red));
         assertEquals(new TriangleWidget(0.5, 0.5, 0.75, HALF, 0.75), t.withSoftness(0.75));
@@ -77,12 +87,23 @@ class WidgetShapeTest {
     @Test
     void rectangleOutlineHandlesAndEdits() {
         RectangleWidget r = new RectangleWidget(0.25, 0.125, 0.75, 0.5, HALF, 0.5);
-        assertEquals(new java.awt.geom.Rectangle2D.Double(0.25, 0.125, 0.5, 0.375), r.outline().getBounds2D());
-        assertEquals(List.of(new Point2D.Double(0.25, 0.125), new Point2D.Double(0.75, 0.125),
-                new Point2D.Double(0.75, 0.5), new Point2D.Double(0.25, 0.5)), r.handles());
-        assertEquals(new RectangleWidget(0.25, 0.125, 0.875, 0.625, HALF, 0.5), r.withHandle(2, 0.875, 0.625),
+        assertEquals(
+                new java.awt.geom.Rectangle2D.Double(0.25, 0.125, 0.5, 0.375),
+                r.outline().getBounds2D());
+        assertEquals(
+                List.of(
+                        new Point2D.Double(0.25, 0.125),
+                        new Point2D.Double(0.75, 0.125),
+                        new Point2D.Double(0.75, 0.5),
+                        new Point2D.Double(0.25, 0.5)),
+                r.handles());
+        assertEquals(
+                new RectangleWidget(0.25, 0.125, 0.875, 0.625, HALF, 0.5),
+                r.withHandle(2, 0.875, 0.625),
                 "the top-right corner moves, the bottom-left stays");
-        assertEquals(new RectangleWidget(0, 0, 0.25, 0.5, HALF, 0.5), r.withHandle(1, 0, 0),
+        assertEquals(
+                new RectangleWidget(0, 0, 0.25, 0.5, HALF, 0.5),
+                r.withHandle(1, 0, 0),
                 "dragged past the opposite corner, the rectangle flips");
         assertEquals(new RectangleWidget(0.375, 0, 0.875, 0.375, HALF, 0.5), r.translated(0.125, -0.125));
         Rgba red = new Rgba(1, 0, 0, 1);

@@ -33,7 +33,11 @@ class CropClipPanelTest {
             assertEquals(0.6, c.cropMin().y(), 1e-12, "a crossed pair keeps the box between them");
             assertEquals(0.7, c.cropMax().y(), 1e-12);
             p.cropSlider(3).setValue(0.7);
-            assertEquals(CropClipPanel.THINNEST, p.clipping(camera).cropMax().y() - p.clipping(camera).cropMin().y(), 1e-12);
+            assertEquals(
+                    CropClipPanel.THINNEST,
+                    p.clipping(camera).cropMax().y()
+                            - p.clipping(camera).cropMin().y(),
+                    1e-12);
             p.planeSwitch().setSelected(true);
             p.planeDepth().setValue(0.2);
             ClipPlane plane = p.clipping(camera).planes().get(0);

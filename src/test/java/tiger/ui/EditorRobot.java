@@ -38,13 +38,21 @@ final class EditorRobot implements AutoCloseable {
         window.show(new Dimension(860, 460));
     }
 
-    static <T> T onEdt(Callable<T> query) { return GuiActionRunner.execute(query); }
+    static <T> T onEdt(Callable<T> query) {
+        return GuiActionRunner.execute(query);
+    }
 
-    TransferFunction value() { return onEdt(() -> frame.getEditor().getModel().getValue()); }
+    TransferFunction value() {
+        return onEdt(() -> frame.getEditor().getModel().getValue());
+    }
 
-    void click(Component c, Point p) { robot.click(c, p); }
+    void click(Component c, Point p) {
+        robot.click(c, p);
+    }
 
-    void doubleClick(Component c, Point p) { robot.click(c, p, MouseButton.LEFT_BUTTON, 2); }
+    void doubleClick(Component c, Point p) {
+        robot.click(c, p, MouseButton.LEFT_BUTTON, 2);
+    }
 
     /**
      * Presses at {@code from}, moves there in a few steps as a hand would, and releases at {@code to}; returns once
@@ -54,9 +62,11 @@ final class EditorRobot implements AutoCloseable {
     void drag(Component c, Point from, Point to) {
         AtomicBoolean released = new AtomicBoolean();
         MouseAdapter watch = new MouseAdapter() { // added last, so it hears the release after c's own listeners
-            @Override
-            public void mouseReleased(MouseEvent e) { released.set(true); }
-        };
+                    @Override
+                    public void mouseReleased(MouseEvent e) {
+                        released.set(true);
+                    }
+                };
         onEdt(() -> {
             c.addMouseListener(watch);
             return null;
@@ -67,10 +77,14 @@ final class EditorRobot implements AutoCloseable {
                 robot.moveMouse(c, new Point(from.x + (to.x - from.x) * step / 4, from.y + (to.y - from.y) * step / 4));
             }
             robot.releaseMouse(MouseButton.LEFT_BUTTON);
-            Pause.pause(new Condition("the release to reach " + c.getName()) {
-                @Override
-                public boolean test() { return released.get(); }
-            }, 10_000);
+            Pause.pause(
+                    new Condition("the release to reach " + c.getName()) {
+                        @Override
+                        public boolean test() {
+                            return released.get();
+                        }
+                    },
+                    10_000);
         } finally {
             onEdt(() -> {
                 c.removeMouseListener(watch);
@@ -86,7 +100,9 @@ final class EditorRobot implements AutoCloseable {
         robot.releaseKey(KeyEvent.VK_CONTROL);
     }
 
-    void key(int code) { robot.pressAndReleaseKeys(code); }
+    void key(int code) {
+        robot.pressAndReleaseKeys(code);
+    }
 
     /**
      * File ▸ Open…, then the file chooser: {@code file}'s whole path typed in. (Choosing the folder and then the file
@@ -111,12 +127,19 @@ final class EditorRobot implements AutoCloseable {
 
     /** Waits for the editor to have opened or saved {@code file}, as the dialog closes before that happens. */
     private void awaitFile(File file, String what) {
-        Pause.pause(new Condition("the editor to " + what + " " + file) {
-            @Override
-            public boolean test() { return file.toPath().equals(onEdt(() -> frame.getEditor().getFile())); }
-        }, 10_000);
+        Pause.pause(
+                new Condition("the editor to " + what + " " + file) {
+                    @Override
+                    public boolean test() {
+                        return file.toPath()
+                                .equals(onEdt(() -> frame.getEditor().getFile()));
+                    }
+                },
+                10_000);
     }
 
     @Override
-    public void close() { window.cleanUp(); }
+    public void close() {
+        window.cleanUp();
+    }
 }

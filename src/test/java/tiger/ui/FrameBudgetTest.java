@@ -18,7 +18,9 @@ import tiger.volume.Volume;
 
 /** The progressive view's cheaper settings and when it uses them; GL-free. */
 class FrameBudgetTest {
-    private static final RenderSettings FULL = RenderSettings.builder(640, 640).transferFunction1D(TestTransferFunctions.ramp1D()).build();
+    private static final RenderSettings FULL = RenderSettings.builder(640, 640)
+            .transferFunction1D(TestTransferFunctions.ramp1D())
+            .build();
 
     @Test
     void fewerPixelsHoldTheBudget() {
@@ -39,7 +41,11 @@ class FrameBudgetTest {
         assertEquals(80, cheap.width(), "an eighth of the side, the smallest");
         assertEquals(2 * FULL.step(), cheap.step(), 1e-12);
         b.measured(FULL, 1e9);
-        assertEquals(FrameBudget.MAX_STEP_FACTOR * FULL.step(), b.interactive(FULL).step(), 1e-12, "the step grows 8x at most");
+        assertEquals(
+                FrameBudget.MAX_STEP_FACTOR * FULL.step(),
+                b.interactive(FULL).step(),
+                1e-12,
+                "the step grows 8x at most");
     }
 
     @Test
@@ -54,7 +60,8 @@ class FrameBudgetTest {
         FrameBudget b = new FrameBudget(50);
         b.measured(FULL, 400);
         b.measured(FULL, 800); // the model halfway between: 600 ms for the full frame
-        assertEquals(Math.round(640 * Math.sqrt(50.0 / 600)), b.interactive(FULL).width());
+        assertEquals(
+                Math.round(640 * Math.sqrt(50.0 / 600)), b.interactive(FULL).width());
     }
 
     @Test
@@ -64,7 +71,8 @@ class FrameBudgetTest {
         RenderSettings half = b.refining(FULL, quarter);
         assertEquals(320, half.width());
         assertEquals(FULL.step(), half.step());
-        assertNull(b.refining(FULL, FULL.toBuilder().size(400, 400).build()), "no stage between 5/8 and the final image");
+        assertNull(
+                b.refining(FULL, FULL.toBuilder().size(400, 400).build()), "no stage between 5/8 and the final image");
     }
 
     @Test
@@ -78,11 +86,30 @@ class FrameBudgetTest {
         Volume v = SyntheticVolumes.marschnerLobb(9);
         Mat4 m = Mat4.identity();
         FrameRequest a = new FrameRequest(v, null, m, FULL);
-        assertTrue(new FrameRequest(v, null, Mat4.translation(new tiger.math.Vec3(0.1, 0, 0)), FULL).isInteractionAfter(a));
-        assertTrue(request(v, FULL.toBuilder().camera(Camera.defaults().withOrbit(10, 0, 2)).build()).isInteractionAfter(a));
-        assertTrue(request(v, FULL.toBuilder().transferFunction1D(TestTransferFunctions.curved1D()).step(0.25).build()).isInteractionAfter(a));
-        assertFalse(request(v, FULL.toBuilder().shading(Shading.DEFAULT).build()).isInteractionAfter(a), "shading is not");
-        assertFalse(request(v, FULL.toBuilder().transferFunction2D(TestTransferFunctions.boundaries2D()).build()).isInteractionAfter(a),
+        assertTrue(new FrameRequest(v, null, Mat4.translation(new tiger.math.Vec3(0.1, 0, 0)), FULL)
+                .isInteractionAfter(a));
+        assertTrue(request(
+                        v,
+                        FULL.toBuilder()
+                                .camera(Camera.defaults().withOrbit(10, 0, 2))
+                                .build())
+                .isInteractionAfter(a));
+        assertTrue(request(
+                        v,
+                        FULL.toBuilder()
+                                .transferFunction1D(TestTransferFunctions.curved1D())
+                                .step(0.25)
+                                .build())
+                .isInteractionAfter(a));
+        assertFalse(
+                request(v, FULL.toBuilder().shading(Shading.DEFAULT).build()).isInteractionAfter(a), "shading is not");
+        assertFalse(
+                request(
+                                v,
+                                FULL.toBuilder()
+                                        .transferFunction2D(TestTransferFunctions.boundaries2D())
+                                        .build())
+                        .isInteractionAfter(a),
                 "a TF of another kind is not");
         assertFalse(request(SyntheticVolumes.marschnerLobb(9), FULL).isInteractionAfter(a), "another volume is not");
         assertFalse(a.isInteractionAfter(null), "the first frame is not");
@@ -91,9 +118,13 @@ class FrameBudgetTest {
     @Test
     void theStageIsDescribed() {
         RenderSettings cheap = FULL.toBuilder().size(320, 320).step(1).build();
-        assertEquals("interactive, 25% of the pixels, step x2.0", new ViewFrame(null, null, null, FULL, cheap, FrameStage.INTERACTIVE, 1).describe());
+        assertEquals(
+                "interactive, 25% of the pixels, step x2.0",
+                new ViewFrame(null, null, null, FULL, cheap, FrameStage.INTERACTIVE, 1).describe());
         assertEquals("final", new ViewFrame(null, null, null, FULL, FULL, FrameStage.FINAL, 1).describe());
     }
 
-    private static FrameRequest request(Volume v, RenderSettings s) { return new FrameRequest(v, null, Mat4.identity(), s); }
+    private static FrameRequest request(Volume v, RenderSettings s) {
+        return new FrameRequest(v, null, Mat4.identity(), s);
+    }
 }

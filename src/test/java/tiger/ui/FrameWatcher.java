@@ -19,7 +19,9 @@ final class FrameWatcher {
     final List<ViewFrame> frames = new CopyOnWriteArrayList<>();
     final List<Throwable> errors = new CopyOnWriteArrayList<>();
 
-    private FrameWatcher(VolumeView view) { this.view = view; }
+    private FrameWatcher(VolumeView view) {
+        this.view = view;
+    }
 
     /** Starts listening to {@code view}; call on any thread. */
     static FrameWatcher on(VolumeView view) throws Exception {
@@ -39,8 +41,15 @@ final class FrameWatcher {
 
     /** The final frame of the view's present volume, settings and size, once it is on screen. */
     ViewFrame awaitFinal() throws Exception {
-        return await(f -> f.stage() == FrameStage.FINAL && f.volume() == view.volume()
-                && f.settings().equals(view.settings().toBuilder().size(view.framePanel().getWidth(), view.framePanel().getHeight()).build()),
+        return await(
+                f -> f.stage() == FrameStage.FINAL
+                        && f.volume() == view.volume()
+                        && f.settings()
+                                .equals(view.settings().toBuilder()
+                                        .size(
+                                                view.framePanel().getWidth(),
+                                                view.framePanel().getHeight())
+                                        .build()),
                 "the final frame of the view's settings");
     }
 

@@ -32,7 +32,8 @@ import tiger.volume.ValueRange;
 @Tag("ui")
 class GradientSliderUiTest {
     private static final Rgba CLEAR_BLACK = new Rgba(0, 0, 0, 0), WHITE = new Rgba(1, 1, 1, 1);
-    private static final TransferFunction1D RAMP = TransferFunction1D.of(new ControlPoint(0, CLEAR_BLACK), new ControlPoint(1, WHITE));
+    private static final TransferFunction1D RAMP =
+            TransferFunction1D.of(new ControlPoint(0, CLEAR_BLACK), new ControlPoint(1, WHITE));
 
     private EditorRobot person;
     private GradientSlider slider;
@@ -49,11 +50,14 @@ class GradientSliderUiTest {
     void openEditor() {
         person = new EditorRobot(RAMP);
         slider = person.window.robot().finder().findByName("gradientSlider", GradientSlider.class);
-        pixel = onEdt(() -> 1.0 / (slider.getUI().stripPoint(1).x - slider.getUI().stripPoint(0).x));
+        pixel = onEdt(
+                () -> 1.0 / (slider.getUI().stripPoint(1).x - slider.getUI().stripPoint(0).x));
     }
 
     @AfterEach
-    void close() { person.close(); }
+    void close() {
+        person.close();
+    }
 
     @Test
     void addDragRecolourDeleteUndoAndSave(@TempDir Path dir) throws IOException {
@@ -67,7 +71,8 @@ class GradientSliderUiTest {
         assertEquals(0.25, tf().point(2).position(), 1.5 * pixel, "dragging moves the thumb");
 
         person.doubleClick(slider, onEdt(() -> slider.getUI().thumbPoint(2)));
-        DialogFixture chooser = WindowFinder.findDialog(titled("Thumb colour and opacity")).using(person.robot);
+        DialogFixture chooser =
+                WindowFinder.findDialog(titled("Thumb colour and opacity")).using(person.robot);
         person.robot.waitForIdle(); // the colour chooser's panels settle on the initial colour after the dialog shows
         chooser.textBox("hex").setText("#ff0000").pressAndReleaseKeys(KeyEvent.VK_ENTER);
         chooser.textBox("hex").requireText("#ff0000");
@@ -88,12 +93,15 @@ class GradientSliderUiTest {
         person.saveAs(png.toFile());
         TransferFunctionImage saved = TransferFunctionImage.read(png);
         assertEquals(256, saved.width());
-        TransferFunction1D expected = TransferFunction1D.of(new ControlPoint(0, CLEAR_BLACK),
-                new ControlPoint(red, new Rgba(1, 0, 0, 0.5)), new ControlPoint(1, WHITE));
+        TransferFunction1D expected = TransferFunction1D.of(
+                new ControlPoint(0, CLEAR_BLACK),
+                new ControlPoint(red, new Rgba(1, 0, 0, 0.5)),
+                new ControlPoint(1, WHITE));
         for (int x = 0; x < 256; x++) {
             Rgba want = expected.evaluate((x + 0.5) / 256), got = saved.texel(x, 0);
             double[] w = {want.r(), want.g(), want.b(), want.a()}, g = {got.r(), got.g(), got.b(), got.a()};
-            for (int c = 0; c < 4; c++) assertEquals(Math.round(w[c] * 255) / 255.0, g[c], 1e-6, "texel " + x + " channel " + c);
+            for (int c = 0; c < 4; c++)
+                assertEquals(Math.round(w[c] * 255) / 255.0, g[c], 1e-6, "texel " + x + " channel " + c);
         }
         assertEquals(tf(), TransferFunctionFiles.open(png), "the sidecar reopens the TF as edited");
     }
@@ -148,19 +156,25 @@ class GradientSliderUiTest {
         assertTrue(tip.startsWith("Value 1000 ") || tip.startsWith("Value 999 ") || tip.startsWith("Value 1001 "), tip);
     }
 
-    private TransferFunction1D tf() { return onEdt(() -> slider.getModel().getValue()); }
+    private TransferFunction1D tf() {
+        return onEdt(() -> slider.getModel().getValue());
+    }
 
     static GenericTypeMatcher<JDialog> titled(String title) {
         return new GenericTypeMatcher<>(JDialog.class) {
             @Override
-            protected boolean isMatching(JDialog d) { return title.equals(d.getTitle()) && d.isShowing(); }
+            protected boolean isMatching(JDialog d) {
+                return title.equals(d.getTitle()) && d.isShowing();
+            }
         };
     }
 
     static GenericTypeMatcher<JButton> withText(String text) {
         return new GenericTypeMatcher<>(JButton.class) {
             @Override
-            protected boolean isMatching(JButton b) { return text.equals(b.getText()) && b.isShowing(); }
+            protected boolean isMatching(JButton b) {
+                return text.equals(b.getText()) && b.isShowing();
+            }
         };
     }
 
@@ -168,7 +182,9 @@ class GradientSliderUiTest {
     static GenericTypeMatcher<JFormattedTextField> formattedFieldIn(String name) {
         return new GenericTypeMatcher<>(JFormattedTextField.class) {
             @Override
-            protected boolean isMatching(JFormattedTextField f) { return f.getParent() != null && name.equals(f.getParent().getName()) && f.isShowing(); }
+            protected boolean isMatching(JFormattedTextField f) {
+                return f.getParent() != null && name.equals(f.getParent().getName()) && f.isShowing();
+            }
         };
     }
 }

@@ -36,7 +36,8 @@ import tiger.tf.TransferFunctionPresets;
 class ReadmeExamplesTest {
     private static final int N = 32;
 
-    @TempDir Path dir;
+    @TempDir
+    Path dir;
 
     /**
      * The headless example renders a MIP of the sphere: the centre pixel's ray crosses the sphere, whose voxels
@@ -77,7 +78,8 @@ class ReadmeExamplesTest {
                 VolumeView view = UiTests.find(frame.getContentPane(), VolumeView.class);
                 TransferFunctionEditor editor = UiTests.find(frame.getContentPane(), TransferFunctionEditor.class);
                 editor.getModel().setValue(TransferFunctionPresets.highBand());
-                return view.settings().transferFunction1D()
+                return view.settings()
+                        .transferFunction1D()
                         .equals(TransferFunctionPresets.highBand().bake(TransferFunction.DEFAULT_RESOLUTION));
             });
             assertTrue(wired, "the view shows the TF set in the editor");
@@ -114,10 +116,18 @@ class ReadmeExamplesTest {
         Files.createDirectories(classes);
         Files.writeString(source, example(className));
         JavaCompiler javac = ToolProvider.getSystemJavaCompiler();
-        int status = javac.run(null, null, null, "-classpath", System.getProperty("java.class.path"),
-                "-d", classes.toString(), source.toString());
+        int status = javac.run(
+                null,
+                null,
+                null,
+                "-classpath",
+                System.getProperty("java.class.path"),
+                "-d",
+                classes.toString(),
+                source.toString());
         assertEquals(0, status, className + " from README.md compiles");
-        URLClassLoader loader = new URLClassLoader(new URL[] {classes.toUri().toURL()}, getClass().getClassLoader());
+        URLClassLoader loader = new URLClassLoader(
+                new URL[] {classes.toUri().toURL()}, getClass().getClassLoader());
         Method main = loader.loadClass(className).getMethod("main", String[].class);
         main.invoke(null, (Object) args);
     }
@@ -133,7 +143,11 @@ class ReadmeExamplesTest {
         List<String> found = new java.util.ArrayList<>();
         while (block.find()) {
             if (block.group(1).contains("public class " + className + " ")) return block.group(1);
-            found.add(block.group(1).lines().filter(l -> l.startsWith("public class")).findFirst().orElse("?"));
+            found.add(block.group(1)
+                    .lines()
+                    .filter(l -> l.startsWith("public class"))
+                    .findFirst()
+                    .orElse("?"));
         }
         throw new AssertionError("no java block declares " + className + " in README.md's Embedding section: " + found);
     }

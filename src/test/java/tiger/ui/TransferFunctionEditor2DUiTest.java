@@ -40,10 +40,14 @@ class TransferFunctionEditor2DUiTest {
     }
 
     @BeforeEach
-    void openEditor() { person = new EditorRobot(TransferFunctionPresets.darkRampToWhite()); }
+    void openEditor() {
+        person = new EditorRobot(TransferFunctionPresets.darkRampToWhite());
+    }
 
     @AfterEach
-    void close() { person.close(); }
+    void close() {
+        person.close();
+    }
 
     @Test
     void drawMoveUndoAndSaveARectangle(@TempDir Path dir) throws IOException {
@@ -51,7 +55,8 @@ class TransferFunctionEditor2DUiTest {
         WidgetCanvas canvas = person.window.robot().finder().findByName("widgetCanvas", WidgetCanvas.class);
         person.window.toggleButton("rectangleTool").click();
         person.drag(canvas, pixel(canvas, 0.2, 0.2), pixel(canvas, 0.5, 0.6));
-        RectangleWidget drawn = assertInstanceOf(RectangleWidget.class, widgets().widgets().get(0));
+        RectangleWidget drawn =
+                assertInstanceOf(RectangleWidget.class, widgets().widgets().get(0));
         double tolerance = 2.0 / onEdt(canvas::getWidth);
         assertEquals(0.2, drawn.left(), tolerance);
         assertEquals(0.5, drawn.right(), tolerance);
@@ -71,11 +76,13 @@ class TransferFunctionEditor2DUiTest {
         TransferFunctionImage saved = TransferFunctionImage.read(png);
         assertEquals(256, saved.height());
         Rgba colour = drawn.colour();
-        int column = (int) ((drawn.left() + drawn.right()) / 2 * 256), row = (int) ((drawn.bottom() + drawn.top()) / 2 * 256);
+        int column = (int) ((drawn.left() + drawn.right()) / 2 * 256),
+                row = (int) ((drawn.bottom() + drawn.top()) / 2 * 256);
         assertRgba8(colour, saved.texel(column, row));
         assertEquals(0, saved.texel(column, 250).a(), "above the rectangle is clear");
         Raster raster = ImageIO.read(png.toFile()).getRaster();
-        assertEquals(Math.round(colour.a() * 255), raster.getSample(column, 255 - row, 3), "gradient 0 is the bottom row");
+        assertEquals(
+                Math.round(colour.a() * 255), raster.getSample(column, 255 - row, 3), "gradient 0 is the bottom row");
     }
 
     @Test
@@ -84,7 +91,8 @@ class TransferFunctionEditor2DUiTest {
         WidgetCanvas canvas = person.window.robot().finder().findByName("widgetCanvas", WidgetCanvas.class);
         person.window.toggleButton("triangleTool").click();
         person.drag(canvas, pixel(canvas, 0.4, 0.3), pixel(canvas, 0.5, 0.8));
-        TriangleWidget t = assertInstanceOf(TriangleWidget.class, widgets().widgets().get(0));
+        TriangleWidget t =
+                assertInstanceOf(TriangleWidget.class, widgets().widgets().get(0));
         assertEquals(0.4, t.apex(), 0.01);
         assertEquals(0.2, t.width(), 0.02);
         assertEquals(0.8, t.height(), 0.02);
@@ -98,15 +106,22 @@ class TransferFunctionEditor2DUiTest {
         TransferFunctionPngWriter.write(TransferFunctionPresets.highBand().bake(128), PngDepth.BITS_8, png);
         person.open(png.toFile());
         assertInstanceOf(FixedTransferFunction.class, person.value());
-        assertTrue(onEdt(() -> UiTests.find(person.frame, FixedTransferFunctionView.class).isShowing()));
+        assertTrue(onEdt(() ->
+                UiTests.find(person.frame, FixedTransferFunctionView.class).isShowing()));
     }
 
-    private TransferFunction2D widgets() { return (TransferFunction2D) person.value(); }
+    private TransferFunction2D widgets() {
+        return (TransferFunction2D) person.value();
+    }
 
-    private static Point pixel(WidgetCanvas canvas, double value, double gradient) { return onEdt(() -> canvas.pixelOf(value, gradient)); }
+    private static Point pixel(WidgetCanvas canvas, double value, double gradient) {
+        return onEdt(() -> canvas.pixelOf(value, gradient));
+    }
 
     private static void assertRgba8(Rgba expected, Rgba actual) {
-        double[] e = {expected.r(), expected.g(), expected.b(), expected.a()}, a = {actual.r(), actual.g(), actual.b(), actual.a()};
-        for (int c = 0; c < 4; c++) assertEquals(Math.round(e[c] * 255) / 255.0, a[c], 1e-6, "channel " + c + " of " + actual);
+        double[] e = {expected.r(), expected.g(), expected.b(), expected.a()},
+                a = {actual.r(), actual.g(), actual.b(), actual.a()};
+        for (int c = 0; c < 4; c++)
+            assertEquals(Math.round(e[c] * 255) / 255.0, a[c], 1e-6, "channel " + c + " of " + actual);
     }
 }

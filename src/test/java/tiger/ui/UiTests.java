@@ -23,5 +23,7 @@ final class UiTests {
     }
 
     /** The first component of {@code type} inside {@code root}, depth first. */
-    static <T extends Component> T find(Container root, Class<T> type) { return InputScript.find(root, type); }
+    static <T extends Component> T find(Container root, Class<T> type) {
+        return InputScript.find(root, type);
+    }
 }

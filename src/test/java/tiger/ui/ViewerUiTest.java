@@ -33,7 +33,8 @@ class ViewerUiTest {
 
         Viewer() throws Exception {
             UiTests.assumeDisplay();
-            frame = FrameWatcher.onEdt(() -> new ViewerFrame(SyntheticVolumes.marschnerLobb(), "Marschner-Lobb", TransferFunctionPresets.middleBand()));
+            frame = FrameWatcher.onEdt(() -> new ViewerFrame(
+                    SyntheticVolumes.marschnerLobb(), "Marschner-Lobb", TransferFunctionPresets.middleBand()));
             watcher = FrameWatcher.on(frame.volumeView());
             SwingUtilities.invokeAndWait(() -> {
                 frame.setSize(1000, 560);
@@ -52,7 +53,9 @@ class ViewerUiTest {
         }
 
         @Override
-        public void close() throws Exception { SwingUtilities.invokeAndWait(frame::dispose); }
+        public void close() throws Exception {
+            SwingUtilities.invokeAndWait(frame::dispose);
+        }
     }
 
     private static Component find(Container root, String name) {
@@ -74,20 +77,33 @@ class ViewerUiTest {
             BufferedImage mip = v.after(() -> v.frame.modeChooser().setSelectedItem(CompositingMode.MIP));
             assertTrue(differ(composite, mip), "switching to MIP changes the picture");
             v.after(() -> v.frame.modeChooser().setSelectedItem(CompositingMode.FRONT_TO_BACK));
-            BufferedImage edited = v.after(() -> v.frame.editor().getModel().setValue(TransferFunctionPresets.highBand()));
+            BufferedImage edited =
+                    v.after(() -> v.frame.editor().getModel().setValue(TransferFunctionPresets.highBand()));
             assertTrue(differ(composite, edited), "a TF edit changes the picture");
             String dir = System.getProperty("tiger.screenshots");
             if (dir != null) {
                 // the README's picture: the bundled engine CT with the industrial-CT preset
-                tiger.volume.Volume engine = tiger.volume.io.Volumes.read(java.nio.file.Path.of("datasets/engine/engine_256x256x128_uint8.raw.gz"),
-                        tiger.volume.io.ReadOptions.builder().raw(256, 256, 128, tiger.volume.VoxelType.UINT8,
-                                java.nio.ByteOrder.LITTLE_ENDIAN, 1, 1, 1).build());
+                tiger.volume.Volume engine = tiger.volume.io.Volumes.read(
+                        java.nio.file.Path.of("datasets/engine/engine_256x256x128_uint8.raw.gz"),
+                        tiger.volume.io.ReadOptions.builder()
+                                .raw(
+                                        256,
+                                        256,
+                                        128,
+                                        tiger.volume.VoxelType.UINT8,
+                                        java.nio.ByteOrder.LITTLE_ENDIAN,
+                                        1,
+                                        1,
+                                        1)
+                                .build());
                 v.after(() -> {
                     v.frame.showVolume(engine, "engine (bundled)");
                     v.frame.editor().getModel().setValue(TransferFunctionPresets.industrialCt());
                     v.frame.volumeView().setCamera(tiger.math.Camera.defaults().withOrbit(40, 25, 2.3));
                 });
-                SwingUtilities.invokeAndWait(() -> v.frame.getRootPane().paintImmediately(v.frame.getRootPane().getBounds()));
+                SwingUtilities.invokeAndWait(() -> v.frame
+                        .getRootPane()
+                        .paintImmediately(v.frame.getRootPane().getBounds()));
                 BufferedImage window = new java.awt.Robot().createScreenCapture(v.frame.getBounds());
                 ImageIO.write(window, "png", new File(dir, "viewer.png"));
             }
@@ -102,18 +118,24 @@ class ViewerUiTest {
                 AbstractButton box = v.named(AbstractButton.class, name);
                 BufferedImage toggled = v.after(box::doClick);
                 BufferedImage back = v.after(box::doClick);
-                assertEquals(0, ImageDifference.of(first, back).max(), name + " on, off and on again: " + ImageDifference.of(first, back));
+                assertEquals(
+                        0,
+                        ImageDifference.of(first, back).max(),
+                        name + " on, off and on again: " + ImageDifference.of(first, back));
                 // empty-space skipping is exact, so only the shader variant changes; the others change the picture
-                if (!name.equals("skipping")) assertNotEquals(0, ImageDifference.of(first, toggled).max(), name + " changes the picture");
+                if (!name.equals("skipping"))
+                    assertNotEquals(0, ImageDifference.of(first, toggled).max(), name + " changes the picture");
             }
             for (CompositingMode m : CompositingMode.values()) {
                 if (m == CompositingMode.FRONT_TO_BACK) continue;
                 v.after(() -> v.frame.modeChooser().setSelectedItem(m));
-                BufferedImage back = v.after(() -> v.frame.modeChooser().setSelectedItem(CompositingMode.FRONT_TO_BACK));
+                BufferedImage back =
+                        v.after(() -> v.frame.modeChooser().setSelectedItem(CompositingMode.FRONT_TO_BACK));
                 assertEquals(0, ImageDifference.of(first, back).max(), "front-to-back, " + m + ", front-to-back");
             }
             v.after(() -> v.frame.editor().getModel().setValue(TransferFunctionPresets.highBand()));
-            BufferedImage back = v.after(() -> v.frame.editor().getModel().setValue(TransferFunctionPresets.middleBand()));
+            BufferedImage back =
+                    v.after(() -> v.frame.editor().getModel().setValue(TransferFunctionPresets.middleBand()));
             assertEquals(0, ImageDifference.of(first, back).max(), "a TF, another, and the first again");
         }
     }
@@ -127,5 +149,7 @@ class ViewerUiTest {
         return false;
     }
 
-    private static boolean differ(BufferedImage a, BufferedImage b) { return ImageDifference.of(a, b).max() > 0; }
+    private static boolean differ(BufferedImage a, BufferedImage b) {
+        return ImageDifference.of(a, b).max() > 0;
+    }
 }

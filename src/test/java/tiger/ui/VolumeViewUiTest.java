@@ -50,18 +50,27 @@ class VolumeViewUiTest {
             });
         }
 
-        void edt(Runnable r) throws Exception { SwingUtilities.invokeAndWait(r); }
+        void edt(Runnable r) throws Exception {
+            SwingUtilities.invokeAndWait(r);
+        }
 
         @Override
-        public void close() throws Exception { edt(frame::dispose); }
+        public void close() throws Exception {
+            edt(frame::dispose);
+        }
     }
 
-    private static RenderSettings ramp() { return RenderSettings.builder(1, 1).transferFunction1D(TestTransferFunctions.ramp1D()).build(); }
+    private static RenderSettings ramp() {
+        return RenderSettings.builder(1, 1)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .build();
+    }
 
     @Test
     void framesRenderOffTheEventThread() throws Exception {
         // shaded at a fine step: a frame of this small volume takes hundreds of milliseconds on llvmpipe
-        RenderSettings slow = ramp().toBuilder().step(0.2).shading(Shading.DEFAULT).build();
+        RenderSettings slow =
+                ramp().toBuilder().step(0.2).shading(Shading.DEFAULT).build();
         try (ViewWindow w = new ViewWindow(SyntheticVolumes.marschnerLobb(), slow)) {
             w.edt(() -> w.view.setProgressive(false));
             w.watcher.awaitFinal();
@@ -73,11 +82,16 @@ class VolumeViewUiTest {
                     w.watcher.awaitFinal();
                 }
                 probe.close();
-                double slowest = w.watcher.frames.subList(before, w.watcher.frames.size()).stream().mapToDouble(ViewFrame::milliseconds).max().orElseThrow();
+                double slowest = w.watcher.frames.subList(before, w.watcher.frames.size()).stream()
+                        .mapToDouble(ViewFrame::milliseconds)
+                        .max()
+                        .orElseThrow();
                 // the EDT waited for no frame: its longest stall is a fraction of one frame (scheduling on 2 shared
                 // cores, which llvmpipe's threads keep busy, accounts for tens of milliseconds)
                 assertTrue(slowest > 150, "frames slow enough to show a blocked EDT: " + slowest + " ms");
-                assertTrue(probe.maxStallMs() < slowest / 3, "EDT stall " + probe.maxStallMs() + " ms, slowest frame " + slowest + " ms");
+                assertTrue(
+                        probe.maxStallMs() < slowest / 3,
+                        "EDT stall " + probe.maxStallMs() + " ms, slowest frame " + slowest + " ms");
                 assertTrue(probe.probes() > 10, "the probe ran: " + probe.probes());
             }
         }
@@ -86,24 +100,37 @@ class VolumeViewUiTest {
     @Test
     void progressiveFramesSettleOnTheOneShotImage() throws Exception {
         Volume volume = SyntheticVolumes.marschnerLobb();
-        RenderSettings slow = ramp().toBuilder().step(0.2).shading(Shading.DEFAULT).build();
+        RenderSettings slow =
+                ramp().toBuilder().step(0.2).shading(Shading.DEFAULT).build();
         try (ViewWindow w = new ViewWindow(volume, slow)) {
             w.watcher.awaitFinal();
             int before = w.watcher.frames.size();
-            for (int i = 1; i <= 12; i++) { // a drag: the first changes start cheap frames, later ones replace each other
+            for (int i = 1;
+                    i <= 12;
+                    i++) { // a drag: the first changes start cheap frames, later ones replace each other
                 Camera c = Camera.defaults().withOrbit(3 * i, 2 * i, 2.5);
                 w.edt(() -> w.view.setCamera(c));
             }
             ViewFrame settled = w.watcher.awaitFinal();
             List<ViewFrame> shown = w.watcher.frames.subList(before, w.watcher.frames.size());
-            assertTrue(shown.stream().anyMatch(f -> f.stage() == FrameStage.INTERACTIVE && f.pixelFraction() < 1),
-                    "cheaper frames while the camera moves: " + shown.stream().map(ViewFrame::describe).toList());
+            assertTrue(
+                    shown.stream().anyMatch(f -> f.stage() == FrameStage.INTERACTIVE && f.pixelFraction() < 1),
+                    "cheaper frames while the camera moves: "
+                            + shown.stream().map(ViewFrame::describe).toList());
             for (ViewFrame f : shown) {
-                assertEquals(f.settings().toBuilder().size(f.rendered().width(), f.rendered().height()).step(f.rendered().step()).build(),
-                        f.rendered(), "a cheaper frame differs from its settings in size and step only");
+                assertEquals(
+                        f.settings().toBuilder()
+                                .size(f.rendered().width(), f.rendered().height())
+                                .step(f.rendered().step())
+                                .build(),
+                        f.rendered(),
+                        "a cheaper frame differs from its settings in size and step only");
             }
             try (HeadlessRenderer oneShot = HeadlessRenderer.open(volume)) {
-                assertEquals(0, ImageDifference.of(oneShot.image(settled.settings()), settled.image()).max(),
+                assertEquals(
+                        0,
+                        ImageDifference.of(oneShot.image(settled.settings()), settled.image())
+                                .max(),
                         "the settled frame is the one-shot render of its settings");
             }
         }
@@ -114,15 +141,21 @@ class VolumeViewUiTest {
         try (ViewWindow w = new ViewWindow(SyntheticVolumes.marschnerLobb(17), ramp())) {
             w.watcher.awaitFinal();
             // precomputed gradients that were never given: the frame fails on the render thread
-            RenderSettings bad = ramp().toBuilder().transferFunction2D(TestTransferFunctions.boundaries2D())
-                    .gradientSource(GradientSource.PRECOMPUTED).build();
+            RenderSettings bad = ramp().toBuilder()
+                    .transferFunction2D(TestTransferFunctions.boundaries2D())
+                    .gradientSource(GradientSource.PRECOMPUTED)
+                    .build();
             w.edt(() -> w.view.setSettings(bad));
             Throwable error = w.watcher.awaitError();
             assertTrue(error.getMessage().contains("precomputed gradients"), error.getMessage());
-            assertEquals(error.getMessage(), FrameWatcher.onEdt(() -> w.view.framePanel().error()), "the view shows the message");
+            assertEquals(
+                    error.getMessage(),
+                    FrameWatcher.onEdt(() -> w.view.framePanel().error()),
+                    "the view shows the message");
             // the same failure again is not reported again, and a good frame clears the message
             w.edt(() -> w.view.setCamera(Camera.defaults().withOrbit(30, 0, 2.5)));
-            w.edt(() -> w.view.setSettings(ramp().toBuilder().camera(w.view.camera()).build()));
+            w.edt(() -> w.view.setSettings(
+                    ramp().toBuilder().camera(w.view.camera()).build()));
             w.watcher.awaitFinal();
             assertEquals(1, w.watcher.errors.size(), "errors reported: " + w.watcher.errors);
             assertEquals(null, FrameWatcher.onEdt(() -> w.view.framePanel().error()), "the message is gone");
@@ -138,7 +171,10 @@ class VolumeViewUiTest {
             ViewFrame f = w.watcher.awaitFinal();
             assertEquals(second, f.volume());
             try (HeadlessRenderer oneShot = HeadlessRenderer.open(second)) {
-                assertEquals(0, ImageDifference.of(oneShot.image(f.settings()), f.image()).max(),
+                assertEquals(
+                        0,
+                        ImageDifference.of(oneShot.image(f.settings()), f.image())
+                                .max(),
                         "the view shows the new volume as the one-shot render does");
             }
             assertNotNull(f.image());

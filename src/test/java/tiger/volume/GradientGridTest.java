@@ -34,12 +34,16 @@ class GradientGridTest {
                 for (int i = -1; i <= 5; i++) {
                     int at = (((k + 1) * 6 + j + 1) * 7 + i + 1) * GradientVolume.CHANNELS;
                     for (int c = 0; c < GradientVolume.CHANNELS; c++) {
-                        assertEquals(g.texel(i, j, k, c), d.getShort(2 * (at + c)), "texel " + i + "," + j + "," + k + "," + c);
+                        assertEquals(
+                                g.texel(i, j, k, c),
+                                d.getShort(2 * (at + c)),
+                                "texel " + i + "," + j + "," + k + "," + c);
                     }
                 }
             }
         }
-        assertEquals(g.gmax(), GradientVolume.maxMagnitude(v, range, TaskProgress.NONE), 0, "the magnitude pass agrees");
+        assertEquals(
+                g.gmax(), GradientVolume.maxMagnitude(v, range, TaskProgress.NONE), 0, "the magnitude pass agrees");
     }
 
     @Test

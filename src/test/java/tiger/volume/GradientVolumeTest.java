@@ -48,9 +48,9 @@ class GradientVolumeTest {
         int diagonal = (int) Math.round(FULL * Math.sqrt(0.5));
         assertTexel(g, -1, 0, 0, ZERO, diagonal, ZERO, diagonal); // beyond x = 0: x across, y along
         assertTexel(g, 2, 1, 0, ZERO, diagonal, ZERO, diagonal);
-        assertTexel(g, 1, 2, 0, diagonal, ZERO, ZERO, diagonal);  // beyond y = 1
+        assertTexel(g, 1, 2, 0, diagonal, ZERO, ZERO, diagonal); // beyond y = 1
         assertTexel(g, 0, 0, -1, diagonal, diagonal, ZERO, FULL); // beyond z: z was 0 already
-        assertTexel(g, -1, -1, 1, ZERO, ZERO, ZERO, ZERO);        // a corner: across x and y
+        assertTexel(g, -1, -1, 1, ZERO, ZERO, ZERO, ZERO); // a corner: across x and y
     }
 
     @Test
@@ -101,7 +101,8 @@ class GradientVolumeTest {
                     double[] d = {
                         (normalized(v, range, i + 1, j, k) - normalized(v, range, i - 1, j, k)) / 2,
                         (normalized(v, range, i, j + 1, k) - normalized(v, range, i, j - 1, k)) / 2,
-                        (normalized(v, range, i, j, k + 1) - normalized(v, range, i, j, k - 1)) / 2};
+                        (normalized(v, range, i, j, k + 1) - normalized(v, range, i, j, k - 1)) / 2
+                    };
                     gradients[(int) v.index(i, j, k)] = d;
                     gmax = Math.max(gmax, Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
                 }
@@ -114,10 +115,17 @@ class GradientVolumeTest {
                     double[] d = gradients[(int) v.index(i, j, k)];
                     double length = Math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
                     for (int c = 0; c < 3; c++) {
-                        assertEquals(FULL * d[c] / gmax, g.texel(i, j, k, c), 1.0, "gradient " + c + " at " + i + "," + j + "," + k);
+                        assertEquals(
+                                FULL * d[c] / gmax,
+                                g.texel(i, j, k, c),
+                                1.0,
+                                "gradient " + c + " at " + i + "," + j + "," + k);
                     }
-                    assertEquals(FULL * length / gmax, g.texel(i, j, k, MAGNITUDE), 1.0, "magnitude at " + i + "," + j
-                            + "," + k);
+                    assertEquals(
+                            FULL * length / gmax,
+                            g.texel(i, j, k, MAGNITUDE),
+                            1.0,
+                            "magnitude at " + i + "," + j + "," + k);
                 }
             }
         }
@@ -127,7 +135,8 @@ class GradientVolumeTest {
     void reportsProgressAndStopsWhenCancelled() {
         Volume v = TestVolumes.random(8, 8, 30, VoxelType.UINT8, 1, 0);
         AtomicInteger reports = new AtomicInteger();
-        GradientVolume.compute(v, ValueRange.of(v), new TaskProgress((stage, fraction) -> reports.incrementAndGet(), () -> false));
+        GradientVolume.compute(
+                v, ValueRange.of(v), new TaskProgress((stage, fraction) -> reports.incrementAndGet(), () -> false));
         assertTrue(reports.get() >= 2 * v.nz(), "a report per slice and pass, got " + reports.get());
         AtomicInteger polls = new AtomicInteger();
         TaskProgress cancelled = new TaskProgress(ProgressListener.NONE, () -> polls.incrementAndGet() > 5);
@@ -139,7 +148,9 @@ class GradientVolumeTest {
         return range.normalize(v.value(clamp(i, v.nx()), clamp(j, v.ny()), clamp(k, v.nz())));
     }
 
-    private static int clamp(int i, int n) { return Math.max(0, Math.min(n - 1, i)); }
+    private static int clamp(int i, int n) {
+        return Math.max(0, Math.min(n - 1, i));
+    }
 
     private static void assertTexel(GradientVolume g, int i, int j, int k, int x, int y, int z, int magnitude) {
         String at = " at " + i + "," + j + "," + k;

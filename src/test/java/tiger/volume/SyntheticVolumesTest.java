@@ -16,7 +16,8 @@ class SyntheticVolumesTest {
         assertEquals(0.6, ml.value(20, 20, 20), 1e-7);
         // voxel (40, 20, 0) sits at x = 40/41, y = 0, z = −40/41
         double x = 40 / 41.0, z = -40 / 41.0;
-        double expected = (1 - Math.sin(Math.PI * z / 2) + 0.25 * (1 + Math.cos(12 * Math.PI * Math.cos(Math.PI * x / 2)))) / 2.5;
+        double expected =
+                (1 - Math.sin(Math.PI * z / 2) + 0.25 * (1 + Math.cos(12 * Math.PI * Math.cos(Math.PI * x / 2)))) / 2.5;
         assertEquals(expected, ml.value(40, 20, 0), 1e-7);
         assertEquals(0, ml.min(), 0.02);
         assertEquals(1, ml.max(), 0.02);

@@ -11,12 +11,15 @@ class VolumeHistogramTest {
     void binsSpanTheRangeAndTheMaximumFallsInTheLast() {
         Volume v = TestVolumes.of(4, 2, 1, 0, 1, 2, 3, 4, 5, 6, 8);
         assertArrayEquals(new long[] {2, 2, 2, 2}, v.histogram(4));
-        assertArrayEquals(new long[] {7, 1}, TestVolumes.of(4, 2, 1, 0, 0, 0, 0, 0, 0, 0, 1).histogram(2));
+        assertArrayEquals(
+                new long[] {7, 1},
+                TestVolumes.of(4, 2, 1, 0, 0, 0, 0, 0, 0, 0, 1).histogram(2));
     }
 
     @Test
     void constantVolumeCountsEverythingInTheFirstBin() {
-        assertArrayEquals(new long[] {6, 0, 0}, TestVolumes.of(3, 2, 1, 5, 5, 5, 5, 5, 5).histogram(3));
+        assertArrayEquals(
+                new long[] {6, 0, 0}, TestVolumes.of(3, 2, 1, 5, 5, 5, 5, 5, 5).histogram(3));
     }
 
     @Test

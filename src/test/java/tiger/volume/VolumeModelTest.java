@@ -27,7 +27,8 @@ class VolumeModelTest {
         // the copy is in float: exact for the types a float holds, the nearest float for the wider ones
         for (int n = 0; n < all.length; n++) assertEquals((float) v.stored(n), all[n], 0, type + " voxel " + n);
         if (type.fitsFloat()) {
-            for (int n = 0; n < all.length; n++) assertEquals(v.stored(n), all[n], 0, type + " voxel " + n + " exactly");
+            for (int n = 0; n < all.length; n++)
+                assertEquals(v.stored(n), all[n], 0, type + " voxel " + n + " exactly");
         }
         for (int n = 0; n < 10; n++) assertEquals(all[all.length - 10 + n], tail[n], 0, type + " tail " + n);
     }
@@ -41,7 +42,8 @@ class VolumeModelTest {
     }
 
     /** A 2×1×1 volume of {@code type} whose bytes {@code fill} writes reads as {@code first, second}, and so ranges. */
-    private static void assertTwoVoxels(VoxelType type, java.util.function.Consumer<ByteBuffer> fill, float first, float second) {
+    private static void assertTwoVoxels(
+            VoxelType type, java.util.function.Consumer<ByteBuffer> fill, float first, float second) {
         Volume.Builder b = Volume.builder(2, 1, 1, type);
         fill.accept(b.allocate());
         Volume v = b.build();
@@ -66,15 +68,19 @@ class VolumeModelTest {
         assertArrayEquals(new long[] {1, 1, 2}, v.histogram(3));
         assertArrayEquals(new long[] {1, 0, 1, 0, 1, 1}, v.histogram(6), "bin edges fall on the values");
         assertArrayEquals(new long[] {4}, v.histogram(1));
-        Volume constant = Volume.builder(3, 1, 1, VoxelType.UINT8).data(ByteBuffer.allocateDirect(3)).build();
+        Volume constant = Volume.builder(3, 1, 1, VoxelType.UINT8)
+                .data(ByteBuffer.allocateDirect(3))
+                .build();
         assertArrayEquals(new long[] {3, 0}, constant.histogram(2), "a constant volume counts in bin 0");
         assertThrows(IllegalArgumentException.class, () -> v.histogram(0));
     }
 
     @Test
     void builderTakesItsBoundsAndRefusesPastThem() {
-        Volume one = Volume.builder(1, 1, 1, VoxelType.UINT8).spacing(Double.MIN_VALUE, 1, 1)
-                .data(ByteBuffer.allocateDirect(1)).build();
+        Volume one = Volume.builder(1, 1, 1, VoxelType.UINT8)
+                .spacing(Double.MIN_VALUE, 1, 1)
+                .data(ByteBuffer.allocateDirect(1))
+                .build();
         assertEquals("1x1x1 " + VoxelType.UINT8.label() + " spacing " + Double.MIN_VALUE + "x1.0x1.0", one.toString());
         assertEquals(Double.MIN_VALUE, one.sx(), 0);
         assertThrows(IllegalArgumentException.class, () -> Volume.builder(0, 1, 1, VoxelType.UINT8));
@@ -88,7 +94,9 @@ class VolumeModelTest {
         assertThrows(IllegalArgumentException.class, () -> b.data(ByteBuffer.allocateDirect(15)));
         assertThrows(IllegalArgumentException.class, () -> b.data(ByteBuffer.allocateDirect(17)));
         assertEquals(16, b.allocate().capacity());
-        assertThrows(IllegalArgumentException.class,
-                () -> Volume.builder(65536, 65536, 1, VoxelType.UINT8).allocate(), "past the 2 GiB buffer limit");
+        assertThrows(
+                IllegalArgumentException.class,
+                () -> Volume.builder(65536, 65536, 1, VoxelType.UINT8).allocate(),
+                "past the 2 GiB buffer limit");
     }
 }

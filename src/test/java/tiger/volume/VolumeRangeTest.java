@@ -21,14 +21,26 @@ class VolumeRangeTest {
         int voxels = nx * ny * nz;
         for (int i = 0; i < voxels; i++) {
             int bits = random.nextInt(1 << 6) + 20; // middling values...
-            if (i == (1 << 14) - 1) bits = -1;       // ...all ones: 255 / 65535 unsigned, -1 signed, NaN-free float
-            if (i == voxels - 1) bits = 0x80;         // ...the sign bit of an 8-bit type
+            if (i == (1 << 14) - 1) bits = -1; // ...all ones: 255 / 65535 unsigned, -1 signed, NaN-free float
+            if (i == voxels - 1) bits = 0x80; // ...the sign bit of an 8-bit type
             switch (type) {
-                case UINT8: case INT8: d.put((byte) bits); break;
-                case UINT16: case INT16: d.putShort((short) (i == voxels - 1 ? 0x8000 : bits)); break;
-                case INT32: case UINT32: d.putInt(i == voxels - 1 ? 0x80000000 : bits); break;
-                case FLOAT64: d.putDouble(i == voxels - 1 ? -1e300 : bits); break;
-                default: d.putFloat(i == voxels - 1 ? -1e6f : bits);
+                case UINT8:
+                case INT8:
+                    d.put((byte) bits);
+                    break;
+                case UINT16:
+                case INT16:
+                    d.putShort((short) (i == voxels - 1 ? 0x8000 : bits));
+                    break;
+                case INT32:
+                case UINT32:
+                    d.putInt(i == voxels - 1 ? 0x80000000 : bits);
+                    break;
+                case FLOAT64:
+                    d.putDouble(i == voxels - 1 ? -1e300 : bits);
+                    break;
+                default:
+                    d.putFloat(i == voxels - 1 ? -1e6f : bits);
             }
         }
         Volume v = b.build();

@@ -26,7 +26,9 @@ final class AsciiHeader {
     }
 
     /** Bytes consumed so far: the offset of whatever follows the header. */
-    long bytesRead() { return bytesRead; }
+    long bytesRead() {
+        return bytesRead;
+    }
 
     /** The next line without its line end ({@code \n} or {@code \r\n}), or null at the end of the file. */
     String readLine() throws VolumeException {

@@ -14,7 +14,9 @@ final class Base64Text extends InputStream {
     private final InputStream in;
     private boolean ended;
 
-    Base64Text(InputStream in) { this.in = in; }
+    Base64Text(InputStream in) {
+        this.in = in;
+    }
 
     /** Decodes the next base64 unit, which encodes exactly {@code bytes} bytes. */
     byte[] decodeUnit(int bytes) throws IOException {
@@ -34,7 +36,9 @@ final class Base64Text extends InputStream {
     }
 
     /** The decoded bytes of everything that follows. */
-    InputStream decodedRest() { return Base64.getDecoder().wrap(this); }
+    InputStream decodedRest() {
+        return Base64.getDecoder().wrap(this);
+    }
 
     @Override
     public int read() throws IOException {
@@ -66,5 +70,7 @@ final class Base64Text extends InputStream {
     }
 
     @Override
-    public void close() throws IOException { in.close(); }
+    public void close() throws IOException {
+        in.close();
+    }
 }

@@ -8,13 +8,17 @@ import java.util.zip.InflaterInputStream;
 
 /** How a file's voxel bytes are encoded on disk: plain, gzip, zlib, or a bare deflate stream (DICOM's Deflated syntax). */
 enum Compression {
-    NONE, GZIP, ZLIB, DEFLATE;
+    NONE,
+    GZIP,
+    ZLIB,
+    DEFLATE;
 
     /**
      * Deflate's best case packs about 1032 bytes into one, so no deflate stream decodes to more than this many
      * times its size: the bound a header's claims are checked against before anything is allocated.
      */
     static final long MAX_DEFLATE_RATIO = 1032;
+
     private static final int BUFFER = 1 << 16;
 
     /** GZIP when {@code head} starts with the gzip magic, else NONE (zlib streams carry no reliable magic). */
@@ -25,9 +29,12 @@ enum Compression {
     /** Wraps {@code encoded} so that reading it gives the decoded bytes; closing it closes {@code encoded}. */
     InputStream decode(InputStream encoded) throws IOException {
         switch (this) {
-            case NONE: return encoded;
-            case GZIP: return new GZIPInputStream(encoded, BUFFER);
-            case ZLIB: case DEFLATE:
+            case NONE:
+                return encoded;
+            case GZIP:
+                return new GZIPInputStream(encoded, BUFFER);
+            case ZLIB:
+            case DEFLATE:
                 Inflater inflater = new Inflater(this == DEFLATE);
                 return new InflaterInputStream(encoded, inflater, BUFFER) {
                     @Override
@@ -39,7 +46,8 @@ enum Compression {
                         }
                     }
                 };
-            default: throw new AssertionError(this);
+            default:
+                throw new AssertionError(this);
         }
     }
 

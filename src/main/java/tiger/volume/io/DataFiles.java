@@ -12,7 +12,7 @@ import tiger.volume.VolumeException;
  * sub-dimension) are ignored, since every file holds an equal share either way.
  */
 final class DataFiles {
-    private DataFiles() { }
+    private DataFiles() {}
 
     static List<Path> parse(Path header, String field, AsciiHeader rest) throws VolumeException {
         Path folder = header.toAbsolutePath().getParent();
@@ -24,8 +24,8 @@ final class DataFiles {
                 try {
                     range[n] = Long.parseLong(words[n + 1]);
                 } catch (NumberFormatException e) {
-                    throw new VolumeException(header, "data file pattern '" + field
-                            + "' needs whole numbers for first, last and step");
+                    throw new VolumeException(
+                            header, "data file pattern '" + field + "' needs whole numbers for first, last and step");
                 }
             }
             return SlicePattern.parse(header, folder, words[0]).files(header, range[0], range[1], range[2]);

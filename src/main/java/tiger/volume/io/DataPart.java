@@ -32,8 +32,11 @@ record DataPart(Path file, long offset, Compression compression, long skip) {
             return decoded;
         } catch (EOFException e) {
             close(in);
-            throw new VolumeException(file, "file ends before its voxel data, which should start at byte "
-                    + (compression == Compression.NONE ? offset + skip : offset), e);
+            throw new VolumeException(
+                    file,
+                    "file ends before its voxel data, which should start at byte "
+                            + (compression == Compression.NONE ? offset + skip : offset),
+                    e);
         } catch (IOException e) {
             close(in);
             throw VolumeFiles.failure(file, e);

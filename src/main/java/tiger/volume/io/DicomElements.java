@@ -27,14 +27,22 @@ final class DicomElements {
         this.order = order;
     }
 
-    void put(int tag, byte[] value) { values.put(tag, value); }
+    void put(int tag, byte[] value) {
+        values.put(tag, value);
+    }
 
-    void putSequence(int tag, List<DicomElements> items) { sequences.put(tag, items); }
+    void putSequence(int tag, List<DicomElements> items) {
+        sequences.put(tag, items);
+    }
 
-    boolean has(int tag) { return values.containsKey(tag); }
+    boolean has(int tag) {
+        return values.containsKey(tag);
+    }
 
     /** The items of sequence {@code tag}; empty when absent. */
-    List<DicomElements> items(int tag) { return sequences.getOrDefault(tag, List.of()); }
+    List<DicomElements> items(int tag) {
+        return sequences.getOrDefault(tag, List.of());
+    }
 
     /** The first item of sequence {@code tag}, or null. */
     DicomElements item(int tag) {
@@ -45,13 +53,19 @@ final class DicomElements {
     /** The value as text without its padding; empty when absent. */
     String text(int tag) {
         byte[] value = values.get(tag);
-        return value == null ? "" : new String(value, StandardCharsets.ISO_8859_1).replace('\0', ' ').trim();
+        return value == null
+                ? ""
+                : new String(value, StandardCharsets.ISO_8859_1)
+                        .replace('\0', ' ')
+                        .trim();
     }
 
     /** A US value, or {@code absent}. */
     int unsigned(int tag, int absent) {
         byte[] value = values.get(tag);
-        return value == null || value.length < 2 ? absent : ByteBuffer.wrap(value).order(order).getShort() & 0xFFFF;
+        return value == null || value.length < 2
+                ? absent
+                : ByteBuffer.wrap(value).order(order).getShort() & 0xFFFF;
     }
 
     /** The 16-bit words of a US, SS or OW value, unsigned; null when absent. */
@@ -65,7 +79,9 @@ final class DicomElements {
     }
 
     /** The raw bytes of a value; null when absent. */
-    byte[] bytes(int tag) { return values.get(tag); }
+    byte[] bytes(int tag) {
+        return values.get(tag);
+    }
 
     /** A DS or IS value holding one number, or {@code absent}. */
     double number(int tag, double absent) throws VolumeException {

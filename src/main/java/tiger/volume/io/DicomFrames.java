@@ -24,14 +24,16 @@ import tiger.volume.VolumeException;
  * from the file as they are (see {@link DicomImage#copiesFrames}).
  */
 final class DicomFrames {
-    private DicomFrames() { }
+    private DicomFrames() {}
 
     /** Frame {@code n} of {@code image}: {@link DicomImage#sliceBytes} bytes. */
     static byte[] read(DicomImage image, int n) throws VolumeException {
         if (!image.syntax().encapsulated()) return nativeFrame(image, n);
         if (image.bitsAllocated() == 1 || image.bitsAllocated() == 32) {
-            throw new VolumeException(image.file(), image.bitsAllocated() + "-bit samples in " + image.syntax().label
-                    + " are not read; gdcmconv --raw IN OUT makes them native");
+            throw new VolumeException(
+                    image.file(),
+                    image.bitsAllocated() + "-bit samples in " + image.syntax().label
+                            + " are not read; gdcmconv --raw IN OUT makes them native");
         }
         byte[] encoded = encapsulatedFrame(image, n);
         int samples = image.rows() * image.columns(), bytes = image.bitsAllocated() / 8;
@@ -56,7 +58,8 @@ final class DicomFrames {
         }
         if (stored.length < count) throw new VolumeException(image.file(), "pixel data end inside frame " + n);
         if (image.bitsAllocated() == 1) return unpackBits(stored, (int) (firstBit % 8), samples);
-        if (image.order() == ByteOrder.BIG_ENDIAN) VoxelSink.swapBytes(stored, stored.length, image.bitsAllocated() / 8);
+        if (image.order() == ByteOrder.BIG_ENDIAN)
+            VoxelSink.swapBytes(stored, stored.length, image.bitsAllocated() / 8);
         return stored;
     }
 
@@ -79,7 +82,9 @@ final class DicomFrames {
             if (image.frames() == 1) {
                 mine = all;
             } else if (table.length == image.frames()) {
-                long base = all.get(0).itemStart(), from = table[n], to = n + 1 < table.length ? table[n + 1] : Long.MAX_VALUE;
+                long base = all.get(0).itemStart(),
+                        from = table[n],
+                        to = n + 1 < table.length ? table[n + 1] : Long.MAX_VALUE;
                 for (DicomPixelData.Fragment f : all) {
                     if (f.itemStart() - base >= from && f.itemStart() - base < to) mine.add(f);
                 }
@@ -89,12 +94,15 @@ final class DicomFrames {
                 mine = jpegFrame(channel, all, n);
             }
             if (mine.isEmpty()) {
-                throw new VolumeException(file, "frame " + n + " of " + image.frames() + " cannot be found among "
-                        + all.size() + " fragments without an offset table");
+                throw new VolumeException(
+                        file,
+                        "frame " + n + " of " + image.frames() + " cannot be found among " + all.size()
+                                + " fragments without an offset table");
             }
             long total = 0;
             for (DicomPixelData.Fragment f : mine) total += f.length();
-            if (total > channel.size()) throw new VolumeException(file, "fragments of " + total + " bytes exceed the file");
+            if (total > channel.size())
+                throw new VolumeException(file, "fragments of " + total + " bytes exceed the file");
             ByteBuffer bytes = ByteBuffer.allocate((int) total);
             for (DicomPixelData.Fragment f : mine) {
                 long at = f.offset();
@@ -111,8 +119,8 @@ final class DicomFrames {
     }
 
     /** The fragments of JPEG frame {@code n}: a frame starts with a fragment that starts with SOI (FF D8). */
-    private static List<DicomPixelData.Fragment> jpegFrame(FileChannel channel, List<DicomPixelData.Fragment> all, int n)
-            throws IOException {
+    private static List<DicomPixelData.Fragment> jpegFrame(
+            FileChannel channel, List<DicomPixelData.Fragment> all, int n) throws IOException {
         List<DicomPixelData.Fragment> mine = new ArrayList<>();
         int frame = -1;
         ByteBuffer soi = ByteBuffer.allocate(2);
@@ -135,13 +143,17 @@ final class DicomFrames {
             try {
                 reader.setInput(in);
                 if (reader.getWidth(0) != image.columns() || reader.getHeight(0) != image.rows()) {
-                    throw new VolumeException(file, "JPEG frame is " + reader.getWidth(0) + "x" + reader.getHeight(0)
-                            + " where the header says " + image.columns() + "x" + image.rows());
+                    throw new VolumeException(
+                            file,
+                            "JPEG frame is " + reader.getWidth(0) + "x" + reader.getHeight(0)
+                                    + " where the header says " + image.columns() + "x" + image.rows());
                 }
                 Raster raster = reader.readRaster(0, null);
                 if (raster.getNumBands() != 1) {
-                    throw new VolumeException(file, "JPEG frame has " + raster.getNumBands() + " components; only"
-                            + " greyscale images are read as volumes");
+                    throw new VolumeException(
+                            file,
+                            "JPEG frame has " + raster.getNumBands() + " components; only"
+                                    + " greyscale images are read as volumes");
                 }
                 return samples(raster, image.bitsAllocated() / 8);
             } finally {

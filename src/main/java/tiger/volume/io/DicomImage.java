@@ -22,29 +22,58 @@ import tiger.volume.VoxelType;
  * @param window        the display window the file suggests, {@code [lo, hi]} in physical values; null when none
  * @param warnings      what was read past, for the user
  */
-record DicomImage(Path file, DicomSyntax syntax, DicomPixelData pixels, String seriesUid, int instanceNumber,
-                  int frames, double[][] positions, double[] orientation, int rows, int columns, int bitsAllocated,
-                  int bitsStored, boolean signed, double[] pixelSpacing, double sliceSpacing, double slope,
-                  double intercept, ModalityLut lut, double[] window, List<String> warnings) {
+record DicomImage(
+        Path file,
+        DicomSyntax syntax,
+        DicomPixelData pixels,
+        String seriesUid,
+        int instanceNumber,
+        int frames,
+        double[][] positions,
+        double[] orientation,
+        int rows,
+        int columns,
+        int bitsAllocated,
+        int bitsStored,
+        boolean signed,
+        double[] pixelSpacing,
+        double sliceSpacing,
+        double slope,
+        double intercept,
+        ModalityLut lut,
+        double[] window,
+        List<String> warnings) {
     /** Bytes of one frame's samples as stored natively: 1-bit frames are packed and need not start on a byte. */
-    long frameBytes() { return bitsAllocated == 1 ? ((long) rows * columns + 7) / 8 : (long) rows * columns * (bitsAllocated / 8); }
+    long frameBytes() {
+        return bitsAllocated == 1 ? ((long) rows * columns + 7) / 8 : (long) rows * columns * (bitsAllocated / 8);
+    }
 
     /** Bytes of one frame as a volume holds it: one byte per 1-bit sample. */
-    long sliceBytes() { return (long) rows * columns * voxelType().bytes(); }
+    long sliceBytes() {
+        return (long) rows * columns * voxelType().bytes();
+    }
 
-    ByteOrder order() { return syntax.order; }
+    ByteOrder order() {
+        return syntax.order;
+    }
 
     VoxelType voxelType() {
         switch (bitsAllocated) {
-            case 1: return VoxelType.UINT8;
-            case 8: return signed ? VoxelType.INT8 : VoxelType.UINT8;
-            case 16: return signed ? VoxelType.INT16 : VoxelType.UINT16;
-            default: return signed ? VoxelType.INT32 : VoxelType.UINT32;
+            case 1:
+                return VoxelType.UINT8;
+            case 8:
+                return signed ? VoxelType.INT8 : VoxelType.UINT8;
+            case 16:
+                return signed ? VoxelType.INT16 : VoxelType.UINT16;
+            default:
+                return signed ? VoxelType.INT32 : VoxelType.UINT32;
         }
     }
 
     /** Whether frames can be copied from the file as they are: native data whose frames start on a byte. */
-    boolean copiesFrames() { return !syntax.encapsulated() && bitsAllocated != 1; }
+    boolean copiesFrames() {
+        return !syntax.encapsulated() && bitsAllocated != 1;
+    }
 
     /** The image that {@code f} holds, checked so that its pixels can be read. */
     static DicomImage of(DicomFile f) throws VolumeException {
@@ -58,12 +87,16 @@ record DicomImage(Path file, DicomSyntax syntax, DicomPixelData pixels, String s
         int samples = e.unsigned(SAMPLES_PER_PIXEL, 1);
         String photometric = e.text(PHOTOMETRIC);
         if (photometric.equals("PALETTE COLOR")) {
-            throw new VolumeException(file, "is a PALETTE COLOR image: its pixels are indices into a colour table, not"
-                    + " values; only greyscale (MONOCHROME1, MONOCHROME2) images are read as volumes");
+            throw new VolumeException(
+                    file,
+                    "is a PALETTE COLOR image: its pixels are indices into a colour table, not"
+                            + " values; only greyscale (MONOCHROME1, MONOCHROME2) images are read as volumes");
         }
         if (samples != 1) {
-            throw new VolumeException(file, "has " + samples + " samples per pixel (" + photometric + " colour); only"
-                    + " greyscale images are read as volumes");
+            throw new VolumeException(
+                    file,
+                    "has " + samples + " samples per pixel (" + photometric + " colour); only"
+                            + " greyscale images are read as volumes");
         }
         List<String> warnings = new ArrayList<>();
         if (photometric.equals("MONOCHROME1")) {
@@ -92,12 +125,29 @@ record DicomImage(Path file, DicomSyntax syntax, DicomPixelData pixels, String s
         if (slope == 0 || !Double.isFinite(slope) || !Double.isFinite(intercept)) {
             throw new VolumeException(file, "has an invalid rescale: slope " + slope + ", intercept " + intercept);
         }
-        double[] orientation = group(e, shared, perFrame, PLANE_ORIENTATION, ORIENTATION).numbers(ORIENTATION, 6);
+        double[] orientation =
+                group(e, shared, perFrame, PLANE_ORIENTATION, ORIENTATION).numbers(ORIENTATION, 6);
         double[][] positions = positions(e, perFrame, frames, orientation);
-        DicomImage image = new DicomImage(file, f.syntax(), f.pixels(), e.text(SERIES_UID), (int) e.number(INSTANCE_NUMBER, 0),
-                frames, positions, orientation, rows, columns, bits, stored, signed,
-                pixelSpacing != null ? pixelSpacing : new double[] {1, 1}, Math.abs(sliceSpacing), slope, intercept,
-                ModalityLut.of(file, e.item(MODALITY_LUT), signed), window(e, shared, perFrame, signed),
+        DicomImage image = new DicomImage(
+                file,
+                f.syntax(),
+                f.pixels(),
+                e.text(SERIES_UID),
+                (int) e.number(INSTANCE_NUMBER, 0),
+                frames,
+                positions,
+                orientation,
+                rows,
+                columns,
+                bits,
+                stored,
+                signed,
+                pixelSpacing != null ? pixelSpacing : new double[] {1, 1},
+                Math.abs(sliceSpacing),
+                slope,
+                intercept,
+                ModalityLut.of(file, e.item(MODALITY_LUT), signed),
+                window(e, shared, perFrame, signed),
                 List.copyOf(warnings));
         image.checkPixelData();
         return image;
@@ -107,8 +157,8 @@ record DicomImage(Path file, DicomSyntax syntax, DicomPixelData pixels, String s
      * Where an enhanced image keeps an attribute: inside functional group {@code sequence} of the shared groups,
      * else of the first frame's; a classic image keeps it at the top level. The data set that holds {@code tag}.
      */
-    private static DicomElements group(DicomElements top, DicomElements shared, List<DicomElements> perFrame,
-                                       int sequence, int tag) {
+    private static DicomElements group(
+            DicomElements top, DicomElements shared, List<DicomElements> perFrame, int sequence, int tag) {
         if (top.has(tag)) return top;
         for (DicomElements groups : new DicomElements[] {shared, perFrame.isEmpty() ? null : perFrame.get(0)}) {
             DicomElements item = groups == null ? null : groups.item(sequence);
@@ -143,12 +193,17 @@ record DicomImage(Path file, DicomSyntax syntax, DicomPixelData pixels, String s
     }
 
     /** Window Center and Width (the first pair), or the input range of a VOI LUT; null when the file has neither. */
-    private static double[] window(DicomElements e, DicomElements shared, List<DicomElements> perFrame,
-                                   boolean signed) throws VolumeException {
+    private static double[] window(DicomElements e, DicomElements shared, List<DicomElements> perFrame, boolean signed)
+            throws VolumeException {
         DicomElements voi = group(e, shared, perFrame, FRAME_VOI_LUT, WINDOW_CENTER);
         double[] centers = voi.numbers(WINDOW_CENTER), widths = voi.numbers(WINDOW_WIDTH);
-        if (centers != null && widths != null && centers.length > 0 && widths.length > 0 && widths[0] >= 1
-                && Double.isFinite(centers[0]) && Double.isFinite(widths[0])) {
+        if (centers != null
+                && widths != null
+                && centers.length > 0
+                && widths.length > 0
+                && widths[0] >= 1
+                && Double.isFinite(centers[0])
+                && Double.isFinite(widths[0])) {
             // the standard's linear function: c - 0.5 ± (w - 1)/2
             double c = centers[0], w = widths[0];
             return new double[] {c - 0.5 - (w - 1) / 2, c - 0.5 + (w - 1) / 2};
@@ -165,12 +220,17 @@ record DicomImage(Path file, DicomSyntax syntax, DicomPixelData pixels, String s
      * Checks Number of Frames against the pixel data's size before anything is allocated per frame: native frames
      * of {@code frameBits} each must fit, and an encapsulated frame takes at least one byte.
      */
-    private static void checkFrameCount(Path file, DicomPixelData pixels, int frames, long frameBits) throws VolumeException {
+    private static void checkFrameCount(Path file, DicomPixelData pixels, int frames, long frameBits)
+            throws VolumeException {
         long available = pixels.isEncapsulated()
-                ? pixels.fragments().stream().mapToLong(DicomPixelData.Fragment::length).sum() : pixels.length();
+                ? pixels.fragments().stream()
+                        .mapToLong(DicomPixelData.Fragment::length)
+                        .sum()
+                : pixels.length();
         if (pixels.isEncapsulated() ? frames > available : (double) frames * frameBits > 8.0 * available) {
-            throw new VolumeException(file, "Number of Frames is " + frames + ", more than its " + available
-                    + " bytes of pixel data can hold");
+            throw new VolumeException(
+                    file,
+                    "Number of Frames is " + frames + ", more than its " + available + " bytes of pixel data can hold");
         }
     }
 
@@ -178,15 +238,19 @@ record DicomImage(Path file, DicomSyntax syntax, DicomPixelData pixels, String s
     private void checkPixelData() throws VolumeException {
         if (pixels.isEncapsulated()) {
             if (pixels.fragments().size() < frames && !syntax.jpeg()) {
-                throw new VolumeException(file, "holds " + pixels.fragments().size() + " fragments for " + frames
-                        + " frames; " + syntax.label + " needs one per frame");
+                throw new VolumeException(
+                        file,
+                        "holds " + pixels.fragments().size() + " fragments for " + frames + " frames; " + syntax.label
+                                + " needs one per frame");
             }
             return;
         }
         long need = bitsAllocated == 1 ? ((long) rows * columns * frames + 7) / 8 : frameBytes() * frames;
         if (pixels.length() < need) {
-            throw new VolumeException(file, "pixel data hold " + pixels.length() + " bytes where " + frames + " frame(s) of "
-                    + columns + "x" + rows + " pixels of " + bitsAllocated + " bits need " + need);
+            throw new VolumeException(
+                    file,
+                    "pixel data hold " + pixels.length() + " bytes where " + frames + " frame(s) of " + columns + "x"
+                            + rows + " pixels of " + bitsAllocated + " bits need " + need);
         }
     }
 }

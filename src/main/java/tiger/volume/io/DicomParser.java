@@ -27,14 +27,17 @@ import tiger.volume.VolumeException;
 final class DicomParser {
     private static final int PREAMBLE_BYTES = 128;
     /** Value representations whose length takes four bytes (after two reserved ones) in explicit VR. */
-    private static final Set<String> LONG_VRS = Set.of("OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV");
+    private static final Set<String> LONG_VRS =
+            Set.of("OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV");
+
     private static final int ITEM = 0xFFFEE000, ITEM_END = 0xFFFEE00D, SEQUENCE_END = 0xFFFEE0DD;
     private static final long UNDEFINED_LENGTH = 0xFFFFFFFFL;
     /** The kept attributes are short strings and numbers; a longer value is not one of theirs. */
     private static final int MAX_KEPT_BYTES = 1024;
     /** Attributes that may be longer: a LUT's data (65536 words at most) and RT Dose's frame offsets. */
-    private static final Map<Integer, Integer> LONG_KEPT = Map.of(DicomTags.LUT_DATA, 2 * 65536,
-            DicomTags.GRID_FRAME_OFFSETS, 1 << 20);
+    private static final Map<Integer, Integer> LONG_KEPT =
+            Map.of(DicomTags.LUT_DATA, 2 * 65536, DicomTags.GRID_FRAME_OFFSETS, 1 << 20);
+
     private static final int MAX_SEQUENCE_DEPTH = 16;
     /** More fragments than this is no image a volume can hold (a frame has at least one). */
     private static final int MAX_FRAGMENTS = 1 << 20;
@@ -48,6 +51,7 @@ final class DicomParser {
     private long streamStart = -1;
     /** The element header just read. */
     private int tag;
+
     private String vr;
     private long length;
 
@@ -57,12 +61,19 @@ final class DicomParser {
     }
 
     /** The start of a file without preamble: the meta group, or a data set from group 0008, explicit or implicit. */
-    enum Start { PREAMBLE, META_GROUP, EXPLICIT_DATA_SET, IMPLICIT_DATA_SET, NONE }
+    enum Start {
+        PREAMBLE,
+        META_GROUP,
+        EXPLICIT_DATA_SET,
+        IMPLICIT_DATA_SET,
+        NONE
+    }
 
     /** How a file of these first bytes starts, or NONE when it is not DICOM. */
     static Start start(byte[] head) {
         if (head.length >= PREAMBLE_BYTES + 4
-                && new String(head, PREAMBLE_BYTES, 4, StandardCharsets.ISO_8859_1).equals("DICM")) return Start.PREAMBLE;
+                && new String(head, PREAMBLE_BYTES, 4, StandardCharsets.ISO_8859_1).equals("DICM"))
+            return Start.PREAMBLE;
         if (head.length < 8) return Start.NONE;
         int group = (head[0] & 0xFF) | (head[1] & 0xFF) << 8;
         int element = (head[2] & 0xFF) | (head[3] & 0xFF) << 8;
@@ -152,15 +163,18 @@ final class DicomParser {
 
     /** The items of the sequence whose header was just read, of defined or undefined length. */
     private List<DicomElements> readSequence(int depth) throws IOException, VolumeException {
-        if (depth > MAX_SEQUENCE_DEPTH) throw new VolumeException(file, "has sequences nested deeper than " + MAX_SEQUENCE_DEPTH);
+        if (depth > MAX_SEQUENCE_DEPTH)
+            throw new VolumeException(file, "has sequences nested deeper than " + MAX_SEQUENCE_DEPTH);
         long end = length == UNDEFINED_LENGTH ? -1 : position + length;
         List<DicomElements> items = new ArrayList<>();
         while (end < 0 || position < end) {
             readElementHeader();
             if (tag == SEQUENCE_END) break;
             if (tag != ITEM) {
-                throw new VolumeException(file, "has element " + DicomElements.tagName(tag)
-                        + " where a sequence item belongs, at byte " + position);
+                throw new VolumeException(
+                        file,
+                        "has element " + DicomElements.tagName(tag) + " where a sequence item belongs, at byte "
+                                + position);
             }
             DicomElements item = new DicomElements(file, order);
             readDataSet(item, depth, length == UNDEFINED_LENGTH ? -1 : position + length, false);
@@ -174,7 +188,8 @@ final class DicomParser {
         if (length != UNDEFINED_LENGTH) return DicomPixelData.nativeData(position, length, streamStart);
         if (streamStart >= 0) throw new VolumeException(file, "has encapsulated pixel data in a deflated data set");
         readElementHeader();
-        if (tag != ITEM) throw new VolumeException(file, "encapsulated pixel data do not start with an offset table item");
+        if (tag != ITEM)
+            throw new VolumeException(file, "encapsulated pixel data do not start with an offset table item");
         if (length % 4 != 0 || length > 4L * MAX_FRAGMENTS) {
             throw new VolumeException(file, "has a Basic Offset Table of " + length + " bytes");
         }
@@ -186,9 +201,11 @@ final class DicomParser {
             readElementHeader();
             if (tag == SEQUENCE_END) break;
             if (tag != ITEM || length == UNDEFINED_LENGTH) {
-                throw new VolumeException(file, "has element " + DicomElements.tagName(tag) + " among its pixel data fragments");
+                throw new VolumeException(
+                        file, "has element " + DicomElements.tagName(tag) + " among its pixel data fragments");
             }
-            if (fragments.size() == MAX_FRAGMENTS) throw new VolumeException(file, "has over " + MAX_FRAGMENTS + " fragments");
+            if (fragments.size() == MAX_FRAGMENTS)
+                throw new VolumeException(file, "has over " + MAX_FRAGMENTS + " fragments");
             fragments.add(new DicomPixelData.Fragment(itemStart, position, length));
             skip(length);
         }
@@ -205,8 +222,10 @@ final class DicomParser {
             readElementHeader();
             if (tag == SEQUENCE_END) return;
             if (tag != ITEM) {
-                throw new VolumeException(file, "has element " + DicomElements.tagName(tag)
-                        + " where a sequence item belongs, at byte " + position);
+                throw new VolumeException(
+                        file,
+                        "has element " + DicomElements.tagName(tag) + " where a sequence item belongs, at byte "
+                                + position);
             }
             if (length != UNDEFINED_LENGTH) {
                 skip(length);
@@ -244,7 +263,9 @@ final class DicomParser {
         byte[] next = in.readNBytes(2);
         in.reset();
         if (next.length < 2) return -1;
-        return order == ByteOrder.LITTLE_ENDIAN ? (next[0] & 0xFF) | (next[1] & 0xFF) << 8 : (next[0] & 0xFF) << 8 | (next[1] & 0xFF);
+        return order == ByteOrder.LITTLE_ENDIAN
+                ? (next[0] & 0xFF) | (next[1] & 0xFF) << 8
+                : (next[0] & 0xFF) << 8 | (next[1] & 0xFF);
     }
 
     /** The first {@code n} bytes (fewer in a shorter file), not consumed. */
@@ -258,7 +279,9 @@ final class DicomParser {
 
     private int u16() throws IOException {
         byte[] b = bytes(2);
-        return order == ByteOrder.LITTLE_ENDIAN ? (b[0] & 0xFF) | (b[1] & 0xFF) << 8 : (b[0] & 0xFF) << 8 | (b[1] & 0xFF);
+        return order == ByteOrder.LITTLE_ENDIAN
+                ? (b[0] & 0xFF) | (b[1] & 0xFF) << 8
+                : (b[0] & 0xFF) << 8 | (b[1] & 0xFF);
     }
 
     private long u32() throws IOException {

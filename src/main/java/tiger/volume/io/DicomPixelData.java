@@ -20,7 +20,11 @@ record DicomPixelData(long offset, long length, long streamStart, List<Fragment>
         return new DicomPixelData(-1, -1, -1, List.copyOf(fragments), offsetTable);
     }
 
-    boolean isEncapsulated() { return offset < 0; }
+    boolean isEncapsulated() {
+        return offset < 0;
+    }
 
-    boolean isDeflated() { return streamStart >= 0; }
+    boolean isDeflated() {
+        return streamStart >= 0;
+    }
 }

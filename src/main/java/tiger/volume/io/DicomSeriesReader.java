@@ -39,7 +39,9 @@ final class DicomSeriesReader implements VolumeReader {
 
     /** A file of the folder: its series and either its image or why it cannot be read. */
     private record Entry(Path file, String seriesUid, DicomImage image, VolumeException failure) {
-        int frames() { return image == null ? 1 : image.frames(); }
+        int frames() {
+            return image == null ? 1 : image.frames();
+        }
     }
 
     @Override
@@ -48,10 +50,14 @@ final class DicomSeriesReader implements VolumeReader {
     }
 
     @Override
-    public boolean readsTimePoints() { return true; }
+    public boolean readsTimePoints() {
+        return true;
+    }
 
     @Override
-    public boolean readsSeries() { return true; }
+    public boolean readsSeries() {
+        return true;
+    }
 
     @Override
     public Volume read(Path path, ReadOptions options) throws VolumeException {
@@ -65,19 +71,30 @@ final class DicomSeriesReader implements VolumeReader {
         for (DicomImage image : images) checkMatches(image, first);
         List<Slice> slices = timePoint(dir, slices(images), options.frame());
         double sz = orderSlices(slices);
-        VoxelGrid grid = VoxelGrid.checked(dir, first.columns(), first.rows(), slices.size(),
-                first.voxelType(), first.pixelSpacing()[1], first.pixelSpacing()[0], sz);
+        VoxelGrid grid = VoxelGrid.checked(
+                dir,
+                first.columns(),
+                first.rows(),
+                slices.size(),
+                first.voxelType(),
+                first.pixelSpacing()[1],
+                first.pixelSpacing()[0],
+                sz);
         StoredBits bits = new StoredBits(first.bitsAllocated(), first.bitsStored(), first.signed());
         double slope = first.lut() == null ? first.slope() : 1, intercept = first.lut() == null ? first.intercept() : 0;
         Volume volume = images.stream().allMatch(DicomImage::copiesFrames)
-                ? VoxelSource.of(dir, grid, first.order(), parts(slices), slope, intercept, false).withStoredBits(bits).read(options)
+                ? VoxelSource.of(dir, grid, first.order(), parts(slices), slope, intercept, false)
+                        .withStoredBits(bits)
+                        .read(options)
                 : decode(dir, grid, slices, bits, options).build(slope, intercept);
         if (first.lut() != null) volume = first.lut().apply(volume);
         for (DicomImage image : images) warnings.addAll(image.warnings());
         volume = volume.withWarnings(warnings.stream().distinct().collect(Collectors.toList()));
         Mat4 affine = affine(slices);
         if (affine != null) volume = volume.withAffine(affine);
-        return first.window() == null ? volume : volume.withWindow(new ValueRange(first.window()[0], first.window()[1]));
+        return first.window() == null
+                ? volume
+                : volume.withWindow(new ValueRange(first.window()[0], first.window()[1]));
     }
 
     /**
@@ -86,10 +103,19 @@ final class DicomSeriesReader implements VolumeReader {
      */
     static List<DicomSeriesSummary> summaries(Path dir) throws VolumeException {
         List<DicomSeriesSummary> summaries = new ArrayList<>();
-        for (Map.Entry<String, List<Entry>> series : bySeries(readEntries(dir, ReadOptions.defaults().progress())).entrySet()) {
+        for (Map.Entry<String, List<Entry>> series :
+                bySeries(readEntries(dir, ReadOptions.defaults().progress())).entrySet()) {
             List<Entry> files = series.getValue();
-            String refusal = files.stream().filter(e -> e.failure() != null).map(e -> e.failure().getMessage()).findFirst().orElse(null);
-            summaries.add(new DicomSeriesSummary(series.getKey(), files.size(), files.stream().mapToLong(Entry::frames).sum(), refusal));
+            String refusal = files.stream()
+                    .filter(e -> e.failure() != null)
+                    .map(e -> e.failure().getMessage())
+                    .findFirst()
+                    .orElse(null);
+            summaries.add(new DicomSeriesSummary(
+                    series.getKey(),
+                    files.size(),
+                    files.stream().mapToLong(Entry::frames).sum(),
+                    refusal));
         }
         return summaries;
     }
@@ -124,14 +150,18 @@ final class DicomSeriesReader implements VolumeReader {
      * The images of the series read: the given file's, the one the options name, or the largest (most frames);
      * the others are named in a warning.
      */
-    private static List<DicomImage> series(Path path, boolean folder, List<Entry> entries, ReadOptions options,
-                                           List<String> warnings) throws VolumeException {
+    private static List<DicomImage> series(
+            Path path, boolean folder, List<Entry> entries, ReadOptions options, List<String> warnings)
+            throws VolumeException {
         Map<String, List<Entry>> bySeries = bySeries(entries);
         String chosen;
         if (!folder) {
             Path file = path.toAbsolutePath().normalize();
-            chosen = entries.stream().filter(e -> e.file().toAbsolutePath().normalize().equals(file)).findFirst()
-                    .orElseThrow(() -> new VolumeException(path, "holds no DICOM image")).seriesUid();
+            chosen = entries.stream()
+                    .filter(e -> e.file().toAbsolutePath().normalize().equals(file))
+                    .findFirst()
+                    .orElseThrow(() -> new VolumeException(path, "holds no DICOM image"))
+                    .seriesUid();
         } else if (options.series().isPresent()) {
             chosen = options.series().get();
             if (!bySeries.containsKey(chosen)) {
@@ -139,8 +169,10 @@ final class DicomSeriesReader implements VolumeReader {
             }
         } else {
             chosen = bySeries.entrySet().stream()
-                    .max(Comparator.comparingLong(e -> e.getValue().stream().mapToLong(Entry::frames).sum()))
-                    .orElseThrow().getKey();
+                    .max(Comparator.comparingLong(
+                            e -> e.getValue().stream().mapToLong(Entry::frames).sum()))
+                    .orElseThrow()
+                    .getKey();
         }
         if (folder && bySeries.size() > 1) {
             warnings.add("the folder holds " + bySeries.size() + " series: " + describe(bySeries) + "; read " + chosen
@@ -156,28 +188,48 @@ final class DicomSeriesReader implements VolumeReader {
 
     /** For messages: each series' UID and size. */
     private static String describe(Map<String, List<Entry>> bySeries) {
-        return bySeries.entrySet().stream().map(e -> (e.getKey().isEmpty() ? "(no UID)" : e.getKey()) + " ("
-                + e.getValue().size() + " files, " + e.getValue().stream().mapToLong(Entry::frames).sum() + " frames)")
+        return bySeries.entrySet().stream()
+                .map(e -> (e.getKey().isEmpty() ? "(no UID)" : e.getKey()) + " ("
+                        + e.getValue().size() + " files, "
+                        + e.getValue().stream().mapToLong(Entry::frames).sum() + " frames)")
                 .collect(Collectors.joining(", "));
     }
 
     private static void checkMatches(DicomImage image, DicomImage first) throws VolumeException {
         requireSame(image, first, "image size", image.rows() == first.rows() && image.columns() == first.columns());
-        requireSame(image, first, "pixel type", image.bitsAllocated() == first.bitsAllocated()
-                && image.bitsStored() == first.bitsStored() && image.signed() == first.signed());
+        requireSame(
+                image,
+                first,
+                "pixel type",
+                image.bitsAllocated() == first.bitsAllocated()
+                        && image.bitsStored() == first.bitsStored()
+                        && image.signed() == first.signed());
         requireSame(image, first, "transfer syntax byte order", image.order() == first.order());
         requireSame(image, first, "pixel spacing", Arrays.equals(image.pixelSpacing(), first.pixelSpacing()));
-        requireSame(image, first, "rescale slope or intercept",
+        requireSame(
+                image,
+                first,
+                "rescale slope or intercept",
                 image.slope() == first.slope() && image.intercept() == first.intercept());
-        requireSame(image, first, "Modality LUT", image.lut() == null ? first.lut() == null
-                : first.lut() != null && image.lut().first() == first.lut().first()
-                && Arrays.equals(image.lut().table(), first.lut().table()));
+        requireSame(
+                image,
+                first,
+                "Modality LUT",
+                image.lut() == null
+                        ? first.lut() == null
+                        : first.lut() != null
+                                && image.lut().first() == first.lut().first()
+                                && Arrays.equals(
+                                        image.lut().table(), first.lut().table()));
     }
 
-    private static void requireSame(DicomImage image, DicomImage first, String what, boolean same) throws VolumeException {
+    private static void requireSame(DicomImage image, DicomImage first, String what, boolean same)
+            throws VolumeException {
         if (!same) {
-            throw new VolumeException(image.file(), "differs from " + first.file().getFileName() + " in its " + what
-                    + "; a volume needs the same in every slice");
+            throw new VolumeException(
+                    image.file(),
+                    "differs from " + first.file().getFileName() + " in its " + what
+                            + "; a volume needs the same in every slice");
         }
     }
 
@@ -188,7 +240,8 @@ final class DicomSeriesReader implements VolumeReader {
         List<Slice> slices = new ArrayList<>();
         boolean positioned = images.stream().allMatch(i -> i.positions() != null);
         for (DicomImage image : byInstance) {
-            for (int n = 0; n < image.frames(); n++) slices.add(new Slice(image, n, positioned ? image.positions()[n] : null));
+            for (int n = 0; n < image.frames(); n++)
+                slices.add(new Slice(image, n, positioned ? image.positions()[n] : null));
         }
         return slices;
     }
@@ -199,20 +252,28 @@ final class DicomSeriesReader implements VolumeReader {
      */
     private static List<Slice> timePoint(Path dir, List<Slice> slices, int t) throws VolumeException {
         if (slices.get(0).position() == null) {
-            if (t != 0) throw new VolumeException(dir, "has no positions to tell time points apart; --frame " + t + " cannot be read");
+            if (t != 0)
+                throw new VolumeException(
+                        dir, "has no positions to tell time points apart; --frame " + t + " cannot be read");
             return slices;
         }
         Map<String, List<Slice>> byPosition = new LinkedHashMap<>();
-        for (Slice s : slices) byPosition.computeIfAbsent(Arrays.toString(s.position()), p -> new ArrayList<>()).add(s);
+        for (Slice s : slices)
+            byPosition
+                    .computeIfAbsent(Arrays.toString(s.position()), p -> new ArrayList<>())
+                    .add(s);
         int points = byPosition.values().iterator().next().size();
         for (List<Slice> at : byPosition.values()) {
             if (at.size() != points) {
-                throw new VolumeException(dir, "has " + at.size() + " slices at one position and " + points
-                        + " at another; a volume needs the same number of time points at each");
+                throw new VolumeException(
+                        dir,
+                        "has " + at.size() + " slices at one position and " + points
+                                + " at another; a volume needs the same number of time points at each");
             }
         }
         if (t >= points) {
-            throw new VolumeException(dir, "has " + points + " time point(s) (--frame 0 to " + (points - 1) + "), not " + t);
+            throw new VolumeException(
+                    dir, "has " + points + " time point(s) (--frame 0 to " + (points - 1) + "), not " + t);
         }
         return byPosition.values().stream().map(at -> at.get(t)).collect(Collectors.toCollection(ArrayList::new));
     }
@@ -226,15 +287,19 @@ final class DicomSeriesReader implements VolumeReader {
         if (slices.size() == 1) return first.sliceSpacing();
         int last = slices.size() - 1;
         double[] gaps = new double[last];
-        for (int k = 0; k < last; k++) gaps[k] = dot(slices.get(k + 1).position(), normal) - dot(slices.get(k).position(), normal);
+        for (int k = 0; k < last; k++)
+            gaps[k] = dot(slices.get(k + 1).position(), normal)
+                    - dot(slices.get(k).position(), normal);
         double typical = Arrays.stream(gaps).sorted().toArray()[last / 2];
         for (int k = 0; k < last; k++) {
             String a = name(slices.get(k)), b = name(slices.get(k + 1));
             Path at = slices.get(k + 1).image().file();
             if (gaps[k] == 0) throw new VolumeException(at, b + " lies at the same position as " + a);
             if (Math.abs(gaps[k] - typical) > GAP_TOLERANCE * typical) {
-                throw new VolumeException(at, b + " lies " + gaps[k] + " from " + a + " where the other"
-                        + " slices are " + typical + " apart; a volume needs evenly spaced slices (is one missing?)");
+                throw new VolumeException(
+                        at,
+                        b + " lies " + gaps[k] + " from " + a + " where the other" + " slices are " + typical
+                                + " apart; a volume needs evenly spaced slices (is one missing?)");
             }
         }
         return (dot(slices.get(last).position(), normal) - dot(slices.get(0).position(), normal)) / last;
@@ -252,7 +317,9 @@ final class DicomSeriesReader implements VolumeReader {
         int last = slices.size() - 1;
         double[] step = new double[3], normal = normal(o);
         for (int d = 0; d < 3; d++) {
-            step[d] = last == 0 ? normal[d] * first.sliceSpacing() : (slices.get(last).position()[d] - p0[d]) / last;
+            step[d] = last == 0
+                    ? normal[d] * first.sliceSpacing()
+                    : (slices.get(last).position()[d] - p0[d]) / last;
         }
         double dx = first.pixelSpacing()[1], dy = first.pixelSpacing()[0];
         double[] rows = new double[16];
@@ -279,7 +346,9 @@ final class DicomSeriesReader implements VolumeReader {
         return new double[] {r[1] * c[2] - r[2] * c[1], r[2] * c[0] - r[0] * c[2], r[0] * c[1] - r[1] * c[0]};
     }
 
-    private static double dot(double[] a, double[] b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+    private static double dot(double[] a, double[] b) {
+        return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    }
 
     /** Native frames where they lie: in the file, or in its deflated data set. */
     private static List<DataPart> parts(List<Slice> slices) {
@@ -287,8 +356,10 @@ final class DicomSeriesReader implements VolumeReader {
         for (Slice s : slices) {
             DicomPixelData p = s.image().pixels();
             long at = p.offset() + s.frame() * s.image().frameBytes();
-            parts.add(p.isDeflated() ? new DataPart(s.image().file(), p.streamStart(), Compression.DEFLATE, at)
-                    : new DataPart(s.image().file(), at, Compression.NONE, 0));
+            parts.add(
+                    p.isDeflated()
+                            ? new DataPart(s.image().file(), p.streamStart(), Compression.DEFLATE, at)
+                            : new DataPart(s.image().file(), at, Compression.NONE, 0));
         }
         return parts;
     }
@@ -303,7 +374,8 @@ final class DicomSeriesReader implements VolumeReader {
                 Slice s = slices.get(k);
                 try {
                     byte[] bytes = DicomFrames.read(s.image(), s.frame());
-                    if (bits.needed()) bits.apply(java.nio.ByteBuffer.wrap(bytes).order(java.nio.ByteOrder.LITTLE_ENDIAN));
+                    if (bits.needed())
+                        bits.apply(java.nio.ByteBuffer.wrap(bytes).order(java.nio.ByteOrder.LITTLE_ENDIAN));
                     sink.put(k * sliceBytes, bytes);
                 } catch (VolumeException e) {
                     throw new DecodeFailure(e);

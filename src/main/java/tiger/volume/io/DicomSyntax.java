@@ -23,11 +23,24 @@ enum DicomSyntax {
 
     /** Syntaxes refused, by UID: their name and what to do instead. */
     private static final Map<String, String> REFUSED = Map.of(
-            "1.2.840.10008.1.2.4.80", "JPEG-LS Lossless", "1.2.840.10008.1.2.4.81", "JPEG-LS Near-Lossless",
-            "1.2.840.10008.1.2.4.90", "JPEG 2000 Lossless", "1.2.840.10008.1.2.4.91", "JPEG 2000",
-            "1.2.840.10008.1.2.4.92", "JPEG 2000 Part 2 Lossless", "1.2.840.10008.1.2.4.93", "JPEG 2000 Part 2",
-            "1.2.840.10008.1.2.4.201", "HTJ2K Lossless", "1.2.840.10008.1.2.4.202", "HTJ2K Lossless RPCL",
-            "1.2.840.10008.1.2.4.203", "HTJ2K");
+            "1.2.840.10008.1.2.4.80",
+            "JPEG-LS Lossless",
+            "1.2.840.10008.1.2.4.81",
+            "JPEG-LS Near-Lossless",
+            "1.2.840.10008.1.2.4.90",
+            "JPEG 2000 Lossless",
+            "1.2.840.10008.1.2.4.91",
+            "JPEG 2000",
+            "1.2.840.10008.1.2.4.92",
+            "JPEG 2000 Part 2 Lossless",
+            "1.2.840.10008.1.2.4.93",
+            "JPEG 2000 Part 2",
+            "1.2.840.10008.1.2.4.201",
+            "HTJ2K Lossless",
+            "1.2.840.10008.1.2.4.202",
+            "HTJ2K Lossless RPCL",
+            "1.2.840.10008.1.2.4.203",
+            "HTJ2K");
 
     final String uid;
     final String label;
@@ -42,9 +55,13 @@ enum DicomSyntax {
     }
 
     /** Whether the pixel data are encapsulated (compressed frames in fragments). */
-    boolean encapsulated() { return ordinal() >= RLE.ordinal(); }
+    boolean encapsulated() {
+        return ordinal() >= RLE.ordinal();
+    }
 
-    boolean jpeg() { return ordinal() >= JPEG_BASELINE.ordinal(); }
+    boolean jpeg() {
+        return ordinal() >= JPEG_BASELINE.ordinal();
+    }
 
     /** The syntax of {@code uid}, or a refusal that names it and the tool that transcodes it to one read here. */
     static DicomSyntax of(Path file, String uid) throws VolumeException {
@@ -53,12 +70,17 @@ enum DicomSyntax {
         }
         String name = REFUSED.get(uid);
         if (name != null) {
-            String tool = name.startsWith("JPEG-LS") ? "dcmtk's dcmdjpls IN OUT or gdcm's gdcmconv --raw IN OUT"
+            String tool = name.startsWith("JPEG-LS")
+                    ? "dcmtk's dcmdjpls IN OUT or gdcm's gdcmconv --raw IN OUT"
                     : "gdcm's gdcmconv --raw IN OUT";
-            throw new VolumeException(file, "transfer syntax " + uid + " (" + name + ") is compressed with a codec"
-                    + " not read here; decompress the series first, e.g. with " + tool);
+            throw new VolumeException(
+                    file,
+                    "transfer syntax " + uid + " (" + name + ") is compressed with a codec"
+                            + " not read here; decompress the series first, e.g. with " + tool);
         }
-        throw new VolumeException(file, "transfer syntax '" + uid + "' is not one read here (native, deflated, RLE"
-                + " Lossless, JPEG baseline, extended and lossless); gdcmconv --raw IN OUT transcodes it");
+        throw new VolumeException(
+                file,
+                "transfer syntax '" + uid + "' is not one read here (native, deflated, RLE"
+                        + " Lossless, JPEG baseline, extended and lossless); gdcmconv --raw IN OUT transcodes it");
     }
 }

@@ -15,11 +15,17 @@ final class HeaderFields {
     private final Path file;
     private final Map<String, String> values = new HashMap<>();
 
-    HeaderFields(Path file) { this.file = file; }
+    HeaderFields(Path file) {
+        this.file = file;
+    }
 
-    void put(String name, String value) { values.put(key(name), value.trim()); }
+    void put(String name, String value) {
+        values.put(key(name), value.trim());
+    }
 
-    Optional<String> text(String name) { return Optional.ofNullable(values.get(key(name))); }
+    Optional<String> text(String name) {
+        return Optional.ofNullable(values.get(key(name)));
+    }
 
     String required(String name) throws VolumeException {
         String value = values.get(key(name));
@@ -59,7 +65,9 @@ final class HeaderFields {
         }
     }
 
-    VolumeException error(String problem) { return new VolumeException(file, problem); }
+    VolumeException error(String problem) {
+        return new VolumeException(file, problem);
+    }
 
     private String[] words(String name, int count) throws VolumeException {
         String[] words = required(name).split("\\s+");
@@ -69,5 +77,7 @@ final class HeaderFields {
         return words;
     }
 
-    private static String key(String name) { return name.toLowerCase(Locale.ROOT); }
+    private static String key(String name) {
+        return name.toLowerCase(Locale.ROOT);
+    }
 }

@@ -29,7 +29,7 @@ final class ImageSlices {
     private static final byte[] TIFF_LE = {'I', 'I', 42, 0};
     private static final byte[] TIFF_BE = {'M', 'M', 0, 42};
 
-    private ImageSlices() { }
+    private ImageSlices() {}
 
     static boolean isImage(byte[] head) {
         return startsWith(head, PNG) || startsWith(head, TIFF_LE) || startsWith(head, TIFF_BE);
@@ -68,19 +68,27 @@ final class ImageSlices {
     private static VoxelSink allocate(Path series, List<Path> files, ImageReader first, ReadOptions options)
             throws IOException, VolumeException {
         int width = first.getWidth(0), height = first.getHeight(0);
-        VoxelType type = voxelType(files.get(0), first.getRawImageType(0).getSampleModel().getDataType());
+        VoxelType type = voxelType(
+                files.get(0), first.getRawImageType(0).getSampleModel().getDataType());
         RawLayout layout = options.raw().orElse(null);
         if (layout != null && (layout.nx() != width || layout.ny() != height || layout.type() != type)) {
-            throw new VolumeException(files.get(0), "is a " + width + "x" + height + " " + type.label() + " image, but the"
-                    + " layout given says " + layout.nx() + "x" + layout.ny() + " " + layout.type().label());
+            throw new VolumeException(
+                    files.get(0),
+                    "is a " + width + "x" + height + " " + type.label() + " image, but the" + " layout given says "
+                            + layout.nx() + "x" + layout.ny() + " "
+                            + layout.type().label());
         }
-        double[] spacing = layout != null ? new double[] {layout.sx(), layout.sy(), layout.sz()} : new double[] {1, 1, 1};
-        VoxelGrid grid = VoxelGrid.checked(series, width, height, files.size(), type, spacing[0], spacing[1], spacing[2]);
+        double[] spacing =
+                layout != null ? new double[] {layout.sx(), layout.sy(), layout.sz()} : new double[] {1, 1, 1};
+        VoxelGrid grid =
+                VoxelGrid.checked(series, width, height, files.size(), type, spacing[0], spacing[1], spacing[2]);
         long encoded = 0;
         for (Path file : files) encoded += VolumeFiles.size(file);
         if (grid.byteCount() > Compression.ZLIB.maxDecoded(encoded)) {
-            throw new VolumeException(files.get(0), "image header claims " + width + "x" + height
-                    + " pixels, more than " + files.size() + " files of " + encoded + " bytes can hold");
+            throw new VolumeException(
+                    files.get(0),
+                    "image header claims " + width + "x" + height + " pixels, more than " + files.size() + " files of "
+                            + encoded + " bytes can hold");
         }
         return VoxelSink.allocate(series, grid, options);
     }
@@ -89,13 +97,18 @@ final class ImageSlices {
         BufferedImage image = reader.read(0);
         Raster raster = image.getRaster();
         VoxelGrid grid = sink.grid();
-        boolean grey = raster.getNumBands() == 1 && image.getColorModel().getColorSpace().getType() == ColorSpace.TYPE_GRAY;
-        if (raster.getWidth() != grid.nx() || raster.getHeight() != grid.ny() || !grey
+        boolean grey = raster.getNumBands() == 1
+                && image.getColorModel().getColorSpace().getType() == ColorSpace.TYPE_GRAY;
+        if (raster.getWidth() != grid.nx()
+                || raster.getHeight() != grid.ny()
+                || !grey
                 || voxelType(file, raster.getDataBuffer().getDataType()) != grid.type()) {
-            throw new VolumeException(file, "is a " + raster.getWidth() + "x" + raster.getHeight()
-                    + (grey ? " greyscale" : " colour")
-                    + " image, where the series needs " + grid.nx() + "x" + grid.ny()
-                    + " greyscale " + grid.type().label() + " like its first slice");
+            throw new VolumeException(
+                    file,
+                    "is a " + raster.getWidth() + "x" + raster.getHeight()
+                            + (grey ? " greyscale" : " colour")
+                            + " image, where the series needs " + grid.nx() + "x" + grid.ny()
+                            + " greyscale " + grid.type().label() + " like its first slice");
         }
         ByteBuffer slice = sink.next((int) grid.sliceBytes());
         int[] row = new int[grid.nx()];
@@ -110,10 +123,14 @@ final class ImageSlices {
 
     private static VoxelType voxelType(Path file, int dataType) throws VolumeException {
         switch (dataType) {
-            case DataBuffer.TYPE_BYTE: return VoxelType.UINT8;
-            case DataBuffer.TYPE_USHORT: return VoxelType.UINT16;
-            case DataBuffer.TYPE_SHORT: return VoxelType.INT16;
-            default: throw new VolumeException(file, "is not an 8- or 16-bit greyscale image");
+            case DataBuffer.TYPE_BYTE:
+                return VoxelType.UINT8;
+            case DataBuffer.TYPE_USHORT:
+                return VoxelType.UINT16;
+            case DataBuffer.TYPE_SHORT:
+                return VoxelType.INT16;
+            default:
+                throw new VolumeException(file, "is not an 8- or 16-bit greyscale image");
         }
     }
 

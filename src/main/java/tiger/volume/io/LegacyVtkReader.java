@@ -20,15 +20,39 @@ import tiger.volume.VoxelType;
 final class LegacyVtkReader implements VolumeReader {
     private static final String MAGIC = "# vtk DataFile";
     private static final Map<String, VoxelType> SCALAR_TYPES = Map.of(
-            "unsigned_char", VoxelType.UINT8, "char", VoxelType.INT8, "signed_char", VoxelType.INT8,
-            "unsigned_short", VoxelType.UINT16, "short", VoxelType.INT16, "unsigned_int", VoxelType.UINT32,
-            "int", VoxelType.INT32, "float", VoxelType.FLOAT32, "double", VoxelType.FLOAT64);
+            "unsigned_char",
+            VoxelType.UINT8,
+            "char",
+            VoxelType.INT8,
+            "signed_char",
+            VoxelType.INT8,
+            "unsigned_short",
+            VoxelType.UINT16,
+            "short",
+            VoxelType.INT16,
+            "unsigned_int",
+            VoxelType.UINT32,
+            "int",
+            VoxelType.INT32,
+            "float",
+            VoxelType.FLOAT32,
+            "double",
+            VoxelType.FLOAT64);
     /** Bytes per value of every type, for skipping arrays that come before the scalars. */
     private static final Map<String, Integer> TYPE_BYTES = Map.ofEntries(
-            Map.entry("unsigned_char", 1), Map.entry("char", 1), Map.entry("signed_char", 1),
-            Map.entry("unsigned_short", 2), Map.entry("short", 2), Map.entry("unsigned_int", 4), Map.entry("int", 4),
-            Map.entry("unsigned_long", 8), Map.entry("long", 8), Map.entry("vtktypeint64", 8),
-            Map.entry("vtktypeuint64", 8), Map.entry("float", 4), Map.entry("double", 8));
+            Map.entry("unsigned_char", 1),
+            Map.entry("char", 1),
+            Map.entry("signed_char", 1),
+            Map.entry("unsigned_short", 2),
+            Map.entry("short", 2),
+            Map.entry("unsigned_int", 4),
+            Map.entry("int", 4),
+            Map.entry("unsigned_long", 8),
+            Map.entry("long", 8),
+            Map.entry("vtktypeint64", 8),
+            Map.entry("vtktypeuint64", 8),
+            Map.entry("float", 4),
+            Map.entry("double", 8));
     /** Components of the attribute arrays that may precede the scalars. */
     private static final Map<String, Integer> SKIPPED_ATTRIBUTES = Map.of("VECTORS", 3, "NORMALS", 3, "TENSORS", 9);
     /** The structured points keywords whose values are kept. */
@@ -36,7 +60,8 @@ final class LegacyVtkReader implements VolumeReader {
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
-        String name = path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
+        String name =
+                path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
         return new String(head, StandardCharsets.ISO_8859_1).startsWith(MAGIC) || name.endsWith(".vtk");
     }
 
@@ -62,16 +87,25 @@ final class LegacyVtkReader implements VolumeReader {
             throw VolumeFiles.failure(path, e);
         }
         long[] dims = fields.longs("DIMENSIONS", 3);
-        double[] spacing = fields.text("SPACING").isPresent() ? fields.doubles("SPACING", 3)
+        double[] spacing = fields.text("SPACING").isPresent()
+                ? fields.doubles("SPACING", 3)
                 : fields.text("ASPECT_RATIO").isPresent() ? fields.doubles("ASPECT_RATIO", 3) : new double[] {1, 1, 1};
-        VoxelGrid grid = VoxelGrid.checked(path, dims[0], dims[1], dims[2], type,
-                Math.abs(spacing[0]), Math.abs(spacing[1]), Math.abs(spacing[2]));
+        VoxelGrid grid = VoxelGrid.checked(
+                path,
+                dims[0],
+                dims[1],
+                dims[2],
+                type,
+                Math.abs(spacing[0]),
+                Math.abs(spacing[1]),
+                Math.abs(spacing[2]));
         if (fields.longs("POINT_DATA", 1)[0] != grid.voxelCount()) {
             throw fields.error("POINT_DATA " + fields.required("POINT_DATA") + " does not match DIMENSIONS "
                     + fields.required("DIMENSIONS"));
         }
         DataPart scalars = new DataPart(path, dataOffset, Compression.NONE, 0);
-        return VoxelSource.of(path, grid, ByteOrder.BIG_ENDIAN, List.of(scalars), 1, 0, false).read(options);
+        return VoxelSource.of(path, grid, ByteOrder.BIG_ENDIAN, List.of(scalars), 1, 0, false)
+                .read(options);
     }
 
     /**
@@ -104,12 +138,14 @@ final class LegacyVtkReader implements VolumeReader {
             } else if (GEOMETRY.contains(keyword)) {
                 fields.put(keyword, rest);
             } else {
-                throw fields.error("has '" + keyword + "' before any SCALARS of the point data; it is not supported there");
+                throw fields.error(
+                        "has '" + keyword + "' before any SCALARS of the point data; it is not supported there");
             }
         }
     }
 
-    private static void skipArray(AsciiHeader header, HeaderFields fields, String keyword, String rest) throws VolumeException {
+    private static void skipArray(AsciiHeader header, HeaderFields fields, String keyword, String rest)
+            throws VolumeException {
         String[] words = rest.split("\\s+");
         Integer bytes = words.length >= 2 ? TYPE_BYTES.get(words[1].toLowerCase(Locale.ROOT)) : null;
         if (bytes == null) throw fields.error(keyword + " '" + rest + "' has an unknown type");

@@ -20,13 +20,27 @@ import tiger.volume.VoxelType;
 final class MetaImageReader implements VolumeReader {
     private static final String DATA_FILE = "ElementDataFile";
     private static final Map<String, VoxelType> TYPES = Map.of(
-            "MET_UCHAR", VoxelType.UINT8, "MET_CHAR", VoxelType.INT8, "MET_USHORT", VoxelType.UINT16,
-            "MET_SHORT", VoxelType.INT16, "MET_INT", VoxelType.INT32, "MET_UINT", VoxelType.UINT32,
-            "MET_FLOAT", VoxelType.FLOAT32, "MET_DOUBLE", VoxelType.FLOAT64);
+            "MET_UCHAR",
+            VoxelType.UINT8,
+            "MET_CHAR",
+            VoxelType.INT8,
+            "MET_USHORT",
+            VoxelType.UINT16,
+            "MET_SHORT",
+            VoxelType.INT16,
+            "MET_INT",
+            VoxelType.INT32,
+            "MET_UINT",
+            VoxelType.UINT32,
+            "MET_FLOAT",
+            VoxelType.FLOAT32,
+            "MET_DOUBLE",
+            VoxelType.FLOAT64);
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
-        String name = path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
+        String name =
+                path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
         return name.endsWith(".mhd") || name.endsWith(".mha");
     }
 
@@ -41,16 +55,27 @@ final class MetaImageReader implements VolumeReader {
             throw fields.error("NDims is " + fields.required("NDims") + "; only 3D volumes are read");
         }
         if (fields.text("ElementNumberOfChannels").isPresent() && fields.longs("ElementNumberOfChannels", 1)[0] != 1) {
-            throw fields.error("has " + fields.required("ElementNumberOfChannels") + " channels; only scalar volumes are read");
+            throw fields.error(
+                    "has " + fields.required("ElementNumberOfChannels") + " channels; only scalar volumes are read");
         }
         long[] dims = fields.longs("DimSize", 3);
-        double[] spacing = fields.text("ElementSpacing").isPresent() ? fields.doubles("ElementSpacing", 3)
+        double[] spacing = fields.text("ElementSpacing").isPresent()
+                ? fields.doubles("ElementSpacing", 3)
                 : fields.text("ElementSize").isPresent() ? fields.doubles("ElementSize", 3) : new double[] {1, 1, 1};
-        VoxelGrid grid = VoxelGrid.checked(path, dims[0], dims[1], dims[2], voxelType(fields),
-                Math.abs(spacing[0]), Math.abs(spacing[1]), Math.abs(spacing[2]));
+        VoxelGrid grid = VoxelGrid.checked(
+                path,
+                dims[0],
+                dims[1],
+                dims[2],
+                voxelType(fields),
+                Math.abs(spacing[0]),
+                Math.abs(spacing[1]),
+                Math.abs(spacing[2]));
         ByteOrder order = flag(fields, "ElementByteOrderMSB") || flag(fields, "BinaryDataByteOrderMSB")
-                ? ByteOrder.BIG_ENDIAN : ByteOrder.LITTLE_ENDIAN;
-        List<DataPart> parts = parts(fields, header.local() ? List.of(path) : header.dataFiles(), header.localOffset(), grid);
+                ? ByteOrder.BIG_ENDIAN
+                : ByteOrder.LITTLE_ENDIAN;
+        List<DataPart> parts =
+                parts(fields, header.local() ? List.of(path) : header.dataFiles(), header.localOffset(), grid);
         return VoxelSource.of(path, grid, order, parts, 1, 0, false).read(options);
     }
 
@@ -60,7 +85,9 @@ final class MetaImageReader implements VolumeReader {
      * @param localOffset where the data start in the header's own file ({@code ElementDataFile = LOCAL}); else -1
      */
     private record Header(HeaderFields fields, List<Path> dataFiles, long localOffset) {
-        boolean local() { return localOffset >= 0; }
+        boolean local() {
+            return localOffset >= 0;
+        }
     }
 
     /** The fields up to {@code ElementDataFile}, which the format puts last. */
@@ -72,7 +99,8 @@ final class MetaImageReader implements VolumeReader {
                 if (line.isBlank()) continue;
                 int equals = line.indexOf('=');
                 if (equals < 0) throw new VolumeException(path, "header line '" + line + "' is not 'Key = Value'");
-                String key = line.substring(0, equals).trim(), value = line.substring(equals + 1).trim();
+                String key = line.substring(0, equals).trim(),
+                        value = line.substring(equals + 1).trim();
                 if (!key.equalsIgnoreCase(DATA_FILE)) {
                     fields.put(key, value);
                 } else if (value.equalsIgnoreCase("LOCAL")) {
@@ -93,12 +121,14 @@ final class MetaImageReader implements VolumeReader {
         Compression compression = flag(fields, "CompressedData") ? Compression.ZLIB : Compression.NONE;
         long headerSize = fields.text("HeaderSize").isPresent() ? fields.longs("HeaderSize", 1)[0] : 0;
         if (headerSize < -1 || (headerSize == -1 && compression != Compression.NONE)) {
-            throw fields.error("HeaderSize " + headerSize + " is invalid (-1, data at the end, needs uncompressed data)");
+            throw fields.error(
+                    "HeaderSize " + headerSize + " is invalid (-1, data at the end, needs uncompressed data)");
         }
         List<DataPart> parts = new ArrayList<>(files.size());
         long share = grid.byteCount() / files.size();
         for (Path file : files) {
-            long offset = localOffset >= 0 ? localOffset
+            long offset = localOffset >= 0
+                    ? localOffset
                     : headerSize == -1 ? Math.max(0, VolumeFiles.size(file) - share) : headerSize;
             parts.add(new DataPart(file, offset, compression, 0));
         }

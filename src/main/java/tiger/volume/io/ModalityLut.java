@@ -30,13 +30,15 @@ record ModalityLut(int first, int[] table, int bits) {
             table = new int[entries];
             for (int n = 0; n < entries; n++) table[n] = data[n] & 0xFF;
         } else {
-            throw new VolumeException(file, "has a Modality LUT of " + entries + " entries but " + data.length
-                    + " bytes of LUT Data");
+            throw new VolumeException(
+                    file, "has a Modality LUT of " + entries + " entries but " + data.length + " bytes of LUT Data");
         }
         return new ModalityLut(first, table, bits);
     }
 
-    VoxelType outputType() { return bits <= 8 ? VoxelType.UINT8 : VoxelType.UINT16; }
+    VoxelType outputType() {
+        return bits <= 8 ? VoxelType.UINT8 : VoxelType.UINT16;
+    }
 
     /** {@code v}'s stored values through the table: a new volume of {@link #outputType}, without a rescale. */
     Volume apply(Volume v) {

@@ -17,12 +17,24 @@ import tiger.volume.VolumeException;
  * @param affine  index to RAS+ millimetres: the sform when sform_code > 0, else the qform when qform_code > 0, else
  *                null (Analyze has neither)
  */
-record NiftiHeader(Kind kind, ByteOrder order, long[] dims, int datatype, int bitpix, double[] pixdim, double voxOffset,
-                   double slope, double intercept, Mat4 affine) {
+record NiftiHeader(
+        Kind kind,
+        ByteOrder order,
+        long[] dims,
+        int datatype,
+        int bitpix,
+        double[] pixdim,
+        double voxOffset,
+        double slope,
+        double intercept,
+        Mat4 affine) {
     /** The three layouts, and whether the voxels follow the header in the same file. */
     enum Kind {
-        NIFTI1_SINGLE("NIfTI-1", true), NIFTI1_PAIR("NIfTI-1", false), NIFTI2_SINGLE("NIfTI-2", true),
-        NIFTI2_PAIR("NIfTI-2", false), ANALYZE("Analyze 7.5", false);
+        NIFTI1_SINGLE("NIfTI-1", true),
+        NIFTI1_PAIR("NIfTI-1", false),
+        NIFTI2_SINGLE("NIfTI-2", true),
+        NIFTI2_PAIR("NIfTI-2", false),
+        ANALYZE("Analyze 7.5", false);
 
         final String label;
         final boolean singleFile;
@@ -60,11 +72,14 @@ record NiftiHeader(Kind kind, ByteOrder order, long[] dims, int datatype, int bi
         int size = h.getInt(0);
         if (size == NIFTI2_BYTES) return nifti2(path, h, bytes);
         if (size != NIFTI1_BYTES) {
-            throw new VolumeException(path, "sizeof_hdr is " + h.order(ByteOrder.LITTLE_ENDIAN).getInt(0)
-                    + ", neither 348 (NIfTI-1, Analyze 7.5) nor 540 (NIfTI-2)");
+            throw new VolumeException(
+                    path,
+                    "sizeof_hdr is " + h.order(ByteOrder.LITTLE_ENDIAN).getInt(0)
+                            + ", neither 348 (NIfTI-1, Analyze 7.5) nor 540 (NIfTI-2)");
         }
         String magic = new String(bytes, 344, 4, StandardCharsets.ISO_8859_1);
-        Kind kind = magic.equals("n+1\0") ? Kind.NIFTI1_SINGLE : magic.equals("ni1\0") ? Kind.NIFTI1_PAIR : Kind.ANALYZE;
+        Kind kind =
+                magic.equals("n+1\0") ? Kind.NIFTI1_SINGLE : magic.equals("ni1\0") ? Kind.NIFTI1_PAIR : Kind.ANALYZE;
         long[] dims = new long[8];
         double[] pixdim = new double[8];
         for (int d = 0; d < 8; d++) {
@@ -79,8 +94,17 @@ record NiftiHeader(Kind kind, ByteOrder order, long[] dims, int datatype, int bi
             for (int n = 0; n < 12; n++) s[n] = h.getFloat(280 + 4 * n);
             affine = affine(h.getShort(252), h.getShort(254), q, s, pixdim);
         }
-        return new NiftiHeader(kind, h.order(), dims, h.getShort(70), h.getShort(72), pixdim, h.getFloat(108), slope,
-                intercept, affine);
+        return new NiftiHeader(
+                kind,
+                h.order(),
+                dims,
+                h.getShort(70),
+                h.getShort(72),
+                pixdim,
+                h.getFloat(108),
+                slope,
+                intercept,
+                affine);
     }
 
     private static NiftiHeader nifti2(Path path, ByteBuffer h, byte[] bytes) throws VolumeException {
@@ -88,8 +112,8 @@ record NiftiHeader(Kind kind, ByteOrder order, long[] dims, int datatype, int bi
         String magic = new String(bytes, 4, 4, StandardCharsets.ISO_8859_1);
         Kind kind = magic.equals("n+2\0") ? Kind.NIFTI2_SINGLE : magic.equals("ni2\0") ? Kind.NIFTI2_PAIR : null;
         if (kind == null) {
-            throw new VolumeException(path, "sizeof_hdr says NIfTI-2 but its magic is '" + magic.trim()
-                    + "', neither n+2 nor ni2");
+            throw new VolumeException(
+                    path, "sizeof_hdr says NIfTI-2 but its magic is '" + magic.trim() + "', neither n+2 nor ni2");
         }
         long[] dims = new long[8];
         double[] pixdim = new double[8];
@@ -100,8 +124,17 @@ record NiftiHeader(Kind kind, ByteOrder order, long[] dims, int datatype, int bi
         double[] q = new double[6], s = new double[12];
         for (int n = 0; n < 6; n++) q[n] = h.getDouble(352 + 8 * n);
         for (int n = 0; n < 12; n++) s[n] = h.getDouble(400 + 8 * n);
-        return new NiftiHeader(kind, h.order(), dims, h.getShort(12), h.getShort(14), pixdim, h.getLong(168),
-                h.getDouble(176), h.getDouble(184), affine(h.getInt(344), h.getInt(348), q, s, pixdim));
+        return new NiftiHeader(
+                kind,
+                h.order(),
+                dims,
+                h.getShort(12),
+                h.getShort(14),
+                pixdim,
+                h.getLong(168),
+                h.getDouble(176),
+                h.getDouble(184),
+                affine(h.getInt(344), h.getInt(348), q, s, pixdim));
     }
 
     /**
@@ -118,10 +151,23 @@ record NiftiHeader(Kind kind, ByteOrder order, long[] dims, int datatype, int bi
             double b = q[0], c = q[1], d = q[2], a = Math.sqrt(Math.max(0, 1 - (b * b + c * c + d * d)));
             double qfac = pixdim[0] == -1 ? -1 : 1, dx = pixdim[1], dy = pixdim[2], dz = qfac * pixdim[3];
             rows = new double[] {
-                (a * a + b * b - c * c - d * d) * dx, 2 * (b * c - a * d) * dy, 2 * (b * d + a * c) * dz, q[3],
-                2 * (b * c + a * d) * dx, (a * a + c * c - b * b - d * d) * dy, 2 * (c * d - a * b) * dz, q[4],
-                2 * (b * d - a * c) * dx, 2 * (c * d + a * b) * dy, (a * a + d * d - b * b - c * c) * dz, q[5],
-                0, 0, 0, 1};
+                (a * a + b * b - c * c - d * d) * dx,
+                2 * (b * c - a * d) * dy,
+                2 * (b * d + a * c) * dz,
+                q[3],
+                2 * (b * c + a * d) * dx,
+                (a * a + c * c - b * b - d * d) * dy,
+                2 * (c * d - a * b) * dz,
+                q[4],
+                2 * (b * d - a * c) * dx,
+                2 * (c * d + a * b) * dy,
+                (a * a + d * d - b * b - c * c) * dz,
+                q[5],
+                0,
+                0,
+                0,
+                1
+            };
         } else {
             return null;
         }

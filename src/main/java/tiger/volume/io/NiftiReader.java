@@ -27,13 +27,18 @@ final class NiftiReader implements VolumeReader {
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
-        String name = path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
-        return name.endsWith(".nii") || name.endsWith(".nii.gz") || NiftiHeader.hasMagic(head)
+        String name =
+                path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
+        return name.endsWith(".nii")
+                || name.endsWith(".nii.gz")
+                || NiftiHeader.hasMagic(head)
                 || ((name.endsWith(".hdr") || name.endsWith(".hdr.gz")) && NiftiHeader.looksLike(head));
     }
 
     @Override
-    public boolean readsTimePoints() { return true; }
+    public boolean readsTimePoints() {
+        return true;
+    }
 
     @Override
     public Volume read(Path path, ReadOptions options) throws VolumeException {
@@ -46,8 +51,10 @@ final class NiftiReader implements VolumeReader {
         NiftiHeader header = NiftiHeader.parse(path, bytes);
         String name = path.getFileName().toString().toLowerCase(Locale.ROOT);
         if (header.kind() == NiftiHeader.Kind.ANALYZE && !(name.endsWith(".hdr") || name.endsWith(".hdr.gz"))) {
-            throw new VolumeException(path, "magic is '" + new String(bytes, 344, 3, StandardCharsets.ISO_8859_1).trim()
-                    + "', neither n+1 nor ni1: not a NIfTI-1 file (an Analyze 7.5 header, without magic, is a .hdr)");
+            throw new VolumeException(
+                    path,
+                    "magic is '" + new String(bytes, 344, 3, StandardCharsets.ISO_8859_1).trim()
+                            + "', neither n+1 nor ni1: not a NIfTI-1 file (an Analyze 7.5 header, without magic, is a .hdr)");
         }
         List<String> warnings = new ArrayList<>();
         VoxelGrid grid = grid(path, header, warnings);
@@ -55,7 +62,8 @@ final class NiftiReader implements VolumeReader {
         long frame = frame(path, header, options.frame());
         double offset = header.voxOffset();
         double lowest = header.kind().singleFile
-                ? (header.kind() == NiftiHeader.Kind.NIFTI2_SINGLE ? MIN_NIFTI2_OFFSET : MIN_SINGLE_FILE_OFFSET) : 0;
+                ? (header.kind() == NiftiHeader.Kind.NIFTI2_SINGLE ? MIN_NIFTI2_OFFSET : MIN_SINGLE_FILE_OFFSET)
+                : 0;
         if (!(offset >= lowest) || offset != Math.rint(offset) || offset > Long.MAX_VALUE / 2) {
             throw new VolumeException(path, "vox_offset " + offset + " is not a valid whole byte offset");
         }
@@ -65,8 +73,15 @@ final class NiftiReader implements VolumeReader {
         if (scaled && !Double.isFinite(intercept)) warnings.add("scl_inter is " + intercept + ": read as 0");
         Path data = header.kind().singleFile ? path : imageFile(path);
         DataPart part = new DataPart(data, 0, VolumeFiles.compressionOf(data), (long) offset + frame * volumeBytes);
-        Volume volume = VoxelSource.of(path, grid, header.order(), List.of(part),
-                scaled ? slope : 1, scaled && Double.isFinite(intercept) ? intercept : 0, false).read(options)
+        Volume volume = VoxelSource.of(
+                        path,
+                        grid,
+                        header.order(),
+                        List.of(part),
+                        scaled ? slope : 1,
+                        scaled && Double.isFinite(intercept) ? intercept : 0,
+                        false)
+                .read(options)
                 .withWarnings(warnings);
         return header.affine() == null ? volume : volume.withAffine(header.affine());
     }
@@ -79,8 +94,10 @@ final class NiftiReader implements VolumeReader {
         if (rank == 2) dims[3] = 1;
         for (int d = 5; d <= rank; d++) {
             if (dims[d] != 1) {
-                throw new VolumeException(path, "dim[" + d + "] is " + dims[d] + "; only 3D volumes and 4D series"
-                        + " of them (one time point at a time, --frame T) are read");
+                throw new VolumeException(
+                        path,
+                        "dim[" + d + "] is " + dims[d] + "; only 3D volumes and 4D series"
+                                + " of them (one time point at a time, --frame T) are read");
             }
         }
         VoxelType type = voxelType(path, header.datatype(), header.kind() == NiftiHeader.Kind.ANALYZE);
@@ -100,24 +117,36 @@ final class NiftiReader implements VolumeReader {
     private static long frame(Path path, NiftiHeader header, int t) throws VolumeException {
         long points = header.dims()[0] >= 4 ? Math.max(1, header.dims()[4]) : 1;
         if (t >= points) {
-            throw new VolumeException(path, "holds " + points + " time point(s); --frame takes 0 to " + (points - 1)
-                    + ", not " + t);
+            throw new VolumeException(
+                    path, "holds " + points + " time point(s); --frame takes 0 to " + (points - 1) + ", not " + t);
         }
         return t;
     }
 
     private static VoxelType voxelType(Path path, int datatype, boolean analyze) throws VolumeException {
         switch (analyze && datatype >= 256 ? -1 : datatype) {
-            case 2: return VoxelType.UINT8;
-            case 4: return VoxelType.INT16;
-            case 8: return VoxelType.INT32;
-            case 16: return VoxelType.FLOAT32;
-            case 64: return VoxelType.FLOAT64;
-            case 256: return VoxelType.INT8;
-            case 512: return VoxelType.UINT16;
-            case 768: return VoxelType.UINT32;
-            default: throw new VolumeException(path, "datatype " + datatype + " is not supported (2 uint8, 4 int16,"
-                    + " 8 int32, 16 float32, 64 float64" + (analyze ? " in Analyze 7.5)" : ", 256 int8, 512 uint16, 768 uint32)"));
+            case 2:
+                return VoxelType.UINT8;
+            case 4:
+                return VoxelType.INT16;
+            case 8:
+                return VoxelType.INT32;
+            case 16:
+                return VoxelType.FLOAT32;
+            case 64:
+                return VoxelType.FLOAT64;
+            case 256:
+                return VoxelType.INT8;
+            case 512:
+                return VoxelType.UINT16;
+            case 768:
+                return VoxelType.UINT32;
+            default:
+                throw new VolumeException(
+                        path,
+                        "datatype " + datatype + " is not supported (2 uint8, 4 int16,"
+                                + " 8 int32, 16 float32, 64 float64"
+                                + (analyze ? " in Analyze 7.5)" : ", 256 int8, 512 uint16, 768 uint32)"));
         }
     }
 

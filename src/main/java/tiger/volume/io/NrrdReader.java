@@ -27,28 +27,56 @@ final class NrrdReader implements VolumeReader {
     private static final Pattern VECTOR = Pattern.compile("\\(([^)]*)\\)");
     /** The patient spaces NRRD names, and the signs that turn each into RAS. */
     private static final Map<String, double[]> SPACE_FLIPS = Map.of(
-            "right-anterior-superior", new double[] {1, 1, 1}, "ras", new double[] {1, 1, 1},
-            "left-anterior-superior", new double[] {-1, 1, 1}, "las", new double[] {-1, 1, 1},
-            "left-posterior-superior", new double[] {-1, -1, 1}, "lps", new double[] {-1, -1, 1});
+            "right-anterior-superior",
+            new double[] {1, 1, 1},
+            "ras",
+            new double[] {1, 1, 1},
+            "left-anterior-superior",
+            new double[] {-1, 1, 1},
+            "las",
+            new double[] {-1, 1, 1},
+            "left-posterior-superior",
+            new double[] {-1, -1, 1},
+            "lps",
+            new double[] {-1, -1, 1});
+
     private static final Map<String, VoxelType> TYPES = Map.ofEntries(
-            Map.entry("signed char", VoxelType.INT8), Map.entry("int8", VoxelType.INT8), Map.entry("int8_t", VoxelType.INT8),
-            Map.entry("uchar", VoxelType.UINT8), Map.entry("unsigned char", VoxelType.UINT8),
-            Map.entry("uint8", VoxelType.UINT8), Map.entry("uint8_t", VoxelType.UINT8),
-            Map.entry("short", VoxelType.INT16), Map.entry("short int", VoxelType.INT16),
-            Map.entry("signed short", VoxelType.INT16), Map.entry("signed short int", VoxelType.INT16),
-            Map.entry("int16", VoxelType.INT16), Map.entry("int16_t", VoxelType.INT16),
-            Map.entry("ushort", VoxelType.UINT16), Map.entry("unsigned short", VoxelType.UINT16),
-            Map.entry("unsigned short int", VoxelType.UINT16), Map.entry("uint16", VoxelType.UINT16),
-            Map.entry("uint16_t", VoxelType.UINT16), Map.entry("int", VoxelType.INT32), Map.entry("signed int", VoxelType.INT32),
-            Map.entry("int32", VoxelType.INT32), Map.entry("int32_t", VoxelType.INT32), Map.entry("uint", VoxelType.UINT32),
-            Map.entry("unsigned int", VoxelType.UINT32), Map.entry("uint32", VoxelType.UINT32),
-            Map.entry("uint32_t", VoxelType.UINT32), Map.entry("float", VoxelType.FLOAT32), Map.entry("double", VoxelType.FLOAT64));
+            Map.entry("signed char", VoxelType.INT8),
+            Map.entry("int8", VoxelType.INT8),
+            Map.entry("int8_t", VoxelType.INT8),
+            Map.entry("uchar", VoxelType.UINT8),
+            Map.entry("unsigned char", VoxelType.UINT8),
+            Map.entry("uint8", VoxelType.UINT8),
+            Map.entry("uint8_t", VoxelType.UINT8),
+            Map.entry("short", VoxelType.INT16),
+            Map.entry("short int", VoxelType.INT16),
+            Map.entry("signed short", VoxelType.INT16),
+            Map.entry("signed short int", VoxelType.INT16),
+            Map.entry("int16", VoxelType.INT16),
+            Map.entry("int16_t", VoxelType.INT16),
+            Map.entry("ushort", VoxelType.UINT16),
+            Map.entry("unsigned short", VoxelType.UINT16),
+            Map.entry("unsigned short int", VoxelType.UINT16),
+            Map.entry("uint16", VoxelType.UINT16),
+            Map.entry("uint16_t", VoxelType.UINT16),
+            Map.entry("int", VoxelType.INT32),
+            Map.entry("signed int", VoxelType.INT32),
+            Map.entry("int32", VoxelType.INT32),
+            Map.entry("int32_t", VoxelType.INT32),
+            Map.entry("uint", VoxelType.UINT32),
+            Map.entry("unsigned int", VoxelType.UINT32),
+            Map.entry("uint32", VoxelType.UINT32),
+            Map.entry("uint32_t", VoxelType.UINT32),
+            Map.entry("float", VoxelType.FLOAT32),
+            Map.entry("double", VoxelType.FLOAT64));
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
-        String name = path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
+        String name =
+                path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
         return new String(head, StandardCharsets.ISO_8859_1).startsWith("NRRD000")
-                || name.endsWith(".nrrd") || name.endsWith(".nhdr");
+                || name.endsWith(".nrrd")
+                || name.endsWith(".nhdr");
     }
 
     @Override
@@ -56,13 +84,14 @@ final class NrrdReader implements VolumeReader {
         Header header = readHeader(path);
         HeaderFields fields = header.fields();
         if (fields.longs("dimension", 1)[0] != 3) {
-            throw fields.error("has dimension " + fields.required("dimension")
-                    + "; only 3-dimensional scalar volumes are read");
+            throw fields.error(
+                    "has dimension " + fields.required("dimension") + "; only 3-dimensional scalar volumes are read");
         }
         long[] sizes = fields.longs("sizes", 3);
         VoxelType type = voxelType(fields);
         double[] spacing = spacing(fields);
-        VoxelGrid grid = VoxelGrid.checked(path, sizes[0], sizes[1], sizes[2], type, spacing[0], spacing[1], spacing[2]);
+        VoxelGrid grid =
+                VoxelGrid.checked(path, sizes[0], sizes[1], sizes[2], type, spacing[0], spacing[1], spacing[2]);
         List<DataPart> parts;
         if (header.dataFiles() != null) {
             parts = parts(fields, header.dataFiles(), 0, grid);
@@ -71,7 +100,8 @@ final class NrrdReader implements VolumeReader {
         } else {
             throw fields.error("has neither a 'data file' field nor data after a blank line");
         }
-        Volume volume = VoxelSource.of(path, grid, byteOrder(fields, type), parts, 1, 0, false).read(options);
+        Volume volume = VoxelSource.of(path, grid, byteOrder(fields, type), parts, 1, 0, false)
+                .read(options);
         Mat4 affine = affine(fields);
         return affine == null ? volume : volume.withAffine(affine);
     }
@@ -81,7 +111,7 @@ final class NrrdReader implements VolumeReader {
      * @param dataFiles  what a {@code data file} field names, or null
      * @param dataOffset where attached data start, after the blank line that ends the header; -1 without one
      */
-    private record Header(HeaderFields fields, List<Path> dataFiles, long dataOffset) { }
+    private record Header(HeaderFields fields, List<Path> dataFiles, long dataOffset) {}
 
     private static Header readHeader(Path path) throws VolumeException {
         HeaderFields fields = new HeaderFields(path);
@@ -96,9 +126,11 @@ final class NrrdReader implements VolumeReader {
                 if (line.isEmpty()) return new Header(fields, dataFiles, header.bytesRead());
                 int colon = line.indexOf(": "), keyValue = line.indexOf(":=");
                 if (line.startsWith("#") || (keyValue >= 0 && (colon < 0 || keyValue < colon))) continue;
-                if (colon < 0) throw new VolumeException(path, "header line '" + line + "' is neither a field nor a comment");
+                if (colon < 0)
+                    throw new VolumeException(path, "header line '" + line + "' is neither a field nor a comment");
                 String field = line.substring(0, colon), value = line.substring(colon + 2);
-                if (field.equals("data file") || field.equals("datafile")) dataFiles = DataFiles.parse(path, value, header);
+                if (field.equals("data file") || field.equals("datafile"))
+                    dataFiles = DataFiles.parse(path, value, header);
                 else fields.put(field, value);
             }
             return new Header(fields, dataFiles, -1);
@@ -107,7 +139,8 @@ final class NrrdReader implements VolumeReader {
         }
     }
 
-    private static List<DataPart> parts(HeaderFields fields, List<Path> files, long offset, VoxelGrid grid) throws VolumeException {
+    private static List<DataPart> parts(HeaderFields fields, List<Path> files, long offset, VoxelGrid grid)
+            throws VolumeException {
         Compression compression = compression(fields);
         long skip = fields.text("byte skip").isPresent() ? fields.longs("byte skip", 1)[0] : 0;
         if (fields.text("line skip").isPresent() && fields.longs("line skip", 1)[0] != 0) {
@@ -119,8 +152,10 @@ final class NrrdReader implements VolumeReader {
         List<DataPart> parts = new ArrayList<>(files.size());
         long share = grid.byteCount() / files.size();
         for (Path file : files) {
-            parts.add(skip == -1 ? new DataPart(file, Math.max(offset, VolumeFiles.size(file) - share), compression, 0)
-                    : new DataPart(file, offset, compression, skip));
+            parts.add(
+                    skip == -1
+                            ? new DataPart(file, Math.max(offset, VolumeFiles.size(file) - share), compression, 0)
+                            : new DataPart(file, offset, compression, skip));
         }
         return parts;
     }
@@ -137,9 +172,13 @@ final class NrrdReader implements VolumeReader {
     private static Compression compression(HeaderFields fields) throws VolumeException {
         String encoding = fields.required("encoding");
         switch (encoding.toLowerCase(Locale.ROOT)) {
-            case "raw": return Compression.NONE;
-            case "gzip": case "gz": return Compression.GZIP;
-            default: throw fields.error("encoding '" + encoding + "' is not supported (raw or gzip)");
+            case "raw":
+                return Compression.NONE;
+            case "gzip":
+            case "gz":
+                return Compression.GZIP;
+            default:
+                throw fields.error("encoding '" + encoding + "' is not supported (raw or gzip)");
         }
     }
 
@@ -147,9 +186,12 @@ final class NrrdReader implements VolumeReader {
         if (type.bytes() == 1) return ByteOrder.LITTLE_ENDIAN;
         String endian = fields.required("endian");
         switch (endian.toLowerCase(Locale.ROOT)) {
-            case "little": return ByteOrder.LITTLE_ENDIAN;
-            case "big": return ByteOrder.BIG_ENDIAN;
-            default: throw fields.error("endian '" + endian + "' is neither little nor big");
+            case "little":
+                return ByteOrder.LITTLE_ENDIAN;
+            case "big":
+                return ByteOrder.BIG_ENDIAN;
+            default:
+                throw fields.error("endian '" + endian + "' is neither little nor big");
         }
     }
 
@@ -159,7 +201,8 @@ final class NrrdReader implements VolumeReader {
         Matcher vector = VECTOR.matcher(text);
         double[][] vectors = new double[count][];
         for (int n = 0; n < count; n++) {
-            if (!vector.find()) throw fields.error("'" + name + "' should hold " + count + " vector(s), got '" + text + "'");
+            if (!vector.find())
+                throw fields.error("'" + name + "' should hold " + count + " vector(s), got '" + text + "'");
             String[] components = vector.group(1).split(",");
             vectors[n] = new double[components.length];
             for (int c = 0; c < components.length; c++) vectors[n][c] = fields.number(name, components[c].trim());
@@ -177,7 +220,8 @@ final class NrrdReader implements VolumeReader {
         double[] flip = SPACE_FLIPS.get(space);
         if (flip == null || fields.text("space directions").isEmpty()) return null;
         double[][] axes = vectors(fields, "space directions", 3);
-        double[] origin = fields.text("space origin").isPresent() ? vectors(fields, "space origin", 1)[0] : new double[3];
+        double[] origin =
+                fields.text("space origin").isPresent() ? vectors(fields, "space origin", 1)[0] : new double[3];
         if (origin.length != 3) return null;
         double[] rows = new double[16];
         for (int d = 0; d < 3; d++) {

@@ -16,7 +16,8 @@ import tiger.volume.zarr.OmeZarr;
 final class OmeZarrReader implements VolumeReader {
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
-        return Files.isDirectory(path) && (Files.isRegularFile(path.resolve(".zattrs")) || Files.isRegularFile(path.resolve(".zarray")));
+        return Files.isDirectory(path)
+                && (Files.isRegularFile(path.resolve(".zattrs")) || Files.isRegularFile(path.resolve(".zarray")));
     }
 
     @Override
@@ -27,8 +28,18 @@ final class OmeZarrReader implements VolumeReader {
         VoxelSink[] sink = new VoxelSink[1];
         level.array().readRows((offset, row) -> {
             if (sink[0] == null) { // allocated once the size is checked, which readRows does first
-                sink[0] = VoxelSink.allocate(path, VoxelGrid.checked(path, m.nx(), m.ny(), m.nz(), m.type(),
-                        level.scale()[0], level.scale()[1], level.scale()[2]), options);
+                sink[0] = VoxelSink.allocate(
+                        path,
+                        VoxelGrid.checked(
+                                path,
+                                m.nx(),
+                                m.ny(),
+                                m.nz(),
+                                m.type(),
+                                level.scale()[0],
+                                level.scale()[1],
+                                level.scale()[2]),
+                        options);
             }
             byte[] bytes = new byte[row.remaining()];
             row.get(bytes);

@@ -22,13 +22,15 @@ public record RawLayout(int nx, int ny, int nz, VoxelType type, ByteOrder order,
      */
     public RawLayout {
         if (nx <= 0 || ny <= 0 || nz < 0) {
-            throw new IllegalArgumentException("raw dims must be positive (nz may be 0), got " + nx + "x" + ny + "x" + nz);
+            throw new IllegalArgumentException(
+                    "raw dims must be positive (nz may be 0), got " + nx + "x" + ny + "x" + nz);
         }
         Objects.requireNonNull(type);
         Objects.requireNonNull(order);
         for (double s : new double[] {sx, sy, sz}) {
             if (!(s > 0) || Double.isInfinite(s)) {
-                throw new IllegalArgumentException("raw spacing must be positive and finite, got " + sx + "x" + sy + "x" + sz);
+                throw new IllegalArgumentException(
+                        "raw spacing must be positive and finite, got " + sx + "x" + sy + "x" + sz);
             }
         }
     }

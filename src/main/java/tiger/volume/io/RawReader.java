@@ -21,8 +21,8 @@ final class RawReader implements VolumeReader {
         RawLayout layout = options.raw().orElseThrow();
         DataPart part = DataPart.sniffed(path);
         long nz = layout.nz() != 0 ? layout.nz() : slicesInFile(path, part, layout);
-        VoxelGrid grid = VoxelGrid.checked(path, layout.nx(), layout.ny(), nz, layout.type(),
-                layout.sx(), layout.sy(), layout.sz());
+        VoxelGrid grid = VoxelGrid.checked(
+                path, layout.nx(), layout.ny(), nz, layout.type(), layout.sx(), layout.sy(), layout.sz());
         return VoxelSource.headerless(path, grid, layout.order(), List.of(part)).read(options);
     }
 
@@ -30,10 +30,13 @@ final class RawReader implements VolumeReader {
         if (part.compression() != Compression.NONE) {
             throw new VolumeException(path, "is compressed, so its slice count cannot come from its size; give nz");
         }
-        long size = VolumeFiles.size(path), slice = (long) layout.nx() * layout.ny() * layout.type().bytes();
+        long size = VolumeFiles.size(path),
+                slice = (long) layout.nx() * layout.ny() * layout.type().bytes();
         if (size == 0 || size % slice != 0) {
-            throw new VolumeException(path, "holds " + size + " bytes, not a whole number of " + layout.nx() + "x"
-                    + layout.ny() + " " + layout.type().label() + " slices of " + slice + " bytes");
+            throw new VolumeException(
+                    path,
+                    "holds " + size + " bytes, not a whole number of " + layout.nx() + "x" + layout.ny() + " "
+                            + layout.type().label() + " slices of " + slice + " bytes");
         }
         return size / slice;
     }

@@ -37,18 +37,26 @@ public final class ReadOptions {
     }
 
     /** {@return the options of a self-describing file: no layout, no slices, NaN fails, no progress} */
-    public static ReadOptions defaults() { return DEFAULTS; }
+    public static ReadOptions defaults() {
+        return DEFAULTS;
+    }
 
     /** {@return a builder with no options set} */
-    public static Builder builder() { return new Builder(); }
+    public static Builder builder() {
+        return new Builder();
+    }
 
     /**
      * {@return the layout of headerless data (a raw file or a series of raw slices); also the spacing of image slices}
      */
-    public Optional<RawLayout> raw() { return Optional.ofNullable(raw); }
+    public Optional<RawLayout> raw() {
+        return Optional.ofNullable(raw);
+    }
 
     /** {@return the index range of a slice series} */
-    public Optional<SliceRange> slices() { return Optional.ofNullable(slices); }
+    public Optional<SliceRange> slices() {
+        return Optional.ofNullable(slices);
+    }
 
     /** {@return the value that replaces NaN and infinite voxels; without one, such a voxel fails the read} */
     public OptionalDouble nonFiniteReplacement() {
@@ -56,16 +64,24 @@ public final class ReadOptions {
     }
 
     /** {@return the DICOM series to read from a folder that holds several; without one, the largest} */
-    public Optional<String> series() { return Optional.ofNullable(series); }
+    public Optional<String> series() {
+        return Optional.ofNullable(series);
+    }
 
     /** {@return the time point (frame) to read of a 4D file; 0 unless asked} */
-    public int frame() { return frame; }
+    public int frame() {
+        return frame;
+    }
 
     /** {@return the resolution level to read of a multi-resolution store (OME-Zarr), 0 the finest; 0 unless asked} */
-    public int level() { return level; }
+    public int level() {
+        return level;
+    }
 
     /** {@return the listener and cancellation flag, as a read consults them} */
-    public TaskProgress progress() { return new TaskProgress(listener, cancelled); }
+    public TaskProgress progress() {
+        return new TaskProgress(listener, cancelled);
+    }
 
     /** Collects read options; every one is optional. */
     public static final class Builder {
@@ -78,7 +94,7 @@ public final class ReadOptions {
         private ProgressListener listener = ProgressListener.NONE;
         private BooleanSupplier cancelled = () -> false;
 
-        private Builder() { }
+        private Builder() {}
 
         /**
          * Reads headerless data with this layout; {@code nz = 0} counts the slices from the data.
@@ -174,6 +190,8 @@ public final class ReadOptions {
         }
 
         /** {@return the options} */
-        public ReadOptions build() { return new ReadOptions(this); }
+        public ReadOptions build() {
+            return new ReadOptions(this);
+        }
     }
 }

@@ -13,32 +13,38 @@ import tiger.volume.VolumeException;
 final class RleDecoder {
     private static final int HEADER_BYTES = 64;
 
-    private RleDecoder() { }
+    private RleDecoder() {}
 
     /**
      * The {@code samples} samples of {@code bytesPerSample} bytes that {@code frame} encodes, little-endian.
      * @throws VolumeException naming {@code file} when the frame is malformed or decodes to too few bytes
      */
     static byte[] decode(Path file, byte[] frame, int samples, int bytesPerSample) throws VolumeException {
-        if (frame.length < HEADER_BYTES) throw new VolumeException(file, "RLE frame of " + frame.length + " bytes has no header");
+        if (frame.length < HEADER_BYTES)
+            throw new VolumeException(file, "RLE frame of " + frame.length + " bytes has no header");
         ByteBuffer header = ByteBuffer.wrap(frame, 0, HEADER_BYTES).order(ByteOrder.LITTLE_ENDIAN);
         long segments = header.getInt(0) & 0xFFFFFFFFL;
         if (segments != bytesPerSample) {
-            throw new VolumeException(file, "RLE frame has " + segments + " segments where " + bytesPerSample
-                    + "-byte greyscale samples need " + bytesPerSample);
+            throw new VolumeException(
+                    file,
+                    "RLE frame has " + segments + " segments where " + bytesPerSample + "-byte greyscale samples need "
+                            + bytesPerSample);
         }
         byte[] out = new byte[Math.multiplyExact(samples, bytesPerSample)];
         for (int s = 0; s < segments; s++) {
             long start = header.getInt(4 + 4 * s) & 0xFFFFFFFFL;
             long end = s + 1 < segments ? header.getInt(8 + 4 * s) & 0xFFFFFFFFL : frame.length;
             if (start < HEADER_BYTES || end < start || end > frame.length) {
-                throw new VolumeException(file, "RLE segment " + s + " lies at bytes " + start + ".." + end
-                        + " of a " + frame.length + "-byte frame");
+                throw new VolumeException(
+                        file,
+                        "RLE segment " + s + " lies at bytes " + start + ".." + end + " of a " + frame.length
+                                + "-byte frame");
             }
             // segment 0 holds the most significant bytes, which come last in a little-endian sample
             int got = unpack(frame, (int) start, (int) end, out, bytesPerSample - 1 - s, bytesPerSample, samples);
             if (got < samples) {
-                throw new VolumeException(file, "RLE segment " + s + " decodes to " + got + " of its " + samples + " bytes");
+                throw new VolumeException(
+                        file, "RLE segment " + s + " decodes to " + got + " of its " + samples + " bytes");
             }
         }
         return out;

@@ -23,7 +23,8 @@ final class SlcReader implements VolumeReader {
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
-        String name = path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
+        String name =
+                path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
         return new String(head, StandardCharsets.ISO_8859_1).startsWith(MAGIC + "\n") || name.endsWith(".slc");
     }
 
@@ -52,29 +53,47 @@ final class SlcReader implements VolumeReader {
                 throw fields.error("icon size is out of range");
             }
             header.skip(3 * icon[0] * icon[1]);
-            VoxelGrid grid = VoxelGrid.checked(path, dims[0], dims[1], dims[2], VoxelType.UINT8,
-                    Math.abs(spacing[0]), Math.abs(spacing[1]), Math.abs(spacing[2]));
+            VoxelGrid grid = VoxelGrid.checked(
+                    path,
+                    dims[0],
+                    dims[1],
+                    dims[2],
+                    VoxelType.UINT8,
+                    Math.abs(spacing[0]),
+                    Math.abs(spacing[1]),
+                    Math.abs(spacing[2]));
             long fileSize = VolumeFiles.size(path);
             if (grid.byteCount() > fileSize * (compression == 1 ? MAX_RUN_LENGTH_RATIO : 1)) {
                 throw fields.error("header claims " + grid + ", more than the file's " + fileSize + " bytes can hold");
             }
             VoxelSink sink = VoxelSink.allocate(path, grid, options);
-            for (int k = 0; k < grid.nz(); k++) readSlice(path, fileSize, in, header, fields, k, compression == 1, sink);
+            for (int k = 0; k < grid.nz(); k++)
+                readSlice(path, fileSize, in, header, fields, k, compression == 1, sink);
             return sink.build(1, 0);
         } catch (IOException e) {
             throw VolumeFiles.failure(path, e);
         }
     }
 
-    private static void readSlice(Path path, long fileSize, InputStream in, AsciiHeader header, HeaderFields fields, int k,
-                                  boolean runLength, VoxelSink sink) throws IOException, VolumeException {
+    private static void readSlice(
+            Path path,
+            long fileSize,
+            InputStream in,
+            AsciiHeader header,
+            HeaderFields fields,
+            int k,
+            boolean runLength,
+            VoxelSink sink)
+            throws IOException, VolumeException {
         fields.put("size of slice " + k, header.readThrough('X'));
         long size = fields.longs("size of slice " + k, 1)[0];
         VoxelGrid grid = sink.grid();
         long slice = grid.sliceBytes();
         if (size < 0 || size > Math.min(2 * slice + 2, fileSize) || (!runLength && size != slice)) {
-            throw new VolumeException(path, "slice " + k + " claims " + size + " bytes, impossible for " + grid.nx()
-                    + "x" + grid.ny() + " voxels");
+            throw new VolumeException(
+                    path,
+                    "slice " + k + " claims " + size + " bytes, impossible for " + grid.nx() + "x" + grid.ny()
+                            + " voxels");
         }
         byte[] encoded = in.readNBytes((int) size);
         if (encoded.length < size) throw new VolumeException(path, "file ends inside slice " + k + " (truncated)");
@@ -105,8 +124,8 @@ final class SlcReader implements VolumeReader {
             }
         }
         if (voxels.remaining() > 1) {
-            throw new VolumeException(path, "slice " + k + " decodes to " + voxels.position() + " of its "
-                    + voxels.limit() + " voxels");
+            throw new VolumeException(
+                    path, "slice " + k + " decodes to " + voxels.position() + " of its " + voxels.limit() + " voxels");
         }
     }
 

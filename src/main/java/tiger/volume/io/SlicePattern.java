@@ -14,6 +14,7 @@ import tiger.volume.VolumeException;
 final class SlicePattern {
     /** Most files a pattern may expand to: far more than any series, few enough to list. */
     static final int MAX_FILES = 1 << 20;
+
     private static final Pattern ONE_INTEGER = Pattern.compile("(?:[^%]|%%)*%0?\\d{0,3}d(?:[^%]|%%)*");
 
     private final Path folder;
@@ -25,7 +26,9 @@ final class SlicePattern {
     }
 
     /** Whether {@code name} holds exactly one integer conversion and no other. */
-    static boolean isPattern(String name) { return ONE_INTEGER.matcher(name).matches(); }
+    static boolean isPattern(String name) {
+        return ONE_INTEGER.matcher(name).matches();
+    }
 
     /**
      * @param pattern a path whose last name is a pattern, relative names resolved against {@code folder}
@@ -35,13 +38,16 @@ final class SlicePattern {
         Path path = folder.resolve(pattern);
         String name = path.getFileName() == null ? "" : path.getFileName().toString();
         if (!isPattern(name)) {
-            throw new VolumeException(file, "'" + pattern
-                    + "' is not a file name pattern with one integer conversion such as %d or %03d");
+            throw new VolumeException(
+                    file,
+                    "'" + pattern + "' is not a file name pattern with one integer conversion such as %d or %03d");
         }
         return new SlicePattern(path.getParent() == null ? Path.of("") : path.getParent(), name);
     }
 
-    Path file(int index) { return folder.resolve(String.format(Locale.ROOT, name, index)); }
+    Path file(int index) {
+        return folder.resolve(String.format(Locale.ROOT, name, index));
+    }
 
     /** The files for {@code first}, {@code first + step}, ... up to and including {@code last}. */
     List<Path> files(Path file, long first, long last, long step) throws VolumeException {

@@ -9,7 +9,9 @@ import java.nio.ByteBuffer;
  */
 record StoredBits(int allocated, int stored, boolean signed) {
     /** Whether samples need this at all: not when every allocated bit is stored. */
-    boolean needed() { return stored < allocated && allocated > 1; }
+    boolean needed() {
+        return stored < allocated && allocated > 1;
+    }
 
     /** Corrects the samples of {@code region} (little-endian, {@code allocated} bits each) in place. */
     void apply(ByteBuffer region) {
@@ -20,15 +22,19 @@ record StoredBits(int allocated, int stored, boolean signed) {
                 for (int at = 0; at < region.limit(); at++) region.put(at, (byte) fix(region.get(at), shift, mask));
                 break;
             case 16:
-                for (int at = 0; at + 1 < region.limit(); at += 2) region.putShort(at, (short) fix(region.getShort(at), shift, mask));
+                for (int at = 0; at + 1 < region.limit(); at += 2)
+                    region.putShort(at, (short) fix(region.getShort(at), shift, mask));
                 break;
             case 32:
-                for (int at = 0; at + 3 < region.limit(); at += 4) region.putInt(at, fix(region.getInt(at), shift, mask));
+                for (int at = 0; at + 3 < region.limit(); at += 4)
+                    region.putInt(at, fix(region.getInt(at), shift, mask));
                 break;
             default:
                 throw new AssertionError(allocated);
         }
     }
 
-    private int fix(int sample, int shift, int mask) { return signed ? sample << shift >> shift : sample & mask; }
+    private int fix(int sample, int shift, int mask) {
+        return signed ? sample << shift >> shift : sample & mask;
+    }
 }

@@ -15,7 +15,7 @@ import tiger.volume.VolumeException;
 final class VolumeFiles {
     private static final int BUFFER = 1 << 16;
 
-    private VolumeFiles() { }
+    private VolumeFiles() {}
 
     /** The file's size in bytes. */
     static long size(Path file) throws VolumeException {
@@ -59,7 +59,8 @@ final class VolumeFiles {
         if (e instanceof NoSuchFileException) return new VolumeException(file, "file not found", e);
         if (e instanceof AccessDeniedException) return new VolumeException(file, "permission denied", e);
         if (e instanceof EOFException) return new VolumeException(file, "file ends early (truncated?)", e);
-        if (e instanceof ZipException) return new VolumeException(file, "corrupt compressed data: " + e.getMessage(), e);
+        if (e instanceof ZipException)
+            return new VolumeException(file, "corrupt compressed data: " + e.getMessage(), e);
         return new VolumeException(file, "cannot read: " + e, e);
     }
 }

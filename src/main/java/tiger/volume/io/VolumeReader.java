@@ -18,10 +18,14 @@ interface VolumeReader {
     boolean canRead(Path path, byte[] head, ReadOptions options);
 
     /** Whether the format can hold several time points, one of which {@link ReadOptions#frame} picks. */
-    default boolean readsTimePoints() { return false; }
+    default boolean readsTimePoints() {
+        return false;
+    }
 
     /** Whether a path can hold several series, one of which {@link ReadOptions#series} picks. */
-    default boolean readsSeries() { return false; }
+    default boolean readsSeries() {
+        return false;
+    }
 
     /** Reads the volume; every problem with the input is a VolumeException naming the file and what is wrong. */
     Volume read(Path path, ReadOptions options) throws VolumeException;

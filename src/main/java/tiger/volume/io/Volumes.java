@@ -23,11 +23,20 @@ public final class Volumes {
      * known by name alone; the vtk.js folder (which has an index) before any other folder, a DICOM series.
      */
     private static final List<VolumeReader> READERS = List.of(
-            new SliceSeriesReader(), new RawReader(),
-            new NrrdReader(), new NiftiReader(), new VtiReader(), new LegacyVtkReader(), new SlcReader(),
-            new VtkJsReader(), new OmeZarrReader(), new DicomSeriesReader(), new MetaImageReader(), new VolvisDatReader());
+            new SliceSeriesReader(),
+            new RawReader(),
+            new NrrdReader(),
+            new NiftiReader(),
+            new VtiReader(),
+            new LegacyVtkReader(),
+            new SlcReader(),
+            new VtkJsReader(),
+            new OmeZarrReader(),
+            new DicomSeriesReader(),
+            new MetaImageReader(),
+            new VolvisDatReader());
 
-    private Volumes() { }
+    private Volumes() {}
 
     /**
      * Reads a volume whose format has a header, with default options.
@@ -53,17 +62,22 @@ public final class Volumes {
         for (VolumeReader reader : READERS) {
             if (!reader.canRead(path, head, options)) continue;
             if (options.frame() > 0 && !reader.readsTimePoints()) {
-                throw new VolumeException(path, "holds one volume; --frame " + options.frame()
-                        + " reads a time point of a 4D NIfTI or DICOM series");
+                throw new VolumeException(
+                        path,
+                        "holds one volume; --frame " + options.frame()
+                                + " reads a time point of a 4D NIfTI or DICOM series");
             }
             if (options.series().isPresent() && !reader.readsSeries()) {
-                throw new VolumeException(path, "is no DICOM folder; --series " + options.series().get() + " picks a series of one");
+                throw new VolumeException(
+                        path, "is no DICOM folder; --series " + options.series().get() + " picks a series of one");
             }
             return reader.read(path, options);
         }
         if (!Files.exists(path)) throw new VolumeException(path, "no such file or folder");
-        throw new VolumeException(path, "unknown volume format; a headerless file needs its layout"
-                + " (--raw NX NY NZ TYPE ENDIAN [SX SY SZ] on the command line, ReadOptions.raw in the API)");
+        throw new VolumeException(
+                path,
+                "unknown volume format; a headerless file needs its layout"
+                        + " (--raw NX NY NZ TYPE ENDIAN [SX SY SZ] on the command line, ReadOptions.raw in the API)");
     }
 
     /**

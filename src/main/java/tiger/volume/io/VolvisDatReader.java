@@ -21,7 +21,8 @@ final class VolvisDatReader implements VolumeReader {
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
-        return path.getFileName() != null && path.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".dat");
+        return path.getFileName() != null
+                && path.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".dat");
     }
 
     @Override
@@ -33,9 +34,17 @@ final class VolvisDatReader implements VolumeReader {
             throw VolumeFiles.failure(path, e);
         }
         if (dims.remaining() < HEADER_BYTES) throw new VolumeException(path, "is shorter than the 6-byte .dat header");
-        VoxelGrid grid = VoxelGrid.checked(path, dims.getShort(0) & 0xFFFF, dims.getShort(2) & 0xFFFF,
-                dims.getShort(4) & 0xFFFF, VoxelType.UINT16, 1, 1, 1);
+        VoxelGrid grid = VoxelGrid.checked(
+                path,
+                dims.getShort(0) & 0xFFFF,
+                dims.getShort(2) & 0xFFFF,
+                dims.getShort(4) & 0xFFFF,
+                VoxelType.UINT16,
+                1,
+                1,
+                1);
         DataPart voxels = new DataPart(path, HEADER_BYTES, Compression.NONE, 0);
-        return VoxelSource.headerless(path, grid, ByteOrder.LITTLE_ENDIAN, List.of(voxels)).read(options);
+        return VoxelSource.headerless(path, grid, ByteOrder.LITTLE_ENDIAN, List.of(voxels))
+                .read(options);
     }
 }

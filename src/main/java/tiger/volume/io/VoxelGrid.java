@@ -20,7 +20,8 @@ record VoxelGrid(int nx, int ny, int nz, VoxelType type, double sx, double sy, d
         long bytes = type.bytes();
         for (long n : new long[] {nx, ny, nz}) {
             if (bytes > MAX_BYTES / n) {
-                throw new VolumeException(file, "dims " + dims + " of " + type.label() + " exceed the 2 GiB a volume may hold");
+                throw new VolumeException(
+                        file, "dims " + dims + " of " + type.label() + " exceed the 2 GiB a volume may hold");
             }
             bytes *= n;
         }
@@ -41,13 +42,21 @@ record VoxelGrid(int nx, int ny, int nz, VoxelType type, double sx, double sy, d
         }
     }
 
-    long voxelCount() { return (long) nx * ny * nz; }
+    long voxelCount() {
+        return (long) nx * ny * nz;
+    }
 
-    long byteCount() { return voxelCount() * type.bytes(); }
+    long byteCount() {
+        return voxelCount() * type.bytes();
+    }
 
-    long sliceBytes() { return (long) nx * ny * type.bytes(); }
+    long sliceBytes() {
+        return (long) nx * ny * type.bytes();
+    }
 
     /** For messages: {@code 64x64x93 int16}. */
     @Override
-    public String toString() { return nx + "x" + ny + "x" + nz + " " + type.label(); }
+    public String toString() {
+        return nx + "x" + ny + "x" + nz + " " + type.label();
+    }
 }

@@ -21,6 +21,7 @@ import tiger.volume.VoxelType;
 final class VoxelSink {
     /** Bytes copied per step: a multiple of every voxel size. */
     private static final int CHUNK = 1 << 16;
+
     private static final String STAGE = "reading";
 
     private final Path file;
@@ -46,14 +47,17 @@ final class VoxelSink {
     static VoxelSink allocate(Path file, VoxelGrid grid, ReadOptions options) throws VolumeException {
         options.progress().report(STAGE, 0);
         try {
-            ByteBuffer buffer = ByteBuffer.allocateDirect((int) grid.byteCount()).order(ByteOrder.LITTLE_ENDIAN);
+            ByteBuffer buffer =
+                    ByteBuffer.allocateDirect((int) grid.byteCount()).order(ByteOrder.LITTLE_ENDIAN);
             return new VoxelSink(file, grid, options, buffer);
         } catch (OutOfMemoryError e) {
             throw new VolumeException(file, "not enough memory for the " + grid.byteCount() + " bytes of " + grid, e);
         }
     }
 
-    VoxelGrid grid() { return grid; }
+    VoxelGrid grid() {
+        return grid;
+    }
 
     /**
      * Reads the next {@code bytes} voxel bytes from {@code in}, stored in {@code order}. Single-threaded.
@@ -93,8 +97,11 @@ final class VoxelSink {
     }
 
     private static VolumeException truncated(Path source, long got, long expected, EOFException cause) {
-        return new VolumeException(source, "data ends after " + got + " of the " + expected
-                + " voxel bytes it should hold (truncated, or the header's dims are wrong)", cause);
+        return new VolumeException(
+                source,
+                "data ends after " + got + " of the " + expected
+                        + " voxel bytes it should hold (truncated, or the header's dims are wrong)",
+                cause);
     }
 
     /**
@@ -137,9 +144,11 @@ final class VoxelSink {
             if (options.nonFiniteReplacement().isEmpty()) {
                 long n = at / width;
                 long i = n % grid.nx(), j = n / grid.nx() % grid.ny(), k = n / grid.nx() / grid.ny();
-                throw new VolumeException(file, "voxel (" + i + ", " + j + ", " + k + ") is " + v
-                        + "; ReadOptions.replaceNonFinite(value), on the command line --replace-nan VALUE,"
-                        + " reads such voxels as that value");
+                throw new VolumeException(
+                        file,
+                        "voxel (" + i + ", " + j + ", " + k + ") is " + v
+                                + "; ReadOptions.replaceNonFinite(value), on the command line --replace-nan VALUE,"
+                                + " reads such voxels as that value");
             }
             double replacement = options.nonFiniteReplacement().getAsDouble();
             if (wide) buffer.putDouble(at, replacement);
@@ -158,7 +167,11 @@ final class VoxelSink {
         if (offset < 0 || bytes < 0 || offset + bytes > buffer.capacity()) {
             throw new IllegalArgumentException(bytes + " bytes at " + offset + " do not fit the " + buffer.capacity());
         }
-        return buffer.duplicate().position((int) offset).limit((int) (offset + bytes)).slice().order(ByteOrder.LITTLE_ENDIAN);
+        return buffer.duplicate()
+                .position((int) offset)
+                .limit((int) (offset + bytes))
+                .slice()
+                .order(ByteOrder.LITTLE_ENDIAN);
     }
 
     /** Counts {@code n} more bytes as read and reports; synchronized so that the fractions reported only rise. */

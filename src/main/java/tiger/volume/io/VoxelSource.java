@@ -30,8 +30,15 @@ final class VoxelSource {
     /** The sample bits DICOM data hold, corrected in each part once read; null for the other formats. */
     private final StoredBits bits;
 
-    private VoxelSource(Path file, VoxelGrid grid, ByteOrder order, List<DataPart> parts,
-                        double slope, double intercept, boolean exact, StoredBits bits) {
+    private VoxelSource(
+            Path file,
+            VoxelGrid grid,
+            ByteOrder order,
+            List<DataPart> parts,
+            double slope,
+            double intercept,
+            boolean exact,
+            StoredBits bits) {
         this.file = file;
         this.grid = grid;
         this.order = order;
@@ -48,9 +55,18 @@ final class VoxelSource {
      *              can tell wrong dims; a header format may leave other data after the voxels
      * @throws VolumeException if the parts cannot split the voxels evenly
      */
-    static VoxelSource of(Path file, VoxelGrid grid, ByteOrder order, List<DataPart> parts,
-                          double slope, double intercept, boolean exact) throws VolumeException {
-        if (parts.isEmpty() || grid.byteCount() % parts.size() != 0 || grid.byteCount() / parts.size() % grid.type().bytes() != 0) {
+    static VoxelSource of(
+            Path file,
+            VoxelGrid grid,
+            ByteOrder order,
+            List<DataPart> parts,
+            double slope,
+            double intercept,
+            boolean exact)
+            throws VolumeException {
+        if (parts.isEmpty()
+                || grid.byteCount() % parts.size() != 0
+                || grid.byteCount() / parts.size() % grid.type().bytes() != 0) {
             throw new VolumeException(file, parts.size() + " data files cannot hold equal shares of " + grid);
         }
         return new VoxelSource(file, grid, order, parts, slope, intercept, exact, null);
@@ -62,7 +78,8 @@ final class VoxelSource {
     }
 
     /** A volume in one headerless share: no rescale, nothing after the voxels. */
-    static VoxelSource headerless(Path file, VoxelGrid grid, ByteOrder order, List<DataPart> parts) throws VolumeException {
+    static VoxelSource headerless(Path file, VoxelGrid grid, ByteOrder order, List<DataPart> parts)
+            throws VolumeException {
         return of(file, grid, order, parts, 1, 0, true);
     }
 
@@ -154,20 +171,23 @@ final class VoxelSource {
         long available = part.maxVoxelBytes();
         boolean plain = part.compression() == Compression.NONE;
         if (available < share) {
-            throw new VolumeException(part.file(), (plain ? "holds " : "decodes to at most ") + available
-                    + " bytes of voxels, less than " + describeShare(share) + " (truncated, or the header's dims are wrong)");
+            throw new VolumeException(
+                    part.file(),
+                    (plain ? "holds " : "decodes to at most ") + available + " bytes of voxels, less than "
+                            + describeShare(share) + " (truncated, or the header's dims are wrong)");
         }
         if (exact && plain && available > share) throw tooLong(part, share);
     }
 
     private VolumeException tooLong(DataPart part, long share) {
-        return new VolumeException(part.file(), "holds more than " + describeShare(share)
-                + " (are the dims or the voxel type wrong?)");
+        return new VolumeException(
+                part.file(), "holds more than " + describeShare(share) + " (are the dims or the voxel type wrong?)");
     }
 
     /** For messages: the bytes one part should hold. */
     private String describeShare(long share) {
-        return parts.size() == 1 ? "the " + share + " bytes of " + grid
+        return parts.size() == 1
+                ? "the " + share + " bytes of " + grid
                 : "the " + share + " bytes per file that " + parts.size() + " files of " + grid + " need";
     }
 }

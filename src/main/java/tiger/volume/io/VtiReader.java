@@ -23,14 +23,28 @@ import tiger.volume.VoxelType;
  */
 final class VtiReader implements VolumeReader {
     private static final Map<String, VoxelType> TYPES = Map.of(
-            "Int8", VoxelType.INT8, "UInt8", VoxelType.UINT8, "Int16", VoxelType.INT16,
-            "UInt16", VoxelType.UINT16, "Int32", VoxelType.INT32, "UInt32", VoxelType.UINT32,
-            "Float32", VoxelType.FLOAT32, "Float64", VoxelType.FLOAT64);
+            "Int8",
+            VoxelType.INT8,
+            "UInt8",
+            VoxelType.UINT8,
+            "Int16",
+            VoxelType.INT16,
+            "UInt16",
+            VoxelType.UINT16,
+            "Int32",
+            VoxelType.INT32,
+            "UInt32",
+            VoxelType.UINT32,
+            "Float32",
+            VoxelType.FLOAT32,
+            "Float64",
+            VoxelType.FLOAT64);
     private static final String ZLIB = "vtkZLibDataCompressor";
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
-        String name = path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
+        String name =
+                path.getFileName() == null ? "" : path.getFileName().toString().toLowerCase(Locale.ROOT);
         return Files.isRegularFile(path)
                 && (name.endsWith(".vti") || new String(head, StandardCharsets.ISO_8859_1).contains("<VTKFile"));
     }
@@ -55,14 +69,18 @@ final class VtiReader implements VolumeReader {
             long offset = data.longs("offset", 1)[0];
             if (offset < 0) throw data.error("array offset " + offset + " is negative");
             start = xml.appendedOffset() + offset;
-            base64 = !attributes(path, only(path, xml, "AppendedData", "VTKFile")).text("encoding").orElse("base64").equals("raw");
+            base64 = !attributes(path, only(path, xml, "AppendedData", "VTKFile"))
+                    .text("encoding")
+                    .orElse("base64")
+                    .equals("raw");
         } else {
             throw data.error("array format '" + format + "' is not supported (binary, or appended with AppendedData)");
         }
         VtkArrayData encoding = new VtkArrayData(path, base64, compressed(file), wordBytes(file), byteOrder(file));
         try (InputStream in = VolumeFiles.open(path)) {
             in.skipNBytes(start);
-            return encoding.read(in, VolumeFiles.size(path) - start, grid, options).build(1, 0);
+            return encoding.read(in, VolumeFiles.size(path) - start, grid, options)
+                    .build(1, 0);
         } catch (IOException e) {
             throw VolumeFiles.failure(path, e);
         }
@@ -73,7 +91,9 @@ final class VtiReader implements VolumeReader {
         HeaderFields image = attributes(path, only(path, xml, "ImageData", "VTKFile"));
         HeaderFields piece = attributes(path, only(path, xml, "Piece", "ImageData"));
         long[] extent = image.longs("WholeExtent", 6);
-        if (!piece.required("Extent").trim().equals(image.required("WholeExtent").trim())) {
+        if (!piece.required("Extent")
+                .trim()
+                .equals(image.required("WholeExtent").trim())) {
             throw piece.error("piece extent " + piece.required("Extent")
                     + " does not cover the whole extent; only single-piece images are read");
         }
@@ -84,34 +104,48 @@ final class VtiReader implements VolumeReader {
             throw array.error("array type " + typeName + " is not supported (Int8, UInt8, Int16, UInt16 or Float32)");
         }
         if (!array.text("NumberOfComponents").orElse("1").trim().equals("1")) {
-            throw array.error("array has " + array.required("NumberOfComponents") + " components; only scalars are read");
+            throw array.error(
+                    "array has " + array.required("NumberOfComponents") + " components; only scalars are read");
         }
-        return VoxelGrid.checked(path, VoxelGrid.extentPoints(extent[0], extent[1]), VoxelGrid.extentPoints(extent[2], extent[3]),
-                VoxelGrid.extentPoints(extent[4], extent[5]), type, Math.abs(spacing[0]), Math.abs(spacing[1]), Math.abs(spacing[2]));
+        return VoxelGrid.checked(
+                path,
+                VoxelGrid.extentPoints(extent[0], extent[1]),
+                VoxelGrid.extentPoints(extent[2], extent[3]),
+                VoxelGrid.extentPoints(extent[4], extent[5]),
+                type,
+                Math.abs(spacing[0]),
+                Math.abs(spacing[1]),
+                Math.abs(spacing[2]));
     }
 
     /** The point data array named by PointData's Scalars attribute, or else its first array. */
     private static XmlElements.Element scalars(Path path, XmlElements xml) throws VolumeException {
-        Optional<String> active = Optional.ofNullable(only(path, xml, "PointData", "Piece").attributes().get("Scalars"));
+        Optional<String> active = Optional.ofNullable(
+                only(path, xml, "PointData", "Piece").attributes().get("Scalars"));
         List<XmlElements.Element> arrays = xml.elements().stream()
                 .filter(e -> e.name().equals("DataArray") && "PointData".equals(e.parent()))
                 .collect(Collectors.toList());
         return arrays.stream()
                 .filter(a -> active.isEmpty() || active.get().equals(a.attribute("Name", "")))
                 .findFirst()
-                .orElseThrow(() -> new VolumeException(path, active.map(name -> "has no point data array named " + name)
-                        .orElse("has no point data array")));
+                .orElseThrow(() -> new VolumeException(
+                        path,
+                        active.map(name -> "has no point data array named " + name)
+                                .orElse("has no point data array")));
     }
 
     /** The one element named {@code name} inside {@code parent} (null: at the top). */
-    private static XmlElements.Element only(Path path, XmlElements xml, String name, String parent) throws VolumeException {
+    private static XmlElements.Element only(Path path, XmlElements xml, String name, String parent)
+            throws VolumeException {
         List<XmlElements.Element> found = xml.elements().stream()
                 .filter(e -> e.name().equals(name) && Objects.equals(e.parent(), parent))
                 .collect(Collectors.toList());
         if (found.size() != 1) {
-            throw new VolumeException(path, "has " + found.size() + " <" + name + "> elements"
-                    + (parent == null ? "" : " in <" + parent + ">")
-                    + " where one is needed");
+            throw new VolumeException(
+                    path,
+                    "has " + found.size() + " <" + name + "> elements"
+                            + (parent == null ? "" : " in <" + parent + ">")
+                            + " where one is needed");
         }
         return found.get(0);
     }

@@ -42,31 +42,43 @@ final class VtkArrayData {
         try {
             if (!compressed) {
                 long count = words(text, in, 1)[0];
-                check(count == grid.byteCount(), "array holds " + count + " bytes where its extent needs "
-                        + grid.byteCount() + " (" + grid + ")");
-                check(count <= encodedAvailable, "array claims " + count
-                        + " bytes, more than are left in the file (truncated?)");
+                check(
+                        count == grid.byteCount(),
+                        "array holds " + count + " bytes where its extent needs " + grid.byteCount() + " (" + grid
+                                + ")");
+                check(
+                        count <= encodedAvailable,
+                        "array claims " + count + " bytes, more than are left in the file (truncated?)");
                 VoxelSink sink = VoxelSink.allocate(file, grid, options);
                 sink.read(base64 ? text.decodedRest() : in, count, order, file);
                 return sink;
             }
             long[] table = words(text, in, 3);
             long blocks = table[0], blockSize = table[1], lastSize = table[2] == 0 ? blockSize : table[2];
-            check(blocks > 0 && blocks <= Math.min(encodedAvailable, Integer.MAX_VALUE) / Long.BYTES && blockSize > 0
-                    && blockSize <= VoxelGrid.MAX_BYTES && lastSize <= blockSize,
+            check(
+                    blocks > 0
+                            && blocks <= Math.min(encodedAvailable, Integer.MAX_VALUE) / Long.BYTES
+                            && blockSize > 0
+                            && blockSize <= VoxelGrid.MAX_BYTES
+                            && lastSize <= blockSize,
                     "compression header (" + blocks + " blocks of " + blockSize + " bytes) is invalid");
             long decoded = (blocks - 1) * blockSize + lastSize;
-            check(decoded == grid.byteCount(), "compressed array decodes to " + decoded + " bytes where its extent needs "
-                    + grid.byteCount() + " (" + grid + ")");
+            check(
+                    decoded == grid.byteCount(),
+                    "compressed array decodes to " + decoded + " bytes where its extent needs " + grid.byteCount()
+                            + " (" + grid + ")");
             long[] packed = words(text, in, (int) blocks);
             long total = 0;
             for (long size : packed) {
                 check(size >= 0 && size <= VoxelGrid.MAX_BYTES, "compressed block size " + size + " is invalid");
                 total += size;
             }
-            check(total <= encodedAvailable, "compressed blocks claim " + total
-                    + " bytes, more than are left in the file (truncated?)");
-            check(grid.byteCount() <= Compression.ZLIB.maxDecoded(total), "compressed blocks are too small for " + grid);
+            check(
+                    total <= encodedAvailable,
+                    "compressed blocks claim " + total + " bytes, more than are left in the file (truncated?)");
+            check(
+                    grid.byteCount() <= Compression.ZLIB.maxDecoded(total),
+                    "compressed blocks are too small for " + grid);
             VoxelSink sink = VoxelSink.allocate(file, grid, options);
             InputStream body = base64 ? text.decodedRest() : in;
             for (int b = 0; b < blocks; b++) {

@@ -23,9 +23,22 @@ final class VtkJsReader implements VolumeReader {
     private static final String INDEX = "index.json";
     private static final long MAX_INDEX_BYTES = 1 << 24;
     private static final Map<String, VoxelType> TYPES = Map.of(
-            "Int8Array", VoxelType.INT8, "Uint8Array", VoxelType.UINT8, "Int16Array", VoxelType.INT16,
-            "Uint16Array", VoxelType.UINT16, "Int32Array", VoxelType.INT32, "Uint32Array", VoxelType.UINT32,
-            "Float32Array", VoxelType.FLOAT32, "Float64Array", VoxelType.FLOAT64);
+            "Int8Array",
+            VoxelType.INT8,
+            "Uint8Array",
+            VoxelType.UINT8,
+            "Int16Array",
+            VoxelType.INT16,
+            "Uint16Array",
+            VoxelType.UINT16,
+            "Int32Array",
+            VoxelType.INT32,
+            "Uint32Array",
+            VoxelType.UINT32,
+            "Float32Array",
+            VoxelType.FLOAT32,
+            "Float64Array",
+            VoxelType.FLOAT64);
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
@@ -36,37 +49,52 @@ final class VtkJsReader implements VolumeReader {
     @Override
     public Volume read(Path path, ReadOptions options) throws VolumeException {
         Path index = Files.isDirectory(path) ? path.resolve(INDEX) : path;
-        if (VolumeFiles.size(index) > MAX_INDEX_BYTES) throw new VolumeException(index, "is larger than an index can be");
+        if (VolumeFiles.size(index) > MAX_INDEX_BYTES)
+            throw new VolumeException(index, "is larger than an index can be");
         JsonObject image;
         try {
-            image = JsonParser.parseString(Files.readString(index, StandardCharsets.UTF_8)).getAsJsonObject();
+            image = JsonParser.parseString(Files.readString(index, StandardCharsets.UTF_8))
+                    .getAsJsonObject();
         } catch (IOException e) {
             throw VolumeFiles.failure(index, e);
         } catch (RuntimeException e) {
             // Gson reports malformed JSON, and JSON that is not an object, with unchecked exceptions
             throw new VolumeException(index, "is not a JSON object: " + e.getMessage(), e);
         }
-        if (!"vtkImageData".equals(text(index, image, "vtkClass"))) throw new VolumeException(index, "describes no vtkImageData");
+        if (!"vtkImageData".equals(text(index, image, "vtkClass")))
+            throw new VolumeException(index, "describes no vtkImageData");
         JsonObject array = object(index, first(index, object(index, image, "pointData"), "arrays"), "data");
         String typeName = text(index, array, "dataType");
         VoxelType type = TYPES.get(typeName);
         if (type == null) throw new VolumeException(index, "dataType " + typeName + " is not supported");
-        if (number(index, array, "numberOfComponents", 1) != 1) throw new VolumeException(index, "array has several components");
+        if (number(index, array, "numberOfComponents", 1) != 1)
+            throw new VolumeException(index, "array has several components");
         long[] extent = new long[6];
         for (int n = 0; n < 6; n++) extent[n] = (long) element(index, image, "extent", n);
         double[] spacing = new double[3];
-        for (int n = 0; n < 3; n++) spacing[n] = image.has("spacing") ? Math.abs(element(index, image, "spacing", n)) : 1;
-        VoxelGrid grid = VoxelGrid.checked(index, VoxelGrid.extentPoints(extent[0], extent[1]),
-                VoxelGrid.extentPoints(extent[2], extent[3]), VoxelGrid.extentPoints(extent[4], extent[5]),
-                type, spacing[0], spacing[1], spacing[2]);
+        for (int n = 0; n < 3; n++)
+            spacing[n] = image.has("spacing") ? Math.abs(element(index, image, "spacing", n)) : 1;
+        VoxelGrid grid = VoxelGrid.checked(
+                index,
+                VoxelGrid.extentPoints(extent[0], extent[1]),
+                VoxelGrid.extentPoints(extent[2], extent[3]),
+                VoxelGrid.extentPoints(extent[4], extent[5]),
+                type,
+                spacing[0],
+                spacing[1],
+                spacing[2]);
         if (number(index, array, "size", -1) != grid.voxelCount()) {
-            throw new VolumeException(index, "array size " + array.get("size") + " does not match the extent's "
-                    + grid.voxelCount() + " points");
+            throw new VolumeException(
+                    index,
+                    "array size " + array.get("size") + " does not match the extent's " + grid.voxelCount()
+                            + " points");
         }
         JsonObject ref = object(index, array, "ref");
-        ByteOrder order = "BigEndian".equals(text(index, ref, "encode")) ? ByteOrder.BIG_ENDIAN : ByteOrder.LITTLE_ENDIAN;
+        ByteOrder order =
+                "BigEndian".equals(text(index, ref, "encode")) ? ByteOrder.BIG_ENDIAN : ByteOrder.LITTLE_ENDIAN;
         Path data = dataFile(index, text(index, ref, "basepath"), text(index, ref, "id"));
-        return VoxelSource.headerless(index, grid, order, List.of(DataPart.sniffed(data))).read(options);
+        return VoxelSource.headerless(index, grid, order, List.of(DataPart.sniffed(data)))
+                .read(options);
     }
 
     /** The array's file, {@code <id>} or {@code <id>.gz} as vtk.js writes it. */
@@ -96,7 +124,9 @@ final class VtkJsReader implements VolumeReader {
 
     private static JsonObject first(Path index, JsonObject object, String name) throws VolumeException {
         JsonElement member = member(index, object, name);
-        if (!member.isJsonArray() || member.getAsJsonArray().isEmpty() || !member.getAsJsonArray().get(0).isJsonObject()) {
+        if (!member.isJsonArray()
+                || member.getAsJsonArray().isEmpty()
+                || !member.getAsJsonArray().get(0).isJsonObject()) {
             throw new VolumeException(index, "'" + name + "' holds no object");
         }
         return member.getAsJsonArray().get(0).getAsJsonObject();
@@ -119,7 +149,9 @@ final class VtkJsReader implements VolumeReader {
 
     private static double element(Path index, JsonObject object, String name, int n) throws VolumeException {
         JsonElement member = member(index, object, name);
-        if (!member.isJsonArray() || member.getAsJsonArray().size() <= n || !member.getAsJsonArray().get(n).isJsonPrimitive()
+        if (!member.isJsonArray()
+                || member.getAsJsonArray().size() <= n
+                || !member.getAsJsonArray().get(n).isJsonPrimitive()
                 || !member.getAsJsonArray().get(n).getAsJsonPrimitive().isNumber()) {
             throw new VolumeException(index, "'" + name + "' does not hold number " + n);
         }

@@ -20,7 +20,9 @@ import tiger.volume.VolumeException;
 final class XmlElements {
     /** One start tag. */
     record Element(String name, String parent, Map<String, String> attributes, long contentOffset) {
-        String attribute(String key, String absent) { return attributes.getOrDefault(key, absent); }
+        String attribute(String key, String absent) {
+            return attributes.getOrDefault(key, absent);
+        }
     }
 
     private static final String APPENDED = "AppendedData";
@@ -48,10 +50,14 @@ final class XmlElements {
         }
     }
 
-    List<Element> elements() { return elements; }
+    List<Element> elements() {
+        return elements;
+    }
 
     /** The offset of the first byte after AppendedData's underscore, or -1 when there is none. */
-    long appendedOffset() { return appendedOffset; }
+    long appendedOffset() {
+        return appendedOffset;
+    }
 
     private void run() throws IOException, VolumeException {
         Deque<String> open = new ArrayDeque<>();
@@ -64,7 +70,8 @@ final class XmlElements {
                 skipPast(next() == '-' ? "-->" : ">");
             } else if (c == '/') {
                 String name = text(">").trim();
-                if (!name.equals(open.peek())) throw error("end tag </" + name + "> does not close <" + open.peek() + ">");
+                if (!name.equals(open.peek()))
+                    throw error("end tag </" + name + "> does not close <" + open.peek() + ">");
                 open.pop();
             } else {
                 if (elements.size() == MAX_ELEMENTS) throw error("has more than " + MAX_ELEMENTS + " elements");
@@ -93,7 +100,8 @@ final class XmlElements {
             String value = rest.substring(equals + 1).trim();
             char quote = value.charAt(0);
             int close = value.indexOf(quote, 1);
-            if ((quote != '"' && quote != '\'') || close < 0) throw error("tag <" + tag + "> has an unquoted attribute");
+            if ((quote != '"' && quote != '\'') || close < 0)
+                throw error("tag <" + tag + "> has an unquoted attribute");
             attributes.put(name, unescape(value.substring(1, close)));
             rest = value.substring(close + 1).trim();
         }
@@ -101,7 +109,11 @@ final class XmlElements {
     }
 
     private static String unescape(String value) {
-        return value.replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"").replace("&apos;", "'").replace("&amp;", "&");
+        return value.replace("&lt;", "<")
+                .replace("&gt;", ">")
+                .replace("&quot;", "\"")
+                .replace("&apos;", "'")
+                .replace("&amp;", "&");
     }
 
     /** The text up to {@code end}, which is consumed. */
@@ -110,7 +122,8 @@ final class XmlElements {
         while (!endsWith(text, end)) {
             int c = next();
             if (c < 0) throw error("ends inside a tag");
-            if (text.length() == MAX_TAG) throw error("has a tag longer than " + MAX_TAG + " characters at byte " + position);
+            if (text.length() == MAX_TAG)
+                throw error("has a tag longer than " + MAX_TAG + " characters at byte " + position);
             text.append((char) c);
         }
         return text.substring(0, text.length() - end.length());
@@ -138,5 +151,7 @@ final class XmlElements {
         return c;
     }
 
-    private VolumeException error(String problem) { return new VolumeException(file, problem); }
+    private VolumeException error(String problem) {
+        return new VolumeException(file, problem);
+    }
 }

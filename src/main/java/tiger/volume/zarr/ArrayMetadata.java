@@ -26,8 +26,19 @@ import tiger.volume.VoxelType;
  * @param fill the value of voxels in unwritten chunks
  * @param separator what separates a chunk key's indices, {@code .} or {@code /}
  */
-public record ArrayMetadata(int nx, int ny, int nz, int cx, int cy, int cz, int rank, VoxelType type,
-                            ByteOrder order, Codec codec, double fill, String separator) {
+public record ArrayMetadata(
+        int nx,
+        int ny,
+        int nz,
+        int cx,
+        int cy,
+        int cz,
+        int rank,
+        VoxelType type,
+        ByteOrder order,
+        Codec codec,
+        double fill,
+        String separator) {
     /** The most bytes one decoded chunk may hold: a 512³ uint8 or a 256×512² uint16 chunk. */
     public static final int MAX_CHUNK_BYTES = 1 << 27;
     /** The most bytes an array may hold: 1 PiB, far beyond any volume Tiger streams, yet checked. */
@@ -36,21 +47,33 @@ public record ArrayMetadata(int nx, int ny, int nz, int cx, int cy, int cz, int 
     public static final int MAX_RANK = 5;
 
     /** {@return the bytes of one decoded chunk} */
-    public int chunkBytes() { return cx * cy * cz * type.bytes(); }
+    public int chunkBytes() {
+        return cx * cy * cz * type.bytes();
+    }
 
     /** {@return the number of chunks along x} */
-    public int chunksX() { return ceilDiv(nx, cx); }
+    public int chunksX() {
+        return ceilDiv(nx, cx);
+    }
 
     /** {@return the number of chunks along y} */
-    public int chunksY() { return ceilDiv(ny, cy); }
+    public int chunksY() {
+        return ceilDiv(ny, cy);
+    }
 
     /** {@return the number of chunks along z} */
-    public int chunksZ() { return ceilDiv(nz, cz); }
+    public int chunksZ() {
+        return ceilDiv(nz, cz);
+    }
 
     /** {@return the bytes of the whole array's voxels} */
-    public long byteCount() { return (long) nx * ny * nz * type.bytes(); }
+    public long byteCount() {
+        return (long) nx * ny * nz * type.bytes();
+    }
 
-    private static int ceilDiv(int n, int d) { return (int) ((n + (long) d - 1) / d); }
+    private static int ceilDiv(int n, int d) {
+        return (int) ((n + (long) d - 1) / d);
+    }
 
     /**
      * Parses and validates a {@code .zarray} document.
@@ -68,8 +91,10 @@ public record ArrayMetadata(int nx, int ny, int nz, int cx, int cy, int cz, int 
         JsonArray shape = j.array(j.required(o, "shape", "shape"), "shape");
         int rank = shape.size();
         if (rank < 3 || rank > MAX_RANK) {
-            throw j.bad("shape", "has " + rank + " axes; Tiger reads volumes of 3 axes (z, y, x), or up to " + MAX_RANK
-                    + " with the leading ones of size 1");
+            throw j.bad(
+                    "shape",
+                    "has " + rank + " axes; Tiger reads volumes of 3 axes (z, y, x), or up to " + MAX_RANK
+                            + " with the leading ones of size 1");
         }
         JsonArray chunks = j.array(j.required(o, "chunks", "chunks"), "chunks");
         if (chunks.size() != rank) throw j.bad("chunks", "has " + chunks.size() + " entries for " + rank + " axes");
@@ -78,8 +103,10 @@ public record ArrayMetadata(int nx, int ny, int nz, int cx, int cy, int cz, int 
             n[a] = (int) j.integer(shape.get(a), "shape[" + a + "]", 1, Integer.MAX_VALUE - 8);
             c[a] = (int) j.integer(chunks.get(a), "chunks[" + a + "]", 1, Integer.MAX_VALUE - 8);
             if (a < rank - 3 && (n[a] != 1 || c[a] != 1)) {
-                throw j.bad("shape[" + a + "]", "is " + n[a] + " (chunk " + c[a] + "); Tiger reads one time point"
-                        + " and channel, so axes before z, y, x must have size 1");
+                throw j.bad(
+                        "shape[" + a + "]",
+                        "is " + n[a] + " (chunk " + c[a] + "); Tiger reads one time point"
+                                + " and channel, so axes before z, y, x must have size 1");
             }
         }
         String dtype = j.string(j.required(o, "dtype", "dtype"), "dtype");
@@ -89,17 +116,23 @@ public record ArrayMetadata(int nx, int ny, int nz, int cx, int cy, int cz, int 
         int cx = c[rank - 1], cy = c[rank - 2], cz = c[rank - 3];
         double chunkBytes = (double) cx * cy * cz * type.bytes();
         if (chunkBytes > MAX_CHUNK_BYTES) {
-            throw j.bad("chunks", "asks for chunks of " + (long) chunkBytes + " bytes, more than the "
-                    + MAX_CHUNK_BYTES + " Tiger reads; rechunk the array smaller");
+            throw j.bad(
+                    "chunks",
+                    "asks for chunks of " + (long) chunkBytes + " bytes, more than the " + MAX_CHUNK_BYTES
+                            + " Tiger reads; rechunk the array smaller");
         }
         double arrayBytes = (double) nx * ny * nz * type.bytes();
         if (arrayBytes > MAX_ARRAY_BYTES) {
-            throw j.bad("shape", "asks for " + arrayBytes + " bytes, more than the " + MAX_ARRAY_BYTES + " Tiger accepts");
+            throw j.bad(
+                    "shape", "asks for " + arrayBytes + " bytes, more than the " + MAX_ARRAY_BYTES + " Tiger accepts");
         }
         String orderName = j.string(j.required(o, "order", "order"), "order");
-        if (!orderName.equals("C")) throw j.bad("order", "is '" + orderName + "'; Tiger reads C order (x fastest) only");
+        if (!orderName.equals("C"))
+            throw j.bad("order", "is '" + orderName + "'; Tiger reads C order (x fastest) only");
         JsonElement filters = o.get("filters");
-        if (filters != null && !filters.isJsonNull() && !(filters.isJsonArray() && filters.getAsJsonArray().isEmpty())) {
+        if (filters != null
+                && !filters.isJsonNull()
+                && !(filters.isJsonArray() && filters.getAsJsonArray().isEmpty())) {
             throw j.bad("filters", "is " + filters + "; Tiger reads arrays without filters");
         }
         Codec codec = codec(j, store, o.get("compressor"));
@@ -117,29 +150,48 @@ public record ArrayMetadata(int nx, int ny, int nz, int cx, int cy, int cz, int 
             int bytes = dtype.charAt(2) - '0';
             VoxelType t = null;
             switch (dtype.charAt(1)) {
-                case 'u': t = bytes == 1 ? VoxelType.UINT8 : bytes == 2 ? VoxelType.UINT16 : bytes == 4 ? VoxelType.UINT32 : null; break;
-                case 'i': t = bytes == 1 ? VoxelType.INT8 : bytes == 2 ? VoxelType.INT16 : bytes == 4 ? VoxelType.INT32 : null; break;
-                case 'f': t = bytes == 4 ? VoxelType.FLOAT32 : bytes == 8 ? VoxelType.FLOAT64 : null; break;
-                default: break;
+                case 'u':
+                    t = bytes == 1
+                            ? VoxelType.UINT8
+                            : bytes == 2 ? VoxelType.UINT16 : bytes == 4 ? VoxelType.UINT32 : null;
+                    break;
+                case 'i':
+                    t = bytes == 1
+                            ? VoxelType.INT8
+                            : bytes == 2 ? VoxelType.INT16 : bytes == 4 ? VoxelType.INT32 : null;
+                    break;
+                case 'f':
+                    t = bytes == 4 ? VoxelType.FLOAT32 : bytes == 8 ? VoxelType.FLOAT64 : null;
+                    break;
+                default:
+                    break;
             }
             boolean orderFits = t != null && (t.bytes() == 1 || dtype.charAt(0) != '|');
             if (orderFits) return t;
         }
-        throw j.bad("dtype", "is '" + dtype + "'; Tiger reads |u1 |i1 and <u2 <i2 <u4 <i4 <f4 <f8 (or > for big-endian)");
+        throw j.bad(
+                "dtype", "is '" + dtype + "'; Tiger reads |u1 |i1 and <u2 <i2 <u4 <i4 <f4 <f8 (or > for big-endian)");
     }
 
     private static Codec codec(MetadataJson j, ZarrStore store, JsonElement e) {
         if (e == null || e.isJsonNull()) return Codec.NONE;
         JsonObject c = j.object(e, "compressor");
-        String id = j.string(j.required(c, "compressor.id", "id"), "compressor.id").toLowerCase(Locale.ROOT);
+        String id =
+                j.string(j.required(c, "compressor.id", "id"), "compressor.id").toLowerCase(Locale.ROOT);
         switch (id) {
-            case "zlib": return Codec.ZLIB;
-            case "gzip": return Codec.GZIP;
+            case "zlib":
+                return Codec.ZLIB;
+            case "gzip":
+                return Codec.GZIP;
             case "blosc":
-                throw j.bad("compressor", "is blosc, which Tiger does not decode (no maintained pure-Java blosc"
-                        + " decoder is on Maven Central); rewrite " + store.location() + " with compressor zlib or"
-                        + " gzip (numcodecs.Zlib in Python) or none");
-            default: throw j.bad("compressor", "is '" + id + "'; Tiger decodes zlib, gzip or none");
+                throw j.bad(
+                        "compressor",
+                        "is blosc, which Tiger does not decode (no maintained pure-Java blosc"
+                                + " decoder is on Maven Central); rewrite " + store.location()
+                                + " with compressor zlib or"
+                                + " gzip (numcodecs.Zlib in Python) or none");
+            default:
+                throw j.bad("compressor", "is '" + id + "'; Tiger decodes zlib, gzip or none");
         }
     }
 
@@ -147,15 +199,20 @@ public record ArrayMetadata(int nx, int ny, int nz, int cx, int cy, int cz, int 
         if (e == null || e.isJsonNull()) return 0;
         if (e.isJsonPrimitive() && e.getAsJsonPrimitive().isString() && !type.isInteger()) {
             switch (e.getAsString()) {
-                case "NaN": return Double.NaN;
-                case "Infinity": return Double.POSITIVE_INFINITY;
-                case "-Infinity": return Double.NEGATIVE_INFINITY;
-                default: throw j.bad("fill_value", "is " + e + "; a float fill is a number, NaN, Infinity or -Infinity");
+                case "NaN":
+                    return Double.NaN;
+                case "Infinity":
+                    return Double.POSITIVE_INFINITY;
+                case "-Infinity":
+                    return Double.NEGATIVE_INFINITY;
+                default:
+                    throw j.bad("fill_value", "is " + e + "; a float fill is a number, NaN, Infinity or -Infinity");
             }
         }
         if (!type.isInteger()) return j.real(e, "fill_value", false);
         long bits = 8L * type.bytes();
-        long lo = type.isSigned() ? -(1L << (bits - 1)) : 0, hi = type.isSigned() ? (1L << (bits - 1)) - 1 : (1L << bits) - 1;
+        long lo = type.isSigned() ? -(1L << (bits - 1)) : 0,
+                hi = type.isSigned() ? (1L << (bits - 1)) - 1 : (1L << bits) - 1;
         return j.integer(e, "fill_value", lo, hi);
     }
 }

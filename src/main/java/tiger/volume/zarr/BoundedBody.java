@@ -18,10 +18,14 @@ final class BoundedBody implements HttpResponse.BodySubscriber<byte[]> {
     private final ByteArrayOutputStream bytes = new ByteArrayOutputStream();
     private Flow.Subscription subscription;
 
-    BoundedBody(int maxBytes) { this.maxBytes = maxBytes; }
+    BoundedBody(int maxBytes) {
+        this.maxBytes = maxBytes;
+    }
 
     @Override
-    public CompletionStage<byte[]> getBody() { return body; }
+    public CompletionStage<byte[]> getBody() {
+        return body;
+    }
 
     @Override
     public void onSubscribe(Flow.Subscription s) {
@@ -35,8 +39,8 @@ final class BoundedBody implements HttpResponse.BodySubscriber<byte[]> {
         for (ByteBuffer b : items) {
             if (b.remaining() > maxBytes - bytes.size()) {
                 subscription.cancel();
-                body.completeExceptionally(new TooLong("the body holds more than the " + maxBytes
-                        + " bytes the metadata allows; refused"));
+                body.completeExceptionally(new TooLong(
+                        "the body holds more than the " + maxBytes + " bytes the metadata allows; refused"));
                 return;
             }
             byte[] part = new byte[b.remaining()];
@@ -46,15 +50,21 @@ final class BoundedBody implements HttpResponse.BodySubscriber<byte[]> {
     }
 
     @Override
-    public void onError(Throwable t) { body.completeExceptionally(t); }
+    public void onError(Throwable t) {
+        body.completeExceptionally(t);
+    }
 
     @Override
-    public void onComplete() { body.complete(bytes.toByteArray()); }
+    public void onComplete() {
+        body.complete(bytes.toByteArray());
+    }
 
     /** A body longer than the bound: not retried, since the same server would send it again. */
     static final class TooLong extends RuntimeException {
         private static final long serialVersionUID = 1L;
 
-        TooLong(String message) { super(message); }
+        TooLong(String message) {
+            super(message);
+        }
     }
 }

@@ -46,16 +46,20 @@ public enum Codec {
                     throw new IOException("holds " + stored.length + " bytes, the chunk needs " + decodedBytes);
                 }
                 return stored;
-            case ZLIB: return inflate(stored, decodedBytes);
+            case ZLIB:
+                return inflate(stored, decodedBytes);
             case GZIP:
                 try (InputStream in = new GZIPInputStream(new ByteArrayInputStream(stored))) {
                     byte[] out = new byte[decodedBytes];
                     int n = in.readNBytes(out, 0, decodedBytes);
-                    if (n < decodedBytes) throw new IOException("decodes to " + n + " bytes, the chunk needs " + decodedBytes);
-                    if (in.read() >= 0) throw new IOException("decodes to more than the chunk's " + decodedBytes + " bytes");
+                    if (n < decodedBytes)
+                        throw new IOException("decodes to " + n + " bytes, the chunk needs " + decodedBytes);
+                    if (in.read() >= 0)
+                        throw new IOException("decodes to more than the chunk's " + decodedBytes + " bytes");
                     return out;
                 }
-            default: throw new AssertionError(this);
+            default:
+                throw new AssertionError(this);
         }
     }
 

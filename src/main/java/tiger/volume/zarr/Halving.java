@@ -9,16 +9,19 @@ import tiger.volume.Volume;
  * the type. Its voxel size is twice the finer one's along each halved axis.
  */
 final class Halving {
-    private Halving() { }
+    private Halving() {}
 
     /** {@return the size of the halved axis of size {@code n}} */
-    static int halved(int n) { return n == 1 ? 1 : (n + 1) / 2; }
+    static int halved(int n) {
+        return n == 1 ? 1 : (n + 1) / 2;
+    }
 
     /** {@return {@code v} halved, its spacing doubled along each halved axis} */
     static Volume halve(Volume v) {
         int fx = v.nx() == 1 ? 1 : 2, fy = v.ny() == 1 ? 1 : 2, fz = v.nz() == 1 ? 1 : 2;
         int nx = halved(v.nx()), ny = halved(v.ny()), nz = halved(v.nz());
-        Volume.Builder b = Volume.builder(nx, ny, nz, v.type()).spacing(v.sx() * fx, v.sy() * fy, v.sz() * fz)
+        Volume.Builder b = Volume.builder(nx, ny, nz, v.type())
+                .spacing(v.sx() * fx, v.sy() * fy, v.sz() * fz)
                 .rescale(v.slope(), v.intercept());
         ByteBuffer out = b.allocate();
         java.util.stream.IntStream.range(0, nz).parallel().forEach(k -> {
@@ -35,7 +38,8 @@ final class Halving {
                         }
                     }
                     double mean = sum / count;
-                    int at = (int) ((i + (long) nx * (j + (long) ny * k)) * v.type().bytes());
+                    int at = (int)
+                            ((i + (long) nx * (j + (long) ny * k)) * v.type().bytes());
                     Voxels.put(out, at, v.type(), v.type().isInteger() ? Math.floor(mean + 0.5) : mean);
                 }
             }

@@ -45,7 +45,11 @@ public final class HttpStore implements ZarrStore {
             Objects.requireNonNull(response);
             Objects.requireNonNull(backoff);
             if (attempts < 1) throw new IllegalArgumentException("attempts must be at least 1, got " + attempts);
-            if (connect.isNegative() || connect.isZero() || response.isNegative() || response.isZero() || backoff.isNegative()) {
+            if (connect.isNegative()
+                    || connect.isZero()
+                    || response.isNegative()
+                    || response.isZero()
+                    || backoff.isNegative()) {
                 throw new IllegalArgumentException("timeouts must be positive and the back-off not negative, got "
                         + connect + ", " + response + ", " + backoff);
             }
@@ -69,19 +73,26 @@ public final class HttpStore implements ZarrStore {
      */
     public HttpStore(URI base, Limits limits) throws VolumeException {
         String scheme = base.getScheme() == null ? "" : base.getScheme().toLowerCase(java.util.Locale.ROOT);
-        if (!(scheme.equals("http") || scheme.equals("https")) || base.getHost() == null
-                || base.getRawQuery() != null || base.getRawFragment() != null) {
-            throw new VolumeException(base.toString(), "not an http(s) URL of a store (scheme, host, path; no query)", null);
+        if (!(scheme.equals("http") || scheme.equals("https"))
+                || base.getHost() == null
+                || base.getRawQuery() != null
+                || base.getRawFragment() != null) {
+            throw new VolumeException(
+                    base.toString(), "not an http(s) URL of a store (scheme, host, path; no query)", null);
         }
         String path = base.getRawPath() == null || base.getRawPath().isEmpty() ? "/" : base.getRawPath();
         this.base = base.resolve(path.endsWith("/") ? path : path + "/");
         this.limits = Objects.requireNonNull(limits);
-        this.client = HttpClient.newBuilder().connectTimeout(limits.connect())
-                .followRedirects(HttpClient.Redirect.NEVER).build();
+        this.client = HttpClient.newBuilder()
+                .connectTimeout(limits.connect())
+                .followRedirects(HttpClient.Redirect.NEVER)
+                .build();
     }
 
     @Override
-    public String location() { return base.toString(); }
+    public String location() {
+        return base.toString();
+    }
 
     @Override
     public Optional<byte[]> read(String key, int maxBytes) throws VolumeException {
@@ -95,17 +106,21 @@ public final class HttpStore implements ZarrStore {
                 last = e;
             }
         }
-        throw new VolumeException(uri.toString(), "failed after " + limits.attempts() + " attempts; last: "
-                + describe(last), last);
+        throw new VolumeException(
+                uri.toString(), "failed after " + limits.attempts() + " attempts; last: " + describe(last), last);
     }
 
     /** One request, following redirects within the base; empty for a 404. */
     private Optional<byte[]> fetch(URI uri, int maxBytes) throws IOException, TimeoutException, Transient {
         URI at = uri;
         for (int hop = 0; hop <= MAX_REDIRECTS; hop++) {
-            HttpRequest request = HttpRequest.newBuilder(at).timeout(limits.response()).GET().build();
-            CompletableFuture<HttpResponse<byte[]>> pending = client.sendAsync(request, info ->
-                    info.statusCode() == 200 ? new BoundedBody(maxBytes) : HttpResponse.BodySubscribers.replacing(null));
+            HttpRequest request =
+                    HttpRequest.newBuilder(at).timeout(limits.response()).GET().build();
+            CompletableFuture<HttpResponse<byte[]>> pending = client.sendAsync(
+                    request,
+                    info -> info.statusCode() == 200
+                            ? new BoundedBody(maxBytes)
+                            : HttpResponse.BodySubscribers.replacing(null));
             HttpResponse<byte[]> response = await(pending, at);
             int status = response.statusCode();
             if (status == 200) return Optional.of(response.body());
@@ -127,14 +142,16 @@ public final class HttpStore implements ZarrStore {
             return pending.get(limits.response().toMillis(), TimeUnit.MILLISECONDS);
         } catch (TimeoutException e) {
             pending.cancel(true);
-            throw new TimeoutException("no complete response within " + limits.response().toMillis() + " ms");
+            throw new TimeoutException(
+                    "no complete response within " + limits.response().toMillis() + " ms");
         } catch (InterruptedException e) {
             pending.cancel(true);
             Thread.currentThread().interrupt();
             throw new VolumeException(at.toString(), "interrupted", e);
         } catch (ExecutionException e) {
             Throwable cause = e.getCause();
-            if (cause instanceof BoundedBody.TooLong) throw new VolumeException(at.toString(), cause.getMessage(), cause);
+            if (cause instanceof BoundedBody.TooLong)
+                throw new VolumeException(at.toString(), cause.getMessage(), cause);
             if (cause instanceof IOException) throw (IOException) cause;
             throw new IOException(cause);
         }
@@ -142,18 +159,24 @@ public final class HttpStore implements ZarrStore {
 
     /** Where a redirect leads, if it stays below the base URL. */
     private URI redirect(URI from, HttpResponse<?> response) throws VolumeException {
-        String location = response.headers().firstValue("Location").orElseThrow(() -> new VolumeException(
-                from.toString(), "HTTP " + response.statusCode() + " redirect without a Location", null));
+        String location = response.headers()
+                .firstValue("Location")
+                .orElseThrow(() -> new VolumeException(
+                        from.toString(), "HTTP " + response.statusCode() + " redirect without a Location", null));
         URI to;
         try {
             to = from.resolve(location).normalize();
         } catch (IllegalArgumentException e) {
             throw new VolumeException(from.toString(), "redirect to a malformed URL '" + location + "'", e);
         }
-        boolean within = Objects.equals(to.getScheme(), base.getScheme()) && Objects.equals(to.getHost(), base.getHost())
-                && to.getPort() == base.getPort() && to.getRawPath() != null && to.getRawPath().startsWith(base.getRawPath());
+        boolean within = Objects.equals(to.getScheme(), base.getScheme())
+                && Objects.equals(to.getHost(), base.getHost())
+                && to.getPort() == base.getPort()
+                && to.getRawPath() != null
+                && to.getRawPath().startsWith(base.getRawPath());
         if (!within) {
-            throw new VolumeException(from.toString(), "redirect to " + to + " refused: it leaves the store " + base, null);
+            throw new VolumeException(
+                    from.toString(), "redirect to " + to + " refused: it leaves the store " + base, null);
         }
         return to;
     }
@@ -175,6 +198,8 @@ public final class HttpStore implements ZarrStore {
     private static final class Transient extends Exception {
         private static final long serialVersionUID = 1L;
 
-        Transient(String message) { super(message); }
+        Transient(String message) {
+            super(message);
+        }
     }
 }

@@ -30,7 +30,9 @@ public final class LocalStore implements ZarrStore {
     }
 
     @Override
-    public String location() { return root.toString(); }
+    public String location() {
+        return root.toString();
+    }
 
     @Override
     public Optional<byte[]> read(String key, int maxBytes) throws VolumeException {

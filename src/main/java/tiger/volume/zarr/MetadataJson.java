@@ -20,7 +20,9 @@ final class MetadataJson {
 
     private final String source;
 
-    private MetadataJson(String source) { this.source = source; }
+    private MetadataJson(String source) {
+        this.source = source;
+    }
 
     /**
      * {@return the document {@code bytes} of {@code key}, parsed as a JSON object}
@@ -37,9 +39,13 @@ final class MetadataJson {
     }
 
     /** {@return a checker whose messages name {@code key} of {@code store}} */
-    static MetadataJson of(ZarrStore store, String key) { return new MetadataJson(where(store, key)); }
+    static MetadataJson of(ZarrStore store, String key) {
+        return new MetadataJson(where(store, key));
+    }
 
-    private static String where(ZarrStore store, String key) { return store.location() + " " + key; }
+    private static String where(ZarrStore store, String key) {
+        return store.location() + " " + key;
+    }
 
     /** {@return the failure of {@code field}: what was expected and what was found} */
     VolumeException bad(String field, String problem) {

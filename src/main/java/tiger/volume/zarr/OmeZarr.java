@@ -30,7 +30,7 @@ public final class OmeZarr {
      * @param scale the voxel size along x, y, z
      * @param translation where the centre of voxel (0, 0, 0) lies, along x, y, z
      */
-    public record Level(String path, ZarrArray array, double[] scale, double[] translation) { }
+    public record Level(String path, ZarrArray array, double[] scale, double[] translation) {}
 
     private final ZarrStore store;
     private final List<Level> levels;
@@ -62,7 +62,8 @@ public final class OmeZarr {
         }
         if (!root.has("multiscales")) {
             ZarrArray only = ZarrArray.open(store, "");
-            return new OmeZarr(store, List.of(new Level("", only, new double[] {1, 1, 1}, new double[3])), slope, intercept);
+            return new OmeZarr(
+                    store, List.of(new Level("", only, new double[] {1, 1, 1}, new double[3])), slope, intercept);
         }
         JsonArray all = j.array(root.get("multiscales"), "multiscales");
         if (all.isEmpty()) throw j.bad("multiscales", "is empty");
@@ -70,18 +71,21 @@ public final class OmeZarr {
         int rank = axes(j, ms);
         JsonArray datasets = j.array(j.required(ms, "multiscales[0].datasets", "datasets"), "multiscales[0].datasets");
         if (datasets.isEmpty() || datasets.size() > MAX_LEVELS) {
-            throw j.bad("multiscales[0].datasets", "has " + datasets.size() + " levels; 1 to " + MAX_LEVELS + " expected");
+            throw j.bad(
+                    "multiscales[0].datasets", "has " + datasets.size() + " levels; 1 to " + MAX_LEVELS + " expected");
         }
         List<Level> levels = new ArrayList<>();
         for (int l = 0; l < datasets.size(); l++) {
             String field = "multiscales[0].datasets[" + l + "]";
             JsonObject d = j.object(datasets.get(l), field);
-            String path = StoreKey.check(store.location(), j.string(j.required(d, field + ".path", "path"), field + ".path"));
+            String path =
+                    StoreKey.check(store.location(), j.string(j.required(d, field + ".path", "path"), field + ".path"));
             ZarrArray array = ZarrArray.open(store, path);
             int r = array.metadata().rank();
             if (rank > 0 && r != rank) throw j.bad(field, "has " + r + " axes, the multiscales' axes " + rank);
             double[] t = transforms(j, d.get("coordinateTransformations"), field + ".coordinateTransformations", r);
-            double[] outer = transforms(j, ms.get("coordinateTransformations"), "multiscales[0].coordinateTransformations", r);
+            double[] outer =
+                    transforms(j, ms.get("coordinateTransformations"), "multiscales[0].coordinateTransformations", r);
             // the multiscale's own transform applies after the level's: x' = S_m (S_d x + t_d) + t_m
             double[] scale = new double[3], translation = new double[3];
             for (int a = 0; a < 3; a++) {
@@ -95,13 +99,19 @@ public final class OmeZarr {
     }
 
     /** {@return the rescale slope to physical values ({@code tiger-rescale}; 1 without one)} */
-    public double slope() { return slope; }
+    public double slope() {
+        return slope;
+    }
 
     /** {@return the rescale intercept (0 without one)} */
-    public double intercept() { return intercept; }
+    public double intercept() {
+        return intercept;
+    }
 
     /** {@return the number of levels, at least 1} */
-    public int levelCount() { return levels.size(); }
+    public int levelCount() {
+        return levels.size();
+    }
 
     /**
      * {@return level {@code n}, 0 the finest}
@@ -109,8 +119,8 @@ public final class OmeZarr {
      */
     public Level level(int n) {
         if (n < 0 || n >= levels.size()) {
-            throw new VolumeException(store.location(), "has levels 0 to " + (levels.size() - 1) + ", not " + n
-                    + " (--level N)", null);
+            throw new VolumeException(
+                    store.location(), "has levels 0 to " + (levels.size() - 1) + ", not " + n + " (--level N)", null);
         }
         return levels.get(n);
     }
@@ -131,15 +141,19 @@ public final class OmeZarr {
         if (!ms.has("axes")) return 0;
         JsonArray axes = j.array(ms.get("axes"), "multiscales[0].axes");
         int rank = axes.size();
-        if (rank < 3 || rank > ArrayMetadata.MAX_RANK) throw j.bad("multiscales[0].axes", "names " + rank + " axes; 3 to 5 expected");
+        if (rank < 3 || rank > ArrayMetadata.MAX_RANK)
+            throw j.bad("multiscales[0].axes", "names " + rank + " axes; 3 to 5 expected");
         String[] zyx = {"z", "y", "x"};
         for (int a = 0; a < 3; a++) {
             String field = "multiscales[0].axes[" + (rank - 3 + a) + "]";
             JsonElement axis = axes.get(rank - 3 + a);
-            String name = axis.isJsonObject() ? j.string(j.required(axis.getAsJsonObject(), field + ".name", "name"), field + ".name")
+            String name = axis.isJsonObject()
+                    ? j.string(j.required(axis.getAsJsonObject(), field + ".name", "name"), field + ".name")
                     : j.string(axis, field);
             JsonElement type = axis.isJsonObject() ? axis.getAsJsonObject().get("type") : null;
-            boolean space = type == null || type.isJsonNull() || j.string(type, field + ".type").equals("space");
+            boolean space = type == null
+                    || type.isJsonNull()
+                    || j.string(type, field + ".type").equals("space");
             if (!space || !name.toLowerCase(Locale.ROOT).equals(zyx[a])) {
                 throw j.bad(field, "is " + axis + "; Tiger reads the last three axes as the spatial z, y, x");
             }
@@ -156,7 +170,8 @@ public final class OmeZarr {
         JsonArray list = j.array(e, field);
         if (list.isEmpty() || list.size() > 2) throw j.bad(field, "must hold a scale and at most one translation");
         double[] scale = vector(j, list.get(0), field + "[0]", "scale", rank, true);
-        double[] translation = list.size() == 2 ? vector(j, list.get(1), field + "[1]", "translation", scale.length, false)
+        double[] translation = list.size() == 2
+                ? vector(j, list.get(1), field + "[1]", "translation", scale.length, false)
                 : new double[scale.length];
         double[] both = new double[2 * scale.length];
         System.arraycopy(scale, 0, both, 0, scale.length);
@@ -164,7 +179,8 @@ public final class OmeZarr {
         return both;
     }
 
-    private static double[] vector(MetadataJson j, JsonElement e, String field, String type, int rank, boolean positive) {
+    private static double[] vector(
+            MetadataJson j, JsonElement e, String field, String type, int rank, boolean positive) {
         JsonObject t = j.object(e, field);
         String kind = j.string(j.required(t, field + ".type", "type"), field + ".type");
         if (!kind.equals(type)) throw j.bad(field + ".type", "is '" + kind + "', '" + type + "' expected here");

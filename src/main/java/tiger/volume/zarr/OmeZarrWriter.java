@@ -24,7 +24,7 @@ public final class OmeZarrWriter {
     /** The chunk side, and the largest side of the coarsest level. */
     public static final int CHUNK = 64;
 
-    private OmeZarrWriter() { }
+    private OmeZarrWriter() {}
 
     /**
      * {@return the pyramid of {@code v}: {@code v} itself, then halvings until its largest side is at most {@link #CHUNK}}
@@ -124,7 +124,9 @@ public final class OmeZarrWriter {
         a.add("shape", ints(v.nz(), v.ny(), v.nx()));
         a.add("chunks", ints(cz, cy, cx));
         int bytes = v.type().bytes();
-        a.addProperty("dtype", (bytes == 1 ? "|" : "<") + (v.type().isInteger() ? v.type().isSigned() ? "i" : "u" : "f") + bytes);
+        a.addProperty(
+                "dtype",
+                (bytes == 1 ? "|" : "<") + (v.type().isInteger() ? v.type().isSigned() ? "i" : "u" : "f") + bytes);
         JsonObject zlib = new JsonObject();
         zlib.addProperty("id", "zlib");
         zlib.addProperty("level", 6);

@@ -34,16 +34,20 @@ public final class ZarrArray {
      */
     public static ZarrArray open(ZarrStore store, String prefix) throws VolumeException {
         String key = StoreKey.join(prefix, ".zarray");
-        byte[] bytes = store.read(key, MetadataJson.MAX_BYTES).orElseThrow(() ->
-                new VolumeException(store.location(), "no Zarr array at '" + key + "'", null));
+        byte[] bytes = store.read(key, MetadataJson.MAX_BYTES)
+                .orElseThrow(() -> new VolumeException(store.location(), "no Zarr array at '" + key + "'", null));
         return new ZarrArray(store, prefix, ArrayMetadata.parse(store, key, MetadataJson.parse(store, key, bytes)));
     }
 
     /** {@return the array's validated metadata} */
-    public ArrayMetadata metadata() { return metadata; }
+    public ArrayMetadata metadata() {
+        return metadata;
+    }
 
     /** {@return the store and key prefix, for messages} */
-    public String location() { return store.location() + (prefix.isEmpty() ? "" : " " + prefix); }
+    public String location() {
+        return store.location() + (prefix.isEmpty() ? "" : " " + prefix);
+    }
 
     /**
      * Reads chunk (cz, cy, cx): its voxels as stored, x fastest, in one little-endian buffer of
@@ -72,7 +76,8 @@ public final class ZarrArray {
             throw new VolumeException(store.location(), "chunk '" + key + "' " + e.getMessage(), e);
         }
         ByteBuffer chunk = ByteBuffer.wrap(decoded).order(m.order());
-        return m.order() == ByteOrder.LITTLE_ENDIAN || m.type().bytes() == 1 ? chunk.order(ByteOrder.LITTLE_ENDIAN)
+        return m.order() == ByteOrder.LITTLE_ENDIAN || m.type().bytes() == 1
+                ? chunk.order(ByteOrder.LITTLE_ENDIAN)
                 : littleEndian(chunk, m.type().bytes());
     }
 
@@ -108,9 +113,13 @@ public final class ZarrArray {
     public void readRows(RowTarget target) throws VolumeException {
         ArrayMetadata m = metadata;
         if (m.byteCount() > Integer.MAX_VALUE - 8) {
-            throw new VolumeException(location(), m.nx() + "x" + m.ny() + "x" + m.nz() + " " + m.type().label()
-                    + " is " + m.byteCount() + " bytes, more than the 2 GiB one volume holds; pick a coarser level"
-                    + " (--level N)", null);
+            throw new VolumeException(
+                    location(),
+                    m.nx() + "x" + m.ny() + "x" + m.nz() + " " + m.type().label()
+                            + " is " + m.byteCount()
+                            + " bytes, more than the 2 GiB one volume holds; pick a coarser level"
+                            + " (--level N)",
+                    null);
         }
         int voxel = m.type().bytes();
         for (int cz = 0; cz < m.chunksZ(); cz++) {
@@ -118,13 +127,20 @@ public final class ZarrArray {
                 for (int cx = 0; cx < m.chunksX(); cx++) {
                     ByteBuffer chunk = readChunk(cz, cy, cx);
                     int x0 = cx * m.cx(), y0 = cy * m.cy(), z0 = cz * m.cz();
-                    int w = Math.min(m.cx(), m.nx() - x0), h = Math.min(m.cy(), m.ny() - y0), d = Math.min(m.cz(), m.nz() - z0);
+                    int w = Math.min(m.cx(), m.nx() - x0),
+                            h = Math.min(m.cy(), m.ny() - y0),
+                            d = Math.min(m.cz(), m.nz() - z0);
                     for (int z = 0; z < d; z++) {
                         for (int y = 0; y < h; y++) {
                             int from = ((z * m.cy() + y) * m.cx()) * voxel;
                             long to = (x0 + (long) m.nx() * ((y0 + y) + (long) m.ny() * (z0 + z))) * voxel;
-                            target.put(to, chunk.duplicate().position(from).limit(from + w * voxel).slice()
-                                    .order(ByteOrder.LITTLE_ENDIAN));
+                            target.put(
+                                    to,
+                                    chunk.duplicate()
+                                            .position(from)
+                                            .limit(from + w * voxel)
+                                            .slice()
+                                            .order(ByteOrder.LITTLE_ENDIAN));
                         }
                     }
                 }
@@ -145,7 +161,9 @@ public final class ZarrArray {
      */
     public Volume readVolume(double sx, double sy, double sz, double slope, double intercept) throws VolumeException {
         ArrayMetadata m = metadata;
-        Volume.Builder b = Volume.builder(m.nx(), m.ny(), m.nz(), m.type()).spacing(sx, sy, sz).rescale(slope, intercept);
+        Volume.Builder b = Volume.builder(m.nx(), m.ny(), m.nz(), m.type())
+                .spacing(sx, sy, sz)
+                .rescale(slope, intercept);
         ByteBuffer[] volume = new ByteBuffer[1];
         readRows((offset, row) -> {
             if (volume[0] == null) volume[0] = b.allocate();
@@ -180,10 +198,17 @@ public final class ZarrArray {
     private static ByteBuffer littleEndian(ByteBuffer big, int width) {
         ByteBuffer little = ByteBuffer.allocate(big.capacity()).order(ByteOrder.LITTLE_ENDIAN);
         switch (width) {
-            case 2: little.asShortBuffer().put(big.asShortBuffer()); break;
-            case 4: little.asIntBuffer().put(big.asIntBuffer()); break;
-            case 8: little.asLongBuffer().put(big.asLongBuffer()); break;
-            default: throw new AssertionError(width);
+            case 2:
+                little.asShortBuffer().put(big.asShortBuffer());
+                break;
+            case 4:
+                little.asIntBuffer().put(big.asIntBuffer());
+                break;
+            case 8:
+                little.asLongBuffer().put(big.asLongBuffer());
+                break;
+            default:
+                throw new AssertionError(width);
         }
         return little;
     }

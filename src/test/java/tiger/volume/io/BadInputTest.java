@@ -36,7 +36,11 @@ class BadInputTest {
     void truncatedRawFile() throws Exception {
         Path file = dir.resolve("short.raw");
         Files.write(file, new byte[NX * NY * NZ * 2 - 1]);
-        assertFails(file, raw(VoxelType.INT16, NZ), file, "holds 18721 bytes of voxels, less than the 18722 bytes of 37x23x11 int16");
+        assertFails(
+                file,
+                raw(VoxelType.INT16, NZ),
+                file,
+                "holds 18721 bytes of voxels, less than the 18722 bytes of 37x23x11 int16");
     }
 
     @Test
@@ -75,29 +79,42 @@ class BadInputTest {
     void gzipTooSmallForItsClaimIsRefusedBeforeDecoding() throws Exception {
         Path file = dir.resolve("bomb.raw.gz");
         Files.write(file, FormatWriters.gzip(new byte[100]));
-        ReadOptions huge = ReadOptions.builder().raw(1000, 1000, 1000, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 1, 1, 1).build();
+        ReadOptions huge = ReadOptions.builder()
+                .raw(1000, 1000, 1000, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 1, 1, 1)
+                .build();
         assertFails(file, huge, file, "decodes to at most");
     }
 
     @Test
     void headerThatLiesAboutTheSize() throws Exception {
         Path nrrd = dir.resolve("lies.nrrd");
-        Files.write(nrrd, FormatWriters.concat(
-                "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 1000 1000 1000\nencoding: raw\n\n".getBytes(StandardCharsets.US_ASCII),
-                new byte[1000]));
-        assertFails(nrrd, ReadOptions.defaults(), nrrd,
+        Files.write(
+                nrrd,
+                FormatWriters.concat(
+                        "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 1000 1000 1000\nencoding: raw\n\n"
+                                .getBytes(StandardCharsets.US_ASCII),
+                        new byte[1000]));
+        assertFails(
+                nrrd,
+                ReadOptions.defaults(),
+                nrrd,
                 "holds 1000 bytes of voxels, less than the 1000000000 bytes of 1000x1000x1000 uint8");
     }
 
     @Test
     void negativeZeroAndOverflowingDims() throws Exception {
-        String[][] cases = {{"-5 64 64", "dims -5x64x64 must all be positive"}, {"64 0 64", "dims 64x0x64 must all be positive"},
-                {"100000 100000 100000", "exceed the 2 GiB a volume may hold"},
-                {"4294967296 4294967296 4294967296", "exceed the 2 GiB"}};
+        String[][] cases = {
+            {"-5 64 64", "dims -5x64x64 must all be positive"},
+            {"64 0 64", "dims 64x0x64 must all be positive"},
+            {"100000 100000 100000", "exceed the 2 GiB a volume may hold"},
+            {"4294967296 4294967296 4294967296", "exceed the 2 GiB"}
+        };
         for (String[] c : cases) {
             Path nhdr = dir.resolve("dims.nhdr");
-            Files.writeString(nhdr, "NRRD0004\ntype: short\ndimension: 3\nsizes: " + c[0]
-                    + "\nendian: little\nencoding: raw\ndata file: dims.raw\n");
+            Files.writeString(
+                    nhdr,
+                    "NRRD0004\ntype: short\ndimension: 3\nsizes: " + c[0]
+                            + "\nendian: little\nencoding: raw\ndata file: dims.raw\n");
             assertFails(nhdr, ReadOptions.defaults(), nhdr, c[1]);
         }
         Path mhd = dir.resolve("zero.mhd");
@@ -115,16 +132,33 @@ class BadInputTest {
         assertFails(mhd, ReadOptions.defaults(), mhd, "ElementType MET_LONG_LONG is not supported");
         Path nii = dir.resolve("int64.nii");
         FormatWriters.nifti(volume(VoxelType.UINT8), nii, ByteOrder.LITTLE_ENDIAN, false);
-        patch(nii, ByteBuffer.allocate(2).order(ByteOrder.LITTLE_ENDIAN).putShort((short) 1024).array(), 70);
+        patch(
+                nii,
+                ByteBuffer.allocate(2)
+                        .order(ByteOrder.LITTLE_ENDIAN)
+                        .putShort((short) 1024)
+                        .array(),
+                70);
         assertFails(nii, ReadOptions.defaults(), nii, "datatype 1024 is not supported");
         Path vtk = dir.resolve("int64.vtk");
-        Files.writeString(vtk, "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\n"
-                + "POINT_DATA 8\nSCALARS s vtktypeint64 1\nLOOKUP_TABLE default\n");
+        Files.writeString(
+                vtk,
+                "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\n"
+                        + "POINT_DATA 8\nSCALARS s vtktypeint64 1\nLOOKUP_TABLE default\n");
         assertFails(vtk, ReadOptions.defaults(), vtk, "has no supported type");
         Path vti = dir.resolve("int64.vti");
-        FormatWriters.vti(volume(VoxelType.FLOAT32), vti, ByteOrder.LITTLE_ENDIAN, FormatWriters.VtiData.APPENDED_RAW, false, false);
-        Files.writeString(vti, Files.readString(vti, StandardCharsets.ISO_8859_1).replace("type=\"Float32\" Name=\"density\"",
-                "type=\"Int64\" Name=\"density\""), StandardCharsets.ISO_8859_1);
+        FormatWriters.vti(
+                volume(VoxelType.FLOAT32),
+                vti,
+                ByteOrder.LITTLE_ENDIAN,
+                FormatWriters.VtiData.APPENDED_RAW,
+                false,
+                false);
+        Files.writeString(
+                vti,
+                Files.readString(vti, StandardCharsets.ISO_8859_1)
+                        .replace("type=\"Float32\" Name=\"density\"", "type=\"Int64\" Name=\"density\""),
+                StandardCharsets.ISO_8859_1);
         assertFails(vti, ReadOptions.defaults(), vti, "array type Int64 is not supported");
     }
 
@@ -153,36 +187,51 @@ class BadInputTest {
     @Test
     void binaryJunkWhereAHeaderBelongs() throws Exception {
         Path nrrd = dir.resolve("junk.nrrd");
-        Files.write(nrrd, FormatWriters.concat("NRRD0004\ntype: uint8\n".getBytes(StandardCharsets.US_ASCII), new byte[100]));
+        Files.write(
+                nrrd,
+                FormatWriters.concat("NRRD0004\ntype: uint8\n".getBytes(StandardCharsets.US_ASCII), new byte[100]));
         assertFails(nrrd, ReadOptions.defaults(), nrrd, "binary data inside the header");
     }
 
     @Test
     void missingSliceFiles() throws Exception {
-        List<Path> slices = FormatWriters.rawSlices(volume(VoxelType.UINT8), dir, "s%02d.raw", 1, ByteOrder.LITTLE_ENDIAN, false);
+        List<Path> slices =
+                FormatWriters.rawSlices(volume(VoxelType.UINT8), dir, "s%02d.raw", 1, ByteOrder.LITTLE_ENDIAN, false);
         Files.delete(slices.get(6));
         Path pattern = dir.resolve("s%02d.raw");
         assertFails(pattern, raw(VoxelType.UINT8, 0).slices(1, NZ).build(), slices.get(6), "slice file is missing");
         Path nhdr = dir.resolve("series.nhdr");
-        Files.writeString(nhdr, "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 37 23 11\nencoding: raw\ndata file: s%02d.raw 1 11 1\n");
+        Files.writeString(
+                nhdr,
+                "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 37 23 11\nencoding: raw\ndata file: s%02d.raw 1 11 1\n");
         assertFails(nhdr, ReadOptions.defaults(), slices.get(6), "file not found");
     }
 
     @Test
     void sliceFileOfTheWrongSize() throws Exception {
-        List<Path> slices = FormatWriters.rawSlices(volume(VoxelType.UINT16), dir, "s%d.raw", 0, ByteOrder.BIG_ENDIAN, false);
+        List<Path> slices =
+                FormatWriters.rawSlices(volume(VoxelType.UINT16), dir, "s%d.raw", 0, ByteOrder.BIG_ENDIAN, false);
         Files.write(slices.get(3), new byte[10]);
         ReadOptions options = raw(VoxelType.UINT16, 0).slices(0, NZ - 1).build();
-        assertFails(dir.resolve("s%d.raw"), options, slices.get(3), "holds 10 bytes of voxels, less than the 1702 bytes per file");
+        assertFails(
+                dir.resolve("s%d.raw"),
+                options,
+                slices.get(3),
+                "holds 10 bytes of voxels, less than the 1702 bytes per file");
     }
 
     @Test
     void corruptSliceOfASeriesReadConcurrentlyIsTheOneNamed() throws Exception {
-        List<Path> slices = FormatWriters.rawSlices(volume(VoxelType.INT16), dir, "s%d.raw.gz", 0, ByteOrder.LITTLE_ENDIAN, true);
+        List<Path> slices =
+                FormatWriters.rawSlices(volume(VoxelType.INT16), dir, "s%d.raw.gz", 0, ByteOrder.LITTLE_ENDIAN, true);
         byte[] bytes = Files.readAllBytes(slices.get(7));
         for (int at = 20; at < bytes.length - 10; at += 7) bytes[at] ^= 0x5A;
         Files.write(slices.get(7), bytes);
-        assertFails(dir.resolve("s%d.raw.gz"), raw(VoxelType.INT16, 0).slices(0, NZ - 1), slices.get(7), "corrupt compressed data");
+        assertFails(
+                dir.resolve("s%d.raw.gz"),
+                raw(VoxelType.INT16, 0).slices(0, NZ - 1),
+                slices.get(7),
+                "corrupt compressed data");
     }
 
     @Test
@@ -190,15 +239,19 @@ class BadInputTest {
         FormatWriters.rawSlices(volume(VoxelType.UINT8), dir, "s%d.raw", 0, ByteOrder.LITTLE_ENDIAN, false);
         Path pattern = dir.resolve("s%d.raw");
         assertFails(pattern, ReadOptions.defaults(), pattern, "needs the index range");
-        assertFails(pattern, ReadOptions.builder().slices(0, NZ - 1).build(), pattern, "headerless slices need their layout");
+        assertFails(
+                pattern,
+                ReadOptions.builder().slices(0, NZ - 1).build(),
+                pattern,
+                "headerless slices need their layout");
     }
 
     @Test
     void compressedDicomTransferSyntax() throws Exception {
         DicomWriter.seriesDeclaring(volume(VoxelType.INT16), dir, "1.2.840.10008.1.2.4.90");
         Path first = dir.resolve("slice0.dcm");
-        VolumeException e = assertFails(dir, ReadOptions.defaults(), first,
-                "1.2.840.10008.1.2.4.90 (JPEG 2000 Lossless) is compressed");
+        VolumeException e = assertFails(
+                dir, ReadOptions.defaults(), first, "1.2.840.10008.1.2.4.90 (JPEG 2000 Lossless) is compressed");
         assertTrue(e.getMessage().contains("decompress"), e.getMessage());
     }
 
@@ -224,8 +277,16 @@ class BadInputTest {
     @Test
     void vtiArrayHeaderThatLies() throws Exception {
         Path vti = dir.resolve("lies.vti");
-        FormatWriters.vti(volume(VoxelType.UINT8), vti, ByteOrder.LITTLE_ENDIAN, FormatWriters.VtiData.APPENDED_RAW, false, false);
-        Files.writeString(vti, Files.readString(vti, StandardCharsets.ISO_8859_1).replace("0 36 0 22 0 10", "0 36 0 22 0 11"),
+        FormatWriters.vti(
+                volume(VoxelType.UINT8),
+                vti,
+                ByteOrder.LITTLE_ENDIAN,
+                FormatWriters.VtiData.APPENDED_RAW,
+                false,
+                false);
+        Files.writeString(
+                vti,
+                Files.readString(vti, StandardCharsets.ISO_8859_1).replace("0 36 0 22 0 10", "0 36 0 22 0 11"),
                 StandardCharsets.ISO_8859_1);
         assertFails(vti, ReadOptions.defaults(), vti, "array holds 9361 bytes where its extent needs 10212");
     }
@@ -233,8 +294,11 @@ class BadInputTest {
     @Test
     void slcRunsThatOverrunTheSlice() throws Exception {
         Path slc = dir.resolve("overrun.slc");
-        Files.write(slc, FormatWriters.concat("11111\n2 2 1 8\n1 1 1\n1 6 0 1\n0 0 X3 X".getBytes(StandardCharsets.US_ASCII),
-                new byte[] {5, 7, 0}));
+        Files.write(
+                slc,
+                FormatWriters.concat(
+                        "11111\n2 2 1 8\n1 1 1\n1 6 0 1\n0 0 X3 X".getBytes(StandardCharsets.US_ASCII),
+                        new byte[] {5, 7, 0}));
         assertFails(slc, ReadOptions.defaults(), slc, "slice 0 has a run-length code that overruns the slice");
     }
 
@@ -242,7 +306,8 @@ class BadInputTest {
     void volvisDatOfTheWrongSize() throws Exception {
         Path dat = dir.resolve("v.dat");
         Files.write(dat, new byte[] {4, 0, 4, 0, 4, 0, 1, 2, 3});
-        assertFails(dat, ReadOptions.defaults(), dat, "holds 3 bytes of voxels, less than the 128 bytes of 4x4x4 uint16");
+        assertFails(
+                dat, ReadOptions.defaults(), dat, "holds 3 bytes of voxels, less than the 128 bytes of 4x4x4 uint16");
     }
 
     @Test
@@ -261,8 +326,10 @@ class BadInputTest {
         ByteBuffer floats = ByteBuffer.allocate(NX * NY * NZ * 4).order(ByteOrder.LITTLE_ENDIAN);
         floats.putFloat(4 * (3 + NX * (2 + NY)), Float.NaN).putFloat(8, Float.NEGATIVE_INFINITY);
         Files.write(file, floats.array());
-        assertFails(file, raw(VoxelType.FLOAT32, NZ), file, "voxel (2, 0, 0) is -Infinity; ReadOptions.replaceNonFinite");
-        Volume v = Volumes.read(file, raw(VoxelType.FLOAT32, NZ).replaceNonFinite(-1).build());
+        assertFails(
+                file, raw(VoxelType.FLOAT32, NZ), file, "voxel (2, 0, 0) is -Infinity; ReadOptions.replaceNonFinite");
+        Volume v = Volumes.read(
+                file, raw(VoxelType.FLOAT32, NZ).replaceNonFinite(-1).build());
         assertEquals(-1, v.value(3, 2, 1));
         assertEquals(-1, v.value(2, 0, 0));
         assertEquals(-1, v.min());
@@ -274,15 +341,23 @@ class BadInputTest {
         Path nrrd = dir.resolve("v.nhdr");
         FormatWriters.nrrd(volume(VoxelType.INT16), nrrd, ByteOrder.BIG_ENDIAN, true, FormatWriters.NrrdData.PATTERN);
         List<Double> fractions = new ArrayList<>();
-        Volumes.read(nrrd, ReadOptions.builder().progress((stage, fraction) -> fractions.add(fraction)).build());
-        for (int n = 1; n < fractions.size(); n++) assertTrue(fractions.get(n) >= fractions.get(n - 1), fractions.toString());
+        Volumes.read(
+                nrrd,
+                ReadOptions.builder()
+                        .progress((stage, fraction) -> fractions.add(fraction))
+                        .build());
+        for (int n = 1; n < fractions.size(); n++)
+            assertTrue(fractions.get(n) >= fractions.get(n - 1), fractions.toString());
         assertEquals(1.0, fractions.get(fractions.size() - 1));
         int[] polls = {0};
-        ReadOptions cancelled = ReadOptions.builder().cancelled(() -> ++polls[0] > 3).build();
+        ReadOptions cancelled =
+                ReadOptions.builder().cancelled(() -> ++polls[0] > 3).build();
         assertThrows(CancellationException.class, () -> Volumes.read(nrrd, cancelled));
     }
 
-    private static Volume volume(VoxelType type) { return TestVolumes.random(NX, NY, NZ, type, 1, 0); }
+    private static Volume volume(VoxelType type) {
+        return TestVolumes.random(NX, NY, NZ, type, 1, 0);
+    }
 
     private static ReadOptions.Builder raw(VoxelType type, int nz) {
         return ReadOptions.builder().raw(NX, NY, nz, type, ByteOrder.LITTLE_ENDIAN, 1, 1, 1);
@@ -295,8 +370,9 @@ class BadInputTest {
     /** Reading fails with a VolumeException whose message names {@code named} and states {@code problem}. */
     private static VolumeException assertFails(Path path, ReadOptions options, Path named, String problem) {
         VolumeException e = assertThrows(VolumeException.class, () -> Volumes.read(path, options));
-        assertTrue(e.getMessage().contains(named.getFileName().toString()), "names " + named.getFileName() + ": "
-                + e.getMessage());
+        assertTrue(
+                e.getMessage().contains(named.getFileName().toString()),
+                "names " + named.getFileName() + ": " + e.getMessage());
         assertTrue(e.getMessage().contains(problem), "says '" + problem + "': " + e.getMessage());
         return e;
     }

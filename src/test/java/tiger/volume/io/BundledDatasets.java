@@ -17,7 +17,10 @@ public final class BundledDatasets {
     private BundledDatasets() {}
 
     public static Volume engine() throws VolumeException {
-        return Volumes.read(ENGINE, ReadOptions.builder()
-                .raw(256, 256, 128, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 1, 1, 1).build());
+        return Volumes.read(
+                ENGINE,
+                ReadOptions.builder()
+                        .raw(256, 256, 128, VoxelType.UINT8, ByteOrder.LITTLE_ENDIAN, 1, 1, 1)
+                        .build());
     }
 }

@@ -26,13 +26,20 @@ class DecoderFuzzTest {
 
     @FuzzTest(maxDuration = "60s")
     void rle(FuzzedDataProvider edits) throws IOException {
-        damagedSeries(edits, SEED, "1.2.840.10008.1.2.5",
-                (data, v, slice) -> data.encapsulated(DicomBuilder.rle(slice, v.type().bytes())));
+        damagedSeries(
+                edits,
+                SEED,
+                "1.2.840.10008.1.2.5",
+                (data, v, slice) ->
+                        data.encapsulated(DicomBuilder.rle(slice, v.type().bytes())));
     }
 
     @FuzzTest(maxDuration = "60s")
     void jpeg(FuzzedDataProvider edits) throws IOException {
-        damagedSeries(edits, SEED_8BIT, "1.2.840.10008.1.2.4.50",
+        damagedSeries(
+                edits,
+                SEED_8BIT,
+                "1.2.840.10008.1.2.4.50",
                 (data, v, slice) -> data.encapsulated(DicomEncodingsTest.jpeg(slice, v.nx(), v.ny())));
     }
 
@@ -41,27 +48,46 @@ class DecoderFuzzTest {
         HeaderFuzzTest.readDamaged(edits, "multiframe.dcm", f -> {
             DicomBuilder[] frames = new DicomBuilder[SEED.nz()];
             for (int k = 0; k < frames.length; k++) {
-                frames[k] = DicomBuilder.explicitLittle().sequence(0x00209113,
-                        DicomBuilder.explicitLittle().text(0x00200032, "DS", "0\\0\\" + (2 - k)));
+                frames[k] = DicomBuilder.explicitLittle()
+                        .sequence(0x00209113, DicomBuilder.explicitLittle().text(0x00200032, "DS", "0\\0\\" + (2 - k)));
             }
-            ByteBuffer lut = ByteBuffer.allocate(8).order(ByteOrder.LITTLE_ENDIAN).putShort((short) 1).putShort((short) 9)
-                    .putShort((short) 90).putShort((short) 900);
-            byte[] image = DicomPixelMeaningTest.enhancedImage(SEED, frames.length, storedBytes(SEED, ByteOrder.LITTLE_ENDIAN),
-                    16, frames);
+            ByteBuffer lut = ByteBuffer.allocate(8)
+                    .order(ByteOrder.LITTLE_ENDIAN)
+                    .putShort((short) 1)
+                    .putShort((short) 9)
+                    .putShort((short) 90)
+                    .putShort((short) 900);
+            byte[] image = DicomPixelMeaningTest.enhancedImage(
+                    SEED, frames.length, storedBytes(SEED, ByteOrder.LITTLE_ENDIAN), 16, frames);
             // the LUT sequence goes in as one more top-level element, before Pixel Data
             int pixels = image.length - (int) SEED.byteCount() - 12;
-            byte[] sequence = DicomBuilder.explicitLittle().sequence(0x00283000, DicomBuilder.explicitLittle()
-                    .us(0x00283002, 4, -1 & 0xFFFF, 16).element(0x00283006, "OW", lut.array())).bytes();
-            Files.write(f, concat(concat(java.util.Arrays.copyOf(image, pixels), sequence),
-                    java.util.Arrays.copyOfRange(image, pixels, image.length)));
+            byte[] sequence = DicomBuilder.explicitLittle()
+                    .sequence(
+                            0x00283000,
+                            DicomBuilder.explicitLittle()
+                                    .us(0x00283002, 4, -1 & 0xFFFF, 16)
+                                    .element(0x00283006, "OW", lut.array()))
+                    .bytes();
+            Files.write(
+                    f,
+                    concat(
+                            concat(java.util.Arrays.copyOf(image, pixels), sequence),
+                            java.util.Arrays.copyOfRange(image, pixels, image.length)));
         });
     }
 
     @FuzzTest(maxDuration = "60s")
     void nifti2(FuzzedDataProvider edits) throws IOException {
-        HeaderFuzzTest.readDamaged(edits, "v.nii", f -> Files.write(f, concat(
-                NiftiVariantsTest.nifti2(SEED, ByteOrder.LITTLE_ENDIAN, "n+2", 544, 2, 1, 0),
-                concat(storedBytes(SEED, ByteOrder.LITTLE_ENDIAN), storedBytes(SEED, ByteOrder.LITTLE_ENDIAN)))));
+        HeaderFuzzTest.readDamaged(
+                edits,
+                "v.nii",
+                f -> Files.write(
+                        f,
+                        concat(
+                                NiftiVariantsTest.nifti2(SEED, ByteOrder.LITTLE_ENDIAN, "n+2", 544, 2, 1, 0),
+                                concat(
+                                        storedBytes(SEED, ByteOrder.LITTLE_ENDIAN),
+                                        storedBytes(SEED, ByteOrder.LITTLE_ENDIAN)))));
     }
 
     @FuzzTest(maxDuration = "60s")
@@ -75,11 +101,12 @@ class DecoderFuzzTest {
     }
 
     /** A small DICOM series encoded by {@code pixels}, one of its files damaged, then read as a folder. */
-    private static void damagedSeries(FuzzedDataProvider edits, Volume seed, String syntax, DicomWriter.PixelWriter pixels)
-            throws IOException {
+    private static void damagedSeries(
+            FuzzedDataProvider edits, Volume seed, String syntax, DicomWriter.PixelWriter pixels) throws IOException {
         Path folder = Files.createTempDirectory("fuzz-dicom");
         try {
-            DicomWriter.series(seed, folder, syntax, DicomWriter.Syntax.EXPLICIT_LITTLE, edits.consumeBoolean(), pixels, d -> { });
+            DicomWriter.series(
+                    seed, folder, syntax, DicomWriter.Syntax.EXPLICIT_LITTLE, edits.consumeBoolean(), pixels, d -> {});
             HeaderFuzzTest.damage(folder.resolve("slice1.dcm"), edits);
             HeaderFuzzTest.read(folder);
         } finally {

@@ -25,7 +25,9 @@ final class DicomBuilder {
     }
 
     /** An explicit VR little endian data set, the encoding of every compressed syntax. */
-    static DicomBuilder explicitLittle() { return new DicomBuilder(true, ByteOrder.LITTLE_ENDIAN); }
+    static DicomBuilder explicitLittle() {
+        return new DicomBuilder(true, ByteOrder.LITTLE_ENDIAN);
+    }
 
     DicomBuilder element(int tag, String vr, byte[] value) {
         header(tag >>> 16, tag & 0xFFFF, vr, value.length);
@@ -33,7 +35,9 @@ final class DicomBuilder {
         return this;
     }
 
-    DicomBuilder text(int tag, String vr, String value) { return element(tag, vr, text(value)); }
+    DicomBuilder text(int tag, String vr, String value) {
+        return element(tag, vr, text(value));
+    }
 
     DicomBuilder us(int tag, int... values) {
         ByteBuffer b = ByteBuffer.allocate(2 * values.length).order(order);
@@ -65,7 +69,9 @@ final class DicomBuilder {
         return this;
     }
 
-    byte[] bytes() { return out.toByteArray(); }
+    byte[] bytes() {
+        return out.toByteArray();
+    }
 
     /** A file: the preamble and DICM (when asked), the meta group naming {@code syntax}, then the data set. */
     static byte[] file(String syntax, byte[] dataSet, boolean preamble) {
@@ -103,7 +109,8 @@ final class DicomBuilder {
             for (int n = 0; n < samples; n++) plane[n] = slice[n * width + width - 1 - s];
             segments.add(packBits(plane));
         }
-        ByteBuffer header = ByteBuffer.allocate(64).order(ByteOrder.LITTLE_ENDIAN).putInt(width);
+        ByteBuffer header =
+                ByteBuffer.allocate(64).order(ByteOrder.LITTLE_ENDIAN).putInt(width);
         int at = 64;
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         for (byte[] segment : segments) {
@@ -130,9 +137,11 @@ final class DicomBuilder {
                 continue;
             }
             int literal = 1;
-            while (at + literal < in.length && literal < 128
-                    && !(at + literal + 2 < in.length && in[at + literal] == in[at + literal + 1]
-                    && in[at + literal] == in[at + literal + 2])) literal++;
+            while (at + literal < in.length
+                    && literal < 128
+                    && !(at + literal + 2 < in.length
+                            && in[at + literal] == in[at + literal + 1]
+                            && in[at + literal] == in[at + literal + 2])) literal++;
             out.write(literal - 1);
             out.write(in, at, literal);
             at += literal;
@@ -142,7 +151,8 @@ final class DicomBuilder {
 
     /** A tag and length; in explicit VR with the VR too, except for items and delimiters, which have none. */
     private void header(int group, int element, String vr, int length) {
-        ByteBuffer b = ByteBuffer.allocate(12).order(order).putShort((short) group).putShort((short) element);
+        ByteBuffer b =
+                ByteBuffer.allocate(12).order(order).putShort((short) group).putShort((short) element);
         if (!explicit || vr == null) {
             b.putInt(length);
         } else if (Arrays.asList("OB", "OW", "SQ", "UN", "UT").contains(vr)) {

@@ -35,7 +35,7 @@ class DicomEncodingsTest {
     @EnumSource(DicomWriter.Syntax.class)
     void filesWithoutThePreambleRead(DicomWriter.Syntax syntax) throws Exception {
         Volume v = TestVolumes.random(NX, NY, NZ, VoxelType.INT16, 1, 0);
-        DicomWriter.series(v, dir, syntax.uid, syntax, false, DicomWriter.NATIVE, data -> { });
+        DicomWriter.series(v, dir, syntax.uid, syntax, false, DicomWriter.NATIVE, data -> {});
         assertEquals(v.data(), Volumes.read(dir).data());
         assertEquals(v.data(), Volumes.read(dir.resolve("slice0.dcm")).data(), "one file names its series");
     }
@@ -43,8 +43,14 @@ class DicomEncodingsTest {
     @Test
     void aBareDataSetWithoutMetaGroupIsImplicitLittleEndian() throws Exception {
         Volume v = TestVolumes.random(NX, NY, NZ, VoxelType.UINT16, 1, 0);
-        DicomWriter.series(v, dir, DicomWriter.Syntax.IMPLICIT_LITTLE.uid, DicomWriter.Syntax.IMPLICIT_LITTLE, false,
-                DicomWriter.NATIVE, data -> { });
+        DicomWriter.series(
+                v,
+                dir,
+                DicomWriter.Syntax.IMPLICIT_LITTLE.uid,
+                DicomWriter.Syntax.IMPLICIT_LITTLE,
+                false,
+                DicomWriter.NATIVE,
+                data -> {});
         for (int k = 0; k < NZ; k++) { // cut each file's meta group: what is left starts with (0008,0016)
             Path file = dir.resolve("slice" + k + ".dcm");
             byte[] bytes = Files.readAllBytes(file);
@@ -56,15 +62,20 @@ class DicomEncodingsTest {
     }
 
     @ParameterizedTest
-    @EnumSource(value = VoxelType.class, names = {"UINT8", "INT16", "UINT16", "INT32"})
+    @EnumSource(
+            value = VoxelType.class,
+            names = {"UINT8", "INT16", "UINT16", "INT32"})
     void deflatedDataSetsRead(VoxelType type) throws Exception {
         Volume v = TestVolumes.random(NX, NY, NZ, type, 1, 0);
-        DicomWriter.series(v, dir, DicomBuilder.DEFLATED, DicomWriter.Syntax.EXPLICIT_LITTLE, true, DicomWriter.NATIVE, d -> { });
+        DicomWriter.series(
+                v, dir, DicomBuilder.DEFLATED, DicomWriter.Syntax.EXPLICIT_LITTLE, true, DicomWriter.NATIVE, d -> {});
         assertEquals(v.data(), Volumes.read(dir).data());
     }
 
     @ParameterizedTest
-    @EnumSource(value = VoxelType.class, names = {"UINT8", "INT8", "INT16", "UINT16"})
+    @EnumSource(
+            value = VoxelType.class,
+            names = {"UINT8", "INT8", "INT16", "UINT16"})
     void rleLosslessReadsExactly(VoxelType type) throws Exception {
         // runs of repeats as well as literals: every other row constant
         Volume.Builder b = Volume.builder(NX, NY, NZ, type);
@@ -77,8 +88,15 @@ class DicomEncodingsTest {
             else d.putShort(flat ? (short) -300 : r.getShort(2 * n));
         }
         Volume v = b.build();
-        DicomWriter.series(v, dir, "1.2.840.10008.1.2.5", DicomWriter.Syntax.EXPLICIT_LITTLE, true,
-                (data, vol, slice) -> data.encapsulated(DicomBuilder.rle(slice, vol.type().bytes())), data -> { });
+        DicomWriter.series(
+                v,
+                dir,
+                "1.2.840.10008.1.2.5",
+                DicomWriter.Syntax.EXPLICIT_LITTLE,
+                true,
+                (data, vol, slice) ->
+                        data.encapsulated(DicomBuilder.rle(slice, vol.type().bytes())),
+                data -> {});
         assertEquals(v.data(), Volumes.read(dir).data());
     }
 
@@ -89,8 +107,14 @@ class DicomEncodingsTest {
         ByteBuffer d = b.allocate();
         for (int n = 0; n < 16 * 16 * 2; n++) d.put((byte) (8 * (n % 16) + 4 * (n / 16 % 16)));
         Volume v = b.build();
-        DicomWriter.series(v, dir, "1.2.840.10008.1.2.4.50", DicomWriter.Syntax.EXPLICIT_LITTLE, true,
-                (data, vol, slice) -> data.encapsulated(jpeg(slice, vol.nx(), vol.ny())), data -> { });
+        DicomWriter.series(
+                v,
+                dir,
+                "1.2.840.10008.1.2.4.50",
+                DicomWriter.Syntax.EXPLICIT_LITTLE,
+                true,
+                (data, vol, slice) -> data.encapsulated(jpeg(slice, vol.nx(), vol.ny())),
+                data -> {});
         Volume read = Volumes.read(dir);
         int worst = 0;
         for (int n = 0; n < v.voxelCount(); n++) worst = Math.max(worst, (int) Math.abs(read.stored(n) - v.stored(n)));
@@ -98,11 +122,23 @@ class DicomEncodingsTest {
     }
 
     @ParameterizedTest
-    @ValueSource(strings = {"1.2.840.10008.1.2.4.80", "1.2.840.10008.1.2.4.81", "1.2.840.10008.1.2.4.90", "1.2.840.10008.1.2.4.91"})
+    @ValueSource(
+            strings = {
+                "1.2.840.10008.1.2.4.80",
+                "1.2.840.10008.1.2.4.81",
+                "1.2.840.10008.1.2.4.90",
+                "1.2.840.10008.1.2.4.91"
+            })
     void jpegLsAndJpeg2000AreRefusedNamingTheTool(String uid) throws Exception {
         Volume v = TestVolumes.random(NX, NY, NZ, VoxelType.INT16, 1, 0);
-        DicomWriter.series(v, dir, uid, DicomWriter.Syntax.EXPLICIT_LITTLE, true,
-                (data, vol, slice) -> data.encapsulated(slice), data -> { });
+        DicomWriter.series(
+                v,
+                dir,
+                uid,
+                DicomWriter.Syntax.EXPLICIT_LITTLE,
+                true,
+                (data, vol, slice) -> data.encapsulated(slice),
+                data -> {});
         VolumeException e = assertThrows(VolumeException.class, () -> Volumes.read(dir));
         String name = uid.contains(".4.8") ? "JPEG-LS" : "JPEG 2000";
         assertTrue(e.getMessage().contains(name) && e.getMessage().contains("gdcmconv --raw"), e.getMessage());
@@ -112,8 +148,14 @@ class DicomEncodingsTest {
     @Test
     void aCorruptRleFrameNamesTheFile() throws Exception {
         Volume v = TestVolumes.random(NX, NY, NZ, VoxelType.INT16, 1, 0);
-        DicomWriter.series(v, dir, "1.2.840.10008.1.2.5", DicomWriter.Syntax.EXPLICIT_LITTLE, true,
-                (data, vol, slice) -> data.encapsulated(java.util.Arrays.copyOf(DicomBuilder.rle(slice, 2), 70)), data -> { });
+        DicomWriter.series(
+                v,
+                dir,
+                "1.2.840.10008.1.2.5",
+                DicomWriter.Syntax.EXPLICIT_LITTLE,
+                true,
+                (data, vol, slice) -> data.encapsulated(java.util.Arrays.copyOf(DicomBuilder.rle(slice, 2), 70)),
+                data -> {});
         VolumeException e = assertThrows(VolumeException.class, () -> Volumes.read(dir));
         assertTrue(e.getMessage().contains(".dcm") && e.getMessage().contains("RLE segment"), e.getMessage());
     }

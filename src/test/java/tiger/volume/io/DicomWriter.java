@@ -42,18 +42,19 @@ final class DicomWriter {
     }
 
     /** Native pixel data: the bytes as they are. */
-    static final PixelWriter NATIVE = (data, v, slice) -> data.element(0x7FE00010, v.type().bytes() == 1 ? "OB" : "OW", slice);
+    static final PixelWriter NATIVE =
+            (data, v, slice) -> data.element(0x7FE00010, v.type().bytes() == 1 ? "OB" : "OW", slice);
 
-    private DicomWriter() { }
+    private DicomWriter() {}
 
     /** Writes {@code slice<n>.dcm} files; slice k of the volume goes to file {@code nz - 1 - k}. */
     static void series(Volume v, Path folder, Syntax syntax) throws IOException {
-        series(v, folder, syntax.uid, syntax, true, NATIVE, data -> { });
+        series(v, folder, syntax.uid, syntax, true, NATIVE, data -> {});
     }
 
     /** Like {@link #series}, but declaring {@code transferSyntax} in the meta group (pixels stay uncompressed). */
     static void seriesDeclaring(Volume v, Path folder, String transferSyntax) throws IOException {
-        series(v, folder, transferSyntax, Syntax.EXPLICIT_LITTLE, true, NATIVE, data -> { });
+        series(v, folder, transferSyntax, Syntax.EXPLICIT_LITTLE, true, NATIVE, data -> {});
     }
 
     /**
@@ -62,15 +63,25 @@ final class DicomWriter {
      * writes them, and {@code extra} elements after the image attributes (a repeated one overrides, as the reader
      * keeps the last).
      */
-    static void series(Volume v, Path folder, String declared, Syntax syntax, boolean preamble, PixelWriter pixels,
-                       Consumer<DicomBuilder> extra) throws IOException {
+    static void series(
+            Volume v,
+            Path folder,
+            String declared,
+            Syntax syntax,
+            boolean preamble,
+            PixelWriter pixels,
+            Consumer<DicomBuilder> extra)
+            throws IOException {
         byte[] all = storedBytes(v, syntax.order);
         int slice = v.nx() * v.ny() * v.type().bytes();
         for (int k = 0; k < v.nz(); k++) {
             DicomBuilder data = new DicomBuilder(syntax.explicit, syntax.order);
             data.text(0x00080016, "UI", "1.2.840.10008.5.1.4.1.1.2");
-            data.sequence(0x00081140, new DicomBuilder(syntax.explicit, syntax.order)
-                    .text(0x00081150, "UI", "1.2.840.10008.5.1.4.1.1.2").text(0x00081155, "UI", "9.8.7"));
+            data.sequence(
+                    0x00081140,
+                    new DicomBuilder(syntax.explicit, syntax.order)
+                            .text(0x00081150, "UI", "1.2.840.10008.5.1.4.1.1.2")
+                            .text(0x00081155, "UI", "9.8.7"));
             data.text(0x00180050, "DS", String.valueOf(v.sz()));
             data.text(0x0020000E, "UI", "1.2.3.4.5");
             data.text(0x00200013, "IS", String.valueOf(v.nz() - k));
@@ -88,7 +99,9 @@ final class DicomWriter {
             data.text(0x00281052, "DS", String.valueOf(v.intercept()));
             data.text(0x00281053, "DS", String.valueOf(v.slope()));
             pixels.write(data, v, Arrays.copyOfRange(all, k * slice, (k + 1) * slice));
-            Files.write(folder.resolve("slice" + (v.nz() - 1 - k) + ".dcm"), DicomBuilder.file(declared, data.bytes(), preamble));
+            Files.write(
+                    folder.resolve("slice" + (v.nz() - 1 - k) + ".dcm"),
+                    DicomBuilder.file(declared, data.bytes(), preamble));
         }
     }
 }

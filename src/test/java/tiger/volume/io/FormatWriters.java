@@ -30,22 +30,32 @@ import tiger.volume.VoxelType;
  */
 final class FormatWriters {
     /** Where a detached NRRD header puts its data. */
-    enum NrrdData { ATTACHED, ONE_FILE, PATTERN, LIST }
+    enum NrrdData {
+        ATTACHED,
+        ONE_FILE,
+        PATTERN,
+        LIST
+    }
 
     /** How a .vti file stores its array. */
-    enum VtiData { INLINE_BASE64, APPENDED_RAW, APPENDED_BASE64 }
+    enum VtiData {
+        INLINE_BASE64,
+        APPENDED_RAW,
+        APPENDED_BASE64
+    }
 
     /** Bytes per zlib block in .vti files: small, so that test volumes span several blocks and a partial last one. */
     private static final int VTI_BLOCK = 4096;
 
-    private FormatWriters() { }
+    private FormatWriters() {}
 
     static void raw(Volume v, Path file, ByteOrder order, boolean gzip) throws IOException {
         write(file, storedBytes(v, order), gzip);
     }
 
     /** One file per slice, named by {@code pattern} from index {@code first} on. */
-    static List<Path> rawSlices(Volume v, Path folder, String pattern, int first, ByteOrder order, boolean gzip) throws IOException {
+    static List<Path> rawSlices(Volume v, Path folder, String pattern, int first, ByteOrder order, boolean gzip)
+            throws IOException {
         byte[] all = storedBytes(v, order);
         int slice = v.nx() * v.ny() * v.type().bytes();
         List<Path> files = new ArrayList<>();
@@ -61,36 +71,75 @@ final class FormatWriters {
     static void imageSlices(Volume v, Path folder, String pattern, int first, String format) throws IOException {
         boolean wide = v.type() == VoxelType.UINT16;
         for (int k = 0; k < v.nz(); k++) {
-            BufferedImage image = new BufferedImage(v.nx(), v.ny(),
-                    wide ? BufferedImage.TYPE_USHORT_GRAY : BufferedImage.TYPE_BYTE_GRAY);
+            BufferedImage image = new BufferedImage(
+                    v.nx(), v.ny(), wide ? BufferedImage.TYPE_USHORT_GRAY : BufferedImage.TYPE_BYTE_GRAY);
             for (int j = 0; j < v.ny(); j++) {
                 for (int i = 0; i < v.nx(); i++) image.getRaster().setSample(i, j, 0, (int) v.stored(v.index(i, j, k)));
             }
-            if (!ImageIO.write(image, format, folder.resolve(String.format(Locale.ROOT, pattern, first + k)).toFile())) {
+            if (!ImageIO.write(
+                    image,
+                    format,
+                    folder.resolve(String.format(Locale.ROOT, pattern, first + k))
+                            .toFile())) {
                 throw new IOException("no ImageIO writer for " + format);
             }
         }
     }
 
     static void volvisDat(Volume v, Path file) throws IOException {
-        ByteBuffer dims = ByteBuffer.allocate(6).order(ByteOrder.LITTLE_ENDIAN)
-                .putShort((short) v.nx()).putShort((short) v.ny()).putShort((short) v.nz());
+        ByteBuffer dims = ByteBuffer.allocate(6)
+                .order(ByteOrder.LITTLE_ENDIAN)
+                .putShort((short) v.nx())
+                .putShort((short) v.ny())
+                .putShort((short) v.nz());
         write(file, concat(dims.array(), storedBytes(v, ByteOrder.LITTLE_ENDIAN)), false);
     }
 
     /** NRRD with {@code header} as the .nrrd or .nhdr file; detached data go beside it as {@code <name>.raw[.gz]}. */
     static void nrrd(Volume v, Path header, ByteOrder order, boolean gzip, NrrdData data) throws IOException {
-        String type = Map.of(VoxelType.INT8, "signed char", VoxelType.UINT8, "uchar", VoxelType.INT16, "short",
-                VoxelType.UINT16, "unsigned short", VoxelType.INT32, "int", VoxelType.UINT32, "uint",
-                VoxelType.FLOAT32, "float", VoxelType.FLOAT64, "double").get(v.type());
+        String type = Map.of(
+                        VoxelType.INT8,
+                        "signed char",
+                        VoxelType.UINT8,
+                        "uchar",
+                        VoxelType.INT16,
+                        "short",
+                        VoxelType.UINT16,
+                        "unsigned short",
+                        VoxelType.INT32,
+                        "int",
+                        VoxelType.UINT32,
+                        "uint",
+                        VoxelType.FLOAT32,
+                        "float",
+                        VoxelType.FLOAT64,
+                        "double")
+                .get(v.type());
         StringBuilder text = new StringBuilder("NRRD0004\n# written by a test\n")
-                .append("type: ").append(type).append('\n')
+                .append("type: ")
+                .append(type)
+                .append('\n')
                 .append("dimension: 3\n")
-                .append("sizes: ").append(v.nx()).append(' ').append(v.ny()).append(' ').append(v.nz()).append('\n')
-                .append("space directions: (").append(v.sx()).append(",0,0) (0,").append(v.sy()).append(",0) (0,0,")
-                .append(v.sz()).append(")\n")
-                .append("endian: ").append(order == ByteOrder.BIG_ENDIAN ? "big" : "little").append('\n')
-                .append("encoding: ").append(gzip ? "gzip" : "raw").append('\n')
+                .append("sizes: ")
+                .append(v.nx())
+                .append(' ')
+                .append(v.ny())
+                .append(' ')
+                .append(v.nz())
+                .append('\n')
+                .append("space directions: (")
+                .append(v.sx())
+                .append(",0,0) (0,")
+                .append(v.sy())
+                .append(",0) (0,0,")
+                .append(v.sz())
+                .append(")\n")
+                .append("endian: ")
+                .append(order == ByteOrder.BIG_ENDIAN ? "big" : "little")
+                .append('\n')
+                .append("encoding: ")
+                .append(gzip ? "gzip" : "raw")
+                .append('\n')
                 .append("note:=a key/value pair: ignored\n");
         String name = header.getFileName().toString();
         switch (data) {
@@ -106,7 +155,11 @@ final class FormatWriters {
                 break;
             case PATTERN:
                 rawSlices(v, header.getParent(), name + ".%03d", 1, order, gzip);
-                text.append("data file: ").append(name).append(".%03d 1 ").append(v.nz()).append(" 1 2\n");
+                text.append("data file: ")
+                        .append(name)
+                        .append(".%03d 1 ")
+                        .append(v.nz())
+                        .append(" 1 2\n");
                 break;
             case LIST:
                 text.append("data file: LIST\n");
@@ -114,16 +167,33 @@ final class FormatWriters {
                     text.append(slice.getFileName()).append('\n');
                 }
                 break;
-            default: throw new AssertionError(data);
+            default:
+                throw new AssertionError(data);
         }
         Files.writeString(header, text, StandardCharsets.US_ASCII);
     }
 
     /** MetaImage: a .mha with its data after the header, or a .mhd with the data in {@code <name>.raw}. */
-    static void metaImage(Volume v, Path header, ByteOrder order, boolean compressed, boolean local) throws IOException {
-        String type = Map.of(VoxelType.INT8, "MET_CHAR", VoxelType.UINT8, "MET_UCHAR", VoxelType.INT16, "MET_SHORT",
-                VoxelType.UINT16, "MET_USHORT", VoxelType.INT32, "MET_INT", VoxelType.UINT32, "MET_UINT",
-                VoxelType.FLOAT32, "MET_FLOAT", VoxelType.FLOAT64, "MET_DOUBLE").get(v.type());
+    static void metaImage(Volume v, Path header, ByteOrder order, boolean compressed, boolean local)
+            throws IOException {
+        String type = Map.of(
+                        VoxelType.INT8,
+                        "MET_CHAR",
+                        VoxelType.UINT8,
+                        "MET_UCHAR",
+                        VoxelType.INT16,
+                        "MET_SHORT",
+                        VoxelType.UINT16,
+                        "MET_USHORT",
+                        VoxelType.INT32,
+                        "MET_INT",
+                        VoxelType.UINT32,
+                        "MET_UINT",
+                        VoxelType.FLOAT32,
+                        "MET_FLOAT",
+                        VoxelType.FLOAT64,
+                        "MET_DOUBLE")
+                .get(v.type());
         byte[] data = storedBytes(v, order);
         byte[] packed = compressed ? zlib(data) : data;
         String dataFile = local ? "LOCAL" : header.getFileName() + ".raw";
@@ -161,8 +231,24 @@ final class FormatWriters {
         h.putInt(0, 348);
         short[] dims = {3, (short) v.nx(), (short) v.ny(), (short) v.nz(), 1, 1, 1, 1};
         for (int d = 0; d < 8; d++) h.putShort(40 + 2 * d, dims[d]);
-        int datatype = Map.of(VoxelType.UINT8, 2, VoxelType.INT16, 4, VoxelType.FLOAT32, 16, VoxelType.INT8, 256,
-                VoxelType.UINT16, 512, VoxelType.INT32, 8, VoxelType.UINT32, 768, VoxelType.FLOAT64, 64).get(v.type());
+        int datatype = Map.of(
+                        VoxelType.UINT8,
+                        2,
+                        VoxelType.INT16,
+                        4,
+                        VoxelType.FLOAT32,
+                        16,
+                        VoxelType.INT8,
+                        256,
+                        VoxelType.UINT16,
+                        512,
+                        VoxelType.INT32,
+                        8,
+                        VoxelType.UINT32,
+                        768,
+                        VoxelType.FLOAT64,
+                        64)
+                .get(v.type());
         h.putShort(70, (short) datatype).putShort(72, (short) (8 * v.type().bytes()));
         float[] pixdim = {1, (float) v.sx(), (float) v.sy(), (float) v.sz()};
         for (int d = 0; d < 4; d++) h.putFloat(76 + 4 * d, pixdim[d]);
@@ -174,14 +260,31 @@ final class FormatWriters {
 
     /** Legacy VTK structured points, binary big-endian; {@code vectorsFirst} puts a vector array before the scalars. */
     static void legacyVtk(Volume v, Path file, boolean vectorsFirst) throws IOException {
-        String type = Map.of(VoxelType.INT8, "char", VoxelType.UINT8, "unsigned_char", VoxelType.INT16, "short",
-                VoxelType.UINT16, "unsigned_short", VoxelType.INT32, "int", VoxelType.UINT32, "unsigned_int",
-                VoxelType.FLOAT32, "float", VoxelType.FLOAT64, "double").get(v.type());
+        String type = Map.of(
+                        VoxelType.INT8,
+                        "char",
+                        VoxelType.UINT8,
+                        "unsigned_char",
+                        VoxelType.INT16,
+                        "short",
+                        VoxelType.UINT16,
+                        "unsigned_short",
+                        VoxelType.INT32,
+                        "int",
+                        VoxelType.UINT32,
+                        "unsigned_int",
+                        VoxelType.FLOAT32,
+                        "float",
+                        VoxelType.FLOAT64,
+                        "double")
+                .get(v.type());
         long points = v.voxelCount();
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         out.write(("# vtk DataFile Version 3.0\nwritten by a test\nBINARY\n\nDATASET STRUCTURED_POINTS\n"
-                + "DIMENSIONS " + v.nx() + " " + v.ny() + " " + v.nz() + "\nSPACING " + v.sx() + " " + v.sy() + " " + v.sz()
-                + "\nORIGIN 0 0 0\nPOINT_DATA " + points + "\n").getBytes(StandardCharsets.US_ASCII));
+                        + "DIMENSIONS " + v.nx() + " " + v.ny() + " " + v.nz() + "\nSPACING " + v.sx() + " " + v.sy()
+                        + " " + v.sz()
+                        + "\nORIGIN 0 0 0\nPOINT_DATA " + points + "\n")
+                .getBytes(StandardCharsets.US_ASCII));
         if (vectorsFirst) {
             out.write("VECTORS flow float\n".getBytes(StandardCharsets.US_ASCII));
             out.write(new byte[(int) points * 3 * 4]);
@@ -193,33 +296,66 @@ final class FormatWriters {
     }
 
     /** VTK XML image data in one piece; zlib data in blocks of {@value #VTI_BLOCK} bytes. */
-    static void vti(Volume v, Path file, ByteOrder order, VtiData data, boolean zlib, boolean wideHeader) throws IOException {
-        String type = Map.of(VoxelType.INT8, "Int8", VoxelType.UINT8, "UInt8", VoxelType.INT16, "Int16",
-                VoxelType.UINT16, "UInt16", VoxelType.INT32, "Int32", VoxelType.UINT32, "UInt32",
-                VoxelType.FLOAT32, "Float32", VoxelType.FLOAT64, "Float64").get(v.type());
+    static void vti(Volume v, Path file, ByteOrder order, VtiData data, boolean zlib, boolean wideHeader)
+            throws IOException {
+        String type = Map.of(
+                        VoxelType.INT8,
+                        "Int8",
+                        VoxelType.UINT8,
+                        "UInt8",
+                        VoxelType.INT16,
+                        "Int16",
+                        VoxelType.UINT16,
+                        "UInt16",
+                        VoxelType.INT32,
+                        "Int32",
+                        VoxelType.UINT32,
+                        "UInt32",
+                        VoxelType.FLOAT32,
+                        "Float32",
+                        VoxelType.FLOAT64,
+                        "Float64")
+                .get(v.type());
         byte[][] parts = vtiArray(storedBytes(v, order), order, zlib, wideHeader);
         boolean base64 = data != VtiData.APPENDED_RAW;
         String extent = "0 " + (v.nx() - 1) + " 0 " + (v.ny() - 1) + " 0 " + (v.nz() - 1);
         StringBuilder xml = new StringBuilder("<?xml version=\"1.0\"?>\n<!-- written by a test -->\n")
                 .append("<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"")
                 .append(order == ByteOrder.BIG_ENDIAN ? "BigEndian" : "LittleEndian")
-                .append("\" header_type=\"").append(wideHeader ? "UInt64" : "UInt32").append('"')
-                .append(zlib ? " compressor=\"vtkZLibDataCompressor\"" : "").append(">\n")
-                .append("  <ImageData WholeExtent=\"").append(extent).append("\" Origin=\"0 0 0\" Spacing=\"")
-                .append(v.sx()).append(' ').append(v.sy()).append(' ').append(v.sz()).append("\">\n")
-                .append("  <Piece Extent=\"").append(extent).append("\">\n")
+                .append("\" header_type=\"")
+                .append(wideHeader ? "UInt64" : "UInt32")
+                .append('"')
+                .append(zlib ? " compressor=\"vtkZLibDataCompressor\"" : "")
+                .append(">\n")
+                .append("  <ImageData WholeExtent=\"")
+                .append(extent)
+                .append("\" Origin=\"0 0 0\" Spacing=\"")
+                .append(v.sx())
+                .append(' ')
+                .append(v.sy())
+                .append(' ')
+                .append(v.sz())
+                .append("\">\n")
+                .append("  <Piece Extent=\"")
+                .append(extent)
+                .append("\">\n")
                 .append("    <PointData Scalars=\"density\">\n")
                 .append("      <DataArray type=\"Float32\" Name=\"decoy\" format=\"ascii\"/>\n")
-                .append("      <DataArray type=\"").append(type).append("\" Name=\"density\" format=\"")
+                .append("      <DataArray type=\"")
+                .append(type)
+                .append("\" Name=\"density\" format=\"")
                 .append(data == VtiData.INLINE_BASE64 ? "binary\">\n        " : "appended\" offset=\"0\"/>\n");
         if (data == VtiData.INLINE_BASE64) {
-            xml.append(Base64.getEncoder().encodeToString(parts[0])).append(Base64.getEncoder().encodeToString(parts[1]))
+            xml.append(Base64.getEncoder().encodeToString(parts[0]))
+                    .append(Base64.getEncoder().encodeToString(parts[1]))
                     .append("\n      </DataArray>\n");
         }
         xml.append("    </PointData>\n    <CellData/>\n  </Piece>\n  </ImageData>\n");
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         if (data != VtiData.INLINE_BASE64) {
-            xml.append("  <AppendedData encoding=\"").append(base64 ? "base64" : "raw").append("\">\n   _");
+            xml.append("  <AppendedData encoding=\"")
+                    .append(base64 ? "base64" : "raw")
+                    .append("\">\n   _");
             out.write(xml.toString().getBytes(StandardCharsets.US_ASCII));
             for (byte[] part : parts) out.write(base64 ? Base64.getEncoder().encode(part) : part);
             out.write("\n  </AppendedData>\n".getBytes(StandardCharsets.US_ASCII));
@@ -252,7 +388,8 @@ final class FormatWriters {
     static void slc(Volume v, Path file) throws IOException {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         out.write(("11111\n" + v.nx() + " " + v.ny() + " " + v.nz() + " 8\n" + v.sx() + " " + v.sy() + " " + v.sz()
-                + "\n1 6 0 1\n2 2 X").getBytes(StandardCharsets.US_ASCII));
+                        + "\n1 6 0 1\n2 2 X")
+                .getBytes(StandardCharsets.US_ASCII));
         out.write(new byte[3 * 2 * 2]);
         byte[] all = storedBytes(v, ByteOrder.LITTLE_ENDIAN);
         int slice = v.nx() * v.ny();
@@ -296,19 +433,36 @@ final class FormatWriters {
 
     /** A vtk.js image folder: index.json and the gzip-compressed array in data/. */
     static void vtkJs(Volume v, Path folder) throws IOException {
-        String type = Map.of(VoxelType.INT8, "Int8Array", VoxelType.UINT8, "Uint8Array", VoxelType.INT16, "Int16Array",
-                VoxelType.UINT16, "Uint16Array", VoxelType.INT32, "Int32Array", VoxelType.UINT32, "Uint32Array",
-                VoxelType.FLOAT32, "Float32Array", VoxelType.FLOAT64, "Float64Array").get(v.type());
+        String type = Map.of(
+                        VoxelType.INT8,
+                        "Int8Array",
+                        VoxelType.UINT8,
+                        "Uint8Array",
+                        VoxelType.INT16,
+                        "Int16Array",
+                        VoxelType.UINT16,
+                        "Uint16Array",
+                        VoxelType.INT32,
+                        "Int32Array",
+                        VoxelType.UINT32,
+                        "Uint32Array",
+                        VoxelType.FLOAT32,
+                        "Float32Array",
+                        VoxelType.FLOAT64,
+                        "Float64Array")
+                .get(v.type());
         Files.createDirectories(folder.resolve("data"));
         write(folder.resolve("data/abc123.gz"), storedBytes(v, ByteOrder.LITTLE_ENDIAN), true);
-        Files.writeString(folder.resolve("index.json"), "{\"vtkClass\": \"vtkImageData\", \"origin\": [0, 0, 0],"
-                + " \"spacing\": [" + v.sx() + ", " + v.sy() + ", " + v.sz() + "],"
-                + " \"extent\": [0, " + (v.nx() - 1) + ", 0, " + (v.ny() - 1) + ", 0, " + (v.nz() - 1) + "],"
-                + " \"pointData\": {\"vtkClass\": \"vtkDataSetAttributes\", \"arrays\": [{\"data\": {"
-                + " \"numberOfComponents\": 1, \"name\": \"ImageScalars\", \"vtkClass\": \"vtkDataArray\","
-                + " \"dataType\": \"" + type + "\", \"size\": " + v.voxelCount() + ","
-                + " \"ref\": {\"registration\": \"setScalars\", \"encode\": \"LittleEndian\", \"basepath\": \"data\","
-                + " \"id\": \"abc123\"}}}]}}");
+        Files.writeString(
+                folder.resolve("index.json"),
+                "{\"vtkClass\": \"vtkImageData\", \"origin\": [0, 0, 0],"
+                        + " \"spacing\": [" + v.sx() + ", " + v.sy() + ", " + v.sz() + "],"
+                        + " \"extent\": [0, " + (v.nx() - 1) + ", 0, " + (v.ny() - 1) + ", 0, " + (v.nz() - 1) + "],"
+                        + " \"pointData\": {\"vtkClass\": \"vtkDataSetAttributes\", \"arrays\": [{\"data\": {"
+                        + " \"numberOfComponents\": 1, \"name\": \"ImageScalars\", \"vtkClass\": \"vtkDataArray\","
+                        + " \"dataType\": \"" + type + "\", \"size\": " + v.voxelCount() + ","
+                        + " \"ref\": {\"registration\": \"setScalars\", \"encode\": \"LittleEndian\", \"basepath\": \"data\","
+                        + " \"id\": \"abc123\"}}}]}}");
     }
 
     static byte[] gzip(byte[] bytes) {
@@ -337,7 +491,9 @@ final class FormatWriters {
         return both;
     }
 
-    private static byte[] encode(byte[] bytes, boolean gzip) { return gzip ? gzip(bytes) : bytes; }
+    private static byte[] encode(byte[] bytes, boolean gzip) {
+        return gzip ? gzip(bytes) : bytes;
+    }
 
     private static void write(Path file, byte[] bytes, boolean gzip) throws IOException {
         Files.write(file, encode(bytes, gzip));

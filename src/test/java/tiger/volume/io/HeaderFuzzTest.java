@@ -35,13 +35,19 @@ class HeaderFuzzTest {
 
     @FuzzTest(maxDuration = "60s")
     void nrrd(FuzzedDataProvider edits) throws IOException {
-        readDamaged(edits, "v.nrrd",
-                f -> FormatWriters.nrrd(SEED, f, ByteOrder.BIG_ENDIAN, edits.consumeBoolean(), FormatWriters.NrrdData.ATTACHED));
+        readDamaged(
+                edits,
+                "v.nrrd",
+                f -> FormatWriters.nrrd(
+                        SEED, f, ByteOrder.BIG_ENDIAN, edits.consumeBoolean(), FormatWriters.NrrdData.ATTACHED));
     }
 
     @FuzzTest(maxDuration = "60s")
     void metaImage(FuzzedDataProvider edits) throws IOException {
-        readDamaged(edits, "v.mha", f -> FormatWriters.metaImage(SEED, f, ByteOrder.LITTLE_ENDIAN, edits.consumeBoolean(), true));
+        readDamaged(
+                edits,
+                "v.mha",
+                f -> FormatWriters.metaImage(SEED, f, ByteOrder.LITTLE_ENDIAN, edits.consumeBoolean(), true));
     }
 
     @FuzzTest(maxDuration = "60s")
@@ -73,8 +79,16 @@ class HeaderFuzzTest {
 
     @FuzzTest(maxDuration = "60s")
     void vti(FuzzedDataProvider edits) throws IOException {
-        readDamaged(edits, "v.vti", f -> FormatWriters.vti(SEED, f, ByteOrder.LITTLE_ENDIAN,
-                edits.pickValue(FormatWriters.VtiData.values()), edits.consumeBoolean(), edits.consumeBoolean()));
+        readDamaged(
+                edits,
+                "v.vti",
+                f -> FormatWriters.vti(
+                        SEED,
+                        f,
+                        ByteOrder.LITTLE_ENDIAN,
+                        edits.pickValue(FormatWriters.VtiData.values()),
+                        edits.consumeBoolean(),
+                        edits.consumeBoolean()));
     }
 
     @FuzzTest(maxDuration = "60s")

@@ -26,14 +26,27 @@ import tiger.volume.VoxelType;
  */
 class NiftiVariantsTest {
     private static final int NX = 7, NY = 5, NZ = 3;
-    private static final Map<VoxelType, Integer> DATATYPES = Map.of(VoxelType.UINT8, 2, VoxelType.INT16, 4,
-            VoxelType.INT32, 8, VoxelType.FLOAT32, 16, VoxelType.FLOAT64, 64, VoxelType.UINT16, 512);
+    private static final Map<VoxelType, Integer> DATATYPES = Map.of(
+            VoxelType.UINT8,
+            2,
+            VoxelType.INT16,
+            4,
+            VoxelType.INT32,
+            8,
+            VoxelType.FLOAT32,
+            16,
+            VoxelType.FLOAT64,
+            64,
+            VoxelType.UINT16,
+            512);
 
     @TempDir
     Path dir;
 
     @ParameterizedTest
-    @EnumSource(value = VoxelType.class, names = {"INT16", "INT32", "FLOAT64"})
+    @EnumSource(
+            value = VoxelType.class,
+            names = {"INT16", "INT32", "FLOAT64"})
     void nifti2SingleFilesAndPairsRead(VoxelType type) throws Exception {
         Volume v = TestVolumes.random(NX, NY, NZ, type, 1, 0);
         for (ByteOrder order : new ByteOrder[] {ByteOrder.LITTLE_ENDIAN, ByteOrder.BIG_ENDIAN}) {
@@ -55,9 +68,16 @@ class NiftiVariantsTest {
     void analyzePairsReadWithSpmsScaleFactor() throws Exception {
         Volume v = TestVolumes.random(NX, NY, NZ, VoxelType.INT16, 1, 0);
         ByteBuffer h = ByteBuffer.allocate(348).order(ByteOrder.BIG_ENDIAN);
-        h.putInt(0, 348).putShort(40, (short) 3).putShort(42, (short) NX).putShort(44, (short) NY).putShort(46, (short) NZ);
+        h.putInt(0, 348)
+                .putShort(40, (short) 3)
+                .putShort(42, (short) NX)
+                .putShort(44, (short) NY)
+                .putShort(46, (short) NZ);
         h.putShort(70, (short) 4).putShort(72, (short) 16);
-        h.putFloat(80, (float) v.sx()).putFloat(84, (float) v.sy()).putFloat(88, (float) v.sz()).putFloat(112, 0.25f);
+        h.putFloat(80, (float) v.sx())
+                .putFloat(84, (float) v.sy())
+                .putFloat(88, (float) v.sz())
+                .putFloat(112, 0.25f);
         Path header = dir.resolve("spm.hdr");
         Files.write(header, h.array());
         Files.write(dir.resolve("spm.img"), storedBytes(v, ByteOrder.BIG_ENDIAN));
@@ -79,21 +99,34 @@ class NiftiVariantsTest {
         Volume t1 = TestVolumes.random(NX, NY, NZ + 1, VoxelType.FLOAT32, 1, 0); // other values; its first NZ slices
         byte[] second = java.util.Arrays.copyOf(storedBytes(t1, ByteOrder.LITTLE_ENDIAN), (int) t0.byteCount());
         Path file = dir.resolve("4d.nii");
-        Files.write(file, concat(concat(nifti2(t0, ByteOrder.LITTLE_ENDIAN, "n+2", 544, 2, 1, 0),
-                storedBytes(t0, ByteOrder.LITTLE_ENDIAN)), second));
+        Files.write(
+                file,
+                concat(
+                        concat(
+                                nifti2(t0, ByteOrder.LITTLE_ENDIAN, "n+2", 544, 2, 1, 0),
+                                storedBytes(t0, ByteOrder.LITTLE_ENDIAN)),
+                        second));
         assertEquals(t0.data(), Volumes.read(file).data());
-        assertEquals(ByteBuffer.wrap(second).order(ByteOrder.LITTLE_ENDIAN),
+        assertEquals(
+                ByteBuffer.wrap(second).order(ByteOrder.LITTLE_ENDIAN),
                 Volumes.read(file, ReadOptions.builder().frame(1).build()).data());
-        VolumeException e = assertThrows(VolumeException.class, () -> Volumes.read(file, ReadOptions.builder().frame(2).build()));
+        VolumeException e = assertThrows(
+                VolumeException.class,
+                () -> Volumes.read(file, ReadOptions.builder().frame(2).build()));
         assertTrue(e.getMessage().contains("2 time point(s); --frame takes 0 to 1"), e.getMessage());
     }
 
     /** A NIfTI-2 header (and the 4 bytes of an empty extension for a single file) of {@code times} time points. */
-    static byte[] nifti2(Volume v, ByteOrder order, String magic, int voxOffset, int times, double slope, double inter) {
+    static byte[] nifti2(
+            Volume v, ByteOrder order, String magic, int voxOffset, int times, double slope, double inter) {
         ByteBuffer h = ByteBuffer.allocate(voxOffset == 0 ? 540 : voxOffset).order(order);
-        h.putInt(0, 540).put(4, (byte) magic.charAt(0)).put(5, (byte) magic.charAt(1)).put(6, (byte) magic.charAt(2));
+        h.putInt(0, 540)
+                .put(4, (byte) magic.charAt(0))
+                .put(5, (byte) magic.charAt(1))
+                .put(6, (byte) magic.charAt(2));
         h.put(8, (byte) '\r').put(9, (byte) '\n').put(10, (byte) 0x1A).put(11, (byte) '\n');
-        h.putShort(12, (short) (int) DATATYPES.get(v.type())).putShort(14, (short) (8 * v.type().bytes()));
+        h.putShort(12, (short) (int) DATATYPES.get(v.type()))
+                .putShort(14, (short) (8 * v.type().bytes()));
         long[] dims = {times > 1 ? 4 : 3, v.nx(), v.ny(), v.nz(), times, 1, 1, 1};
         for (int d = 0; d < 8; d++) h.putLong(16 + 8 * d, dims[d]);
         double[] pixdim = {1, v.sx(), v.sy(), v.sz(), 1, 1, 1, 1};

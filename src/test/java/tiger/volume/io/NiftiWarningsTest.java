@@ -46,7 +46,8 @@ class NiftiWarningsTest {
         assertEquals(1, v.slope());
         assertEquals(0, v.intercept());
         assertEquals(1, v.warnings().size(), v.warnings().toString());
-        assertTrue(v.warnings().get(0).startsWith("scl_slope is NaN"), v.warnings().get(0));
+        assertTrue(
+                v.warnings().get(0).startsWith("scl_slope is NaN"), v.warnings().get(0));
     }
 
     /** The seed as NIfTI with the header's float at {@code offset} set to {@code value}. */

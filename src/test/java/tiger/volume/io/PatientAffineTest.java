@@ -43,7 +43,11 @@ class PatientAffineTest {
     void niftiQformIsTheQuaternionTimesPixdim() throws Exception {
         // b, c, d = 0, 0, 1: a half turn about z, so i runs left and j posterior; qfac -1 sends k inferior
         Path file = nifti(h -> {
-            h.putShort(252, (short) 1).putFloat(264, 1).putFloat(268, 5).putFloat(272, 6).putFloat(276, 7);
+            h.putShort(252, (short) 1)
+                    .putFloat(264, 1)
+                    .putFloat(268, 5)
+                    .putFloat(272, 6)
+                    .putFloat(276, 7);
             h.putFloat(76, -1);
         });
         Mat4 m = Volumes.read(file).affine().orElseThrow();
@@ -53,11 +57,16 @@ class PatientAffineTest {
 
     @Test
     void niftiWithoutCodesAndRawDataHaveNoAffine() throws Exception {
-        assertTrue(Volumes.read(nifti(h -> { })).affine().isEmpty());
+        assertTrue(Volumes.read(nifti(h -> {})).affine().isEmpty());
         Path raw = dir.resolve("v.raw");
         FormatWriters.raw(SEED, raw, ByteOrder.LITTLE_ENDIAN, false);
-        assertTrue(Volumes.read(raw, ReadOptions.builder().raw(4, 3, 2, VoxelType.INT16, ByteOrder.LITTLE_ENDIAN, 1, 1, 1)
-                .build()).affine().isEmpty());
+        assertTrue(Volumes.read(
+                        raw,
+                        ReadOptions.builder()
+                                .raw(4, 3, 2, VoxelType.INT16, ByteOrder.LITTLE_ENDIAN, 1, 1, 1)
+                                .build())
+                .affine()
+                .isEmpty());
     }
 
     @Test
@@ -74,9 +83,11 @@ class PatientAffineTest {
     void nrrdSpaceDirectionsAndOriginInLps() throws Exception {
         Path file = dir.resolve("v.nhdr");
         FormatWriters.raw(SEED, dir.resolve("v.raw"), ByteOrder.LITTLE_ENDIAN, false);
-        Files.writeString(file, "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 2\nspace: left-posterior-superior\n"
-                + "space directions: (0.5,0,0) (0,0,-0.75) (0,1.25,0)\nspace origin: (1,2,3)\nendian: little\n"
-                + "encoding: raw\ndata file: v.raw\n");
+        Files.writeString(
+                file,
+                "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 2\nspace: left-posterior-superior\n"
+                        + "space directions: (0.5,0,0) (0,0,-0.75) (0,1.25,0)\nspace origin: (1,2,3)\nendian: little\n"
+                        + "encoding: raw\ndata file: v.raw\n");
         Mat4 m = Volumes.read(file).affine().orElseThrow();
         assertRows(m, -0.5, 0, 0, -1, 0, 0, -1.25, -2, 0, -0.75, 0, 3);
         assertEquals("LIP", PatientOrientation.code(m));
@@ -93,7 +104,8 @@ class PatientAffineTest {
 
     /** The affine's top three rows, to float precision (NIfTI-1 stores floats). */
     private static void assertRows(Mat4 m, double... rows) {
-        for (int n = 0; n < 12; n++) assertEquals(rows[n], m.get(n / 4, n % 4), 1e-6, "row " + n / 4 + " column " + n % 4);
+        for (int n = 0; n < 12; n++)
+            assertEquals(rows[n], m.get(n / 4, n % 4), 1e-6, "row " + n / 4 + " column " + n % 4);
         assertEquals(1, m.get(3, 3));
     }
 }

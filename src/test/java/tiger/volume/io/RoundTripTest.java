@@ -28,11 +28,13 @@ class RoundTripTest {
 
     static Stream<Arguments> typesAndOrders() {
         return Arrays.stream(VoxelType.values())
-                .flatMap(t -> Stream.of(Arguments.of(t, ByteOrder.LITTLE_ENDIAN), Arguments.of(t, ByteOrder.BIG_ENDIAN)));
+                .flatMap(t ->
+                        Stream.of(Arguments.of(t, ByteOrder.LITTLE_ENDIAN), Arguments.of(t, ByteOrder.BIG_ENDIAN)));
     }
 
     static Stream<Arguments> integerTypesAndSyntaxes() {
-        return Arrays.stream(VoxelType.values()).filter(VoxelType::isInteger)
+        return Arrays.stream(VoxelType.values())
+                .filter(VoxelType::isInteger)
                 .flatMap(t -> Arrays.stream(DicomWriter.Syntax.values()).map(s -> Arguments.of(t, s)));
     }
 
@@ -45,7 +47,10 @@ class RoundTripTest {
             FormatWriters.raw(v, file, order, gzip);
             assertSame(v, Volumes.read(file, rawOptions(v, order, NZ).build()), false);
         }
-        assertSame(v, Volumes.read(dir.resolve("vfalse.raw"), rawOptions(v, order, 0).build()), false);
+        assertSame(
+                v,
+                Volumes.read(dir.resolve("vfalse.raw"), rawOptions(v, order, 0).build()),
+                false);
     }
 
     @ParameterizedTest
@@ -53,17 +58,26 @@ class RoundTripTest {
     void rawSlices(VoxelType type, ByteOrder order) throws Exception {
         Volume v = volume(type);
         FormatWriters.rawSlices(v, dir, "s%03d.raw.gz", 5, order, true);
-        assertSame(v, Volumes.read(dir.resolve("s%03d.raw.gz"), rawOptions(v, order, 0).slices(5, 5 + NZ - 1).build()), false);
+        assertSame(
+                v,
+                Volumes.read(
+                        dir.resolve("s%03d.raw.gz"),
+                        rawOptions(v, order, 0).slices(5, 5 + NZ - 1).build()),
+                false);
     }
 
     @ParameterizedTest
-    @EnumSource(value = VoxelType.class, names = {"UINT8", "UINT16"})
+    @EnumSource(
+            value = VoxelType.class,
+            names = {"UINT8", "UINT16"})
     void imageSlices(VoxelType type) throws Exception {
         Volume v = volume(type);
         for (String format : new String[] {"png", "tiff"}) {
             FormatWriters.imageSlices(v, dir, "img%d." + format, 0, format);
-            ReadOptions options = ReadOptions.builder().slices(0, NZ - 1)
-                    .raw(NX, NY, 0, type, ByteOrder.LITTLE_ENDIAN, v.sx(), v.sy(), v.sz()).build();
+            ReadOptions options = ReadOptions.builder()
+                    .slices(0, NZ - 1)
+                    .raw(NX, NY, 0, type, ByteOrder.LITTLE_ENDIAN, v.sx(), v.sy(), v.sz())
+                    .build();
             assertSame(v, Volumes.read(dir.resolve("img%d." + format), options), false);
         }
     }
@@ -74,7 +88,8 @@ class RoundTripTest {
         Volume v = volume(type);
         for (FormatWriters.NrrdData data : FormatWriters.NrrdData.values()) {
             for (boolean gzip : new boolean[] {false, true}) {
-                Path header = dir.resolve(data + "-" + gzip + (data == FormatWriters.NrrdData.ATTACHED ? ".nrrd" : ".nhdr"));
+                Path header =
+                        dir.resolve(data + "-" + gzip + (data == FormatWriters.NrrdData.ATTACHED ? ".nrrd" : ".nhdr"));
                 FormatWriters.nrrd(v, header, order, gzip, data);
                 assertSame(v, Volumes.read(header), false);
             }
@@ -166,7 +181,9 @@ class RoundTripTest {
         assertEquals(v.data(), read.data());
     }
 
-    private static Volume volume(VoxelType type) { return TestVolumes.random(NX, NY, NZ, type, 1, 0); }
+    private static Volume volume(VoxelType type) {
+        return TestVolumes.random(NX, NY, NZ, type, 1, 0);
+    }
 
     private static ReadOptions.Builder rawOptions(Volume v, ByteOrder order, int nz) {
         return ReadOptions.builder().raw(v.nx(), v.ny(), nz, v.type(), order, v.sx(), v.sy(), v.sz());
@@ -174,7 +191,8 @@ class RoundTripTest {
 
     /** Same dims, type, spacing (to float precision where the format stores floats) and stored bytes. */
     private static void assertSame(Volume expected, Volume actual, boolean checkRescale) {
-        assertEquals(expected.nx() + "x" + expected.ny() + "x" + expected.nz() + " " + expected.type(),
+        assertEquals(
+                expected.nx() + "x" + expected.ny() + "x" + expected.nz() + " " + expected.type(),
                 actual.nx() + "x" + actual.ny() + "x" + actual.nz() + " " + actual.type());
         assertEquals(expected.sx(), actual.sx(), 1e-6);
         assertEquals(expected.sy(), actual.sy(), 1e-6);

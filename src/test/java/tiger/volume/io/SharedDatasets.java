@@ -16,7 +16,7 @@ import java.util.zip.GZIPInputStream;
  * readings of their bytes for the tests to compare the readers against.
  */
 final class SharedDatasets {
-    private SharedDatasets() { }
+    private SharedDatasets() {}
 
     /** The dataset's folder; the calling test is skipped, saying which folder, when it is absent. */
     static Path folder(String name) {

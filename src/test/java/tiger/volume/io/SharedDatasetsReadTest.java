@@ -34,8 +34,12 @@ class SharedDatasetsReadTest {
     @Test
     void cthead() throws Exception {
         Path slices = folder("cthead").resolve("slices");
-        Volume v = Volumes.read(slices.resolve("CThead.%d"), ReadOptions.builder()
-                .raw(256, 256, 0, VoxelType.UINT16, BIG_ENDIAN, 1, 1, 2).slices(1, 113).build());
+        Volume v = Volumes.read(
+                slices.resolve("CThead.%d"),
+                ReadOptions.builder()
+                        .raw(256, 256, 0, VoxelType.UINT16, BIG_ENDIAN, 1, 1, 2)
+                        .slices(1, 113)
+                        .build());
         assertVolume(v, 256, 256, 113, VoxelType.UINT16, 1, 1, 2, 0, 3272);
         ByteBuffer file = bytes(slices.resolve("CThead.57"), BIG_ENDIAN);
         assertSlice(v, 56, (i, j) -> file.getShort(2 * (i + 256 * j)) & 0xFFFF);
@@ -44,7 +48,11 @@ class SharedDatasetsReadTest {
     @Test
     void engine() throws Exception {
         Path raw = folder("engine").resolve("engine_256x256x128_uint8.raw");
-        Volume v = Volumes.read(raw, ReadOptions.builder().raw(256, 256, 128, VoxelType.UINT8, LITTLE_ENDIAN, 1, 1, 1).build());
+        Volume v = Volumes.read(
+                raw,
+                ReadOptions.builder()
+                        .raw(256, 256, 128, VoxelType.UINT8, LITTLE_ENDIAN, 1, 1, 1)
+                        .build());
         assertVolume(v, 256, 256, 128, VoxelType.UINT8, 1, 1, 1, 0, 255);
         ByteBuffer file = bytes(raw, LITTLE_ENDIAN);
         assertSlice(v, 64, (i, j) -> file.get(i + 256 * (j + 256 * 64)) & 0xFF);
@@ -55,8 +63,12 @@ class SharedDatasetsReadTest {
     void bunnyCt() throws Exception {
         Path slices = folder("bunny_ct").resolve("slices");
         long start = System.nanoTime();
-        Volume v = Volumes.read(slices.resolve("%03d.raw.gz"), ReadOptions.builder()
-                .raw(512, 512, 0, VoxelType.INT16, BIG_ENDIAN, 0.337891, 0.337891, 0.5).slices(1, 361).build());
+        Volume v = Volumes.read(
+                slices.resolve("%03d.raw.gz"),
+                ReadOptions.builder()
+                        .raw(512, 512, 0, VoxelType.INT16, BIG_ENDIAN, 0.337891, 0.337891, 0.5)
+                        .slices(1, 361)
+                        .build());
         System.out.printf("bunny_ct: %s read in %.2f s%n", v, (System.nanoTime() - start) / 1e9);
         assertVolume(v, 512, 512, 361, VoxelType.INT16, 0.337891, 0.337891, 0.5, -2000, 4095);
         ByteBuffer file = bytes(slices.resolve("181.raw.gz"), BIG_ENDIAN);
@@ -174,8 +186,8 @@ class SharedDatasetsReadTest {
         assertSlice(v, 66, (i, j) -> file.get(i + 256 * (j + 256 * 66)) & 0xFF);
     }
 
-    private static void assertVolume(Volume v, int nx, int ny, int nz, VoxelType type, double sx, double sy, double sz,
-                                     double min, double max) {
+    private static void assertVolume(
+            Volume v, int nx, int ny, int nz, VoxelType type, double sx, double sy, double sz, double min, double max) {
         assertEquals(nx + "x" + ny + "x" + nz + " " + type, v.nx() + "x" + v.ny() + "x" + v.nz() + " " + v.type());
         assertEquals(sx, v.sx(), 1e-6);
         assertEquals(sy, v.sy(), 1e-6);
@@ -187,8 +199,15 @@ class SharedDatasetsReadTest {
     /** Compares slice k at a spread of points, some of which must hold more than background. */
     private static void assertSlice(Volume v, int k, FileVoxel file) {
         boolean content = false;
-        for (int[] p : new int[][] {{v.nx() / 2, v.ny() / 2}, {v.nx() / 3, v.ny() / 2}, {v.nx() / 2, 2 * v.ny() / 3},
-                {2 * v.nx() / 3, v.ny() / 3}, {v.nx() / 4, v.ny() / 4}, {v.nx() - 1, v.ny() - 1}, {1, 0}}) {
+        for (int[] p : new int[][] {
+            {v.nx() / 2, v.ny() / 2},
+            {v.nx() / 3, v.ny() / 2},
+            {v.nx() / 2, 2 * v.ny() / 3},
+            {2 * v.nx() / 3, v.ny() / 3},
+            {v.nx() / 4, v.ny() / 4},
+            {v.nx() - 1, v.ny() - 1},
+            {1, 0}
+        }) {
             double expected = file.at(p[0], p[1]);
             assertEquals(expected, v.value(p[0], p[1], k), 1e-6, "voxel (" + p[0] + ", " + p[1] + ", " + k + ")");
             content |= expected != file.at(0, 0);
@@ -201,10 +220,12 @@ class SharedDatasetsReadTest {
         String xml = Files.readString(vti, StandardCharsets.ISO_8859_1);
         int start = xml.indexOf('>', xml.indexOf("<DataArray")) + 1;
         String text = xml.substring(start, xml.indexOf('<', start)).replaceAll("\\s", "");
-        ByteBuffer table = ByteBuffer.wrap(Base64.getDecoder().decode(text.substring(0, 16))).order(LITTLE_ENDIAN);
+        ByteBuffer table = ByteBuffer.wrap(Base64.getDecoder().decode(text.substring(0, 16)))
+                .order(LITTLE_ENDIAN);
         int blocks = table.getInt(0);
         int sizeChars = (4 * blocks + 2) / 3 * 4;
-        ByteBuffer sizes = ByteBuffer.wrap(Base64.getDecoder().decode(text.substring(16, 16 + sizeChars))).order(LITTLE_ENDIAN);
+        ByteBuffer sizes = ByteBuffer.wrap(Base64.getDecoder().decode(text.substring(16, 16 + sizeChars)))
+                .order(LITTLE_ENDIAN);
         byte[] packed = Base64.getDecoder().decode(text.substring(16 + sizeChars));
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         for (int b = 0, at = 0; b < blocks; at += sizes.getInt(4 * b), b++) {

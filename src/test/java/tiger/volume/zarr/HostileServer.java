@@ -22,7 +22,9 @@ import java.util.concurrent.atomic.AtomicInteger;
  */
 final class HostileServer implements AutoCloseable {
     /** What the server does for one request. */
-    interface Behaviour { void answer(HttpExchange exchange, int requestNumber) throws IOException, InterruptedException; }
+    interface Behaviour {
+        void answer(HttpExchange exchange, int requestNumber) throws IOException, InterruptedException;
+    }
 
     private final HttpServer server;
     private final ExecutorService threads = Executors.newCachedThreadPool(r -> {
@@ -58,16 +60,24 @@ final class HostileServer implements AutoCloseable {
     }
 
     /** {@return the store's base URL} */
-    URI base() { return URI.create("http://127.0.0.1:" + server.getAddress().getPort() + "/store/"); }
+    URI base() {
+        return URI.create("http://127.0.0.1:" + server.getAddress().getPort() + "/store/");
+    }
 
     /** {@return the port} */
-    int port() { return server.getAddress().getPort(); }
+    int port() {
+        return server.getAddress().getPort();
+    }
 
     /** Answers {@code key} with {@code b} instead of the folder's file. */
-    void on(String key, Behaviour b) { behaviours.put(key, b); }
+    void on(String key, Behaviour b) {
+        behaviours.put(key, b);
+    }
 
     /** {@return how many requests {@code key} received} */
-    int requests(String key) { return requests.getOrDefault(key, new AtomicInteger()).get(); }
+    int requests(String key) {
+        return requests.getOrDefault(key, new AtomicInteger()).get();
+    }
 
     /** Sends {@code body} with status 200 and a Content-Length of {@code declared} (0: chunked). */
     static void send(HttpExchange exchange, byte[] body, long declared) throws IOException {

@@ -30,13 +30,15 @@ class HttpStoreTest {
     private static final HttpStore.Limits LIMITS =
             new HttpStore.Limits(Duration.ofSeconds(2), Duration.ofSeconds(1), 3, Duration.ofMillis(10));
     /** Float32 voxels, zero in the first 64³ chunk, which is therefore left out and must read as the fill value. */
-    private static final Volume VOLUME = SyntheticVolumes.generate(80, 72, 70,
-            (i, j, k) -> i < 64 && j < 64 && k < 64 ? 0 : i + 2 * j + 3 * k);
+    private static final Volume VOLUME =
+            SyntheticVolumes.generate(80, 72, 70, (i, j, k) -> i < 64 && j < 64 && k < 64 ? 0 : i + 2 * j + 3 * k);
+
     private static final int CHUNK_BYTES = 64 * 64 * 64 * 4;
     private static final String CHUNK = "0/0.0.0";
 
     @TempDir
     Path dir;
+
     private Path folder;
     private HostileServer server;
 
@@ -48,20 +50,26 @@ class HttpStoreTest {
     }
 
     @AfterEach
-    void stop() { server.close(); }
+    void stop() {
+        server.close();
+    }
 
-    private ZarrArray level0() { return OmeZarr.open(new HttpStore(server.base(), LIMITS)).level(0).array(); }
+    private ZarrArray level0() {
+        return OmeZarr.open(new HttpStore(server.base(), LIMITS)).level(0).array();
+    }
 
     @Test
     void thePyramidReadsOverHttpAsFromTheFolderMissingChunksIncluded() throws Exception {
-        OmeZarr remote = OmeZarr.open(new HttpStore(server.base(), LIMITS)), local = OmeZarr.open(new LocalStore(folder));
+        OmeZarr remote = OmeZarr.open(new HttpStore(server.base(), LIMITS)),
+                local = OmeZarr.open(new LocalStore(folder));
         assertEquals(local.levelCount(), remote.levelCount());
         for (int l = 0; l < local.levelCount(); l++) {
             Volume a = local.readVolume(l), b = remote.readVolume(l);
             assertEquals(a.toString(), b.toString());
             assertEquals(a.data(), b.data(), "level " + l);
         }
-        assertTrue(!Files.exists(folder.resolve("0/0.0.0")) && server.requests("0/0.0.0") == 1,
+        assertTrue(
+                !Files.exists(folder.resolve("0/0.0.0")) && server.requests("0/0.0.0") == 1,
                 "the corner chunk holds only zeros, so it was not written and its 404 read as the fill");
         assertEquals(VOLUME.data(), remote.readVolume(0).data());
     }
@@ -93,7 +101,9 @@ class HttpStoreTest {
     void aBodyShorterThanItsChunkIsRefusedNamingTheChunk() {
         server.on(CHUNK, (exchange, n) -> HostileServer.send(exchange, Codec.zlib(new byte[100]), 0));
         VolumeException e = assertThrows(VolumeException.class, () -> level0().readChunk(0, 0, 0));
-        assertTrue(e.getMessage().contains("chunk '0/0.0.0' decodes to 100 bytes, the chunk needs 1048576"), e.getMessage());
+        assertTrue(
+                e.getMessage().contains("chunk '0/0.0.0' decodes to 100 bytes, the chunk needs 1048576"),
+                e.getMessage());
     }
 
     @Test
@@ -125,8 +135,10 @@ class HttpStoreTest {
     @Test
     void aHugeShapeIsRefusedBeforeAnythingIsAllocated() {
         server.on("0/.zarray", (exchange, n) -> {
-            byte[] body = ("{\"zarr_format\":2,\"shape\":[1000000,1000000,1000000],\"chunks\":[64,64,64],\"dtype\":\"<u2\","
-                    + "\"compressor\":null,\"fill_value\":0,\"order\":\"C\",\"filters\":null}").getBytes();
+            byte[] body =
+                    ("{\"zarr_format\":2,\"shape\":[1000000,1000000,1000000],\"chunks\":[64,64,64],\"dtype\":\"<u2\","
+                                    + "\"compressor\":null,\"fill_value\":0,\"order\":\"C\",\"filters\":null}")
+                            .getBytes();
             HostileServer.send(exchange, body, body.length);
         });
         VolumeException e = assertThrows(VolumeException.class, () -> level0());
@@ -147,7 +159,8 @@ class HttpStoreTest {
             exchange.sendResponseHeaders(302, -1);
         });
         VolumeException e = assertThrows(VolumeException.class, () -> level0().readChunk(0, 0, 0));
-        assertTrue(e.getMessage().contains("redirect to http://localhost:" + server.port() + "/store/0/0.0.1 refused"),
+        assertTrue(
+                e.getMessage().contains("redirect to http://localhost:" + server.port() + "/store/0/0.0.1 refused"),
                 e.getMessage());
         assertEquals(0, server.requests("0/0.0.1"));
         server.on(CHUNK, (exchange, n) -> {

@@ -19,7 +19,9 @@ class LocalStoreTest {
     Path tmp;
 
     @ParameterizedTest
-    @ValueSource(strings = {"../secret", "a/../../secret", "/etc/passwd", "a//b", "a\\..\\b", "./a", "a/.", "C:x", "%2e%2e/x"})
+    @ValueSource(
+            strings = {"../secret", "a/../../secret", "/etc/passwd", "a//b", "a\\..\\b", "./a", "a/.", "C:x", "%2e%2e/x"
+            })
     void keysThatCouldLeaveTheStoreAreRefused(String key) throws Exception {
         Path store = Files.createDirectories(tmp.resolve("store"));
         Files.writeString(tmp.resolve("secret"), "s");

@@ -42,8 +42,10 @@ class PyramidRoundTripTest {
             assertEquals((finer.nx() + 1) / 2, coarse.nx());
             assertEquals((finer.ny() + 1) / 2, coarse.ny());
             assertEquals(finer.nz() == 1 ? 1 : (finer.nz() + 1) / 2, coarse.nz());
-            assertArrayEquals(new double[] {2 * finer.sx(), 2 * finer.sy(), (finer.nz() == 1 ? 1 : 2) * finer.sz()},
-                    image.level(l).scale(), 0);
+            assertArrayEquals(
+                    new double[] {2 * finer.sx(), 2 * finer.sy(), (finer.nz() == 1 ? 1 : 2) * finer.sz()},
+                    image.level(l).scale(),
+                    0);
             centre[0] += finer.sx() / 2;
             centre[1] += finer.sy() / 2;
             centre[2] += finer.nz() == 1 ? 0 : finer.sz() / 2;
@@ -51,8 +53,11 @@ class PyramidRoundTripTest {
             for (int k = 0; k < coarse.nz(); k++) {
                 for (int j = 0; j < coarse.ny(); j++) {
                     for (int i = 0; i < coarse.nx(); i++) {
-                        assertEquals(mean(finer, i, j, k, coarse.nz() == finer.nz()), coarse.stored(coarse.index(i, j, k)),
-                                0, "level " + l + " voxel " + i + "," + j + "," + k);
+                        assertEquals(
+                                mean(finer, i, j, k, coarse.nz() == finer.nz()),
+                                coarse.stored(coarse.index(i, j, k)),
+                                0,
+                                "level " + l + " voxel " + i + "," + j + "," + k);
                     }
                 }
             }
@@ -75,9 +80,12 @@ class PyramidRoundTripTest {
         }
         double mean = sum / n;
         switch (finer.type()) {
-            case FLOAT32: return (float) mean;
-            case FLOAT64: return mean;
-            default: return Math.floor(mean + 0.5);
+            case FLOAT32:
+                return (float) mean;
+            case FLOAT64:
+                return mean;
+            default:
+                return Math.floor(mean + 0.5);
         }
     }
 }

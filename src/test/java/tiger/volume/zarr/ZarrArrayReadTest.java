@@ -35,10 +35,20 @@ class ZarrArrayReadTest {
     Path dir;
 
     static Stream<Arguments> dtypesAndCodecs() {
-        Object[][] dtypes = {{"|u1", VoxelType.UINT8}, {"|i1", VoxelType.INT8}, {"<u2", VoxelType.UINT16},
-            {">u2", VoxelType.UINT16}, {"<i2", VoxelType.INT16}, {">i2", VoxelType.INT16}, {"<u4", VoxelType.UINT32},
-            {">i4", VoxelType.INT32}, {"<f4", VoxelType.FLOAT32}, {">f4", VoxelType.FLOAT32}, {"<f8", VoxelType.FLOAT64},
-            {">f8", VoxelType.FLOAT64}};
+        Object[][] dtypes = {
+            {"|u1", VoxelType.UINT8},
+            {"|i1", VoxelType.INT8},
+            {"<u2", VoxelType.UINT16},
+            {">u2", VoxelType.UINT16},
+            {"<i2", VoxelType.INT16},
+            {">i2", VoxelType.INT16},
+            {"<u4", VoxelType.UINT32},
+            {">i4", VoxelType.INT32},
+            {"<f4", VoxelType.FLOAT32},
+            {">f4", VoxelType.FLOAT32},
+            {"<f8", VoxelType.FLOAT64},
+            {">f8", VoxelType.FLOAT64}
+        };
         String[] codecs = {"null", "{\"id\":\"zlib\",\"level\":1}", "{\"id\":\"gzip\",\"level\":5}"};
         return Stream.of(dtypes).flatMap(d -> Stream.of(codecs).map(c -> Arguments.of(d[0], d[1], c)));
     }
@@ -79,7 +89,8 @@ class ZarrArrayReadTest {
             assertEquals(CHUNKS[0] * CHUNKS[1] * CHUNKS[2] * 2, far.capacity());
             // padding beyond the array is stored too: chunk voxel (0, 0, 0) is array voxel (6, 4, 4)
             assertEquals(ZarrFixture.stored(VoxelType.INT16, FIELD, 6, 4, 4), far.getShort(0));
-            assertEquals(ZarrFixture.stored(VoxelType.INT16, FIELD, 8, 7, 5), far.getShort(2 * (3 * 4 * 1 + 3 * 3 + 2)));
+            assertEquals(
+                    ZarrFixture.stored(VoxelType.INT16, FIELD, 8, 7, 5), far.getShort(2 * (3 * 4 * 1 + 3 * 3 + 2)));
             ByteBuffer missing = array.readChunkAsync(1, 0, 2, pool).get(10, TimeUnit.SECONDS);
             for (int at = 0; at < missing.capacity(); at += 2) assertEquals(-5, missing.getShort(at));
         } finally {
@@ -90,9 +101,11 @@ class ZarrArrayReadTest {
 
     @Test
     void fiveAxesWithSlashSeparatorsRead() {
-        ZarrFixture.text(dir.resolve(".zarray"), "{\"zarr_format\":2,\"shape\":[1,1,2,2,2],\"chunks\":[1,1,1,2,2],"
-                + "\"dtype\":\"|u1\",\"compressor\":null,\"fill_value\":9,\"order\":\"C\",\"filters\":null,"
-                + "\"dimension_separator\":\"/\"}");
+        ZarrFixture.text(
+                dir.resolve(".zarray"),
+                "{\"zarr_format\":2,\"shape\":[1,1,2,2,2],\"chunks\":[1,1,1,2,2],"
+                        + "\"dtype\":\"|u1\",\"compressor\":null,\"fill_value\":9,\"order\":\"C\",\"filters\":null,"
+                        + "\"dimension_separator\":\"/\"}");
         ZarrFixture.text(dir.resolve("0/0/1/0/0"), "abcd");
         Volume v = Volumes.read(dir);
         assertEquals(9, v.stored(v.index(1, 1, 0)));
@@ -105,7 +118,9 @@ class ZarrArrayReadTest {
         ZarrFixture.write(dir, "<u2", VoxelType.UINT16, "{\"id\":\"zlib\"}", SHAPE, CHUNKS, 0, FIELD);
         java.nio.file.Files.write(dir.resolve("0.0.0"), ZarrFixture.encode("zlib", new byte[2 * 4 * 3 * 2 - 2]));
         VolumeException shortChunk = assertThrows(VolumeException.class, () -> Volumes.read(dir));
-        assertTrue(shortChunk.getMessage().contains("chunk '0.0.0' decodes to 46 bytes, the chunk needs 48"), shortChunk.getMessage());
+        assertTrue(
+                shortChunk.getMessage().contains("chunk '0.0.0' decodes to 46 bytes, the chunk needs 48"),
+                shortChunk.getMessage());
         java.nio.file.Files.write(dir.resolve("0.0.0"), ZarrFixture.encode("zlib", new byte[1 << 20]));
         VolumeException bomb = assertThrows(VolumeException.class, () -> Volumes.read(dir));
         assertTrue(bomb.getMessage().contains("decodes to more than the chunk's 48 bytes"), bomb.getMessage());
@@ -115,7 +130,9 @@ class ZarrArrayReadTest {
     void aNaNFillFailsNamingTheOptionAndReadsAsTheReplacementWithIt() {
         ZarrFixture.write(dir, "<f4", VoxelType.FLOAT32, "null", SHAPE, CHUNKS, Double.NaN, FIELD, MISSING);
         VolumeException e = assertThrows(VolumeException.class, () -> Volumes.read(dir));
-        assertTrue(e.getMessage().contains("voxel (6, 0, 2) is NaN") && e.getMessage().contains("--replace-nan VALUE"),
+        assertTrue(
+                e.getMessage().contains("voxel (6, 0, 2) is NaN")
+                        && e.getMessage().contains("--replace-nan VALUE"),
                 e.getMessage());
         Volume v = Volumes.read(dir, ReadOptions.builder().replaceNonFinite(-1).build());
         assertEquals(-1, v.stored(v.index(6, 3, 3)));
@@ -124,12 +141,17 @@ class ZarrArrayReadTest {
 
     @Test
     void aLevelTooLargeForOneVolumeIsRefusedNamingTheOption() {
-        ZarrFixture.text(dir.resolve(".zarray"), "{\"zarr_format\":2,\"shape\":[2048,2048,1024],\"chunks\":[64,64,64],"
-                + "\"dtype\":\"<u2\",\"compressor\":null,\"fill_value\":0,\"order\":\"C\",\"filters\":null}");
+        ZarrFixture.text(
+                dir.resolve(".zarray"),
+                "{\"zarr_format\":2,\"shape\":[2048,2048,1024],\"chunks\":[64,64,64],"
+                        + "\"dtype\":\"<u2\",\"compressor\":null,\"fill_value\":0,\"order\":\"C\",\"filters\":null}");
         VolumeException e = assertThrows(VolumeException.class, () -> Volumes.read(dir));
-        assertTrue(e.getMessage().contains("more than the 2 GiB one volume holds") && e.getMessage().contains("--level N"),
+        assertTrue(
+                e.getMessage().contains("more than the 2 GiB one volume holds")
+                        && e.getMessage().contains("--level N"),
                 e.getMessage());
-        VolumeException level = assertThrows(VolumeException.class,
+        VolumeException level = assertThrows(
+                VolumeException.class,
                 () -> Volumes.read(dir, ReadOptions.builder().level(1).build()));
         assertTrue(level.getMessage().contains("has levels 0 to 0, not 1 (--level N)"), level.getMessage());
     }
