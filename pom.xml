@@ -174,8 +174,8 @@
         </configuration>
       </plugin>
       <plugin>
-        <!-- The one Java format: palantir-java-format. Bound to no phase yet: it is applied to the whole tree once,
-             in a commit of its own, and then mvn spotless:check joins the test command -->
+        <!-- The one Java format: palantir-java-format. ./tiger test runs mvn spotless:check first; mvn spotless:apply
+             formats the tree -->
         <groupId>com.diffplug.spotless</groupId>
         <artifactId>spotless-maven-plugin</artifactId>
         <version>3.11.0</version>
