@@ -10,7 +10,13 @@ package tiger.core;
  * @param height the rows, 0 or more
  */
 public record PixelRect(int x, int y, int width, int height) {
-    /** Checks that the rectangle is not negative in size. */
+    /**
+     * Checks that the rectangle is not negative in size.
+     * @param x the first column
+     * @param y the first row from the bottom
+     * @param width the columns, 0 or more
+     * @param height the rows, 0 or more
+     */
     public PixelRect {
         if (width < 0 || height < 0) throw new IllegalArgumentException("a pixel rectangle of " + width + "x" + height);
     }

@@ -13,7 +13,6 @@ import java.awt.Point;
 import java.awt.Rectangle;
 import java.awt.RenderingHints;
 import java.awt.Shape;
-import java.awt.event.ActionEvent;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseAdapter;
@@ -25,7 +24,6 @@ import java.awt.geom.RoundRectangle2D;
 import java.awt.image.BufferedImage;
 import java.util.Locale;
 import java.util.Set;
-import javax.swing.AbstractAction;
 import javax.swing.ActionMap;
 import javax.swing.InputMap;
 import javax.swing.JComponent;
@@ -483,61 +481,61 @@ public class GradientSliderUI extends ComponentUI {
         InputMap keys = new InputMapUIResource();
         ActionMap actions = new ActionMapUIResource();
         int shift = InputEvent.SHIFT_DOWN_MASK;
-        bind(keys, actions, "nextThumb", () -> selectAlong(1), key(KeyEvent.VK_TAB, 0));
-        bind(keys, actions, "previousThumb", () -> selectAlong(-1), key(KeyEvent.VK_TAB, shift));
-        bind(keys, actions, "firstThumb", () -> selectRank(false), key(KeyEvent.VK_HOME, 0));
-        bind(keys, actions, "lastThumb", () -> selectRank(true), key(KeyEvent.VK_END, 0));
-        bind(
+        Actions.bind(keys, actions, "nextThumb", () -> selectAlong(1), key(KeyEvent.VK_TAB, 0));
+        Actions.bind(keys, actions, "previousThumb", () -> selectAlong(-1), key(KeyEvent.VK_TAB, shift));
+        Actions.bind(keys, actions, "firstThumb", () -> selectRank(false), key(KeyEvent.VK_HOME, 0));
+        Actions.bind(keys, actions, "lastThumb", () -> selectRank(true), key(KeyEvent.VK_END, 0));
+        Actions.bind(
                 keys,
                 actions,
                 "moveLeft",
                 () -> moveSelected(-STEP),
                 key(KeyEvent.VK_LEFT, 0),
                 key(KeyEvent.VK_KP_LEFT, 0));
-        bind(
+        Actions.bind(
                 keys,
                 actions,
                 "moveRight",
                 () -> moveSelected(STEP),
                 key(KeyEvent.VK_RIGHT, 0),
                 key(KeyEvent.VK_KP_RIGHT, 0));
-        bind(keys, actions, "moveLeftFine", () -> moveSelected(-FINE_STEP), key(KeyEvent.VK_LEFT, shift));
-        bind(keys, actions, "moveRightFine", () -> moveSelected(FINE_STEP), key(KeyEvent.VK_RIGHT, shift));
-        bind(
+        Actions.bind(keys, actions, "moveLeftFine", () -> moveSelected(-FINE_STEP), key(KeyEvent.VK_LEFT, shift));
+        Actions.bind(keys, actions, "moveRightFine", () -> moveSelected(FINE_STEP), key(KeyEvent.VK_RIGHT, shift));
+        Actions.bind(
                 keys,
                 actions,
                 "raiseOpacity",
                 () -> changeSelectedOpacity(OPACITY_STEP),
                 key(KeyEvent.VK_UP, 0),
                 key(KeyEvent.VK_KP_UP, 0));
-        bind(
+        Actions.bind(
                 keys,
                 actions,
                 "lowerOpacity",
                 () -> changeSelectedOpacity(-OPACITY_STEP),
                 key(KeyEvent.VK_DOWN, 0),
                 key(KeyEvent.VK_KP_DOWN, 0));
-        bind(
+        Actions.bind(
                 keys,
                 actions,
                 "raiseOpacityFine",
                 () -> changeSelectedOpacity(FINE_OPACITY_STEP),
                 key(KeyEvent.VK_UP, shift));
-        bind(
+        Actions.bind(
                 keys,
                 actions,
                 "lowerOpacityFine",
                 () -> changeSelectedOpacity(-FINE_OPACITY_STEP),
                 key(KeyEvent.VK_DOWN, shift));
-        bind(
+        Actions.bind(
                 keys,
                 actions,
                 "removeThumb",
                 this::removeSelected,
                 key(KeyEvent.VK_DELETE, 0),
                 key(KeyEvent.VK_BACK_SPACE, 0));
-        bind(keys, actions, "insertThumb", this::insertBesideSelected, key(KeyEvent.VK_INSERT, 0));
-        bind(
+        Actions.bind(keys, actions, "insertThumb", this::insertBesideSelected, key(KeyEvent.VK_INSERT, 0));
+        Actions.bind(
                 keys,
                 actions,
                 "editColour",
@@ -550,16 +548,6 @@ public class GradientSliderUI extends ComponentUI {
 
     private static KeyStroke key(int code, int modifiers) {
         return KeyStroke.getKeyStroke(code, modifiers);
-    }
-
-    private static void bind(InputMap keys, ActionMap actions, String name, Runnable run, KeyStroke... strokes) {
-        for (KeyStroke stroke : strokes) keys.put(stroke, name);
-        actions.put(name, new AbstractAction(name) {
-            @Override
-            public void actionPerformed(ActionEvent e) {
-                run.run();
-            }
-        });
     }
 
     /** The mouse: one drag at a time, applied to the TF as it was when the drag began. */

@@ -13,7 +13,6 @@ import java.awt.Point;
 import java.awt.Rectangle;
 import java.awt.RenderingHints;
 import java.awt.Shape;
-import java.awt.event.ActionEvent;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseAdapter;
@@ -26,7 +25,6 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
 import java.util.Set;
-import javax.swing.AbstractAction;
 import javax.swing.ActionMap;
 import javax.swing.InputMap;
 import javax.swing.JComponent;
@@ -384,39 +382,41 @@ final class WidgetCanvas extends JComponent {
         InputMap keys = getInputMap(WHEN_FOCUSED);
         ActionMap actions = getActionMap();
         int shift = InputEvent.SHIFT_DOWN_MASK;
-        bind(keys, actions, "nextWidget", () -> selectAlong(1), KeyStroke.getKeyStroke(KeyEvent.VK_TAB, 0));
-        bind(keys, actions, "previousWidget", () -> selectAlong(-1), KeyStroke.getKeyStroke(KeyEvent.VK_TAB, shift));
-        bind(keys, actions, "moveLeft", () -> nudge(-STEP, 0), KeyStroke.getKeyStroke(KeyEvent.VK_LEFT, 0));
-        bind(keys, actions, "moveRight", () -> nudge(STEP, 0), KeyStroke.getKeyStroke(KeyEvent.VK_RIGHT, 0));
-        bind(keys, actions, "moveUp", () -> nudge(0, STEP), KeyStroke.getKeyStroke(KeyEvent.VK_UP, 0));
-        bind(keys, actions, "moveDown", () -> nudge(0, -STEP), KeyStroke.getKeyStroke(KeyEvent.VK_DOWN, 0));
-        bind(
+        Actions.bind(keys, actions, "nextWidget", () -> selectAlong(1), KeyStroke.getKeyStroke(KeyEvent.VK_TAB, 0));
+        Actions.bind(
+                keys, actions, "previousWidget", () -> selectAlong(-1), KeyStroke.getKeyStroke(KeyEvent.VK_TAB, shift));
+        Actions.bind(keys, actions, "moveLeft", () -> nudge(-STEP, 0), KeyStroke.getKeyStroke(KeyEvent.VK_LEFT, 0));
+        Actions.bind(keys, actions, "moveRight", () -> nudge(STEP, 0), KeyStroke.getKeyStroke(KeyEvent.VK_RIGHT, 0));
+        Actions.bind(keys, actions, "moveUp", () -> nudge(0, STEP), KeyStroke.getKeyStroke(KeyEvent.VK_UP, 0));
+        Actions.bind(keys, actions, "moveDown", () -> nudge(0, -STEP), KeyStroke.getKeyStroke(KeyEvent.VK_DOWN, 0));
+        Actions.bind(
                 keys,
                 actions,
                 "moveLeftFine",
                 () -> nudge(-FINE_STEP, 0),
                 KeyStroke.getKeyStroke(KeyEvent.VK_LEFT, shift));
-        bind(
+        Actions.bind(
                 keys,
                 actions,
                 "moveRightFine",
                 () -> nudge(FINE_STEP, 0),
                 KeyStroke.getKeyStroke(KeyEvent.VK_RIGHT, shift));
-        bind(keys, actions, "moveUpFine", () -> nudge(0, FINE_STEP), KeyStroke.getKeyStroke(KeyEvent.VK_UP, shift));
-        bind(
+        Actions.bind(
+                keys, actions, "moveUpFine", () -> nudge(0, FINE_STEP), KeyStroke.getKeyStroke(KeyEvent.VK_UP, shift));
+        Actions.bind(
                 keys,
                 actions,
                 "moveDownFine",
                 () -> nudge(0, -FINE_STEP),
                 KeyStroke.getKeyStroke(KeyEvent.VK_DOWN, shift));
-        bind(
+        Actions.bind(
                 keys,
                 actions,
                 "removeWidget",
                 this::removeSelected,
                 KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0),
                 KeyStroke.getKeyStroke(KeyEvent.VK_BACK_SPACE, 0));
-        bind(
+        Actions.bind(
                 keys,
                 actions,
                 "editColour",
@@ -424,7 +424,7 @@ final class WidgetCanvas extends JComponent {
                     if (selectedIndex >= 0) editColour(selectedIndex);
                 },
                 KeyStroke.getKeyStroke(KeyEvent.VK_ENTER, 0));
-        bind(
+        Actions.bind(
                 keys,
                 actions,
                 "escape",
@@ -433,16 +433,6 @@ final class WidgetCanvas extends JComponent {
                     else setSelectedIndex(-1);
                 },
                 KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0));
-    }
-
-    private static void bind(InputMap keys, ActionMap actions, String name, Runnable run, KeyStroke... strokes) {
-        for (KeyStroke stroke : strokes) keys.put(stroke, name);
-        actions.put(name, new AbstractAction(name) {
-            @Override
-            public void actionPerformed(ActionEvent e) {
-                run.run();
-            }
-        });
     }
 
     private void selectAlong(int step) {
