@@ -2,6 +2,8 @@ package tiger.cli;
 
 import com.google.gson.JsonArray;
 import com.google.gson.JsonObject;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.List;
 import tiger.volume.PatientOrientation;
 import tiger.volume.Volume;
@@ -28,7 +30,7 @@ final class InfoCommand implements Command {
         args.rejectUnused();
         Volume v = source.read();
         JsonObject o = new JsonObject();
-        o.addProperty("file", source.path().toString());
+        o.addProperty("file", source.name());
         o.add("dims", array(v.nx(), v.ny(), v.nz()));
         o.add("spacing", array(v.sx(), v.sy(), v.sz()));
         o.addProperty("type", v.type().label());
@@ -44,8 +46,9 @@ final class InfoCommand implements Command {
             o.add("affine", rows);
             o.addProperty("orientation", PatientOrientation.code(m));
         });
-        if (java.nio.file.Files.isDirectory(source.path())) {
-            List<DicomSeriesSummary> series = Volumes.dicomSeries(source.path());
+        Path path = source.path().orElse(null);
+        if (path != null && Files.isDirectory(path)) {
+            List<DicomSeriesSummary> series = Volumes.dicomSeries(path);
             if (series.size() > 1) o.add("series", series(series));
         }
         JsonArray warnings = new JsonArray();

@@ -1,7 +1,6 @@
 package tiger.cli;
 
 import java.awt.GraphicsEnvironment;
-import java.nio.file.Path;
 import java.util.List;
 import tiger.tf.TransferFunctionPresets;
 import tiger.ui.ViewerFrame;
@@ -16,23 +15,22 @@ final class ViewCommand implements Command {
 
     @Override
     public String usage() {
-        return "view [PATH | --volume PATH] [raw/slice options]   the interactive viewer";
+        return "view [PATH | URL | --volume PATH] [raw/slice options]   the interactive viewer";
     }
 
     @Override
     public int run(Args args) throws Exception {
         List<String> positional = args.positional();
         if (positional.size() > 1) throw new UsageException("one volume at a time, got " + positional);
-        Path path = positional.isEmpty()
-                ? (args.has("volume") ? Path.of(args.required("volume")) : null)
-                : Path.of(positional.get(0));
-        Volume volume = path == null
+        String source =
+                positional.isEmpty() ? (args.has("volume") ? args.required("volume") : null) : positional.get(0);
+        Volume volume = source == null
                 ? DemoCommand.engine()
-                : VolumeArgs.parse(args, path).read();
+                : VolumeArgs.parse(args, source).read();
         args.rejectUnused();
         requireDisplay();
-        if (path == null) ViewerFrame.open(volume, DemoCommand.DATASET.toString(), DemoCommand.DEMO_TF);
-        else ViewerFrame.open(volume, path.toString(), TransferFunctionPresets.middleBand());
+        if (source == null) ViewerFrame.open(volume, DemoCommand.DATASET.toString(), DemoCommand.DEMO_TF);
+        else ViewerFrame.open(volume, source, TransferFunctionPresets.middleBand());
         return KEEP_RUNNING;
     }
 

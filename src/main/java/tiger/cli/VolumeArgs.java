@@ -1,8 +1,12 @@
 package tiger.cli;
 
+import java.net.URI;
+import java.net.URISyntaxException;
 import java.nio.ByteOrder;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Locale;
+import java.util.Optional;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
@@ -10,36 +14,40 @@ import tiger.volume.io.ReadOptions;
 import tiger.volume.io.Volumes;
 
 /**
- * How every subcommand takes a volume: {@code --volume PATH} for a self-describing file or a DICOM folder;
+ * How every subcommand takes a volume: {@code --volume PATH} for a self-describing file or a DICOM folder (or an
+ * http(s) URL, an OME-Zarr store);
  * {@code --raw NX NY NZ TYPE ENDIAN [SX SY SZ]} for headerless data; {@code --slices FIRST LAST} for a slice
  * series whose PATH holds a printf-style index (with {@code --raw NX NY 0 ...}, the count comes from the range).
  */
 final class VolumeArgs {
     static final String HELP = "Volume options (every command that takes a volume):\n"
             + "  --volume PATH                       a self-describing file (.nrrd .nhdr .mhd .mha .nii .nii.gz .dat .vti .vtk)\n"
-            + "                                      or a DICOM or OME-Zarr folder; for a slice series a printf pattern (CThead.%d, %03d.raw)\n"
+            + "                                      or a DICOM or OME-Zarr folder; for a slice series a printf pattern (CThead.%d, %03d.raw);\n"
+            + "                                      or the http(s) URL of an OME-Zarr store\n"
             + "  --raw NX NY NZ TYPE ENDIAN [SX SY SZ] headerless data: TYPE uint8|int8|uint16|int16|int32|uint32|\n"
             + "                                      float32|float64, ENDIAN le|be\n"
             + "  --slices FIRST LAST                 the index range of a slice series\n"
             + "  --replace-nan VALUE                 read NaN and infinite voxels as VALUE (else they fail the read)\n"
             + "  --series UID                        the DICOM series to read from a folder of several (default: the largest)\n"
             + "  --frame T                           the time point of a 4D file (NIfTI, multi-frame DICOM), from 0\n"
-            + "  --level N                           the resolution level of an OME-Zarr folder, 0 the finest (default)";
+            + "  --level N                           the resolution level of an OME-Zarr folder or URL, 0 the finest (default)";
 
-    private final Path path;
+    /** The volume as given: a path or pattern, or the http(s) URL of an OME-Zarr store. */
+    private final String volume;
+
     private final ReadOptions options;
 
-    private VolumeArgs(Path path, ReadOptions options) {
-        this.path = path;
+    private VolumeArgs(String volume, ReadOptions options) {
+        this.volume = volume;
         this.options = options;
     }
 
     static VolumeArgs parse(Args args) {
-        return parse(args, Path.of(args.required("volume")));
+        return parse(args, args.required("volume"));
     }
 
-    /** The options for a volume whose path came another way (a positional argument). */
-    static VolumeArgs parse(Args args, Path path) {
+    /** The options for a volume whose path or URL came another way (a positional argument). */
+    static VolumeArgs parse(Args args, String volume) {
         ReadOptions.Builder b = ReadOptions.builder();
         List<String> raw = args.values("raw", 5, 8);
         if (raw != null) {
@@ -73,11 +81,11 @@ final class VolumeArgs {
         int level = args.integer("level", 0);
         if (level < 0) throw new UsageException("--level must be 0 or more, got " + level);
         b.level(level);
-        return new VolumeArgs(path, b.build());
+        return new VolumeArgs(volume, b.build());
     }
 
     private static ByteOrder endian(String s) {
-        switch (s.toLowerCase(java.util.Locale.ROOT)) {
+        switch (s.toLowerCase(Locale.ROOT)) {
             case "le":
                 return ByteOrder.LITTLE_ENDIAN;
             case "be":
@@ -87,11 +95,27 @@ final class VolumeArgs {
         }
     }
 
-    Path path() {
-        return path;
+    /** {@return the volume as given} */
+    String name() {
+        return volume;
+    }
+
+    /** {@return the local file, folder or pattern; empty for a URL} */
+    Optional<Path> path() {
+        return isUrl() ? Optional.empty() : Optional.of(Path.of(volume));
     }
 
     Volume read() throws VolumeException {
-        return Volumes.read(path, options);
+        if (!isUrl()) return Volumes.read(Path.of(volume), options);
+        try {
+            return Volumes.read(new URI(volume), options);
+        } catch (URISyntaxException e) {
+            throw new UsageException("--volume: '" + volume + "' is no URL: " + e.getMessage());
+        }
+    }
+
+    private boolean isUrl() {
+        String v = volume.toLowerCase(Locale.ROOT);
+        return v.startsWith("http://") || v.startsWith("https://");
     }
 }

@@ -9,8 +9,13 @@ import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import tiger.volume.SyntheticVolumes;
+import tiger.volume.Volume;
+import tiger.volume.zarr.HostileServer;
+import tiger.volume.zarr.OmeZarrWriter;
 
 /** {@code ./tiger info} on headerless floats: the reader's warnings and {@code --replace-nan} as a user meets them. */
 class InfoCommandTest {
@@ -117,6 +122,31 @@ class InfoCommandTest {
         patch.accept(h);
         Files.write(file, java.util.Arrays.copyOf(h.array(), 353));
         return file;
+    }
+
+    /** A pyramid written to a folder and served from 127.0.0.1: each level's info over HTTP is the folder's. */
+    @Test
+    void anOmeZarrUrlReadsAsItsFolderLevelByLevel(@TempDir Path dir) throws Exception {
+        Path folder = dir.resolve("image.ome.zarr");
+        List<Volume> levels =
+                OmeZarrWriter.write(SyntheticVolumes.generate(80, 72, 70, (i, j, k) -> i + 2 * j - 3 * k), folder);
+        assertTrue(levels.size() >= 2, "the pyramid has levels to pick from");
+        try (HostileServer server = new HostileServer(folder)) {
+            for (int level = 0; level < levels.size(); level++) {
+                String n = Integer.toString(level);
+                JsonObject local = JsonParser.parseString(runOk("info", "--volume", folder.toString(), "--level", n))
+                        .getAsJsonObject();
+                JsonObject remote = JsonParser.parseString(
+                                runOk("info", "--volume", server.base().toString(), "--level", n))
+                        .getAsJsonObject();
+                for (String key : new String[] {"dims", "spacing", "type", "min", "max", "mean"})
+                    assertEquals(local.get(key), remote.get(key), key + " of level " + level);
+                assertEquals(server.base().toString(), remote.get("file").getAsString());
+            }
+            CliRun frame = CliRun.of("info", "--volume", server.base().toString(), "--frame", "1");
+            assertEquals(1, frame.code());
+            assertTrue(frame.err().contains(server.base() + ": is an OME-Zarr store over http(s)"), frame.err());
+        }
     }
 
     private static JsonObject info(Path file) {

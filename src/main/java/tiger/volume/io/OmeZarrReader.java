@@ -7,9 +7,10 @@ import tiger.volume.VolumeException;
 import tiger.volume.zarr.ArrayMetadata;
 import tiger.volume.zarr.LocalStore;
 import tiger.volume.zarr.OmeZarr;
+import tiger.volume.zarr.ZarrStore;
 
 /**
- * A folder holding an OME-Zarr image or a Zarr v2 array: one level of it ({@link ReadOptions#level()}), read whole
+ * A folder (or, through {@link Volumes#read(java.net.URI, ReadOptions)}, an http(s) store) holding an OME-Zarr image or a Zarr v2 array: one level of it ({@link ReadOptions#level()}), read whole
  * into the sink every reader fills, so progress, cancellation and the replacement of NaN voxels (a NaN fill value
  * included) work as for the other formats.
  */
@@ -22,16 +23,21 @@ final class OmeZarrReader implements VolumeReader {
 
     @Override
     public Volume read(Path path, ReadOptions options) throws VolumeException {
-        OmeZarr image = OmeZarr.open(new LocalStore(path));
+        return read(new LocalStore(path), path.toString(), options);
+    }
+
+    /** Reads one level of the image in {@code store}; {@code source} (its folder or URL) is what messages name. */
+    static Volume read(ZarrStore store, String source, ReadOptions options) throws VolumeException {
+        OmeZarr image = OmeZarr.open(store);
         OmeZarr.Level level = image.level(options.level());
         ArrayMetadata m = level.array().metadata();
         VoxelSink[] sink = new VoxelSink[1];
         level.array().readRows((offset, row) -> {
             if (sink[0] == null) { // allocated once the size is checked, which readRows does first
                 sink[0] = VoxelSink.allocate(
-                        path,
+                        source,
                         VoxelGrid.checked(
-                                path,
+                                source,
                                 m.nx(),
                                 m.ny(),
                                 m.nz(),

@@ -1,10 +1,12 @@
 package tiger.volume.io;
 
+import java.net.URI;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
+import tiger.volume.zarr.HttpStore;
 
 /**
  * Reads volumes from the formats CT, MRI and simulation data come in, picking the reader by magic bytes, name and
@@ -12,7 +14,7 @@ import tiger.volume.VolumeException;
  * a {@link RawLayout} and {@link SliceRange}; volvis {@code .dat}; NRRD {@code .nrrd}/{@code .nhdr}; MetaImage
  * {@code .mhd}/{@code .mha}; NIfTI-1 {@code .nii}/{@code .nii.gz}; DICOM series (a folder, or one of its files);
  * VTK XML {@code .vti}; legacy VTK {@code .vtk} structured points; SLC {@code .slc}; vtk.js image folders; OME-Zarr
- * and Zarr v2 folders (one level, {@link ReadOptions#level()}).
+ * and Zarr v2 folders (one level, {@link ReadOptions#level()}), also over http(s) ({@link #read(URI, ReadOptions)}).
  */
 public final class Volumes {
     /** Bytes of a file given to the readers to recognize it: enough for NIfTI's and DICOM's magic. */
@@ -78,6 +80,29 @@ public final class Volumes {
                 path,
                 "unknown volume format; a headerless file needs its layout"
                         + " (--raw NX NY NZ TYPE ENDIAN [SX SY SZ] on the command line, ReadOptions.raw in the API)");
+    }
+
+    /**
+     * Reads one level ({@link ReadOptions#level()}) of the OME-Zarr image or Zarr v2 array stored below an http(s)
+     * URL, with {@link HttpStore.Limits#defaults()}.
+     * @param url the store's base URL
+     * @param options the level, progress and cancellation; the options of files (raw layout, slices, series,
+     *                frame) are refused
+     * @return the volume
+     * @throws VolumeException naming the URL (or the key of it) and what is wrong
+     */
+    public static Volume read(URI url, ReadOptions options) throws VolumeException {
+        if (options.raw().isPresent()
+                || options.slices().isPresent()
+                || options.series().isPresent()
+                || options.frame() > 0) {
+            throw new VolumeException(
+                    url.toString(),
+                    "is an OME-Zarr store over http(s), of which --level picks a level;"
+                            + " --raw, --slices, --series and --frame are for files",
+                    null);
+        }
+        return OmeZarrReader.read(new HttpStore(url, HttpStore.Limits.defaults()), url.toString(), options);
     }
 
     /**

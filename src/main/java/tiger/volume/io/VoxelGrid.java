@@ -15,19 +15,27 @@ record VoxelGrid(int nx, int ny, int nz, VoxelType type, double sx, double sy, d
      */
     static VoxelGrid checked(Path file, long nx, long ny, long nz, VoxelType type, double sx, double sy, double sz)
             throws VolumeException {
+        return checked(file.toString(), nx, ny, nz, type, sx, sy, sz);
+    }
+
+    /** As {@link #checked(Path, long, long, long, VoxelType, double, double, double)}, naming a file or URL. */
+    static VoxelGrid checked(String file, long nx, long ny, long nz, VoxelType type, double sx, double sy, double sz)
+            throws VolumeException {
         String dims = nx + "x" + ny + "x" + nz;
-        if (nx <= 0 || ny <= 0 || nz <= 0) throw new VolumeException(file, "dims " + dims + " must all be positive");
+        if (nx <= 0 || ny <= 0 || nz <= 0)
+            throw new VolumeException(file, "dims " + dims + " must all be positive", null);
         long bytes = type.bytes();
         for (long n : new long[] {nx, ny, nz}) {
             if (bytes > MAX_BYTES / n) {
                 throw new VolumeException(
-                        file, "dims " + dims + " of " + type.label() + " exceed the 2 GiB a volume may hold");
+                        file, "dims " + dims + " of " + type.label() + " exceed the 2 GiB a volume may hold", null);
             }
             bytes *= n;
         }
         for (double s : new double[] {sx, sy, sz}) {
             if (!(s > 0) || Double.isInfinite(s)) {
-                throw new VolumeException(file, "spacing " + sx + "x" + sy + "x" + sz + " must be positive and finite");
+                throw new VolumeException(
+                        file, "spacing " + sx + "x" + sy + "x" + sz + " must be positive and finite", null);
             }
         }
         return new VoxelGrid((int) nx, (int) ny, (int) nz, type, sx, sy, sz);

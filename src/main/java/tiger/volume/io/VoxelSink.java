@@ -24,7 +24,9 @@ final class VoxelSink {
 
     private static final String STAGE = "reading";
 
-    private final Path file;
+    /** The file or URL that messages about the volume name. */
+    private final String file;
+
     private final VoxelGrid grid;
     private final ReadOptions options;
     private final TaskProgress progress;
@@ -35,7 +37,7 @@ final class VoxelSink {
     /** Bytes read so far, from all threads. */
     private long filled;
 
-    private VoxelSink(Path file, VoxelGrid grid, ReadOptions options, ByteBuffer buffer) {
+    private VoxelSink(String file, VoxelGrid grid, ReadOptions options, ByteBuffer buffer) {
         this.file = file;
         this.grid = grid;
         this.options = options;
@@ -45,6 +47,11 @@ final class VoxelSink {
 
     /** Allocates the buffer for {@code grid}; {@code file} is the one that messages about the volume name. */
     static VoxelSink allocate(Path file, VoxelGrid grid, ReadOptions options) throws VolumeException {
+        return allocate(file.toString(), grid, options);
+    }
+
+    /** Allocates the buffer for {@code grid}; {@code file} is the file or URL that messages about the volume name. */
+    static VoxelSink allocate(String file, VoxelGrid grid, ReadOptions options) throws VolumeException {
         options.progress().report(STAGE, 0);
         try {
             ByteBuffer buffer =
@@ -148,7 +155,8 @@ final class VoxelSink {
                         file,
                         "voxel (" + i + ", " + j + ", " + k + ") is " + v
                                 + "; ReadOptions.replaceNonFinite(value), on the command line --replace-nan VALUE,"
-                                + " reads such voxels as that value");
+                                + " reads such voxels as that value",
+                        null);
             }
             double replacement = options.nonFiniteReplacement().getAsDouble();
             if (wide) buffer.putDouble(at, replacement);

@@ -18,9 +18,9 @@ import java.util.concurrent.atomic.AtomicInteger;
 
 /**
  * An HTTP server on 127.0.0.1 for the tests: it serves a folder, except for the keys given a hostile behaviour, and
- * counts the requests per key. Closing it interrupts handlers that are still stalling.
+ * counts the requests per key; public for the CLI's tests of a URL. Closing it interrupts handlers that are still stalling.
  */
-final class HostileServer implements AutoCloseable {
+public final class HostileServer implements AutoCloseable {
     /** What the server does for one request. */
     interface Behaviour {
         void answer(HttpExchange exchange, int requestNumber) throws IOException, InterruptedException;
@@ -36,7 +36,7 @@ final class HostileServer implements AutoCloseable {
     private final Map<String, AtomicInteger> requests = new ConcurrentHashMap<>();
 
     /** Serves {@code folder} below {@code /store/}. */
-    HostileServer(Path folder) {
+    public HostileServer(Path folder) {
         try {
             server = HttpServer.create(new InetSocketAddress(InetAddress.getLoopbackAddress(), 0), 16);
         } catch (IOException e) {
@@ -60,7 +60,7 @@ final class HostileServer implements AutoCloseable {
     }
 
     /** {@return the store's base URL} */
-    URI base() {
+    public URI base() {
         return URI.create("http://127.0.0.1:" + server.getAddress().getPort() + "/store/");
     }
 
