@@ -13,8 +13,8 @@ import tiger.volume.Volume;
 
 /**
  * The GL side of a {@link VolumeView}, on its render thread: the volume uploaded into a {@link VolumeRenderer}
- * (uploaded again, in the same context, when a request names another volume), precomputed gradients, and an
- * {@link Upsampler} for reduced-resolution frames. A frame is an image: at the request's own size the renderer's
+ * (uploaded again, in the same context and renderer, when a request names another volume), precomputed gradients,
+ * and an {@link Upsampler} for reduced-resolution frames. A frame is an image: at the request's own size the renderer's
  * exact image, otherwise the reduced composite upsampled to it.
  */
 final class VolumeScene implements GLResource {
@@ -27,11 +27,15 @@ final class VolumeScene implements GLResource {
     /** Renders {@code request} with {@code rendered} (its settings, or cheaper ones) and returns the image shown. */
     BufferedImage render(GL3ES3 gl, FrameRequest request, RenderSettings rendered) {
         if (request.volume() != uploaded) {
-            freeVolume(gl);
-            texture = new VolumeTexture(request.volume());
-            texture.upload(gl);
-            renderer = new VolumeRenderer(gl, texture);
+            VolumeTexture next = new VolumeTexture(request.volume());
+            next.upload(gl);
+            // one renderer for the scene's life: a new volume keeps its compiled shader variants
+            if (renderer == null) renderer = new VolumeRenderer(gl, next);
+            else renderer.setVolume(gl, next);
+            if (texture != null) texture.dispose(gl);
+            texture = next;
             uploaded = request.volume();
+            gradients = null; // setVolume freed the previous volume's
         }
         GradientVolume g = request.gradients();
         if (g != null && g != gradients) {
@@ -52,7 +56,8 @@ final class VolumeScene implements GLResource {
         if (renderer != null) renderer.invalidate();
     }
 
-    private void freeVolume(GL3ES3 gl) {
+    @Override
+    public void dispose(GL3ES3 gl) {
         if (upsampler != null) upsampler.dispose(gl);
         if (renderer != null) renderer.dispose(gl);
         if (texture != null) texture.dispose(gl);
@@ -61,10 +66,5 @@ final class VolumeScene implements GLResource {
         texture = null;
         uploaded = null;
         gradients = null;
-    }
-
-    @Override
-    public void dispose(GL3ES3 gl) {
-        freeVolume(gl);
     }
 }
