@@ -63,6 +63,8 @@ public final class ViewerFrame extends JFrame {
     private transient GradientVolume gradients;
     private boolean gradientsPending;
     private String name;
+    /** The file's suggested window, the value range the view normalizes by; null for the volume's own range. */
+    private transient ValueRange window;
 
     /**
      * A viewer of {@code volume} with {@code initial} in the editor, not yet shown; on the EDT.
@@ -229,6 +231,7 @@ public final class ViewerFrame extends JFrame {
         GradientSource g = (GradientSource) gradient.getSelectedItem();
         TransferFunction tf = editor.getModel().getValue();
         RenderSettings.Builder b = view.settings().toBuilder()
+                .valueRange(window)
                 .mode(m)
                 .step(step.getValue())
                 .ertThreshold(ert.getValue())
@@ -260,8 +263,7 @@ public final class ViewerFrame extends JFrame {
         VolumeLoader.run(
                 this,
                 "Computing gradients",
-                (listener, cancelled) ->
-                        GradientVolume.compute(v, ValueRange.of(v), new TaskProgress(listener, cancelled)),
+                (listener, cancelled) -> GradientVolume.compute(v, range(v), new TaskProgress(listener, cancelled)),
                 g -> {
                     gradientsPending = false;
                     if (g == null || view.volume() != v) return;
@@ -276,9 +278,10 @@ public final class ViewerFrame extends JFrame {
         gradients = null;
         view.setVolume(v);
         slices.setVolume(v);
-        ValueRange range = ValueRange.of(v);
+        window = v.window().orElse(null); // DICOM Window Center/Width or VOI LUT: the range the file is meant for
+        ValueRange range = range(v);
         editor.setDataRange(range);
-        editor.setHistogram(v.histogram(256));
+        editor.setHistogram(v.histogram(256, range));
         VolumeLoader.run(
                 this,
                 "Histogram of value and gradient",
@@ -290,6 +293,11 @@ public final class ViewerFrame extends JFrame {
         setTitle("Tiger DVR - " + displayName + " (" + v + ")");
         view.resetView();
         applySettings();
+    }
+
+    /** {@return the range {@code v}, the volume shown, is normalized by: its window, else its own range} */
+    private ValueRange range(Volume v) {
+        return window != null ? window : ValueRange.of(v);
     }
 
     private void chooseVolume() {

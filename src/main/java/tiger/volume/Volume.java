@@ -250,12 +250,24 @@ public final class Volume {
      * @return the counts per bin
      */
     public long[] histogram(int bins) {
+        return histogram(bins, ValueRange.of(this));
+    }
+
+    /**
+     * Counts the voxels' physical values in {@code bins} equal bins spanning {@code range}, values outside it in the
+     * end bins (as normalization clamps them); {@code hi} falls in the last bin, and an empty range counts every
+     * voxel in bin 0.
+     * @param bins how many bins, positive
+     * @param range the values the bins span, such as the file's {@link #window()}
+     * @return the counts per bin
+     */
+    public long[] histogram(int bins, ValueRange range) {
         if (bins <= 0) throw new IllegalArgumentException("bins must be positive, got " + bins);
         long[] counts = new long[bins];
-        double binsPerValue = max == min ? 0 : bins / (max - min);
+        double lo = range.lo(), binsPerValue = range.isEmpty() ? 0 : bins / (range.hi() - lo);
         scanStored(data, type, voxelCount(), (values, n) -> {
             for (int v = 0; v < n; v++) {
-                int bin = (int) ((slope * values[v] + intercept - min) * binsPerValue);
+                int bin = (int) ((slope * values[v] + intercept - lo) * binsPerValue);
                 counts[Math.max(0, Math.min(bins - 1, bin))]++;
             }
         });

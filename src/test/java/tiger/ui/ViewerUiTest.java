@@ -14,9 +14,12 @@ import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import tiger.render.CompositingMode;
+import tiger.render.HeadlessRenderer;
 import tiger.render.ImageDifference;
 import tiger.tf.TransferFunctionPresets;
 import tiger.volume.SyntheticVolumes;
+import tiger.volume.ValueRange;
+import tiger.volume.Volume;
 
 /**
  * The viewer as a person uses it, under Xvfb: it opens a volume and shows it, a scheme switch changes the picture,
@@ -67,6 +70,46 @@ class ViewerUiTest {
             }
         }
         return null;
+    }
+
+    /**
+     * A volume with a suggested window (DICOM's Window Center/Width) opens normalized by it: the frame's value range
+     * is the window and its picture the one-shot render's of those settings exactly (same code and driver), unlike
+     * the render by the volume's own range; a volume without one, opened next, goes back to its own range.
+     */
+    @Test
+    void theFilesWindowIsTheInitialValueRange() throws Exception {
+        UiTests.assumeDisplay();
+        Volume plain = SyntheticVolumes.marschnerLobb(17);
+        double span = plain.max() - plain.min();
+        ValueRange window = new ValueRange(plain.min() + 0.25 * span, plain.min() + 0.75 * span);
+        Volume windowed = plain.withWindow(window);
+        ViewerFrame frame =
+                FrameWatcher.onEdt(() -> new ViewerFrame(windowed, "windowed", TransferFunctionPresets.middleBand()));
+        FrameWatcher watcher = FrameWatcher.on(frame.volumeView());
+        try {
+            SwingUtilities.invokeAndWait(() -> {
+                frame.setSize(700, 400);
+                frame.setVisible(true);
+            });
+            ViewFrame shown = watcher.awaitFinal();
+            assertEquals(window, shown.settings().valueRange());
+            try (HeadlessRenderer oneShot = HeadlessRenderer.open(windowed)) {
+                assertEquals(
+                        0,
+                        ImageDifference.of(oneShot.image(shown.settings()), shown.image())
+                                .max());
+                BufferedImage ownRange = oneShot.image(
+                        shown.settings().toBuilder().valueRange(null).build());
+                assertTrue(differ(ownRange, shown.image()), "the window changes the picture");
+            }
+            SwingUtilities.invokeAndWait(() -> frame.showVolume(plain, "plain"));
+            ViewFrame next = watcher.awaitFinal();
+            assertEquals(plain, next.volume());
+            assertEquals(null, next.settings().valueRange(), "its own range, as before");
+        } finally {
+            SwingUtilities.invokeAndWait(frame::dispose);
+        }
     }
 
     @Test

@@ -17,6 +17,14 @@ class VolumeHistogramTest {
     }
 
     @Test
+    void binsSpanAGivenRangeAndValuesOutsideItFallInTheEndBins() {
+        Volume v = TestVolumes.of(4, 2, 1, 0, 1, 2, 3, 4, 5, 6, 8);
+        // [2, 6] in 2 bins of width 2: 0 1 2 3 in the first, 4 5 6 8 in the last (6 is the top, 8 above it)
+        assertArrayEquals(new long[] {4, 4}, v.histogram(2, new ValueRange(2, 6)));
+        assertArrayEquals(new long[] {8, 0}, v.histogram(2, new ValueRange(3, 3)), "an empty range: bin 0");
+    }
+
+    @Test
     void constantVolumeCountsEverythingInTheFirstBin() {
         assertArrayEquals(
                 new long[] {6, 0, 0}, TestVolumes.of(3, 2, 1, 5, 5, 5, 5, 5, 5).histogram(3));
