@@ -49,7 +49,7 @@ done
 check "no jfreechart, commons-math3, test or benchmark artifact" \
   "! grep -Eq 'jfreechart|commons-math|junit|assertj|jazzer|archunit|pitest|:test' '$tree'"
 check "the library jar has no tiger.cli, tiger.bench or examples class" \
-  "! unzip -l '$JAR' | grep -Eq 'tiger/(cli|bench|examples)/'"
+  "! jar tf '$JAR' | grep -Eq '^tiger/(cli|bench|examples)/'"
 check "the README's examples are there ($(ls "$WORK/src/main/java" | tr '\n' ' '))" \
   "[ -f '$WORK/src/main/java/HeadlessExample.java' ] && [ -f '$WORK/src/main/java/SwingExample.java' ]"
 check "the README's examples compile against the library alone" "(cd '$WORK' && mvn -B -q compile >&2)"
