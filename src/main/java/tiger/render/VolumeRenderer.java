@@ -312,19 +312,13 @@ public final class VolumeRenderer implements GLResource {
     private void setFootprint(RenderSettings s, Vec3 half) {
         Clipping c = s.clipping();
         double[] lo = new double[3], hi = new double[3];
+        float[][] occupied = variant.emptySpaceSkipping() ? occupiedBounds() : null;
         for (int axis = 0; axis < 3; axis++) {
             lo[axis] = c.cropMin().get(axis);
             hi[axis] = c.cropMax().get(axis);
-            if (variant.emptySpaceSkipping()) {
-                int n = axis == 0
-                        ? volume.volume().nx()
-                        : axis == 1 ? volume.volume().ny() : volume.volume().nz();
-                if (occupancy.isEmpty()) {
-                    hi[axis] = lo[axis];
-                } else {
-                    lo[axis] = Math.max(lo[axis], (double) occupancy.boundsMin(axis) * BlockGrid.BLOCK / n);
-                    hi[axis] = Math.min(hi[axis], (double) (occupancy.boundsMax(axis) + 1) * BlockGrid.BLOCK / n);
-                }
+            if (occupied != null) {
+                lo[axis] = Math.max(lo[axis], occupied[0][axis]);
+                hi[axis] = Math.min(hi[axis], occupied[1][axis]);
             }
         }
         PixelRect rect = new PixelRect(0, 0, 0, 0);
@@ -359,22 +353,35 @@ public final class VolumeRenderer implements GLResource {
     }
 
     private void setSkippingUniforms() {
-        float[] perUnit = new float[3], lo = new float[3], hi = new float[3];
+        float[] perUnit = {
+            (float) volume.volume().nx() / BlockGrid.BLOCK,
+            (float) volume.volume().ny() / BlockGrid.BLOCK,
+            (float) volume.volume().nz() / BlockGrid.BLOCK
+        };
+        float[][] occupied = occupiedBounds();
+        raycast.uniforms()
+                .setFloat("blocksPerUnit", perUnit)
+                .setFloat("occupiedMin", occupied[0])
+                .setFloat("occupiedMax", occupied[1]);
+    }
+
+    /**
+     * The box of the occupied blocks in texture coordinates, {@code {min, max}}, as the shader narrows rays to it;
+     * with no block occupied, a box at 2 that no ray reaches, so every pixel shows the background after one test.
+     */
+    private float[][] occupiedBounds() {
+        float[] lo = new float[3], hi = new float[3];
         int[] n = {volume.volume().nx(), volume.volume().ny(), volume.volume().nz()};
         for (int axis = 0; axis < 3; axis++) {
-            perUnit[axis] = (float) n[axis] / BlockGrid.BLOCK;
             if (occupancy.isEmpty()) {
-                lo[axis] = 2; // a box no ray reaches: every pixel shows the background after one test
+                lo[axis] = 2;
                 hi[axis] = 2;
             } else {
                 lo[axis] = (float) occupancy.boundsMin(axis) * BlockGrid.BLOCK / n[axis];
                 hi[axis] = Math.min(1f, (float) (occupancy.boundsMax(axis) + 1) * BlockGrid.BLOCK / n[axis]);
             }
         }
-        raycast.uniforms()
-                .setFloat("blocksPerUnit", perUnit)
-                .setFloat("occupiedMin", lo)
-                .setFloat("occupiedMax", hi);
+        return new float[][] {lo, hi};
     }
 
     /**
