@@ -60,6 +60,7 @@ public final class ViewerFrame extends JFrame {
     private final JCheckBox progressive = new JCheckBox("Progressive", true);
     private final JComboBox<GradientSource> gradient = new JComboBox<>(GradientSource.values());
     private final CropClipPanel cuts = new CropClipPanel();
+    private final OrientationOverlay orientation = new OrientationOverlay();
     private transient GradientVolume gradients;
     private boolean gradientsPending;
     private String name;
@@ -86,7 +87,7 @@ public final class ViewerFrame extends JFrame {
                 String.format(Locale.ROOT, "%s   last frame %.1f ms (%s)", this.name, f.milliseconds(), f.describe())));
         editor.getModel().addChangeListener(e -> applySettings());
         JTabbedPane views = new JTabbedPane();
-        views.addTab("3D", view);
+        views.addTab("3D", OrientationOverlay.over(view, orientation));
         views.addTab("Slices", slices);
         JPanel side = new JPanel(new BorderLayout());
         side.setPreferredSize(new java.awt.Dimension(480, 640));
@@ -128,6 +129,15 @@ public final class ViewerFrame extends JFrame {
     /** {@return the transfer-function editor, whose every change the view shows} */
     public TransferFunctionEditor editor() {
         return editor;
+    }
+
+    /** The 3D view's patient directions and orientation cube. */
+    OrientationOverlay orientation() {
+        return orientation;
+    }
+
+    SliceViewerPanel slices() {
+        return slices;
     }
 
     JComboBox<CompositingMode> modeChooser() {
