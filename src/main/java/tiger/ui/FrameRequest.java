@@ -11,17 +11,23 @@ import tiger.volume.Volume;
  */
 record FrameRequest(Volume volume, GradientVolume gradients, Mat4 model, RenderSettings settings) {
     /**
-     * Whether this request follows {@code previous} as an interaction does: the same volume, gradients and settings
-     * but for the camera, the model matrix, the transfer function (of the same kind), the step or the value range,
-     * the changes a progressive view answers with cheaper images first.
+     * Whether this request follows {@code previous} as an interaction does: the same volume, gradients, scheme and
+     * settings but for the camera, the model matrix, the transfer function (of the same kind), the step, the value
+     * range, the cuts (crop box and clip planes, dragged by sliders) or the isosurfaces (dragged as thumbs), the
+     * changes a progressive view answers with cheaper images first.
      */
     boolean isInteractionAfter(FrameRequest previous) {
         if (previous == null || volume != previous.volume || gradients != previous.gradients) return false;
         RenderSettings p = previous.settings, s = settings;
-        if ((s.transferFunction1D() == null) != (p.transferFunction1D() == null)
+        if (s.mode() != p.mode()
+                || (s.transferFunction1D() == null) != (p.transferFunction1D() == null)
                 || (s.transferFunction2D() == null) != (p.transferFunction2D() == null)) return false;
-        RenderSettings.Builder b =
-                s.toBuilder().camera(p.camera()).step(p.step()).valueRange(p.valueRange());
+        RenderSettings.Builder b = s.toBuilder()
+                .camera(p.camera())
+                .step(p.step())
+                .valueRange(p.valueRange())
+                .clipping(p.clipping())
+                .isoSurfaces(p.isoSurfaces());
         if (p.transferFunction1D() != null) b.transferFunction1D(p.transferFunction1D());
         if (p.transferFunction2D() != null) b.transferFunction2D(p.transferFunction2D());
         return b.build().equals(p);

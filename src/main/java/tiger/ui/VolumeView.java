@@ -37,9 +37,9 @@ import tiger.volume.Volume;
  * the next frame once the EDT has taken this one (so a busy EDT is never sent frames it can only queue). The view
  * renders only when something changed. Every frame shown carries what it was rendered with ({@link #shownFrame()}).
  * <h2>Progressive refinement</h2>
- * On by default (docs/rendering.md section 9): while the camera, the transfer function, the step or the value range
- * change, frames are rendered with fewer pixels (then a longer step) to hold a frame budget, default 50 ms
- * ({@link #setFrameBudget}), and upsampled; once the input rests the view refines and settles on the
+ * On by default (docs/rendering.md section 9): while the camera, the transfer function, the step, the value range,
+ * the crop box and clip planes or the iso-values change, frames are rendered with fewer pixels (then a longer step)
+ * to hold a frame budget, default 50 ms ({@link #setFrameBudget}), and upsampled; once the input rests the view refines and settles on the
  * one-shot render of the same settings, bit for bit. Other changes (scheme, shading, ...) show their final image
  * at once.
  * <h2>Errors</h2>

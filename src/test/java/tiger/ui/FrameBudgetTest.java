@@ -7,9 +7,16 @@ import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.List;
 import org.junit.jupiter.api.Test;
 import tiger.math.Camera;
 import tiger.math.Mat4;
+import tiger.math.Rgba;
+import tiger.math.Vec3;
+import tiger.render.ClipPlane;
+import tiger.render.Clipping;
+import tiger.render.CompositingMode;
+import tiger.render.IsoSurface;
 import tiger.render.RenderSettings;
 import tiger.render.Shading;
 import tiger.render.TestTransferFunctions;
@@ -113,6 +120,37 @@ class FrameBudgetTest {
                 "a TF of another kind is not");
         assertFalse(request(SyntheticVolumes.marschnerLobb(9), FULL).isInteractionAfter(a), "another volume is not");
         assertFalse(a.isInteractionAfter(null), "the first frame is not");
+    }
+
+    @Test
+    void cropAndIsoSurfaceDragsAreInteractions() {
+        Volume v = SyntheticVolumes.marschnerLobb(9);
+        FrameRequest a = request(v, FULL);
+        Clipping cropped = new Clipping(new Vec3(0, 0, 0.3), new Vec3(1, 0.8, 1), List.of());
+        assertTrue(request(v, FULL.toBuilder().clipping(cropped).build()).isInteractionAfter(a), "a crop slider");
+        assertTrue(
+                request(
+                                v,
+                                FULL.toBuilder()
+                                        .clipping(new Clipping(
+                                                cropped.cropMin(),
+                                                cropped.cropMax(),
+                                                List.of(new ClipPlane(new Vec3(0, 0, 1), 0.2))))
+                                        .build())
+                        .isInteractionAfter(
+                                request(v, FULL.toBuilder().clipping(cropped).build())),
+                "a clip plane");
+        RenderSettings iso = FULL.toBuilder()
+                .mode(CompositingMode.ISO)
+                .isoSurfaces(List.of(new IsoSurface(0.4, new Rgba(1, 1, 1, 1))))
+                .build();
+        FrameRequest moved = request(
+                v,
+                iso.toBuilder()
+                        .isoSurfaces(List.of(new IsoSurface(0.45, new Rgba(1, 1, 1, 1))))
+                        .build());
+        assertTrue(moved.isInteractionAfter(request(v, iso)), "an iso thumb");
+        assertFalse(request(v, iso).isInteractionAfter(a), "a scheme switch is not");
     }
 
     @Test

@@ -183,6 +183,39 @@ class ViewerUiTest {
         }
     }
 
+    /**
+     * Dragging a crop slider is an interaction (issue 12): while it moves the view shows cheaper frames of the new
+     * cut, and once it rests the frame is the one-shot render of its settings, bit for bit (same code and driver).
+     */
+    @Test
+    void aCropDragIsRefinedProgressively() throws Exception {
+        try (Viewer v = new Viewer()) {
+            v.after(() -> {});
+            int before = v.watcher.frames.size();
+            FloatSlider z0 = v.named(FloatSlider.class, "cropZ0");
+            for (int i = 1; i <= 12; i++) {
+                double at = 0.03 * i;
+                SwingUtilities.invokeAndWait(() -> z0.setValue(at));
+            }
+            ViewFrame settled = v.watcher.awaitFinal();
+            assertEquals(0.36, settled.settings().clipping().cropMin().z(), 1e-12);
+            java.util.List<ViewFrame> shown = v.watcher.frames.subList(before, v.watcher.frames.size());
+            assertTrue(
+                    shown.stream().anyMatch(f -> f.stage() == FrameStage.INTERACTIVE && f.pixelFraction() < 1),
+                    "cheaper frames while the crop moves: "
+                            + shown.stream().map(ViewFrame::describe).toList());
+            for (ViewFrame f : shown)
+                assertEquals(f.settings().clipping(), f.rendered().clipping(), "a cheaper frame shows the same cut");
+            try (HeadlessRenderer oneShot = HeadlessRenderer.open(settled.volume())) {
+                assertEquals(
+                        0,
+                        ImageDifference.of(oneShot.image(settled.settings()), settled.image())
+                                .max(),
+                        "the settled frame is the one-shot render of its settings");
+            }
+        }
+    }
+
     private static boolean nonBlank(BufferedImage img) {
         for (int y = 0; y < img.getHeight(); y += 3) {
             for (int x = 0; x < img.getWidth(); x += 3) {
