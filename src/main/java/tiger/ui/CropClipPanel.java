@@ -9,16 +9,14 @@ import javax.swing.JPanel;
 import javax.swing.event.ChangeEvent;
 import javax.swing.event.ChangeListener;
 import tiger.math.Camera;
-import tiger.math.Rgba;
 import tiger.math.Vec3;
 import tiger.render.ClipPlane;
 import tiger.render.Clipping;
-import tiger.render.IsoSurface;
 
 /**
- * The viewer's cuts (docs/rendering.md section 8) and the iso scheme's surface: six sliders for the crop box in texture
- * coordinates, a clip plane facing the camera at an adjustable depth from the look-at point, and the iso-value with
- * its opacity. Every edit fires a change event, with {@code getValueIsAdjusting} as the sliders report it. EDT only.
+ * The viewer's cuts (docs/rendering.md section 8): six sliders for the crop box in texture coordinates, and a clip
+ * plane facing the camera at an adjustable depth from the look-at point. Every edit fires a change event, with
+ * {@code getValueIsAdjusting} as the sliders report it. EDT only.
  *
  * @serial exclude
  */
@@ -27,18 +25,14 @@ public final class CropClipPanel extends JPanel {
     /** The thinnest crop box the sliders give: a pair that meets or crosses keeps this much. */
     static final double THINNEST = 0.01;
 
-    private static final Rgba ISO_COLOUR = new Rgba(1, 0.9, 0.75, 1);
-
     private final FloatSlider[] crop = new FloatSlider[6]; // X0 X1 Y0 Y1 Z0 Z1
     private final JCheckBox plane = new JCheckBox("Clip plane facing the camera");
     private final FloatSlider depth = new FloatSlider(-0.9, 0.9, 0);
-    private final FloatSlider isoValue = new FloatSlider(0, 1, 0.5);
-    private final FloatSlider isoOpacity = new FloatSlider(0, 1, 1);
 
-    /** The whole volume, no plane, the iso-value ½ at full opacity; on the EDT. */
+    /** The whole volume, no plane; on the EDT. */
     public CropClipPanel() {
         setLayout(new BoxLayout(this, BoxLayout.Y_AXIS));
-        setBorder(BorderFactory.createTitledBorder("Cuts and isosurface"));
+        setBorder(BorderFactory.createTitledBorder("Cuts"));
         JPanel box = new JPanel(new GridLayout(3, 2, 6, 2));
         for (int i = 0; i < crop.length; i++) {
             crop[i] = new FloatSlider(0, 1, i % 2);
@@ -51,16 +45,10 @@ public final class CropClipPanel extends JPanel {
         depth.setName("clipDepth");
         depth.setToolTipText(
                 "where the plane crosses the view direction, from the look-at point; what lies nearer is cut");
-        isoValue.setName("isoValue");
-        isoValue.setToolTipText("the iso scheme's surface: a normalized value in [0, 1]");
         add(plane);
         add(ViewerFrame.row("Plane depth", depth));
-        add(ViewerFrame.row("Iso-value", isoValue));
-        add(ViewerFrame.row("Iso opacity", isoOpacity));
         plane.addActionListener(e -> fire(new ChangeEvent(this)));
         depth.addChangeListener(this::fire);
-        isoValue.addChangeListener(this::fire);
-        isoOpacity.addChangeListener(this::fire);
     }
 
     /**
@@ -83,12 +71,6 @@ public final class CropClipPanel extends JPanel {
         List<ClipPlane> planes =
                 plane.isSelected() ? List.of(new ClipPlane(camera.forward().times(-1), -depth.getValue())) : List.of();
         return new Clipping(new Vec3(lo[0], lo[1], lo[2]), new Vec3(hi[0], hi[1], hi[2]), planes);
-    }
-
-    /** {@return the iso scheme's one surface} */
-    public List<IsoSurface> isoSurfaces() {
-        return List.of(new IsoSurface(
-                isoValue.getValue(), new Rgba(ISO_COLOUR.r(), ISO_COLOUR.g(), ISO_COLOUR.b(), isoOpacity.getValue())));
     }
 
     /**
@@ -114,9 +96,5 @@ public final class CropClipPanel extends JPanel {
 
     FloatSlider planeDepth() {
         return depth;
-    }
-
-    FloatSlider isoValueSlider() {
-        return isoValue;
     }
 }

@@ -60,6 +60,7 @@ public final class ViewerFrame extends JFrame {
     private final JCheckBox progressive = new JCheckBox("Progressive", true);
     private final JComboBox<GradientSource> gradient = new JComboBox<>(GradientSource.values());
     private final CropClipPanel cuts = new CropClipPanel();
+    private final IsoSurfacePanel isos = new IsoSurfacePanel();
     private final OrientationOverlay orientation = new OrientationOverlay();
     private transient GradientVolume gradients;
     private boolean gradientsPending;
@@ -136,6 +137,10 @@ public final class ViewerFrame extends JFrame {
         return orientation;
     }
 
+    IsoSurfacePanel isoSurfaces() {
+        return isos;
+    }
+
     SliceViewerPanel slices() {
         return slices;
     }
@@ -189,8 +194,14 @@ public final class ViewerFrame extends JFrame {
         jitter.setName("jitter");
         skipping.setName("skipping");
         p.add(cuts);
+        p.add(isos);
+        isos.setVisible(false); // shown with the iso scheme
         cuts.addChangeListener(e -> applySettings());
-        mode.addActionListener(e -> applySettings());
+        isos.addChangeListener(e -> applySettings());
+        mode.addActionListener(e -> {
+            isos.setVisible(mode.getSelectedItem() == CompositingMode.ISO);
+            applySettings();
+        });
         step.addChangeListener(e -> applySettings());
         ert.addChangeListener(e -> applySettings());
         jitter.addActionListener(e -> applySettings());
@@ -250,7 +261,7 @@ public final class ViewerFrame extends JFrame {
                 .gradientSource(g)
                 .shading(shaded.isSelected() ? Shading.DEFAULT : null)
                 .clipping(cuts.clipping(view.camera()))
-                .isoSurfaces(cuts.isoSurfaces());
+                .isoSurfaces(isos.isoSurfaces());
         TransferFunctionImage table = tf.bake(TransferFunction.DEFAULT_RESOLUTION);
         if (!tf.usesGradient()) {
             b.transferFunction1D(table);
@@ -291,7 +302,9 @@ public final class ViewerFrame extends JFrame {
         window = v.window().orElse(null); // DICOM Window Center/Width or VOI LUT: the range the file is meant for
         ValueRange range = range(v);
         editor.setDataRange(range);
-        editor.setHistogram(v.histogram(256, range));
+        long[] histogram = v.histogram(256, range);
+        editor.setHistogram(histogram);
+        isos.setHistogram(histogram);
         VolumeLoader.run(
                 this,
                 "Histogram of value and gradient",

@@ -44,8 +44,6 @@ class CropClipPanelTest {
             Vec3 f = camera.forward();
             assertTrue(plane.keeps(f.times(0.25)) && !plane.keeps(f.times(0.15)), "keeps what lies beyond the depth");
             assertFalse(plane.keeps(camera.forward().times(-1)), "cuts what lies towards the eye");
-            p.isoValueSlider().setValue(0.4);
-            assertEquals(0.4, p.isoSurfaces().get(0).value(), 1e-12);
         });
     }
 }

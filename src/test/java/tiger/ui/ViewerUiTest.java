@@ -216,6 +216,36 @@ class ViewerUiTest {
         }
     }
 
+    /**
+     * The iso scheme's surfaces are thumbs over the histogram: a thumb dragged 30 pixels to the right through the
+     * event queue, as a hand's would arrive, moves the rendered iso-value by 30 pixels' worth of the slider's value
+     * range (to 1e-12: the same arithmetic), and the picture with it; Add and Remove change how many surfaces render.
+     */
+    @Test
+    void anIsoThumbDraggedMovesTheRenderedSurface() throws Exception {
+        try (Viewer v = new Viewer()) {
+            BufferedImage before = v.after(() -> v.frame.modeChooser().setSelectedItem(CompositingMode.ISO));
+            ViewFrame start = v.watcher.awaitFinal();
+            assertEquals(0.5, start.settings().isoSurfaces().get(0).value(), 1e-12);
+            IsoValueSlider slider =
+                    FrameWatcher.onEdt(() -> v.frame.isoSurfaces().slider());
+            assertTrue(FrameWatcher.onEdt(slider::isShowing), "the iso scheme shows its surfaces");
+            java.awt.Point from = FrameWatcher.onEdt(() -> slider.thumbPoint(0));
+            int travel = FrameWatcher.onEdt(() -> slider.getWidth() - 14); // the slider's insets, 7 pixels each side
+            InputScript.drag(slider, from, 3, 0, 10, 60);
+            ViewFrame moved = v.watcher.awaitFinal();
+            double expected = (from.x + 30 - 7) / (double) travel;
+            assertEquals(expected, moved.settings().isoSurfaces().get(0).value(), 1e-12);
+            assertTrue(differ(before, moved.image()), "the surface moved in the picture");
+            javax.swing.JButton isoAdd = v.named(javax.swing.JButton.class, "isoAdd");
+            SwingUtilities.invokeAndWait(isoAdd::doClick);
+            assertEquals(2, v.watcher.awaitFinal().settings().isoSurfaces().size(), "a second surface");
+            javax.swing.JButton isoRemove = v.named(javax.swing.JButton.class, "isoRemove");
+            SwingUtilities.invokeAndWait(isoRemove::doClick);
+            assertEquals(1, v.watcher.awaitFinal().settings().isoSurfaces().size(), "and removed again");
+        }
+    }
+
     private static boolean nonBlank(BufferedImage img) {
         for (int y = 0; y < img.getHeight(); y += 3) {
             for (int x = 0; x < img.getWidth(); x += 3) {
