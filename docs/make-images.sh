@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Renders the README's pictures: every scheme on CThead and on the engine with ./tiger render, then the cuts and
-# the editors. Needs ../shared/datasets (CThead) beside the checkout; writes docs/images/{schemes,clip}/*.png and
-# docs/images/editor-*.png.
+# Renders the README's pictures: every scheme on CThead and on the engine with ./tiger render, then the cuts, the
+# editors and the viewer on an oriented head CT. Needs ../shared/datasets (CThead, vhf_head_ct) beside the checkout;
+# writes docs/images/{schemes,clip,iso}/*.png, docs/images/editor-*.png and docs/images/viewer-oriented.png.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out=docs/images/schemes
@@ -54,3 +54,6 @@ javac -d "$shots" -cp "$cp" docs/screenshots/tiger/ui/*.java
 display=(); [ -n "${DISPLAY:-}" ] || display=(xvfb-run -a -s "-screen 0 1600x1000x24")
 "${display[@]}" java -cp "$shots:$cp" tiger.ui.EditorScreenshots docs/images
 echo "pictured the editors"
+# the viewer on an oriented dataset (docs/images/viewer-oriented.png): patient directions, the cube, iso thumbs
+"${display[@]}" java -cp "$shots:$cp" tiger.ui.ViewerScreenshots ../shared/datasets/vhf_head_ct/dicom docs/images
+echo "pictured the oriented viewer"
