@@ -40,7 +40,8 @@ import tiger.volume.Volume;
  * The interactive viewer: the 3D view and a slice view of the volume, its render controls, and the transfer-function
  * editor docked beside them; every edit is shown at once. Volumes open by file chooser or drag and drop, loading
  * in the background with progress and cancel ({@link VolumeLoader}). The status line shows each frame's stage and time in
- * milliseconds. EDT only.
+ * milliseconds. A volume with an affine has its views labelled with the patient's directions and the 3D view carries an
+ * orientation cube ({@link OrientationOverlay}). EDT only.
  *
  * @serial exclude
  */

@@ -190,7 +190,8 @@ class ViewerUiTest {
     @Test
     void aCropDragIsRefinedProgressively() throws Exception {
         try (Viewer v = new Viewer()) {
-            v.after(() -> {});
+            // a budget no frame holds, so that the drag's frames are cheaper on any machine, a fast GPU's too
+            v.after(() -> v.frame.volumeView().setFrameBudget(1e-3));
             int before = v.watcher.frames.size();
             FloatSlider z0 = v.named(FloatSlider.class, "cropZ0");
             for (int i = 1; i <= 12; i++) {
