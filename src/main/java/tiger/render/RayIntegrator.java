@@ -25,7 +25,6 @@ final class RayIntegrator {
     private final VolumeField field;
     private final TransferFunctionImage tf1D, tf2D;
     private final double maxGradient;
-    private final Vec3 voxelSize;
 
     /** Prepares for the settings; with a 2D TF this scans the volume once for {@code gmax}. */
     RayIntegrator(RenderSettings settings, VolumeBox box, VolumeField field) {
@@ -35,8 +34,6 @@ final class RayIntegrator {
         this.tf1D = settings.transferFunction1D();
         this.tf2D = settings.transferFunction2D();
         this.maxGradient = settings.transferFunction2D() != null ? field.maxGradientMagnitude() : 0;
-        Vec3 h = box.halfSize();
-        this.voxelSize = new Vec3(2 * h.x() / field.nx(), 2 * h.y() / field.ny(), 2 * h.z() / field.nz());
     }
 
     /** Composites the ray, its samples offset by {@code j ∈ [0, 1)} within their pieces (½ is the midpoint rule). */
@@ -132,7 +129,7 @@ final class RayIntegrator {
 
     /** Colour {@code c} shaded for gradient {@code g} and a ray running along {@code direction}. */
     private Rgba shaded(Rgba c, double[] g, Vec3 direction) {
-        double d = Shading.facing(g[0], g[1], g[2], voxelSize, direction.times(-1));
+        double d = Shading.facing(box.normal(g), direction.times(-1));
         if (d < 0) return c;
         Shading s = settings.shading();
         return new Rgba(s.shade(c.r(), d), s.shade(c.g(), d), s.shade(c.b(), d), c.a());

@@ -5,8 +5,9 @@ import tiger.math.Vec3;
 /**
  * Optional Blinn–Phong shading of composited samples with a headlight, an extension of docs/rendering.md section 5
  * that both renderers implement the same way. At a sample with TF colour {@code c}, the normal is the contract's
- * gradient (section 2) taken to world units, {@code N = normalize(g_x/w_x, g_y/w_y, g_z/w_z)} with {@code w} the
- * world size of a voxel along each axis; the light and the viewer sit at the eye, so with {@code L} the unit
+ * gradient (section 2) taken to world units, {@code N = J^(−T)·g} with {@code J} the map from voxel index to world
+ * (for an unrotated box {@code N = (g_x/w_x, g_y/w_y, g_z/w_z)}, {@code w} the world size of a voxel along each
+ * axis); the light and the viewer sit at the eye, so with {@code L} the unit
  * vector from the sample towards the eye, {@code H = L}. Two-sided: {@code d = |N·L|}. The shaded colour is
  * {@code clamp(c·(ambient + diffuse·d) + specular·d^shininess, 0, 1)}; opacity is unchanged, and a sample whose
  * gradient is zero keeps {@code c}.
@@ -37,9 +38,9 @@ public record Shading(double ambient, double diffuse, double specular, double sh
         return s < 0 ? 0 : (s > 1 ? 1 : s);
     }
 
-    /** {@code |N·L|} for gradient {@code g} (voxel-index units), voxel world sizes {@code w}, towards-eye {@code l}; -1 if g = 0. */
-    static double facing(double gx, double gy, double gz, Vec3 w, Vec3 l) {
-        double nx = gx / w.x(), ny = gy / w.y(), nz = gz / w.z();
+    /** {@code |N·L|/|N|} for the world normal {@code N} ({@link VolumeBox#normal}) and towards-eye {@code l}; -1 if N = 0. */
+    static double facing(Vec3 n, Vec3 l) {
+        double nx = n.x(), ny = n.y(), nz = n.z();
         double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
         if (len == 0) return -1;
         return Math.abs((nx * l.x() + ny * l.y() + nz * l.z()) / len);

@@ -25,20 +25,24 @@ class ShadingTest {
 
     @Test
     void facingIsTheCosineBetweenTheWorldNormalAndTheEye() {
-        Vec3 cube = new Vec3(1, 1, 1);
-        assertEquals(1, Shading.facing(0, 0, 2, cube, new Vec3(0, 0, 1)), EPS);
-        assertEquals(1, Shading.facing(0, 0, -2, cube, new Vec3(0, 0, 1)), EPS, "two-sided");
-        assertEquals(0, Shading.facing(3, 0, 0, cube, new Vec3(0, 0, 1)), EPS, "edge-on");
+        VolumeBox cube = VolumeBox.of(1, 1, 1, 1, 1, 1); // one voxel: world size 1
+        assertEquals(1, facing(cube, 0, 0, 2, new Vec3(0, 0, 1)), EPS);
+        assertEquals(1, facing(cube, 0, 0, -2, new Vec3(0, 0, 1)), EPS, "two-sided");
+        assertEquals(0, facing(cube, 3, 0, 0, new Vec3(0, 0, 1)), EPS, "edge-on");
         double h = Math.sqrt(0.5);
-        assertEquals(h, Shading.facing(1, 0, 1, cube, new Vec3(0, 0, 1)), EPS, "45 degrees");
-        assertEquals(h, Shading.facing(0, 1, 1, cube, new Vec3(0, 1, 0)), EPS);
-        assertEquals(0.6, Shading.facing(3, 4, 0, cube, new Vec3(1, 0, 0)), EPS, "normalized by the length");
-        assertEquals(0.8, Shading.facing(3, 4, 0, cube, new Vec3(0, 1, 0)), EPS);
+        assertEquals(h, facing(cube, 1, 0, 1, new Vec3(0, 0, 1)), EPS, "45 degrees");
+        assertEquals(h, facing(cube, 0, 1, 1, new Vec3(0, 1, 0)), EPS);
+        assertEquals(0.6, facing(cube, 3, 4, 0, new Vec3(1, 0, 0)), EPS, "normalized by the length");
+        assertEquals(0.8, facing(cube, 3, 4, 0, new Vec3(0, 1, 0)), EPS);
         // a voxel twice as long in x halves the x gradient in world units: g = (2, 0, 1) becomes (1, 0, 1)
-        assertEquals(h, Shading.facing(2, 0, 1, new Vec3(2, 1, 1), new Vec3(1, 0, 0)), EPS);
-        assertEquals(h, Shading.facing(0, 2, 1, new Vec3(1, 2, 1), new Vec3(0, 1, 0)), EPS);
-        assertEquals(h, Shading.facing(1, 0, 2, new Vec3(1, 1, 2), new Vec3(0, 0, 1)), EPS);
-        assertEquals(-1, Shading.facing(0, 0, 0, cube, new Vec3(0, 0, 1)), "no gradient: no normal");
+        assertEquals(h, facing(VolumeBox.of(1, 1, 1, 2, 1, 1), 2, 0, 1, new Vec3(1, 0, 0)), EPS);
+        assertEquals(h, facing(VolumeBox.of(1, 1, 1, 1, 2, 1), 0, 2, 1, new Vec3(0, 1, 0)), EPS);
+        assertEquals(h, facing(VolumeBox.of(1, 1, 1, 1, 1, 2), 1, 0, 2, new Vec3(0, 0, 1)), EPS);
+        assertEquals(-1, facing(cube, 0, 0, 0, new Vec3(0, 0, 1)), "no gradient: no normal");
+    }
+
+    private static double facing(VolumeBox box, double gx, double gy, double gz, Vec3 towardsEye) {
+        return Shading.facing(box.normal(new double[] {gx, gy, gz}), towardsEye);
     }
 
     @Test
