@@ -12,7 +12,7 @@ import tiger.math.Camera;
 import tiger.math.Mat4;
 import tiger.math.Rgb;
 import tiger.math.Vec3;
-import tiger.volume.ReorderedVolumes;
+import tiger.volume.OrientedAnatomy;
 import tiger.volume.Volume;
 import tiger.volume.io.Volumes;
 
@@ -32,15 +32,15 @@ class OrientedReferenceTest {
 
     @Test
     void reversedAndPermutedStorageRendersTheSameImage() {
-        for (Mat4 affine : new Mat4[] {OrientedVolumes.oblique(), OrientedVolumes.sheared()}) {
-            Volume base = OrientedVolumes.anatomy().withAffine(affine);
+        for (Mat4 affine : new Mat4[] {OrientedAnatomy.oblique(), OrientedAnatomy.sheared()}) {
+            Volume base = OrientedAnatomy.anatomy().withAffine(affine);
             Volume[] variants = {
-                ReorderedVolumes.reordered(base, new int[] {0, 1, 2}, new boolean[] {true, false, false}),
-                ReorderedVolumes.reordered(base, new int[] {2, 0, 1}, new boolean[] {false, true, false}),
-                ReorderedVolumes.reordered(base, new int[] {1, 2, 0}, new boolean[] {true, true, true})
+                OrientedAnatomy.reordered(base, new int[] {0, 1, 2}, new boolean[] {true, false, false}),
+                OrientedAnatomy.reordered(base, new int[] {2, 0, 1}, new boolean[] {false, true, false}),
+                OrientedAnatomy.reordered(base, new int[] {1, 2, 0}, new boolean[] {true, true, true})
             };
             for (Map.Entry<String, RenderSettings> c :
-                    OrientedVolumes.cases(SIZE).entrySet()) {
+                    OrientedScenes.cases(SIZE).entrySet()) {
                 ReferenceResult expected = new ReferenceRenderer(base).render(c.getValue());
                 assertTrue(
                         drawn(expected) > SIZE * SIZE / 50,
@@ -62,14 +62,14 @@ class OrientedReferenceTest {
     void aVoxelLandsWhereItsPatientPositionSays() {
         // the anatomy's brightest voxel, (3, 3, 2), seen in MIP from the front (azimuth 0) and the patient's left (90)
         Mat4 ras = Mat4.ofRows(2, 0, 0, -10, 0, 2, 0, 5, 0, 0, 2, 7, 0, 0, 0, 1);
-        Volume upright = OrientedVolumes.anatomy().withAffine(ras);
+        Volume upright = OrientedAnatomy.anatomy().withAffine(ras);
         Map<Volume, Mat4> placed = Map.of(
                 upright,
                 ras,
-                ReorderedVolumes.reordered(upright, new int[] {0, 1, 2}, new boolean[] {true, true, true}),
+                OrientedAnatomy.reordered(upright, new int[] {0, 1, 2}, new boolean[] {true, true, true}),
                 ras,
-                OrientedVolumes.anatomy().withAffine(OrientedVolumes.oblique()),
-                OrientedVolumes.oblique());
+                OrientedAnatomy.anatomy().withAffine(OrientedAnatomy.oblique()),
+                OrientedAnatomy.oblique());
         for (Map.Entry<Volume, Mat4> p : placed.entrySet()) {
             for (double azimuth : new double[] {0, 90}) {
                 Camera camera = Camera.defaults().withOrbit(azimuth, 0, 3).withOrthographic(1.2);
@@ -107,7 +107,7 @@ class OrientedReferenceTest {
      * centre's, scaled by 1/max(n_i |m_i|), in the display frame (L, S, A) of section 7.
      */
     private static Vec3 display(Mat4 affine, int i, int j, int k) {
-        Volume anatomy = OrientedVolumes.anatomy();
+        Volume anatomy = OrientedAnatomy.anatomy();
         int[] n = {anatomy.nx(), anatomy.ny(), anatomy.nz()};
         Vec3 centre = affine.transformPoint(new Vec3((n[0] - 1) / 2.0, (n[1] - 1) / 2.0, (n[2] - 1) / 2.0));
         double extent = 0;

@@ -10,6 +10,7 @@ import org.junit.jupiter.api.Test;
 import tiger.math.Mat4;
 import tiger.math.Ray;
 import tiger.math.Vec3;
+import tiger.volume.OrientedAnatomy;
 
 class VolumeBoxTest {
     private static final VolumeBox CUBE = VolumeBox.of(8, 8, 8, 1, 1, 1);
@@ -137,7 +138,7 @@ class VolumeBoxTest {
 
     @Test
     void anObliqueBoxIsTheAffinesParallelepipedCentredAndScaled() {
-        for (Mat4 m : new Mat4[] {OrientedVolumes.oblique(), OrientedVolumes.sheared()}) {
+        for (Mat4 m : new Mat4[] {OrientedAnatomy.oblique(), OrientedAnatomy.sheared()}) {
             int[] n = {14, 11, 9};
             VolumeBox box = VolumeBox.oriented(n[0], n[1], n[2], m);
             double extent = 0, shortest = Double.POSITIVE_INFINITY;
@@ -170,7 +171,7 @@ class VolumeBoxTest {
     @Test
     void theShadingNormalIsTheGradientTakenThroughTheInverseTranspose() {
         // N = J^(-T) g: its component along voxel axis i, one voxel long in the world (J e_i), is g_i
-        VolumeBox box = VolumeBox.oriented(14, 11, 9, OrientedVolumes.sheared());
+        VolumeBox box = VolumeBox.oriented(14, 11, 9, OrientedAnatomy.sheared());
         double[] g = {0.3, -0.7, 0.2};
         Vec3 n = box.normal(g);
         Vec3 w = box.voxelSize();
@@ -182,7 +183,7 @@ class VolumeBoxTest {
 
     @Test
     void worldClipPlanesAndRaysKeepTheirMeaningInTheBoxFrame() {
-        VolumeBox box = VolumeBox.oriented(14, 11, 9, OrientedVolumes.oblique());
+        VolumeBox box = VolumeBox.oriented(14, 11, 9, OrientedAnatomy.oblique());
         ClipPlane world = new ClipPlane(new Vec3(0.4, -1, 0.3), 0.05);
         ClipPlane local = box.toBoxFrame(world);
         Ray ray = ray(0.2, -0.1, 3, -0.1, 0.05, -1);

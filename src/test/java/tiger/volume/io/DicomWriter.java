@@ -8,6 +8,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.function.Consumer;
+import tiger.math.Mat4;
+import tiger.math.Vec3;
 import tiger.volume.Volume;
 
 /**
@@ -55,6 +57,56 @@ final class DicomWriter {
     /** Like {@link #series}, but declaring {@code transferSyntax} in the meta group (pixels stay uncompressed). */
     static void seriesDeclaring(Volume v, Path folder, String transferSyntax) throws IOException {
         series(v, folder, transferSyntax, Syntax.EXPLICIT_LITTLE, true, NATIVE, data -> {});
+    }
+
+    /**
+     * Writes {@code v} as its affine places it (RAS+, turned to LPS): Image Orientation (Patient) from the directions
+     * of the affine's i and j columns, Pixel Spacing from their lengths, slice k at the affine's {@code (0, 0, k)}
+     * (the k column must lie along the slices' normal, either way). Slice k goes to file {@code slice<k>.dcm} with
+     * instance number {@code k + 1}, or, {@code feetFirst}, to the opposite end of both orders.
+     */
+    static void placedSeries(Volume v, Path folder, boolean feetFirst) throws IOException {
+        Mat4 m = v.affine().orElseThrow();
+        double[] row = lps(m, 0), column = lps(m, 1);
+        double across = Math.sqrt(dot(row, row)), down = Math.sqrt(dot(column, column));
+        byte[] all = storedBytes(v, ByteOrder.LITTLE_ENDIAN);
+        int slice = v.nx() * v.ny() * v.type().bytes();
+        for (int k = 0; k < v.nz(); k++) {
+            int order = feetFirst ? v.nz() - 1 - k : k;
+            DicomBuilder data = new DicomBuilder(true, ByteOrder.LITTLE_ENDIAN);
+            data.text(0x00080016, "UI", "1.2.840.10008.5.1.4.1.1.4");
+            data.text(0x0020000E, "UI", "1.2.3.4.6");
+            data.text(0x00200013, "IS", String.valueOf(order + 1));
+            Vec3 position = m.transformPoint(new Vec3(0, 0, k));
+            data.text(0x00200032, "DS", -position.x() + "\\" + -position.y() + "\\" + position.z());
+            data.text(
+                    0x00200037,
+                    "DS",
+                    row[0] / across + "\\" + row[1] / across + "\\" + row[2] / across + "\\" + column[0] / down + "\\"
+                            + column[1] / down + "\\" + column[2] / down);
+            data.us(0x00280002, 1);
+            data.us(0x00280010, v.ny());
+            data.us(0x00280011, v.nx());
+            data.text(0x00280030, "DS", down + "\\" + across);
+            data.us(0x00280100, 8 * v.type().bytes());
+            data.us(0x00280101, 8 * v.type().bytes());
+            data.us(0x00280103, v.type().isSigned() ? 1 : 0);
+            data.text(0x00281052, "DS", String.valueOf(v.intercept()));
+            data.text(0x00281053, "DS", String.valueOf(v.slope()));
+            NATIVE.write(data, v, Arrays.copyOfRange(all, k * slice, (k + 1) * slice));
+            Files.write(
+                    folder.resolve("slice" + order + ".dcm"),
+                    DicomBuilder.file(Syntax.EXPLICIT_LITTLE.uid, data.bytes(), true));
+        }
+    }
+
+    /** Column {@code axis} of a RAS+ affine in LPS. */
+    private static double[] lps(Mat4 m, int axis) {
+        return new double[] {-m.get(0, axis), -m.get(1, axis), m.get(2, axis)};
+    }
+
+    private static double dot(double[] a, double[] b) {
+        return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     }
 
     /**

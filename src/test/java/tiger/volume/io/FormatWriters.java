@@ -213,7 +213,7 @@ final class FormatWriters {
         }
     }
 
-    /** NIfTI-1 single file (n+1) with the volume's rescale as scl_slope and scl_inter. */
+    /** NIfTI-1 single file (n+1) with the volume's rescale as scl_slope and scl_inter, and its affine as the sform. */
     static void nifti(Volume v, Path file, ByteOrder order, boolean gzip) throws IOException {
         write(file, concat(niftiHeader(v, order, "n+1", 352), storedBytes(v, order)), gzip);
     }
@@ -253,6 +253,12 @@ final class FormatWriters {
         float[] pixdim = {1, (float) v.sx(), (float) v.sy(), (float) v.sz()};
         for (int d = 0; d < 4; d++) h.putFloat(76 + 4 * d, pixdim[d]);
         h.putFloat(108, voxOffset).putFloat(112, (float) v.slope()).putFloat(116, (float) v.intercept());
+        v.affine()
+                .ifPresent(
+                        m -> { // as the sform (code 2, aligned to another file), rows in float
+                            h.putShort(254, (short) 2);
+                            for (int n = 0; n < 12; n++) h.putFloat(280 + 4 * n, (float) m.get(n / 4, n % 4));
+                        });
         h.position(344);
         h.put(magic.getBytes(StandardCharsets.US_ASCII)).put((byte) 0);
         return h.array();
