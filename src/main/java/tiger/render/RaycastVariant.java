@@ -7,10 +7,12 @@ import java.util.Map;
  * Which ray-casting shader a scene needs: the one ray loop with the scheme's compositing functions, and the
  * {@code #define}s that switch on only the code the scene uses (no gradient code without a 2D TF or shading, no
  * jitter code with jitter off, no early termination test when it is disabled, no skipping code on dense scenes where
- * it does not pay, no clip-plane code without clip planes, the 1D TF as arithmetic when a few linear pieces make it).
+ * it does not pay, no clip-plane code without clip planes, the 1D TF as arithmetic when a few linear pieces make it,
+ * the box frame's map to the world only for a volume that an affine places).
  * Equal variants share one compiled program.
  *
  * @param tfPieces the composite's 1D TF as this many linear pieces ({@link #PIECE_COUNTS}), or 0 for its texture
+ * @param oriented whether the volume's box is placed by its affine ({@link VolumeBox#oriented()})
  */
 record RaycastVariant(
         CompositingMode mode,
@@ -23,7 +25,8 @@ record RaycastVariant(
         boolean emptySpaceSkipping,
         boolean projectionEarlyExit,
         boolean shading,
-        boolean clipPlanes) {
+        boolean clipPlanes,
+        boolean oriented) {
     /**
      * The piece counts a shader is compiled for; a TF with fewer pieces pads to the next, so that dragging or
      * adding a control point rarely compiles a new variant. Beyond the last the texture fetch is cheaper. On
@@ -37,10 +40,11 @@ record RaycastVariant(
     static final int MAX_PIECES_WHEN_SKIPPING = 4;
 
     /**
-     * The variant for {@code s}; {@code skipEmptySpace} says whether skipping pays for this scene's occupancy, and
-     * {@code tfPieces} how many linear pieces make the 1D TF (0: too many, or unknown).
+     * The variant for {@code s}; {@code skipEmptySpace} says whether skipping pays for this scene's occupancy,
+     * {@code tfPieces} how many linear pieces make the 1D TF (0: too many, or unknown), and {@code oriented} whether
+     * an affine places the box.
      */
-    static RaycastVariant of(RenderSettings s, boolean skipEmptySpace, int tfPieces) {
+    static RaycastVariant of(RenderSettings s, boolean skipEmptySpace, int tfPieces, boolean oriented) {
         boolean tf2D = s.transferFunction2D() != null;
         boolean composite = !s.mode().isProjection();
         int padded = 0;
@@ -64,7 +68,8 @@ record RaycastVariant(
                 composite && skipEmptySpace,
                 s.mode().isProjection() && s.projectionEarlyExit(),
                 s.isShaded(),
-                !s.clipping().planes().isEmpty());
+                !s.clipping().planes().isEmpty(),
+                oriented);
     }
 
     /** The most pieces any variant evaluates. */
@@ -90,6 +95,7 @@ record RaycastVariant(
         if (projectionEarlyExit) d.put("PROJECTION_EARLY_EXIT", "1");
         if (shading) d.put("SHADING", "1");
         if (clipPlanes) d.put("CLIP_PLANES", Integer.toString(Clipping.MAX_PLANES));
+        if (oriented) d.put("ORIENTED", "1");
         return d;
     }
 }

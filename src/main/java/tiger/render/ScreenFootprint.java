@@ -21,7 +21,8 @@ final class ScreenFootprint {
     private ScreenFootprint() {}
 
     /**
-     * The pixels of a {@code w}×{@code h} image whose rays may meet the box {@code [lo, hi]} (in the rays' frame).
+     * The pixels of a {@code w}×{@code h} image whose rays may meet the box with these eight corners (in the rays'
+     * frame; a parallelepiped, as an affine places a volume, is as convex as a box).
      *
      * @param origin the rays' origin terms {@code o0, o1, o2}
      * @param direction the rays' direction terms {@code d0, d1, d2}
@@ -29,15 +30,11 @@ final class ScreenFootprint {
      * @param orthographic whether the rays are parallel
      */
     static PixelRect of(
-            Vec3[] origin, Vec3[] direction, double eyeDistance, boolean orthographic, Vec3 lo, Vec3 hi, int w, int h) {
+            Vec3[] origin, Vec3[] direction, double eyeDistance, boolean orthographic, Vec3[] corners, int w, int h) {
         double minX = Double.POSITIVE_INFINITY, maxX = Double.NEGATIVE_INFINITY;
         double minY = Double.POSITIVE_INFINITY, maxY = Double.NEGATIVE_INFINITY;
         Vec3 eye = origin[0].minus(direction[0].times(eyeDistance));
-        for (int corner = 0; corner < 8; corner++) {
-            Vec3 p = new Vec3(
-                    (corner & 1) == 0 ? lo.x() : hi.x(),
-                    (corner & 2) == 0 ? lo.y() : hi.y(),
-                    (corner & 4) == 0 ? lo.z() : hi.z());
+        for (Vec3 p : corners) {
             double x, y;
             if (orthographic) {
                 Vec3 q = p.minus(origin[0]);

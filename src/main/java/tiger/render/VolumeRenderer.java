@@ -146,7 +146,7 @@ public final class VolumeRenderer implements GLResource {
                 && composite
                 && occupancy.fraction() <= DENSE
                 && (s.mode() != CompositingMode.ISO || s.step() <= BlockGrid.BLOCK);
-        selectVariant(gl, RaycastVariant.of(s, skip, composite ? piecesOf(s.transferFunction1D()) : 0));
+        selectVariant(gl, RaycastVariant.of(s, skip, composite ? piecesOf(s.transferFunction1D()) : 0, box.oriented()));
         Camera camera = s.camera();
 
         double spacing = s.step() * box.referenceStep();
@@ -177,14 +177,18 @@ public final class VolumeRenderer implements GLResource {
         }
         if (variant.shading()) {
             Shading sh = s.shading();
+            Vec3 voxel = box.voxelSize();
             raycast.uniforms()
                     .setFloat("shading", (float) sh.ambient(), (float) sh.diffuse(), (float) sh.specular(), (float)
                             sh.shininess())
-                    .setFloat(
-                            "voxelSize",
-                            (float) (2 * half.x() / volume.volume().nx()),
-                            (float) (2 * half.y() / volume.volume().ny()),
-                            (float) (2 * half.z() / volume.volume().nz()));
+                    .setFloat("voxelSize", (float) voxel.x(), (float) voxel.y(), (float) voxel.z());
+            if (variant.oriented()) {
+                // the columns of G^(-T): VolumeBox.normal of the unit gradients, less the voxel size
+                for (int i = 0; i < 3; i++) {
+                    double[] g = {i == 0 ? voxel.x() : 0, i == 1 ? voxel.y() : 0, i == 2 ? voxel.z() : 0};
+                    setVector("normalToWorld[" + i + "]", box.normal(g));
+                }
+            }
         }
         if (variant.precomputedGradient()) {
             // the ghost layer's texel centres lie half a voxel outside the box: p maps to (p·n + 1)/(n + 2)
@@ -323,15 +327,22 @@ public final class VolumeRenderer implements GLResource {
         }
         PixelRect rect = new PixelRect(0, 0, 0, 0);
         if (lo[0] < hi[0] && lo[1] < hi[1] && lo[2] < hi[2]) {
-            Vec3 min = new Vec3((2 * lo[0] - 1) * half.x(), (2 * lo[1] - 1) * half.y(), (2 * lo[2] - 1) * half.z());
-            Vec3 max = new Vec3((2 * hi[0] - 1) * half.x(), (2 * hi[1] - 1) * half.y(), (2 * hi[2] - 1) * half.z());
+            // the corners in the rays' frame: through G, where the box is a parallelepiped
+            Vec3[] corners = new Vec3[8];
+            for (int corner = 0; corner < 8; corner++) {
+                int[] at = {corner & 1, (corner >> 1) & 1, (corner >> 2) & 1};
+                double[] b = new double[3];
+                for (int axis = 0; axis < 3; axis++) {
+                    b[axis] = (2 * (at[axis] == 0 ? lo[axis] : hi[axis]) - 1) * half.get(axis);
+                }
+                corners[corner] = box.pointToWorld(new Vec3(b[0], b[1], b[2]));
+            }
             rect = ScreenFootprint.of(
                     rayOrigin,
                     rayDirection,
                     s.camera().distance(),
                     s.camera().orthographic(),
-                    min,
-                    max,
+                    corners,
                     s.width(),
                     s.height());
         }
@@ -387,7 +398,7 @@ public final class VolumeRenderer implements GLResource {
     /**
      * The camera's rays in the box's frame as affine functions of the pixel's NDC, the same formulas as
      * {@link Camera#ray}, computed in double so that the shader's float rays differ from the reference's by
-     * rounding only.
+     * rounding only. The footprint keeps them in the frame before {@code G}, where the projection is orthogonal.
      */
     private void setRays(Camera camera, double aspect) {
         Mat4 toLocal = model.inverse();
@@ -409,18 +420,27 @@ public final class VolumeRenderer implements GLResource {
         rayOrigin = origin;
         rayDirection = dir;
         for (int i = 0; i < 3; i++) {
-            raycast.uniforms().setFloat("rayOrigin[" + i + "]", (float) origin[i].x(), (float) origin[i].y(), (float)
-                    origin[i].z());
-            raycast.uniforms()
-                    .setFloat("rayDirection[" + i + "]", (float) dir[i].x(), (float) dir[i].y(), (float) dir[i].z());
+            // into the box frame by G^(-1); being linear, the rays stay affine in NDC and keep their t
+            setVector("rayOrigin[" + i + "]", box.vectorToBox(origin[i]));
+            setVector("rayDirection[" + i + "]", box.vectorToBox(dir[i]));
+            if (variant.oriented()) setVector("boxToWorld[" + i + "]", box.pointToWorld(axis(i)));
         }
         raycast.uniforms().setFloat("eyeDistance", (float) d);
+    }
+
+    private void setVector(String name, Vec3 v) {
+        raycast.uniforms().setFloat(name, (float) v.x(), (float) v.y(), (float) v.z());
+    }
+
+    private static Vec3 axis(int i) {
+        return new Vec3(i == 0 ? 1 : 0, i == 1 ? 1 : 0, i == 2 ? 1 : 0);
     }
 
     /**
      * The crop box and clip planes in the box's frame, where the rays are: the crop box scaled from texture
      * coordinates, each world half-space {@code n·x ≤ e} taken through the model matrix {@code x = A·x' + b} to
-     * {@code (Aᵀn)·x' ≤ e − n·b}; the unused planes keep everything.
+     * {@code (Aᵀn)·x' ≤ e − n·b}, then through {@code x' = G·b} ({@link VolumeBox#toBoxFrame(ClipPlane)}); the
+     * unused planes keep everything.
      */
     private void setClipping(Clipping c, Vec3 half) {
         float[] lo = new float[3], hi = new float[3];
@@ -440,8 +460,12 @@ public final class VolumeRenderer implements GLResource {
             float[] plane = {0, 0, 0, 1};
             if (i < c.planes().size()) {
                 ClipPlane p = c.planes().get(i);
-                for (int axis = 0; axis < 3; axis++) plane[axis] = (float) columns[axis].dot(p.normal());
-                plane[3] = (float) (p.offset() - p.normal().dot(b));
+                Vec3 n = new Vec3(columns[0].dot(p.normal()), columns[1].dot(p.normal()), columns[2].dot(p.normal()));
+                ClipPlane local =
+                        box.toBoxFrame(new ClipPlane(n, p.offset() - p.normal().dot(b)));
+                for (int axis = 0; axis < 3; axis++)
+                    plane[axis] = (float) local.normal().get(axis);
+                plane[3] = (float) local.offset();
             }
             raycast.uniforms().setFloat("clipPlanes[" + i + "]", plane);
         }

@@ -8,12 +8,20 @@ uniform highp sampler2D transferFunction;
 
 #ifdef SHADING
 uniform vec4 shading;     // ambient, diffuse, specular, shininess
-uniform vec3 voxelSize;   // world size of a voxel along each axis
+uniform vec3 voxelSize;   // size of a voxel along each axis of the box's frame
+#ifdef ORIENTED
+uniform vec3 normalToWorld[3]; // the columns of G^(-T): the world normal J^(-T) g is G^(-T) (g / voxelSize)
+#endif
 
-// Blinn-Phong with a headlight, two-sided; a sample with no gradient keeps its colour.
+// Blinn-Phong with a headlight, two-sided; a sample with no gradient keeps its colour. towardsEye is in the box's
+// frame: the dot product of the world normal with the world direction is that of n with it, only |N| needs G.
 vec3 shade(vec3 p, vec3 colour, vec3 towardsEye) {
     vec3 n = gradientDirection(p) / voxelSize;
+#ifdef ORIENTED
+    float len = length(n.x * normalToWorld[0] + n.y * normalToWorld[1] + n.z * normalToWorld[2]);
+#else
     float len = length(n);
+#endif
     if (len == 0.0) return colour;
     float d = abs(dot(n, towardsEye)) / len;
     return clamp(colour * (shading.x + shading.y * d) + shading.z * pow(d, shading.w), 0.0, 1.0);

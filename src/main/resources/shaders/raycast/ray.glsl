@@ -1,5 +1,5 @@
 // Ray set-up of docs/rendering.md sections 4 and 8. Sample positions are the volume's texture coordinates p in [0,1]^3;
-// lengths are in world units in the box's frame, x = (2p - 1) * halfSize.
+// the box's frame is b = (2p - 1) * halfSize, and lengths are in world units: the world itself unless ORIENTED.
 #ifdef JITTER
 #include "common/hash.glsl"
 uniform uint jitterSeed;
@@ -20,6 +20,11 @@ uniform int maxSamples;       // bound on any ray's sample count, the reference'
 uniform float grazingLength;  // segments this short only graze the box and show the background
 uniform vec3 cropMin;         // the crop box in the box's frame, (2 c0 - 1) h to (2 c1 - 1) h: the box when not cropped
 uniform vec3 cropMax;
+#ifdef ORIENTED
+// the columns of G, the linear map from the box's frame to the world (tiger.render.VolumeBox): a volume placed by its
+// affine is a parallelepiped in the world, and a box in this frame
+uniform vec3 boxToWorld[3];
+#endif
 #ifdef CLIP_PLANES
 // Clipping.MAX_PLANES half-spaces n.x <= e of the box's frame as (n, e); unused ones are (0, 0, 0, 1)
 uniform vec4 clipPlanes[CLIP_PLANES];
@@ -31,7 +36,7 @@ struct Ray {
     int n;           // number of equal pieces
     float exponent;  // Delta' / delta, for opacity correction
     float offset;    // j: 0.5 (midpoint rule) or the pixel's jitter
-    vec3 direction;  // unit direction in the box's frame (world lengths)
+    vec3 direction;  // direction in the box's frame, of unit length in the world (t is in world units)
 };
 
 // Fills r for this pixel; false when the ray misses or only grazes what is kept of the box (the pixel shows the
@@ -50,7 +55,11 @@ bool setUpRay(out Ray r) {
     // are small and exact to float rounding however far the eye is. The ray starts at the eye, eyeDistance behind.
     vec3 origin = rayOrigin[0] + ndc.x * rayOrigin[1] + ndc.y * rayOrigin[2];
     vec3 along = rayDirection[0] + ndc.x * rayDirection[1] + ndc.y * rayDirection[2];
+#ifdef ORIENTED
+    float scale = length(along.x * boxToWorld[0] + along.y * boxToWorld[1] + along.z * boxToWorld[2]);
+#else
     float scale = length(along);
+#endif
     vec3 direction = along / scale;
     r.direction = direction;
     float tIn = -eyeDistance * scale, tOut = 1e30;

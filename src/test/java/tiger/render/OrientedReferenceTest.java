@@ -2,10 +2,7 @@ package tiger.render;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
-import java.nio.file.Files;
-import java.nio.file.Path;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import tiger.math.Camera;
@@ -14,7 +11,6 @@ import tiger.math.Rgb;
 import tiger.math.Vec3;
 import tiger.volume.OrientedAnatomy;
 import tiger.volume.Volume;
-import tiger.volume.io.Volumes;
 
 /**
  * The CPU reference places a volume that has an affine where it is in the patient (docs/rendering.md section 7): the
@@ -120,12 +116,9 @@ class OrientedReferenceTest {
 
     @Test
     void avg152FromTheFrontShowsThePatientsLeftOnTheScreensRight() throws Exception {
-        // MNI avg152T1 (VTKData, BSD-3-Clause), RAS with 2 mm voxels; white marks run through every axial slice: an
+        // avg152T1 is RAS with 2 mm voxels; white marks run through every axial slice: an
         // "L" over voxels i = 11..36 (x_RAS = −68..−18 mm, the patient's left) and an "R" over i = 48..71
-        Path file = Path.of(
-                System.getProperty("tiger.shared", "../shared"), "datasets", "avg152T1", "avg152T1_RL_nifti.nii.gz");
-        assumeTrue(Files.isRegularFile(file), "shared dataset missing: " + file.toAbsolutePath());
-        Volume avg = Volumes.read(file);
+        Volume avg = OrientedScenes.avg152();
         assertEquals("RAS", tiger.volume.PatientOrientation.code(avg.affine().orElseThrow()));
         int w = 182, h = 128;
         Camera front = Camera.defaults().withOrbit(0, 0, 3).withOrthographic(1.2);

@@ -1,14 +1,32 @@
 package tiger.render;
 
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import tiger.math.Camera;
 import tiger.math.Vec3;
+import tiger.volume.Volume;
+import tiger.volume.VolumeException;
+import tiger.volume.io.Volumes;
 
 /** The scenes of the orientation tests (docs/rendering.md section 7), shared by the CPU and the GPU tests. */
 final class OrientedScenes {
     private OrientedScenes() {}
+
+    /**
+     * {@return the MNI avg152T1 template (VTKData, BSD-3-Clause) from ../shared/datasets, with its white R and L marks}
+     * The calling test is skipped, naming the file, when it is absent.
+     */
+    static Volume avg152() throws VolumeException {
+        Path file = Path.of(
+                System.getProperty("tiger.shared", "../shared"), "datasets", "avg152T1", "avg152T1_RL_nifti.nii.gz");
+        assumeTrue(Files.isRegularFile(file), "shared dataset missing: " + file.toAbsolutePath());
+        return Volumes.read(file);
+    }
 
     /**
      * The schemes the orientation touches, by name, at {@code size}²: shaded compositing (the normal {@code J^(−T)g})

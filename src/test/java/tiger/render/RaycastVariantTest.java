@@ -16,39 +16,40 @@ class RaycastVariantTest {
 
     @Test
     void theTfsPiecesPadToTheNextCompiledCount() {
-        assertEquals(2, RaycastVariant.of(COMPOSITE, false, 1).tfPieces());
-        assertEquals(4, RaycastVariant.of(COMPOSITE, false, 3).tfPieces());
-        assertEquals(8, RaycastVariant.of(COMPOSITE, false, 5).tfPieces());
-        assertEquals("4", RaycastVariant.of(COMPOSITE, false, 3).defines().get("TF_PIECES"));
+        assertEquals(2, RaycastVariant.of(COMPOSITE, false, 1, false).tfPieces());
+        assertEquals(4, RaycastVariant.of(COMPOSITE, false, 3, false).tfPieces());
+        assertEquals(8, RaycastVariant.of(COMPOSITE, false, 5, false).tfPieces());
+        assertEquals(
+                "4", RaycastVariant.of(COMPOSITE, false, 3, false).defines().get("TF_PIECES"));
     }
 
     @Test
     void tooManyPiecesOrNoneFetchTheTexture() {
-        assertEquals(0, RaycastVariant.of(COMPOSITE, false, 0).tfPieces());
+        assertEquals(0, RaycastVariant.of(COMPOSITE, false, 0, false).tfPieces());
         assertEquals(
                 0,
-                RaycastVariant.of(COMPOSITE, false, RaycastVariant.maxPieces() + 1)
+                RaycastVariant.of(COMPOSITE, false, RaycastVariant.maxPieces() + 1, false)
                         .tfPieces());
-        assertFalse(RaycastVariant.of(COMPOSITE, false, 0).defines().containsKey("TF_PIECES"));
+        assertFalse(RaycastVariant.of(COMPOSITE, false, 0, false).defines().containsKey("TF_PIECES"));
     }
 
     @Test
     void skippingScenesTakeFewerPieces() {
         assertEquals(
                 4,
-                RaycastVariant.of(COMPOSITE, true, RaycastVariant.MAX_PIECES_WHEN_SKIPPING)
+                RaycastVariant.of(COMPOSITE, true, RaycastVariant.MAX_PIECES_WHEN_SKIPPING, false)
                         .tfPieces());
         assertEquals(
                 0,
-                RaycastVariant.of(COMPOSITE, true, RaycastVariant.MAX_PIECES_WHEN_SKIPPING + 1)
+                RaycastVariant.of(COMPOSITE, true, RaycastVariant.MAX_PIECES_WHEN_SKIPPING + 1, false)
                         .tfPieces());
-        assertTrue(RaycastVariant.of(COMPOSITE, true, 3).emptySpaceSkipping());
+        assertTrue(RaycastVariant.of(COMPOSITE, true, 3, false).emptySpaceSkipping());
     }
 
     @Test
     void projectionsLookTheirTfUpOncePerPixelFromTheTexture() {
         RenderSettings mip = COMPOSITE.toBuilder().mode(CompositingMode.MIP).build();
-        assertEquals(0, RaycastVariant.of(mip, false, 3).tfPieces());
+        assertEquals(0, RaycastVariant.of(mip, false, 3, false).tfPieces());
     }
 
     /** Each scheme is its compositing file in the one ray loop, and the loop compiles it in (a new scheme adds only that). */
@@ -60,7 +61,7 @@ class RaycastVariantTest {
                     .transferFunction1D(mode.isProjection() ? null : TestTransferFunctions.ramp1D())
                     .isoSurfaces(TestTransferFunctions.isoSurfaces())
                     .build();
-            RaycastVariant v = RaycastVariant.of(s, false, 0);
+            RaycastVariant v = RaycastVariant.of(s, false, 0, false);
             assertEquals("raycast/raycast.frag", v.fragmentShader());
             String text = ShaderSource.load(v.fragmentShader(), "", v.defines()).text();
             for (String function : new String[] {
@@ -77,19 +78,25 @@ class RaycastVariantTest {
 
     @Test
     void clipPlanesCompileTheirCodeOnlyWhenThereAreAny() {
-        assertFalse(RaycastVariant.of(COMPOSITE, false, 0).defines().containsKey("CLIP_PLANES"));
+        assertFalse(RaycastVariant.of(COMPOSITE, false, 0, false).defines().containsKey("CLIP_PLANES"));
         RenderSettings clipped = COMPOSITE.toBuilder()
                 .clipping(Clipping.NONE.withPlanes(List.of(new ClipPlane(new Vec3(0, 0, 1), 0))))
                 .build();
         assertEquals(
                 Integer.toString(Clipping.MAX_PLANES),
-                RaycastVariant.of(clipped, false, 0).defines().get("CLIP_PLANES"));
+                RaycastVariant.of(clipped, false, 0, false).defines().get("CLIP_PLANES"));
         RenderSettings cropped = COMPOSITE.toBuilder()
                 .clipping(Clipping.NONE.withCrop(Vec3.ZERO, new Vec3(1, 1, 0.5)))
                 .build();
         assertEquals(
-                RaycastVariant.of(COMPOSITE, false, 0),
-                RaycastVariant.of(cropped, false, 0),
+                RaycastVariant.of(COMPOSITE, false, 0, false),
+                RaycastVariant.of(cropped, false, 0, false),
                 "a crop box is uniforms only");
+    }
+
+    @Test
+    void onlyAVolumePlacedByItsAffineCompilesTheMapToTheWorld() {
+        assertFalse(RaycastVariant.of(COMPOSITE, false, 0, false).defines().containsKey("ORIENTED"));
+        assertEquals("1", RaycastVariant.of(COMPOSITE, false, 0, true).defines().get("ORIENTED"));
     }
 }
