@@ -1,6 +1,7 @@
 package tiger.render;
 
 import java.util.Optional;
+import java.util.logging.Logger;
 import tiger.math.Mat4;
 import tiger.math.Ray;
 import tiger.math.Vec3;
@@ -20,6 +21,7 @@ import tiger.volume.Volume;
  * steps and clip planes keep their world meaning.
  */
 public final class VolumeBox {
+    private static final Logger LOG = Logger.getLogger(VolumeBox.class.getName());
     private final Vec3 halfSize;
     private final Vec3 voxelSize;
     private final double referenceStep;
@@ -42,14 +44,22 @@ public final class VolumeBox {
     }
 
     /**
-     * {@return the box of {@code volume}: placed by its affine where it has one, else of its grid and spacing}
+     * The box of {@code volume}: placed by its affine where it has one, else of its grid and spacing. An affine that
+     * places no grid (a zero column, or axes in one plane, as a header with a zero pixdim gives) is passed over with
+     * a logged warning, and the volume is shown as section 1 says, as it was before affines were read.
      * @param volume the volume
-     * @throws IllegalArgumentException when the affine is singular
+     * @return its box
      */
     public static VolumeBox of(Volume volume) {
-        return volume.affine()
-                .map(m -> oriented(volume.nx(), volume.ny(), volume.nz(), m))
-                .orElseGet(() -> of(volume.nx(), volume.ny(), volume.nz(), volume.sx(), volume.sy(), volume.sz()));
+        Optional<Mat4> affine = volume.affine();
+        if (affine.isPresent()) {
+            try {
+                return oriented(volume.nx(), volume.ny(), volume.nz(), affine.get());
+            } catch (IllegalArgumentException e) {
+                LOG.warning(volume + ": " + e.getMessage() + "; it is shown unplaced (docs/rendering.md section 1)");
+            }
+        }
+        return of(volume.nx(), volume.ny(), volume.nz(), volume.sx(), volume.sy(), volume.sz());
     }
 
     /**

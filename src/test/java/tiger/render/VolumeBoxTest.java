@@ -11,6 +11,8 @@ import tiger.math.Mat4;
 import tiger.math.Ray;
 import tiger.math.Vec3;
 import tiger.volume.OrientedAnatomy;
+import tiger.volume.SyntheticVolumes;
+import tiger.volume.Volume;
 
 class VolumeBoxTest {
     private static final VolumeBox CUBE = VolumeBox.of(8, 8, 8, 1, 1, 1);
@@ -221,5 +223,9 @@ class VolumeBoxTest {
         assertTrue(assertThrows(IllegalArgumentException.class, () -> VolumeBox.oriented(4, 4, 4, zero))
                 .getMessage()
                 .contains("column 1"));
+        // a volume whose file gave such an affine is shown unplaced, as before affines were read
+        Volume v = SyntheticVolumes.constant(4, 4, 4, 1).withAffine(zero);
+        assertFalse(VolumeBox.of(v).oriented());
+        assertEquals(VolumeBox.of(4, 4, 4, 1, 1, 1).halfSize(), VolumeBox.of(v).halfSize());
     }
 }
