@@ -10,7 +10,7 @@ import java.util.List;
 
 /**
  * A render target: colour attachments that are {@link Texture2D}s (so later passes can read them) in 8-bit,
- * half-float or float formats, and an optional depth renderbuffer. Construction checks completeness and frees
+ * half-float or float formats, and an optional float depth attachment, a texture too ({@link #depth()}). Construction checks completeness and frees
  * whatever it half built when it fails. Readbacks return rows top first, as images are stored.
  */
 public final class Framebuffer implements GLResource {
@@ -18,7 +18,8 @@ public final class Framebuffer implements GLResource {
     private final List<TextureFormat> formats;
     private final boolean depth;
     private final List<Texture2D> colours = new ArrayList<>();
-    private int id, depthId, width, height;
+    private Texture2D depthTexture;
+    private int id, width, height;
 
     /**
      * Describes a target; GL storage is made by {@link #resize}.
@@ -86,12 +87,11 @@ public final class Framebuffer implements GLResource {
         }
         gl.glDrawBuffers(drawBuffers.length, drawBuffers, 0);
         if (depth) {
-            gl.glGenRenderbuffers(1, ids, 0);
-            depthId = ids[0];
-            GLObjectCounter.of(gl).created(GLObjectCounter.Kind.RENDERBUFFER);
-            gl.glBindRenderbuffer(GL.GL_RENDERBUFFER, depthId);
-            gl.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_DEPTH_COMPONENT24, w, h);
-            gl.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_ATTACHMENT, GL.GL_RENDERBUFFER, depthId);
+            depthTexture = new Texture2D(name + ".depth");
+            depthTexture.load(gl, w, h, TextureFormat.DEPTH32F, null);
+            depthTexture.setNearestFilter(gl);
+            gl.glFramebufferTexture2D(
+                    GL.GL_FRAMEBUFFER, GL.GL_DEPTH_ATTACHMENT, GL.GL_TEXTURE_2D, depthTexture.id(), 0);
         }
         int status = gl.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER);
         bindDefault(gl);
@@ -130,15 +130,20 @@ public final class Framebuffer implements GLResource {
     /**
      * Binds the context's own framebuffer again. That is not always 0: JOGL's offscreen drawables and GLJPanel draw
      * into a framebuffer object of their own, and binding 0 there leaves no valid target.
+     * @param gl the context's GL, current on this thread
      */
-    static void bindDefault(GL3ES3 gl) {
+    public static void bindDefault(GL3ES3 gl) {
         gl.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, gl.getDefaultDrawFramebuffer());
         gl.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, gl.getDefaultReadFramebuffer());
     }
 
-    /** Marks the attachments as rewritten, after a pass drew into them. */
-    void rendered() {
+    /**
+     * Marks the attachments as rewritten, so that passes reading them run again: a {@link Pass} calls it after its
+     * draw, and so must code that draws into the target itself.
+     */
+    public void rendered() {
         for (Texture2D t : colours) t.touched();
+        if (depthTexture != null) depthTexture.touched();
     }
 
     /**
@@ -158,6 +163,16 @@ public final class Framebuffer implements GLResource {
     public Texture2D colour(int i) {
         requireBuilt();
         return colours.get(i);
+    }
+
+    /**
+     * {@return the depth attachment, window depth in [0, 1], readable by later passes}
+     * @throws IllegalStateException when the target has none, or no storage yet
+     */
+    public Texture2D depth() {
+        requireBuilt();
+        if (depthTexture == null) throw new IllegalStateException("framebuffer '" + name + "' has no depth attachment");
+        return depthTexture;
     }
 
     /** {@return the width of the attachments in pixels (0 before the first resize)} */
@@ -266,11 +281,8 @@ public final class Framebuffer implements GLResource {
     public void dispose(GL3ES3 gl) {
         for (Texture2D t : colours) t.dispose(gl);
         colours.clear();
-        if (depthId != 0) {
-            gl.glDeleteRenderbuffers(1, new int[] {depthId}, 0);
-            GLObjectCounter.of(gl).deleted(GLObjectCounter.Kind.RENDERBUFFER);
-            depthId = 0;
-        }
+        if (depthTexture != null) depthTexture.dispose(gl);
+        depthTexture = null;
         if (id != 0) {
             gl.glDeleteFramebuffers(1, new int[] {id}, 0);
             GLObjectCounter.of(gl).deleted(GLObjectCounter.Kind.FRAMEBUFFER);

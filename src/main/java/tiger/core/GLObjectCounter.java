@@ -16,8 +16,6 @@ public final class GLObjectCounter {
         TEXTURE,
         /** A framebuffer object. */
         FRAMEBUFFER,
-        /** A renderbuffer (a framebuffer's depth attachment). */
-        RENDERBUFFER,
         /** A linked program. */
         PROGRAM,
         /** A shader object, alive only while its program is built. */

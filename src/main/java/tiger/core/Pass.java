@@ -83,6 +83,17 @@ public final class Pass {
         return this;
     }
 
+    /**
+     * Binds the depth attachment of {@code source}, resolved at each render (it may be rebuilt by a resize).
+     * @param sampler the sampler uniform's name
+     * @param source the framebuffer another pass (or the host) draws
+     * @return this pass
+     */
+    public Pass depthInput(String sampler, Framebuffer source) {
+        inputs.put(sampler, source::depth);
+        return this;
+    }
+
     /** {@return the uniform values this pass sets before drawing} */
     public Uniforms uniforms() {
         return uniforms;

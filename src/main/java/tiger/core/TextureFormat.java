@@ -2,6 +2,7 @@ package tiger.core;
 
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL2ES2;
+import com.jogamp.opengl.GL2ES3;
 
 /**
  * The texel formats the toolkit uploads and renders into: internal format, client format and type, and the
@@ -24,7 +25,9 @@ public enum TextureFormat {
     /** 16-bit float RGBA. */
     RGBA16F(GL.GL_RGBA16F, GL.GL_RGBA, GL.GL_HALF_FLOAT, 8),
     /** 32-bit float RGBA. */
-    RGBA32F(GL.GL_RGBA32F, GL.GL_RGBA, GL.GL_FLOAT, 16);
+    RGBA32F(GL.GL_RGBA32F, GL.GL_RGBA, GL.GL_FLOAT, 16),
+    /** 32-bit float depth, a framebuffer's depth attachment; read with {@code texelFetch} (GLES filters it not). */
+    DEPTH32F(GL2ES3.GL_DEPTH_COMPONENT32F, GL2ES2.GL_DEPTH_COMPONENT, GL.GL_FLOAT, 4);
 
     final int internalFormat;
     final int format;

@@ -8,7 +8,7 @@ import tiger.tf.TransferFunctionImage;
 
 /**
  * Integrates one ray through the volume as docs/rendering.md sections 4–5 and 8 say, in double precision: clip to the
- * box, the crop box and the clip planes, cut the segment into {@code n = min(ceil(L/Δ), N_max)} pieces of
+ * box, the crop box and the clip planes, end it at opaque geometry, cut the segment into {@code n = min(ceil(L/Δ), N_max)} pieces of
  * {@code Δ' = L/n} ({@link ReferenceRenderer#MAX_SAMPLES_PER_RAY}), sample at {@code t_in + (k + j)·Δ'}, classify,
  * correct opacity by {@code α' = 1 − (1 − α)^(Δ'/δ)}. The walk is written once: it hands the samples, in the order the
  * scheme asks for, to the scheme's {@link Compositor} until that is done. The result is premultiplied colour and
@@ -39,11 +39,19 @@ final class RayIntegrator {
         this.voxelSize = new Vec3(2 * h.x() / field.nx(), 2 * h.y() / field.ny(), 2 * h.z() / field.nz());
     }
 
-    /** Composites the ray, its samples offset by {@code j ∈ [0, 1)} within their pieces (½ is the midpoint rule). */
-    Composite integrate(Ray ray, double j) {
+    /**
+     * Composites the ray up to {@code tEnd} (where opaque geometry begins; infinite for none), its samples offset by
+     * {@code j ∈ [0, 1)} within their pieces (½ is the midpoint rule). A segment the geometry leaves no longer than
+     * the grazing length shows the background, as one the box leaves so short does.
+     */
+    Composite integrate(Ray ray, double j, double tEnd) {
         Optional<VolumeBox.Segment> clipped = box.clip(ray, settings.clipping());
         if (clipped.isEmpty()) return Composite.EMPTY;
         VolumeBox.Segment segment = clipped.get();
+        if (tEnd < segment.tOut()) {
+            if (!(tEnd - segment.tIn() > box.grazingLength())) return Composite.EMPTY;
+            segment = new VolumeBox.Segment(segment.tIn(), tEnd);
+        }
         int n = (int) Math.min(
                 Math.ceil(segment.length() / (settings.step() * box.referenceStep())),
                 ReferenceRenderer.MAX_SAMPLES_PER_RAY);

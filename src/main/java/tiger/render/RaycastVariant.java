@@ -7,7 +7,8 @@ import java.util.Map;
  * Which ray-casting shader a scene needs: the one ray loop with the scheme's compositing functions, and the
  * {@code #define}s that switch on only the code the scene uses (no gradient code without a 2D TF or shading, no
  * jitter code with jitter off, no early termination test when it is disabled, no skipping code on dense scenes where
- * it does not pay, no clip-plane code without clip planes, the 1D TF as arithmetic when a few linear pieces make it).
+ * it does not pay, no clip-plane code without clip planes, no geometry code without {@link OpaqueGeometry}, the 1D TF
+ * as arithmetic when a few linear pieces make it).
  * Equal variants share one compiled program.
  *
  * @param tfPieces the composite's 1D TF as this many linear pieces ({@link #PIECE_COUNTS}), or 0 for its texture
@@ -23,7 +24,8 @@ record RaycastVariant(
         boolean emptySpaceSkipping,
         boolean projectionEarlyExit,
         boolean shading,
-        boolean clipPlanes) {
+        boolean clipPlanes,
+        boolean geometry) {
     /**
      * The piece counts a shader is compiled for; a TF with fewer pieces pads to the next, so that dragging or
      * adding a control point rarely compiles a new variant. Beyond the last the texture fetch is cheaper. On
@@ -64,7 +66,25 @@ record RaycastVariant(
                 composite && skipEmptySpace,
                 s.mode().isProjection() && s.projectionEarlyExit(),
                 s.isShaded(),
-                !s.clipping().planes().isEmpty());
+                !s.clipping().planes().isEmpty(),
+                false);
+    }
+
+    /** This variant, reading opaque geometry's depth and colour or not. */
+    RaycastVariant withGeometry(boolean on) {
+        return new RaycastVariant(
+                mode,
+                tf1D,
+                tf2D,
+                tfPieces,
+                precomputedGradient,
+                jitter,
+                earlyTermination,
+                emptySpaceSkipping,
+                projectionEarlyExit,
+                shading,
+                clipPlanes,
+                on);
     }
 
     /** The most pieces any variant evaluates. */
@@ -90,6 +110,7 @@ record RaycastVariant(
         if (projectionEarlyExit) d.put("PROJECTION_EARLY_EXIT", "1");
         if (shading) d.put("SHADING", "1");
         if (clipPlanes) d.put("CLIP_PLANES", Integer.toString(Clipping.MAX_PLANES));
+        if (geometry) d.put("GEOMETRY", "1");
         return d;
     }
 }

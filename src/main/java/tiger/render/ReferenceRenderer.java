@@ -41,6 +41,17 @@ public final class ReferenceRenderer {
      * @return the unquantized image and its sample count
      */
     public ReferenceResult render(RenderSettings settings) {
+        return render(settings, OpaqueSurfaces.NONE);
+    }
+
+    /**
+     * Renders one image with opaque geometry (docs/rendering.md section 8): each ray ends where it meets a surface,
+     * and that surface's colour is the pixel's background. Otherwise as {@link #render(RenderSettings)}.
+     * @param settings the settings
+     * @param surfaces the geometry, asked once per pixel
+     * @return the unquantized image and its sample count
+     */
+    public ReferenceResult render(RenderSettings settings, OpaqueSurfaces surfaces) {
         int w = settings.width(), h = settings.height();
         RayIntegrator integrator = new RayIntegrator(settings, box, new VolumeField(volume, settings.rangeFor(volume)));
         Camera camera = settings.camera();
@@ -51,11 +62,14 @@ public final class ReferenceRenderer {
             for (int px = 0; px < w; px++) {
                 Ray ray = camera.ray(px, py, w, h);
                 double j = settings.jitter() ? JitterHash.offset(px, py, settings.seed()) : 0.5;
-                RayIntegrator.Composite c = integrator.integrate(ray, j);
+                OpaqueSurfaces.Hit hit = surfaces.hit(ray);
+                RayIntegrator.Composite c =
+                        integrator.integrate(ray, j, hit == null ? Double.POSITIVE_INFINITY : hit.t());
+                Rgb b = hit == null ? background : hit.colour();
                 int at = (py * w + px) * 4;
-                rgba[at] = c.r() + (1 - c.alpha()) * background.r();
-                rgba[at + 1] = c.g() + (1 - c.alpha()) * background.g();
-                rgba[at + 2] = c.b() + (1 - c.alpha()) * background.b();
+                rgba[at] = c.r() + (1 - c.alpha()) * b.r();
+                rgba[at + 1] = c.g() + (1 - c.alpha()) * b.g();
+                rgba[at + 2] = c.b() + (1 - c.alpha()) * b.b();
                 rgba[at + 3] = c.alpha();
                 rowSamples[py] += c.samples();
             }

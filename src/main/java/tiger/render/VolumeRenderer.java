@@ -64,6 +64,7 @@ public final class VolumeRenderer implements GLResource {
     private TransferFunctionImage piecesTf;
     private Optional<PiecewiseLinearLookup> pieces = Optional.empty();
     private Mat4 model = Mat4.identity();
+    private OpaqueGeometry geometry;
     private Vec3[] rayOrigin, rayDirection; // the last frame's rays, for its footprint
     private boolean footprint = true;
     private PixelRect drawnRect; // where the last frame's ray pass drew; null for everywhere
@@ -112,6 +113,19 @@ public final class VolumeRenderer implements GLResource {
     }
 
     /**
+     * Ends each ray at {@code g}'s opaque meshes and composites over their colour (docs/rendering.md section 8), or,
+     * with null, renders without geometry (the default). The geometry is the caller's: draw it
+     * ({@link OpaqueGeometry#draw}) with each frame's settings and model matrix before {@link #render}.
+     * @param g the geometry, or null
+     */
+    public void setGeometry(OpaqueGeometry g) {
+        geometry = g;
+        for (Map.Entry<RaycastVariant, Pass> e : raycastPasses.entrySet()) {
+            if (e.getKey().geometry() && g != null) readGeometry(e.getValue());
+        }
+    }
+
+    /**
      * Uploads precomputed gradients for {@link GradientSource#PRECOMPUTED} (RGBA16_SNORM: the gradient over gmax,
      * and its magnitude, with the grid's ghost layer). Compute them off the GL thread ({@link GradientVolume#compute}
      * reports progress and can be cancelled); the texture is the renderer's and is freed with it.
@@ -146,7 +160,11 @@ public final class VolumeRenderer implements GLResource {
                 && composite
                 && occupancy.fraction() <= DENSE
                 && (s.mode() != CompositingMode.ISO || s.step() <= BlockGrid.BLOCK);
-        selectVariant(gl, RaycastVariant.of(s, skip, composite ? piecesOf(s.transferFunction1D()) : 0));
+        selectVariant(
+                gl,
+                RaycastVariant.of(s, skip, composite ? piecesOf(s.transferFunction1D()) : 0)
+                        .withGeometry(geometry != null));
+        if (geometry != null) setGeometryUniforms(s);
         Camera camera = s.camera();
 
         double spacing = s.step() * box.referenceStep();
@@ -224,6 +242,21 @@ public final class VolumeRenderer implements GLResource {
                 occupancyUpdates,
                 variant.emptySpaceSkipping(),
                 occupancy == null || !composite ? 1 : occupancy.fraction()); // a projection skips nothing
+    }
+
+    /** The geometry's depth mapping, once its last draw is known to be this frame's camera and size. */
+    private void setGeometryUniforms(RenderSettings s) {
+        Framebuffer t = geometry.target();
+        if (!s.camera().equals(geometry.camera()) || t.width() != s.width() || t.height() != s.height()) {
+            throw new IllegalStateException("the opaque geometry was drawn for " + geometry.camera() + " at "
+                    + t.width() + "x" + t.height() + ", the frame is " + s.camera() + " at " + s.width() + "x"
+                    + s.height() + ": draw it with the frame's settings first");
+        }
+        raycast.uniforms().setFloat("geometryDepthMapping", geometry.depthMapping());
+    }
+
+    private void readGeometry(Pass p) {
+        p.input("geometryColour", geometry.target(), 0).depthInput("geometryDepth", geometry.target());
     }
 
     /** How many linear pieces make the 1D TF {@code tf} (0: none, or more than a shader evaluates), kept for the last TF. */
@@ -336,7 +369,8 @@ public final class VolumeRenderer implements GLResource {
                     s.height());
         }
         Rgb b = s.background();
-        drawnRect = !footprint || rect.covers(s.width(), s.height()) ? null : rect;
+        // the geometry shows outside the volume's footprint too
+        drawnRect = !footprint || geometry != null || rect.covers(s.width(), s.height()) ? null : rect;
         raycast.scissor(drawnRect)
                 .clearColour(0, new float[] {(float) b.r(), (float) b.g(), (float) b.b(), 0})
                 .clearColour(1, new float[] {0, 0, 0, 1});
@@ -465,6 +499,7 @@ public final class VolumeRenderer implements GLResource {
             if (v.tf1D() || v.tf2D()) pass.input("transferFunction", transferFunction);
             if (v.precomputedGradient()) pass.input("gradients", gradients);
             if (v.emptySpaceSkipping()) pass.input("occupancy", occupancyTexture);
+            if (v.geometry()) readGeometry(pass);
             raycastPasses.put(v, pass);
         }
         variant = v;

@@ -5,6 +5,11 @@ layout(location = 0) out vec4 fragColour;
 layout(location = 1) out vec4 fragStats;
 
 void writePixel(vec3 colour, float alpha, int samples, int leaps) {
-    fragColour = vec4(colour + (1.0 - alpha) * background, alpha);
+#ifdef GEOMETRY
+    vec3 b = geometryBackground(ivec2(gl_FragCoord.xy), background);
+#else
+    vec3 b = background;
+#endif
+    fragColour = vec4(colour + (1.0 - alpha) * b, alpha);
     fragStats = vec4(float(samples), float(leaps), 0.0, 1.0);
 }

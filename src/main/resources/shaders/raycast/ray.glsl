@@ -4,6 +4,9 @@
 #include "common/hash.glsl"
 uniform uint jitterSeed;
 #endif
+#ifdef GEOMETRY
+#include "raycast/geometry.glsl"
+#endif
 
 // The camera's rays in the box's frame, affine in the pixel's NDC (x, y), the rays of tiger.math.Camera.ray:
 // the point where the ray crosses the plane through the look-at point is rayOrigin[0] + x rayOrigin[1] +
@@ -77,6 +80,10 @@ bool setUpRay(out Ray r) {
             tIn = max(tIn, room / along);
         }
     }
+#endif
+#ifdef GEOMETRY
+    // the geometry's distance along the view direction is eyeDistance past the crossing, along the ray scale times it
+    tOut = min(tOut, (geometryDistance(pixel) - eyeDistance) * scale);
 #endif
     float len = tOut - tIn;
     if (!(len > grazingLength)) return false;

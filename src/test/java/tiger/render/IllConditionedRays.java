@@ -13,6 +13,11 @@ final class IllConditionedRays {
     private IllConditionedRays() {}
 
     static boolean[] mask(Volume volume, RenderSettings s) {
+        return mask(volume, s, OpaqueSurfaces.NONE);
+    }
+
+    /** The same with opaque geometry, whose hit ends a ray's segment (docs/rendering.md section 8). */
+    static boolean[] mask(Volume volume, RenderSettings s, OpaqueSurfaces surfaces) {
         VolumeBox box = VolumeBox.of(volume);
         double spacing = s.step() * box.referenceStep();
         boolean[] mask = new boolean[s.width() * s.height()];
@@ -20,8 +25,10 @@ final class IllConditionedRays {
             for (int px = 0; px < s.width(); px++) {
                 Ray ray = s.camera().ray(px, py, s.width(), s.height());
                 int at = py * s.width() + px;
+                OpaqueSurfaces.Hit hit = surfaces.hit(ray);
                 box.clip(ray, s.clipping()).ifPresent(seg -> {
-                    double pieces = seg.length() / spacing;
+                    double end = hit == null ? seg.tOut() : Math.min(seg.tOut(), hit.t());
+                    double pieces = (end - seg.tIn()) / spacing;
                     mask[at] = Math.abs(pieces - Math.rint(pieces)) < 1e-6 * pieces;
                 });
             }

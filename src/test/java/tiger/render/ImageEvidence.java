@@ -31,13 +31,24 @@ public final class ImageEvidence {
     /** Asserts the contract's bound, and the tight one on llvmpipe; returns the difference for reports. */
     public static ImageDifference assertMatchesReference(
             String label, BufferedImage gpu, BufferedImage reference, boolean[] excluded) {
+        return assertMatchesReference(label, gpu, reference, excluded, LLVMPIPE_RMSE, LLVMPIPE_MAX);
+    }
+
+    /** The same with llvmpipe's bound given, for images with a source of rounding the default's does not measure. */
+    public static ImageDifference assertMatchesReference(
+            String label,
+            BufferedImage gpu,
+            BufferedImage reference,
+            boolean[] excluded,
+            double llvmpipeRmse,
+            int llvmpipeMax) {
         ImageDifference d = ImageDifference.of(gpu, reference, excluded);
         if (d.rmse() > CONTRACT_RMSE || d.max() > CONTRACT_MAX) {
             fail(label + ": " + d + " exceeds the contract's RMSE " + CONTRACT_RMSE + ", max " + CONTRACT_MAX + "; "
                     + write(label, gpu, reference));
         }
-        if (onLlvmpipe() && (d.rmse() > LLVMPIPE_RMSE || d.max() > LLVMPIPE_MAX)) {
-            fail(label + ": " + d + " exceeds llvmpipe's RMSE " + LLVMPIPE_RMSE + ", max " + LLVMPIPE_MAX + "; "
+        if (onLlvmpipe() && (d.rmse() > llvmpipeRmse || d.max() > llvmpipeMax)) {
+            fail(label + ": " + d + " exceeds llvmpipe's RMSE " + llvmpipeRmse + ", max " + llvmpipeMax + "; "
                     + write(label, gpu, reference));
         }
         return d;

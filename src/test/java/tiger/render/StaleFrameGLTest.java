@@ -11,8 +11,11 @@ import java.util.Map;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import tiger.core.GLTestContext;
+import tiger.examples.ColourCubeMesh;
 import tiger.math.Camera;
+import tiger.math.Mat4;
 import tiger.math.Rgb;
+import tiger.math.Vec3;
 import tiger.tf.TransferFunctionPresets;
 import tiger.volume.GradientVolume;
 import tiger.volume.SyntheticVolumes;
@@ -23,7 +26,8 @@ import tiger.volume.Volume;
  * A frame is never another setting's picture. The renderer keeps a cached pass per shader variant, all drawing into
  * one target; rendering A, then B, then A again must give A's image the third time, bit for bit in float, for every
  * ordered pair of settings that differ in what selects a variant or its state: the scheme, 1D/2D/no TF, the TF as
- * pieces or as a texture, shading, jitter, empty-space skipping, the gradient source, the image size and the camera.
+ * pieces or as a texture, shading, jitter, empty-space skipping, the gradient source, the image size and the camera;
+ * and opaque geometry on, off and redrawn.
  * Before the toolkit's pass rule asked who drew into the target last, AIP–MIP–AIP returned the MIP image.
  */
 @Tag("gl")
@@ -89,9 +93,7 @@ class StaleFrameGLTest {
     @Test
     void anUnchangedFrameRunsNoPass() throws Exception {
         Volume ml = SyntheticVolumes.marschnerLobb();
-        RenderSettings s = RenderSettings.builder(SIZE, SIZE)
-                .transferFunction1D(TestTransferFunctions.ramp1D())
-                .build();
+        RenderSettings s = ramp();
         GLTestContext.get().run(gl -> {
             VolumeTexture texture = new VolumeTexture(ml);
             texture.upload(gl);
@@ -109,6 +111,56 @@ class StaleFrameGLTest {
             }
             return null;
         });
+    }
+
+    /**
+     * Opaque geometry is an input with revisions: switching it on and off reruns the ray pass and gives each
+     * picture back bit for bit, an unchanged mesh skips, and a redrawn mesh (another cube) reruns it.
+     */
+    @Test
+    void geometryOnAndOffAndAChangedMeshRerunThePass() throws Exception {
+        Volume ml = SyntheticVolumes.marschnerLobb();
+        RenderSettings s = ramp();
+        ColourCubeMesh first = new ColourCubeMesh(new Vec3(0, 0, 0.1), new Vec3(0.15, 0.15, 0.15)),
+                second = new ColourCubeMesh(new Vec3(-0.1, 0.05, 0), new Vec3(0.2, 0.1, 0.12));
+        GLTestContext.get().run(gl -> {
+            VolumeTexture texture = new VolumeTexture(ml);
+            OpaqueGeometry geometry = new OpaqueGeometry();
+            texture.upload(gl);
+            VolumeRenderer renderer = new VolumeRenderer(gl, texture);
+            try {
+                renderer.render(gl, s);
+                float[] plain = renderer.rgb(gl);
+                geometry.draw(gl, s, Mat4.identity(), first);
+                renderer.setGeometry(geometry);
+                assertEquals(1, renderer.render(gl, s).passesRun(), "geometry on");
+                float[] withFirst = renderer.rgb(gl);
+                assertEquals(0, renderer.render(gl, s).passesRun(), "the same mesh, not redrawn");
+                geometry.draw(gl, s, Mat4.identity(), second);
+                assertEquals(1, renderer.render(gl, s).passesRun(), "another mesh drawn");
+                float[] withSecond = renderer.rgb(gl);
+                renderer.setGeometry(null);
+                assertEquals(1, renderer.render(gl, s).passesRun(), "geometry off");
+                assertTrue(Arrays.equals(plain, renderer.rgb(gl)), "off again shows the plain picture");
+                renderer.setGeometry(geometry);
+                assertEquals(1, renderer.render(gl, s).passesRun(), "geometry on again");
+                assertTrue(Arrays.equals(withSecond, renderer.rgb(gl)), "on again shows the mesh last drawn");
+                assertTrue(!Arrays.equals(plain, withFirst) && !Arrays.equals(withFirst, withSecond));
+            } finally {
+                renderer.dispose(gl);
+                first.dispose(gl);
+                second.dispose(gl);
+                geometry.dispose(gl);
+                texture.dispose(gl);
+            }
+            return null;
+        });
+    }
+
+    private static RenderSettings ramp() {
+        return RenderSettings.builder(SIZE, SIZE)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .build();
     }
 
     private static void assertNotAllEqual(Map<String, float[]> images) {
