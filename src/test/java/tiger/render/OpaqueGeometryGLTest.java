@@ -13,7 +13,6 @@ import tiger.core.GLTestContext;
 import tiger.examples.ColourCubeMesh;
 import tiger.math.Camera;
 import tiger.math.Mat4;
-import tiger.math.Ray;
 import tiger.math.Vec3;
 import tiger.volume.SyntheticVolumes;
 import tiger.volume.Volume;
@@ -33,8 +32,6 @@ class OpaqueGeometryGLTest {
     private static final int SIZE = 160;
     private static final ColourCubeMesh CUBE =
             new ColourCubeMesh(new Vec3(0.05, -0.04, 0.08), new Vec3(0.16, 0.12, 0.1));
-    /** Sub-pixel rays for the silhouette test: pixel px's centre is column SUB·px + SUB/2 of a SUB-times image. */
-    private static final int SUB = 129;
     /**
      * llvmpipe's bound here: the cube's colour is the rasterizer's interpolated vertex colour, off the exact one by
      * enough that a smooth face rounds to the neighbouring 8-bit level on some of its pixels (measured RMSE up to
@@ -76,7 +73,7 @@ class OpaqueGeometryGLTest {
                 RenderSettings s = cases.get(i);
                 boolean[] ill = IllConditionedRays.mask(v, s, surfaces);
                 int sampleCount = IllConditionedRays.count(ill);
-                int silhouette = addSilhouette(ill, s, surfaces);
+                int silhouette = ColourCubeSurfaces.addSilhouette(ill, s, surfaces);
                 String label = v + ", geometry, " + names[i];
                 ImageDifference d = ImageEvidence.assertMatchesReference(
                         label,
@@ -112,13 +109,13 @@ class OpaqueGeometryGLTest {
         List<BufferedImage[]> gpu = render(v, List.of(s, seen));
         ColourCubeSurfaces surfaces = new ColourCubeSurfaces(CUBE);
         boolean[] ill = new boolean[SIZE * SIZE];
-        addSilhouette(ill, s, surfaces);
+        ColourCubeSurfaces.addSilhouette(ill, s, surfaces);
         int cube = 0;
         for (int py = 0; py < SIZE; py++) {
             for (int px = 0; px < SIZE; px++) {
                 if (ill[py * SIZE + px]) continue;
                 OpaqueSurfaces.Hit hit = surfaces.hit(s.camera().ray(px, py, SIZE, SIZE));
-                int expected = hit == null ? 0 : rgb8(hit.colour());
+                int expected = hit == null ? 0 : ColourCubeSurfaces.rgb8(hit.colour());
                 assertEquals(
                         expected, gpu.get(0)[0].getRGB(px, py) & 0xFFFFFF, "transparent volume at " + px + "," + py);
                 if (hit == null) {
@@ -189,37 +186,5 @@ class OpaqueGeometryGLTest {
                 texture.dispose(gl);
             }
         });
-    }
-
-    /**
-     * Marks the pixels whose centre lies within 1/SUB pixel of the surfaces' silhouette (a ray 1/SUB pixel away in x
-     * or y hits where the centre's misses, or the other way round) and returns how many it marked that were not yet.
-     */
-    static int addSilhouette(boolean[] mask, RenderSettings s, OpaqueSurfaces surfaces) {
-        int w = s.width(), h = s.height(), added = 0, m = SUB / 2;
-        Camera c = s.camera();
-        for (int py = 0; py < h; py++) {
-            for (int px = 0; px < w; px++) {
-                int x = SUB * px + m, y = SUB * py + m;
-                boolean centre = surfaces.hit(c.ray(x, y, SUB * w, SUB * h)) != null;
-                Ray[] near = {
-                    c.ray(x - 1, y, SUB * w, SUB * h),
-                    c.ray(x + 1, y, SUB * w, SUB * h),
-                    c.ray(x, y - 1, SUB * w, SUB * h),
-                    c.ray(x, y + 1, SUB * w, SUB * h)
-                };
-                boolean edge = false;
-                for (Ray r : near) edge |= (surfaces.hit(r) != null) != centre;
-                if (edge && !mask[py * w + px]) {
-                    mask[py * w + px] = true;
-                    added++;
-                }
-            }
-        }
-        return added;
-    }
-
-    private static int rgb8(tiger.math.Rgb c) {
-        return (int) Math.round(255 * c.r()) << 16 | (int) Math.round(255 * c.g()) << 8 | (int) Math.round(255 * c.b());
     }
 }
