@@ -16,4 +16,12 @@ public interface GeometryPainter {
      * @param frame the matrices and size of the frame
      */
     void paint(GL3ES3 gl, GeometryFrame frame);
+
+    /**
+     * Frees the GL objects the painter made while painting, on the GL thread, before the context it painted in goes
+     * away or when it is replaced; it may be asked to paint again afterwards, in the same or a new context, and must
+     * then make them again. The default holds nothing and does nothing.
+     * @param gl the context's GL, current on this thread
+     */
+    default void dispose(GL3ES3 gl) {}
 }

@@ -1,6 +1,7 @@
 package tiger.ui;
 
 import tiger.math.Mat4;
+import tiger.render.GeometryPainter;
 import tiger.render.RenderSettings;
 import tiger.volume.GradientVolume;
 import tiger.volume.Volume;
@@ -8,15 +9,28 @@ import tiger.volume.Volume;
 /**
  * A snapshot of what a {@link VolumeView} should show, posted from the EDT to its render thread: all of it
  * immutable, so the render thread reads no field the EDT may be changing. {@code settings} carry the view's size.
+ *
+ * @param geometry the host's opaque meshes, or null
+ * @param geometryRevision counts the host's changes to its meshes, so that a request after one is a new request
  */
-record FrameRequest(Volume volume, GradientVolume gradients, Mat4 model, RenderSettings settings) {
+record FrameRequest(
+        Volume volume,
+        GradientVolume gradients,
+        Mat4 model,
+        RenderSettings settings,
+        GeometryPainter geometry,
+        long geometryRevision) {
     /**
-     * Whether this request follows {@code previous} as an interaction does: the same volume, gradients and settings
+     * Whether this request follows {@code previous} as an interaction does: the same volume, gradients, meshes and settings
      * but for the camera, the model matrix, the transfer function (of the same kind), the step or the value range,
      * the changes a progressive view answers with cheaper images first.
      */
     boolean isInteractionAfter(FrameRequest previous) {
-        if (previous == null || volume != previous.volume || gradients != previous.gradients) return false;
+        if (previous == null
+                || volume != previous.volume
+                || gradients != previous.gradients
+                || geometry != previous.geometry
+                || geometryRevision != previous.geometryRevision) return false;
         RenderSettings p = previous.settings, s = settings;
         if ((s.transferFunction1D() == null) != (p.transferFunction1D() == null)
                 || (s.transferFunction2D() == null) != (p.transferFunction2D() == null)) return false;

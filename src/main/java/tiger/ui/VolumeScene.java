@@ -4,6 +4,8 @@ import com.jogamp.opengl.GL3ES3;
 import java.awt.image.BufferedImage;
 import tiger.core.GLErrors;
 import tiger.core.GLResource;
+import tiger.render.GeometryPainter;
+import tiger.render.OpaqueGeometry;
 import tiger.render.RenderSettings;
 import tiger.render.Upsampler;
 import tiger.render.VolumeRenderer;
@@ -14,7 +16,8 @@ import tiger.volume.Volume;
 /**
  * The GL side of a {@link VolumeView}, on its render thread: the volume uploaded into a {@link VolumeRenderer}
  * (uploaded again, in the same context and renderer, when a request names another volume), precomputed gradients,
- * and an {@link Upsampler} for reduced-resolution frames. A frame is an image: at the request's own size the renderer's
+ * the host's opaque meshes drawn into an {@link OpaqueGeometry} with each frame's settings, and an {@link Upsampler}
+ * for reduced-resolution frames. A frame is an image: at the request's own size the renderer's
  * exact image, otherwise the reduced composite upsampled to it.
  */
 final class VolumeScene implements GLResource {
@@ -23,6 +26,8 @@ final class VolumeScene implements GLResource {
     private VolumeTexture texture;
     private VolumeRenderer renderer;
     private Upsampler upsampler;
+    private OpaqueGeometry geometry;
+    private GeometryPainter painter; // the last one that drew in this context
 
     /** Renders {@code request} with {@code rendered} (its settings, or cheaper ones) and returns the image shown. */
     BufferedImage render(GL3ES3 gl, FrameRequest request, RenderSettings rendered) {
@@ -43,12 +48,27 @@ final class VolumeScene implements GLResource {
             gradients = g;
         }
         renderer.setModelMatrix(request.model());
+        drawGeometry(gl, request, rendered);
         renderer.render(gl, rendered);
         GLErrors.check(gl, "the frame");
         RenderSettings shown = request.settings();
         if (rendered.width() == shown.width() && rendered.height() == shown.height()) return renderer.image(gl);
         if (upsampler == null) upsampler = new Upsampler(gl, renderer.target());
         return upsampler.image(gl, shown.width(), shown.height());
+    }
+
+    /** Draws the request's meshes with the frame's settings, or renders without; a replaced painter frees its GL objects. */
+    private void drawGeometry(GL3ES3 gl, FrameRequest request, RenderSettings rendered) {
+        GeometryPainter p = request.geometry();
+        if (painter != null && painter != p) painter.dispose(gl);
+        painter = p;
+        if (p == null) {
+            renderer.setGeometry(null);
+            return;
+        }
+        if (geometry == null) geometry = new OpaqueGeometry();
+        geometry.draw(gl, rendered, request.model(), p);
+        renderer.setGeometry(geometry);
     }
 
     /** Makes the next frame draw every pass, after a frame failed half way. */
@@ -59,9 +79,13 @@ final class VolumeScene implements GLResource {
     @Override
     public void dispose(GL3ES3 gl) {
         if (upsampler != null) upsampler.dispose(gl);
+        if (geometry != null) geometry.dispose(gl);
+        if (painter != null) painter.dispose(gl);
         if (renderer != null) renderer.dispose(gl);
         if (texture != null) texture.dispose(gl);
         upsampler = null;
+        geometry = null;
+        painter = null;
         renderer = null;
         texture = null;
         uploaded = null;

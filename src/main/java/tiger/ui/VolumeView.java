@@ -17,6 +17,7 @@ import javax.swing.SwingUtilities;
 import tiger.math.Camera;
 import tiger.math.Mat4;
 import tiger.math.Vec3;
+import tiger.render.GeometryPainter;
 import tiger.render.RenderSettings;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.GradientVolume;
@@ -42,6 +43,14 @@ import tiger.volume.Volume;
  * ({@link #setFrameBudget}), and upsampled; once the input rests the view refines and settles on the
  * one-shot render of the same settings, bit for bit. Other changes (scheme, shading, ...) show their final image
  * at once.
+ * <h2>Opaque geometry</h2>
+ * {@link #setGeometry} takes the host's meshes as a {@link GeometryPainter} (docs/rendering.md section 8). It is called
+ * on the render thread, never the EDT, before each frame's ray pass, with the view's GL context current, a target of
+ * colour and depth bound and the frame's camera matrices and size (a progressive frame's reduced size included); the
+ * rays end where the meshes are, and the volume composites over their colour. The painter must not touch Swing or
+ * state the EDT changes without its own synchronization; after changing its meshes, call {@link #geometryChanged} on
+ * the EDT for a new frame. Its {@code dispose} runs on the render thread when it is replaced and when the view's
+ * context goes away.
  * <h2>Errors</h2>
  * A frame that fails (a GL or shader error, settings the volume cannot take) is reported once to the error
  * listeners, on the EDT, and its message is shown in the view until a frame renders again.
@@ -62,6 +71,8 @@ public final class VolumeView extends JPanel {
     private transient Mat4 model = Mat4.identity();
     private transient Vec3 pan = Vec3.ZERO;
     private transient ViewFrame shown;
+    private transient GeometryPainter geometry;
+    private long geometryRevision;
     private boolean progressive = true;
     private double budgetMs = FrameBudget.DEFAULT_MS;
 
@@ -134,6 +145,21 @@ public final class VolumeView extends JPanel {
     public void setVolume(Volume v) {
         volume = v;
         gradients = null;
+        requestFrame();
+    }
+
+    /**
+     * Draws the host's opaque meshes inside the volume from the next frame on (see the class comment), or none.
+     * @param painter draws the meshes on the render thread, or null for none
+     */
+    public void setGeometry(GeometryPainter painter) {
+        geometry = painter;
+        geometryChanged();
+    }
+
+    /** The meshes of the painter changed: renders a new frame, which paints them again. */
+    public void geometryChanged() {
+        geometryRevision++;
         requestFrame();
     }
 
@@ -275,7 +301,7 @@ public final class VolumeView extends JPanel {
         int w = panel.getWidth(), h = panel.getHeight();
         if (loop == null || w <= 0 || h <= 0) return;
         loop.post(new FrameRequest(
-                volume, gradients, model, settings.toBuilder().size(w, h).build()));
+                volume, gradients, model, settings.toBuilder().size(w, h).build(), geometry, geometryRevision));
     }
 
     private void show(ViewFrame frame, FrameLoop.Listener from) {

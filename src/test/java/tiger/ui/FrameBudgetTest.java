@@ -85,8 +85,8 @@ class FrameBudgetTest {
     void interactionsAreCameraTfStepAndRangeChanges() {
         Volume v = SyntheticVolumes.marschnerLobb(9);
         Mat4 m = Mat4.identity();
-        FrameRequest a = new FrameRequest(v, null, m, FULL);
-        assertTrue(new FrameRequest(v, null, Mat4.translation(new tiger.math.Vec3(0.1, 0, 0)), FULL)
+        FrameRequest a = new FrameRequest(v, null, m, FULL, null, 0);
+        assertTrue(new FrameRequest(v, null, Mat4.translation(new tiger.math.Vec3(0.1, 0, 0)), FULL, null, 0)
                 .isInteractionAfter(a));
         assertTrue(request(
                         v,
@@ -125,6 +125,6 @@ class FrameBudgetTest {
     }
 
     private static FrameRequest request(Volume v, RenderSettings s) {
-        return new FrameRequest(v, null, Mat4.identity(), s);
+        return new FrameRequest(v, null, Mat4.identity(), s, null, 0);
     }
 }

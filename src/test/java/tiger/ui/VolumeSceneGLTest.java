@@ -1,15 +1,21 @@
 package tiger.ui;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import tiger.core.GLObjectCounter;
 import tiger.core.GLTestContext;
+import tiger.examples.ColourCubeMesh;
 import tiger.math.Mat4;
+import tiger.math.Vec3;
+import tiger.render.ColourCubeSurfaces;
 import tiger.render.HeadlessRenderer;
 import tiger.render.ImageDifference;
+import tiger.render.ImageEvidence;
+import tiger.render.ReferenceRenderer;
 import tiger.render.RenderSettings;
 import tiger.render.TestTransferFunctions;
 import tiger.volume.SyntheticVolumes;
@@ -53,7 +59,48 @@ class VolumeSceneGLTest {
         }
     }
 
+    /**
+     * The host's meshes: the scene paints them into each frame (a reduced progressive frame at its own size), the
+     * picture is the reference's with the cube's exact surface, within the contract's and llvmpipe's bounds, turning
+     * them off gives the plain picture back bit for bit, and disposing the scene frees the painter's GL objects too.
+     */
+    @Test
+    void theHostsMeshesArePaintedIntoEachFrameAndFreedWithTheScene() throws Exception {
+        Volume v = SyntheticVolumes.marschnerLobb();
+        RenderSettings s = RenderSettings.builder(SIZE, SIZE)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .build();
+        RenderSettings reduced = s.toBuilder().size(SIZE / 2, SIZE / 2).build();
+        ColourCubeMesh cube = new ColourCubeMesh(new Vec3(0.05, 0, 0.1), new Vec3(0.2, 0.15, 0.1));
+        FrameRequest withCube = new FrameRequest(v, null, Mat4.identity(), s, cube, 1);
+        BufferedImage[] images = GLTestContext.get().call(gl -> {
+            GLObjectCounter counter = GLObjectCounter.of(gl);
+            int before = counter.total();
+            VolumeScene scene = new VolumeScene();
+            BufferedImage plain = scene.render(gl, request(v, s), s);
+            BufferedImage cut = scene.render(gl, withCube, s);
+            scene.render(gl, withCube, reduced);
+            BufferedImage again = scene.render(gl, withCube, s);
+            BufferedImage off = scene.render(gl, request(v, s), s);
+            scene.render(gl, withCube, s);
+            scene.dispose(gl);
+            assertEquals(before, counter.total(), "GL objects after dispose: " + counter);
+            return new BufferedImage[] {plain, cut, again, off};
+        });
+        ColourCubeSurfaces surfaces = new ColourCubeSurfaces(cube);
+        boolean[] silhouette = new boolean[SIZE * SIZE];
+        ColourCubeSurfaces.addSilhouette(silhouette, s, surfaces);
+        ImageEvidence.assertMatchesReference(
+                "view scene with a cube",
+                images[1],
+                new ReferenceRenderer(v).render(s, surfaces).toImage(),
+                silhouette);
+        assertTrue(ImageDifference.of(images[0], images[1]).max() > 20, "the cube shows");
+        assertEquals(0, ImageDifference.of(images[1], images[2]).max(), "after a reduced frame, the same picture");
+        assertEquals(0, ImageDifference.of(images[0], images[3]).max(), "without the meshes, the plain picture");
+    }
+
     private static FrameRequest request(Volume v, RenderSettings s) {
-        return new FrameRequest(v, null, Mat4.identity(), s);
+        return new FrameRequest(v, null, Mat4.identity(), s, null, 0);
     }
 }
