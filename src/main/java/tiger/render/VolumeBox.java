@@ -203,7 +203,14 @@ public final class VolumeBox {
      * @return {@code N} in world units (not normalized)
      */
     public Vec3 normal(double[] g) {
-        Vec3 n = new Vec3(g[0] / voxelSize.x(), g[1] / voxelSize.y(), g[2] / voxelSize.z());
+        return normalToWorld(new Vec3(g[0] / voxelSize.x(), g[1] / voxelSize.y(), g[2] / voxelSize.z()));
+    }
+
+    /**
+     * {@return a normal of the box frame (a gradient per box-frame length) in the world, {@code G^(−T)·n}}
+     * @param n the normal in the box frame
+     */
+    public Vec3 normalToWorld(Vec3 n) {
         if (worldToBox == null) return n;
         double[] c = new double[3];
         for (int row = 0; row < 3; row++) {

@@ -201,11 +201,7 @@ public final class VolumeRenderer implements GLResource {
                             sh.shininess())
                     .setFloat("voxelSize", (float) voxel.x(), (float) voxel.y(), (float) voxel.z());
             if (variant.oriented()) {
-                // the columns of G^(-T): VolumeBox.normal of the unit gradients, less the voxel size
-                for (int i = 0; i < 3; i++) {
-                    double[] g = {i == 0 ? voxel.x() : 0, i == 1 ? voxel.y() : 0, i == 2 ? voxel.z() : 0};
-                    setVector("normalToWorld[" + i + "]", box.normal(g));
-                }
+                for (int i = 0; i < 3; i++) setVector("normalToWorld[" + i + "]", box.normalToWorld(axis(i)));
             }
         }
         if (variant.precomputedGradient()) {
