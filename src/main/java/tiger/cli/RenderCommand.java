@@ -49,6 +49,8 @@ final class RenderCommand implements Command {
                 + "           --out FILE.png\n"
                 + "  --crop keeps the box X0..X1, Y0..Y1, Z0..Z1 of the volume (texture coordinates in [0, 1]); each --clip\n"
                 + "  keeps the half-space NX*x + NY*y + NZ*z <= E of the world (the box centred at 0, largest side 1), up to 6;\n"
+                + "  a volume whose file places it in the patient is shown there: x towards the patient's left, y superior,\n"
+                + "  z anterior, so azimuth 0 is the front view (the crop box still counts the file's voxels);\n"
                 + "  --mode iso shows up to 4 isosurfaces, each --iso at a normalized VALUE in [0, 1] with colour and opacity";
     }
 
