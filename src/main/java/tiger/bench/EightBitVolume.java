@@ -6,8 +6,8 @@ import tiger.volume.VoxelType;
 
 /**
  * What an 8-bit texture of a 16-bit or float volume holds: its physical values quantized to 256 levels over the
- * volume's own range, with the rescale that maps them back, so that the same value range, TFs and reference
- * apply and the difference in the picture is the quantization's alone.
+ * volume's own range, with the rescale that maps them back and the same affine, so that the same value range, TFs,
+ * placement and reference apply and the difference in the picture is the quantization's alone.
  */
 final class EightBitVolume {
     private EightBitVolume() {}
@@ -31,6 +31,8 @@ final class EightBitVolume {
                 out.put((byte) (width > 0 ? Math.round(255 * (r - lo) / width) : 0));
             }
         }
-        return builder.build();
+        Volume eight = builder.build();
+        // placed where the original is, or the study would compare two pictures of differently placed boxes
+        return volume.affine().map(eight::withAffine).orElse(eight);
     }
 }

@@ -1,6 +1,7 @@
 package tiger.bench;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
 
 import org.junit.jupiter.api.Test;
 import tiger.volume.SyntheticVolumes;
@@ -22,5 +23,12 @@ class EightBitVolumeTest {
                     assertEquals(ml.value(i, j, k), eight.value(i, j, k), halfStep + 1e-9);
             }
         }
+    }
+
+    @Test
+    void keepsTheAffine() {
+        tiger.math.Mat4 affine = tiger.math.Mat4.ofRows(0, 0, -2, 1, 1.5, 0, 0, 2, 0, 3, 0, 3, 0, 0, 0, 1);
+        Volume placed = SyntheticVolumes.marschnerLobb(9).withAffine(affine);
+        assertSame(affine, EightBitVolume.of(placed).affine().orElseThrow());
     }
 }
