@@ -2,7 +2,6 @@ package tiger.volume;
 
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
-import java.nio.ShortBuffer;
 import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
@@ -297,6 +296,7 @@ public final class Volume {
         private double sx = 1, sy = 1, sz = 1;
         private double slope = 1, intercept = 0;
         private ByteBuffer data;
+        private StoredRange scanned;
 
         private Builder(int nx, int ny, int nz, VoxelType type) {
             if (nx <= 0 || ny <= 0 || nz <= 0) {
@@ -373,114 +373,41 @@ public final class Volume {
         }
 
         /**
-         * Builds the volume, scanning its voxels once for the physical range.
+         * The stored values' range, when the caller scanned the voxels as it filled them ({@link StoredRange#scan});
+         * {@link #build} then takes it instead of reading the voxels again.
+         * @param range the range of every voxel of {@link #data} as it will be built
+         * @return this builder
+         */
+        public Builder storedRange(StoredRange range) {
+            this.scanned = Objects.requireNonNull(range);
+            return this;
+        }
+
+        /**
+         * Builds the volume, scanning its voxels once for the physical range unless {@link #storedRange} gave it.
          * @return the volume
          * @throws IllegalArgumentException if a float voxel is NaN or infinite (callers report it with the file name)
          */
         public Volume build() {
             if (data == null) throw new IllegalStateException("no voxel data");
-            // in parallel over runs of chunks: the scan is a third of a DICOM series' load on one core
+            StoredRange range = scanned != null ? scanned : scan();
+            double a = slope * range.lo() + intercept, b = slope * range.hi() + intercept;
+            return new Volume(this, Math.min(a, b), Math.max(a, b));
+        }
+
+        /** The stored range, in parallel over runs of voxels. */
+        private StoredRange scan() {
             long count = (long) nx * ny * nz;
             int runs = (int) Math.max(
                     1, Math.min(4L * java.util.concurrent.ForkJoinPool.getCommonPoolParallelism(), count / SCAN_CHUNK));
-            StoredRange range = java.util.stream.IntStream.range(0, runs)
+            return java.util.stream.IntStream.range(0, runs)
                     .parallel()
                     .mapToObj(r -> {
                         long first = count * r / runs, end = count * (r + 1) / runs;
-                        StoredRange part = new StoredRange(first);
-                        ByteBuffer view = data.duplicate().order(ByteOrder.LITTLE_ENDIAN);
-                        if (type == VoxelType.FLOAT32) scanStored(view, type, first, end - first, part);
-                        else if (type.bytes() <= 2) part.scanIntegers(view, type, first, end - first);
-                        else part.scanWide(view, type, first, end - first);
-                        return part;
+                        return StoredRange.scan(data, type, first, end - first);
                     })
                     .reduce(StoredRange::merge)
                     .orElseThrow();
-            double a = slope * range.lo + intercept, b = slope * range.hi + intercept;
-            return new Volume(this, Math.min(a, b), Math.max(a, b));
-        }
-    }
-
-    /** The smallest and largest stored value seen, refusing NaN and infinities. */
-    private static final class StoredRange implements StoredChunk {
-        double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
-        long scanned;
-
-        /** A range of the voxels from linear index {@code first} on. */
-        StoredRange(long first) {
-            scanned = first;
-        }
-
-        /**
-         * The range of {@code count} integer voxels from linear index {@code first} on, read in bulk into a small
-         * array and compared as ints: no NaN to look for, and 3.5 times faster than converting each to a float
-         * (the VHF head's 31 M voxels: 18 against 62 ms, which had been half of its load).
-         */
-        void scanIntegers(ByteBuffer data, VoxelType type, long first, long count) {
-            int min = Integer.MAX_VALUE, max = Integer.MIN_VALUE;
-            boolean wide = type.bytes() == 2, unsigned = type == VoxelType.UINT8 || type == VoxelType.UINT16;
-            int mask = unsigned ? (wide ? 0xFFFF : 0xFF) : -1;
-            data.position(Math.toIntExact(first * type.bytes()));
-            ShortBuffer shorts = wide ? data.asShortBuffer() : null;
-            short[] s = wide ? new short[SCAN_CHUNK] : null;
-            byte[] b = wide ? null : new byte[SCAN_CHUNK];
-            for (long done = 0; done < count; done += SCAN_CHUNK) {
-                int n = (int) Math.min(SCAN_CHUNK, count - done);
-                if (wide) {
-                    shorts.get(s, 0, n);
-                    for (int v = 0; v < n; v++) {
-                        int x = s[v] & mask;
-                        min = Math.min(min, x);
-                        max = Math.max(max, x);
-                    }
-                } else {
-                    data.get(b, 0, n);
-                    for (int v = 0; v < n; v++) {
-                        int x = b[v] & mask;
-                        min = Math.min(min, x);
-                        max = Math.max(max, x);
-                    }
-                }
-            }
-            if (count > 0) {
-                lo = Math.min(lo, min);
-                hi = Math.max(hi, max);
-            }
-        }
-
-        /** The range of {@code count} 32-bit integer or float64 voxels from linear index {@code first} on, exactly. */
-        void scanWide(ByteBuffer data, VoxelType type, long first, long count) {
-            int at = Math.toIntExact(first * type.bytes());
-            for (long n = 0; n < count; n++, at += type.bytes()) {
-                double s = type == VoxelType.FLOAT64
-                        ? data.getDouble(at)
-                        : type == VoxelType.INT32 ? data.getInt(at) : data.getInt(at) & 0xFFFFFFFFL;
-                if (!Double.isFinite(s)) throw nonFinite(first + n, s);
-                if (s < lo) lo = s;
-                if (s > hi) hi = s;
-            }
-        }
-
-        private static IllegalArgumentException nonFinite(long voxel, double s) {
-            return new IllegalArgumentException(
-                    "voxel " + voxel + " is " + s + " (non-finite values need replacement: --replace-nan VALUE)");
-        }
-
-        StoredRange merge(StoredRange other) {
-            lo = Math.min(lo, other.lo);
-            hi = Math.max(hi, other.hi);
-            return this;
-        }
-
-        @Override
-        public void accept(float[] values, int count) {
-            for (int v = 0; v < count; v++) {
-                float s = values[v];
-                if (!Float.isFinite(s)) throw nonFinite(scanned + v, s);
-                if (s < lo) lo = s;
-                if (s > hi) hi = s;
-            }
-            scanned += count;
         }
     }
 

@@ -12,6 +12,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
+import java.util.function.Consumer;
 import java.util.zip.Inflater;
 import java.util.zip.InflaterInputStream;
 import tiger.volume.VolumeException;
@@ -87,8 +88,10 @@ final class DicomParser {
 
     /**
      * The image in {@code file}; empty when the file is not DICOM or holds no pixel data (a DICOMDIR, a report).
+     * @param started receives the top-level data set before its elements are read into it, so that a caller can
+     *                tell from a file that breaks off what it said before (its series)
      */
-    static Optional<DicomFile> parse(Path file) throws VolumeException {
+    static Optional<DicomFile> parse(Path file, Consumer<DicomElements> started) throws VolumeException {
         try (InputStream raw = VolumeFiles.open(file)) {
             DicomParser parser = new DicomParser(file, raw);
             Start start = start(parser.peek(PREAMBLE_BYTES + 4));
@@ -102,6 +105,7 @@ final class DicomParser {
             }
             parser.switchTo(syntax);
             DicomElements elements = new DicomElements(file, parser.order);
+            started.accept(elements);
             DicomPixelData pixels = parser.readDataSet(elements, 0, -1, true);
             return pixels == null ? Optional.empty() : Optional.of(new DicomFile(file, syntax, elements, pixels));
         } catch (EOFException e) {

@@ -9,6 +9,7 @@ import java.util.Comparator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Objects;
 import java.util.TreeMap;
 import java.util.stream.Collectors;
 import java.util.stream.IntStream;
@@ -37,7 +38,7 @@ final class DicomSeriesReader implements VolumeReader {
     /** One slice of the volume: frame {@code frame} of {@code image}, at {@code position} (null when unknown). */
     private record Slice(DicomImage image, int frame, double[] position) {}
 
-    /** A file of the folder: its series and either its image or why it cannot be read. */
+    /** A file of the folder: its series (null when it broke before saying) and either its image or its failure. */
     private record Entry(Path file, String seriesUid, DicomImage image, VolumeException failure) {
         int frames() {
             return image == null ? 1 : image.frames();
@@ -120,10 +121,18 @@ final class DicomSeriesReader implements VolumeReader {
         return summaries;
     }
 
+    /** The entries whose series is known, by series UID. */
     private static Map<String, List<Entry>> bySeries(List<Entry> entries) {
-        return entries.stream().collect(Collectors.groupingBy(Entry::seriesUid, TreeMap::new, Collectors.toList()));
+        return entries.stream()
+                .filter(e -> e.seriesUid() != null)
+                .collect(Collectors.groupingBy(Entry::seriesUid, TreeMap::new, Collectors.toList()));
     }
 
+    /**
+     * Every DICOM file of {@code dir} that holds pixels, in file order, read on the common pool's threads (a header
+     * costs more to parse than to read). A file that cannot be read is kept with its failure, which fails a read
+     * only where it matters ({@link #series}).
+     */
     private static List<Entry> readEntries(Path dir, TaskProgress progress) throws VolumeException {
         List<Path> files;
         try (Stream<Path> listing = Files.list(dir)) {
@@ -131,37 +140,65 @@ final class DicomSeriesReader implements VolumeReader {
         } catch (IOException e) {
             throw VolumeFiles.failure(dir, e);
         }
-        List<Entry> entries = new ArrayList<>();
-        for (int n = 0; n < files.size(); n++) {
-            progress.report(STAGE, n / (double) files.size());
-            DicomFile file = DicomParser.parse(files.get(n)).orElse(null);
-            if (file == null) continue;
-            String uid = file.elements().text(DicomTags.SERIES_UID);
-            try {
-                entries.add(new Entry(file.file(), uid, DicomImage.of(file), null));
-            } catch (VolumeException e) {
-                entries.add(new Entry(file.file(), uid, null, e)); // fails the read only if its series is the one read
+        Entry[] entries = new Entry[files.size()];
+        int[] done = {0};
+        IntStream.range(0, files.size()).parallel().forEach(n -> {
+            entries[n] = entry(files.get(n));
+            synchronized (done) {
+                progress.report(STAGE, ++done[0] / (double) files.size());
             }
+        });
+        return Arrays.stream(entries).filter(Objects::nonNull).collect(Collectors.toList());
+    }
+
+    /**
+     * The file's entry; null when it is no DICOM image. A broken one has its failure and the series UID it gave
+     * before it broke off, or none.
+     */
+    private static Entry entry(Path file) {
+        DicomFile dicom;
+        DicomElements[] header = {null};
+        try {
+            dicom = DicomParser.parse(file, started -> header[0] = started).orElse(null);
+        } catch (VolumeException e) {
+            String uid = header[0] == null ? "" : header[0].text(DicomTags.SERIES_UID);
+            return new Entry(file, uid.isEmpty() ? null : uid, null, e);
         }
-        return entries;
+        if (dicom == null) return null;
+        String uid = dicom.elements().text(DicomTags.SERIES_UID);
+        try {
+            return new Entry(file, uid, DicomImage.of(dicom), null);
+        } catch (VolumeException e) {
+            return new Entry(file, uid, null, e);
+        }
     }
 
     /**
      * The images of the series read: the given file's, the one the options name, or the largest (most frames);
-     * the others are named in a warning.
+     * the others are named in a warning. A broken file fails the read when it is in that series, or, its series
+     * unknown, when the folder is read; beside a named file it is only named in a warning.
      */
     private static List<DicomImage> series(
             Path path, boolean folder, List<Entry> entries, ReadOptions options, List<String> warnings)
             throws VolumeException {
         Map<String, List<Entry>> bySeries = bySeries(entries);
+        List<Entry> unknown =
+                entries.stream().filter(e -> e.seriesUid() == null).collect(Collectors.toList());
+        // a folder read reads the folder; a named file's broken siblings matter only if they are in its series
+        if (folder && !unknown.isEmpty()) throw unknown.get(0).failure();
         String chosen;
         if (!folder) {
             Path file = path.toAbsolutePath().normalize();
-            chosen = entries.stream()
+            Entry named = entries.stream()
                     .filter(e -> e.file().toAbsolutePath().normalize().equals(file))
                     .findFirst()
-                    .orElseThrow(() -> new VolumeException(path, "holds no DICOM image"))
-                    .seriesUid();
+                    .orElseThrow(() -> new VolumeException(path, "holds no DICOM image"));
+            if (named.seriesUid() == null) throw named.failure();
+            chosen = named.seriesUid();
+            if (!unknown.isEmpty()) {
+                warnings.add("skipped " + unknown.size() + " file(s) of the folder broken before they name their"
+                        + " series, such as " + unknown.get(0).failure().getMessage());
+            }
         } else if (options.series().isPresent()) {
             chosen = options.series().get();
             if (!bySeries.containsKey(chosen)) {
@@ -377,6 +414,7 @@ final class DicomSeriesReader implements VolumeReader {
                     if (bits.needed())
                         bits.apply(java.nio.ByteBuffer.wrap(bytes).order(java.nio.ByteOrder.LITTLE_ENDIAN));
                     sink.put(k * sliceBytes, bytes);
+                    sink.scan(k * sliceBytes, sliceBytes);
                 } catch (VolumeException e) {
                     throw new DecodeFailure(e);
                 }

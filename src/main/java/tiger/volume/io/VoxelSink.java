@@ -5,7 +5,9 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
+import java.nio.channels.FileChannel;
 import java.nio.file.Path;
+import tiger.volume.StoredRange;
 import tiger.volume.TaskProgress;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
@@ -21,6 +23,8 @@ import tiger.volume.VoxelType;
 final class VoxelSink {
     /** Bytes copied per step: a multiple of every voxel size. */
     private static final int CHUNK = 1 << 16;
+    /** Bytes read from a file per call when no copy is made: few calls, yet progress and cancellation often. */
+    private static final int STEP = 1 << 22;
 
     private static final String STAGE = "reading";
 
@@ -36,6 +40,10 @@ final class VoxelSink {
     private long cursor;
     /** Bytes read so far, from all threads. */
     private long filled;
+    /** The range of the regions scanned so far ({@link #scan}), and their bytes: all of them, or it is not used. */
+    private StoredRange scanned = StoredRange.empty();
+
+    private long scannedBytes;
 
     private VoxelSink(String file, VoxelGrid grid, ReadOptions options, ByteBuffer buffer) {
         this.file = file;
@@ -103,6 +111,26 @@ final class VoxelSink {
         }
     }
 
+    /**
+     * Reads {@code bytes} voxel bytes, stored little-endian, from {@code file} at byte {@code position} straight into
+     * the volume's bytes from {@code offset} on: one copy, from the page cache to the volume, with no buffer between.
+     * Threads may read disjoint regions at once.
+     */
+    void readAt(long offset, Path file, long position, long bytes) throws VolumeException {
+        ByteBuffer region = region(offset, bytes);
+        try (FileChannel channel = FileChannel.open(file)) {
+            while (region.position() < bytes) {
+                int done = region.position();
+                region.limit((int) Math.min(bytes, done + STEP));
+                int got = channel.read(region, position + done);
+                if (got < 0) throw truncated(file, done, bytes, null);
+                advance(got);
+            }
+        } catch (IOException e) {
+            throw VolumeFiles.failure(file, e);
+        }
+    }
+
     private static VolumeException truncated(Path source, long got, long expected, EOFException cause) {
         return new VolumeException(
                 source,
@@ -132,11 +160,12 @@ final class VoxelSink {
         }
         if (!grid.type().isInteger()) checkFinite();
         try {
-            return Volume.builder(grid.nx(), grid.ny(), grid.nz(), grid.type())
+            Volume.Builder volume = Volume.builder(grid.nx(), grid.ny(), grid.nz(), grid.type())
                     .spacing(grid.sx(), grid.sy(), grid.sz())
                     .rescale(slope, intercept)
-                    .data(buffer)
-                    .build();
+                    .data(buffer);
+            if (scannedBytes == buffer.capacity()) volume.storedRange(scanned);
+            return volume.build();
         } catch (IllegalArgumentException e) {
             throw new VolumeException(file, e.getMessage(), e);
         }
@@ -168,6 +197,21 @@ final class VoxelSink {
     void put(long offset, byte[] bytes) {
         region(offset, bytes.length).put(bytes);
         advance(bytes.length);
+    }
+
+    /**
+     * Scans the volume's bytes {@code [offset, offset + bytes)} for their range now, while they are in cache: they
+     * hold their final values, and no other scan covers them. Once scans cover every byte, {@link #build} reads the
+     * voxels no more. Integer voxels only: float ones are scanned with their NaN check at the end. Thread-safe.
+     */
+    void scan(long offset, long bytes) {
+        VoxelType type = grid.type();
+        if (!type.isInteger()) return;
+        StoredRange range = StoredRange.scan(buffer, type, offset / type.bytes(), bytes / type.bytes());
+        synchronized (this) {
+            scanned = scanned.merge(range);
+            scannedBytes += bytes;
+        }
     }
 
     /** A little-endian view of the volume's bytes {@code [offset, offset + bytes)}, positioned at 0. */

@@ -156,15 +156,25 @@ final class VoxelSource {
         }
     }
 
+    /**
+     * Reads part {@code p} into its region and scans that for its range while it is in cache. Plain bytes in the
+     * volume's byte order go straight from the file into the volume ({@link #checkSize} has bounded their size).
+     */
     private void readPart(VoxelSink sink, int p, long share) throws VolumeException {
         DataPart part = parts.get(p);
-        try (InputStream in = part.open()) {
-            sink.readAt(p * share, in, share, order, part.file());
-            if (bits != null) bits.apply(sink.region(p * share, share));
-            if (exact && in.read() != -1) throw tooLong(part, share);
-        } catch (IOException e) {
-            throw VolumeFiles.failure(part.file(), e);
+        if (part.compression() == Compression.NONE
+                && (order == ByteOrder.LITTLE_ENDIAN || grid.type().bytes() == 1)) {
+            sink.readAt(p * share, part.file(), part.offset() + part.skip(), share);
+        } else {
+            try (InputStream in = part.open()) {
+                sink.readAt(p * share, in, share, order, part.file());
+                if (exact && in.read() != -1) throw tooLong(part, share);
+            } catch (IOException e) {
+                throw VolumeFiles.failure(part.file(), e);
+            }
         }
+        if (bits != null) bits.apply(sink.region(p * share, share));
+        sink.scan(p * share, share);
     }
 
     private void checkSize(DataPart part, long share) throws VolumeException {

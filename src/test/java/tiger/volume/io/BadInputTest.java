@@ -266,6 +266,37 @@ class BadInputTest {
         assertFails(dir, ReadOptions.defaults(), file, "ends inside its DICOM header");
     }
 
+    /**
+     * A named file's series reads past broken files of the folder that are not in it: one of another series cut
+     * inside its header after its Series Instance UID, one so broken that its series is unknown (named in a
+     * warning). The first fails a read of its own series, naming it; the second fails a read of the whole folder.
+     */
+    @Test
+    void brokenSiblingsOfANamedDicomFile() throws Exception {
+        Volume v = volume(VoxelType.INT16);
+        DicomWriter.series(v, dir, DicomWriter.Syntax.EXPLICIT_LITTLE);
+        Path other = Files.createDirectory(dir.resolve("other"));
+        DicomWriter.series(v, other, DicomWriter.Syntax.EXPLICIT_LITTLE, data -> data.text(0x0020000E, "UI", "9.9.9"));
+        for (int k = 0; k < NZ; k++) Files.move(other.resolve("slice" + k + ".dcm"), dir.resolve("b" + k + ".dcm"));
+        Path cut = dir.resolve("b4.dcm");
+        byte[] bytes = Files.readAllBytes(cut);
+        Files.write(cut, Arrays.copyOf(bytes, bytes.length - NX * NY * 2 - 20)); // inside the rescale elements
+        Path junk = dir.resolve("junk.dcm");
+        byte[] start = Arrays.copyOf(new byte[128], 144);
+        System.arraycopy("DICM".getBytes(StandardCharsets.US_ASCII), 0, start, 128, 4);
+        byte[] syntax = {0x02, 0, 0x10, 0, 'U', 'I', 64, 0, '1', '.', '2', '.'}; // a 64-byte UID cut after 4
+        System.arraycopy(syntax, 0, start, 132, syntax.length);
+        Files.write(junk, start);
+
+        Volume named = Volumes.read(dir.resolve("slice3.dcm"));
+        assertEquals(v.data(), named.data(), "the named file's series, whole");
+        assertEquals(1, named.warnings().size(), named.warnings().toString());
+        assertTrue(
+                named.warnings().get(0).contains("junk.dcm"), named.warnings().toString());
+        assertFails(dir.resolve("b3.dcm"), ReadOptions.defaults(), cut, "ends inside its DICOM header");
+        assertFails(dir, ReadOptions.defaults(), junk, "ends inside its DICOM header");
+    }
+
     @Test
     void unevenlySpacedDicomSlices() throws Exception {
         Volume v = volume(VoxelType.UINT8);

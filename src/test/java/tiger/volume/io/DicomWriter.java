@@ -52,6 +52,11 @@ final class DicomWriter {
         series(v, folder, syntax.uid, syntax, true, NATIVE, data -> {});
     }
 
+    /** Like {@link #series}, with {@code extra} elements after the image attributes. */
+    static void series(Volume v, Path folder, Syntax syntax, Consumer<DicomBuilder> extra) throws IOException {
+        series(v, folder, syntax.uid, syntax, true, NATIVE, extra);
+    }
+
     /** Like {@link #series}, but declaring {@code transferSyntax} in the meta group (pixels stay uncompressed). */
     static void seriesDeclaring(Volume v, Path folder, String transferSyntax) throws IOException {
         series(v, folder, transferSyntax, Syntax.EXPLICIT_LITTLE, true, NATIVE, data -> {});
