@@ -4,6 +4,7 @@ import java.lang.management.BufferPoolMXBean;
 import java.lang.management.ManagementFactory;
 import java.lang.management.MemoryPoolMXBean;
 import java.lang.management.MemoryType;
+import java.nio.ByteBuffer;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -40,12 +41,14 @@ final class LoadStudy implements Study {
                 "bytes_read",
                 "voxel_bytes",
                 "tiger_ms",
+                "alloc_ms",
                 "tool",
                 "tool_ms",
                 "ratio",
                 "peak_heap_bytes",
                 "heap_ratio");
-        Table summary = new Table("dataset", "Tiger ms", "cat ms", "ratio", "peak heap / voxels");
+        Table summary =
+                new Table("dataset", "Tiger ms", "of it fresh memory ms", "cat ms", "ratio", "peak heap / voxels");
         List<String> missing = new ArrayList<>();
         for (String name : List.of("vhf_head_ct", "bunny_ct")) {
             BenchDatasets.Source source = run.datasets().source(name);
@@ -61,7 +64,9 @@ final class LoadStudy implements Study {
             for (Path f : files) bytesRead += Files.size(f);
             timeTool(tool, files); // warm the page cache
             Volumes.read(path, source.options());
-            double[] tigerMs = new double[repetitions], toolMs = new double[repetitions];
+            double[] tigerMs = new double[repetitions],
+                    toolMs = new double[repetitions],
+                    allocMs = new double[repetitions];
             long peakHeap = 0, voxelBytes = 0;
             for (int r = 0; r < repetitions; r++) {
                 toolMs[r] = timeTool(tool, files);
@@ -73,8 +78,10 @@ final class LoadStudy implements Study {
                 tigerMs[r] = (System.nanoTime() - t0) / 1e6;
                 peakHeap = Math.max(peakHeap, peakHeap() - heapBefore);
                 voxelBytes = v.byteCount();
+                allocMs[r] = timeAllocation(voxelBytes);
             }
             double tiger = Spread.of(tigerMs).median(), cat = Spread.of(toolMs).median();
+            double alloc = Spread.of(allocMs).median();
             double ratio = tiger / cat, heapRatio = (double) peakHeap / voxelBytes;
             table.row(
                     name,
@@ -82,12 +89,13 @@ final class LoadStudy implements Study {
                     bytesRead,
                     voxelBytes,
                     fmt(tiger),
+                    fmt(alloc),
                     tool,
                     fmt(cat),
                     fmt(ratio),
                     peakHeap,
                     fmt(heapRatio));
-            summary.row(name, fmt(tiger), fmt(cat) + " (" + tool + ")", fmt(ratio), fmt(heapRatio));
+            summary.row(name, fmt(tiger), fmt(alloc), fmt(cat) + " (" + tool + ")", fmt(ratio), fmt(heapRatio));
             report.check(
                     name + " loads within 1.5x of " + tool, ratio <= 1.5, String.format(Locale.ROOT, "%.2fx", ratio));
             report.check(
@@ -100,7 +108,8 @@ final class LoadStudy implements Study {
                 "Each arm read once to warm the page cache, then " + repetitions + " timed repetition(s), medians. "
                         + "Peak heap: the growth of the heap pools' peak usage over the load (the voxels themselves live in one "
                         + "direct buffer, outside the heap; direct memory in use after the load: " + directBytes()
-                        + " bytes).");
+                        + " bytes). Fresh memory: the time to allocate (and so fault in) a direct buffer of the voxel bytes "
+                        + "alone, which every load pays and cat does not (it reuses one small buffer).");
         if (!missing.isEmpty()) report.paragraph("Skipped (not in the shared datasets): " + String.join(", ", missing));
         report.csv("results.csv", table).table(table).summary(summary);
     }
@@ -130,6 +139,16 @@ final class LoadStudy implements Study {
         if (p.waitFor() != 0)
             throw new IllegalStateException(tool + " failed on " + files.get(0).getParent());
         return (System.nanoTime() - t0) / 1e6;
+    }
+
+    /** Milliseconds to allocate a direct buffer of {@code bytes}: zeroing it faults in every page. */
+    private static double timeAllocation(long bytes) {
+        System.gc();
+        long t0 = System.nanoTime();
+        ByteBuffer buffer = ByteBuffer.allocateDirect(Math.toIntExact(bytes));
+        double ms = (System.nanoTime() - t0) / 1e6;
+        if (buffer.capacity() != bytes) throw new IllegalStateException("allocated " + buffer.capacity());
+        return ms;
     }
 
     private static void resetPeaks() {
