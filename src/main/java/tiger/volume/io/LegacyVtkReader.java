@@ -15,7 +15,9 @@ import tiger.volume.VoxelType;
 
 /**
  * Legacy VTK {@code .vtk} files of {@code DATASET STRUCTURED_POINTS} in {@code BINARY} (always big-endian): reads
- * the first {@code SCALARS} array of the point data, skipping vector, normal and tensor arrays before it.
+ * the first {@code SCALARS} array of the point data, skipping vector, normal, tensor and field arrays before it,
+ * and any cell data (values per cell, between the points, which a volume of point samples does not hold) before
+ * the point data.
  */
 final class LegacyVtkReader implements VolumeReader {
     private static final String MAGIC = "# vtk DataFile";
@@ -56,7 +58,7 @@ final class LegacyVtkReader implements VolumeReader {
     /** Components of the attribute arrays that may precede the scalars. */
     private static final Map<String, Integer> SKIPPED_ATTRIBUTES = Map.of("VECTORS", 3, "NORMALS", 3, "TENSORS", 9);
     /** The structured points keywords whose values are kept. */
-    private static final Set<String> GEOMETRY = Set.of("DIMENSIONS", "SPACING", "ASPECT_RATIO", "ORIGIN", "POINT_DATA");
+    private static final Set<String> GEOMETRY = Set.of("DIMENSIONS", "SPACING", "ASPECT_RATIO", "ORIGIN");
 
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
@@ -77,7 +79,7 @@ final class LegacyVtkReader implements VolumeReader {
                 throw new VolumeException(path, "does not start with '" + MAGIC + "'");
             }
             header.readLine();
-            String format = nextLine(header, fields).trim();
+            String format = nextLine(header, fields, null).trim();
             if (!format.equalsIgnoreCase("BINARY")) {
                 throw fields.error("is in " + format + " format; only BINARY legacy VTK files are read");
             }
@@ -113,10 +115,28 @@ final class LegacyVtkReader implements VolumeReader {
      * header at the array's first byte; returns the array's type.
      */
     private static VoxelType scalarsHeader(AsciiHeader header, HeaderFields fields) throws VolumeException {
+        String section = null; // POINT_DATA or CELL_DATA, once one has started
+        long values = 0; // the values per component of the section's arrays
         while (true) {
-            String[] words = nextLine(header, fields).trim().split("\\s+", 2);
+            String line = nextLine(header, fields, section);
+            String[] words = line.trim().split("\\s+", 2);
             String keyword = words[0].toUpperCase(Locale.ROOT), rest = words.length > 1 ? words[1] : "";
-            if (keyword.equals("SCALARS")) {
+            if (keyword.equals("POINT_DATA") || keyword.equals("CELL_DATA")) {
+                section = keyword;
+                values = count(fields, keyword, rest);
+                if (section.equals("POINT_DATA")) fields.put(keyword, rest);
+                else if (values != cells(fields)) {
+                    throw fields.error("CELL_DATA " + values + " does not match DIMENSIONS "
+                            + fields.required("DIMENSIONS") + " (cells between the points: " + cells(fields) + ")");
+                }
+            } else if (keyword.equals("SCALARS") && "CELL_DATA".equals(section)) {
+                String[] scalars = rest.split("\\s+");
+                long components = scalars.length > 2 ? count(fields, "SCALARS", scalars[2]) : 1;
+                if (header.nextStartsWith("LOOKUP_TABLE")) header.readLine();
+                skip(header, fields, values * components, keyword, rest);
+            } else if (keyword.equals("FIELD") && section != null) {
+                skipField(header, fields, rest);
+            } else if (keyword.equals("SCALARS")) {
                 String[] scalars = rest.split("\\s+");
                 VoxelType type = scalars.length >= 2 ? SCALAR_TYPES.get(scalars[1].toLowerCase(Locale.ROOT)) : null;
                 if (type == null) {
@@ -128,9 +148,8 @@ final class LegacyVtkReader implements VolumeReader {
                 }
                 if (header.nextStartsWith("LOOKUP_TABLE")) header.readLine();
                 return type;
-            }
-            if (SKIPPED_ATTRIBUTES.containsKey(keyword)) {
-                skipArray(header, fields, keyword, rest);
+            } else if (SKIPPED_ATTRIBUTES.containsKey(keyword) && section != null) {
+                skip(header, fields, values * SKIPPED_ATTRIBUTES.get(keyword), keyword, rest);
             } else if (keyword.equals("DATASET")) {
                 if (!rest.trim().equalsIgnoreCase("STRUCTURED_POINTS")) {
                     throw fields.error("holds a " + rest.trim() + " dataset; only STRUCTURED_POINTS are read");
@@ -144,20 +163,62 @@ final class LegacyVtkReader implements VolumeReader {
         }
     }
 
-    private static void skipArray(AsciiHeader header, HeaderFields fields, String keyword, String rest)
+    /** The cells of the DIMENSIONS read so far: the product of each dimension less one (a flat one counts as 1). */
+    private static long cells(HeaderFields fields) throws VolumeException {
+        long cells = 1;
+        for (long d : fields.longs("DIMENSIONS", 3)) {
+            long f = Math.max(1, d - 1);
+            cells = cells > Long.MAX_VALUE / f ? Long.MAX_VALUE : cells * f;
+        }
+        return cells;
+    }
+
+    /** Skips the binary data of an array of {@code values} values whose type is the second word of {@code rest}. */
+    private static void skip(AsciiHeader header, HeaderFields fields, long values, String keyword, String rest)
             throws VolumeException {
         String[] words = rest.split("\\s+");
         Integer bytes = words.length >= 2 ? TYPE_BYTES.get(words[1].toLowerCase(Locale.ROOT)) : null;
         if (bytes == null) throw fields.error(keyword + " '" + rest + "' has an unknown type");
-        long points = fields.longs("POINT_DATA", 1)[0];
-        if (points < 0 || points > VoxelGrid.MAX_BYTES) throw fields.error("POINT_DATA " + points + " is out of range");
-        header.skip(points * SKIPPED_ATTRIBUTES.get(keyword) * bytes);
+        if (values > VoxelGrid.MAX_BYTES) throw fields.error(keyword + " '" + rest + "' holds too many values");
+        header.skip(values * bytes);
     }
 
-    /** The next line that is not blank; a missing one is an error. */
-    private static String nextLine(AsciiHeader header, HeaderFields fields) throws VolumeException {
+    /** Skips a FIELD's arrays, each a line {@code name components tuples type} and its data. */
+    private static void skipField(AsciiHeader header, HeaderFields fields, String rest) throws VolumeException {
+        String[] words = rest.split("\\s+");
+        long arrays = count(fields, "FIELD", words.length >= 2 ? words[1] : "");
+        for (long a = 0; a < arrays; a++) {
+            String array = nextLine(header, fields, "FIELD").trim();
+            String[] parts = array.split("\\s+");
+            if (parts.length != 4)
+                throw fields.error("FIELD array '" + array + "' is not 'name components tuples type'");
+            long components = count(fields, "FIELD", parts[1]), tuples = count(fields, "FIELD", parts[2]);
+            if (tuples > VoxelGrid.MAX_BYTES / Math.max(1, components))
+                throw fields.error("FIELD array '" + array + "' holds too many values");
+            skip(header, fields, components * tuples, "FIELD array", parts[2] + " " + parts[3]);
+        }
+    }
+
+    /** The count that {@code word} of a {@code keyword} line gives: a whole number, 0 to the largest volume's bytes. */
+    private static long count(HeaderFields fields, String keyword, String word) throws VolumeException {
+        String first = word.trim().split("\\s+")[0];
+        try {
+            long n = Long.parseLong(first);
+            if (n >= 0 && n <= VoxelGrid.MAX_BYTES) return n;
+        } catch (NumberFormatException e) {
+            // reported below
+        }
+        throw fields.error(keyword + " '" + word.trim() + "' needs a count from 0 to " + VoxelGrid.MAX_BYTES);
+    }
+
+    /** The next line that is not blank; a missing one is an error, which says if only cell data came. */
+    private static String nextLine(AsciiHeader header, HeaderFields fields, String section) throws VolumeException {
         for (String line; (line = header.readLine()) != null; ) {
             if (!line.isBlank()) return line;
+        }
+        if ("CELL_DATA".equals(section)) {
+            throw fields.error("holds only cell data (CELL_DATA), no POINT_DATA SCALARS: a volume needs values at the"
+                    + " grid's points, not in the cells between them");
         }
         throw fields.error("ends before its SCALARS point data");
     }

@@ -12,6 +12,11 @@ import tiger.volume.VoxelType;
 /**
  * How to read a volume: what headerless data cannot say about itself, what to do with NaN and infinite voxels,
  * and whom to tell about progress. Immutable; {@link #defaults()} suits every format that has a header.
+ *
+ * <p>The readers' messages name these options as the command line spells them, for its users and the API's
+ * alike: {@code --raw} is {@link Builder#raw}, {@code --slices} {@link Builder#slices}, {@code --replace-nan}
+ * {@link Builder#replaceNonFinite}, {@code --series} {@link Builder#series}, {@code --frame} {@link Builder#frame}
+ * and {@code --level} {@link Builder#level}.
  */
 public final class ReadOptions {
     private static final ReadOptions DEFAULTS = builder().build();

@@ -25,9 +25,7 @@ final class SliceSeriesReader implements VolumeReader {
     public Volume read(Path path, ReadOptions options) throws VolumeException {
         SliceRange range = options.slices()
                 .orElseThrow(() -> new VolumeException(
-                        path,
-                        "a slice series needs the index range of its files (--slices FIRST LAST on the command line,"
-                                + " ReadOptions.slices(first, last) in the API)"));
+                        path, "a slice series needs the index range of its files (option --slices FIRST LAST)"));
         Path name = path.getFileName();
         if (name == null) throw new VolumeException(path, "names no slice file pattern");
         SlicePattern pattern = SlicePattern.parse(path, path.toAbsolutePath().getParent(), name.toString());
@@ -45,9 +43,7 @@ final class SliceSeriesReader implements VolumeReader {
     private static Volume readHeaderless(Path path, List<Path> files, ReadOptions options) throws VolumeException {
         RawLayout layout = options.raw()
                 .orElseThrow(() -> new VolumeException(
-                        path,
-                        "headerless slices need their layout (--raw NX NY 0 TYPE ENDIAN [SX SY SZ] on the command line,"
-                                + " ReadOptions.raw in the API)"));
+                        path, "headerless slices need their layout (option --raw NX NY 0 TYPE ENDIAN [SX SY SZ])"));
         if (layout.nz() != 0 && layout.nz() != files.size()) {
             throw new VolumeException(
                     path, "layout says nz = " + layout.nz() + " but the range names " + files.size() + " slices");

@@ -78,8 +78,7 @@ public final class Volumes {
         if (!Files.exists(path)) throw new VolumeException(path, "no such file or folder");
         throw new VolumeException(
                 path,
-                "unknown volume format; a headerless file needs its layout"
-                        + " (--raw NX NY NZ TYPE ENDIAN [SX SY SZ] on the command line, ReadOptions.raw in the API)");
+                "unknown volume format; a headerless file needs its layout (option --raw NX NY NZ TYPE ENDIAN [SX SY SZ])");
     }
 
     /**

@@ -183,8 +183,7 @@ final class VoxelSink {
                 throw new VolumeException(
                         file,
                         "voxel (" + i + ", " + j + ", " + k + ") is " + v
-                                + "; ReadOptions.replaceNonFinite(value), on the command line --replace-nan VALUE,"
-                                + " reads such voxels as that value",
+                                + "; option --replace-nan VALUE reads such voxels as that value",
                         null);
             }
             double replacement = options.nonFiniteReplacement().getAsDouble();

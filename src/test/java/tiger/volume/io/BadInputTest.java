@@ -1,6 +1,7 @@
 package tiger.volume.io;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -238,12 +239,16 @@ class BadInputTest {
     void sliceSeriesWithoutTheOptionsItNeeds() throws Exception {
         FormatWriters.rawSlices(volume(VoxelType.UINT8), dir, "s%d.raw", 0, ByteOrder.LITTLE_ENDIAN, false);
         Path pattern = dir.resolve("s%d.raw");
-        assertFails(pattern, ReadOptions.defaults(), pattern, "needs the index range");
+        assertFails(
+                pattern,
+                ReadOptions.defaults(),
+                pattern,
+                "needs the index range of its files (option --slices FIRST LAST)");
         assertFails(
                 pattern,
                 ReadOptions.builder().slices(0, NZ - 1).build(),
                 pattern,
-                "headerless slices need their layout");
+                "headerless slices need their layout (option --raw NX NY 0 TYPE ENDIAN [SX SY SZ])");
     }
 
     @Test
@@ -297,6 +302,28 @@ class BadInputTest {
         assertFails(dir, ReadOptions.defaults(), junk, "ends inside its DICOM header");
     }
 
+    /** Cell data are values between the grid's points: a file of only those is refused, and so is a wrong count. */
+    @Test
+    void legacyVtkWithCellDataOnly() throws Exception {
+        String start = "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 3 3 2\n";
+        Path cells = dir.resolve("cells.vtk");
+        Files.write(cells, concat(start + "CELL_DATA 4\nSCALARS c float 1\nLOOKUP_TABLE default\n", new byte[16]));
+        assertFails(cells, ReadOptions.defaults(), cells, "holds only cell data (CELL_DATA), no POINT_DATA SCALARS");
+        Path wrong = dir.resolve("wrong.vtk");
+        Files.write(wrong, concat(start + "CELL_DATA 18\nSCALARS c float 1\nLOOKUP_TABLE default\n", new byte[72]));
+        assertFails(
+                wrong,
+                ReadOptions.defaults(),
+                wrong,
+                "CELL_DATA 18 does not match DIMENSIONS 3 3 2 (cells between the points: 4)");
+    }
+
+    private static byte[] concat(String text, byte[] data) {
+        byte[] head = text.getBytes(StandardCharsets.US_ASCII), all = Arrays.copyOf(head, head.length + data.length);
+        System.arraycopy(data, 0, all, head.length, data.length);
+        return all;
+    }
+
     @Test
     void unevenlySpacedDicomSlices() throws Exception {
         Volume v = volume(VoxelType.UINT8);
@@ -345,7 +372,7 @@ class BadInputTest {
     void unknownFormatAndMissingFile() throws Exception {
         Path unknown = dir.resolve("mystery.bin");
         Files.write(unknown, new byte[64]);
-        assertFails(unknown, ReadOptions.defaults(), unknown, "unknown volume format");
+        assertFails(unknown, ReadOptions.defaults(), unknown, "needs its layout (option --raw NX NY NZ TYPE ENDIAN");
         Path missing = dir.resolve("missing.nrrd");
         assertFails(missing, ReadOptions.defaults(), missing, "file not found");
         assertFails(dir.resolve("gone.bin"), ReadOptions.defaults(), dir.resolve("gone.bin"), "no such file or folder");
@@ -358,7 +385,10 @@ class BadInputTest {
         floats.putFloat(4 * (3 + NX * (2 + NY)), Float.NaN).putFloat(8, Float.NEGATIVE_INFINITY);
         Files.write(file, floats.array());
         assertFails(
-                file, raw(VoxelType.FLOAT32, NZ), file, "voxel (2, 0, 0) is -Infinity; ReadOptions.replaceNonFinite");
+                file,
+                raw(VoxelType.FLOAT32, NZ),
+                file,
+                "voxel (2, 0, 0) is -Infinity; option --replace-nan VALUE reads such voxels");
         Volume v = Volumes.read(
                 file, raw(VoxelType.FLOAT32, NZ).replaceNonFinite(-1).build());
         assertEquals(-1, v.value(3, 2, 1));
@@ -405,6 +435,9 @@ class BadInputTest {
                 e.getMessage().contains(named.getFileName().toString()),
                 "names " + named.getFileName() + ": " + e.getMessage());
         assertTrue(e.getMessage().contains(problem), "says '" + problem + "': " + e.getMessage());
+        assertFalse(
+                e.getMessage().matches("(?s).*(ReadOptions|Volumes\\.|[a-z]+[A-Z]\\w*\\(|\\w\\(\\)).*"),
+                "names no Java API: " + e);
         return e;
     }
 

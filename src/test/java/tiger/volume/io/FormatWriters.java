@@ -260,6 +260,14 @@ final class FormatWriters {
 
     /** Legacy VTK structured points, binary big-endian; {@code vectorsFirst} puts a vector array before the scalars. */
     static void legacyVtk(Volume v, Path file, boolean vectorsFirst) throws IOException {
+        legacyVtk(v, file, vectorsFirst, false);
+    }
+
+    /**
+     * As above; {@code cellDataFirst} puts cell data before the point data: scalars of another type, a field of
+     * two arrays and vectors, one value per cell.
+     */
+    static void legacyVtk(Volume v, Path file, boolean vectorsFirst, boolean cellDataFirst) throws IOException {
         String type = Map.of(
                         VoxelType.INT8,
                         "char",
@@ -283,8 +291,23 @@ final class FormatWriters {
         out.write(("# vtk DataFile Version 3.0\nwritten by a test\nBINARY\n\nDATASET STRUCTURED_POINTS\n"
                         + "DIMENSIONS " + v.nx() + " " + v.ny() + " " + v.nz() + "\nSPACING " + v.sx() + " " + v.sy()
                         + " " + v.sz()
-                        + "\nORIGIN 0 0 0\nPOINT_DATA " + points + "\n")
+                        + "\nORIGIN 0 0 0\n")
                 .getBytes(StandardCharsets.US_ASCII));
+        if (cellDataFirst) {
+            int cells = Math.max(1, v.nx() - 1) * Math.max(1, v.ny() - 1) * Math.max(1, v.nz() - 1);
+            out.write(("CELL_DATA " + cells + "\nSCALARS id double 1\nLOOKUP_TABLE default\n")
+                    .getBytes(StandardCharsets.US_ASCII));
+            out.write(new byte[cells * 8]);
+            out.write(
+                    ("\nFIELD FieldData 2\nflags 2 " + cells + " unsigned_char\n").getBytes(StandardCharsets.US_ASCII));
+            out.write(new byte[cells * 2]);
+            out.write(("\nweights 1 " + cells + " float\n").getBytes(StandardCharsets.US_ASCII));
+            out.write(new byte[cells * 4]);
+            out.write("\nVECTORS flux float\n".getBytes(StandardCharsets.US_ASCII));
+            out.write(new byte[cells * 12]);
+            out.write('\n');
+        }
+        out.write(("POINT_DATA " + points + "\n").getBytes(StandardCharsets.US_ASCII));
         if (vectorsFirst) {
             out.write("VECTORS flow float\n".getBytes(StandardCharsets.US_ASCII));
             out.write(new byte[(int) points * 3 * 4]);

@@ -151,9 +151,11 @@ class RoundTripTest {
     void legacyVtk(VoxelType type) throws Exception {
         Volume v = volume(type);
         for (boolean vectorsFirst : new boolean[] {false, true}) {
-            Path file = dir.resolve("v" + vectorsFirst + ".vtk");
-            FormatWriters.legacyVtk(v, file, vectorsFirst);
-            assertSame(v, Volumes.read(file), false);
+            for (boolean cellDataFirst : new boolean[] {false, true}) {
+                Path file = dir.resolve("v" + vectorsFirst + cellDataFirst + ".vtk");
+                FormatWriters.legacyVtk(v, file, vectorsFirst, cellDataFirst);
+                assertSame(v, Volumes.read(file), false);
+            }
         }
     }
 
