@@ -8,6 +8,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import tiger.math.Mat4;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
@@ -76,7 +77,40 @@ final class MetaImageReader implements VolumeReader {
                 : ByteOrder.LITTLE_ENDIAN;
         List<DataPart> parts =
                 parts(fields, header.local() ? List.of(path) : header.dataFiles(), header.localOffset(), grid);
-        return VoxelSource.of(path, grid, order, parts, 1, 0, false).read(options);
+        Volume volume = VoxelSource.of(path, grid, order, parts, 1, 0, false).read(options);
+        Mat4 affine = affine(fields, grid);
+        return affine == null ? volume : volume.withAffine(affine);
+    }
+
+    /**
+     * Index to RAS+, as ITK (which writes the format) reads the header: {@code TransformMatrix} (or
+     * {@code Rotation}, {@code Orientation}), each three numbers one voxel axis' direction, times the spacing, and
+     * {@code Offset} (or {@code Origin}, {@code Position}), in ITK's world, LPS, turned to RAS by negating x and y.
+     * Without a matrix the axes are ITK's default, x, y and z; null when the header has neither, or a value that is
+     * not finite. {@code AnatomicalOrientation} is not read: ITK reads the directions from the matrix alone.
+     */
+    private static Mat4 affine(HeaderFields fields, VoxelGrid grid) throws VolumeException {
+        String matrix = first(fields, "TransformMatrix", "Rotation", "Orientation");
+        String offset = first(fields, "Offset", "Origin", "Position");
+        if (matrix == null && offset == null) return null;
+        double[] axes = matrix == null ? new double[] {1, 0, 0, 0, 1, 0, 0, 0, 1} : fields.doubles(matrix, 9);
+        double[] origin = offset == null ? new double[3] : fields.doubles(offset, 3);
+        double[] spacing = {grid.sx(), grid.sy(), grid.sz()};
+        double[] rows = new double[16];
+        for (int d = 0; d < 3; d++) {
+            double flip = d < 2 ? -1 : 1;
+            for (int axis = 0; axis < 3; axis++) rows[4 * d + axis] = flip * axes[3 * axis + d] * spacing[axis];
+            rows[4 * d + 3] = flip * origin[d];
+        }
+        rows[15] = 1;
+        for (double x : rows) if (!Double.isFinite(x)) return null;
+        return Mat4.ofRows(rows);
+    }
+
+    /** The first of {@code names} the header has, or null. */
+    private static String first(HeaderFields fields, String... names) {
+        for (String name : names) if (fields.text(name).isPresent()) return name;
+        return null;
     }
 
     /**

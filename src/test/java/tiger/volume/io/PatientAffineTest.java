@@ -18,8 +18,8 @@ import tiger.volume.VoxelType;
 /**
  * The index-to-RAS+ affine the readers attach (docs/rendering.md section 7), against the matrix worked out by hand
  * from the header, with its orientation code: NIfTI's sform over its qform, the qform's quaternion and qfac,
- * DICOM's orientation and sorted positions (LPS negated to RAS), NRRD's space directions and origin; and none
- * for a file that places nothing.
+ * DICOM's orientation and sorted positions (LPS negated to RAS), NRRD's space directions and origin, MetaImage's
+ * TransformMatrix and Offset (LPS); and none for a file that places nothing.
  */
 class PatientAffineTest {
     private static final Volume SEED = TestVolumes.random(4, 3, 2, VoxelType.INT16, 1, 0);
@@ -91,6 +91,31 @@ class PatientAffineTest {
         Mat4 m = Volumes.read(file).affine().orElseThrow();
         assertRows(m, -0.5, 0, 0, -1, 0, 0, -1.25, -2, 0, -0.75, 0, 3);
         assertEquals("LIP", PatientOrientation.code(m));
+    }
+
+    @Test
+    void metaImageTransformMatrixColumnsAndOffsetInLps() throws Exception {
+        // ITK's reading: each three numbers one axis' direction; i runs +y (posterior), j runs -x (right) in LPS
+        Mat4 m = Volumes.read(metaImage("TransformMatrix = 0 1 0 -1 0 0 0 0 1\nOffset = 1 2 3\n"))
+                .affine()
+                .orElseThrow();
+        double sx = SEED.sx(), sy = SEED.sy(), sz = SEED.sz();
+        assertRows(m, 0, sy, 0, -1, -sx, 0, 0, -2, 0, 0, sz, 3);
+        assertEquals("PRS", PatientOrientation.code(m));
+        // the aliases, and ITK's default axes when only an origin is given
+        Mat4 origin = Volumes.read(metaImage("Origin = 4 5 6\n")).affine().orElseThrow();
+        assertRows(origin, -sx, 0, 0, -4, 0, -sy, 0, -5, 0, 0, sz, 6);
+        assertEquals("LPS", PatientOrientation.code(origin));
+        assertTrue(Volumes.read(metaImage("")).affine().isEmpty(), "no matrix, no offset: no affine");
+    }
+
+    /** A MetaImage of SEED whose header has {@code placement} lines before its data file. */
+    private Path metaImage(String placement) throws Exception {
+        Path header = dir.resolve("v" + System.nanoTime() + ".mhd");
+        FormatWriters.metaImage(SEED, header, ByteOrder.LITTLE_ENDIAN, false, false);
+        String text = Files.readString(header);
+        Files.writeString(header, text.replace("ElementDataFile", placement + "ElementDataFile"));
+        return header;
     }
 
     private Path nifti(java.util.function.Consumer<ByteBuffer> patch) throws Exception {
