@@ -29,7 +29,8 @@ final class DicomFrames {
     /** Frame {@code n} of {@code image}: {@link DicomImage#sliceBytes} bytes. */
     static byte[] read(DicomImage image, int n) throws VolumeException {
         if (!image.syntax().encapsulated()) return nativeFrame(image, n);
-        if (image.bitsAllocated() == 1 || image.bitsAllocated() == 32) {
+        // RLE takes any whole number of bytes per sample (one segment each); JPEG has no 32-bit samples
+        if (image.bitsAllocated() == 1 || (image.bitsAllocated() == 32 && image.syntax() != DicomSyntax.RLE)) {
             throw new VolumeException(
                     image.file(),
                     image.bitsAllocated() + "-bit samples in " + image.syntax().label

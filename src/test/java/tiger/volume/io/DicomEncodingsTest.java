@@ -75,7 +75,7 @@ class DicomEncodingsTest {
     @ParameterizedTest
     @EnumSource(
             value = VoxelType.class,
-            names = {"UINT8", "INT8", "INT16", "UINT16"})
+            names = {"UINT8", "INT8", "INT16", "UINT16", "INT32", "UINT32"})
     void rleLosslessReadsExactly(VoxelType type) throws Exception {
         // runs of repeats as well as literals: every other row constant
         Volume.Builder b = Volume.builder(NX, NY, NZ, type);
@@ -85,7 +85,8 @@ class DicomEncodingsTest {
         for (int n = 0; n < NX * NY * NZ; n++) {
             boolean flat = n / NX % 2 == 1;
             if (type.bytes() == 1) d.put(flat ? 5 : r.get(n));
-            else d.putShort(flat ? (short) -300 : r.getShort(2 * n));
+            else if (type.bytes() == 2) d.putShort(flat ? (short) -300 : r.getShort(2 * n));
+            else d.putInt(flat ? -300_000 : r.getInt(4 * n));
         }
         Volume v = b.build();
         DicomWriter.series(
