@@ -77,6 +77,7 @@ public class GradientSlider extends JComponent {
                     "thumb " + index + " of " + model.getValue().size());
         }
         int old = selectedIndex;
+        if (old == index) return;
         selectedIndex = index;
         firePropertyChange("selectedIndex", old, index);
         repaint();
@@ -95,6 +96,7 @@ public class GradientSlider extends JComponent {
         ValueRange old = dataRange;
         dataRange = Objects.requireNonNull(range, "range");
         firePropertyChange("dataRange", old, range);
+        repaint();
     }
 
     /** {@return what is painted behind the opacity curve, or null for nothing} */
@@ -122,10 +124,12 @@ public class GradientSlider extends JComponent {
         setUI(GradientSliderUI.createUI(this));
     }
 
-    /** Keeps the selection on a thumb that still exists when an edit or an undo removed thumbs. */
+    /**
+     * Keeps the selection on a thumb that still exists when an edit or an undo removed thumbs; the delegate repaints
+     * what the edit changed.
+     */
     private void modelChanged() {
         int size = model.getValue().size();
         if (selectedIndex >= size) setSelectedIndex(size - 1);
-        repaint();
     }
 }

@@ -4,6 +4,7 @@ import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Cursor;
 import java.awt.Dimension;
+import java.awt.Font;
 import java.awt.FontMetrics;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
@@ -22,19 +23,25 @@ import java.awt.geom.Line2D;
 import java.awt.geom.Path2D;
 import java.awt.geom.RoundRectangle2D;
 import java.awt.image.BufferedImage;
+import java.awt.image.DataBufferInt;
+import java.util.Arrays;
+import java.util.List;
 import java.util.Locale;
 import java.util.Set;
 import javax.swing.ActionMap;
 import javax.swing.InputMap;
 import javax.swing.JComponent;
 import javax.swing.KeyStroke;
+import javax.swing.Painter;
 import javax.swing.SwingUtilities;
+import javax.swing.event.ChangeListener;
 import javax.swing.plaf.ActionMapUIResource;
 import javax.swing.plaf.ComponentUI;
 import javax.swing.plaf.InputMapUIResource;
 import tiger.math.Rgba;
 import tiger.tf.ControlPoint;
 import tiger.tf.TransferFunction1D;
+import tiger.volume.ValueRange;
 
 /**
  * Paints a {@link GradientSlider} and turns its mouse and keyboard input into edits of its model; the gestures are
@@ -50,16 +57,28 @@ public class GradientSliderUI extends ComponentUI {
     private static final int GAP = 5;
     /** How far beyond the slider's top or bottom a dragged thumb must go to count as removed. */
     private static final int REMOVE_DISTANCE = 40;
+    /** The opacity of the TF's colour filled under the opacity curve, so that the grid and backdrop show through. */
+    private static final float FILL_OPACITY = 0.55f;
 
     private static final double STEP = 0.01, FINE_STEP = 0.001, OPACITY_STEP = 0.05, FINE_OPACITY_STEP = 0.01;
 
     private GradientSlider slider;
     private final Handler handler = new Handler();
-    /** The TF baked across the track, one texel per pixel column, kept until the TF or the width changes. */
+    private final ChangeListener repainter = e -> repaintChange();
+    private final Backbuffer buffer = new Backbuffer();
+    /** The curve area's frame, backdrop and grid, which no edit of the TF changes, for {@link #backgroundKey}. */
+    private BufferedImage background;
+
+    private BackgroundKey backgroundKey;
+    /**
+     * The TF baked across the track, one texel per pixel column, kept until the TF or the layout changes: the texels,
+     * the colour strip, and the curve area's fill under the opacity curve, written pixel by pixel (hundreds of
+     * one-pixel antialiased rectangles cost a paint more than everything else in it).
+     */
     private TransferFunction1D bakedSource;
 
     private float[] bakedTexels;
-    private BufferedImage bakedStrip;
+    private BufferedImage bakedStrip, bakedFill;
 
     /**
      * The UI factory Swing calls for a {@link GradientSlider}.
@@ -75,6 +94,7 @@ public class GradientSliderUI extends ComponentUI {
         slider = (GradientSlider) c;
         slider.addMouseListener(handler);
         slider.addMouseMotionListener(handler);
+        slider.getModel().addChangeListener(repainter);
         int ctrl = InputEvent.CTRL_DOWN_MASK;
         slider.setFocusTraversalKeys(
                 KeyboardFocusManager.FORWARD_TRAVERSAL_KEYS, Set.of(KeyStroke.getKeyStroke(KeyEvent.VK_TAB, ctrl)));
@@ -88,12 +108,15 @@ public class GradientSliderUI extends ComponentUI {
     public void uninstallUI(JComponent c) {
         slider.removeMouseListener(handler);
         slider.removeMouseMotionListener(handler);
+        slider.getModel().removeChangeListener(repainter);
         slider.setFocusTraversalKeys(KeyboardFocusManager.FORWARD_TRAVERSAL_KEYS, null);
         slider.setFocusTraversalKeys(KeyboardFocusManager.BACKWARD_TRAVERSAL_KEYS, null);
         SwingUtilities.replaceUIInputMap(slider, JComponent.WHEN_FOCUSED, null);
         SwingUtilities.replaceUIActionMap(slider, null);
         slider = null;
         bakedSource = null;
+        background = null;
+        backgroundKey = null;
     }
 
     @Override
@@ -127,55 +150,101 @@ public class GradientSliderUI extends ComponentUI {
 
     // ---- painting ----
 
+    /** Paints into the {@link Backbuffer}, within the clip, which after an edit is what {@link #repaintChange} asked. */
     @Override
     public void paint(Graphics graphics, JComponent c) {
-        Graphics2D g = (Graphics2D) graphics.create();
-        g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
-        g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
-        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+        Graphics2D target = (Graphics2D) graphics;
+        Graphics2D g = buffer.begin(target, c.getWidth(), c.getHeight());
+        antialias(g);
         Layout l = layout();
         TransferFunction1D tf = tf();
-        bake(tf, l.width);
+        bake(tf, l);
         paintCurveArea(g, l, tf);
         paintStrip(g, l);
         paintThumbs(g, l, tf);
         g.dispose();
+        buffer.show(target, c.getWidth(), c.getHeight());
     }
 
-    private void bake(TransferFunction1D tf, int width) {
-        if (tf == bakedSource && bakedStrip.getWidth() == width) return;
+    private static void antialias(Graphics2D g) {
+        g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+        g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
+        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+    }
+
+    /**
+     * After an edit, repaints the columns where the baked TF changed and around the thumbs that moved, not the whole
+     * slider: a thumb drag changes the TF between its neighbours only. Compares with the TF baked last, which every
+     * edit bakes here, so edits between two paints add up to the union of their areas in the repaint manager.
+     */
+    private void repaintChange() {
+        Rectangle area = changedArea();
+        if (area != null) slider.repaint(area);
+    }
+
+    /** The part of the slider that shows {@link #bakedSource} differently from the model's TF; null if none. */
+    private Rectangle changedArea() {
+        Layout l = layout();
+        TransferFunction1D before = bakedSource, now = tf();
+        float[] texels = bakedTexels;
+        if (before == null || !bakedFor(l) || before.size() != now.size()) {
+            return new Rectangle(0, 0, slider.getWidth(), slider.getHeight());
+        }
+        bake(now, l);
+        int from = Integer.MAX_VALUE, to = Integer.MIN_VALUE;
+        for (int x = 0; x < l.width; x++) {
+            if (!Arrays.equals(texels, 4 * x, 4 * x + 4, bakedTexels, 4 * x, 4 * x + 4)) {
+                from = Math.min(from, l.left + x);
+                to = Math.max(to, l.left + x);
+            }
+        }
+        for (int i = 0; i < now.size(); i++) {
+            if (now.point(i).equals(before.point(i))) continue;
+            for (ControlPoint p : List.of(before.point(i), now.point(i))) {
+                from = Math.min(from, l.x(p.position()));
+                to = Math.max(to, l.x(p.position()));
+            }
+        }
+        if (from > to) return null;
+        // a column's fill, the curve through it and any dot or thumb pointer drawn over it, with its outline
+        int margin = DOT_RADIUS + 3 + 3;
+        return new Rectangle(from - margin, 0, to - from + 2 * margin + 1, slider.getHeight());
+    }
+
+    private boolean bakedFor(Layout l) {
+        return bakedStrip.getWidth() == l.width && bakedFill.getHeight() == fillHeight(l);
+    }
+
+    /** Rows from opacity 1 to opacity 0, both included. */
+    private static int fillHeight(Layout l) {
+        return l.y(0) - l.y(1) + 1;
+    }
+
+    private void bake(TransferFunction1D tf, Layout l) {
+        if (tf == bakedSource && bakedFor(l)) return;
+        int width = l.width, height = fillHeight(l);
         bakedTexels = tf.bake(width).texels();
         bakedStrip = new BufferedImage(width, 1, BufferedImage.TYPE_INT_ARGB);
+        bakedFill = new BufferedImage(width, height, BufferedImage.TYPE_INT_ARGB);
+        int[] strip = ((DataBufferInt) bakedStrip.getRaster().getDataBuffer()).getData();
+        int[] fill = ((DataBufferInt) bakedFill.getRaster().getDataBuffer()).getData();
         for (int x = 0; x < width; x++) {
             int at = 4 * x;
-            bakedStrip.setRGB(
-                    x,
-                    0,
-                    RgbaColors.argb(bakedTexels[at], bakedTexels[at + 1], bakedTexels[at + 2], bakedTexels[at + 3]));
+            float r = bakedTexels[at], g = bakedTexels[at + 1], b = bakedTexels[at + 2];
+            strip[x] = RgbaColors.argb(r, g, b, bakedTexels[at + 3]);
+            int colour = RgbaColors.argb(r, g, b, FILL_OPACITY);
+            for (int row = l.y(bakedTexels[at + 3]) - l.y(1); row < height; row++) fill[row * width + x] = colour;
         }
         bakedSource = tf;
     }
 
     private void paintCurveArea(Graphics2D g, Layout l, TransferFunction1D tf) {
         Rectangle box = l.curveBox;
-        Shape frame = new RoundRectangle2D.Float(box.x, box.y, box.width, box.height, 8, 8);
-        g.setColor(EditorColors.plotBackground());
-        g.fill(frame);
+        Shape frame = curveFrame(box);
+        g.drawImage(background(g, l), box.x, box.y, box.width, box.height, null);
         Shape clip = g.getClip();
-        g.clip(frame);
-        if (slider.getBackdrop() != null) {
-            Graphics2D b = (Graphics2D) g.create(l.left, box.y, l.width, box.height);
-            slider.getBackdrop().paint(b, slider, l.width, box.height);
-            b.dispose();
-        }
-        paintGrid(g, l);
-        int floor = l.y(0);
-        for (int x = 0; x < l.width; x++) {
-            int at = 4 * x;
-            int top = l.y(bakedTexels[at + 3]);
-            g.setColor(new Color(bakedTexels[at], bakedTexels[at + 1], bakedTexels[at + 2], 0.55f));
-            g.fillRect(l.left + x, top, 1, floor - top + 1);
-        }
+        g.clip(box); // a rectangle: Java2D clips each antialiased shape to a rounded one slowly
+        g.drawImage(bakedFill, l.left, l.y(1), null);
         Path2D.Double curve = new Path2D.Double();
         int[] order = tf.indicesByPosition();
         curve.moveTo(l.left, l.y(tf.point(order[0]).colour().a()));
@@ -195,6 +264,62 @@ public class GradientSliderUI extends ComponentUI {
         g.setColor(EditorColors.border());
         g.draw(frame);
         for (int i : paintOrder(order)) paintDot(g, l, tf.point(i), i == slider.getSelectedIndex());
+    }
+
+    private static Shape curveFrame(Rectangle box) {
+        return new RoundRectangle2D.Float(box.x, box.y, box.width, box.height, 8, 8);
+    }
+
+    /** What the curve area's background depends on; the device scale, so that it stays sharp on a scaled screen. */
+    private record BackgroundKey(
+            Rectangle box,
+            int left,
+            int width,
+            Painter<?> backdrop,
+            ValueRange range,
+            Font font,
+            double sx,
+            double sy) {}
+
+    /**
+     * The curve area's frame filled, the backdrop and the grid, in device pixels of {@code g}; redrawn only when
+     * the size, the backdrop, the data range or the font change, as the histogram's long antialiased outline is
+     * most of a paint's cost.
+     */
+    private BufferedImage background(Graphics2D g, Layout l) {
+        Rectangle box = l.curveBox;
+        double sx = g.getTransform().getScaleX(), sy = g.getTransform().getScaleY();
+        BackgroundKey key = new BackgroundKey(
+                new Rectangle(box),
+                l.left,
+                l.width,
+                slider.getBackdrop(),
+                slider.getDataRange(),
+                slider.getFont(),
+                sx,
+                sy);
+        if (key.equals(backgroundKey)) return background;
+        background = new BufferedImage(
+                Math.max(1, (int) Math.ceil(box.width * sx)),
+                Math.max(1, (int) Math.ceil(box.height * sy)),
+                BufferedImage.TYPE_INT_ARGB_PRE);
+        Graphics2D b = background.createGraphics();
+        antialias(b);
+        b.scale(sx, sy);
+        b.translate(-box.x, -box.y);
+        Shape frame = curveFrame(box);
+        b.setColor(EditorColors.plotBackground());
+        b.fill(frame);
+        b.clip(frame);
+        if (slider.getBackdrop() != null) {
+            Graphics2D h = (Graphics2D) b.create(l.left, box.y, l.width, box.height);
+            slider.getBackdrop().paint(h, slider, l.width, box.height);
+            h.dispose();
+        }
+        paintGrid(b, l);
+        b.dispose();
+        backgroundKey = key;
+        return background;
     }
 
     /** Faint lines at quarters of opacity and of the value range, the value ones labelled in data units. */
