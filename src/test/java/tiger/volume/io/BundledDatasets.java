@@ -1,6 +1,7 @@
 package tiger.volume.io;
 
 import java.nio.ByteOrder;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
@@ -8,13 +9,28 @@ import tiger.volume.VoxelType;
 
 /**
  * The datasets the repository itself carries in {@code datasets/} (see each folder's ATTRIBUTION.md), so that a
- * bare clone runs the real-data tests; only the large volumes come from {@code ../shared} ({@link SharedDatasets}).
+ * bare clone runs the real-data tests: the engine CT and the small VTKData volumes (headsq, headmr, avg152T1,
+ * hydrogen, ironprot, neghip), 5 MB in all. Only the larger volumes come from {@code ../shared}
+ * ({@link SharedDatasets}), and their tests skip without it.
  */
 public final class BundledDatasets {
+    private static final Path ROOT = Path.of("datasets");
     /** The engine block CT, 256×256×128 8-bit little-endian raw, gzip-compressed. */
-    public static final Path ENGINE = Path.of("datasets/engine/engine_256x256x128_uint8.raw.gz");
+    public static final Path ENGINE = ROOT.resolve("engine/engine_256x256x128_uint8.raw.gz");
 
     private BundledDatasets() {}
+
+    /**
+     * The bundled dataset's folder, named as in {@code ../shared/datasets}; a test run outside the checkout's root
+     * fails here, saying where it looked, rather than skipping.
+     */
+    static Path folder(String name) {
+        Path folder = ROOT.resolve(name);
+        if (!Files.isDirectory(folder)) {
+            throw new AssertionError("bundled dataset folder " + folder.toAbsolutePath() + " is missing");
+        }
+        return folder;
+    }
 
     public static Volume engine() throws VolumeException {
         return Volumes.read(

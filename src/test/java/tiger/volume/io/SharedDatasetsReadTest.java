@@ -23,7 +23,9 @@ import tiger.volume.VoxelType;
 
 /**
  * One test per dataset of {@code ../shared/datasets}: dims, spacing, type and value range as its README states
- * them, and voxels of one slice against the file's bytes read here with plain java.nio at their known offsets.
+ * them, and voxels of one slice against the file's bytes read here with plain java.nio at their known offsets. The
+ * engine and the small volumes are read from the copies {@code datasets/} bundles ({@link BundledDatasets}), so
+ * they run in a bare clone; the others skip without {@code ../shared}.
  */
 class SharedDatasetsReadTest {
     /** The value the file holds at voxel (i, j) of the slice under test. */
@@ -47,7 +49,7 @@ class SharedDatasetsReadTest {
 
     @Test
     void engine() throws Exception {
-        Path raw = folder("engine").resolve("engine_256x256x128_uint8.raw");
+        Path raw = BundledDatasets.ENGINE;
         Volume v = Volumes.read(
                 raw,
                 ReadOptions.builder()
@@ -102,7 +104,7 @@ class SharedDatasetsReadTest {
 
     @Test
     void headsq() throws Exception {
-        Path folder = folder("headsq");
+        Path folder = BundledDatasets.folder("headsq");
         Volume v = Volumes.read(folder.resolve("quarter.nhdr"));
         assertVolume(v, 64, 64, 93, VoxelType.INT16, 3.2, 3.2, 1.5, 0, 3926);
         ByteBuffer file = bytes(folder.resolve("quarter.47"), LITTLE_ENDIAN);
@@ -111,7 +113,7 @@ class SharedDatasetsReadTest {
 
     @Test
     void headmr() throws Exception {
-        Path folder = folder("headmr");
+        Path folder = BundledDatasets.folder("headmr");
         Volume v = Volumes.read(folder.resolve("HeadMRVolume.mhd"));
         assertVolume(v, 48, 62, 42, VoxelType.UINT8, 4, 4, 4, 0, 255);
         ByteBuffer file = bytes(folder.resolve("HeadMRVolume.raw"), LITTLE_ENDIAN);
@@ -120,7 +122,7 @@ class SharedDatasetsReadTest {
 
     @Test
     void avg152T1() throws Exception {
-        Path nii = folder("avg152T1").resolve("avg152T1_RL_nifti.nii.gz");
+        Path nii = BundledDatasets.folder("avg152T1").resolve("avg152T1_RL_nifti.nii.gz");
         Volume v = Volumes.read(nii);
         assertVolume(v, 91, 109, 91, VoxelType.UINT8, 2, 2, 2, 0, 255);
         ByteBuffer file = bytes(nii, BIG_ENDIAN);
@@ -130,7 +132,7 @@ class SharedDatasetsReadTest {
 
     @Test
     void hydrogen() throws Exception {
-        Path vti = folder("hydrogen").resolve("hydrogen.vti");
+        Path vti = BundledDatasets.folder("hydrogen").resolve("hydrogen.vti");
         Volume v = Volumes.read(vti);
         assertVolume(v, 64, 64, 64, VoxelType.FLOAT32, 1, 1, 1, 0, 1);
         ByteBuffer values = inflateInlineVtkArray(vti);
@@ -139,7 +141,7 @@ class SharedDatasetsReadTest {
 
     @Test
     void ironprot() throws Exception {
-        Path vtk = folder("ironprot").resolve("ironProt.vtk");
+        Path vtk = BundledDatasets.folder("ironprot").resolve("ironProt.vtk");
         Volume v = Volumes.read(vtk);
         assertVolume(v, 68, 68, 68, VoxelType.UINT8, 1, 1, 1, 0, 255);
         ByteBuffer file = bytes(vtk, BIG_ENDIAN);
@@ -159,7 +161,7 @@ class SharedDatasetsReadTest {
 
     @Test
     void neghip() throws Exception {
-        Path slc = folder("neghip").resolve("neghip.slc");
+        Path slc = BundledDatasets.folder("neghip").resolve("neghip.slc");
         Volume v = Volumes.read(slc);
         assertVolume(v, 66, 66, 66, VoxelType.UINT8, 1, 1, 1, 0, 255);
         byte[] slice = decodeSlcSlice(slc, 33, 66 * 66);
