@@ -7,6 +7,11 @@ import tiger.volume.ValueRange;
 final class DataValues {
     private DataValues() {}
 
+    /** {@code x} clamped into [0, 1]: a pointer beyond a plot's edge stands for the value at the edge. */
+    static double clampNormalized(double x) {
+        return x < 0 ? 0 : (x > 1 ? 1 : x);
+    }
+
     static double toData(ValueRange range, double normalized) {
         return range.lo() + normalized * (range.hi() - range.lo());
     }

@@ -9,7 +9,6 @@ import java.awt.FontMetrics;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
 import java.awt.Insets;
-import java.awt.KeyboardFocusManager;
 import java.awt.Point;
 import java.awt.Rectangle;
 import java.awt.RenderingHints;
@@ -27,7 +26,6 @@ import java.awt.image.DataBufferInt;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
-import java.util.Set;
 import javax.swing.ActionMap;
 import javax.swing.InputMap;
 import javax.swing.JComponent;
@@ -35,9 +33,7 @@ import javax.swing.KeyStroke;
 import javax.swing.Painter;
 import javax.swing.SwingUtilities;
 import javax.swing.event.ChangeListener;
-import javax.swing.plaf.ActionMapUIResource;
 import javax.swing.plaf.ComponentUI;
-import javax.swing.plaf.InputMapUIResource;
 import tiger.math.Rgba;
 import tiger.tf.ControlPoint;
 import tiger.tf.TransferFunction1D;
@@ -92,27 +88,14 @@ public class GradientSliderUI extends ComponentUI {
     @Override
     public void installUI(JComponent c) {
         slider = (GradientSlider) c;
-        slider.addMouseListener(handler);
-        slider.addMouseMotionListener(handler);
         slider.getModel().addChangeListener(repainter);
-        int ctrl = InputEvent.CTRL_DOWN_MASK;
-        slider.setFocusTraversalKeys(
-                KeyboardFocusManager.FORWARD_TRAVERSAL_KEYS, Set.of(KeyStroke.getKeyStroke(KeyEvent.VK_TAB, ctrl)));
-        slider.setFocusTraversalKeys(
-                KeyboardFocusManager.BACKWARD_TRAVERSAL_KEYS,
-                Set.of(KeyStroke.getKeyStroke(KeyEvent.VK_TAB, ctrl | InputEvent.SHIFT_DOWN_MASK)));
-        installKeys();
+        Actions.installEditorInput(slider, handler, this::bindKeys);
     }
 
     @Override
     public void uninstallUI(JComponent c) {
-        slider.removeMouseListener(handler);
-        slider.removeMouseMotionListener(handler);
         slider.getModel().removeChangeListener(repainter);
-        slider.setFocusTraversalKeys(KeyboardFocusManager.FORWARD_TRAVERSAL_KEYS, null);
-        slider.setFocusTraversalKeys(KeyboardFocusManager.BACKWARD_TRAVERSAL_KEYS, null);
-        SwingUtilities.replaceUIInputMap(slider, JComponent.WHEN_FOCUSED, null);
-        SwingUtilities.replaceUIActionMap(slider, null);
+        Actions.uninstallEditorInput(slider, handler);
         slider = null;
         bakedSource = null;
         background = null;
@@ -456,7 +439,7 @@ public class GradientSliderUI extends ComponentUI {
         }
 
         double position(int x) {
-            return clamp((x - left) / (double) width);
+            return DataValues.clampNormalized((x - left) / (double) width);
         }
 
         private int opacityBottom() {
@@ -472,7 +455,7 @@ public class GradientSliderUI extends ComponentUI {
         }
 
         double alpha(int y) {
-            return clamp((opacityBottom() - y) / (double) (opacityBottom() - opacityTop()));
+            return DataValues.clampNormalized((opacityBottom() - y) / (double) (opacityBottom() - opacityTop()));
         }
 
         boolean inCurveBox(Point p) {
@@ -483,10 +466,6 @@ public class GradientSliderUI extends ComponentUI {
         boolean isFarOff(int y) {
             return y < curveBox.y - REMOVE_DISTANCE || y > thumbBottom + REMOVE_DISTANCE;
         }
-    }
-
-    private static double clamp(double x) {
-        return x < 0 ? 0 : (x > 1 ? 1 : x);
     }
 
     private enum Part {
@@ -528,7 +507,7 @@ public class GradientSliderUI extends ComponentUI {
         int i = slider.getSelectedIndex();
         if (i < 0) return;
         ControlPoint p = tf().point(i);
-        edit(tf().withPoint(i, p.withPosition(clamp(p.position() + delta))));
+        edit(tf().withPoint(i, p.withPosition(DataValues.clampNormalized(p.position() + delta))));
     }
 
     private void changeSelectedOpacity(double delta) {
@@ -538,7 +517,8 @@ public class GradientSliderUI extends ComponentUI {
         edit(tf().withPoint(
                         i,
                         p.withColour(RgbaColors.withAlpha(
-                                p.colour(), clamp(p.colour().a() + delta)))));
+                                p.colour(),
+                                DataValues.clampNormalized(p.colour().a() + delta)))));
     }
 
     /** Removes the selected thumb and selects its neighbour along the slider, so that Delete can be repeated. */
@@ -602,9 +582,7 @@ public class GradientSliderUI extends ComponentUI {
         if (slider.getSelectedIndex() >= 0) editColour(slider.getSelectedIndex());
     }
 
-    private void installKeys() {
-        InputMap keys = new InputMapUIResource();
-        ActionMap actions = new ActionMapUIResource();
+    private void bindKeys(InputMap keys, ActionMap actions) {
         int shift = InputEvent.SHIFT_DOWN_MASK;
         Actions.bind(keys, actions, "nextThumb", () -> selectAlong(1), key(KeyEvent.VK_TAB, 0));
         Actions.bind(keys, actions, "previousThumb", () -> selectAlong(-1), key(KeyEvent.VK_TAB, shift));
@@ -667,8 +645,6 @@ public class GradientSliderUI extends ComponentUI {
                 this::editSelectedColour,
                 key(KeyEvent.VK_ENTER, 0),
                 key(KeyEvent.VK_SPACE, 0));
-        SwingUtilities.replaceUIInputMap(slider, JComponent.WHEN_FOCUSED, keys);
-        SwingUtilities.replaceUIActionMap(slider, actions);
     }
 
     private static KeyStroke key(int code, int modifiers) {

@@ -12,6 +12,7 @@ import java.util.List;
 import java.util.Objects;
 import java.util.function.Supplier;
 import javax.swing.Action;
+import javax.swing.BorderFactory;
 import javax.swing.InputMap;
 import javax.swing.JButton;
 import javax.swing.JComponent;
@@ -266,6 +267,18 @@ public class TransferFunctionEditor extends JPanel {
         saved = tf;
         firePropertyChange(FILE_PROPERTY, old, png);
         documentChanged();
+    }
+
+    /**
+     * The layout the 1D and 2D editors share: {@code plot} filling {@code part} in a margin, its inspector beneath
+     * and {@code tools}, if not null, above.
+     */
+    static void layOutPart(JPanel part, JComponent tools, JComponent plot, JComponent inspector) {
+        part.setLayout(new BorderLayout(0, 6));
+        part.setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
+        if (tools != null) part.add(tools, BorderLayout.NORTH);
+        part.add(plot, BorderLayout.CENTER);
+        part.add(inspector, BorderLayout.SOUTH);
     }
 
     private static TransferFunction1D newOneDimensional() {

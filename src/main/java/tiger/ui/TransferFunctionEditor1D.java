@@ -1,7 +1,5 @@
 package tiger.ui;
 
-import java.awt.BorderLayout;
-import javax.swing.BorderFactory;
 import javax.swing.JPanel;
 import tiger.tf.TransferFunction1D;
 import tiger.volume.ValueRange;
@@ -20,12 +18,9 @@ public class TransferFunctionEditor1D extends JPanel {
      * @param model the TF edited
      */
     public TransferFunctionEditor1D(TransferFunctionModel<TransferFunction1D> model) {
-        super(new BorderLayout(0, 6));
-        setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
         slider = new GradientSlider(model);
         slider.setName("gradientSlider");
-        add(slider, BorderLayout.CENTER);
-        add(new ThumbInspector(slider), BorderLayout.SOUTH);
+        TransferFunctionEditor.layOutPart(this, null, slider, new ThumbInspector(slider));
     }
 
     /** {@return the gradient slider that shows and edits the TF} */

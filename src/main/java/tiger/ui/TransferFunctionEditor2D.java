@@ -1,6 +1,5 @@
 package tiger.ui;
 
-import java.awt.BorderLayout;
 import java.awt.FlowLayout;
 import java.util.EnumMap;
 import java.util.Locale;
@@ -28,13 +27,9 @@ public class TransferFunctionEditor2D extends JPanel {
      * @param model the TF edited
      */
     public TransferFunctionEditor2D(TransferFunctionModel<TransferFunction2D> model) {
-        super(new BorderLayout(0, 6));
-        setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
         canvas = new WidgetCanvas(model);
         canvas.setName("widgetCanvas");
-        add(tools(), BorderLayout.NORTH);
-        add(canvas, BorderLayout.CENTER);
-        add(new WidgetInspector(canvas), BorderLayout.SOUTH);
+        TransferFunctionEditor.layOutPart(this, tools(), canvas, new WidgetInspector(canvas));
     }
 
     private JPanel tools() {

@@ -44,8 +44,8 @@ final class WidgetInspector extends JPanel {
         opacity.addChangeListener(e ->
                 apply(opacity, w -> w.withColour(RgbaColors.withAlpha(w.colour(), opacity.getValue()))));
         softness.addChangeListener(e -> apply(softness, w -> w.withSoftness(softness.getValue())));
-        colour.addActionListener(e -> canvas.editColour(canvas.getSelectedIndex()));
-        remove.addActionListener(e -> canvas.removeSelected());
+        colour.addActionListener(e -> canvas.getUI().editColour(canvas.getSelectedIndex()));
+        remove.addActionListener(e -> canvas.getUI().removeSelected());
         canvas.getModel().addChangeListener(e -> refresh());
         canvas.addPropertyChangeListener("selectedIndex", e -> refresh());
 

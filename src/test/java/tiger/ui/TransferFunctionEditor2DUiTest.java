@@ -100,6 +100,36 @@ class TransferFunctionEditor2DUiTest {
         assertEquals(0, widgets().widgets().size(), "Delete removes the selected widget");
     }
 
+    /** The key bindings the canvas's UI delegate installs: Tab selects, an arrow moves by 1%, Delete removes. */
+    @Test
+    void theKeyboardSelectsMovesAndRemovesWidgets() {
+        person.window.menuItemWithPath("Presets", "New 2D").click();
+        WidgetCanvas canvas = person.window.robot().finder().findByName("widgetCanvas", WidgetCanvas.class);
+        Rgba orange = new Rgba(1, 0.5, 0, 0.6);
+        onEdt(() -> {
+            canvas.getModel()
+                    .setValue(TransferFunction2D.of(
+                            new RectangleWidget(0.2, 0.2, 0.3, 0.4, orange, 0.3),
+                            new RectangleWidget(0.6, 0.5, 0.7, 0.7, orange, 0.3)));
+            return null;
+        });
+        person.click(canvas, pixel(canvas, 0.9, 0.9));
+        assertEquals(-1, (int) onEdt(canvas::getSelectedIndex), "a press on empty space selects nothing");
+        person.key(KeyEvent.VK_TAB);
+        assertEquals(0, (int) onEdt(canvas::getSelectedIndex), "Tab selects the first widget");
+        person.key(KeyEvent.VK_RIGHT);
+        RectangleWidget moved = (RectangleWidget) widgets().widgets().get(0);
+        assertEquals(0.21, moved.left(), 1e-9, "Right moves it by 1% of the value range");
+        assertEquals(0.31, moved.right(), 1e-9);
+        assertEquals(0.2, moved.bottom(), 1e-9, "and not along the gradient");
+        person.key(KeyEvent.VK_TAB);
+        assertEquals(1, (int) onEdt(canvas::getSelectedIndex), "Tab selects the next");
+        person.key(KeyEvent.VK_DELETE);
+        assertEquals(1, widgets().widgets().size(), "Delete removes the selected widget");
+        assertEquals(0.21, ((RectangleWidget) widgets().widgets().get(0)).left(), 1e-9, "the other stays");
+        assertEquals(-1, (int) onEdt(canvas::getSelectedIndex));
+    }
+
     @Test
     void aPngWithoutSidecarOpensReadOnly(@TempDir Path dir) throws IOException {
         Path png = dir.resolve("plain.png");
@@ -115,7 +145,7 @@ class TransferFunctionEditor2DUiTest {
     }
 
     private static Point pixel(WidgetCanvas canvas, double value, double gradient) {
-        return onEdt(() -> canvas.pixelOf(value, gradient));
+        return onEdt(() -> canvas.getUI().pixelOf(value, gradient));
     }
 
     private static void assertRgba8(Rgba expected, Rgba actual) {
