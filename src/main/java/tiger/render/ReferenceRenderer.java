@@ -46,7 +46,8 @@ public final class ReferenceRenderer {
 
     /**
      * Renders one image with opaque geometry (docs/rendering.md section 8): each ray ends where it meets a surface,
-     * and that surface's colour is the pixel's background. Otherwise as {@link #render(RenderSettings)}.
+     * and that surface's colour is the pixel's background; the pixel is then opaque (its alpha 1). Otherwise as
+     * {@link #render(RenderSettings)}.
      * @param settings the settings
      * @param surfaces the geometry, asked once per pixel
      * @return the unquantized image and its sample count
@@ -70,7 +71,7 @@ public final class ReferenceRenderer {
                 rgba[at] = c.r() + (1 - c.alpha()) * b.r();
                 rgba[at + 1] = c.g() + (1 - c.alpha()) * b.g();
                 rgba[at + 2] = c.b() + (1 - c.alpha()) * b.b();
-                rgba[at + 3] = c.alpha();
+                rgba[at + 3] = hit == null ? c.alpha() : 1; // over opaque geometry the pixel is opaque
                 rowSamples[py] += c.samples();
             }
         });

@@ -114,7 +114,7 @@ public final class VolumeRenderer implements GLResource {
 
     /**
      * Ends each ray at {@code g}'s opaque meshes and composites over their colour (docs/rendering.md section 8), or,
-     * with null, renders without geometry (the default). The geometry is the caller's: draw it
+     * with null, renders without geometry (the default). Pixels over the meshes are opaque ({@link #imageWithAlpha}). The geometry is the caller's: draw it
      * ({@link OpaqueGeometry#draw}) with each frame's settings and model matrix before {@link #render}.
      * @param g the geometry, or null
      */

@@ -15,7 +15,9 @@ float geometryDistance(ivec2 pixel) {
     return m.z > 0.5 ? m.x / (m.y - z) : m.x + m.y * z;
 }
 
-// The pixel's background: the geometry's colour where it was drawn, else the scene's.
-vec3 geometryBackground(ivec2 pixel, vec3 background) {
-    return texelFetch(geometryDepth, pixel, 0).r < 1.0 ? texelFetch(geometryColour, pixel, 0).rgb : background;
+// The pixel's background with its opacity: the geometry's colour, opaque, where it was drawn, else the scene's,
+// which the composite's alpha leaves transparent.
+vec4 geometryBackground(ivec2 pixel, vec3 background) {
+    bool drawn = texelFetch(geometryDepth, pixel, 0).r < 1.0;
+    return drawn ? vec4(texelFetch(geometryColour, pixel, 0).rgb, 1.0) : vec4(background, 0.0);
 }

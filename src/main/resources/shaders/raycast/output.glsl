@@ -6,10 +6,10 @@ layout(location = 1) out vec4 fragStats;
 
 void writePixel(vec3 colour, float alpha, int samples, int leaps) {
 #ifdef GEOMETRY
-    vec3 b = geometryBackground(ivec2(gl_FragCoord.xy), background);
+    vec4 b = geometryBackground(ivec2(gl_FragCoord.xy), background);
 #else
-    vec3 b = background;
+    vec4 b = vec4(background, 0.0);
 #endif
-    fragColour = vec4(colour + (1.0 - alpha) * b, alpha);
+    fragColour = vec4(colour + (1.0 - alpha) * b.rgb, max(alpha, b.a)); // over opaque geometry the pixel is opaque
     fragStats = vec4(float(samples), float(leaps), 0.0, 1.0);
 }

@@ -95,7 +95,7 @@ class OpaqueGeometryGLTest {
 
     /**
      * Pixels known without the reference: through a transparent volume every pixel the cube covers is the cube's
-     * exact colour, 8-bit for 8-bit, and the rest the background; and a ray that misses the cube gives the pixel it
+     * exact colour, 8-bit for 8-bit, and opaque, and the rest the background, transparent; and a ray that misses the cube gives the pixel it
      * gives without geometry, bit for bit (the silhouette's pixels left out).
      */
     @Test
@@ -160,7 +160,7 @@ class OpaqueGeometryGLTest {
         assertTrue(e.getMessage().contains("draw it with the frame's settings"), e.getMessage());
     }
 
-    /** Each case rendered with the cube and without it: {@code {with, without}}. */
+    /** Each case rendered with the cube and without it, and with it as an image with alpha: {@code {with, without, alpha}}. */
     static List<BufferedImage[]> render(Volume v, List<RenderSettings> cases) throws Exception {
         return GLTestContext.get().call(gl -> {
             VolumeTexture texture = new VolumeTexture(v);
@@ -173,10 +173,10 @@ class OpaqueGeometryGLTest {
                     geometry.draw(gl, s, Mat4.identity(), CUBE);
                     renderer.setGeometry(geometry);
                     renderer.render(gl, s);
-                    BufferedImage with = renderer.image(gl);
+                    BufferedImage with = renderer.image(gl), withAlpha = renderer.imageWithAlpha(gl);
                     renderer.setGeometry(null);
                     renderer.render(gl, s);
-                    images.add(new BufferedImage[] {with, renderer.image(gl)});
+                    images.add(new BufferedImage[] {with, renderer.image(gl), withAlpha});
                 }
                 return images;
             } finally {

@@ -84,6 +84,52 @@ class ReferenceRendererTest {
         }
     }
 
+    /**
+     * Opaque geometry ends the ray (docs/rendering.md section 8): a plane z = z_g facing the camera, seen down −z
+     * through the slab of half-depth ⅛ = 2δ. Inside the slab at z_g = 0 each ray keeps L = ⅛ = 2δ, so
+     * {@code A = 1 − (1 − α)²} over the plane's colour and the pixel is opaque; in front of the slab the pixel is the
+     * plane's colour and no sample is taken; behind it the plane is just the background.
+     */
+    @Test
+    void opaqueGeometryEndsTheRayAndIsItsBackground() {
+        Volume slab = SyntheticVolumes.constant(16, 16, 4, 3);
+        float alpha = 0.3f;
+        Rgb colour = new Rgb(1, 0.5, 0.25), plane = new Rgb(0.9, 0.1, 0.3);
+        RenderSettings settings = RenderSettings.builder(10, 10)
+                .camera(STRAIGHT_ON)
+                .ertThreshold(1)
+                .background(GREY_BLUE)
+                .transferFunction1D(uniformTf(1, 0.5f, 0.25f, alpha))
+                .build();
+        ReferenceRenderer renderer = new ReferenceRenderer(slab);
+        double a = 1 - Math.pow(1.0 - alpha, 2);
+        Rgb inside = new Rgb(
+                a * colour.r() + (1 - a) * plane.r(),
+                a * colour.g() + (1 - a) * plane.g(),
+                a * colour.b() + (1 - a) * plane.b());
+        ReferenceResult cut = renderer.render(settings, planeAt(0, plane));
+        ReferenceResult front = renderer.render(settings, planeAt(0.5, plane));
+        ReferenceResult behind = renderer.render(settings, planeAt(-1, plane));
+        ReferenceResult asBackground =
+                renderer.render(settings.toBuilder().background(plane).build());
+        assertEquals(0, front.samples(), "geometry in front of the box leaves nothing to sample");
+        for (int py = 0; py < 10; py++) {
+            for (int px = 0; px < 10; px++) {
+                boolean hit = px > 0 && px < 9 && py > 0 && py < 9;
+                assertPixel(hit ? inside : plane, cut.pixel(px, py), EPS);
+                assertEquals(1, cut.alpha(px, py), EPS, "over the plane the pixel is opaque");
+                assertPixel(plane, front.pixel(px, py), EPS);
+                assertPixel(asBackground.pixel(px, py), behind.pixel(px, py), EPS);
+            }
+        }
+    }
+
+    /** The plane z = {@code z} facing +z, of colour {@code c}, for rays running down −z. */
+    private static OpaqueSurfaces planeAt(double z, Rgb c) {
+        return ray ->
+                new OpaqueSurfaces.Hit((ray.origin().z() - z) / -ray.direction().z(), c);
+    }
+
     /** A ramp 0..7 along z seen down −z at step ½: 16 samples whose clamped values have max 1, min 0 and mean ½. */
     @Test
     void projectionsOfARampAlongTheViewAxis() {
