@@ -131,6 +131,59 @@ class OpaqueGeometryGLTest {
         assertTrue(cube > SIZE * SIZE / 40, "the cube covers " + cube + " pixels");
     }
 
+    /**
+     * A mesh that moves with the box ({@link GeometryFrame#model()}): under an orthographic camera, moving box and cube
+     * by 0.3 along the view direction and 3 pixels to the right shifts the picture 3 pixels to the right and changes
+     * nothing else, so the depth's conversion to the ray's t holds in the moved box's frame too: up to float rounding
+     * of the moved rays (measured RMSE 0.006/255, max 1/255; held to llvmpipe's RMSE and the contract's max).
+     */
+    @Test
+    void aMeshMovingWithTheBoxMovesThePicture() throws Exception {
+        Volume v = SyntheticVolumes.marschnerLobb();
+        Camera camera = Camera.defaults().withOrthographic(1.1);
+        RenderSettings s = RenderSettings.builder(SIZE, SIZE)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .camera(camera)
+                .build();
+        int shift = 3;
+        Vec3 offset = camera.forward().times(0.3).plus(camera.right().times(shift * camera.viewHeight() / SIZE));
+        BufferedImage[] images = GLTestContext.get().call(gl -> {
+            VolumeTexture texture = new VolumeTexture(v);
+            OpaqueGeometry geometry = new OpaqueGeometry();
+            texture.upload(gl);
+            VolumeRenderer renderer = new VolumeRenderer(gl, texture);
+            try {
+                BufferedImage[] out = new BufferedImage[2];
+                Mat4[] models = {Mat4.identity(), Mat4.translation(offset)};
+                for (int i = 0; i < 2; i++) {
+                    renderer.setModelMatrix(models[i]);
+                    geometry.draw(gl, s, models[i], CUBE);
+                    renderer.setGeometry(geometry);
+                    renderer.render(gl, s);
+                    out[i] = renderer.image(gl);
+                }
+                return out;
+            } finally {
+                renderer.dispose(gl);
+                CUBE.dispose(gl);
+                geometry.dispose(gl);
+                texture.dispose(gl);
+            }
+        });
+        BufferedImage still = images[0].getSubimage(0, 0, SIZE - shift, SIZE),
+                moved = images[1].getSubimage(shift, 0, SIZE - shift, SIZE);
+        ImageDifference d = ImageDifference.of(copy(still), copy(moved));
+        System.out.println(
+                "box and cube moved " + shift + " pixels and along the view, against the shifted picture: " + d);
+        assertTrue(d.rmse() <= ImageEvidence.LLVMPIPE_RMSE && d.max() <= ImageEvidence.CONTRACT_MAX, d.toString());
+    }
+
+    private static BufferedImage copy(BufferedImage part) {
+        BufferedImage out = new BufferedImage(part.getWidth(), part.getHeight(), BufferedImage.TYPE_INT_RGB);
+        out.getGraphics().drawImage(part, 0, 0, null);
+        return out;
+    }
+
     /** Geometry drawn for another camera or size is refused, rather than cutting the rays in the wrong places. */
     @Test
     void geometryOfAnotherFrameIsRefused() throws Exception {
