@@ -4,13 +4,19 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import com.jogamp.opengl.GL3ES3;
 import java.awt.Dimension;
 import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
 import javax.swing.JFrame;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
+import tiger.examples.ColourCubeMesh;
 import tiger.math.Camera;
+import tiger.math.Vec3;
+import tiger.render.GeometryFrame;
+import tiger.render.GeometryPainter;
 import tiger.render.GradientSource;
 import tiger.render.HeadlessRenderer;
 import tiger.render.ImageDifference;
@@ -22,8 +28,8 @@ import tiger.volume.Volume;
 
 /**
  * The volume view's threading, errors and volume swap, under Xvfb: frames render on the view's own thread while
- * the EDT stays responsive, a failing frame reaches the error listener and the screen, and a new volume renders in
- * the same view. Pictures are compared with {@link HeadlessRenderer}'s one-shot image of the same settings, exactly:
+ * the EDT stays responsive, the host's meshes are painted there too, a failing frame reaches the error listener and
+ * the screen, and a new volume renders in the same view. Pictures are compared with {@link HeadlessRenderer}'s one-shot image of the same settings, exactly:
  * the same renderer code on the same driver and route.
  */
 @Tag("ui")
@@ -64,6 +70,40 @@ class VolumeViewUiTest {
         return RenderSettings.builder(1, 1)
                 .transferFunction1D(TestTransferFunctions.ramp1D())
                 .build();
+    }
+
+    /**
+     * The host's meshes: {@link VolumeView#setGeometry} paints them on the render thread, never the EDT, into a frame
+     * that shows them, and {@link VolumeView#geometryChanged} paints them again in a new frame.
+     */
+    @Test
+    void theHostsMeshesArePaintedOnTheRenderThread() throws Exception {
+        ColourCubeMesh cube = new ColourCubeMesh(new Vec3(0.05, 0, 0.1), new Vec3(0.2, 0.15, 0.1));
+        List<Boolean> onEdt = new CopyOnWriteArrayList<>();
+        GeometryPainter painter = new GeometryPainter() {
+            @Override
+            public void paint(GL3ES3 gl, GeometryFrame frame) {
+                onEdt.add(SwingUtilities.isEventDispatchThread());
+                cube.paint(gl, frame);
+            }
+
+            @Override
+            public void dispose(GL3ES3 gl) {
+                cube.dispose(gl);
+            }
+        };
+        try (ViewWindow w = new ViewWindow(SyntheticVolumes.marschnerLobb(), ramp())) {
+            w.edt(() -> w.view.setProgressive(false));
+            ViewFrame plain = w.watcher.awaitFinal();
+            w.edt(() -> w.view.setGeometry(painter));
+            ViewFrame cut = w.watcher.await(f -> f != plain, "a frame with the cube");
+            assertTrue(ImageDifference.of(plain.image(), cut.image()).max() > 20, "the cube shows");
+            int paints = onEdt.size();
+            w.edt(w.view::geometryChanged);
+            w.watcher.await(f -> f != cut, "a frame after the meshes changed");
+            assertTrue(onEdt.size() > paints, "painted again: " + onEdt.size() + " paints");
+            assertTrue(!onEdt.contains(true), "never painted on the EDT");
+        }
     }
 
     @Test
