@@ -114,14 +114,16 @@ public final class VolumeRenderer implements GLResource {
 
     /**
      * Ends each ray at {@code g}'s opaque meshes and composites over their colour (docs/rendering.md section 8), or,
-     * with null, renders without geometry (the default). Pixels over the meshes are opaque ({@link #imageWithAlpha}). The geometry is the caller's: draw it
-     * ({@link OpaqueGeometry#draw}) with each frame's settings and model matrix before {@link #render}.
+     * with null, renders without geometry (the default). Pixels over the meshes are opaque ({@link #imageWithAlpha}).
+     * The geometry is the caller's: draw it ({@link OpaqueGeometry#draw}) with each frame's settings and model matrix
+     * before {@link #render}.
      * @param g the geometry, or null
      */
     public void setGeometry(OpaqueGeometry g) {
         geometry = g;
+        if (g == null) return;
         for (Map.Entry<RaycastVariant, Pass> e : raycastPasses.entrySet()) {
-            if (e.getKey().geometry() && g != null) readGeometry(e.getValue());
+            if (e.getKey().geometry()) readGeometry(e.getValue());
         }
     }
 
@@ -247,6 +249,10 @@ public final class VolumeRenderer implements GLResource {
     /** The geometry's depth mapping, once its last draw is known to be this frame's camera and size. */
     private void setGeometryUniforms(RenderSettings s) {
         Framebuffer t = geometry.target();
+        if (geometry.camera() == null) {
+            throw new IllegalStateException(
+                    "the opaque geometry was never drawn: draw it with the frame's settings first");
+        }
         if (!s.camera().equals(geometry.camera()) || t.width() != s.width() || t.height() != s.height()) {
             throw new IllegalStateException("the opaque geometry was drawn for " + geometry.camera() + " at "
                     + t.width() + "x" + t.height() + ", the frame is " + s.camera() + " at " + s.width() + "x"

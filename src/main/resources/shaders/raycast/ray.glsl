@@ -82,7 +82,8 @@ bool setUpRay(out Ray r) {
     }
 #endif
 #ifdef GEOMETRY
-    // the geometry's distance along the view direction is eyeDistance past the crossing, along the ray scale times it
+    // t counts from the look-at plane, eyeDistance from the eye along the view direction, and one unit along the view
+    // direction is scale along the ray
     tOut = min(tOut, (geometryDistance(pixel) - eyeDistance) * scale);
 #endif
     float len = tOut - tIn;
