@@ -10,8 +10,9 @@ import java.util.List;
 
 /**
  * A render target: colour attachments that are {@link Texture2D}s (so later passes can read them) in 8-bit,
- * half-float or float formats, and an optional float depth attachment, a texture too ({@link #depth()}). Construction checks completeness and frees
- * whatever it half built when it fails. Readbacks return rows top first, as images are stored.
+ * half-float or float formats, and an optional float depth attachment, a texture too ({@link #depth()}). Construction
+ * checks completeness and frees whatever it half built when it fails. Readbacks return rows top first, as images are
+ * stored.
  */
 public final class Framebuffer implements GLResource {
     private final String name;

@@ -8,8 +8,9 @@ import tiger.tf.TransferFunctionImage;
 
 /**
  * Integrates one ray through the volume as docs/rendering.md sections 4–5 and 8 say, in double precision: clip to the
- * box, the crop box and the clip planes, end it at opaque geometry, cut the segment into {@code n = min(ceil(L/Δ), N_max)} pieces of
- * {@code Δ' = L/n} ({@link ReferenceRenderer#MAX_SAMPLES_PER_RAY}), sample at {@code t_in + (k + j)·Δ'}, classify,
+ * box, the crop box and the clip planes, end it at opaque geometry, cut the segment into
+ * {@code n = min(ceil(L/Δ), N_max)} pieces of {@code Δ' = L/n} ({@link ReferenceRenderer#MAX_SAMPLES_PER_RAY}),
+ * sample at {@code t_in + (k + j)·Δ'}, classify,
  * correct opacity by {@code α' = 1 − (1 − α)^(Δ'/δ)}. The walk is written once: it hands the samples, in the order the
  * scheme asks for, to the scheme's {@link Compositor} until that is done. The result is premultiplied colour and
  * opacity before the background, which the renderer adds. Immutable and safe to share between threads.

@@ -21,9 +21,9 @@ record FrameRequest(
         GeometryPainter geometry,
         long geometryRevision) {
     /**
-     * Whether this request follows {@code previous} as an interaction does: the same volume, gradients, meshes and settings
-     * but for the camera, the model matrix, the transfer function (of the same kind), the step or the value range,
-     * the changes a progressive view answers with cheaper images first.
+     * Whether this request follows {@code previous} as an interaction does: the same volume, gradients, meshes and
+     * settings but for the camera, the model matrix, the transfer function (of the same kind), the step or the value
+     * range, the changes a progressive view answers with cheaper images first.
      */
     boolean isInteractionAfter(FrameRequest previous) {
         if (previous == null

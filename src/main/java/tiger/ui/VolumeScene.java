@@ -57,7 +57,10 @@ final class VolumeScene implements GLResource {
         return upsampler.image(gl, shown.width(), shown.height());
     }
 
-    /** Draws the request's meshes with the frame's settings, or renders without; a replaced painter frees its GL objects. */
+    /**
+     * Draws the request's meshes with the frame's settings, or renders without them; a painter replaced by another
+     * (or by none) frees its GL objects first.
+     */
     private void drawGeometry(GL3ES3 gl, FrameRequest request, RenderSettings rendered) {
         GeometryPainter p = request.geometry();
         if (painter != null && painter != p) painter.dispose(gl);

@@ -18,10 +18,11 @@ import tiger.render.RenderSettings;
 import tiger.volume.Volume;
 
 /**
- * The geometry example renders headlessly to a PNG, and the engine is cut where the cube is: against the CPU
- * reference given the cube's exact surface, within the contract's tolerance and llvmpipe's (the max leaving out the
- * rays at the cube's silhouette, where rasterized coverage decides: {@link ColourCubeSurfaces#addSilhouette}); on many pixels the cube is in front of all
- * metal and the pixel is its colour exactly, and on many others metal in front of the cube covers it.
+ * The geometry example renders headlessly to a PNG, and the engine is cut where the cube is: against the CPU reference
+ * given the cube's exact surface, within the contract's tolerance and llvmpipe's (the max leaving out the rays at the
+ * cube's silhouette, where rasterized coverage decides: {@link ColourCubeSurfaces#addSilhouette}); on many pixels the
+ * cube is in front of all metal and the pixel is its colour exactly, and on many others metal in front of the cube
+ * covers it.
  */
 @Tag("gl")
 class GeometryExampleGLTest {

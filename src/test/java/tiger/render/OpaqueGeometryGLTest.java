@@ -94,9 +94,9 @@ class OpaqueGeometryGLTest {
     }
 
     /**
-     * Pixels known without the reference: through a transparent volume every pixel the cube covers is the cube's
-     * exact colour, 8-bit for 8-bit, and opaque, and the rest the background, transparent; and a ray that misses the cube gives the pixel it
-     * gives without geometry, bit for bit (the silhouette's pixels left out).
+     * Pixels known without the reference: through a transparent volume every pixel the cube covers is the cube's exact
+     * colour, 8-bit for 8-bit, and opaque, and the rest the background, transparent; and a ray that misses the cube
+     * gives the pixel it gives without geometry, bit for bit (the silhouette's pixels left out).
      */
     @Test
     void raysThatMissTheMeshAreUnchangedAndAnEmptyVolumeShowsTheMesh() throws Exception {
@@ -213,7 +213,7 @@ class OpaqueGeometryGLTest {
         assertTrue(e.getMessage().contains("draw it with the frame's settings"), e.getMessage());
     }
 
-    /** Each case rendered with the cube and without it, and with it as an image with alpha: {@code {with, without, alpha}}. */
+    /** Each case rendered with the cube, without it, and with it with alpha: {@code {with, without, alpha}}. */
     static List<BufferedImage[]> render(Volume v, List<RenderSettings> cases) throws Exception {
         return GLTestContext.get().call(gl -> {
             VolumeTexture texture = new VolumeTexture(v);

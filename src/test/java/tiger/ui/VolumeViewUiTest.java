@@ -27,10 +27,10 @@ import tiger.volume.SyntheticVolumes;
 import tiger.volume.Volume;
 
 /**
- * The volume view's threading, errors and volume swap, under Xvfb: frames render on the view's own thread while
- * the EDT stays responsive, the host's meshes are painted there too, a failing frame reaches the error listener and
- * the screen, and a new volume renders in the same view. Pictures are compared with {@link HeadlessRenderer}'s one-shot image of the same settings, exactly:
- * the same renderer code on the same driver and route.
+ * The volume view's threading, errors and volume swap, under Xvfb: frames render on the view's own thread while the EDT
+ * stays responsive, the host's meshes are painted there too, a failing frame reaches the error listener and the screen,
+ * and a new volume renders in the same view. Pictures are compared with {@link HeadlessRenderer}'s one-shot image of
+ * the same settings, exactly: the same renderer code on the same driver and route.
  */
 @Tag("ui")
 class VolumeViewUiTest {
