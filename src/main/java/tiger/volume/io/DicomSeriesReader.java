@@ -192,7 +192,11 @@ final class DicomSeriesReader implements VolumeReader {
             Entry named = entries.stream()
                     .filter(e -> e.file().toAbsolutePath().normalize().equals(file))
                     .findFirst()
-                    .orElseThrow(() -> new VolumeException(path, "holds no DICOM image"));
+                    .orElseThrow(() -> new VolumeException(
+                            path,
+                            VolumeFiles.compressionOf(path) == Compression.GZIP
+                                    ? "is gzip-compressed; DICOM files are read as stored (gunzip it first)"
+                                    : "holds no DICOM image"));
             if (named.seriesUid() == null) throw named.failure();
             chosen = named.seriesUid();
             if (!unknown.isEmpty()) {

@@ -299,6 +299,11 @@ class BadInputTest {
         assertTrue(
                 named.warnings().get(0).contains("junk.dcm"), named.warnings().toString());
         assertFails(dir.resolve("b3.dcm"), ReadOptions.defaults(), cut, "ends inside its DICOM header");
+        Path gzip = dir.resolve("slice3.dcm.gz");
+        try (var out = new java.util.zip.GZIPOutputStream(Files.newOutputStream(gzip))) {
+            out.write(Files.readAllBytes(dir.resolve("slice3.dcm")));
+        }
+        assertFails(gzip, ReadOptions.defaults(), gzip, "is gzip-compressed; DICOM files are read as stored");
         assertFails(dir, ReadOptions.defaults(), junk, "ends inside its DICOM header");
     }
 
