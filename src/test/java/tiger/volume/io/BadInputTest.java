@@ -307,6 +307,43 @@ class BadInputTest {
         assertFails(dir, ReadOptions.defaults(), junk, "ends inside its DICOM header");
     }
 
+    /**
+     * A series whose one slice differs from the others in what a volume needs the same throughout is refused,
+     * naming that slice and what differs: each of DicomSeriesReader's checks, one slice replaced by a file of the
+     * same series and position written otherwise (its slope by the volume written, since the writer puts it last).
+     */
+    @Test
+    void dicomSlicesThatDifferFromTheFirst() throws Exception {
+        Volume v = volume(VoxelType.INT16);
+        DicomWriter.Syntax le = DicomWriter.Syntax.EXPLICIT_LITTLE;
+        DicomWriter.series(v, dir, le);
+        String[][] cases = {
+            {"image size", "rows"},
+            {"pixel type", "bits"},
+            {"pixel spacing", "spacing"},
+            {"rescale slope or intercept", "slope"},
+            {"transfer syntax byte order", "order"}
+        };
+        Path odd = dir.resolve("slice5.dcm");
+        byte[] original = Files.readAllBytes(odd);
+        for (String[] c : cases) {
+            Path other = Files.createDirectories(dir.resolve(c[1]));
+            Volume written = c[1].equals("slope") ? TestVolumes.random(NX, NY, NZ, VoxelType.INT16, 3, 0) : v;
+            DicomWriter.series(written, other, c[1].equals("order") ? DicomWriter.Syntax.EXPLICIT_BIG : le, data -> {
+                switch (c[1]) {
+                    case "rows" -> data.us(0x00280010, NY - 1);
+                    case "bits" -> data.us(0x00280101, 12);
+                    case "spacing" -> data.text(0x00280030, "DS", "2\\2");
+                    default -> {}
+                }
+            });
+            Files.copy(other.resolve("slice5.dcm"), odd, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+            assertFails(dir, ReadOptions.defaults(), odd, "differs from slice0.dcm in its " + c[0]);
+            Files.write(odd, original);
+        }
+        assertEquals(v.data(), Volumes.read(dir).data(), "the series as written reads again");
+    }
+
     /** Cell data are values between the grid's points: a file of only those is refused, and so is a wrong count. */
     @Test
     void legacyVtkWithCellDataOnly() throws Exception {
