@@ -48,7 +48,7 @@ final class LoadStudy implements Study {
                 "peak_heap_bytes",
                 "heap_ratio");
         Table summary =
-                new Table("dataset", "Tiger ms", "of it fresh memory ms", "cat ms", "ratio", "peak heap / voxels");
+                new Table("dataset", "Tiger ms", "fresh memory alone ms", "cat ms", "ratio", "peak heap / voxels");
         List<String> missing = new ArrayList<>();
         for (String name : List.of("vhf_head_ct", "bunny_ct")) {
             BenchDatasets.Source source = run.datasets().source(name);
