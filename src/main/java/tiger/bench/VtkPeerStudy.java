@@ -1,45 +1,83 @@
 package tiger.bench;
 
-import com.google.gson.JsonArray;
 import com.google.gson.JsonObject;
-import com.google.gson.JsonParser;
+import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Optional;
-import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
-import tiger.math.Camera;
-import tiger.math.Rgba;
 import tiger.render.CompositingMode;
+import tiger.render.ReferenceRenderer;
 import tiger.render.RenderSettings;
-import tiger.tf.TransferFunctionImage;
 import tiger.volume.ValueRange;
-import tiger.volume.Volume;
 
 /**
- * The peer comparison of issue 7: Tiger DVR's composite frame (front-to-back, 512², step 0.5 voxel) against VTK's
- * {@code vtkGPUVolumeRayCastMapper} on the same Mesa and its {@code vtkFixedPointVolumeRayCastMapper} on the CPU,
- * on the same raw file, TF, step, image size and camera orbit, in one run: Tiger in this JVM, VTK through
- * {@code peers/bench_vtk.py} of the shared folder, run by a Python that has VTK from PyPI. That Python is
- * {@code -Dtiger.vtk.python}, else {@code $TIGER_VTK_PYTHON}, else {@value #DEFAULT_PYTHON}
- * ({@code bench/peer_vtk.sh} makes it); without it the study is skipped with a message.
+ * The peer study at equal error (issue 13): Tiger DVR's composite frame against VTK's
+ * {@code vtkGPUVolumeRayCastMapper} on the same Mesa and its {@code vtkFixedPointVolumeRayCastMapper} on the CPU
+ * ({@link VtkPeer}), on the same voxels, TF, image size and camera orbit, with each renderer at a setting of equal
+ * error rather than at equal step.
  * <p>
- * Both sides are timed by the wall clock to {@code glFinish} (VTK: {@code Render} then
- * {@code WaitForCompletion}), so the ratios compare like with like. The three renderers run in rounds (the
- * profile's repetitions), every other round in reverse order, since a shared machine drifts between the
- * processes; the table gives the medians over all rounds and the ratio of each round. The TF goes to VTK as Tiger's baked table,
- * one point per texel centre over the same value range, with VTK's opacity unit distance at one voxel as the
- * contract's {@code α} is per reference step: the same function up to VTK's own sampling and compositing.
+ * Error first, once per scene: each VTK mapper's discretization error is its image at the study's step
+ * ({@value #STEP} voxel) against its own image at step 1/16 (docs/rendering.md section 6, measured on VTK as on
+ * Tiger); Tiger DVR's error at each step of a ladder is against the float64 reference at step 1/16, and Tiger DVR
+ * is timed at the coarsest step within the fixed-point mapper's error ({@link EqualErrorStep}). The images at step
+ * 1/16 cost minutes on two cores, so they are kept in {@value #CACHE} between runs ({@link ImageCache}), keyed by
+ * scene, size and TF.
+ * <p>
+ * Then time: both sides by the wall clock to {@code glFinish} (VTK: {@code Render} then
+ * {@code WaitForCompletion}), in rounds of all three renderers, every other round in reverse order
+ * ({@link RoundOrder}), since a shared machine drifts between the processes; each round gives its own ratios
+ * ({@link PeerRound}). The TF goes to VTK as Tiger's baked table, one point per texel centre over the same value
+ * range, with VTK's opacity unit distance at one voxel, as the contract's {@code α} is per reference step.
  */
 final class VtkPeerStudy implements Study {
-    private static final String DEFAULT_PYTHON = "/tmp/vtkvenv/bin/python";
-    private static final int SIZE = 512;
-    private static final double STEP = 0.5;
-    private static final long PEER_TIMEOUT_MINUTES = 10;
-    private static final String[] MAPPERS = {"gpu", "fixed"};
+    private static final double STEP = 0.5, REFERENCE_STEP = 1.0 / 16;
+    /** Tiger DVR's steps to choose from, finest first; 0.25 gives a setting where the peer is more accurate. */
+    private static final List<Double> LADDER = List.of(0.25, 0.5, 0.75, 1.0, 1.5, 2.0);
+
+    private static final String GPU = "gpu", FIXED = "fixed";
+    /** The renderers of a round in their unreversed order: arm 0 is Tiger DVR, then the VTK mappers. */
+    private static final List<String> ARMS = List.of("Tiger", GPU, FIXED);
+
+    private static final String CACHE = "target/vtk-study-cache";
+
+    /** A dataset with a TF: what one row of the study renders. */
+    private record Scene(Dataset dataset, BenchTransferFunction tf) {
+        String id() {
+            return dataset.name() + "-" + tf.id();
+        }
+
+        String title() {
+            return dataset.name() + " " + tf.title().substring(0, tf.title().indexOf(' ', 3));
+        }
+
+        ValueRange range() {
+            return ValueRange.of(dataset.volume());
+        }
+
+        RenderSettings settings(int size, double step) {
+            return tf.applyTo(RenderSettings.builder(size, size))
+                    .mode(CompositingMode.FRONT_TO_BACK)
+                    .step(step)
+                    .valueRange(range())
+                    .build();
+        }
+    }
+
+    /** A scene's errors (in 1/255): each VTK mapper's at {@link #STEP}, Tiger DVR's per ladder step. */
+    private record Errors(Map<String, ImageError> vtk, Map<Double, ImageError> tiger) {
+        Optional<EqualErrorStep.Choice> choice() {
+            return EqualErrorStep.coarsestWithin(tiger, vtk.get(FIXED).rmse());
+        }
+    }
+
+    /** The sizes, frames and rounds of a profile: time at {@code timeSize}², errors at {@code errorSize}². */
+    private record Plan(int timeSize, int errorSize, int frames, int warmUp, int rounds) {}
 
     @Override
     public String name() {
@@ -48,258 +86,240 @@ final class VtkPeerStudy implements Study {
 
     @Override
     public String title() {
-        return "Peer: VTK's GPU and fixed-point CPU volume mappers";
+        return "Peer at equal error: VTK's GPU and fixed-point CPU volume mappers";
     }
 
     @Override
     public void run(BenchRun run, StudyReport report) throws Exception {
-        Path shared = Path.of(System.getProperty("tiger.shared", "../shared"));
-        Path script = shared.resolve("peers/bench_vtk.py");
-        Path python = Path.of(Optional.ofNullable(System.getProperty("tiger.vtk.python"))
-                .or(() -> Optional.ofNullable(System.getenv("TIGER_VTK_PYTHON")))
-                .orElse(DEFAULT_PYTHON));
-        Optional<Dataset> engine = run.datasets().real("engine");
-        String missing = !Files.isExecutable(python)
-                ? "no Python at " + python + " (run bench/peer_vtk.sh, or set "
-                        + "-Dtiger.vtk.python / TIGER_VTK_PYTHON to a Python with VTK)"
-                : !Files.isRegularFile(script)
-                        ? "no " + script.toAbsolutePath().normalize()
-                        : engine.isEmpty() ? "the engine dataset is missing" : null;
+        VtkPeer peer = VtkPeer.of(Path.of(System.getProperty("tiger.shared", "../shared")));
+        List<Scene> scenes = scenes(run);
+        String missing = peer.missing()
+                .orElse(scenes.isEmpty() ? "neither the engine nor the cthead dataset could be read" : null);
         if (missing != null) {
             run.log("vtk: skipped, " + missing);
             report.paragraph("Skipped: " + missing + ".");
             return;
         }
-        Dataset dataset = engine.get();
-        int frames = run.profile().quick() ? 3 : 10, warmUp = run.profile().quick() ? 1 : 2;
-        int rounds = run.profile().repetitions();
-        Orbit orbit = Orbit.ring(frames);
-        ValueRange range = ValueRange.of(dataset.volume());
-        List<BenchTransferFunction> tfs = BenchTransferFunction.thesis().subList(0, 2);
-        Table summary = new Table(
-                "TF",
-                "Tiger DVR ms",
-                "VTK GPU ms",
-                "VTK fixed-point ms",
-                "VTK GPU ÷ Tiger",
-                "VTK fixed ÷ Tiger",
-                "VTK fixed ÷ Tiger per round",
-                "Tiger faster than both");
-        Table csv = new Table("tf", "round", "renderer", "frame", "wall_ms");
+        boolean quick = run.profile().quick();
+        Plan plan = quick ? new Plan(256, 64, 3, 1, 2) : new Plan(512, 512, 10, 2, 3);
+        ImageCache cache = new ImageCache(Path.of(CACHE));
+        Map<Scene, Errors> errors = new LinkedHashMap<>();
+        List<PeerRound> rounds = new ArrayList<>();
+        Table frames = new Table("scene", "round", "renderer", "step_voxels", "frame", "wall_ms");
         String peerMachine = "";
-        for (BenchTransferFunction tf : tfs) {
-            RenderSettings settings = tf.applyTo(RenderSettings.builder(SIZE, SIZE))
-                    .mode(CompositingMode.FRONT_TO_BACK)
-                    .step(STEP)
-                    .valueRange(range)
-                    .build();
-            Path tfJson = report.file(tf.id() + ".json");
-            Files.writeString(tfJson, vtkTransferFunction(tf.table()));
-            // arm 0 is Tiger DVR, then one per VTK mapper; each round runs them all, in reverse order every other
-            // round, so that drift of the machine during a round falls on both sides alike
-            List<List<Double>> times = new ArrayList<>();
-            for (int arm = 0; arm <= MAPPERS.length; arm++) times.add(new ArrayList<>());
-            List<String> roundRatios = new ArrayList<>();
-            boolean[] peerErrors = new boolean[MAPPERS.length + 1];
-            for (int round = 0; round < rounds; round++) {
-                double[] roundMedians = new double[MAPPERS.length + 1];
-                for (int step = 0; step <= MAPPERS.length; step++) {
-                    int arm = round % 2 == 0 ? step : MAPPERS.length - step;
-                    List<Double> measured;
+        for (Scene scene : scenes) {
+            Path tf = report.file(scene.id() + "-tf.json");
+            Files.writeString(tf, VtkPeer.transferFunction(scene.tf().table()));
+            Path raw = Path.of(CACHE, scene.dataset().name() + ".raw");
+            VtkPeer.writeRaw(scene.dataset().volume(), raw);
+            Errors e = errors(run, report, peer, cache, scene, raw, tf, plan.errorSize());
+            errors.put(scene, e);
+            Optional<EqualErrorStep.Choice> choice = e.choice();
+            double step = choice.map(EqualErrorStep.Choice::step).orElse(LADDER.get(0));
+            for (int round = 0; round < plan.rounds(); round++) {
+                double[] medians = new double[ARMS.size()];
+                List<String> order = new ArrayList<>();
+                for (int arm : RoundOrder.of(round, ARMS.size())) {
+                    order.add(ARMS.get(arm));
+                    String renderer = arm == 0 ? "tiger" : "vtk-" + ARMS.get(arm);
+                    run.log("vtk: " + scene.title() + ", round " + (round + 1) + ", " + renderer);
+                    Path picture = report.file(scene.id() + "-" + renderer + ".png");
+                    List<Double> ms;
                     if (arm == 0) {
-                        run.log("vtk: round " + (round + 1) + ", Tiger DVR, " + dataset.name() + ", " + tf.title());
-                        measured = tiger(
-                                run,
-                                dataset,
-                                settings,
-                                orbit,
-                                warmUp,
-                                round == 0 ? report.file(tf.id() + "-tiger.png") : null);
+                        ms = tiger(run, scene, plan, step, round == 0 ? picture : null);
                     } else {
-                        String mapper = MAPPERS[arm - 1];
-                        run.log("vtk: round " + (round + 1) + ", VTK " + mapper + " mapper, " + tf.title());
-                        JsonObject result = runPeer(
-                                python,
-                                script,
-                                dataset,
-                                range,
-                                tfJson,
-                                mapper,
-                                frames,
-                                warmUp,
-                                report.file(tf.id() + "-vtk-" + mapper + ".png"),
-                                report.file(tf.id() + "-vtk-" + mapper + ".log"));
-                        measured = result.getAsJsonArray("frame_ms").asList().stream()
-                                .map(e -> e.getAsDouble())
+                        VtkPeer.Request request =
+                                new VtkPeer.Request(ARMS.get(arm), plan.timeSize(), STEP, plan.frames(), plan.warmUp());
+                        JsonObject result = peer.run(
+                                request,
+                                raw,
+                                scene.dataset().volume(),
+                                scene.range(),
+                                tf,
+                                picture,
+                                report.file(scene.id() + "-" + renderer + ".log"));
+                        ms = result.getAsJsonArray("frame_ms").asList().stream()
+                                .map(j -> j.getAsDouble())
                                 .toList();
-                        peerErrors[arm] |= !result.get("ok").getAsBoolean();
                         peerMachine = "VTK " + result.get("vtk_version").getAsString() + " on "
                                 + result.get("gl_renderer").getAsString() + ", "
                                 + result.get("gl_version").getAsString();
                     }
-                    String renderer = arm == 0 ? "tiger" : "vtk-" + MAPPERS[arm - 1];
-                    for (int f = 0; f < measured.size(); f++) csv.row(tf.id(), round + 1, renderer, f, measured.get(f));
-                    times.get(arm).addAll(measured);
-                    roundMedians[arm] = spread(measured).median();
+                    for (int f = 0; f < ms.size(); f++) {
+                        frames.row(scene.id(), round + 1, renderer, arm == 0 ? step : STEP, f, ms.get(f));
+                    }
+                    medians[arm] = Spread.of(
+                                    ms.stream().mapToDouble(Double::doubleValue).toArray())
+                            .median();
                 }
-                roundRatios.add(Formats.fixed(roundMedians[MAPPERS.length] / roundMedians[0], 2));
+                rounds.add(new PeerRound(
+                        scene.title(),
+                        round + 1,
+                        String.join(", ", order),
+                        step,
+                        choice.isPresent(),
+                        medians[0],
+                        medians[1],
+                        medians[2]));
             }
-            Spread tiger = spread(times.get(0));
-            List<String> cells = new ArrayList<>(List.of(tf.title(), describe(tiger)));
-            List<Double> peers = new ArrayList<>();
-            for (int arm = 1; arm <= MAPPERS.length; arm++) {
-                Spread peer = spread(times.get(arm));
-                peers.add(peer.median());
-                cells.add(describe(peer) + (peerErrors[arm] ? " (VTK reported errors)" : ""));
-            }
-            peers.forEach(p -> cells.add(Formats.fixed(p / tiger.median(), 2)));
-            cells.add(String.join(", ", roundRatios));
-            cells.add(peers.stream().allMatch(p -> p > tiger.median()) ? "yes" : "no");
-            summary.row(cells.toArray());
         }
-        report.paragraph(
-                "The " + dataset.name() + " raw file (" + dataset.volume() + "), composite, " + SIZE + "×" + SIZE
-                        + ", step " + STEP + " voxel, TF over the volume's range " + range.lo() + "–" + range.hi()
-                        + ", the "
-                        + "contract's camera (elevation 20°, distance 3 × the largest extent, 30° field of view) over "
-                        + frames + " azimuths 360/" + frames + "° apart after " + warmUp + " warm-up frame(s), in "
-                        + rounds
-                        + " round(s) of all three renderers, every other round in reverse order; " + peerMachine
-                        + ". Times: wall clock to glFinish, median [min–max] over all rounds' frames. A ratio above 1: Tiger DVR is faster.");
-        report.summary(summary);
-        report.csv("frames.csv", csv);
-        for (BenchTransferFunction tf : tfs) {
-            report.image(tf.id() + "-tiger.png", "Tiger DVR, " + tf.title());
-            for (String mapper : MAPPERS) {
-                report.image(tf.id() + "-vtk-" + mapper + ".png", "VTK " + mapper + " mapper, " + tf.title());
+        report.paragraph(describe(scenes, plan, peerMachine));
+        report.heading("Errors (1/255): each VTK mapper against itself, Tiger DVR against the reference");
+        report.summary(errorTable(errors));
+        report.heading("Frame times per round");
+        report.summary(PeerRound.table(rounds));
+        List<String> shortfalls = PeerRound.shortfalls(rounds);
+        report.check(
+                "Tiger at equal or lower error is ≥ " + Formats.fixed(PeerRound.FIXED_GOAL, 0)
+                        + "× faster than the fixed-point CPU mapper and ≥ " + Formats.fixed(PeerRound.GPU_GOAL, 0)
+                        + "× faster than the GPU mapper in every round and scene",
+                shortfalls.isEmpty(),
+                shortfalls.isEmpty()
+                        ? "in all " + rounds.size() + " rounds of " + scenes.size() + " scenes"
+                        : "not in " + shortfalls.size() + " of " + rounds.size() + " rounds: "
+                                + String.join("; ", shortfalls));
+        report.csv("frames.csv", frames);
+        report.csv("errors.csv", errorCsv(errors));
+        for (Scene scene : scenes) {
+            for (String renderer : List.of("tiger", "vtk-" + GPU, "vtk-" + FIXED)) {
+                report.image(scene.id() + "-" + renderer + ".png", renderer + ", " + scene.title());
             }
         }
     }
 
-    /** Tiger DVR's frame times over the orbit, writing the first position's picture to {@code picture} if given. */
-    private static List<Double> tiger(
-            BenchRun run, Dataset dataset, RenderSettings settings, Orbit orbit, int warmUp, Path picture)
+    /** The issue's scenes: the engine with TF 1, 2 and 3 and CThead with TF 1 and 3 (quick: TF 1 on each). */
+    private static List<Scene> scenes(BenchRun run) {
+        List<BenchTransferFunction> thesis = BenchTransferFunction.thesis();
+        boolean quick = run.profile().quick();
+        List<Scene> scenes = new ArrayList<>();
+        run.datasets().real("engine").ifPresent(d -> {
+            for (BenchTransferFunction tf : quick ? thesis.subList(0, 1) : thesis.subList(0, 3)) {
+                scenes.add(new Scene(d, tf));
+            }
+        });
+        run.datasets().real("cthead").ifPresent(d -> {
+            for (BenchTransferFunction tf : quick ? List.of(thesis.get(0)) : List.of(thesis.get(0), thesis.get(2))) {
+                scenes.add(new Scene(d, tf));
+            }
+        });
+        return scenes;
+    }
+
+    /** {@code scene}'s errors at {@code size}², the images at step 1/16 from the cache where they are there. */
+    private static Errors errors(
+            BenchRun run, StudyReport report, VtkPeer peer, ImageCache cache, Scene scene, Path raw, Path tf, int size)
             throws Exception {
-        return run.onGl(gl -> {
-            GpuScene scene = GpuScene.upload(gl, dataset.volume(), false);
+        // the key names what the images depend on besides the scene's name: the TF's table and the voxels' shape
+        String tag = scene.id() + "-" + size + "-"
+                + Integer.toHexString((Files.readString(tf) + scene.dataset().volume()).hashCode());
+        BufferedImage reference = cache.get(tag + "-reference", () -> {
+            run.log("vtk: " + scene.title() + ", the CPU reference at step 1/16, " + size + "²");
+            return new ReferenceRenderer(scene.dataset().volume())
+                    .render(scene.settings(size, REFERENCE_STEP))
+                    .toImage();
+        });
+        Map<String, ImageError> vtk = new LinkedHashMap<>();
+        for (String mapper : List.of(GPU, FIXED)) {
+            BufferedImage fine = cache.get(tag + "-vtk-" + mapper, () -> {
+                run.log("vtk: " + scene.title() + ", VTK " + mapper + " mapper at step 1/16, " + size + "²");
+                return vtkImage(report, peer, scene, raw, tf, new VtkPeer.Request(mapper, size, REFERENCE_STEP, 1, 0));
+            });
+            BufferedImage coarse =
+                    vtkImage(report, peer, scene, raw, tf, new VtkPeer.Request(mapper, size, STEP, 1, 0));
+            vtk.put(mapper, ImageError.between(coarse, fine));
+        }
+        Map<Double, ImageError> tiger = run.onGl(gl -> {
+            GpuScene gpu = GpuScene.upload(gl, scene.dataset().volume(), false);
             try {
-                Measurement m = new FrameSampler(run.clock(), warmUp, 1)
-                        .measure(gl, orbit, new Arm("tiger", scene.renderer(), settings));
+                Map<Double, ImageError> ladder = new LinkedHashMap<>();
+                for (double step : LADDER) {
+                    gpu.renderer().render(gl, scene.settings(size, step));
+                    ladder.put(step, ImageError.between(gpu.renderer().image(gl), reference));
+                }
+                return ladder;
+            } finally {
+                gpu.dispose(gl);
+            }
+        });
+        return new Errors(vtk, tiger);
+    }
+
+    /** One picture of {@code request} at the contract's camera, kept in the report folder. */
+    private static BufferedImage vtkImage(
+            StudyReport report, VtkPeer peer, Scene scene, Path raw, Path tf, VtkPeer.Request request)
+            throws Exception {
+        String name = scene.id() + "-error-vtk-" + request.mapper() + "-step-"
+                + (request.step() == REFERENCE_STEP ? "1_16" : String.valueOf(request.step()));
+        Path picture = report.file(name + ".png");
+        peer.run(request, raw, scene.dataset().volume(), scene.range(), tf, picture, report.file(name + ".log"));
+        BufferedImage image = ImageIO.read(picture.toFile());
+        if (image == null) throw new IOException("bench_vtk.py wrote no readable PNG at " + picture);
+        return image;
+    }
+
+    /** Tiger DVR's frame times over the orbit at {@code step}, writing the first position's picture if asked. */
+    private static List<Double> tiger(BenchRun run, Scene scene, Plan plan, double step, Path picture)
+            throws Exception {
+        Orbit orbit = Orbit.ring(plan.frames());
+        RenderSettings settings = scene.settings(plan.timeSize(), step);
+        return run.onGl(gl -> {
+            GpuScene gpu = GpuScene.upload(gl, scene.dataset().volume(), false);
+            try {
+                Measurement m = new FrameSampler(run.clock(), plan.warmUp(), 1)
+                        .measure(gl, orbit, new Arm("tiger", gpu.renderer(), settings));
                 if (picture != null) {
-                    scene.renderer()
+                    gpu.renderer()
                             .render(
                                     gl,
                                     settings.toBuilder().camera(orbit.camera(0)).build());
-                    ImageIO.write(scene.renderer().image(gl), "png", picture.toFile());
+                    ImageIO.write(gpu.renderer().image(gl), "png", picture.toFile());
                 }
                 return m.frames().stream().map(f -> f.time().wallMs()).toList();
             } finally {
-                scene.dispose(gl);
+                gpu.dispose(gl);
             }
         });
     }
 
-    private static Spread spread(List<Double> ms) {
-        return Spread.of(ms.stream().mapToDouble(Double::doubleValue).toArray());
+    private static String describe(List<Scene> scenes, Plan plan, String peerMachine) {
+        return "Composite, the contract's camera (elevation 20°, distance 3 × the largest extent, 30° field of view). "
+                + "Errors at " + plan.errorSize() + "×" + plan.errorSize() + " at azimuth 30°: each VTK mapper's "
+                + "image at step " + STEP + " voxel against its own at step 1/16, Tiger DVR's at each step of "
+                + LADDER + " against the float64 CPU reference at step 1/16; Tiger DVR is timed at the coarsest "
+                + "step whose RMSE is within the fixed-point mapper's (the finest step where none is). Times at "
+                + plan.timeSize() + "×" + plan.timeSize() + " over " + plan.frames() + " azimuths 360/"
+                + plan.frames() + "° apart after " + plan.warmUp() + " warm-up frame(s), in " + plan.rounds()
+                + " round(s) per scene, every other round in reverse order; wall clock to glFinish, median of the "
+                + "round's frames. " + peerMachine + ". Scenes: "
+                + String.join(", ", scenes.stream().map(Scene::title).toList())
+                + " (TFs over each volume's own range). A ratio above 1: Tiger DVR is faster.";
     }
 
-    private static String describe(Spread s) {
-        return Formats.fixed(s.median(), 0) + " [" + Formats.fixed(s.min(), 0) + "–" + Formats.fixed(s.max(), 0) + "]";
+    private static Table errorTable(Map<Scene, Errors> errors) {
+        List<String> header = new ArrayList<>(List.of("scene", "VTK fixed RMSE (max)", "VTK GPU RMSE (max)"));
+        LADDER.forEach(s -> header.add("Tiger step " + s));
+        header.add("Tiger step chosen");
+        Table table = new Table(header.toArray(String[]::new));
+        errors.forEach((scene, e) -> {
+            List<Object> row =
+                    new ArrayList<>(List.of(scene.title(), describe(e.vtk.get(FIXED)), describe(e.vtk.get(GPU))));
+            LADDER.forEach(s -> row.add(describe(e.tiger.get(s))));
+            row.add(e.choice().map(c -> String.valueOf(c.step())).orElse("none within"));
+            table.row(row.toArray());
+        });
+        return table;
     }
 
-    /** bench_vtk's TF file: one colour and one opacity point per texel centre of the baked 1D table. */
-    static String vtkTransferFunction(TransferFunctionImage table) {
-        JsonArray colour = new JsonArray(), opacity = new JsonArray();
-        for (int x = 0; x < table.width(); x++) {
-            double t = (x + 0.5) / table.width();
-            Rgba texel = table.texel(x, 0);
-            colour.add(array(t, texel.r(), texel.g(), texel.b()));
-            opacity.add(array(t, texel.a()));
-        }
-        JsonObject tf = new JsonObject();
-        tf.add("color", colour);
-        tf.add("opacity", opacity);
-        return tf.toString();
+    private static Table errorCsv(Map<Scene, Errors> errors) {
+        Table csv = new Table("scene", "renderer", "step_voxels", "rmse_255", "max_255");
+        errors.forEach((scene, e) -> {
+            e.vtk.forEach((mapper, error) -> csv.row(scene.id(), "vtk-" + mapper, STEP, error.rmse(), error.max()));
+            e.tiger.forEach((step, error) -> csv.row(scene.id(), "tiger", step, error.rmse(), error.max()));
+        });
+        return csv;
     }
 
-    private static JsonArray array(double... values) {
-        JsonArray a = new JsonArray();
-        for (double v : values) a.add(v);
-        return a;
-    }
-
-    private static String str(Object value) {
-        return String.valueOf(value);
-    }
-
-    private static JsonObject runPeer(
-            Path python,
-            Path script,
-            Dataset dataset,
-            ValueRange range,
-            Path tf,
-            String mapper,
-            int frames,
-            int warmUp,
-            Path picture,
-            Path log)
-            throws IOException, InterruptedException {
-        Volume v = dataset.volume();
-        List<String> command = new ArrayList<>(List.of(
-                python.toString(),
-                script.toString(),
-                "--raw",
-                dataset.file().toString(),
-                "--dims",
-                str(v.nx()),
-                str(v.ny()),
-                str(v.nz()),
-                "--dtype",
-                v.type().label(),
-                "--spacing",
-                str(v.sx()),
-                str(v.sy()),
-                str(v.sz()),
-                "--mode",
-                "composite",
-                "--mapper",
-                mapper,
-                "--size",
-                str(SIZE),
-                "--frames",
-                str(frames),
-                "--warmup",
-                str(warmUp),
-                "--contract-camera",
-                str(Camera.DEFAULT_AZIMUTH),
-                str(Camera.DEFAULT_DISTANCE),
-                "--elevation",
-                str(Camera.DEFAULT_ELEVATION),
-                "--range",
-                str(range.lo()),
-                str(range.hi()),
-                "--tf",
-                tf.toString(),
-                "--out",
-                picture.toAbsolutePath().toString()));
-        Path json = Path.of(log.toString().replaceAll("\\.log$", ".json"));
-        ProcessBuilder builder =
-                new ProcessBuilder(command).redirectError(log.toFile()).redirectOutput(json.toFile());
-        builder.environment().remove("DISPLAY");
-        builder.environment().put("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow");
-        Process process = builder.start();
-        if (!process.waitFor(PEER_TIMEOUT_MINUTES, TimeUnit.MINUTES)) {
-            process.destroyForcibly();
-            throw new IOException(
-                    "bench_vtk.py (" + mapper + ") ran past " + PEER_TIMEOUT_MINUTES + " min; see " + log);
-        }
-        String last = Files.readAllLines(json).stream()
-                .filter(l -> !l.isBlank())
-                .reduce((a, b) -> b)
-                .orElse("");
-        if (process.exitValue() != 0 || !last.startsWith("{")) {
-            throw new IOException("bench_vtk.py (" + mapper + ") exited with " + process.exitValue() + "; see " + log);
-        }
-        return JsonParser.parseString(last).getAsJsonObject();
+    private static String describe(ImageError e) {
+        return Formats.fixed(e.rmse(), 2) + " (" + e.max() + ")";
     }
 }
