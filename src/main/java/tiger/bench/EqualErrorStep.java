@@ -5,8 +5,9 @@ import java.util.Optional;
 
 /**
  * The cheapest sampling step whose error is within a bound: the coarsest step of a ladder, since a coarser step
- * takes fewer samples per ray, whose RMSE against the reference is no larger than the bound (a peer's own
- * discretization error, so that the two are compared at equal or lower error).
+ * takes fewer samples per ray, whose error against the reference is no larger than the bound (a peer's own
+ * discretization error) in both of the contract's measures, RMSE and maximum, so that a step with a low RMSE but
+ * larger artefacts than the peer's does not count as equal error.
  */
 final class EqualErrorStep {
     /** The step chosen and its error. */
@@ -15,12 +16,12 @@ final class EqualErrorStep {
     private EqualErrorStep() {}
 
     /**
-     * The coarsest step of {@code ladder} (step in voxels to its error) whose RMSE is at most {@code bound}, or
-     * empty when none is.
+     * The coarsest step of {@code ladder} (step in voxels to its error) whose RMSE and maximum are at most
+     * {@code bound}'s, or empty when none is.
      */
-    static Optional<Choice> coarsestWithin(Map<Double, ImageError> ladder, double bound) {
+    static Optional<Choice> coarsestWithin(Map<Double, ImageError> ladder, ImageError bound) {
         return ladder.entrySet().stream()
-                .filter(e -> e.getValue().rmse() <= bound)
+                .filter(e -> e.getValue().rmse() <= bound.rmse() && e.getValue().max() <= bound.max())
                 .max(Map.Entry.comparingByKey())
                 .map(e -> new Choice(e.getKey(), e.getValue()));
     }

@@ -26,8 +26,8 @@ import tiger.volume.ValueRange;
  * ({@value #STEP} voxel) against its own image at step 1/16 (docs/rendering.md section 6, measured on VTK as on
  * Tiger); Tiger DVR's error at each step of a ladder is against the float64 reference at step 1/16, and Tiger DVR
  * is timed at the coarsest step within the fixed-point mapper's error ({@link EqualErrorStep}). The images at step
- * 1/16 cost minutes on two cores, so they are kept in {@value #CACHE} between runs ({@link ImageCache}), keyed by
- * scene, size and TF.
+ * 1/16 cost minutes on two cores, so they are made at a smaller size than the timed frames and kept in
+ * {@value #CACHE} between runs ({@link ImageCache}), keyed by scene, size and TF.
  * <p>
  * Then time: both sides by the wall clock to {@code glFinish} (VTK: {@code Render} then
  * {@code WaitForCompletion}), in rounds of all three renderers, every other round in reverse order
@@ -37,8 +37,11 @@ import tiger.volume.ValueRange;
  */
 final class VtkPeerStudy implements Study {
     private static final double STEP = 0.5, REFERENCE_STEP = 1.0 / 16;
-    /** Tiger DVR's steps to choose from, finest first; 0.25 gives a setting where the peer is more accurate. */
-    private static final List<Double> LADDER = List.of(0.25, 0.5, 0.75, 1.0, 1.5, 2.0);
+    /**
+     * Tiger DVR's steps to choose from, finest first: 0.25 for a peer more accurate than Tiger DVR at the study's
+     * step, up to 4 for one much less accurate.
+     */
+    private static final List<Double> LADDER = List.of(0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0);
 
     private static final String GPU = "gpu", FIXED = "fixed";
     /** The renderers of a round in their unreversed order: arm 0 is Tiger DVR, then the VTK mappers. */
@@ -69,14 +72,20 @@ final class VtkPeerStudy implements Study {
         }
     }
 
-    /** A scene's errors (in 1/255): each VTK mapper's at {@link #STEP}, Tiger DVR's per ladder step. */
-    private record Errors(Map<String, ImageError> vtk, Map<Double, ImageError> tiger) {
+    /**
+     * A scene's errors (in 1/255): each VTK mapper's at {@link #STEP}, Tiger DVR's per ladder step, and VTK's two
+     * images at step 1/16 against each other (how far apart the limits the mappers converge to are).
+     */
+    private record Errors(Map<String, ImageError> vtk, Map<Double, ImageError> tiger, ImageError vtkLimits) {
         Optional<EqualErrorStep.Choice> choice() {
-            return EqualErrorStep.coarsestWithin(tiger, vtk.get(FIXED).rmse());
+            return EqualErrorStep.coarsestWithin(tiger, vtk.get(FIXED));
         }
     }
 
-    /** The sizes, frames and rounds of a profile: time at {@code timeSize}², errors at {@code errorSize}². */
+    /**
+     * The sizes, frames and rounds of a profile: time at {@code timeSize}², errors at {@code errorSize}² (smaller:
+     * a CPU reference at step 1/16 of 512² takes minutes on two cores, and the error depends little on the size).
+     */
     private record Plan(int timeSize, int errorSize, int frames, int warmUp, int rounds) {}
 
     @Override
@@ -101,7 +110,7 @@ final class VtkPeerStudy implements Study {
             return;
         }
         boolean quick = run.profile().quick();
-        Plan plan = quick ? new Plan(256, 64, 3, 1, 2) : new Plan(512, 512, 10, 2, 3);
+        Plan plan = quick ? new Plan(256, 64, 3, 1, 2) : new Plan(512, 256, 10, 2, 3);
         ImageCache cache = new ImageCache(Path.of(CACHE));
         Map<Scene, Errors> errors = new LinkedHashMap<>();
         List<PeerRound> rounds = new ArrayList<>();
@@ -166,6 +175,8 @@ final class VtkPeerStudy implements Study {
         report.paragraph(describe(scenes, plan, peerMachine));
         report.heading("Errors (1/255): each VTK mapper against itself, Tiger DVR against the reference");
         report.summary(errorTable(errors));
+        report.paragraph("Tiger DVR's RMSE (max) against the reference at each step of the ladder:");
+        report.table(ladderTable(errors));
         report.heading("Frame times per round");
         report.summary(PeerRound.table(rounds));
         List<String> shortfalls = PeerRound.shortfalls(rounds);
@@ -219,6 +230,7 @@ final class VtkPeerStudy implements Study {
                     .toImage();
         });
         Map<String, ImageError> vtk = new LinkedHashMap<>();
+        Map<String, BufferedImage> limits = new LinkedHashMap<>();
         for (String mapper : List.of(GPU, FIXED)) {
             BufferedImage fine = cache.get(tag + "-vtk-" + mapper, () -> {
                 run.log("vtk: " + scene.title() + ", VTK " + mapper + " mapper at step 1/16, " + size + "²");
@@ -227,6 +239,7 @@ final class VtkPeerStudy implements Study {
             BufferedImage coarse =
                     vtkImage(report, peer, scene, raw, tf, new VtkPeer.Request(mapper, size, STEP, 1, 0));
             vtk.put(mapper, ImageError.between(coarse, fine));
+            limits.put(mapper, fine);
         }
         Map<Double, ImageError> tiger = run.onGl(gl -> {
             GpuScene gpu = GpuScene.upload(gl, scene.dataset().volume(), false);
@@ -241,7 +254,7 @@ final class VtkPeerStudy implements Study {
                 gpu.dispose(gl);
             }
         });
-        return new Errors(vtk, tiger);
+        return new Errors(vtk, tiger, ImageError.between(limits.get(FIXED), limits.get(GPU)));
     }
 
     /** One picture of {@code request} at the contract's camera, kept in the report folder. */
@@ -286,7 +299,8 @@ final class VtkPeerStudy implements Study {
                 + "Errors at " + plan.errorSize() + "×" + plan.errorSize() + " at azimuth 30°: each VTK mapper's "
                 + "image at step " + STEP + " voxel against its own at step 1/16, Tiger DVR's at each step of "
                 + LADDER + " against the float64 CPU reference at step 1/16; Tiger DVR is timed at the coarsest "
-                + "step whose RMSE is within the fixed-point mapper's (the finest step where none is). Times at "
+                + "step whose RMSE and max are both within the fixed-point mapper's (the finest step where none "
+                + "is); the images at step 1/16 come from " + CACHE + " where an earlier run left them. Times at "
                 + plan.timeSize() + "×" + plan.timeSize() + " over " + plan.frames() + " azimuths 360/"
                 + plan.frames() + "° apart after " + plan.warmUp() + " warm-up frame(s), in " + plan.rounds()
                 + " round(s) per scene, every other round in reverse order; wall clock to glFinish, median of the "
@@ -295,16 +309,35 @@ final class VtkPeerStudy implements Study {
                 + " (TFs over each volume's own range). A ratio above 1: Tiger DVR is faster.";
     }
 
+    /** Per scene: the peers' errors, Tiger DVR's at the study's step, the step chosen and its error. */
     private static Table errorTable(Map<Scene, Errors> errors) {
-        List<String> header = new ArrayList<>(List.of("scene", "VTK fixed RMSE (max)", "VTK GPU RMSE (max)"));
-        LADDER.forEach(s -> header.add("Tiger step " + s));
-        header.add("Tiger step chosen");
+        Table table = new Table(
+                "scene",
+                "VTK fixed RMSE (max)",
+                "VTK GPU RMSE (max)",
+                "Tiger at step " + STEP,
+                "Tiger step chosen",
+                "Tiger there",
+                "VTK fixed vs GPU at 1/16");
+        errors.forEach((scene, e) -> table.row(
+                scene.title(),
+                describe(e.vtk.get(FIXED)),
+                describe(e.vtk.get(GPU)),
+                describe(e.tiger.get(STEP)),
+                e.choice().map(c -> String.valueOf(c.step())).orElse("none within"),
+                e.choice().map(c -> describe(c.error())).orElse(""),
+                describe(e.vtkLimits)));
+        return table;
+    }
+
+    /** Tiger DVR's error at every step of the ladder. */
+    private static Table ladderTable(Map<Scene, Errors> errors) {
+        List<String> header = new ArrayList<>(List.of("scene"));
+        LADDER.forEach(s -> header.add("step " + s));
         Table table = new Table(header.toArray(String[]::new));
         errors.forEach((scene, e) -> {
-            List<Object> row =
-                    new ArrayList<>(List.of(scene.title(), describe(e.vtk.get(FIXED)), describe(e.vtk.get(GPU))));
+            List<Object> row = new ArrayList<>(List.of(scene.title()));
             LADDER.forEach(s -> row.add(describe(e.tiger.get(s))));
-            row.add(e.choice().map(c -> String.valueOf(c.step())).orElse("none within"));
             table.row(row.toArray());
         });
         return table;

@@ -19,28 +19,40 @@ class EqualErrorStepTest {
         return ladder;
     }
 
+    private static double step(Map<Double, ImageError> ladder, double rmse, int max) {
+        return EqualErrorStep.coarsestWithin(ladder, new ImageError(rmse, max))
+                .orElseThrow()
+                .step();
+    }
+
     @Test
     void takesTheCoarsestStepWithinTheBound() {
-        EqualErrorStep.Choice c = EqualErrorStep.coarsestWithin(ladder(), 0.49).orElseThrow();
-        assertEquals(0.75, c.step()); // 0.49 is within 0.49: "no larger than" includes equal
+        EqualErrorStep.Choice c =
+                EqualErrorStep.coarsestWithin(ladder(), new ImageError(0.49, 6)).orElseThrow();
+        assertEquals(0.75, c.step()); // 0.49 (6) is within 0.49 (6): "no larger than" includes equal
         assertEquals(new ImageError(0.49, 6), c.error());
-        assertEquals(
-                2.0, EqualErrorStep.coarsestWithin(ladder(), 6).orElseThrow().step());
-        assertEquals(
-                0.25,
-                EqualErrorStep.coarsestWithin(ladder(), 0.25).orElseThrow().step());
+        assertEquals(2.0, step(ladder(), 6, 40));
+        assertEquals(0.25, step(ladder(), 0.25, 3));
+    }
+
+    @Test
+    void aStepWithinTheRmseButWithLargerArtefactsThanThePeerIsNotEqualError() {
+        // step 1 is within the RMSE but its max is 9 against the peer's 8; step 0.75 is within both
+        assertEquals(0.75, step(ladder(), 1.2, 8));
     }
 
     @Test
     void aCoarseStepThatHappensToBeAccurateIsTakenEvenAboveAWorseFinerOne() {
         Map<Double, ImageError> ladder = ladder();
         ladder.put(1.5, new ImageError(0.40, 5));
-        assertEquals(
-                1.5, EqualErrorStep.coarsestWithin(ladder, 0.45).orElseThrow().step());
+        assertEquals(1.5, step(ladder, 0.45, 6));
     }
 
     @Test
     void noneWhenEveryStepIsLessAccurateThanThePeer() {
-        assertTrue(EqualErrorStep.coarsestWithin(ladder(), 0.19).isEmpty());
+        assertTrue(EqualErrorStep.coarsestWithin(ladder(), new ImageError(0.19, 99))
+                .isEmpty());
+        assertTrue(
+                EqualErrorStep.coarsestWithin(ladder(), new ImageError(99, 2)).isEmpty());
     }
 }
