@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The VTK peer comparison of issue 7 in one command: makes a Python venv with VTK from PyPI outside the
+# The VTK peer comparison of issues 7 and 13 in one command: makes a Python venv with VTK from PyPI outside the
 # repository (once; needs network then), then runs the benchmark's "vtk" study, which times Tiger DVR and VTK's
-# GPU and fixed-point CPU mappers on the same volume, TF and camera in one run and reports the ratios.
+# GPU and fixed-point CPU mappers on the same volume, TF and camera at equal error and reports the ratios.
 #   bench/peer_vtk.sh [--quick] [--out DIR]        venv: $TIGER_VTK_VENV, default /tmp/vtkvenv
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -123,54 +123,9 @@ final class VtkPeerStudy implements Study {
             VtkPeer.writeRaw(scene.dataset().volume(), raw);
             Errors e = errors(run, report, peer, cache, scene, raw, tf, plan.errorSize());
             errors.put(scene, e);
-            Optional<EqualErrorStep.Choice> choice = e.choice();
-            double step = choice.map(EqualErrorStep.Choice::step).orElse(LADDER.get(0));
-            for (int round = 0; round < plan.rounds(); round++) {
-                double[] medians = new double[ARMS.size()];
-                List<String> order = new ArrayList<>();
-                for (int arm : RoundOrder.of(round, ARMS.size())) {
-                    order.add(ARMS.get(arm));
-                    String renderer = arm == 0 ? "tiger" : "vtk-" + ARMS.get(arm);
-                    run.log("vtk: " + scene.title() + ", round " + (round + 1) + ", " + renderer);
-                    Path picture = report.file(scene.id() + "-" + renderer + ".png");
-                    List<Double> ms;
-                    if (arm == 0) {
-                        ms = tiger(run, scene, plan, step, round == 0 ? picture : null);
-                    } else {
-                        VtkPeer.Request request =
-                                new VtkPeer.Request(ARMS.get(arm), plan.timeSize(), STEP, plan.frames(), plan.warmUp());
-                        JsonObject result = peer.run(
-                                request,
-                                raw,
-                                scene.dataset().volume(),
-                                scene.range(),
-                                tf,
-                                picture,
-                                report.file(scene.id() + "-" + renderer + ".log"));
-                        ms = result.getAsJsonArray("frame_ms").asList().stream()
-                                .map(j -> j.getAsDouble())
-                                .toList();
-                        peerMachine = "VTK " + result.get("vtk_version").getAsString() + " on "
-                                + result.get("gl_renderer").getAsString() + ", "
-                                + result.get("gl_version").getAsString();
-                    }
-                    for (int f = 0; f < ms.size(); f++) {
-                        frames.row(scene.id(), round + 1, renderer, arm == 0 ? step : STEP, f, ms.get(f));
-                    }
-                    medians[arm] = Spread.of(
-                                    ms.stream().mapToDouble(Double::doubleValue).toArray())
-                            .median();
-                }
-                rounds.add(new PeerRound(
-                        scene.title(),
-                        round + 1,
-                        String.join(", ", order),
-                        step,
-                        choice.isPresent(),
-                        medians[0],
-                        medians[1],
-                        medians[2]));
-            }
+            Timed timed = time(run, report, peer, scene, raw, tf, plan, e.choice(), frames);
+            rounds.addAll(timed.rounds());
+            peerMachine = timed.peerMachine();
         }
         report.paragraph(describe(scenes, plan, peerMachine));
         report.heading("Errors (1/255): each VTK mapper against itself, Tiger DVR against the reference");
@@ -214,6 +169,76 @@ final class VtkPeerStudy implements Study {
             }
         });
         return scenes;
+    }
+
+    /** A scene's rounds, and the VTK build and GL that bench_vtk reported. */
+    private record Timed(List<PeerRound> rounds, String peerMachine) {}
+
+    /**
+     * {@code scene}'s rounds: Tiger DVR at its equal-error step (the finest of the ladder where none is) and VTK's
+     * mappers at the study's step, every frame's time added to {@code frames}.
+     */
+    private static Timed time(
+            BenchRun run,
+            StudyReport report,
+            VtkPeer peer,
+            Scene scene,
+            Path raw,
+            Path tf,
+            Plan plan,
+            Optional<EqualErrorStep.Choice> choice,
+            Table frames)
+            throws Exception {
+        double step = choice.map(EqualErrorStep.Choice::step).orElse(LADDER.get(0));
+        List<PeerRound> rounds = new ArrayList<>();
+        String peerMachine = "";
+        for (int round = 0; round < plan.rounds(); round++) {
+            double[] medians = new double[ARMS.size()];
+            List<String> order = new ArrayList<>();
+            for (int arm : RoundOrder.of(round, ARMS.size())) {
+                order.add(ARMS.get(arm));
+                String renderer = arm == 0 ? "tiger" : "vtk-" + ARMS.get(arm);
+                run.log("vtk: " + scene.title() + ", round " + (round + 1) + ", " + renderer);
+                Path picture = report.file(scene.id() + "-" + renderer + ".png");
+                List<Double> ms;
+                if (arm == 0) {
+                    ms = tiger(run, scene, plan, step, round == 0 ? picture : null);
+                } else {
+                    VtkPeer.Request request =
+                            new VtkPeer.Request(ARMS.get(arm), plan.timeSize(), STEP, plan.frames(), plan.warmUp());
+                    JsonObject result = peer.run(
+                            request,
+                            raw,
+                            scene.dataset().volume(),
+                            scene.range(),
+                            tf,
+                            picture,
+                            report.file(scene.id() + "-" + renderer + ".log"));
+                    ms = result.getAsJsonArray("frame_ms").asList().stream()
+                            .map(j -> j.getAsDouble())
+                            .toList();
+                    peerMachine = "VTK " + result.get("vtk_version").getAsString() + " on "
+                            + result.get("gl_renderer").getAsString() + ", "
+                            + result.get("gl_version").getAsString();
+                }
+                for (int f = 0; f < ms.size(); f++) {
+                    frames.row(scene.id(), round + 1, renderer, arm == 0 ? step : STEP, f, ms.get(f));
+                }
+                medians[arm] = Spread.of(
+                                ms.stream().mapToDouble(Double::doubleValue).toArray())
+                        .median();
+            }
+            rounds.add(new PeerRound(
+                    scene.title(),
+                    round + 1,
+                    String.join(", ", order),
+                    step,
+                    choice.isPresent(),
+                    medians[0],
+                    medians[1],
+                    medians[2]));
+        }
+        return new Timed(rounds, peerMachine);
     }
 
     /** {@code scene}'s errors at {@code size}², the images at step 1/16 from the cache where they are there. */
