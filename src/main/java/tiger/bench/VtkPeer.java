@@ -4,6 +4,7 @@ import com.google.gson.JsonArray;
 import com.google.gson.JsonObject;
 import com.google.gson.JsonParser;
 import java.io.IOException;
+import java.nio.ByteBuffer;
 import java.nio.channels.FileChannel;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -61,7 +62,7 @@ record VtkPeer(Path python, Path script) {
         Files.createDirectories(raw.getParent());
         try (FileChannel out = FileChannel.open(
                 raw, StandardOpenOption.CREATE, StandardOpenOption.WRITE, StandardOpenOption.TRUNCATE_EXISTING)) {
-            var data = volume.data();
+            ByteBuffer data = volume.data();
             while (data.hasRemaining()) out.write(data);
         }
     }

@@ -55,8 +55,10 @@ final class VtkPeerStudy implements Study {
             return dataset.name() + "-" + tf.id();
         }
 
+        /** The dataset and the TF's number, e.g. {@code engine TF 1}: the first two words of the TF's title. */
         String title() {
-            return dataset.name() + " " + tf.title().substring(0, tf.title().indexOf(' ', 3));
+            String[] words = tf.title().split(" ", 3);
+            return dataset.name() + " " + String.join(" ", List.of(words).subList(0, Math.min(2, words.length)));
         }
 
         ValueRange range() {
