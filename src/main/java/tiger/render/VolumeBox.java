@@ -5,6 +5,7 @@ import java.util.logging.Logger;
 import tiger.math.Mat4;
 import tiger.math.Ray;
 import tiger.math.Vec3;
+import tiger.volume.PatientDirection;
 import tiger.volume.Volume;
 
 /**
@@ -104,7 +105,7 @@ public final class VolumeBox {
                 throw new IllegalArgumentException("the volume's affine has a zero or non-finite column " + i + " ("
                         + m.x() + ", " + m.y() + ", " + m.z() + "): it places no voxel grid");
             }
-            column[i] = new Vec3(-m.x(), m.z(), m.y()).times(1 / length[i]); // RAS+ to the display frame
+            column[i] = PatientDirection.displayOfRas(m).times(1 / length[i]);
         }
         // unit columns: |det| is 1 for orthogonal axes and falls to 0 as they fold into one plane
         if (!(Math.abs(column[0].dot(column[1].cross(column[2]))) > 1e-6)) {

@@ -50,6 +50,15 @@ public final class PatientDirection {
         return new Vec3(-display.x(), display.z(), display.y());
     }
 
+    /**
+     * {@return {@code ras}, a RAS+ vector, in the display frame D = (L, S, A): {@code (−x, z, y)}, the inverse of
+     * {@link #rasOfDisplay} (the map is its own inverse)}
+     * @param ras a vector in RAS+ coordinates
+     */
+    public static Vec3 displayOfRas(Vec3 ras) {
+        return rasOfDisplay(ras);
+    }
+
     private static String letter(Vec3 ras, int axis) {
         return String.valueOf((ras.get(axis) >= 0 ? POSITIVE : NEGATIVE).charAt(axis));
     }
