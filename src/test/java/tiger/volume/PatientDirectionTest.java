@@ -31,6 +31,10 @@ class PatientDirectionTest {
     void theDisplayFrameIsLeftSuperiorAnterior() {
         // x_D = −x_RAS, y_D = z_RAS, z_D = y_RAS
         assertEquals(new Vec3(-2, 5, 3), PatientDirection.rasOfDisplay(new Vec3(2, 3, 5)));
+        // the patient's right (+x_RAS) is the display's −x, anterior (+y) its +z, superior (+z) its +y
+        assertEquals(new Vec3(-2, 5, 3), PatientDirection.displayOfRas(new Vec3(2, 3, 5)));
+        Vec3 v = new Vec3(0.3, -1.7, 2.9);
+        assertEquals(v, PatientDirection.displayOfRas(PatientDirection.rasOfDisplay(v)));
     }
 
     @Test
