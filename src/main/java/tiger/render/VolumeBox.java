@@ -13,7 +13,7 @@ import tiger.volume.Volume;
  * length of one voxel along the finest axis. GL-free, so that the GPU renderer builds its rays, step and footprint
  * from the same numbers as the CPU reference.
  * <p>
- * Everything is measured in the axis-aligned <em>box frame</em> {@code b ∈ [−h, h]}, with texture coordinate
+ * Positions are computed in the axis-aligned <em>box frame</em> {@code b ∈ [−h, h]}, with texture coordinate
  * {@code p = b/(2h) + ½}. Without an affine the box frame is the world, the box of section 1 with half-size
  * {@code h = e/(2·max e)} for the physical extent {@code e}. With one ({@link Volume#affine()}, section 7) the world
  * is the display frame and a linear map {@code x = G·b} takes the box frame to it: the box becomes the affine's
