@@ -8,8 +8,9 @@ import tiger.tf.TransferFunctionImage;
 
 /**
  * Integrates one ray through the volume as docs/rendering.md sections 4–5 and 8 say, in double precision: clip to the
- * box, the crop box and the clip planes, cut the segment into {@code n = min(ceil(L/Δ), N_max)} pieces of
- * {@code Δ' = L/n} ({@link ReferenceRenderer#MAX_SAMPLES_PER_RAY}), sample at {@code t_in + (k + j)·Δ'}, classify,
+ * box, the crop box and the clip planes, end it at opaque geometry, cut the segment into
+ * {@code n = min(ceil(L/Δ), N_max)} pieces of {@code Δ' = L/n} ({@link ReferenceRenderer#MAX_SAMPLES_PER_RAY}),
+ * sample at {@code t_in + (k + j)·Δ'}, classify,
  * correct opacity by {@code α' = 1 − (1 − α)^(Δ'/δ)}. The walk is written once: it hands the samples, in the order the
  * scheme asks for, to the scheme's {@link Compositor} until that is done. The result is premultiplied colour and
  * opacity before the background, which the renderer adds. Immutable and safe to share between threads.
@@ -25,7 +26,6 @@ final class RayIntegrator {
     private final VolumeField field;
     private final TransferFunctionImage tf1D, tf2D;
     private final double maxGradient;
-    private final Vec3 voxelSize;
 
     /** Prepares for the settings; with a 2D TF this scans the volume once for {@code gmax}. */
     RayIntegrator(RenderSettings settings, VolumeBox box, VolumeField field) {
@@ -35,15 +35,21 @@ final class RayIntegrator {
         this.tf1D = settings.transferFunction1D();
         this.tf2D = settings.transferFunction2D();
         this.maxGradient = settings.transferFunction2D() != null ? field.maxGradientMagnitude() : 0;
-        Vec3 h = box.halfSize();
-        this.voxelSize = new Vec3(2 * h.x() / field.nx(), 2 * h.y() / field.ny(), 2 * h.z() / field.nz());
     }
 
-    /** Composites the ray, its samples offset by {@code j ∈ [0, 1)} within their pieces (½ is the midpoint rule). */
-    Composite integrate(Ray ray, double j) {
+    /**
+     * Composites the ray up to {@code tEnd} (where opaque geometry begins; infinite for none), its samples offset by
+     * {@code j ∈ [0, 1)} within their pieces (½ is the midpoint rule). A segment the geometry leaves no longer than
+     * the grazing length shows the background, as one the box leaves so short does.
+     */
+    Composite integrate(Ray ray, double j, double tEnd) {
         Optional<VolumeBox.Segment> clipped = box.clip(ray, settings.clipping());
         if (clipped.isEmpty()) return Composite.EMPTY;
         VolumeBox.Segment segment = clipped.get();
+        if (tEnd < segment.tOut()) {
+            if (!(tEnd - segment.tIn() > box.grazingLength())) return Composite.EMPTY;
+            segment = new VolumeBox.Segment(segment.tIn(), tEnd);
+        }
         int n = (int) Math.min(
                 Math.ceil(segment.length() / (settings.step() * box.referenceStep())),
                 ReferenceRenderer.MAX_SAMPLES_PER_RAY);
@@ -132,7 +138,7 @@ final class RayIntegrator {
 
     /** Colour {@code c} shaded for gradient {@code g} and a ray running along {@code direction}. */
     private Rgba shaded(Rgba c, double[] g, Vec3 direction) {
-        double d = Shading.facing(g[0], g[1], g[2], voxelSize, direction.times(-1));
+        double d = Shading.facing(box.normal(g), direction.times(-1));
         if (d < 0) return c;
         Shading s = settings.shading();
         return new Rgba(s.shade(c.r(), d), s.shade(c.g(), d), s.shade(c.b(), d), c.a());

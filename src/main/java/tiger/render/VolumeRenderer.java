@@ -64,6 +64,7 @@ public final class VolumeRenderer implements GLResource {
     private TransferFunctionImage piecesTf;
     private Optional<PiecewiseLinearLookup> pieces = Optional.empty();
     private Mat4 model = Mat4.identity();
+    private OpaqueGeometry geometry;
     private Vec3[] rayOrigin, rayDirection; // the last frame's rays, for its footprint
     private boolean footprint = true;
     private PixelRect drawnRect; // where the last frame's ray pass drew; null for everywhere
@@ -112,6 +113,21 @@ public final class VolumeRenderer implements GLResource {
     }
 
     /**
+     * Ends each ray at {@code g}'s opaque meshes and composites over their colour (docs/rendering.md section 8), or,
+     * with null, renders without geometry (the default). Pixels over the meshes are opaque ({@link #imageWithAlpha}).
+     * The geometry is the caller's: draw it ({@link OpaqueGeometry#draw}) with each frame's settings and model matrix
+     * before {@link #render}.
+     * @param g the geometry, or null
+     */
+    public void setGeometry(OpaqueGeometry g) {
+        geometry = g;
+        if (g == null) return;
+        for (Map.Entry<RaycastVariant, Pass> e : raycastPasses.entrySet()) {
+            if (e.getKey().geometry()) readGeometry(e.getValue());
+        }
+    }
+
+    /**
      * Uploads precomputed gradients for {@link GradientSource#PRECOMPUTED} (RGBA16_SNORM: the gradient over gmax,
      * and its magnitude, with the grid's ghost layer). Compute them off the GL thread ({@link GradientVolume#compute}
      * reports progress and can be cancelled); the texture is the renderer's and is freed with it.
@@ -146,7 +162,11 @@ public final class VolumeRenderer implements GLResource {
                 && composite
                 && occupancy.fraction() <= DENSE
                 && (s.mode() != CompositingMode.ISO || s.step() <= BlockGrid.BLOCK);
-        selectVariant(gl, RaycastVariant.of(s, skip, composite ? piecesOf(s.transferFunction1D()) : 0));
+        selectVariant(
+                gl,
+                RaycastVariant.of(s, skip, composite ? piecesOf(s.transferFunction1D()) : 0, box.oriented())
+                        .withGeometry(geometry != null));
+        if (geometry != null) setGeometryUniforms(s);
         Camera camera = s.camera();
 
         double spacing = s.step() * box.referenceStep();
@@ -177,14 +197,14 @@ public final class VolumeRenderer implements GLResource {
         }
         if (variant.shading()) {
             Shading sh = s.shading();
+            Vec3 voxel = box.voxelSize();
             raycast.uniforms()
                     .setFloat("shading", (float) sh.ambient(), (float) sh.diffuse(), (float) sh.specular(), (float)
                             sh.shininess())
-                    .setFloat(
-                            "voxelSize",
-                            (float) (2 * half.x() / volume.volume().nx()),
-                            (float) (2 * half.y() / volume.volume().ny()),
-                            (float) (2 * half.z() / volume.volume().nz()));
+                    .setFloat("voxelSize", (float) voxel.x(), (float) voxel.y(), (float) voxel.z());
+            if (variant.oriented()) {
+                for (int i = 0; i < 3; i++) setVector("normalToWorld[" + i + "]", box.normalToWorld(axis(i)));
+            }
         }
         if (variant.precomputedGradient()) {
             // the ghost layer's texel centres lie half a voxel outside the box: p maps to (p·n + 1)/(n + 2)
@@ -224,6 +244,25 @@ public final class VolumeRenderer implements GLResource {
                 occupancyUpdates,
                 variant.emptySpaceSkipping(),
                 occupancy == null || !composite ? 1 : occupancy.fraction()); // a projection skips nothing
+    }
+
+    /** The geometry's depth mapping, once its last draw is known to be this frame's camera and size. */
+    private void setGeometryUniforms(RenderSettings s) {
+        Framebuffer t = geometry.target();
+        if (geometry.camera() == null) {
+            throw new IllegalStateException(
+                    "the opaque geometry was never drawn: draw it with the frame's settings first");
+        }
+        if (!s.camera().equals(geometry.camera()) || t.width() != s.width() || t.height() != s.height()) {
+            throw new IllegalStateException("the opaque geometry was drawn for " + geometry.camera() + " at "
+                    + t.width() + "x" + t.height() + ", the frame is " + s.camera() + " at " + s.width() + "x"
+                    + s.height() + ": draw it with the frame's settings first");
+        }
+        raycast.uniforms().setFloat("geometryDepthMapping", geometry.depthMapping());
+    }
+
+    private void readGeometry(Pass p) {
+        p.input("geometryColour", geometry.target(), 0).depthInput("geometryDepth", geometry.target());
     }
 
     /** How many linear pieces make the 1D TF {@code tf} (0: none, or more than a shader evaluates), kept for the last TF. */
@@ -323,20 +362,28 @@ public final class VolumeRenderer implements GLResource {
         }
         PixelRect rect = new PixelRect(0, 0, 0, 0);
         if (lo[0] < hi[0] && lo[1] < hi[1] && lo[2] < hi[2]) {
-            Vec3 min = new Vec3((2 * lo[0] - 1) * half.x(), (2 * lo[1] - 1) * half.y(), (2 * lo[2] - 1) * half.z());
-            Vec3 max = new Vec3((2 * hi[0] - 1) * half.x(), (2 * hi[1] - 1) * half.y(), (2 * hi[2] - 1) * half.z());
+            // the corners in the rays' frame: through G, where the box is a parallelepiped
+            Vec3[] corners = new Vec3[8];
+            for (int corner = 0; corner < 8; corner++) {
+                int[] at = {corner & 1, (corner >> 1) & 1, (corner >> 2) & 1};
+                double[] b = new double[3];
+                for (int axis = 0; axis < 3; axis++) {
+                    b[axis] = (2 * (at[axis] == 0 ? lo[axis] : hi[axis]) - 1) * half.get(axis);
+                }
+                corners[corner] = box.pointToWorld(new Vec3(b[0], b[1], b[2]));
+            }
             rect = ScreenFootprint.of(
                     rayOrigin,
                     rayDirection,
                     s.camera().distance(),
                     s.camera().orthographic(),
-                    min,
-                    max,
+                    corners,
                     s.width(),
                     s.height());
         }
         Rgb b = s.background();
-        drawnRect = !footprint || rect.covers(s.width(), s.height()) ? null : rect;
+        // the geometry shows outside the volume's footprint too
+        drawnRect = !footprint || geometry != null || rect.covers(s.width(), s.height()) ? null : rect;
         raycast.scissor(drawnRect)
                 .clearColour(0, new float[] {(float) b.r(), (float) b.g(), (float) b.b(), 0})
                 .clearColour(1, new float[] {0, 0, 0, 1});
@@ -387,7 +434,7 @@ public final class VolumeRenderer implements GLResource {
     /**
      * The camera's rays in the box's frame as affine functions of the pixel's NDC, the same formulas as
      * {@link Camera#ray}, computed in double so that the shader's float rays differ from the reference's by
-     * rounding only.
+     * rounding only. The footprint keeps them in the frame before {@code G}, where the projection is orthogonal.
      */
     private void setRays(Camera camera, double aspect) {
         Mat4 toLocal = model.inverse();
@@ -409,18 +456,27 @@ public final class VolumeRenderer implements GLResource {
         rayOrigin = origin;
         rayDirection = dir;
         for (int i = 0; i < 3; i++) {
-            raycast.uniforms().setFloat("rayOrigin[" + i + "]", (float) origin[i].x(), (float) origin[i].y(), (float)
-                    origin[i].z());
-            raycast.uniforms()
-                    .setFloat("rayDirection[" + i + "]", (float) dir[i].x(), (float) dir[i].y(), (float) dir[i].z());
+            // into the box frame by G^(-1); being linear, the rays stay affine in NDC and keep their t
+            setVector("rayOrigin[" + i + "]", box.vectorToBox(origin[i]));
+            setVector("rayDirection[" + i + "]", box.vectorToBox(dir[i]));
+            if (variant.oriented()) setVector("boxToWorld[" + i + "]", box.pointToWorld(axis(i)));
         }
         raycast.uniforms().setFloat("eyeDistance", (float) d);
+    }
+
+    private void setVector(String name, Vec3 v) {
+        raycast.uniforms().setFloat(name, (float) v.x(), (float) v.y(), (float) v.z());
+    }
+
+    private static Vec3 axis(int i) {
+        return new Vec3(i == 0 ? 1 : 0, i == 1 ? 1 : 0, i == 2 ? 1 : 0);
     }
 
     /**
      * The crop box and clip planes in the box's frame, where the rays are: the crop box scaled from texture
      * coordinates, each world half-space {@code n·x ≤ e} taken through the model matrix {@code x = A·x' + b} to
-     * {@code (Aᵀn)·x' ≤ e − n·b}; the unused planes keep everything.
+     * {@code (Aᵀn)·x' ≤ e − n·b}, then through {@code x' = G·b} ({@link VolumeBox#toBoxFrame(ClipPlane)}); the
+     * unused planes keep everything.
      */
     private void setClipping(Clipping c, Vec3 half) {
         float[] lo = new float[3], hi = new float[3];
@@ -440,8 +496,12 @@ public final class VolumeRenderer implements GLResource {
             float[] plane = {0, 0, 0, 1};
             if (i < c.planes().size()) {
                 ClipPlane p = c.planes().get(i);
-                for (int axis = 0; axis < 3; axis++) plane[axis] = (float) columns[axis].dot(p.normal());
-                plane[3] = (float) (p.offset() - p.normal().dot(b));
+                Vec3 n = new Vec3(columns[0].dot(p.normal()), columns[1].dot(p.normal()), columns[2].dot(p.normal()));
+                ClipPlane local =
+                        box.toBoxFrame(new ClipPlane(n, p.offset() - p.normal().dot(b)));
+                for (int axis = 0; axis < 3; axis++)
+                    plane[axis] = (float) local.normal().get(axis);
+                plane[3] = (float) local.offset();
             }
             raycast.uniforms().setFloat("clipPlanes[" + i + "]", plane);
         }
@@ -465,6 +525,7 @@ public final class VolumeRenderer implements GLResource {
             if (v.tf1D() || v.tf2D()) pass.input("transferFunction", transferFunction);
             if (v.precomputedGradient()) pass.input("gradients", gradients);
             if (v.emptySpaceSkipping()) pass.input("occupancy", occupancyTexture);
+            if (v.geometry()) readGeometry(pass);
             raycastPasses.put(v, pass);
         }
         variant = v;

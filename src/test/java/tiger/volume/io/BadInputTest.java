@@ -1,6 +1,7 @@
 package tiger.volume.io;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -238,12 +239,16 @@ class BadInputTest {
     void sliceSeriesWithoutTheOptionsItNeeds() throws Exception {
         FormatWriters.rawSlices(volume(VoxelType.UINT8), dir, "s%d.raw", 0, ByteOrder.LITTLE_ENDIAN, false);
         Path pattern = dir.resolve("s%d.raw");
-        assertFails(pattern, ReadOptions.defaults(), pattern, "needs the index range");
+        assertFails(
+                pattern,
+                ReadOptions.defaults(),
+                pattern,
+                "needs the index range of its files (option --slices FIRST LAST)");
         assertFails(
                 pattern,
                 ReadOptions.builder().slices(0, NZ - 1).build(),
                 pattern,
-                "headerless slices need their layout");
+                "headerless slices need their layout (option --raw NX NY 0 TYPE ENDIAN [SX SY SZ])");
     }
 
     @Test
@@ -264,6 +269,101 @@ class BadInputTest {
         assertFails(dir, ReadOptions.defaults(), file, "holds 1602 bytes of voxels, less than the 1702 bytes per file");
         Files.write(file, Arrays.copyOf(bytes, 300));
         assertFails(dir, ReadOptions.defaults(), file, "ends inside its DICOM header");
+    }
+
+    /**
+     * A named file's series reads past broken files of the folder that are not in it: one of another series cut
+     * inside its header after its Series Instance UID, one so broken that its series is unknown (named in a
+     * warning). The first fails a read of its own series, naming it; the second fails a read of the whole folder.
+     */
+    @Test
+    void brokenSiblingsOfANamedDicomFile() throws Exception {
+        Volume v = volume(VoxelType.INT16);
+        DicomWriter.series(v, dir, DicomWriter.Syntax.EXPLICIT_LITTLE);
+        Path other = Files.createDirectory(dir.resolve("other"));
+        DicomWriter.series(v, other, DicomWriter.Syntax.EXPLICIT_LITTLE, data -> data.text(0x0020000E, "UI", "9.9.9"));
+        for (int k = 0; k < NZ; k++) Files.move(other.resolve("slice" + k + ".dcm"), dir.resolve("b" + k + ".dcm"));
+        Path cut = dir.resolve("b4.dcm");
+        byte[] bytes = Files.readAllBytes(cut);
+        Files.write(cut, Arrays.copyOf(bytes, bytes.length - NX * NY * 2 - 20)); // inside the rescale elements
+        Path junk = dir.resolve("junk.dcm");
+        byte[] start = Arrays.copyOf(new byte[128], 144);
+        System.arraycopy("DICM".getBytes(StandardCharsets.US_ASCII), 0, start, 128, 4);
+        byte[] syntax = {0x02, 0, 0x10, 0, 'U', 'I', 64, 0, '1', '.', '2', '.'}; // a 64-byte UID cut after 4
+        System.arraycopy(syntax, 0, start, 132, syntax.length);
+        Files.write(junk, start);
+
+        Volume named = Volumes.read(dir.resolve("slice3.dcm"));
+        assertEquals(v.data(), named.data(), "the named file's series, whole");
+        assertEquals(1, named.warnings().size(), named.warnings().toString());
+        assertTrue(
+                named.warnings().get(0).contains("junk.dcm"), named.warnings().toString());
+        assertFails(dir.resolve("b3.dcm"), ReadOptions.defaults(), cut, "ends inside its DICOM header");
+        Path gzip = dir.resolve("slice3.dcm.gz");
+        try (var out = new java.util.zip.GZIPOutputStream(Files.newOutputStream(gzip))) {
+            out.write(Files.readAllBytes(dir.resolve("slice3.dcm")));
+        }
+        assertFails(gzip, ReadOptions.defaults(), gzip, "is gzip-compressed; DICOM files are read as stored");
+        assertFails(dir, ReadOptions.defaults(), junk, "ends inside its DICOM header");
+    }
+
+    /**
+     * A series whose one slice differs from the others in what a volume needs the same throughout is refused,
+     * naming that slice and what differs: each of DicomSeriesReader's checks, one slice replaced by a file of the
+     * same series and position written otherwise (its slope by the volume written, since the writer puts it last).
+     */
+    @Test
+    void dicomSlicesThatDifferFromTheFirst() throws Exception {
+        Volume v = volume(VoxelType.INT16);
+        DicomWriter.Syntax le = DicomWriter.Syntax.EXPLICIT_LITTLE;
+        DicomWriter.series(v, dir, le);
+        String[][] cases = {
+            {"image size", "rows"},
+            {"pixel type", "bits"},
+            {"pixel spacing", "spacing"},
+            {"rescale slope or intercept", "slope"},
+            {"transfer syntax byte order", "order"}
+        };
+        Path odd = dir.resolve("slice5.dcm");
+        byte[] original = Files.readAllBytes(odd);
+        for (String[] c : cases) {
+            Path other = Files.createDirectories(dir.resolve(c[1]));
+            Volume written = c[1].equals("slope") ? TestVolumes.random(NX, NY, NZ, VoxelType.INT16, 3, 0) : v;
+            DicomWriter.series(written, other, c[1].equals("order") ? DicomWriter.Syntax.EXPLICIT_BIG : le, data -> {
+                switch (c[1]) {
+                    case "rows" -> data.us(0x00280010, NY - 1);
+                    case "bits" -> data.us(0x00280101, 12);
+                    case "spacing" -> data.text(0x00280030, "DS", "2\\2");
+                    default -> {}
+                }
+            });
+            Files.copy(other.resolve("slice5.dcm"), odd, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+            assertFails(dir, ReadOptions.defaults(), odd, "differs from slice0.dcm in its " + c[0]);
+            Files.write(odd, original);
+        }
+        assertEquals(v.data(), Volumes.read(dir).data(), "the series as written reads again");
+    }
+
+    /** Cell data are values between the grid's points: a file of only those is refused, and so is a wrong count. */
+    @Test
+    void legacyVtkWithCellDataOnly() throws Exception {
+        String start = "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 3 3 2\n";
+        Path cells = dir.resolve("cells.vtk");
+        Files.write(cells, concat(start + "CELL_DATA 4\nSCALARS c float 1\nLOOKUP_TABLE default\n", new byte[16]));
+        assertFails(cells, ReadOptions.defaults(), cells, "holds only cell data (CELL_DATA), no POINT_DATA SCALARS");
+        Path wrong = dir.resolve("wrong.vtk");
+        Files.write(wrong, concat(start + "CELL_DATA 18\nSCALARS c float 1\nLOOKUP_TABLE default\n", new byte[72]));
+        assertFails(
+                wrong,
+                ReadOptions.defaults(),
+                wrong,
+                "CELL_DATA 18 does not match DIMENSIONS 3 3 2 (cells between the points: 4)");
+    }
+
+    private static byte[] concat(String text, byte[] data) {
+        byte[] head = text.getBytes(StandardCharsets.US_ASCII), all = Arrays.copyOf(head, head.length + data.length);
+        System.arraycopy(data, 0, all, head.length, data.length);
+        return all;
     }
 
     @Test
@@ -314,7 +414,7 @@ class BadInputTest {
     void unknownFormatAndMissingFile() throws Exception {
         Path unknown = dir.resolve("mystery.bin");
         Files.write(unknown, new byte[64]);
-        assertFails(unknown, ReadOptions.defaults(), unknown, "unknown volume format");
+        assertFails(unknown, ReadOptions.defaults(), unknown, "needs its layout (option --raw NX NY NZ TYPE ENDIAN");
         Path missing = dir.resolve("missing.nrrd");
         assertFails(missing, ReadOptions.defaults(), missing, "file not found");
         assertFails(dir.resolve("gone.bin"), ReadOptions.defaults(), dir.resolve("gone.bin"), "no such file or folder");
@@ -327,7 +427,10 @@ class BadInputTest {
         floats.putFloat(4 * (3 + NX * (2 + NY)), Float.NaN).putFloat(8, Float.NEGATIVE_INFINITY);
         Files.write(file, floats.array());
         assertFails(
-                file, raw(VoxelType.FLOAT32, NZ), file, "voxel (2, 0, 0) is -Infinity; ReadOptions.replaceNonFinite");
+                file,
+                raw(VoxelType.FLOAT32, NZ),
+                file,
+                "voxel (2, 0, 0) is -Infinity; option --replace-nan VALUE reads such voxels");
         Volume v = Volumes.read(
                 file, raw(VoxelType.FLOAT32, NZ).replaceNonFinite(-1).build());
         assertEquals(-1, v.value(3, 2, 1));
@@ -374,6 +477,9 @@ class BadInputTest {
                 e.getMessage().contains(named.getFileName().toString()),
                 "names " + named.getFileName() + ": " + e.getMessage());
         assertTrue(e.getMessage().contains(problem), "says '" + problem + "': " + e.getMessage());
+        assertFalse(
+                e.getMessage().matches("(?s).*(ReadOptions|Volumes\\.|[a-z]+[A-Z]\\w*\\(|\\w\\(\\)).*"),
+                "names no Java API: " + e);
         return e;
     }
 
