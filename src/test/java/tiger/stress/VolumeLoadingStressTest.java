@@ -16,6 +16,7 @@ import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.concurrent.CancellationException;
 import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.concurrent.atomic.DoubleAccumulator;
 import java.util.function.Supplier;
@@ -149,11 +150,15 @@ class VolumeLoadingStressTest {
                 .transferFunction1D(TestTransferFunctions.ramp1D())
                 .build();
         AtomicReference<Thread> reader = new AtomicReference<>();
-        // a slow disk: each progress report of the reading thread waits a little, so the read spans many frames
+        AtomicInteger framesDone = new AtomicInteger();
+        // a slow disk: each progress report of the reading thread waits for the GL thread to finish a frame (or 1 s),
+        // so the read spans as many frames as it makes reports, however fast either side runs
         ReadOptions slow = rawLayout()
                 .progress((stage, f) -> {
                     reader.set(Thread.currentThread());
-                    sleep(2);
+                    int seen = framesDone.get();
+                    long end = System.nanoTime() + 1_000_000_000L;
+                    while (framesDone.get() == seen && System.nanoTime() < end) sleep(1);
                 })
                 .build();
         GLTestContext.get().run(gl -> {
@@ -168,6 +173,7 @@ class VolumeLoadingStressTest {
                     BufferedImage frame = view.renderer().image(gl);
                     assertEquals(0, ImageDifference.of(first.gpu(), frame).max(), "frame " + during);
                     during++;
+                    framesDone.incrementAndGet();
                 }
                 Volume loaded = load.get();
                 assertTrue(during >= 3, "the read spanned " + during + " frames");

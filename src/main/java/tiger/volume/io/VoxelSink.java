@@ -24,7 +24,7 @@ final class VoxelSink {
     /** Bytes copied per step: a multiple of every voxel size. */
     private static final int CHUNK = 1 << 16;
     /** Bytes read from a file per call when no copy is made: few calls, yet progress and cancellation often. */
-    private static final int STEP = 1 << 22;
+    private static final int STEP = 1 << 18;
 
     private static final String STAGE = "reading";
 
