@@ -11,7 +11,8 @@ import tiger.render.RenderSettings;
  * Measures arms the way every study does: first each arm's warm-up frames, untimed; then repetitions of the orbit,
  * all arms at each position before the next, in an order that alternates from position to position, so that
  * drift of the machine (others' jobs, clocks) falls on every arm alike and pairs are taken moments apart. Each
- * timed frame runs all its passes ({@code invalidate}), and the ray statistics are read back outside the timing.
+ * timed frame runs all its passes ({@code invalidate}) without counting its rays, as an interactive frame; the ray
+ * statistics come from an untimed frame that counts them, after each position's timed frame of the first repetition.
  * Runs on the GL thread.
  */
 public final class FrameSampler {
@@ -56,7 +57,7 @@ public final class FrameSampler {
                     RenderSettings settings = at(arm, orbit.camera(p));
                     FrameTime time = clock.time(gl, () -> render(gl, arm, settings));
                     frames.get(a).add(new Measurement.Frame(p, r, time));
-                    if (r == 0) statistics.get(a).add(arm.renderer().statistics(gl));
+                    if (r == 0) statistics.get(a).add(arm.renderer().countedFrame(gl, settings));
                 }
             }
         }

@@ -85,7 +85,7 @@ final class RenderCommand implements Command {
                 }
                 ms = gpu.time(settings, frames);
                 image = gpu.image(settings);
-                samples = gpu.statistics().samples();
+                samples = gpu.statistics(settings).samples();
                 json.addProperty("renderer", gpu.info().renderer());
                 json.addProperty("gl", gpu.info().version());
                 json.addProperty("route", gpu.info().route().name());

@@ -21,6 +21,7 @@ public final class Framebuffer implements GLResource {
     private final List<Texture2D> colours = new ArrayList<>();
     private Texture2D depthTexture;
     private int id, width, height;
+    private int drawBuffers; // how many colour attachments draws write, from the first
 
     /**
      * Describes a target; GL storage is made by {@link #resize}.
@@ -87,6 +88,7 @@ public final class Framebuffer implements GLResource {
             drawBuffers[i] = GL.GL_COLOR_ATTACHMENT0 + i;
         }
         gl.glDrawBuffers(drawBuffers.length, drawBuffers, 0);
+        this.drawBuffers = drawBuffers.length;
         if (depth) {
             depthTexture = new Texture2D(name + ".depth");
             depthTexture.load(gl, w, h, TextureFormat.DEPTH32F, null);
@@ -123,8 +125,28 @@ public final class Framebuffer implements GLResource {
      * @param gl the context's GL, current on this thread
      */
     public void bind(GL3ES3 gl) {
+        bind(gl, formats.size());
+    }
+
+    /**
+     * Binds for drawing into the first {@code attachments} colour attachments only (the others keep what they hold:
+     * a draw writes no output it does not need) and sets the viewport to the whole target.
+     * @param gl the context's GL, current on this thread
+     * @param attachments how many colour attachments to draw into, from the first
+     */
+    public void bind(GL3ES3 gl, int attachments) {
         requireBuilt();
+        if (attachments < 1 || attachments > formats.size()) {
+            throw new IllegalArgumentException("framebuffer '" + name + "' has " + formats.size()
+                    + " colour attachments, cannot draw into " + attachments);
+        }
         gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, id);
+        if (attachments != drawBuffers) {
+            int[] buffers = new int[attachments];
+            for (int i = 0; i < attachments; i++) buffers[i] = GL.GL_COLOR_ATTACHMENT0 + i;
+            gl.glDrawBuffers(attachments, buffers, 0);
+            drawBuffers = attachments;
+        }
         gl.glViewport(0, 0, width, height);
     }
 

@@ -41,6 +41,7 @@ public final class Pass {
     private float[] clearColour = {0, 0, 0, 0};
     private final Map<Integer, float[]> attachmentClears = new LinkedHashMap<>();
     private PixelRect scissor;
+    private int outputs; // colour attachments drawn and cleared, from the first; 0 for all
     private List<Object> lastRun;
     /** The target's {@link Framebuffer#contents()} right after this pass last drew. */
     private long drawnContents = -1;
@@ -140,6 +141,18 @@ public final class Pass {
         return this;
     }
 
+    /**
+     * Draws into (and clears) only the first {@code n} colour attachments of the target; the others keep what they
+     * held. 0, the default, draws into all of them.
+     * @param n how many attachments, from the first
+     * @return this pass
+     */
+    public Pass outputs(int n) {
+        if (n < 0) throw new IllegalArgumentException("pass '" + name + "': outputs must be ≥ 0, got " + n);
+        outputs = n;
+        return this;
+    }
+
     /** {@return the debug name} */
     public String name() {
         return name;
@@ -173,9 +186,10 @@ public final class Pass {
      */
     public boolean render(GL3ES3 gl) {
         if (isCurrent()) return false;
-        target.bind(gl);
+        int drawn = outputs == 0 ? target.colourCount() : outputs;
+        target.bind(gl, drawn);
         if (clearColour != null) {
-            for (int i = 0; i < target.colourCount(); i++) {
+            for (int i = 0; i < drawn; i++) {
                 gl.glClearBufferfv(GL2ES3.GL_COLOR, i, attachmentClears.getOrDefault(i, clearColour), 0);
             }
             gl.glClear(GL.GL_DEPTH_BUFFER_BIT);
@@ -227,6 +241,7 @@ public final class Pass {
             for (float v : c.getValue()) s.add(v);
         }
         s.add(scissor == null ? List.of() : scissor);
+        s.add(outputs);
         for (Supplier<Texture> in : inputs.values()) {
             Texture t = in.get();
             s.add(t);

@@ -1,6 +1,7 @@
 package tiger.render;
 
 import java.util.stream.IntStream;
+import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 
 /**
@@ -68,6 +69,23 @@ public final class BlockGrid {
                     }
                 }
             }
+        }
+    }
+
+    /** Takes one block's range of normalized values. */
+    interface NormalizedRange {
+        void block(int b, double vmin, double vmax);
+    }
+
+    /**
+     * Hands every block's range to {@code to}, in block order, as normalized values: the file's rescale, then
+     * {@code range} (a negative slope swaps the ends).
+     */
+    void forEachNormalized(Volume volume, ValueRange range, NormalizedRange to) {
+        for (int b = 0; b < min.length; b++) {
+            double a = range.normalize(volume.slope() * min[b] + volume.intercept());
+            double c = range.normalize(volume.slope() * max[b] + volume.intercept());
+            to.block(b, Math.min(a, c), Math.max(a, c));
         }
     }
 

@@ -67,6 +67,14 @@ public enum CompositingMode {
     }
 
     /**
+     * Whether the ray's value is the largest (MIP) or smallest (MinIP) of its samples, which a block whose value range
+     * cannot pass the value so far leaves unchanged.
+     */
+    boolean isExtremeProjection() {
+        return this == MIP || this == MINIP;
+    }
+
+    /**
      * Parses a {@link #cliName()}, ignoring case.
      * @param name the spelling of {@code --mode}
      * @return the mode

@@ -4,8 +4,9 @@ import tiger.core.Effect;
 
 /**
  * What one {@link VolumeRenderer#render} did, so that tests and the benchmark can see the skipping work: which
- * passes ran or were skipped, whether the transfer function was uploaded and the occupancy grid recomputed, and
- * whether the frame's shader leaps over empty space (and how much of the volume is occupied).
+ * passes ran or were skipped, whether the transfer function was uploaded and the occupancy grid (for MIP and MinIP,
+ * the block bounds of their leaps) recomputed, and whether the frame's shader leaps over empty space (and how much
+ * of the volume is occupied).
  */
 public record FrameAccount(
         Effect.FrameReport passes,

@@ -170,9 +170,13 @@ public final class HeadlessRenderer implements AutoCloseable {
         });
     }
 
-    /** {@return the last frame's samples and empty-space leaps} */
-    public RayStatistics statistics() {
-        return resources.context.call(resources.renderer::statistics);
+    /**
+     * Renders {@code s} once with its rays counted ({@link VolumeRenderer#countedFrame}).
+     * @param s the settings
+     * @return the frame's samples and empty-space leaps
+     */
+    public RayStatistics statistics(RenderSettings s) {
+        return resources.context.call(gl -> resources.renderer.countedFrame(gl, s));
     }
 
     /**

@@ -37,7 +37,7 @@ public final class Occupancy {
     /**
      * Which blocks an isosurface can cross: those whose normalized value range holds one of {@code values}. A sample
      * pair crosses {@code τ} only where the values on either side of it differ, so every block whose range lies
-     * below {@code τ} or above it holds no hit; {@link #ISO_MARGIN} covers float32's rounding of the values.
+     * below {@code τ} or above it holds no hit; {@link #ROUNDING_MARGIN} covers float32's rounding of the values.
      * @param grid the volume's block ranges
      * @param volume the volume
      * @param range the normalization range
@@ -47,14 +47,17 @@ public final class Occupancy {
     public static Occupancy ofIsoValues(BlockGrid grid, Volume volume, ValueRange range, double[] values) {
         return new Occupancy(grid, volume, range, (vmin, vmax) -> {
             for (double tau : values) {
-                if (vmin - ISO_MARGIN <= tau && tau <= vmax + ISO_MARGIN) return true;
+                if (vmin - ROUNDING_MARGIN <= tau && tau <= vmax + ROUNDING_MARGIN) return true;
             }
             return false;
         });
     }
 
-    /** How far outside a block's normalized range an iso-value still marks it, far above float32's rounding of v. */
-    static final double ISO_MARGIN = 1e-5;
+    /**
+     * How far outside a block's normalized range a sample's value may fall in the shader, far above float32's
+     * rounding of v: an iso-value this close still marks the block, and a projection's leap keeps this much clear.
+     */
+    static final double ROUNDING_MARGIN = 1e-5;
 
     /** Whether a block whose samples take normalized values in {@code [vmin, vmax]} can contribute. */
     private interface BlockTest {
@@ -63,21 +66,16 @@ public final class Occupancy {
 
     private Occupancy(BlockGrid grid, Volume volume, ValueRange range, BlockTest test) {
         occupied = new byte[grid.blockCount()];
-        int count = 0;
-        for (int b = 0; b < occupied.length; b++) {
-            double a = range.normalize(volume.slope() * grid.min(b) + volume.intercept());
-            double c = range.normalize(volume.slope() * grid.max(b) + volume.intercept());
-            if (test.occupied(Math.min(a, c), Math.max(a, c))) {
+        grid.forEachNormalized(volume, range, (b, vmin, vmax) -> {
+            if (test.occupied(vmin, vmax)) {
                 occupied[b] = 1;
-                count++;
-                int ib = b % grid.blocksX(),
-                        jb = (b / grid.blocksX()) % grid.blocksY(),
-                        kb = b / (grid.blocksX() * grid.blocksY());
-                include(0, ib);
-                include(1, jb);
-                include(2, kb);
+                include(0, b % grid.blocksX());
+                include(1, (b / grid.blocksX()) % grid.blocksY());
+                include(2, b / (grid.blocksX() * grid.blocksY()));
             }
-        }
+        });
+        int count = 0;
+        for (byte o : occupied) count += o;
         occupiedCount = count;
     }
 

@@ -8,7 +8,7 @@ import java.util.Map;
  * {@code #define}s that switch on only the code the scene uses (no gradient code without a 2D TF or shading, no
  * jitter code with jitter off, no early termination test when it is disabled, no skipping code on dense scenes where
  * it does not pay, no clip-plane code without clip planes, no geometry code without {@link OpaqueGeometry}, the 1D TF
- * as arithmetic when a few linear pieces make it).
+ * as arithmetic when a few linear pieces make it, no statistics target unless someone reads it).
  * Equal variants share one compiled program.
  *
  * @param tfPieces the composite's 1D TF as this many linear pieces ({@link #PIECE_COUNTS}), or 0 for its texture
@@ -25,7 +25,8 @@ record RaycastVariant(
         boolean projectionEarlyExit,
         boolean shading,
         boolean clipPlanes,
-        boolean geometry) {
+        boolean geometry,
+        boolean statistics) {
     /**
      * The piece counts a shader is compiled for; a TF with fewer pieces pads to the next, so that dragging or
      * adding a control point rarely compiles a new variant. Beyond the last the texture fetch is cheaper. On
@@ -39,8 +40,9 @@ record RaycastVariant(
     static final int MAX_PIECES_WHEN_SKIPPING = 4;
 
     /**
-     * The variant for {@code s}; {@code skipEmptySpace} says whether skipping pays for this scene's occupancy, and
-     * {@code tfPieces} how many linear pieces make the 1D TF (0: too many, or unknown).
+     * The variant for {@code s}; {@code skipEmptySpace} says whether skipping pays for this scene's occupancy (for MIP
+     * and MinIP: whether to leap over blocks that cannot change the ray's value), and {@code tfPieces} how many
+     * linear pieces make the 1D TF (0: too many, or unknown).
      */
     static RaycastVariant of(RenderSettings s, boolean skipEmptySpace, int tfPieces) {
         boolean tf2D = s.transferFunction2D() != null;
@@ -63,15 +65,19 @@ record RaycastVariant(
                 s.needsGradient() && s.gradientSource() == GradientSource.PRECOMPUTED,
                 s.jitter(),
                 composite && s.earlyTermination(),
-                composite && skipEmptySpace,
+                (composite || s.mode().isExtremeProjection()) && skipEmptySpace,
                 s.mode().isProjection() && s.projectionEarlyExit(),
                 s.isShaded(),
                 !s.clipping().planes().isEmpty(),
+                false,
                 false);
     }
 
-    /** This variant, reading opaque geometry's depth and colour or not. */
-    RaycastVariant withGeometry(boolean on) {
+    /**
+     * This variant with what the renderer decides rather than the settings: whether it reads opaque geometry's depth
+     * and colour, and whether it writes each ray's sample and leap counts into the statistics target.
+     */
+    RaycastVariant withRendererInputs(boolean geometry, boolean statistics) {
         return new RaycastVariant(
                 mode,
                 tf1D,
@@ -84,7 +90,8 @@ record RaycastVariant(
                 projectionEarlyExit,
                 shading,
                 clipPlanes,
-                on);
+                geometry,
+                statistics);
     }
 
     /** The most pieces any variant evaluates. */
@@ -107,10 +114,12 @@ record RaycastVariant(
         if (jitter) d.put("JITTER", "1");
         if (earlyTermination) d.put("EARLY_TERMINATION", "1");
         if (emptySpaceSkipping) d.put("EMPTY_SPACE_SKIPPING", "1");
+        if (emptySpaceSkipping && mode.isExtremeProjection()) d.put("PROJECTION_LEAPS", "1");
         if (projectionEarlyExit) d.put("PROJECTION_EARLY_EXIT", "1");
         if (shading) d.put("SHADING", "1");
         if (clipPlanes) d.put("CLIP_PLANES", Integer.toString(Clipping.MAX_PLANES));
         if (geometry) d.put("GEOMETRY", "1");
+        if (statistics) d.put("RAY_STATISTICS", "1");
         return d;
     }
 }

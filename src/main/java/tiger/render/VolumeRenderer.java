@@ -3,6 +3,8 @@ package tiger.render;
 import com.jogamp.opengl.GL3ES3;
 import java.awt.image.BufferedImage;
 import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.FloatBuffer;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -31,8 +33,9 @@ import tiger.volume.Volume;
 
 /**
  * The GPU ray caster of docs/rendering.md sections 4–5 as a Tiger {@link Effect}: the scheme's ray-casting shader over
- * a full-screen triangle, which writes the composite over the background and each ray's sample count and
- * empty-space leaps into float targets. A frame whose settings did not change runs no pass at all.
+ * a full-screen triangle, which writes the composite over the background into a float target, and, when asked
+ * ({@link #countRays}), each ray's sample count and empty-space leaps into a second. A frame whose settings did not
+ * change runs no pass at all.
  * <p>
  * The thesis rasterized the box's front and back faces into entry- and exit-point targets first. Rasterizers snap
  * vertices to a sub-pixel grid (1/256 pixel on llvmpipe): that moves the interpolated points and the silhouette by
@@ -58,6 +61,9 @@ public final class VolumeRenderer implements GLResource {
     private final Map<Integer, BlockGrid> blockGrids = new HashMap<>(); // by margin
     private Occupancy occupancy;
     private Object occupancyKey;
+    private final Texture3D leapBoundsTexture = new Texture3D("projectionLeapBounds");
+    private Object leapBoundsKey;
+    private boolean countRays;
     private final Texture3D gradients = new Texture3D("gradients");
     private ValueRange gradientRange;
     private TransferFunctionImage uploadedTf;
@@ -99,6 +105,8 @@ public final class VolumeRenderer implements GLResource {
         occupancyTexture.dispose(gl);
         occupancy = null;
         occupancyKey = null;
+        leapBoundsTexture.dispose(gl);
+        leapBoundsKey = null;
         blockGrids.clear();
         maxGradientRange = null;
         variant = null; // the next frame checks its variant's inputs again
@@ -156,16 +164,20 @@ public final class VolumeRenderer implements GLResource {
         ValueRange range = s.rangeFor(volume.volume());
         TransferFunctionImage tf = s.transferFunction2D() != null ? s.transferFunction2D() : s.transferFunction1D();
         boolean composite = !s.mode().isProjection();
-        int occupancyUpdates = s.skipEmptySpace() && composite ? updateOccupancy(gl, s, tf, range) : 0;
+        boolean projectionLeaps = s.skipEmptySpace() && s.mode().isExtremeProjection();
+        int occupancyUpdates = s.skipEmptySpace() && composite
+                ? updateOccupancy(gl, s, tf, range)
+                : projectionLeaps ? updateLeapBounds(gl, s.mode(), range) : 0;
         // an isosurface's leaps need consecutive samples in blocks that touch (see iso.glsl): pieces of at most a block
-        boolean skip = s.skipEmptySpace()
-                && composite
-                && occupancy.fraction() <= DENSE
-                && (s.mode() != CompositingMode.ISO || s.step() <= BlockGrid.BLOCK);
+        boolean skip = projectionLeaps
+                || s.skipEmptySpace()
+                        && composite
+                        && occupancy.fraction() <= DENSE
+                        && (s.mode() != CompositingMode.ISO || s.step() <= BlockGrid.BLOCK);
         selectVariant(
                 gl,
                 RaycastVariant.of(s, skip, composite ? piecesOf(s.transferFunction1D()) : 0)
-                        .withGeometry(geometry != null));
+                        .withRendererInputs(geometry != null, countRays));
         if (geometry != null) setGeometryUniforms(s);
         Camera camera = s.camera();
 
@@ -331,6 +343,28 @@ public final class VolumeRenderer implements GLResource {
         return 1;
     }
 
+    /**
+     * Recomputes MIP's or MinIP's block bounds ({@link ProjectionLeapBounds}) when the mode or the value range
+     * changed, and uploads them as the occupancy the shader reads.
+     * @return 1 if they were recomputed, else 0
+     */
+    private int updateLeapBounds(GL3ES3 gl, CompositingMode mode, ValueRange range) {
+        List<Object> key = List.of(mode, range);
+        if (key.equals(leapBoundsKey)) return 0;
+        BlockGrid blocks = blockGrids.computeIfAbsent(BlockGrid.VALUE_MARGIN, m -> new BlockGrid(volume.volume(), m));
+        float[] bounds = ProjectionLeapBounds.of(blocks, volume.volume(), range, mode == CompositingMode.MIP);
+        FloatBuffer texels = ByteBuffer.allocateDirect(4 * bounds.length)
+                .order(ByteOrder.nativeOrder())
+                .asFloatBuffer()
+                .put(bounds)
+                .flip();
+        leapBoundsTexture.loadData(
+                gl, blocks.blocksX(), blocks.blocksY(), blocks.blocksZ(), TextureFormat.R32F, texels);
+        leapBoundsTexture.setNearestFilter(gl);
+        leapBoundsKey = key;
+        return 1;
+    }
+
     /** Up to four surfaces as {@code isoValues} and {@code isoColours}; the unused ones at -1, which no value crosses. */
     private void setIsoUniforms(List<IsoSurface> surfaces) {
         float[] values = {-1, -1, -1, -1};
@@ -408,12 +442,15 @@ public final class VolumeRenderer implements GLResource {
     /**
      * The box of the occupied blocks in texture coordinates, {@code {min, max}}, as the shader narrows rays to it;
      * with no block occupied, a box at 2 that no ray reaches, so every pixel shows the background after one test.
+     * For a projection's leaps the whole box: every block may change a ray's value before the ray has one.
      */
     private float[][] occupiedBounds() {
         float[] lo = new float[3], hi = new float[3];
         int[] n = {volume.volume().nx(), volume.volume().ny(), volume.volume().nz()};
         for (int axis = 0; axis < 3; axis++) {
-            if (occupancy.isEmpty()) {
+            if (variant.mode().isExtremeProjection()) {
+                hi[axis] = 1;
+            } else if (occupancy.isEmpty()) {
                 lo[axis] = 2;
                 hi[axis] = 2;
             } else {
@@ -504,7 +541,10 @@ public final class VolumeRenderer implements GLResource {
                     .input("volume", volume.texture());
             if (v.tf1D() || v.tf2D()) pass.input("transferFunction", transferFunction);
             if (v.precomputedGradient()) pass.input("gradients", gradients);
-            if (v.emptySpaceSkipping()) pass.input("occupancy", occupancyTexture);
+            if (v.emptySpaceSkipping()) {
+                pass.input("occupancy", v.mode().isExtremeProjection() ? leapBoundsTexture : occupancyTexture);
+            }
+            if (!v.statistics()) pass.outputs(1); // the statistics target keeps what it held
             if (v.geometry()) readGeometry(pass);
             raycastPasses.put(v, pass);
         }
@@ -563,10 +603,42 @@ public final class VolumeRenderer implements GLResource {
     }
 
     /**
+     * Whether frames from now on count each ray's samples and leaps into the statistics target, for
+     * {@link #statistics}; off by default, which saves one float target write per pixel.
+     * @param on whether to count
+     */
+    public void countRays(boolean on) {
+        countRays = on;
+    }
+
+    /**
+     * Renders {@code s} once with its rays counted, whatever {@link #countRays} says for other frames, and reads the
+     * counts back.
+     * @param gl the context's GL, current on this thread
+     * @param s the settings
+     * @return the frame's samples and empty-space leaps over all rays
+     */
+    public RayStatistics countedFrame(GL3ES3 gl, RenderSettings s) {
+        boolean was = countRays;
+        countRays = true;
+        try {
+            render(gl, s);
+            return statistics(gl);
+        } finally {
+            countRays = was;
+        }
+    }
+
+    /**
      * {@return the last frame's samples and empty-space leaps over all rays, read back from the statistics target}
      * @param gl the context's GL, current on this thread
+     * @throws IllegalStateException when the last frame did not count them ({@link #countRays})
      */
     public RayStatistics statistics(GL3ES3 gl) {
+        if (variant == null || !variant.statistics()) {
+            throw new IllegalStateException("the last frame did not count its rays' samples: turn counting on"
+                    + " (countRays) before rendering the frame to read");
+        }
         float[] stats = image.readFloats(gl, 1);
         long samples = 0, leaps = 0;
         for (int i = 0; i < stats.length; i += 4) {
@@ -587,9 +659,11 @@ public final class VolumeRenderer implements GLResource {
         image.dispose(gl);
         transferFunction.dispose(gl);
         occupancyTexture.dispose(gl);
+        leapBoundsTexture.dispose(gl);
         gradients.dispose(gl);
         gradientRange = null;
         occupancyKey = null;
+        leapBoundsKey = null;
         triangle.dispose(gl);
         for (ShaderProgram p : programs.values()) p.dispose(gl);
         programs.clear();

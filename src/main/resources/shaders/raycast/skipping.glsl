@@ -1,6 +1,8 @@
 // Empty-space skipping over the occupancy grid (tiger.render.Occupancy): one texel a block, 1 where the block can
 // contribute. Samples keep the positions the ray had without skipping (the same n, Delta' and offset); only the
 // samples inside empty blocks are not taken, and those would have added exactly nothing.
+// With PROJECTION_LEAPS (MIP, MinIP) the texel is the block's bound (tiger.render.ProjectionLeapBounds), and the
+// block matters while its bound exceeds the ray's value so far (the scheme's leapBound).
 uniform highp sampler3D occupancy;
 uniform vec3 blocksPerUnit;   // blocks per unit of texture coordinate along each axis: n / BLOCK
 uniform vec3 occupiedMin;     // texture-coordinate box of the occupied blocks
@@ -32,7 +34,11 @@ bool clipToOccupied(Ray r, out int first, out int last) {
 // (k itself when its block is occupied), y the first sample past k's block in that direction, where the walk
 // must look again. Samples between k and y lie in the same block up to rounding, and a sample that rounding puts
 // in the next block is merely taken, never wrongly skipped.
+#ifdef PROJECTION_LEAPS
+ivec2 leap(Ray r, int k, vec3 p, int step, float soFar) {
+#else
 ivec2 leap(Ray r, int k, vec3 p, int step) {
+#endif
     ivec3 size = textureSize(occupancy, 0);
     ivec3 b = clamp(ivec3(floor(p * blocksPerUnit)), ivec3(0), size - 1);
     vec3 lo = vec3(b) / blocksPerUnit, hi = vec3(b + 1) / blocksPerUnit;
@@ -47,6 +53,10 @@ ivec2 leap(Ray r, int k, vec3 p, int step) {
     }
     float at = u * float(r.n) - r.offset; // fractional sample index of the block's far face
     int past = step > 0 ? max(k + 1, int(ceil(at))) : min(k - 1, int(floor(at)));
+#ifdef PROJECTION_LEAPS
+    bool occupied = texelFetch(occupancy, b, 0).r > soFar;
+#else
     bool occupied = texelFetch(occupancy, b, 0).r > 0.0;
+#endif
     return ivec2(occupied ? k : past, past);
 }

@@ -148,6 +148,7 @@ class ClippingGLTest {
             VolumeTexture texture = new VolumeTexture(v);
             texture.upload(gl);
             VolumeRenderer renderer = new VolumeRenderer(gl, texture);
+            renderer.countRays(true);
             try {
                 List<Frame> out = new ArrayList<>();
                 for (RenderSettings s : cases) {

@@ -67,6 +67,7 @@ class FootprintGLTest {
             VolumeTexture texture = new VolumeTexture(ml);
             texture.upload(gl);
             VolumeRenderer renderer = new VolumeRenderer(gl, texture);
+            renderer.countRays(true);
             try {
                 for (RenderSettings s : cases) {
                     renderer.useFootprint(false);

@@ -75,6 +75,31 @@ class RaycastVariantTest {
         }
     }
 
+    /**
+     * MIP and MinIP leap with their own bound when skipping is on, AIP (which needs every sample) never; the other
+     * schemes skip empty space as before, without the projections' code.
+     */
+    @Test
+    void onlyTheExtremeProjectionsLeapOverValues() {
+        for (CompositingMode mode : CompositingMode.values()) {
+            RenderSettings s = COMPOSITE.toBuilder()
+                    .mode(mode)
+                    .isoSurfaces(TestTransferFunctions.isoSurfaces())
+                    .build();
+            RaycastVariant v = RaycastVariant.of(s, true, 0);
+            boolean extreme = mode == CompositingMode.MIP || mode == CompositingMode.MINIP;
+            assertEquals(extreme, v.defines().containsKey("PROJECTION_LEAPS"), mode + " leaps over values");
+            assertEquals(mode != CompositingMode.AIP, v.emptySpaceSkipping(), mode + " skips");
+        }
+    }
+
+    @Test
+    void theStatisticsTargetIsWrittenOnlyWhenCounted() {
+        RaycastVariant plain = RaycastVariant.of(COMPOSITE, false, 0);
+        assertFalse(plain.defines().containsKey("RAY_STATISTICS"));
+        assertTrue(plain.withRendererInputs(false, true).defines().containsKey("RAY_STATISTICS"));
+    }
+
     @Test
     void clipPlanesCompileTheirCodeOnlyWhenThereAreAny() {
         assertFalse(RaycastVariant.of(COMPOSITE, false, 0).defines().containsKey("CLIP_PLANES"));

@@ -283,6 +283,7 @@ class RealDataGLTest {
         VolumeTexture texture = new VolumeTexture(v);
         texture.upload(gl);
         VolumeRenderer renderer = new VolumeRenderer(gl, texture);
+        renderer.countRays(true);
         try {
             renderer.render(gl, s);
             samples[slot] = renderer.statistics(gl).samples();

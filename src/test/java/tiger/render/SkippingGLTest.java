@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import java.util.List;
+import java.util.concurrent.Callable;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import tiger.core.GLTestContext;
@@ -130,6 +131,54 @@ class SkippingGLTest {
         }
     }
 
+    /**
+     * MIP and MinIP leap over blocks whose value range cannot raise the maximum (lower the minimum) found so far: the
+     * image is the one without leaps bit for bit, with and without a TF, from the default camera and the opposite one.
+     * A leap never adds a sample; over the two cameras each scene takes strictly fewer. Leaps pay only once a ray has
+     * met a large (small) value: Marschner-Lobb's waves are brightest at z = -1 and darkest at z = +1, so MIP saves
+     * nothing from the default camera (on the +z side: rays meet the dark end first) and MinIP nothing from below.
+     */
+    @Test
+    void projectionLeapsChangeNothing() throws Exception {
+        // CThead last: where the shared datasets are missing, the others have run
+        List<Callable<Volume>> volumes =
+                List.of(RealDataGLTest::engine, SyntheticVolumes::marschnerLobb, RealDataGLTest::cthead);
+        tiger.math.Camera[] cameras = {
+            tiger.math.Camera.defaults(), tiger.math.Camera.defaults().withOrbit(210, -20, 3)
+        };
+        for (Callable<Volume> load : volumes) {
+            Volume v = load.call();
+            for (CompositingMode mode : new CompositingMode[] {CompositingMode.MIP, CompositingMode.MINIP}) {
+                for (TransferFunctionImage tf : new TransferFunctionImage[] {null, TestTransferFunctions.ramp1D()}) {
+                    long[] total = {0, 0};
+                    String scene = v + " " + mode.cliName() + (tf == null ? "" : " with a TF");
+                    for (tiger.math.Camera camera : cameras) {
+                        RenderSettings s = RenderSettings.builder(SIZE, SIZE)
+                                .mode(mode)
+                                .transferFunction1D(tf)
+                                .camera(camera)
+                                .build();
+                        String label = scene + ", azimuth " + camera.azimuth();
+                        Rendered r =
+                                render(v, s, s.toBuilder().skipEmptySpace(false).build(), label);
+                        System.out.printf(
+                                "%s: samples per ray %.2f with leaps, %.2f without (%.2fx fewer)%n",
+                                label,
+                                (double) r.samples[0] / (SIZE * SIZE),
+                                (double) r.samples[1] / (SIZE * SIZE),
+                                (double) r.samples[1] / r.samples[0]);
+                        assertTrue(r.with.emptySpaceSkipping(), label + ": leaps engaged");
+                        assertTrue(r.samples[0] <= r.samples[1], label + ": a leap adds no sample");
+                        total[0] += r.samples[0];
+                        total[1] += r.samples[1];
+                    }
+                    assertTrue(
+                            total[0] < total[1], scene + ": leaps take fewer samples, " + total[0] + " vs " + total[1]);
+                }
+            }
+        }
+    }
+
     /** Renders with and without empty-space skipping: the same image, skipping engaged, strictly fewer samples. */
     private static void assertSkips(String label, Volume v, RenderSettings s) throws Exception {
         Rendered r = render(v, s, s.toBuilder().skipEmptySpace(false).build(), label);
@@ -145,28 +194,21 @@ class SkippingGLTest {
 
     private static Rendered render(Volume v, RenderSettings with, RenderSettings without, String label)
             throws Exception {
-        return GLTestContext.get().call(gl -> {
-            VolumeTexture texture = new VolumeTexture(v);
-            texture.upload(gl);
-            VolumeRenderer renderer = new VolumeRenderer(gl, texture);
-            try {
-                FrameAccount account = renderer.render(gl, with);
-                BufferedImage a = renderer.image(gl);
-                long sa = renderer.statistics(gl).samples();
-                renderer.render(gl, without);
-                BufferedImage b = renderer.image(gl);
-                long sb = renderer.statistics(gl).samples();
-                ImageDifference d = ImageDifference.of(a, b);
-                System.out.println(label + ": " + d + ", samples " + sa + " with the skip, " + sb + " without");
-                assertEquals(0, d.max(), label + ": bit-identical, " + d);
-                if (with.mode() != CompositingMode.MINIP) {
-                    assertTrue(VolumeRendererGLTest.nonBlank(b), label + ": the scene is not empty");
-                }
-                return new Rendered(new long[] {sa, sb}, account);
-            } finally {
-                renderer.dispose(gl);
-                texture.dispose(gl);
+        return WithRenderer.call(v, (gl, renderer) -> {
+            renderer.countRays(true);
+            FrameAccount account = renderer.render(gl, with);
+            BufferedImage a = renderer.image(gl);
+            long sa = renderer.statistics(gl).samples();
+            renderer.render(gl, without);
+            BufferedImage b = renderer.image(gl);
+            long sb = renderer.statistics(gl).samples();
+            ImageDifference d = ImageDifference.of(a, b);
+            System.out.println(label + ": " + d + ", samples " + sa + " with the skip, " + sb + " without");
+            assertEquals(0, d.max(), label + ": bit-identical, " + d);
+            if (with.mode() != CompositingMode.MINIP) {
+                assertTrue(VolumeRendererGLTest.nonBlank(b), label + ": the scene is not empty");
             }
+            return new Rendered(new long[] {sa, sb}, account);
         });
     }
 

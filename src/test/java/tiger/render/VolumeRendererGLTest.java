@@ -1,6 +1,8 @@
 package tiger.render;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
@@ -97,6 +99,36 @@ class VolumeRendererGLTest {
         ImageDifference d = ImageEvidence.assertMatchesReference(
                 label, gpu, new ReferenceRenderer(v).render(s).toImage(), IllConditionedRays.mask(v, s));
         System.out.println(label + ": " + d);
+    }
+
+    /**
+     * The statistics target is written only by frames that count their rays: a frame that does not leaves it as the
+     * last counted frame wrote it (an exact float comparison of the whole target), refuses to report counts, and
+     * shows the same image, bit for bit, as the counted frame of the same settings.
+     */
+    @Test
+    void raysAreCountedOnlyWhenAsked() throws Exception {
+        Volume ml = SyntheticVolumes.marschnerLobb();
+        WithRenderer.call(ml, (gl, renderer) -> {
+            RenderSettings s = RenderSettings.builder(64, 64)
+                    .transferFunction1D(TestTransferFunctions.ramp1D())
+                    .build();
+            RayStatistics counted = renderer.countedFrame(gl, s);
+            float[] written = renderer.target().readFloats(gl, 1);
+            RenderSettings moved = s.toBuilder()
+                    .camera(tiger.math.Camera.defaults().withOrbit(120, -30, 2.5))
+                    .build();
+            renderer.render(gl, moved);
+            BufferedImage uncounted = renderer.image(gl);
+            assertArrayEquals(
+                    written, renderer.target().readFloats(gl, 1), "an uncounted frame leaves the target as it was");
+            assertThrows(IllegalStateException.class, () -> renderer.statistics(gl));
+            RayStatistics movedCounts = renderer.countedFrame(gl, moved);
+            ImageDifference d = ImageDifference.of(uncounted, renderer.image(gl));
+            assertEquals(0, d.max(), "counting changes no pixel: " + d);
+            assertTrue(counted.samples() > 0 && movedCounts.samples() > 0, "both frames took samples");
+            return null;
+        });
     }
 
     static boolean nonBlank(BufferedImage img) {

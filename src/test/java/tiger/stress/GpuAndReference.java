@@ -22,6 +22,7 @@ final class GpuAndReference {
         texture.upload(gl);
         try {
             renderer = new VolumeRenderer(gl, texture);
+            renderer.countRays(true); // the stress tests read the sample counts
         } catch (RuntimeException e) {
             texture.dispose(gl);
             throw e;
