@@ -63,6 +63,7 @@ public final class VolumeRenderer implements GLResource {
     private Object occupancyKey;
     private final Texture3D leapBoundsTexture = new Texture3D("projectionLeapBounds");
     private Object leapBoundsKey;
+    private boolean projectionLeaps;
     private boolean countRays;
     private final Texture3D gradients = new Texture3D("gradients");
     private ValueRange gradientRange;
@@ -164,12 +165,13 @@ public final class VolumeRenderer implements GLResource {
         ValueRange range = s.rangeFor(volume.volume());
         TransferFunctionImage tf = s.transferFunction2D() != null ? s.transferFunction2D() : s.transferFunction1D();
         boolean composite = !s.mode().isProjection();
-        boolean projectionLeaps = s.skipEmptySpace() && s.mode().isExtremeProjection();
+        boolean leapInProjection =
+                projectionLeaps && s.skipEmptySpace() && s.mode().isExtremeProjection();
         int occupancyUpdates = s.skipEmptySpace() && composite
                 ? updateOccupancy(gl, s, tf, range)
-                : projectionLeaps ? updateLeapBounds(gl, s.mode(), range) : 0;
+                : leapInProjection ? updateLeapBounds(gl, s.mode(), range) : 0;
         // an isosurface's leaps need consecutive samples in blocks that touch (see iso.glsl): pieces of at most a block
-        boolean skip = projectionLeaps
+        boolean skip = leapInProjection
                 || s.skipEmptySpace()
                         && composite
                         && occupancy.fraction() <= DENSE
@@ -600,6 +602,17 @@ public final class VolumeRenderer implements GLResource {
     private BufferedImage quantized(GL3ES3 gl, boolean withAlpha) {
         float[] rgba = image.readFloats(gl, 0);
         return ReferenceResult.quantized(image.width(), image.height(), i -> rgba[i], withAlpha);
+    }
+
+    /**
+     * Whether MIP and MinIP frames with {@link RenderSettings#skipEmptySpace} leap over blocks that cannot change the
+     * ray's value ({@link ProjectionLeapBounds}); the image is the same either way, bit for bit. Off by default: on
+     * llvmpipe the leap test costs about as much as a projection's sample, and on the engine at 512² MIP took 1.6×
+     * fewer samples but 18–44% more time (docs/benchmarks.md, Skipping).
+     * @param on whether to leap
+     */
+    public void useProjectionLeaps(boolean on) {
+        projectionLeaps = on;
     }
 
     /**

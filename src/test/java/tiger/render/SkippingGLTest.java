@@ -179,7 +179,10 @@ class SkippingGLTest {
         }
     }
 
-    /** Renders with and without empty-space skipping: the same image, skipping engaged, strictly fewer samples. */
+    /**
+     * Renders with and without empty-space skipping: the same image, skipping engaged, strictly fewer samples. MIP's
+     * and MinIP's leaps, off by default where they do not pay, are turned on.
+     */
     private static void assertSkips(String label, Volume v, RenderSettings s) throws Exception {
         Rendered r = render(v, s, s.toBuilder().skipEmptySpace(false).build(), label);
         assertTrue(
@@ -196,6 +199,7 @@ class SkippingGLTest {
             throws Exception {
         return WithRenderer.call(v, (gl, renderer) -> {
             renderer.countRays(true);
+            renderer.useProjectionLeaps(true);
             FrameAccount account = renderer.render(gl, with);
             BufferedImage a = renderer.image(gl);
             long sa = renderer.statistics(gl).samples();

@@ -143,15 +143,13 @@ class StepExtremesGLTest {
     @Test
     void theRendererBoundsItsSamplesLikeTheReference() throws Exception {
         Volume rod = StressVolumes.rodCube(2048, StressVolumes.random(14, 0, 1, false));
-        // every mode, without early exits or leaps (MIP's and MinIP's pass over blocks that cannot change their
-        // value), so that each takes all the samples the reference takes; the range keeps the projections of the
-        // rod's whole range, 0 and 1, off black and white
+        // every mode, without early exits, so that each takes all the samples the reference takes; the range keeps
+        // the projections of the rod's whole range, 0 and 1, off black and white
         RenderSettings base = RenderSettings.builder(1, 1)
                 .mode(CompositingMode.MIP)
                 .camera(StressVolumes.ALONG_X)
                 .ertThreshold(1)
                 .projectionEarlyExit(false)
-                .skipEmptySpace(false)
                 .valueRange(new ValueRange(-0.5, 1.5))
                 .build();
         assertTimeoutPreemptively(
