@@ -608,7 +608,7 @@ public final class VolumeRenderer implements GLResource {
      * Whether MIP and MinIP frames with {@link RenderSettings#skipEmptySpace} leap over blocks that cannot change the
      * ray's value ({@link ProjectionLeapBounds}); the image is the same either way, bit for bit. Off by default: on
      * llvmpipe the leap test costs about as much as a projection's sample, and on the engine at 512² MIP took 1.6×
-     * fewer samples but 18–44% more time (docs/benchmarks.md, Skipping).
+     * fewer samples but 20–23% more time (docs/benchmarks.md, Skipping).
      * @param on whether to leap
      */
     public void useProjectionLeaps(boolean on) {
