@@ -8,8 +8,8 @@ import java.util.Map;
  * {@code #define}s that switch on only the code the scene uses (no gradient code without a 2D TF or shading, no
  * jitter code with jitter off, no early termination test when it is disabled, no skipping code on dense scenes where
  * it does not pay, no clip-plane code without clip planes, no geometry code without {@link OpaqueGeometry}, the 1D TF
- * as arithmetic when a few linear pieces make it, the box frame's map to the world only for a volume that an affine
- * places).
+ * as arithmetic when a few linear pieces make it, no statistics target unless someone reads it, the box frame's map
+ * to the world only for a volume that an affine places).
  * Equal variants share one compiled program.
  *
  * @param tfPieces the composite's 1D TF as this many linear pieces ({@link #PIECE_COUNTS}), or 0 for its texture
@@ -28,6 +28,7 @@ record RaycastVariant(
         boolean shading,
         boolean clipPlanes,
         boolean geometry,
+        boolean statistics,
         boolean oriented) {
     /**
      * The piece counts a shader is compiled for; a TF with fewer pieces pads to the next, so that dragging or
@@ -42,9 +43,9 @@ record RaycastVariant(
     static final int MAX_PIECES_WHEN_SKIPPING = 4;
 
     /**
-     * The variant for {@code s}; {@code skipEmptySpace} says whether skipping pays for this scene's occupancy,
-     * {@code tfPieces} how many linear pieces make the 1D TF (0: too many, or unknown), and {@code oriented} whether
-     * an affine places the box.
+     * The variant for {@code s}; {@code skipEmptySpace} says whether skipping pays for this scene's occupancy (for MIP
+     * and MinIP: whether to leap over blocks that cannot change the ray's value), {@code tfPieces} how many linear
+     * pieces make the 1D TF (0: too many, or unknown), and {@code oriented} whether an affine places the box.
      */
     static RaycastVariant of(RenderSettings s, boolean skipEmptySpace, int tfPieces, boolean oriented) {
         boolean tf2D = s.transferFunction2D() != null;
@@ -67,16 +68,20 @@ record RaycastVariant(
                 s.needsGradient() && s.gradientSource() == GradientSource.PRECOMPUTED,
                 s.jitter(),
                 composite && s.earlyTermination(),
-                composite && skipEmptySpace,
+                (composite || s.mode().isExtremeProjection()) && skipEmptySpace,
                 s.mode().isProjection() && s.projectionEarlyExit(),
                 s.isShaded(),
                 !s.clipping().planes().isEmpty(),
                 false,
+                false,
                 oriented);
     }
 
-    /** This variant, reading opaque geometry's depth and colour or not. */
-    RaycastVariant withGeometry(boolean on) {
+    /**
+     * This variant with what the renderer decides rather than the settings: whether it reads opaque geometry's depth
+     * and colour, and whether it writes each ray's sample and leap counts into the statistics target.
+     */
+    RaycastVariant withRendererInputs(boolean geometry, boolean statistics) {
         return new RaycastVariant(
                 mode,
                 tf1D,
@@ -89,7 +94,8 @@ record RaycastVariant(
                 projectionEarlyExit,
                 shading,
                 clipPlanes,
-                on,
+                geometry,
+                statistics,
                 oriented);
     }
 
@@ -113,10 +119,12 @@ record RaycastVariant(
         if (jitter) d.put("JITTER", "1");
         if (earlyTermination) d.put("EARLY_TERMINATION", "1");
         if (emptySpaceSkipping) d.put("EMPTY_SPACE_SKIPPING", "1");
+        if (emptySpaceSkipping && mode.isExtremeProjection()) d.put("PROJECTION_LEAPS", "1");
         if (projectionEarlyExit) d.put("PROJECTION_EARLY_EXIT", "1");
         if (shading) d.put("SHADING", "1");
         if (clipPlanes) d.put("CLIP_PLANES", Integer.toString(Clipping.MAX_PLANES));
         if (geometry) d.put("GEOMETRY", "1");
+        if (statistics) d.put("RAY_STATISTICS", "1");
         if (oriented) d.put("ORIENTED", "1");
         return d;
     }
