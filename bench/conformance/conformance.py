@@ -99,14 +99,22 @@ def ref_nibabel(path):
     if len(shape) > 4 or (len(shape) == 4 and shape[3] < 1) or any(s == 0 for s in shape):
         return dict(grid=False, reason=f"shape {shape}")
     data = np.asanyarray(img.dataobj)
+    minc = isinstance(img, nib.minc1.Minc1Image)  # arrays slowest axis first, time before space
     if len(shape) == 4:
-        data = data[..., 0]  # Tiger reads time point 0 (--frame 0)
+        data = data[0] if minc else data[..., 0]  # Tiger reads time point 0 (--frame 0)
+    if minc:
+        data = data.T
     dims = list(data.shape) + [1] * (3 - data.ndim)
-    zooms = list(img.header.get_zooms()[:3]) + [1.0] * (3 - min(3, len(img.header.get_zooms())))
+    zooms = list(img.header.get_zooms()[::-1] if minc else img.header.get_zooms()[:3])
+    zooms = zooms[:3] + [1.0] * (3 - min(3, len(zooms)))
     out = dict(grid=True, reader=type(img).__name__, dims=dims, spacing=[float(z) for z in zooms[:3]], **stats(data))
     hdr = img.header
     if hasattr(hdr, "get_sform") and max(int(hdr["sform_code"]), int(hdr["qform_code"])) > 0:
         out["affine"] = np.asarray(img.affine, dtype=float).tolist()
+    if minc:  # its spatial columns in Tiger's order, x fastest
+        affine = np.asarray(img.affine, dtype=float)
+        affine[:3, :3] = affine[:3, 2::-1]
+        out["affine"] = affine.tolist()
     return out
 
 

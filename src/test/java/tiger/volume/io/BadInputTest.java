@@ -471,7 +471,7 @@ class BadInputTest {
     }
 
     /** Reading fails with a VolumeException whose message names {@code named} and states {@code problem}. */
-    private static VolumeException assertFails(Path path, ReadOptions options, Path named, String problem) {
+    static VolumeException assertFails(Path path, ReadOptions options, Path named, String problem) {
         VolumeException e = assertThrows(VolumeException.class, () -> Volumes.read(path, options));
         assertTrue(
                 e.getMessage().contains(named.getFileName().toString()),

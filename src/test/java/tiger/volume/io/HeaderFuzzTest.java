@@ -109,6 +109,12 @@ class HeaderFuzzTest {
         }
     }
 
+    @FuzzTest(maxDuration = "60s")
+    void minc(FuzzedDataProvider edits) throws IOException {
+        String seed = edits.pickValue(new String[] {"tiny.mnc", "minc1_4d.mnc"});
+        readDamaged(edits, "v.mnc", f -> Files.copy(MincReaderTest.resource(seed), f));
+    }
+
     static void readDamaged(FuzzedDataProvider edits, String name, SeedWriter seed) throws IOException {
         Path folder = Files.createTempDirectory("fuzz");
         try {
