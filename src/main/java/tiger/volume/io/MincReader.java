@@ -11,6 +11,7 @@ import java.nio.file.StandardOpenOption;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
+import java.util.Set;
 import tiger.math.Mat4;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
@@ -69,7 +70,7 @@ final class MincReader implements VolumeReader {
         List<String> names = header.dimensionNames(image);
         long[] shape = header.shape(image);
         int rank = names.size();
-        if (rank < 3 || rank > 4 || !SPATIAL.containsAll(names.subList(rank - 3, rank))) {
+        if (rank < 3 || rank > 4 || !Set.copyOf(names.subList(rank - 3, rank)).equals(Set.copyOf(SPATIAL))) {
             throw new VolumeException(
                     path,
                     "image has dimensions " + names + "; only xspace, yspace, zspace (in any order),"
@@ -100,11 +101,11 @@ final class MincReader implements VolumeReader {
                 path, shape[rank - 1], shape[rank - 2], shape[rank - 3], type, spacing[0], spacing[1], spacing[2]);
         long frameBytes = grid.byteCount();
         long start = image.begin() + options.frame() * frameBytes;
-        if (image.begin() + frames * frameBytes > size) {
+        if (frames > (size - image.begin()) / frameBytes) { // division: frames times a frame may overflow
             throw new VolumeException(
                     path,
-                    "image of " + frames + " x " + grid + " needs " + frames * frameBytes + " bytes from byte "
-                            + image.begin() + ", past the file's " + size + " (truncated?)");
+                    "image of " + frames + " x " + grid + " from byte " + image.begin() + " runs past the file's "
+                            + size + " bytes (truncated?)");
         }
         Mat4 affine = affine(path, names.subList(rank - 3, rank), axes);
         Volume volume = !type.isInteger()

@@ -71,10 +71,6 @@ final class NetcdfHeader {
         return new Parser(file, bytes, fileSize).header();
     }
 
-    List<Dimension> dimensions() {
-        return dimensions;
-    }
-
     Optional<Variable> variable(String name) {
         return Optional.ofNullable(variables.get(name));
     }

@@ -173,7 +173,7 @@ class MincReaderTest {
         Files.write(file, lying);
         assertFails(file, ReadOptions.defaults(), file, "header says 2147483647 dimension list");
         Files.write(file, Arrays.copyOf(tiny, tiny.length - 100));
-        assertFails(file, ReadOptions.defaults(), file, "past the file's 7272 (truncated?)");
+        assertFails(file, ReadOptions.defaults(), file, "runs past the file's 7272 bytes (truncated?)");
         byte[] cdf5 = tiny.clone();
         cdf5[3] = 5;
         Files.write(file, cdf5);
@@ -188,6 +188,12 @@ class MincReaderTest {
                 .dimension("xspace", 1)
                 .dimension("vector_dimension", 3)
                 .image(List.of("yspace", "xspace", "vector_dimension"), MincWriter.BYTE, Map.of(), new byte[3])
+                .write(file);
+        assertFails(file, ReadOptions.defaults(), file, "only xspace, yspace, zspace (in any order)");
+        new MincWriter()
+                .dimension("zspace", 1)
+                .dimension("xspace", 1)
+                .image(List.of("zspace", "zspace", "xspace"), MincWriter.BYTE, Map.of(), new byte[1])
                 .write(file);
         assertFails(file, ReadOptions.defaults(), file, "only xspace, yspace, zspace (in any order)");
         new MincWriter()
