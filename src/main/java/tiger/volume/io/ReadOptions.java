@@ -151,8 +151,8 @@ public final class ReadOptions {
         }
 
         /**
-         * Reads time point {@code t} (from 0) of a 4D file: a NIfTI with dim[4] > 1, a DICOM series that repeats
-         * positions.
+         * Reads time point {@code t} (from 0) of a 4D file: a NIfTI with dim[4] > 1, a MINC 1 image with a time
+         * dimension, a DICOM series that repeats positions.
          * @param t the time point, from 0
          * @return this builder
          */
