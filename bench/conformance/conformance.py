@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 
 TIMEOUT_S = 60
+LOSSY_JPEG = ("1.2.840.10008.1.2.4.50", "1.2.840.10008.1.2.4.51")
 # Companions read through their header file, and files that are code or notes rather than data.
 SKIP_SUFFIXES = {".py", ".pyc", ".pyi", ".txt", ".json", ".md", ".rst", ".m", ".dump", ".icc", ".typed", ".ini"}
 COMPANION_SUFFIXES = {".img": ".hdr", ".rec": ".par", ".brik": ".head"}
@@ -143,6 +144,10 @@ def ref_pydicom(path):
     if "DoseGridScaling" in ds:  # RT Dose: the stored values times the scaling are the dose in Gy
         values = values * float(ds.DoseGridScaling)
     out = dict(grid=True, reader="pydicom", dims=[arr.shape[2], arr.shape[1], arr.shape[0]], **stats(values))
+    if str(getattr(ds, "file_meta", {}).get("TransferSyntaxUID", "")) in LOSSY_JPEG:
+        # lossy JPEG decoders may differ by one level (T.81 leaves the IDCT's rounding open): pydicom's
+        # pylibjpeg-libjpeg and libjpeg's islow, which Tiger's decoder follows, do on JPGExtended.dcm
+        out["lossy_tolerance"] = abs(float(ds.get("RescaleSlope", 1) or 1))
     spacing = ds.get("PixelSpacing")
     if spacing is None and "SharedFunctionalGroupsSequence" in ds:
         pm = ds.SharedFunctionalGroupsSequence[0].get("PixelMeasuresSequence")
@@ -249,7 +254,7 @@ def compare(info, ref):
         wrong.append(f"dims {info['dims']} vs {ref['dims']}")
     rng = abs(ref["max"] - ref["min"])
     for key in ("min", "max", "mean"):
-        if not close(info[key], ref[key], rng):
+        if not close(info[key], ref[key], rng) and not abs(info[key] - ref[key]) <= ref.get("lossy_tolerance", -1):
             wrong.append(f"{key} {info[key]:.6g} vs {ref[key]:.6g}")
     if "spacing" in ref:
         if not all(math.isclose(a, b, rel_tol=1e-4, abs_tol=1e-6) for a, b in zip(info["spacing"], ref["spacing"])):

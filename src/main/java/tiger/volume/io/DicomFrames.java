@@ -19,8 +19,9 @@ import tiger.volume.VolumeException;
 
 /**
  * One frame of a DICOM image as a volume's slice holds it, little-endian: native frames read (and swapped, and
- * 1-bit samples unpacked to one byte each), RLE frames decoded here, JPEG frames through ImageIO, whose
- * TwelveMonkeys reader takes baseline, extended and lossless (process 14) JPEG. For images that cannot be copied
+ * 1-bit samples unpacked to one byte each), RLE and 12-bit JPEG frames decoded here, other JPEG frames through
+ * ImageIO, whose TwelveMonkeys reader takes baseline, 8-bit extended and lossless (process 14) JPEG. For images that
+ * cannot be copied
  * from the file as they are (see {@link DicomImage#copiesFrames}).
  */
 final class DicomFrames {
@@ -134,9 +135,16 @@ final class DicomFrames {
         return mine;
     }
 
-    /** A JPEG frame through ImageIO: its one band's samples, checked against the image's size first. */
+    /**
+     * A JPEG frame's one band of samples, checked against the image's size first: 12-bit DCT frames by
+     * {@link JpegDctDecoder} (ImageIO refuses their precision), others through ImageIO.
+     */
     private static byte[] jpeg(DicomImage image, byte[] encoded) throws VolumeException {
         Path file = image.file();
+        if (JpegDctDecoder.decodesTwelveBit(encoded)) {
+            int[] samples = JpegDctDecoder.decode(file, encoded, image.columns(), image.rows(), image.bitsAllocated());
+            return littleEndian(samples, image.bitsAllocated() / 8);
+        }
         try (ImageInputStream in = ImageIO.createImageInputStream(new ByteArrayInputStream(encoded))) {
             Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
             if (!readers.hasNext()) throw new VolumeException(file, image.syntax().label + " frame is not JPEG data");
@@ -156,7 +164,9 @@ final class DicomFrames {
                             "JPEG frame has " + raster.getNumBands() + " components; only"
                                     + " greyscale images are read as volumes");
                 }
-                return samples(raster, image.bitsAllocated() / 8);
+                int[] samples = raster.getSamples(
+                        raster.getMinX(), raster.getMinY(), raster.getWidth(), raster.getHeight(), 0, (int[]) null);
+                return littleEndian(samples, image.bitsAllocated() / 8);
             } finally {
                 reader.dispose();
             }
@@ -166,16 +176,12 @@ final class DicomFrames {
         }
     }
 
-    private static byte[] samples(Raster raster, int bytes) {
-        int w = raster.getWidth(), h = raster.getHeight();
-        int[] row = new int[w];
-        ByteBuffer out = ByteBuffer.allocate(w * h * bytes).order(ByteOrder.LITTLE_ENDIAN);
-        for (int y = 0; y < h; y++) {
-            raster.getSamples(raster.getMinX(), raster.getMinY() + y, w, 1, 0, row);
-            for (int x = 0; x < w; x++) {
-                if (bytes == 1) out.put((byte) row[x]);
-                else out.putShort((short) row[x]);
-            }
+    /** Samples as a volume's slice holds them: {@code bytes} (1 or 2) each, little-endian. */
+    private static byte[] littleEndian(int[] samples, int bytes) {
+        ByteBuffer out = ByteBuffer.allocate(samples.length * bytes).order(ByteOrder.LITTLE_ENDIAN);
+        for (int v : samples) {
+            if (bytes == 1) out.put((byte) v);
+            else out.putShort((short) v);
         }
         return out.array();
     }

@@ -17,7 +17,7 @@ import tiger.volume.VoxelType;
 /**
  * Fuzzes the decoders and parsers that came with compressed, multi-frame and NIfTI-2/Analyze data the way
  * {@link HeaderFuzzTest} fuzzes the headers (same damage, same rule: read, or fail with a VolumeException): the RLE
- * decoder, the JPEG path through ImageIO, an enhanced multi-frame image's functional groups with a Modality LUT,
+ * decoder, the JPEG path through ImageIO, the 12-bit JPEG decoder, an enhanced multi-frame image's functional groups with a Modality LUT,
  * a NIfTI-2 file and an Analyze pair. {@code ./tiger fuzz} runs each for its {@code maxDuration}.
  */
 class DecoderFuzzTest {
@@ -41,6 +41,16 @@ class DecoderFuzzTest {
                 SEED_8BIT,
                 "1.2.840.10008.1.2.4.50",
                 (data, v, slice) -> data.encapsulated(DicomEncodingsTest.jpeg(slice, v.nx(), v.ny())));
+    }
+
+    /** pydicom's 12-bit JPEG Extended image (test resources), damaged: {@link JpegDctDecoder}'s markers and codes. */
+    @FuzzTest(maxDuration = "60s")
+    void jpegExtended(FuzzedDataProvider edits) throws IOException {
+        byte[] seed;
+        try (java.io.InputStream in = DecoderFuzzTest.class.getResourceAsStream("JPGExtended.dcm")) {
+            seed = in.readAllBytes();
+        }
+        HeaderFuzzTest.readDamaged(edits, "JPGExtended.dcm", f -> Files.write(f, seed));
     }
 
     @FuzzTest(maxDuration = "60s")
