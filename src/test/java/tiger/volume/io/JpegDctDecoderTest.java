@@ -35,8 +35,8 @@ import tiger.volume.Volume;
 import tiger.volume.VolumeException;
 
 /**
- * {@link JpegDctDecoder} against libjpeg: pydicom's 12-bit JPEG Extended file voxel for voxel against libjpeg-turbo's
- * 12-bit decode (a checksum), 8-bit frames sample for sample against ImageIO (the JDK's libjpeg 6b, the same islow
+ * {@link JpegDctDecoder} against libjpeg: pydicom's 12-bit JPEG Extended file and a 12-bit frame made here voxel
+ * for voxel against libjpeg-turbo's 12-bit decode (checksums), 8-bit frames sample for sample against ImageIO (the JDK's libjpeg 6b, the same islow
  * inverse DCT), restart intervals and odd sizes included; and the refusals, each naming what is wrong.
  */
 class JpegDctDecoderTest {
@@ -81,6 +81,24 @@ class JpegDctDecoderTest {
     private static final String LIBJPEG_TURBO_SHA256 =
             "d30242775a414c01d616447854ebe3f2b20259822894bcd6891f879bcdcbf313";
     private static final long LIBJPEG_TURBO_SUM = 3767007;
+
+    @Test
+    void twelveBitPartialBlocksAndClampingMatchLibjpeg() throws Exception {
+        byte[] jpeg;
+        try (InputStream in = getClass().getResourceAsStream("ramp12.jpg")) {
+            jpeg = in.readAllBytes();
+        }
+        assertTrue(JpegDctDecoder.decodesTwelveBit(jpeg));
+        int[] samples = JpegDctDecoder.decode(NAME, jpeg, 37, 21, 16);
+        ByteBuffer bytes = ByteBuffer.allocate(2 * samples.length).order(ByteOrder.LITTLE_ENDIAN);
+        for (int s : samples) bytes.putShort((short) s);
+        // libjpeg-turbo 3.1.3 through imagecodecs.jpeg8_decode, hashed as above: 36 samples clamp at 0, 179 at 4095
+        assertEquals(
+                "e3abe9be210a96d4c595d58b9431e503f68769061a809c6f41abe616b9f7c2d0",
+                HexFormat.of().formatHex(MessageDigest.getInstance("SHA-256").digest(bytes.array())));
+        assertEquals(36, Arrays.stream(samples).filter(s -> s == 0).count());
+        assertEquals(179, Arrays.stream(samples).filter(s -> s == 4095).count());
+    }
 
     @ParameterizedTest
     @ValueSource(ints = {0, 1, 3})
