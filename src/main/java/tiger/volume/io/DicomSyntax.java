@@ -6,8 +6,8 @@ import java.util.Map;
 import tiger.volume.VolumeException;
 
 /**
- * The DICOM transfer syntaxes read: the three native ones, Deflated Explicit VR Little Endian, RLE Lossless and the
- * JPEG processes ImageIO decodes with TwelveMonkeys' reader (baseline, extended, lossless). The data set of every
+ * The DICOM transfer syntaxes read: the three native ones, Deflated Explicit VR Little Endian, RLE Lossless and JPEG
+ * baseline, extended and lossless (see {@link DicomFrames} for which decoder takes which). The data set of every
  * encapsulated syntax is explicit VR little endian.
  */
 enum DicomSyntax {

@@ -12,12 +12,13 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import tiger.volume.TestVolumes;
 import tiger.volume.Volume;
+import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
 
 /**
  * Fuzzes the decoders and parsers that came with compressed, multi-frame and NIfTI-2/Analyze data the way
  * {@link HeaderFuzzTest} fuzzes the headers (same damage, same rule: read, or fail with a VolumeException): the RLE
- * decoder, the JPEG path through ImageIO, the 12-bit JPEG decoder, an enhanced multi-frame image's functional groups with a Modality LUT,
+ * decoder, the JPEG path through ImageIO, the 12-bit JPEG decoder (behind DICOM and alone), an enhanced multi-frame image's functional groups with a Modality LUT,
  * a NIfTI-2 file and an Analyze pair. {@code ./tiger fuzz} runs each for its {@code maxDuration}.
  */
 class DecoderFuzzTest {
@@ -43,14 +44,37 @@ class DecoderFuzzTest {
                 (data, v, slice) -> data.encapsulated(DicomEncodingsTest.jpeg(slice, v.nx(), v.ny())));
     }
 
-    /** pydicom's 12-bit JPEG Extended image (test resources), damaged: {@link JpegDctDecoder}'s markers and codes. */
+    /** pydicom's 12-bit JPEG Extended image (test resources), damaged: {@link JpegDctDecoder} behind the DICOM reader. */
     @FuzzTest(maxDuration = "60s")
     void jpegExtended(FuzzedDataProvider edits) throws IOException {
-        byte[] seed;
-        try (java.io.InputStream in = DecoderFuzzTest.class.getResourceAsStream("JPGExtended.dcm")) {
-            seed = in.readAllBytes();
-        }
+        byte[] seed = resource("JPGExtended.dcm");
         HeaderFuzzTest.readDamaged(edits, "JPGExtended.dcm", f -> Files.write(f, seed));
+    }
+
+    /**
+     * A small 12-bit frame (test resources), damaged and given to {@link JpegDctDecoder} alone: hundreds of times
+     * more inputs a second than through a DICOM file, for its markers, tables and codes.
+     */
+    @FuzzTest(maxDuration = "60s")
+    void jpegDctFrame(FuzzedDataProvider edits) throws IOException {
+        byte[] seed = resource("ramp12.jpg");
+        Path folder = Files.createTempDirectory("fuzz-jpeg");
+        try {
+            Path file = folder.resolve("ramp12.jpg");
+            Files.write(file, seed);
+            HeaderFuzzTest.damage(file, edits);
+            JpegDctDecoder.decode(file, Files.readAllBytes(file), 37, 21, 16);
+        } catch (VolumeException expected) {
+            // bad input reported as it should be
+        } finally {
+            HeaderFuzzTest.delete(folder);
+        }
+    }
+
+    private static byte[] resource(String name) throws IOException {
+        try (java.io.InputStream in = DecoderFuzzTest.class.getResourceAsStream(name)) {
+            return in.readAllBytes();
+        }
     }
 
     @FuzzTest(maxDuration = "60s")
