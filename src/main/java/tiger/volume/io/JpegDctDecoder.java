@@ -198,6 +198,10 @@ final class JpegDctDecoder {
         if (dc == null || ac == null || q == null) throw bad("scans with a Huffman or quantization table not defined");
         at = end;
         int blocksX = (width + 7) / 8, blocks = blocksX * ((height + 7) / 8);
+        // a block takes two codes of at least one bit each (DC, end of block): checked before allocating by the size
+        if (blocks > 4L * (in.length - at) || (long) width * height > Integer.MAX_VALUE)
+            throw bad(
+                    "of " + width + "x" + height + " pixels has " + (in.length - at) + " bytes of coded data, too few");
         int[] samples = new int[width * height], coefficients = new int[64], workspace = new int[64];
         int predictor = 0;
         for (int b = 0, restart = 0; b < blocks; b++) {

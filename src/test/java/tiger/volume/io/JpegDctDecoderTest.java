@@ -130,6 +130,8 @@ class JpegDctDecoderTest {
         assertRefused(withStartOfFrame(baseline, 0xC3), 16, 16, 8, "lossless JPEG");
         int sos = markerAt(baseline, 0xDA);
         assertRefused(Arrays.copyOf(baseline, sos + 16), 16, 16, 8, "ends inside its entropy-coded data");
+        // 4 blocks need at least 8 bits: a frame that ends at its 10-byte scan header is refused before allocating
+        assertRefused(Arrays.copyOf(baseline, sos + 10), 16, 16, 8, "0 bytes of coded data, too few");
         byte[] colour = encode(new BufferedImage(16, 16, BufferedImage.TYPE_3BYTE_BGR), 0.75f, 0);
         assertRefused(colour, 16, 16, 8, "3 components");
         byte[] badTable = baseline.clone();
