@@ -59,7 +59,7 @@ final class NiftiReader implements VolumeReader {
         List<String> warnings = new ArrayList<>();
         VoxelGrid grid = grid(path, header, warnings);
         long volumeBytes = grid.byteCount();
-        long frame = frame(path, header, options.frame());
+        long frame = TimePoints.pick(path, header.dims()[0] >= 4 ? Math.max(1, header.dims()[4]) : 1, options.frame());
         double offset = header.voxOffset();
         double lowest = header.kind().singleFile
                 ? (header.kind() == NiftiHeader.Kind.NIFTI2_SINGLE ? MIN_NIFTI2_OFFSET : MIN_SINGLE_FILE_OFFSET)
@@ -111,16 +111,6 @@ final class NiftiReader implements VolumeReader {
             if (spacing[d] != s) warnings.add("pixdim[" + (d + 1) + "] is " + s + ": spacing read as 1");
         }
         return VoxelGrid.checked(path, dims[1], dims[2], dims[3], type, spacing[0], spacing[1], spacing[2]);
-    }
-
-    /** The time point to read: {@code t}, checked against dim[4]. */
-    private static long frame(Path path, NiftiHeader header, int t) throws VolumeException {
-        long points = header.dims()[0] >= 4 ? Math.max(1, header.dims()[4]) : 1;
-        if (t >= points) {
-            throw new VolumeException(
-                    path, "holds " + points + " time point(s); --frame takes 0 to " + (points - 1) + ", not " + t);
-        }
-        return t;
     }
 
     private static VoxelType voxelType(Path path, int datatype, boolean analyze) throws VolumeException {

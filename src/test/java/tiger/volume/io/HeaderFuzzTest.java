@@ -56,6 +56,17 @@ class HeaderFuzzTest {
     }
 
     @FuzzTest(maxDuration = "60s")
+    void mgh(FuzzedDataProvider edits) throws IOException {
+        boolean gzip = edits.consumeBoolean();
+        readDamaged(edits, gzip ? "v.mgz" : "v.mgh", f -> {
+            byte[] file = FormatWriters.concat(
+                    MghReaderTest.header(4, 1, new double[] {-1, 0, 0, 0, 0, 1, 0, 1, 0}, new double[] {1, 2, 3}),
+                    TestVolumes.storedBytes(MghReaderTest.SEED, ByteOrder.BIG_ENDIAN));
+            Files.write(f, gzip ? FormatWriters.gzip(file) : file);
+        });
+    }
+
+    @FuzzTest(maxDuration = "60s")
     void dicom(FuzzedDataProvider edits) throws IOException {
         Path folder = Files.createTempDirectory("fuzz-dicom");
         try {
