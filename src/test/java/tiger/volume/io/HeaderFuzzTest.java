@@ -67,6 +67,21 @@ class HeaderFuzzTest {
     }
 
     @FuzzTest(maxDuration = "60s")
+    void afni(FuzzedDataProvider edits) throws Exception {
+        Path folder = Files.createTempDirectory("fuzz-afni");
+        try {
+            ByteOrder order = edits.consumeBoolean() ? ByteOrder.BIG_ENDIAN : ByteOrder.LITTLE_ENDIAN;
+            boolean gzip = edits.consumeBoolean();
+            String real = edits.consumeBoolean() ? "-3 0 0 66 0 -3 0 87 0 0 3 -54" : null;
+            Path head = AfniReaderTest.write(folder, order, gzip, AfniReaderTest.attributes(order, real));
+            damage(edits.consumeBoolean() ? head : folder.resolve(gzip ? "v+orig.BRIK.gz" : "v+orig.BRIK"), edits);
+            read(head);
+        } finally {
+            delete(folder);
+        }
+    }
+
+    @FuzzTest(maxDuration = "60s")
     void dicom(FuzzedDataProvider edits) throws IOException {
         Path folder = Files.createTempDirectory("fuzz-dicom");
         try {
