@@ -29,7 +29,7 @@ final class VolumeArgs {
             + "  --slices FIRST LAST                 the index range of a slice series\n"
             + "  --replace-nan VALUE                 read NaN and infinite voxels as VALUE (else they fail the read)\n"
             + "  --series UID                        the DICOM series to read from a folder of several (default: the largest)\n"
-            + "  --frame T                           the time point of a 4D file (NIfTI, MGH, AFNI, DICOM), from 0\n"
+            + "  --frame T                           the time point of a 4D file (NIfTI, MGH, AFNI, PAR/REC, DICOM), from 0\n"
             + "  --level N                           the resolution level of an OME-Zarr folder or URL, 0 the finest (default)";
 
     /** The volume as given: a path or pattern, or the http(s) URL of an OME-Zarr store. */

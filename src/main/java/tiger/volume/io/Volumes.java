@@ -12,7 +12,7 @@ import tiger.volume.zarr.HttpStore;
  * Reads volumes from the formats CT, MRI and simulation data come in, picking the reader by magic bytes, name and
  * options. Formats: headerless raw (plain or gzip) and slice series (raw slices, or 8/16-bit PNG/TIFF images) given
  * a {@link RawLayout} and {@link SliceRange}; volvis {@code .dat}; NRRD {@code .nrrd}/{@code .nhdr}; MetaImage
- * {@code .mhd}/{@code .mha}; NIfTI-1 {@code .nii}/{@code .nii.gz}; FreeSurfer MGH {@code .mgh}/{@code .mgz}; AFNI {@code .HEAD}/{@code .BRIK}; DICOM series (a folder, or one of its files);
+ * {@code .mhd}/{@code .mha}; NIfTI-1 {@code .nii}/{@code .nii.gz}; FreeSurfer MGH {@code .mgh}/{@code .mgz}; AFNI {@code .HEAD}/{@code .BRIK}; Philips {@code .PAR}/{@code .REC}; DICOM series (a folder, or one of its files);
  * VTK XML {@code .vti}; legacy VTK {@code .vtk} structured points; SLC {@code .slc}; vtk.js image folders; OME-Zarr
  * and Zarr v2 folders (one level, {@link ReadOptions#level()}), also over http(s) ({@link #read(URI, ReadOptions)}).
  */
@@ -31,6 +31,7 @@ public final class Volumes {
             new NiftiReader(),
             new MghReader(),
             new AfniReader(),
+            new ParRecReader(),
             new VtiReader(),
             new LegacyVtkReader(),
             new SlcReader(),
@@ -69,7 +70,7 @@ public final class Volumes {
                 throw new VolumeException(
                         path,
                         "holds one volume; --frame " + options.frame()
-                                + " reads a time point of a 4D file (NIfTI, MGH, AFNI, DICOM series)");
+                                + " reads a time point of a 4D file (NIfTI, MGH, AFNI, PAR/REC, DICOM series)");
             }
             if (options.series().isPresent() && !reader.readsSeries()) {
                 throw new VolumeException(

@@ -82,6 +82,18 @@ class HeaderFuzzTest {
     }
 
     @FuzzTest(maxDuration = "60s")
+    void parRec(FuzzedDataProvider edits) throws Exception {
+        Path folder = Files.createTempDirectory("fuzz-parrec");
+        try {
+            Path par = ParRecReaderTest.write(folder, ParRecReaderTest.imageLines(1));
+            damage(edits.consumeBoolean() ? par : folder.resolve("v.REC"), edits);
+            read(par);
+        } finally {
+            delete(folder);
+        }
+    }
+
+    @FuzzTest(maxDuration = "60s")
     void dicom(FuzzedDataProvider edits) throws IOException {
         Path folder = Files.createTempDirectory("fuzz-dicom");
         try {
