@@ -56,6 +56,44 @@ class HeaderFuzzTest {
     }
 
     @FuzzTest(maxDuration = "60s")
+    void mgh(FuzzedDataProvider edits) throws IOException {
+        boolean gzip = edits.consumeBoolean();
+        readDamaged(edits, gzip ? "v.mgz" : "v.mgh", f -> {
+            byte[] file = FormatWriters.concat(
+                    MghReaderTest.header(4, 1, new double[] {-1, 0, 0, 0, 0, 1, 0, 1, 0}, new double[] {1, 2, 3}),
+                    TestVolumes.storedBytes(MghReaderTest.SEED, ByteOrder.BIG_ENDIAN));
+            Files.write(f, gzip ? FormatWriters.gzip(file) : file);
+        });
+    }
+
+    @FuzzTest(maxDuration = "60s")
+    void afni(FuzzedDataProvider edits) throws Exception {
+        Path folder = Files.createTempDirectory("fuzz-afni");
+        try {
+            ByteOrder order = edits.consumeBoolean() ? ByteOrder.BIG_ENDIAN : ByteOrder.LITTLE_ENDIAN;
+            boolean gzip = edits.consumeBoolean();
+            String real = edits.consumeBoolean() ? "-3 0 0 66 0 -3 0 87 0 0 3 -54" : null;
+            Path head = AfniReaderTest.write(folder, order, gzip, AfniReaderTest.attributes(order, real));
+            damage(edits.consumeBoolean() ? head : folder.resolve(gzip ? "v+orig.BRIK.gz" : "v+orig.BRIK"), edits);
+            read(head);
+        } finally {
+            delete(folder);
+        }
+    }
+
+    @FuzzTest(maxDuration = "60s")
+    void parRec(FuzzedDataProvider edits) throws Exception {
+        Path folder = Files.createTempDirectory("fuzz-parrec");
+        try {
+            Path par = ParRecReaderTest.write(folder, ParRecReaderTest.imageLines(1));
+            damage(edits.consumeBoolean() ? par : folder.resolve("v.REC"), edits);
+            read(par);
+        } finally {
+            delete(folder);
+        }
+    }
+
+    @FuzzTest(maxDuration = "60s")
     void dicom(FuzzedDataProvider edits) throws IOException {
         Path folder = Files.createTempDirectory("fuzz-dicom");
         try {
