@@ -30,6 +30,7 @@ import javax.swing.ActionMap;
 import javax.swing.InputMap;
 import javax.swing.JComponent;
 import javax.swing.KeyStroke;
+import javax.swing.LookAndFeel;
 import javax.swing.Painter;
 import javax.swing.SwingUtilities;
 import javax.swing.event.ChangeListener;
@@ -88,6 +89,7 @@ public class GradientSliderUI extends ComponentUI {
     @Override
     public void installUI(JComponent c) {
         slider = (GradientSlider) c;
+        LookAndFeel.installProperty(c, "opaque", true); // the back buffer fills every pixel
         slider.getModel().addChangeListener(repainter);
         Actions.installEditorInput(slider, handler, this::bindKeys);
     }
@@ -137,7 +139,7 @@ public class GradientSliderUI extends ComponentUI {
     @Override
     public void paint(Graphics graphics, JComponent c) {
         Graphics2D target = (Graphics2D) graphics;
-        Graphics2D g = buffer.begin(target, c.getWidth(), c.getHeight());
+        Graphics2D g = buffer.begin(target, c);
         antialias(g);
         Layout l = layout();
         TransferFunction1D tf = tf();
@@ -146,7 +148,7 @@ public class GradientSliderUI extends ComponentUI {
         paintStrip(g, l);
         paintThumbs(g, l, tf);
         g.dispose();
-        buffer.show(target, c.getWidth(), c.getHeight());
+        buffer.show(target, c);
     }
 
     private static void antialias(Graphics2D g) {

@@ -26,6 +26,7 @@ import javax.swing.ActionMap;
 import javax.swing.InputMap;
 import javax.swing.JComponent;
 import javax.swing.KeyStroke;
+import javax.swing.LookAndFeel;
 import javax.swing.SwingUtilities;
 import javax.swing.plaf.ComponentUI;
 import tiger.math.Rgba;
@@ -75,6 +76,7 @@ final class WidgetCanvasUI extends ComponentUI {
     @Override
     public void installUI(JComponent c) {
         canvas = (WidgetCanvas) c;
+        LookAndFeel.installProperty(c, "opaque", true); // the back buffer fills every pixel
         Actions.installEditorInput(canvas, mouse, this::bindKeys);
     }
 
@@ -200,7 +202,7 @@ final class WidgetCanvasUI extends ComponentUI {
     @Override
     public void paint(Graphics graphics, JComponent c) {
         Graphics2D target = (Graphics2D) graphics;
-        Graphics2D g = buffer.begin(target, c.getWidth(), c.getHeight());
+        Graphics2D g = buffer.begin(target, c);
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
         Rectangle plot = plot();
@@ -214,7 +216,7 @@ final class WidgetCanvasUI extends ComponentUI {
         paintWidgets(g);
         if (widgets().isEmpty()) paintHint(g, plot);
         g.dispose();
-        buffer.show(target, c.getWidth(), c.getHeight());
+        buffer.show(target, c);
     }
 
     private BufferedImage baked(Rectangle plot) {
