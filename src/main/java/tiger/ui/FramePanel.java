@@ -5,8 +5,10 @@ import java.awt.Font;
 import java.awt.FontMetrics;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
+import java.awt.Image;
 import java.awt.RenderingHints;
 import java.awt.image.BufferedImage;
+import java.awt.image.VolatileImage;
 import java.util.ArrayList;
 import java.util.List;
 import javax.swing.JComponent;
@@ -20,6 +22,9 @@ final class FramePanel extends JComponent {
     private static final Color BACKGROUND = new Color(26, 26, 26);
 
     private transient BufferedImage image;
+    /** {@link #image} as {@link FrameUpload} put it on the screen's side, or the image itself. */
+    private transient Image shown;
+
     private String error;
 
     FramePanel() {
@@ -27,8 +32,12 @@ final class FramePanel extends JComponent {
         setFocusable(true);
     }
 
-    void showImage(BufferedImage img) {
+    /**
+     * Shows {@code img}, painted from {@code uploaded}, the same pixels on the screen's side, while that holds them.
+     */
+    void showImage(BufferedImage img, Image uploaded) {
         image = img;
+        shown = uploaded;
         error = null;
         repaint();
     }
@@ -50,7 +59,8 @@ final class FramePanel extends JComponent {
         if (image != null && error == null) {
             double scale = Math.min((double) getWidth() / image.getWidth(), (double) getHeight() / image.getHeight());
             int w = (int) Math.round(image.getWidth() * scale), h = (int) Math.round(image.getHeight() * scale);
-            g.drawImage(image, (getWidth() - w) / 2, (getHeight() - h) / 2, w, h, null);
+            Image src = shown instanceof VolatileImage v && v.contentsLost() ? image : shown;
+            g.drawImage(src, (getWidth() - w) / 2, (getHeight() - h) / 2, w, h, null);
         }
         if (error != null) paintMessage((Graphics2D) g);
     }

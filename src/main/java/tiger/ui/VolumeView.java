@@ -2,6 +2,7 @@ package tiger.ui;
 
 import java.awt.BorderLayout;
 import java.awt.Dimension;
+import java.awt.Image;
 import java.awt.event.ComponentAdapter;
 import java.awt.event.ComponentEvent;
 import java.awt.event.MouseAdapter;
@@ -263,15 +264,17 @@ public final class VolumeView extends JPanel {
     @Override
     public void addNotify() {
         super.addNotify();
+        FrameUpload upload = new FrameUpload(panel.getGraphicsConfiguration());
         FrameLoop l = new FrameLoop(
                 new FrameLoop.Listener() {
                     @Override
                     public void shown(ViewFrame frame) {
+                        Image uploaded = upload.upload(frame.image());
                         // waits until the EDT has put the frame on screen: the render thread then starts no frame the
-                        // EDT
-                        // would only queue, and leaves a busy EDT the processor time it needs to catch up
+                        // EDT would only queue (nor overwrites the upload shown), and leaves a busy EDT the processor
+                        // time it needs to catch up
                         try {
-                            SwingUtilities.invokeAndWait(() -> show(frame, this));
+                            SwingUtilities.invokeAndWait(() -> show(frame, uploaded, this));
                         } catch (InterruptedException e) {
                             Thread.currentThread().interrupt();
                         } catch (java.lang.reflect.InvocationTargetException e) {
@@ -304,10 +307,10 @@ public final class VolumeView extends JPanel {
                 volume, gradients, model, settings.toBuilder().size(w, h).build(), geometry, geometryRevision));
     }
 
-    private void show(ViewFrame frame, FrameLoop.Listener from) {
+    private void show(ViewFrame frame, Image uploaded, FrameLoop.Listener from) {
         if (loop == null || from != loop.listener()) return; // a frame of a loop already closed
         shown = frame;
-        panel.showImage(frame.image());
+        panel.showImage(frame.image(), uploaded);
         for (DoubleConsumer l : frameTimeListeners) l.accept(frame.milliseconds());
         for (Consumer<ViewFrame> l : frameListeners) l.accept(frame);
     }
