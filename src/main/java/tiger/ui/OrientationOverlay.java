@@ -9,6 +9,7 @@ import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.geom.Path2D;
 import java.util.List;
+import java.util.Objects;
 import javax.swing.JComponent;
 import javax.swing.JLayer;
 import javax.swing.plaf.LayerUI;
@@ -37,6 +38,8 @@ final class OrientationOverlay extends LayerUI<JComponent> {
     /** The 3D view wrapped in a layer whose overlay follows each frame shown: its camera, and its volume's affine. */
     static JLayer<JComponent> over(VolumeView view, OrientationOverlay overlay) {
         JLayer<JComponent> l = new JLayer<>(view, overlay);
+        // the view fills the layer: opaque, a repaint starts at the layer, not at the tabs and window around it
+        l.setOpaque(true);
         view.addFrameListener(f -> {
             boolean oriented = f.volume().affine().isPresent();
             overlay.show(
@@ -52,8 +55,11 @@ final class OrientationOverlay extends LayerUI<JComponent> {
      * @param faces the cube's visible faces, empty for none
      */
     void show(OrientationLabels edges, List<OrientationCube.Face> faces) {
+        List<OrientationCube.Face> next = List.copyOf(faces);
+        // unchanged (a TF edit): the layer paints over the new frame anyway, as it is the frame's painting origin
+        if (Objects.equals(edges, labels) && next.equals(cube)) return;
         labels = edges;
-        cube = List.copyOf(faces);
+        cube = next;
         if (layer != null) layer.repaint();
     }
 
