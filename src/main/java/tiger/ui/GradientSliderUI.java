@@ -209,8 +209,10 @@ public class GradientSliderUI extends ComponentUI {
         if (tf == bakedSource && bakedFor(l)) return;
         int width = l.width, height = fillHeight(l);
         bakedTexels = tf.bake(width).texels();
-        bakedStrip = new BufferedImage(width, 1, BufferedImage.TYPE_INT_ARGB);
-        bakedFill = new BufferedImage(width, height, BufferedImage.TYPE_INT_ARGB);
+        if (bakedStrip == null || !bakedFor(l)) { // each drag event bakes: reuse the images
+            bakedStrip = new BufferedImage(width, 1, BufferedImage.TYPE_INT_ARGB);
+            bakedFill = new BufferedImage(width, height, BufferedImage.TYPE_INT_ARGB);
+        }
         int[] strip = ((DataBufferInt) bakedStrip.getRaster().getDataBuffer()).getData();
         int[] fill = ((DataBufferInt) bakedFill.getRaster().getDataBuffer()).getData();
         for (int x = 0; x < width; x++) {
@@ -218,7 +220,8 @@ public class GradientSliderUI extends ComponentUI {
             float r = bakedTexels[at], g = bakedTexels[at + 1], b = bakedTexels[at + 2];
             strip[x] = RgbaColors.argb(r, g, b, bakedTexels[at + 3]);
             int colour = RgbaColors.argb(r, g, b, FILL_OPACITY);
-            for (int row = l.y(bakedTexels[at + 3]) - l.y(1); row < height; row++) fill[row * width + x] = colour;
+            int top = l.y(bakedTexels[at + 3]) - l.y(1);
+            for (int row = 0; row < height; row++) fill[row * width + x] = row < top ? 0 : colour;
         }
         bakedSource = tf;
     }
