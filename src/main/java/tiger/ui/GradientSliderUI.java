@@ -30,6 +30,7 @@ import javax.swing.ActionMap;
 import javax.swing.InputMap;
 import javax.swing.JComponent;
 import javax.swing.KeyStroke;
+import javax.swing.LookAndFeel;
 import javax.swing.Painter;
 import javax.swing.SwingUtilities;
 import javax.swing.event.ChangeListener;
@@ -88,6 +89,7 @@ public class GradientSliderUI extends ComponentUI {
     @Override
     public void installUI(JComponent c) {
         slider = (GradientSlider) c;
+        LookAndFeel.installProperty(c, "opaque", true); // the back buffer fills every pixel
         slider.getModel().addChangeListener(repainter);
         Actions.installEditorInput(slider, handler, this::bindKeys);
     }
@@ -137,7 +139,7 @@ public class GradientSliderUI extends ComponentUI {
     @Override
     public void paint(Graphics graphics, JComponent c) {
         Graphics2D target = (Graphics2D) graphics;
-        Graphics2D g = buffer.begin(target, c.getWidth(), c.getHeight());
+        Graphics2D g = buffer.begin(target, c);
         antialias(g);
         Layout l = layout();
         TransferFunction1D tf = tf();
@@ -146,7 +148,7 @@ public class GradientSliderUI extends ComponentUI {
         paintStrip(g, l);
         paintThumbs(g, l, tf);
         g.dispose();
-        buffer.show(target, c.getWidth(), c.getHeight());
+        buffer.show(target, c);
     }
 
     private static void antialias(Graphics2D g) {
@@ -207,8 +209,10 @@ public class GradientSliderUI extends ComponentUI {
         if (tf == bakedSource && bakedFor(l)) return;
         int width = l.width, height = fillHeight(l);
         bakedTexels = tf.bake(width).texels();
-        bakedStrip = new BufferedImage(width, 1, BufferedImage.TYPE_INT_ARGB);
-        bakedFill = new BufferedImage(width, height, BufferedImage.TYPE_INT_ARGB);
+        if (bakedStrip == null || !bakedFor(l)) { // each drag event bakes: reuse the images
+            bakedStrip = new BufferedImage(width, 1, BufferedImage.TYPE_INT_ARGB);
+            bakedFill = new BufferedImage(width, height, BufferedImage.TYPE_INT_ARGB);
+        }
         int[] strip = ((DataBufferInt) bakedStrip.getRaster().getDataBuffer()).getData();
         int[] fill = ((DataBufferInt) bakedFill.getRaster().getDataBuffer()).getData();
         for (int x = 0; x < width; x++) {
@@ -216,7 +220,8 @@ public class GradientSliderUI extends ComponentUI {
             float r = bakedTexels[at], g = bakedTexels[at + 1], b = bakedTexels[at + 2];
             strip[x] = RgbaColors.argb(r, g, b, bakedTexels[at + 3]);
             int colour = RgbaColors.argb(r, g, b, FILL_OPACITY);
-            for (int row = l.y(bakedTexels[at + 3]) - l.y(1); row < height; row++) fill[row * width + x] = colour;
+            int top = l.y(bakedTexels[at + 3]) - l.y(1);
+            for (int row = 0; row < height; row++) fill[row * width + x] = row < top ? 0 : colour;
         }
         bakedSource = tf;
     }
