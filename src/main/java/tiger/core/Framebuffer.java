@@ -22,6 +22,8 @@ public final class Framebuffer implements GLResource {
     private Texture2D depthTexture;
     private int id, width, height;
     private int drawBuffers; // how many colour attachments draws write, from the first
+    // a frame's float readback is megabytes: a fresh direct buffer per frame is fresh memory to fault in, and garbage
+    private FloatBuffer floatReadback;
 
     /**
      * Describes a target; GL storage is made by {@link #resize}.
@@ -259,22 +261,38 @@ public final class Framebuffer implements GLResource {
      * @return the values
      */
     public float[] readFloats(GL3ES3 gl, int i) {
+        return readFloats(gl, i, null);
+    }
+
+    /**
+     * Reads attachment {@code i} as {@link #readFloats(GL3ES3, int)} does, into {@code reuse} when it holds
+     * {@code 4·w·h} values, so that a caller reading every frame allocates nothing.
+     * @param gl the context's GL, current on this thread
+     * @param i the attachment
+     * @param reuse an array from an earlier call, or null
+     * @return the values: {@code reuse}, or a new array when it was null or of another size
+     */
+    public float[] readFloats(GL3ES3 gl, int i, float[] reuse) {
         requireBuilt();
+        int n = width * height * 4;
+        float[] out = reuse != null && reuse.length == n ? reuse : new float[n];
         if (!formats.get(i).isFloat()) {
-            ByteBuffer px = ByteBuffer.allocateDirect(width * height * 4);
+            ByteBuffer px = ByteBuffer.allocateDirect(n);
             readInto(gl, i, GL.GL_UNSIGNED_BYTE, px);
-            float[] out = new float[width * height * 4];
             for (int y = 0; y < height; y++) {
                 int from = (height - 1 - y) * width * 4;
                 for (int x = 0; x < width * 4; x++) out[y * width * 4 + x] = (px.get(from + x) & 0xFF) / 255f;
             }
             return out;
         }
-        FloatBuffer px = ByteBuffer.allocateDirect(width * height * 16)
-                .order(java.nio.ByteOrder.nativeOrder())
-                .asFloatBuffer();
+        if (floatReadback == null || floatReadback.capacity() != n) {
+            floatReadback = ByteBuffer.allocateDirect(n * 4)
+                    .order(java.nio.ByteOrder.nativeOrder())
+                    .asFloatBuffer();
+        }
+        FloatBuffer px = floatReadback;
+        px.clear();
         readInto(gl, i, GL.GL_FLOAT, px);
-        float[] out = new float[width * height * 4];
         for (int y = 0; y < height; y++) {
             px.position((height - 1 - y) * width * 4);
             px.get(out, y * width * 4, width * 4);

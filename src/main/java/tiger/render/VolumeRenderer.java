@@ -75,6 +75,7 @@ public final class VolumeRenderer implements GLResource {
     private Vec3[] rayOrigin, rayDirection; // the last frame's rays, for its footprint
     private boolean footprint = true;
     private PixelRect drawnRect; // where the last frame's ray pass drew; null for everywhere
+    private float[] readback; // the composite read back, reused from frame to frame: megabytes a frame otherwise
     private Effect effect;
     private RaycastVariant variant;
     private Pass raycast;
@@ -620,7 +621,7 @@ public final class VolumeRenderer implements GLResource {
     }
 
     private BufferedImage quantized(GL3ES3 gl, boolean withAlpha) {
-        float[] rgba = image.readFloats(gl, 0);
+        float[] rgba = readback = image.readFloats(gl, 0, readback);
         return ReferenceResult.quantized(image.width(), image.height(), i -> rgba[i], withAlpha);
     }
 
