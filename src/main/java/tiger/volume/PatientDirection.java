@@ -60,6 +60,11 @@ public final class PatientDirection {
     }
 
     private static String letter(Vec3 ras, int axis) {
-        return String.valueOf((ras.get(axis) >= 0 ? POSITIVE : NEGATIVE).charAt(axis));
+        return String.valueOf(letter(axis, ras.get(axis) >= 0));
+    }
+
+    /** The letter of RAS+ axis {@code axis} (0, 1, 2) towards its positive end (R, A, S) or its negative one (L, P, I). */
+    static char letter(int axis, boolean positive) {
+        return (positive ? POSITIVE : NEGATIVE).charAt(axis);
     }
 }

@@ -11,8 +11,6 @@ public final class PatientOrientation {
     /** How far an axis' largest direction cosine may fall short of 1 and still count as along that patient axis. */
     static final double TOLERANCE = 1e-4;
 
-    private static final String POSITIVE = "RAS", NEGATIVE = "LPI";
-
     private PatientOrientation() {}
 
     /**
@@ -28,7 +26,7 @@ public final class PatientOrientation {
                 if (Math.abs(affine.get(r, axis)) > Math.abs(affine.get(along, axis))) along = r;
             double cosine = affine.get(along, axis) / length;
             if (!(Math.abs(cosine) >= 1 - TOLERANCE)) return "oblique";
-            code.append((cosine > 0 ? POSITIVE : NEGATIVE).charAt(along));
+            code.append(PatientDirection.letter(along, cosine > 0));
         }
         return code.toString();
     }
