@@ -26,6 +26,7 @@ class ApiDocumentationTest {
             "tiger.volume",
             "tiger.volume.io",
             "tiger.volume.zarr",
+            "tiger.volume.brick",
             "tiger.tf",
             "tiger.render",
             "tiger.ui");
