@@ -41,6 +41,7 @@ public final class Pass {
     private float[] clearColour = {0, 0, 0, 0};
     private final Map<Integer, float[]> attachmentClears = new LinkedHashMap<>();
     private PixelRect scissor;
+    private PixelRect region;
     private int outputs; // colour attachments drawn and cleared, from the first; 0 for all
     private List<Object> lastRun;
     /** The target's {@link Framebuffer#contents()} right after this pass last drew. */
@@ -132,12 +133,26 @@ public final class Pass {
     }
 
     /**
-     * Draws only inside {@code rect} (the target is still cleared whole); null, the default, draws everywhere.
+     * Draws only inside {@code rect} (the target is still cleared whole, or all its {@link #region}); null, the
+     * default, draws everywhere.
      * @param rect the pixels to draw, in window coordinates
      * @return this pass
      */
     public Pass scissor(PixelRect rect) {
         scissor = rect;
+        return this;
+    }
+
+    /**
+     * Clears and draws only inside {@code rect}, and keeps what the target holds elsewhere: the pixels there become
+     * what a run over the whole target would make them, so runs over pieces that cover the target make the whole
+     * picture (each fragment being its own). Lets an owner split a long draw and decide between the pieces whether to
+     * go on. With a {@link #scissor}, the draw is restricted to both. Null, the default, for the whole target.
+     * @param rect the pixels to clear and draw, in window coordinates, or null
+     * @return this pass
+     */
+    public Pass region(PixelRect rect) {
+        region = rect;
         return this;
     }
 
@@ -188,15 +203,20 @@ public final class Pass {
         if (isCurrent()) return false;
         int drawn = outputs == 0 ? target.colourCount() : outputs;
         target.bind(gl, drawn);
+        if (region != null) {
+            gl.glEnable(GL.GL_SCISSOR_TEST); // glClear keeps to the scissor too
+            gl.glScissor(region.x(), region.y(), region.width(), region.height());
+        }
         if (clearColour != null) {
             for (int i = 0; i < drawn; i++) {
                 gl.glClearBufferfv(GL2ES3.GL_COLOR, i, attachmentClears.getOrDefault(i, clearColour), 0);
             }
             gl.glClear(GL.GL_DEPTH_BUFFER_BIT);
         }
-        if (scissor != null) {
+        PixelRect area = scissor == null ? region : region == null ? scissor : region.intersection(scissor);
+        if (area != null) {
             gl.glEnable(GL.GL_SCISSOR_TEST);
-            gl.glScissor(scissor.x(), scissor.y(), scissor.width(), scissor.height());
+            gl.glScissor(area.x(), area.y(), area.width(), area.height());
         }
         program.use(gl);
         int unit = 0;
@@ -241,6 +261,7 @@ public final class Pass {
             for (float v : c.getValue()) s.add(v);
         }
         s.add(scissor == null ? List.of() : scissor);
+        s.add(region == null ? List.of() : region);
         s.add(outputs);
         for (Supplier<Texture> in : inputs.values()) {
             Texture t = in.get();

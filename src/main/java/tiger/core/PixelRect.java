@@ -34,4 +34,14 @@ public record PixelRect(int x, int y, int width, int height) {
     public boolean covers(int w, int h) {
         return x <= 0 && y <= 0 && x + width >= w && y + height >= h;
     }
+
+    /**
+     * {@return the pixels in both rectangles; an empty rectangle when they do not meet}
+     * @param other the other rectangle
+     */
+    public PixelRect intersection(PixelRect other) {
+        int x0 = Math.max(x, other.x), y0 = Math.max(y, other.y);
+        int x1 = Math.min(x + width, other.x + other.width), y1 = Math.min(y + height, other.y + other.height);
+        return new PixelRect(x0, y0, Math.max(0, x1 - x0), Math.max(0, y1 - y0));
+    }
 }

@@ -161,6 +161,19 @@ public final class VolumeRenderer implements GLResource {
      * @return what ran and what was skipped
      */
     public FrameAccount render(GL3ES3 gl, RenderSettings s) {
+        return render(gl, s, null);
+    }
+
+    /**
+     * Renders the pixels of {@code tile} of {@code s}'s image and keeps the others the target holds: tiles that
+     * cover the image leave the picture one {@link #render} of {@code s} makes, bit for bit, since each pixel's ray
+     * is its own. A caller can so split a long frame into pieces and decide between them whether it is still wanted.
+     * @param gl the context's GL, current on this thread
+     * @param s the settings
+     * @param tile the pixels to render, in GL window coordinates (rows from the bottom), or null for all of them
+     * @return what ran and what was skipped
+     */
+    public FrameAccount render(GL3ES3 gl, RenderSettings s, PixelRect tile) {
         int w = s.width(), h = s.height();
         image.resize(gl, w, h);
         ValueRange range = s.rangeFor(volume.volume());
@@ -247,6 +260,7 @@ public final class VolumeRenderer implements GLResource {
         if (s.mode() == CompositingMode.ISO) setIsoUniforms(s.isoSurfaces());
         if (variant.tfPieces() > 0) setPieceUniforms(pieces.orElseThrow(), variant.tfPieces());
         setFootprint(s, half);
+        raycast.region(tile);
         int tfUploads = 0;
         if (tf != null && !tf.equals(uploadedTf)) {
             transferFunction.loadRgba(gl, tf.width(), tf.height(), TextureFormat.RGBA32F, tf.texels());

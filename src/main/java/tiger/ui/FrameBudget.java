@@ -9,7 +9,9 @@ import tiger.render.RenderSettings;
  * the factor smoothed over the frames measured, final ones included; the model is rough (empty space, early ray
  * termination and readback do not scale so), so each measurement corrects the next frame. On llvmpipe a small
  * frame costs far more per pixel than a large one (CThead, 80² of a 640² view: 70–140 ms at twice the step, 18–30
- * ms at 8 times, on a loaded machine), which is why the step may grow 8-fold. Render thread only.
+ * ms at 8 times, on a loaded machine), which is why the step may grow 8-fold, and why final frames have a model of
+ * their own: the rays of their bands of rows ({@link #tileRows}), whose cost also says whether a refining stage pays.
+ * Render thread only.
  */
 final class FrameBudget {
     /** The default budget on the CPU rasterizer: 20 frames per second. */
@@ -21,9 +23,19 @@ final class FrameBudget {
     private static final double FIRST_SCALE = 1 / 4.0;
     /** The weight of the newest measurement: a camera turn changes the cost within a few frames. */
     private static final double SMOOTHING = 0.5;
+    /** A final frame's band has at least this many rows: each draw and wait has a cost of its own. */
+    static final int MIN_TILE_ROWS = 16;
+    /** The bands of a final frame before any was measured: the first final frame checks a few times too. */
+    private static final int FIRST_TILES = 4;
+    /**
+     * A refining stage is rendered when the final frame is predicted to take this many budgets (1 s at the default):
+     * the stage costs a quarter of the final's rays or more, which pays only where the exact image is far off.
+     */
+    static final double REFINE_AFTER_BUDGETS = 20;
 
     private final double budgetMs;
     private double msPerUnit = Double.NaN;
+    private double finalMsPerUnit = Double.NaN; // the final frames' rays alone, measured band by band
 
     FrameBudget(double budgetMs) {
         this.budgetMs = requireValid(budgetMs);
@@ -54,11 +66,34 @@ final class FrameBudget {
     }
 
     /**
-     * A refining stage between {@code interactive} and {@code full}: half the side at the full step, when the
-     * interactive frame was smaller than that; otherwise null (the next stage is the final one).
+     * A refining stage before the final frame of {@code full}: half the side at the full step, when the final frame
+     * is predicted to take {@link #REFINE_AFTER_BUDGETS} budgets or more; otherwise null (the next stage is the final
+     * one).
      */
-    RenderSettings refining(RenderSettings full, RenderSettings interactive) {
-        return interactive.width() * 2 < full.width() ? scaled(full, 0.5, 1) : null;
+    RenderSettings refining(RenderSettings full) {
+        double predicted = finalMsPerUnit * units(full.width(), full.height(), full.step());
+        return predicted >= REFINE_AFTER_BUDGETS * budgetMs ? scaled(full, 0.5, 1) : null;
+    }
+
+    /**
+     * {@return the rows of a band of {@code full}'s final frame predicted to take one budget, from the final frames
+     * measured (else the interactive ones'), {@link #MIN_TILE_ROWS} at least and the frame's height at most}
+     */
+    int tileRows(RenderSettings full) {
+        double perUnit = Double.isNaN(finalMsPerUnit) ? msPerUnit : finalMsPerUnit;
+        double rows = Double.isNaN(perUnit)
+                ? Math.ceil(full.height() / (double) FIRST_TILES)
+                : budgetMs / (perUnit * units(full.width(), 1, full.step()));
+        return (int) Math.max(MIN_TILE_ROWS, Math.min(full.height(), Math.floor(rows)));
+    }
+
+    /**
+     * Takes into the model the time of a final frame's bands, {@code rows} rows of {@code full} together (their rays
+     * only): a frame's whole, so that the sparse rows at its edges and the dense ones between weigh as in the next.
+     */
+    void measuredBands(RenderSettings full, int rows, double ms) {
+        double unit = ms / units(full.width(), rows, full.step());
+        finalMsPerUnit = Double.isNaN(finalMsPerUnit) ? unit : SMOOTHING * unit + (1 - SMOOTHING) * finalMsPerUnit;
     }
 
     /** Takes the time of a frame rendered with {@code rendered} into the model. */

@@ -1,6 +1,7 @@
 package tiger.ui;
 
 import com.jogamp.opengl.GL3ES3;
+import java.awt.image.BufferedImage;
 import java.util.Objects;
 import tiger.core.OffscreenContext;
 import tiger.render.RenderSettings;
@@ -9,12 +10,16 @@ import tiger.render.RenderSettings;
  * A {@link VolumeView}'s render thread: it owns an {@link OffscreenContext} and renders the latest
  * {@link FrameRequest} posted, each frame read back into an image handed to a {@link Listener}. Posting never
  * waits: a request replaces one not yet started, and the frame in flight is finished, then shown with the settings
- * it was rendered with (never as another request's picture).
+ * it was rendered with (never as another request's picture), or, when it is a final frame still in bands,
+ * abandoned unseen.
  * <p>
  * Progressive (docs/rendering.md section 9): a request that follows the previous one as an interaction does
- * ({@link FrameRequest#isInteractionAfter}) is first rendered cheaply to the {@link FrameBudget}; when no newer
- * request is waiting after it, a refining stage and then the final one-shot image follow, and a request posted in
- * between abandons the stages not yet started. Off, every request renders its final image only.
+ * ({@link FrameRequest#isInteractionAfter}) is first rendered cheaply to the {@link FrameBudget}, unless the input
+ * has rested already (no newer request came in {@link #QUIET_INTERVALS} of the input's own interval between
+ * requests, nor in {@link #MIN_QUIET_NS}: the last event of a drag that waited for the frame in flight). Then, when no newer request is waiting,
+ * the final one-shot image follows in bands of about one budget each, and a request posted meanwhile abandons it
+ * at the next band; only where the final frame is far off ({@link FrameBudget#refining}) a refining stage comes
+ * first. Every other request renders its final image in bands. Off, every request renders its final image whole.
  */
 final class FrameLoop {
     /** Hears the loop, on its thread. */
@@ -31,8 +36,26 @@ final class FrameLoop {
     private volatile boolean progressive;
     private volatile FrameBudget budget;
     private FrameRequest pending;
+    private long pendingAt; // System.nanoTime when posted
+    private double postIntervalNs = Double.NaN; // smoothed, between requests of one stream of input
     private boolean closed;
     private String lastError;
+
+    /**
+     * How many of the input's intervals between requests a request may wait with nothing newer before the input
+     * counts as rested: more than one, since events do not come exactly on time.
+     */
+    static final double QUIET_INTERVALS = 1.5;
+    /**
+     * A request waits this long at least before the input counts as rested: events that came in a burst (a busy
+     * event thread delivers them back to back) say nothing of when the next comes; 60 Hz input comes every 17 ms.
+     */
+    static final long MIN_QUIET_NS = 20_000_000L;
+    /** Requests further apart than this are not one stream of input (a drag's events come every few ms). */
+    private static final long STREAM_GAP_NS = 250_000_000L;
+
+    /** A request as taken, with whether the input had rested by then. */
+    private record Taken(FrameRequest request, boolean rested) {}
 
     /** Starts the thread, which creates its context. */
     FrameLoop(Listener listener, boolean progressive, double budgetMs) {
@@ -58,7 +81,12 @@ final class FrameLoop {
 
     /** Asks for {@code r}, replacing a request not yet started; returns at once. */
     synchronized void post(FrameRequest r) {
+        long now = System.nanoTime(), gap = now - pendingAt;
+        if (pendingAt != 0 && gap < STREAM_GAP_NS) {
+            postIntervalNs = Double.isNaN(postIntervalNs) ? gap : 0.5 * gap + 0.5 * postIntervalNs;
+        }
         pending = r;
+        pendingAt = now;
         notifyAll();
     }
 
@@ -68,11 +96,13 @@ final class FrameLoop {
         notifyAll();
     }
 
-    private synchronized FrameRequest take() throws InterruptedException {
+    private synchronized Taken take() throws InterruptedException {
         while (pending == null && !closed) wait();
-        FrameRequest r = closed ? null : pending;
+        if (closed) return null;
+        long waited = System.nanoTime() - pendingAt;
+        Taken t = new Taken(pending, waited > MIN_QUIET_NS && waited > QUIET_INTERVALS * postIntervalNs);
         pending = null;
-        return r;
+        return t;
     }
 
     private synchronized boolean superseded() {
@@ -96,25 +126,30 @@ final class FrameLoop {
 
     private void loop(GL3ES3 gl) throws InterruptedException {
         FrameRequest previous = null, lastFinal = null;
-        for (FrameRequest r; (r = take()) != null; previous = r) {
+        for (Taken t; (t = take()) != null; previous = t.request()) {
+            FrameRequest r = t.request();
             if (r.equals(lastFinal)) continue; // already on screen
             try {
                 FrameBudget b = budget;
                 RenderSettings full = r.settings();
-                if (progressive && r.isInteractionAfter(previous)) {
+                if (!progressive) {
+                    show(gl, r, FrameStage.FINAL, full, b);
+                    lastFinal = r;
+                    continue;
+                }
+                if (r.isInteractionAfter(previous)) {
                     RenderSettings cheap = b.interactive(full);
-                    if (!cheap.equals(full)) {
+                    if (!t.rested() && !cheap.equals(full)) {
                         show(gl, r, FrameStage.INTERACTIVE, cheap, b);
                         if (superseded()) continue;
-                        RenderSettings better = b.refining(full, cheap);
-                        if (better != null) {
-                            show(gl, r, FrameStage.REFINING, better, b);
-                            if (superseded()) continue;
-                        }
+                    }
+                    RenderSettings better = b.refining(full);
+                    if (better != null && better.width() > cheap.width()) {
+                        show(gl, r, FrameStage.REFINING, better, b);
+                        if (superseded()) continue;
                     }
                 }
-                show(gl, r, FrameStage.FINAL, full, b);
-                lastFinal = r;
+                if (showTiled(gl, r, b)) lastFinal = r;
             } catch (RuntimeException e) {
                 scene.invalidate();
                 lastFinal = null;
@@ -125,7 +160,21 @@ final class FrameLoop {
 
     private void show(GL3ES3 gl, FrameRequest r, FrameStage stage, RenderSettings rendered, FrameBudget b) {
         long t0 = System.nanoTime();
-        java.awt.image.BufferedImage image = scene.render(gl, r, rendered);
+        hand(r, stage, rendered, scene.render(gl, r, rendered), t0, b);
+    }
+
+    /** The final frame of {@code r} in bands; false when a newer request abandoned it, and nothing was shown. */
+    private boolean showTiled(GL3ES3 gl, FrameRequest r, FrameBudget b) {
+        long t0 = System.nanoTime();
+        BufferedImage image = scene.renderTiled(gl, r, b, this::superseded);
+        if (image == null) return false;
+        hand(r, FrameStage.FINAL, r.settings(), image, t0, b);
+        return true;
+    }
+
+    /** Hands a frame begun at {@code t0} to the listener, its time measured into {@code b}. */
+    private void hand(
+            FrameRequest r, FrameStage stage, RenderSettings rendered, BufferedImage image, long t0, FrameBudget b) {
         double ms = (System.nanoTime() - t0) / 1e6;
         b.measured(rendered, ms);
         lastError = null;

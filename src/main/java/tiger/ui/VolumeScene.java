@@ -2,8 +2,10 @@ package tiger.ui;
 
 import com.jogamp.opengl.GL3ES3;
 import java.awt.image.BufferedImage;
+import java.util.function.BooleanSupplier;
 import tiger.core.GLErrors;
 import tiger.core.GLResource;
+import tiger.core.PixelRect;
 import tiger.render.GeometryPainter;
 import tiger.render.OpaqueGeometry;
 import tiger.render.RenderSettings;
@@ -18,7 +20,8 @@ import tiger.volume.Volume;
  * (uploaded again, in the same context and renderer, when a request names another volume), precomputed gradients,
  * the host's opaque meshes drawn into an {@link OpaqueGeometry} with each frame's settings, and an {@link Upsampler}
  * for reduced-resolution frames. A frame is an image: at the request's own size the renderer's
- * exact image, otherwise the reduced composite upsampled to it.
+ * exact image, otherwise the reduced composite upsampled to it; a final frame may be rendered in bands that a newer
+ * request can interrupt ({@link #renderTiled}).
  */
 final class VolumeScene implements GLResource {
     private Volume uploaded;
@@ -31,6 +34,41 @@ final class VolumeScene implements GLResource {
 
     /** Renders {@code request} with {@code rendered} (its settings, or cheaper ones) and returns the image shown. */
     BufferedImage render(GL3ES3 gl, FrameRequest request, RenderSettings rendered) {
+        prepare(gl, request, rendered);
+        renderer.render(gl, rendered);
+        GLErrors.check(gl, "the frame");
+        RenderSettings shown = request.settings();
+        if (rendered.width() == shown.width() && rendered.height() == shown.height()) return renderer.image(gl);
+        if (upsampler == null) upsampler = new Upsampler(gl, renderer.target());
+        return upsampler.image(gl, shown.width(), shown.height());
+    }
+
+    /**
+     * Renders the final frame of {@code request} in bands of rows from the top, each of {@link FrameBudget#tileRows}
+     * rows, waiting for each before asking {@code stop} whether to go on; returns the exact image once every band is
+     * drawn (the pixels of one untiled frame, bit for bit: each ray is its own pixel's), or null, with nothing read
+     * back, when {@code stop} said to abandon it. The bands' time goes into {@code budget}.
+     */
+    BufferedImage renderTiled(GL3ES3 gl, FrameRequest request, FrameBudget budget, BooleanSupplier stop) {
+        RenderSettings s = request.settings();
+        prepare(gl, request, s);
+        int w = s.width(), h = s.height(), rows = budget.tileRows(s), top = 0;
+        long t0 = System.nanoTime();
+        boolean abandoned = false;
+        while (top < h && !abandoned) {
+            int n = Math.min(rows, h - top);
+            renderer.render(gl, s, new PixelRect(0, h - top - n, w, n));
+            gl.glFinish(); // the band is drawn: a newer request now waits one band at most
+            top += n;
+            abandoned = top < h && stop.getAsBoolean();
+        }
+        budget.measuredBands(s, top, (System.nanoTime() - t0) / 1e6);
+        GLErrors.check(gl, "the frame");
+        return abandoned ? null : renderer.image(gl);
+    }
+
+    /** Uploads what {@code request} names that is not uploaded yet and draws its meshes for {@code rendered}. */
+    private void prepare(GL3ES3 gl, FrameRequest request, RenderSettings rendered) {
         if (request.volume() != uploaded) {
             VolumeTexture next = new VolumeTexture(request.volume());
             next.upload(gl);
@@ -49,12 +87,6 @@ final class VolumeScene implements GLResource {
         }
         renderer.setModelMatrix(request.model());
         drawGeometry(gl, request, rendered);
-        renderer.render(gl, rendered);
-        GLErrors.check(gl, "the frame");
-        RenderSettings shown = request.settings();
-        if (rendered.width() == shown.width() && rendered.height() == shown.height()) return renderer.image(gl);
-        if (upsampler == null) upsampler = new Upsampler(gl, renderer.target());
-        return upsampler.image(gl, shown.width(), shown.height());
     }
 
     /**

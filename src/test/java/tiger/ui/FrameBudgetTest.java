@@ -72,14 +72,32 @@ class FrameBudgetTest {
     }
 
     @Test
-    void refiningStageAtHalfTheSide() {
+    void aRefiningStageOnlyWhereTheFinalFrameIsFarOff() {
         FrameBudget b = new FrameBudget(50);
-        RenderSettings quarter = FULL.toBuilder().size(160, 160).build();
-        RenderSettings half = b.refining(FULL, quarter);
+        assertNull(b.refining(FULL), "no final frame measured yet");
+        b.measuredBands(FULL, 320, 50 * 19 / 2.0); // half the rows in 9.5 budgets: the frame takes 19
+        assertNull(b.refining(FULL), "19 budgets: the exact image comes soon enough");
+        b.measuredBands(FULL, 640, 50 * 21); // smoothed: 20 budgets
+        RenderSettings half = b.refining(FULL);
         assertEquals(320, half.width());
+        assertEquals(320, half.height());
         assertEquals(FULL.step(), half.step());
-        assertNull(
-                b.refining(FULL, FULL.toBuilder().size(400, 400).build()), "no stage between 5/8 and the final image");
+    }
+
+    @Test
+    void finalBandsTakeOneBudgetEach() {
+        FrameBudget b = new FrameBudget(50);
+        assertEquals(160, b.tileRows(FULL), "a quarter of the frame before anything was measured");
+        b.measured(FULL.toBuilder().size(160, 160).build(), 50); // interactive frames only: their cost per pixel
+        assertEquals(40, b.tileRows(FULL));
+        b.measuredBands(FULL, 640, 400); // a final frame's rays in 8 budgets: 80 rows a budget
+        assertEquals(80, b.tileRows(FULL), "the final frames' own cost, not the interactive ones'");
+        assertEquals(160, b.tileRows(FULL.toBuilder().step(2 * FULL.step()).build()), "twice the step, half the cost");
+        b.measuredBands(FULL, 640, 1e7);
+        assertEquals(FrameBudget.MIN_TILE_ROWS, b.tileRows(FULL), "a few rows at least");
+        FrameBudget fast = new FrameBudget(50);
+        fast.measuredBands(FULL, 640, 10);
+        assertEquals(640, fast.tileRows(FULL), "the whole frame at most");
     }
 
     @Test
