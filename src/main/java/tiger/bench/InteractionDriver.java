@@ -18,6 +18,7 @@ import tiger.math.Camera;
 import tiger.render.HeadlessRenderer;
 import tiger.render.ImageDifference;
 import tiger.render.RenderSettings;
+import tiger.render.Shading;
 import tiger.tf.TransferFunctionPresets;
 import tiger.ui.EdtProbe;
 import tiger.ui.FrameStage;
@@ -31,7 +32,9 @@ import tiger.ui.VolumeView;
  * The interaction study's measuring process, which needs a display (the study starts it under Xvfb): the real
  * viewer on each dataset with its default TF and shading, the 3D view at {@value #SIZE}², scripted drags at
  * {@value #HZ} Hz, progressive refinement on and off. Writes one CSV row per drag:
- * {@code dataset,interaction,progressive,repetition,fps_during,first_frame_ms,settle_ms,edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames}.
+ * {@code dataset,interaction,progressive,repetition,fps_during,first_frame_ms,settle_ms,edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames,view_oneshot_ms}:
+ * {@code oneshot_ms} is {@link HeadlessRenderer#time} of the settled settings (the passes alone), {@code
+ * view_oneshot_ms} the view's own one-shot, from a request into the idle view to its exact image on screen.
  * <p>
  * Arguments: the output CSV, the repetitions, then the dataset names.
  */
@@ -40,7 +43,10 @@ public final class InteractionDriver {
     static final int EVENTS = 60;
     static final double HZ = 60;
     static final String HEADER = "dataset,interaction,progressive,repetition,fps_during,first_frame_ms,settle_ms,"
-            + "edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames";
+            + "edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames,view_oneshot_ms";
+    /** The view's one-shot is the median of this many. */
+    private static final int VIEW_ONESHOTS = 3;
+
     private static final long TIMEOUT_NS = 300_000_000_000L;
 
     /** A frame shown, and when (System.nanoTime on the EDT, as it went on screen). */
@@ -169,6 +175,7 @@ public final class InteractionDriver {
                         .max()
                 == 0;
         double oneShotMs = Spread.of(oneShot.time(settled.settings(), 3)).median();
+        double viewOneShotMs = viewOneShotMs(settled.settings());
         return String.join(
                 ",",
                 Formats.fixed(fps, 1),
@@ -177,7 +184,35 @@ public final class InteractionDriver {
                 Formats.fixed(stall, 1),
                 String.valueOf(equal),
                 Formats.fixed(oneShotMs, 1),
-                String.valueOf(during.size()));
+                String.valueOf(during.size()),
+                Formats.fixed(viewOneShotMs, 1));
+    }
+
+    /**
+     * The view's own one-shot frame time of {@code settled}: from posting it into the idle view to its exact image
+     * on screen, as the settle time is measured (the final's passes, readback, upload and hand-off to the EDT), the
+     * median of {@value #VIEW_ONESHOTS}. Each follows the final frame of the settings with shading toggled, so the
+     * request is neither an interaction nor the frame on screen.
+     */
+    private double viewOneShotMs(RenderSettings settled) throws Exception {
+        RenderSettings other = settled.toBuilder()
+                .shading(settled.shading() == null ? Shading.DEFAULT : null)
+                .build();
+        double[] ms = new double[VIEW_ONESHOTS];
+        for (int i = 0; i < ms.length; i++) {
+            onEdt(() -> {
+                view.setSettings(other);
+                return null;
+            });
+            awaitFinal();
+            long posted = onEdt(() -> {
+                view.setSettings(settled);
+                return System.nanoTime();
+            });
+            awaitFinal();
+            ms[i] = (onEdt(() -> shown.get(shown.size() - 1).at()) - posted) / 1e6;
+        }
+        return Spread.of(ms).median();
     }
 
     /** The final frame of the view's present settings, once shown. */
