@@ -197,27 +197,7 @@ public final class Volume {
      * @param n the linear index, {@link #index}
      */
     public double stored(long n) {
-        int at = Math.toIntExact(n * type.bytes());
-        switch (type) {
-            case UINT8:
-                return data.get(at) & 0xFF;
-            case INT8:
-                return data.get(at);
-            case UINT16:
-                return data.getShort(at) & 0xFFFF;
-            case INT16:
-                return data.getShort(at);
-            case INT32:
-                return data.getInt(at);
-            case UINT32:
-                return data.getInt(at) & 0xFFFFFFFFL;
-            case FLOAT32:
-                return data.getFloat(at);
-            case FLOAT64:
-                return data.getDouble(at);
-            default:
-                throw new AssertionError(type);
-        }
+        return type.stored(data, Math.toIntExact(n * type.bytes()));
     }
 
     /**

@@ -63,6 +63,34 @@ public enum VoxelType {
         return bytes <= 2 || this == FLOAT32;
     }
 
+    /**
+     * {@return the stored value of the voxel of this type at byte {@code at} of the little-endian {@code data}}
+     * @param data the voxels; its byte order is the caller's to set little-endian
+     * @param at the voxel's first byte
+     */
+    public double stored(java.nio.ByteBuffer data, int at) {
+        switch (this) {
+            case UINT8:
+                return data.get(at) & 0xFF;
+            case INT8:
+                return data.get(at);
+            case UINT16:
+                return data.getShort(at) & 0xFFFF;
+            case INT16:
+                return data.getShort(at);
+            case INT32:
+                return data.getInt(at);
+            case UINT32:
+                return data.getInt(at) & 0xFFFFFFFFL;
+            case FLOAT32:
+                return data.getFloat(at);
+            case FLOAT64:
+                return data.getDouble(at);
+            default:
+                throw new AssertionError(this);
+        }
+    }
+
     /** {@return the command-line and sidecar spelling, e.g. {@code uint16}} */
     public String label() {
         return name().toLowerCase(java.util.Locale.ROOT);

@@ -83,27 +83,49 @@ final class NrrdReader implements VolumeReader {
     public Volume read(Path path, ReadOptions options) throws VolumeException {
         Header header = readHeader(path);
         HeaderFields fields = header.fields();
-        if (fields.longs("dimension", 1)[0] != 3) {
-            throw fields.error(
-                    "has dimension " + fields.required("dimension") + "; only 3-dimensional scalar volumes are read");
-        }
-        long[] sizes = fields.longs("sizes", 3);
+        long[] sizes = sizes(fields);
         VoxelType type = voxelType(fields);
         double[] spacing = spacing(fields);
         VoxelGrid grid =
                 VoxelGrid.checked(path, sizes[0], sizes[1], sizes[2], type, spacing[0], spacing[1], spacing[2]);
-        List<DataPart> parts;
-        if (header.dataFiles() != null) {
-            parts = parts(fields, header.dataFiles(), 0, grid);
-        } else if (header.dataOffset() >= 0) {
-            parts = parts(fields, List.of(path), header.dataOffset(), grid);
-        } else {
-            throw fields.error("has neither a 'data file' field nor data after a blank line");
-        }
+        List<DataPart> parts = parts(path, header, grid.byteCount());
         Volume volume = VoxelSource.of(path, grid, byteOrder(fields, type), parts, 1, 0, false)
                 .read(options);
         Mat4 affine = affine(fields);
         return affine == null ? volume : volume.withAffine(affine);
+    }
+
+    /**
+     * Where the voxels of a raw-encoded NRRD lie, for a memory-mapped read: one data file (the header's own for an
+     * attached header), its byte skip applied.
+     */
+    static RawExtent rawExtent(Path path) throws VolumeException {
+        Header header = readHeader(path);
+        HeaderFields fields = header.fields();
+        long[] sizes = sizes(fields);
+        VoxelType type = voxelType(fields);
+        if (compression(fields) != Compression.NONE) {
+            throw fields.error("has encoding '" + fields.required("encoding")
+                    + "'; a memory-mapped read needs raw encoding (unu save -e raw)");
+        }
+        if (header.dataFiles() != null && header.dataFiles().size() != 1) {
+            throw fields.error("spreads its data over " + header.dataFiles().size()
+                    + " files; a memory-mapped read needs one data file");
+        }
+        double bytes = (double) sizes[0] * sizes[1] * sizes[2] * type.bytes();
+        DataPart part =
+                parts(path, header, (long) Math.min(bytes, Long.MAX_VALUE)).get(0);
+        return RawExtent.checked(
+                part.file(), part.offset() + part.skip(), sizes, type, byteOrder(fields, type), spacing(fields));
+    }
+
+    /** The three sizes of a 3-dimensional NRRD. */
+    private static long[] sizes(HeaderFields fields) throws VolumeException {
+        if (fields.longs("dimension", 1)[0] != 3) {
+            throw fields.error(
+                    "has dimension " + fields.required("dimension") + "; only 3-dimensional scalar volumes are read");
+        }
+        return fields.longs("sizes", 3);
     }
 
     /**
@@ -139,7 +161,14 @@ final class NrrdReader implements VolumeReader {
         }
     }
 
-    private static List<DataPart> parts(HeaderFields fields, List<Path> files, long offset, VoxelGrid grid)
+    /** The data parts of {@code byteCount} voxel bytes: the named data files, or the data after the header. */
+    private static List<DataPart> parts(Path path, Header header, long byteCount) throws VolumeException {
+        if (header.dataFiles() != null) return parts(header.fields(), header.dataFiles(), 0, byteCount);
+        if (header.dataOffset() >= 0) return parts(header.fields(), List.of(path), header.dataOffset(), byteCount);
+        throw header.fields().error("has neither a 'data file' field nor data after a blank line");
+    }
+
+    private static List<DataPart> parts(HeaderFields fields, List<Path> files, long offset, long byteCount)
             throws VolumeException {
         Compression compression = compression(fields);
         long skip = fields.text("byte skip").isPresent() ? fields.longs("byte skip", 1)[0] : 0;
@@ -150,7 +179,7 @@ final class NrrdReader implements VolumeReader {
             throw fields.error("byte skip " + skip + " is invalid (-1, data at the end, needs raw encoding)");
         }
         List<DataPart> parts = new ArrayList<>(files.size());
-        long share = grid.byteCount() / files.size();
+        long share = byteCount / files.size();
         for (Path file : files) {
             parts.add(
                     skip == -1

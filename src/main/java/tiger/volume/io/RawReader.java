@@ -26,7 +26,8 @@ final class RawReader implements VolumeReader {
         return VoxelSource.headerless(path, grid, layout.order(), List.of(part)).read(options);
     }
 
-    private static long slicesInFile(Path path, DataPart part, RawLayout layout) throws VolumeException {
+    /** The slice count of a plain raw file: its size over one slice's, which must divide it. */
+    static long slicesInFile(Path path, DataPart part, RawLayout layout) throws VolumeException {
         if (part.compression() != Compression.NONE) {
             throw new VolumeException(path, "is compressed, so its slice count cannot come from its size; give nz");
         }

@@ -1,0 +1,122 @@
+package tiger.volume.brick;
+
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.util.ArrayList;
+import java.util.List;
+import tiger.volume.VolumeException;
+import tiger.volume.VoxelType;
+import tiger.volume.zarr.Halving;
+
+/**
+ * A single-resolution source given coarser levels, derived on demand: level L + 1 is level L halved by the rule of
+ * {@link Halving} (2×2×2 means, integers rounded half up), down to the first level whose largest side is at most
+ * {@code coarsestSide}, so the levels equal those {@code ./tiger convert} writes. A box of level L reads the
+ * 2^L-fold box of level 0 beneath it, slice by slice; nothing is kept between reads (the brick cache keeps the
+ * bricks), so a brick of a coarse level of a large file costs the reading of all the level-0 voxels it covers.
+ * Thread-safe as its base is.
+ */
+public final class HalvedLevels implements BrickSource {
+    private final BrickSource base;
+    private final int[][] dims;
+    private final double[][] scales;
+
+    /**
+     * Derives the levels of {@code base}'s level 0.
+     *
+     * @param base a source; only its level 0 is read
+     * @param coarsestSide the largest side of the coarsest level (a brick's payload, say), at least 1
+     */
+    public HalvedLevels(BrickSource base, int coarsestSide) {
+        if (coarsestSide < 1) throw new IllegalArgumentException("coarsestSide must be at least 1: " + coarsestSide);
+        this.base = base;
+        List<int[]> d = new ArrayList<>();
+        List<double[]> s = new ArrayList<>();
+        int[] n = base.dimensions(0);
+        double[] scale = {1, 1, 1};
+        d.add(n);
+        s.add(scale);
+        while (Math.max(n[0], Math.max(n[1], n[2])) > coarsestSide) {
+            int[] finer = n;
+            double[] finerScale = scale;
+            n = new int[3];
+            scale = new double[3];
+            for (int a = 0; a < 3; a++) {
+                n[a] = Halving.halved(finer[a]);
+                scale[a] = finerScale[a] * (finer[a] == 1 ? 1 : 2);
+            }
+            d.add(n);
+            s.add(scale);
+        }
+        dims = d.toArray(new int[0][]);
+        scales = s.toArray(new double[0][]);
+    }
+
+    @Override
+    public int levelCount() {
+        return dims.length;
+    }
+
+    @Override
+    public int[] dimensions(int level) {
+        return dims[level].clone();
+    }
+
+    @Override
+    public double[] scale(int level) {
+        return scales[level].clone();
+    }
+
+    @Override
+    public VoxelType type() {
+        return base.type();
+    }
+
+    @Override
+    public String location() {
+        return base.location();
+    }
+
+    @Override
+    public void read(int level, int[] origin, int[] size, ByteBuffer dst) throws VolumeException {
+        ClampedBox.read(this, level, origin, size, dst, (lo, n, out) -> {
+            if (level == 0) base.read(0, lo, n, out);
+            else readHalved(this, level - 1, lo, n, out);
+        });
+    }
+
+    /**
+     * Reads a box of the halving of one level of {@code finer}, one slice of the box at a time: the blocks beneath
+     * the slice are read from that level, then averaged by {@link Halving#halve}. Memory is two finer slices of
+     * the box's footprint; time grows with the finer voxels read, 8 per voxel and level below.
+     *
+     * @param finer the source of the finer level
+     * @param finerLevel the finer level
+     * @param lo the box's first voxel in the halved grid, inside it
+     * @param size the box's size, inside the halved grid
+     * @param dst where the voxels go, little-endian, from its position, which it advances
+     * @throws VolumeException when the finer level cannot be read
+     */
+    public static void readHalved(BrickSource finer, int finerLevel, int[] lo, int[] size, ByteBuffer dst)
+            throws VolumeException {
+        int[] finerDims = finer.dimensions(finerLevel);
+        int fz = finerDims[2] == 1 ? 1 : 2;
+        int[] from = new int[3], span = new int[3];
+        for (int a = 0; a < 2; a++) {
+            int f = finerDims[a] == 1 ? 1 : 2;
+            from[a] = lo[a] * f;
+            span[a] = Math.min(finerDims[a], (lo[a] + size[a]) * f) - from[a];
+        }
+        VoxelType type = finer.type();
+        int voxel = type.bytes();
+        ByteBuffer block = ByteBuffer.allocate(span[0] * span[1] * fz * voxel).order(ByteOrder.LITTLE_ENDIAN);
+        Halving.Grid grid = (x, y, z) ->
+                type.stored(block, (((z - from[2]) * span[1] + y - from[1]) * span[0] + x - from[0]) * voxel);
+        for (int k = lo[2]; k < lo[2] + size[2]; k++) {
+            from[2] = k * fz;
+            span[2] = Math.min(finerDims[2], from[2] + fz) - from[2];
+            finer.read(finerLevel, from, span, block.clear());
+            Halving.halve(grid, finerDims, new int[] {lo[0], lo[1], k}, new int[] {size[0], size[1], 1}, type, dst);
+        }
+    }
+}
