@@ -19,7 +19,8 @@ import tiger.volume.zarr.Halving;
 
 /**
  * Levels derived on demand from a memory-mapped raw file equal {@link Halving#halve} applied level by level to the
- * volume in memory, exactly, for every voxel type over odd dims (37×23×11 down to 3×2×1, odd far edges at every level), read as whole levels with an apron and as small boxes inside.
+ * volume in memory, exactly, for every voxel type over odd dims (37×23×11 down to 3×2×1, odd far edges at every level), read as whole levels with an apron and as small boxes inside, with
+ * finer blocks read whole and one slice at a time.
  */
 class HalvedLevelsTest {
     @TempDir
@@ -36,7 +37,14 @@ class HalvedLevelsTest {
                 ReadOptions.builder()
                         .raw(37, 23, 11, type, ByteOrder.LITTLE_ENDIAN, 1, 1, 1)
                         .build());
-        HalvedLevels levels = new HalvedLevels(raw, 3);
+        // blocks of any size, and of one slice at a time
+        for (HalvedLevels levels : new HalvedLevels[] {new HalvedLevels(raw, 3), new HalvedLevels(raw, 3, 1)}) {
+            assertLevelsHalve(v, levels);
+        }
+    }
+
+    private static void assertLevelsHalve(Volume v, HalvedLevels levels) {
+        VoxelType type = v.type();
         assertEquals(5, levels.levelCount()); // 37, 19, 10, 5, 3
         Volume expected = v;
         for (int l = 0; l < levels.levelCount(); l++) {
