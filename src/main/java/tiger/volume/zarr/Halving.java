@@ -6,18 +6,27 @@ import tiger.volume.Volume;
 /**
  * The next coarser level of a pyramid: each voxel the mean of a 2×2×2 block of the finer level (1 along an axis of
  * size 1), blocks at odd far edges averaging the voxels they hold; integer means round half up, so the level keeps
- * the type. Its voxel size is twice the finer one's along each halved axis.
+ * the type. Its voxel size is twice the finer one's along each halved axis. The rule of every derived pyramid level:
+ * the OME-Zarr writer's and the bricked renderer's.
  */
-final class Halving {
+public final class Halving {
     private Halving() {}
 
-    /** {@return the size of the halved axis of size {@code n}} */
-    static int halved(int n) {
+    /**
+     * {@return the size of the halved axis of size {@code n}}
+     *
+     * @param n the axis's size, at least 1
+     */
+    public static int halved(int n) {
         return n == 1 ? 1 : (n + 1) / 2;
     }
 
-    /** {@return {@code v} halved, its spacing doubled along each halved axis} */
-    static Volume halve(Volume v) {
+    /**
+     * {@return {@code v} halved, its spacing doubled along each halved axis}
+     *
+     * @param v the finer level
+     */
+    public static Volume halve(Volume v) {
         int fx = v.nx() == 1 ? 1 : 2, fy = v.ny() == 1 ? 1 : 2, fz = v.nz() == 1 ? 1 : 2;
         int nx = halved(v.nx()), ny = halved(v.ny()), nz = halved(v.nz());
         Volume.Builder b = Volume.builder(nx, ny, nz, v.type())
