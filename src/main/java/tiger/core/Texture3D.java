@@ -3,6 +3,7 @@ package tiger.core;
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL3ES3;
 import java.nio.Buffer;
+import java.util.Arrays;
 
 /**
  * A 3D texture of 8-bit, 16-bit or float texels, uploaded as stored (X fastest, slice index along r). Sizes are
@@ -91,6 +92,42 @@ public final class Texture3D extends Texture {
         gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1);
         gl.glTexSubImage3D(GL3ES3.GL_TEXTURE_3D, 0, 0, 0, k, nx, ny, count, format.format, format.type, texels);
         GLErrors.check(gl, "slice upload of 3D texture '" + name() + "'");
+        touched();
+    }
+
+    /**
+     * Uploads a box of texels, in the texture's format.
+     * @param gl the context's GL, current on this thread
+     * @param origin the box's first texel {@code {x, y, z}}
+     * @param size the box's size {@code {sx, sy, sz}}
+     * @param texels its texels, x fastest
+     */
+    public void loadBox(GL3ES3 gl, int[] origin, int[] size, Buffer texels) {
+        requireInit();
+        if (format == null) throw new IllegalStateException("3D texture '" + name() + "' has no storage yet");
+        int[] n = {nx, ny, nz};
+        for (int a = 0; a < 3; a++) {
+            if (origin[a] < 0 || size[a] < 0 || origin[a] + size[a] > n[a]) {
+                throw new IndexOutOfBoundsException("box at " + Arrays.toString(origin) + " of "
+                        + Arrays.toString(size) + " outside 3D texture '" + name() + "' of "
+                        + Arrays.toString(n));
+            }
+        }
+        bind(gl, 0);
+        gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1);
+        gl.glTexSubImage3D(
+                GL3ES3.GL_TEXTURE_3D,
+                0,
+                origin[0],
+                origin[1],
+                origin[2],
+                size[0],
+                size[1],
+                size[2],
+                format.format,
+                format.type,
+                texels);
+        GLErrors.check(gl, "box upload of 3D texture '" + name() + "'");
         touched();
     }
 

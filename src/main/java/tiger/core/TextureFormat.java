@@ -26,6 +26,8 @@ public enum TextureFormat {
     RGBA16F(GL.GL_RGBA16F, GL.GL_RGBA, GL.GL_HALF_FLOAT, 8),
     /** 32-bit float RGBA. */
     RGBA32F(GL.GL_RGBA32F, GL.GL_RGBA, GL.GL_FLOAT, 16),
+    /** 32-bit signed integer, one channel: read with {@code texelFetch} from an {@code isampler}, never filtered. */
+    R32I(GL2ES3.GL_R32I, GL2ES3.GL_RED_INTEGER, GL2ES2.GL_INT, 4),
     /** 32-bit float depth, a framebuffer's depth attachment; read with {@code texelFetch} (GLES filters it not). */
     DEPTH32F(GL2ES3.GL_DEPTH_COMPONENT32F, GL2ES2.GL_DEPTH_COMPONENT, GL.GL_FLOAT, 4);
 

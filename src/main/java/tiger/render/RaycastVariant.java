@@ -14,6 +14,7 @@ import java.util.Map;
  *
  * @param tfPieces the composite's 1D TF as this many linear pieces ({@link #PIECE_COUNTS}), or 0 for its texture
  * @param oriented whether the volume's box is placed by its affine ({@link VolumeBox#oriented()})
+ * @param bricked whether the volume is sampled through bricks ({@link SampledVolume#bricked()})
  */
 record RaycastVariant(
         CompositingMode mode,
@@ -29,7 +30,8 @@ record RaycastVariant(
         boolean clipPlanes,
         boolean geometry,
         boolean statistics,
-        boolean oriented) {
+        boolean oriented,
+        boolean bricked) {
     /**
      * The piece counts a shader is compiled for; a TF with fewer pieces pads to the next, so that dragging or
      * adding a control point rarely compiles a new variant. Beyond the last the texture fetch is cheaper. On
@@ -74,14 +76,16 @@ record RaycastVariant(
                 !s.clipping().planes().isEmpty(),
                 false,
                 false,
-                oriented);
+                oriented,
+                false);
     }
 
     /**
      * This variant with what the renderer decides rather than the settings: whether it reads opaque geometry's depth
-     * and colour, and whether it writes each ray's sample and leap counts into the statistics target.
+     * and colour, whether it writes each ray's sample and leap counts into the statistics target, and whether it
+     * samples bricks.
      */
-    RaycastVariant withRendererInputs(boolean geometry, boolean statistics) {
+    RaycastVariant withRendererInputs(boolean geometry, boolean statistics, boolean bricked) {
         return new RaycastVariant(
                 mode,
                 tf1D,
@@ -96,7 +100,8 @@ record RaycastVariant(
                 clipPlanes,
                 geometry,
                 statistics,
-                oriented);
+                oriented,
+                bricked);
     }
 
     /** The most pieces any variant evaluates. */
@@ -126,6 +131,7 @@ record RaycastVariant(
         if (geometry) d.put("GEOMETRY", "1");
         if (statistics) d.put("RAY_STATISTICS", "1");
         if (oriented) d.put("ORIENTED", "1");
+        if (bricked) d.put("BRICKED", "1");
         return d;
     }
 }

@@ -48,7 +48,7 @@ public final class VolumeRenderer implements GLResource {
     /** Above this occupied fraction, leaping costs more than it saves and the variant without it is used. */
     private static final double DENSE = 0.9;
 
-    private VolumeTexture volume;
+    private SampledVolume volume;
     private VolumeBox box;
     private final Geometry triangle = Geometry.fullScreenTriangle();
     private final Framebuffer image = new Framebuffer("image", false, TextureFormat.RGBA32F, TextureFormat.RGBA32F);
@@ -83,9 +83,9 @@ public final class VolumeRenderer implements GLResource {
     /**
      * A renderer of {@code volume}, which must be uploaded; call on the GL thread.
      * @param gl the context's GL, current on this thread
-     * @param volume the uploaded volume
+     * @param volume the uploaded volume: one texture or bricks
      */
-    public VolumeRenderer(GL3ES3 gl, VolumeTexture volume) {
+    public VolumeRenderer(GL3ES3 gl, SampledVolume volume) {
         this.volume = volume;
         this.box = VolumeBox.of(volume.volume());
         transferFunction.init(gl);
@@ -96,12 +96,19 @@ public final class VolumeRenderer implements GLResource {
      * renderer of it would: frees what belonged to the previous volume (its gradients and occupancy). The textures
      * are the caller's; free the previous one after this call.
      * @param gl the context's GL, current on this thread
-     * @param volume the uploaded volume
+     * @param volume the uploaded volume: one texture or bricks
      */
-    public void setVolume(GL3ES3 gl, VolumeTexture volume) {
+    public void setVolume(GL3ES3 gl, SampledVolume volume) {
         this.volume = volume;
         box = VolumeBox.of(volume.volume());
-        for (Pass p : raycastPasses.values()) p.input("volume", volume.texture());
+        // passes made for the other kind of volume read textures it has not: they are rebuilt when needed
+        raycastPasses.keySet().removeIf(v -> v.bricked() != volume.bricked());
+        programs.entrySet().removeIf(e -> {
+            boolean other = e.getKey().bricked() != volume.bricked();
+            if (other) e.getValue().dispose(gl);
+            return other;
+        });
+        for (Pass p : raycastPasses.values()) volume.bindTo(p);
         gradients.dispose(gl);
         gradientRange = null;
         occupancyTexture.dispose(gl);
@@ -180,7 +187,7 @@ public final class VolumeRenderer implements GLResource {
         selectVariant(
                 gl,
                 RaycastVariant.of(s, skip, composite ? piecesOf(s.transferFunction1D()) : 0, box.oriented())
-                        .withRendererInputs(geometry != null, countRays));
+                        .withRendererInputs(geometry != null, countRays, volume.bricked()));
         if (geometry != null) setGeometryUniforms(s);
         Camera camera = s.camera();
 
@@ -243,6 +250,7 @@ public final class VolumeRenderer implements GLResource {
                             (float) range.normalize(volume.volume().min()),
                             (float) range.normalize(volume.volume().max()));
         }
+        volume.setUniforms(raycast.uniforms());
         if (variant.emptySpaceSkipping()) setSkippingUniforms();
         if (s.mode() == CompositingMode.ISO) setIsoUniforms(s.isoSurfaces());
         if (variant.tfPieces() > 0) setPieceUniforms(pieces.orElseThrow(), variant.tfPieces());
@@ -327,7 +335,7 @@ public final class VolumeRenderer implements GLResource {
                 .toArray();
         List<Object> key = iso ? List.of(s.isoSurfaces(), range) : List.of(tf, range, twoD);
         if (key.equals(occupancyKey)) return 0;
-        int margin = twoD ? BlockGrid.GRADIENT_MARGIN : BlockGrid.VALUE_MARGIN;
+        int margin = (twoD ? BlockGrid.GRADIENT_MARGIN : BlockGrid.VALUE_MARGIN) + volume.readReach();
         BlockGrid blocks = blockGrids.computeIfAbsent(margin, m -> new BlockGrid(volume.volume(), m));
         occupancy = iso
                 ? Occupancy.ofIsoValues(blocks, volume.volume(), range, isoValues)
@@ -354,7 +362,8 @@ public final class VolumeRenderer implements GLResource {
     private int updateLeapBounds(GL3ES3 gl, CompositingMode mode, ValueRange range) {
         List<Object> key = List.of(mode, range);
         if (key.equals(leapBoundsKey)) return 0;
-        BlockGrid blocks = blockGrids.computeIfAbsent(BlockGrid.VALUE_MARGIN, m -> new BlockGrid(volume.volume(), m));
+        BlockGrid blocks = blockGrids.computeIfAbsent(
+                BlockGrid.VALUE_MARGIN + volume.readReach(), m -> new BlockGrid(volume.volume(), m));
         float[] bounds = ProjectionLeapBounds.of(blocks, volume.volume(), range, mode == CompositingMode.MIP);
         FloatBuffer texels = ByteBuffer.allocateDirect(4 * bounds.length)
                 .order(ByteOrder.nativeOrder())
@@ -560,8 +569,8 @@ public final class VolumeRenderer implements GLResource {
         if (pass == null) {
             ShaderProgram program = ShaderProgram.load(gl, "common/fullscreen.vert", v.fragmentShader(), v.defines());
             programs.put(v, program);
-            pass = new Pass("raycast " + v.mode().cliName(), program, triangle, image)
-                    .input("volume", volume.texture());
+            pass = new Pass("raycast " + v.mode().cliName(), program, triangle, image);
+            volume.bindTo(pass);
             if (v.tf1D() || v.tf2D()) pass.input("transferFunction", transferFunction);
             if (v.precomputedGradient()) pass.input("gradients", gradients);
             if (v.emptySpaceSkipping()) {

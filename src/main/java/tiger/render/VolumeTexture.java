@@ -3,9 +3,10 @@ package tiger.render;
 import com.jogamp.opengl.GL3ES3;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
-import tiger.core.GLResource;
+import tiger.core.Pass;
 import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
+import tiger.core.Uniforms;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 import tiger.volume.VoxelType;
@@ -27,7 +28,7 @@ import tiger.volume.VoxelType;
  * in native order, which is little-endian on every platform JOGL's natives support (x64 and aarch64), the order a
  * Volume stores.
  */
-public final class VolumeTexture implements GLResource {
+public final class VolumeTexture implements SampledVolume {
     private static final int SLAB_BYTES = 8 << 20;
     /** Integer volumes whose float texture would be larger than this are uploaded in their 16-bit form. */
     public static final long FLOAT_BUDGET_BYTES = 256L << 20;
@@ -35,8 +36,7 @@ public final class VolumeTexture implements GLResource {
     private final Texture3D texture = new Texture3D("volume");
     private final Volume volume;
     private final TextureFormat format;
-    /** The power of two float32 data is multiplied by on upload (1 for integer data). */
-    private final double floatScale;
+    private final TexelEncoding encoding;
 
     /**
      * A texture for {@code volume} in {@code format}: R32F for any type, R16 for integer types, R8 for 8-bit
@@ -46,17 +46,9 @@ public final class VolumeTexture implements GLResource {
      * @throws IllegalArgumentException when the volume's type does not fit {@code format}
      */
     public VolumeTexture(Volume volume, TextureFormat format) {
-        VoxelType type = volume.type();
-        boolean fits = format == TextureFormat.R32F
-                || (format == TextureFormat.R16 && type.isInteger() && type.bytes() <= 2)
-                || (format == TextureFormat.R8 && type.bytes() == 1);
-        if (!fits) throw new IllegalArgumentException(type.label() + " data cannot be uploaded as " + format);
         this.volume = volume;
         this.format = format;
-        double largest =
-                Math.max(Math.abs(volume.min() - volume.intercept()), Math.abs(volume.max() - volume.intercept()))
-                        / Math.abs(volume.slope()); // the largest stored magnitude
-        floatScale = !type.isInteger() && largest > 0 ? Math.scalb(1.0, -Math.getExponent(largest)) : 1;
+        encoding = new TexelEncoding(volume, format);
     }
 
     /**
@@ -82,9 +74,16 @@ public final class VolumeTexture implements GLResource {
      * @param volume the volume
      */
     public static TextureFormat defaultFormat(Volume volume) {
-        return !volume.type().fitsFloat()
-                        || volume.type() == VoxelType.FLOAT32
-                        || volume.voxelCount() * Float.BYTES <= FLOAT_BUDGET_BYTES
+        return defaultFormat(volume.type(), volume.voxelCount());
+    }
+
+    /**
+     * {@return the format {@link #defaultFormat(Volume)} picks for {@code texels} texels of {@code type}}
+     * @param type the stored type
+     * @param texels the texture's texels
+     */
+    public static TextureFormat defaultFormat(VoxelType type, long texels) {
+        return !type.fitsFloat() || type == VoxelType.FLOAT32 || texels * Float.BYTES <= FLOAT_BUDGET_BYTES
                 ? TextureFormat.R32F
                 : TextureFormat.R16;
     }
@@ -105,7 +104,7 @@ public final class VolumeTexture implements GLResource {
         int sliceBytesOut = sliceVoxels * f.bytesPerTexel();
         int slab = Math.max(1, Math.min(volume.nz(), SLAB_BYTES / Math.max(1, sliceBytesOut)));
         ByteBuffer src = volume.data();
-        boolean direct = encodingIsIdentity(f);
+        boolean direct = encoding.isIdentity();
         ByteBuffer converted =
                 direct ? null : ByteBuffer.allocateDirect(slab * sliceBytesOut).order(ByteOrder.nativeOrder());
         int inBytes = volume.type().bytes();
@@ -117,73 +116,10 @@ public final class VolumeTexture implements GLResource {
                 texture.loadSlices(gl, k, count, in);
             } else {
                 converted.clear();
-                encode(in, count * sliceVoxels, converted);
+                encoding.encode(in, count * sliceVoxels, converted);
                 converted.flip();
                 texture.loadSlices(gl, k, count, converted);
             }
-        }
-    }
-
-    private boolean encodingIsIdentity(TextureFormat f) {
-        VoxelType t = volume.type();
-        return (t == VoxelType.FLOAT32 && floatScale == 1)
-                || (t == VoxelType.UINT16 && f == TextureFormat.R16)
-                || (t == VoxelType.UINT8 && f == TextureFormat.R8);
-    }
-
-    private void encode(ByteBuffer in, int voxels, ByteBuffer out) {
-        if (volume.type().isInteger() && format == TextureFormat.R32F) {
-            encodeIntegersAsFloat(in, voxels, out);
-            return;
-        }
-        switch (volume.type()) {
-            case UINT8:
-                for (int i = 0; i < voxels; i++) out.putShort((short) ((in.get(i) & 0xFF) * 257));
-                break;
-            case INT8:
-                if (format == TextureFormat.R8) {
-                    for (int i = 0; i < voxels; i++) out.put((byte) (in.get(i) ^ 0x80));
-                } else {
-                    for (int i = 0; i < voxels; i++) out.putShort((short) (((in.get(i) ^ 0x80) & 0xFF) * 257));
-                }
-                break;
-            case INT16:
-                for (int i = 0; i < voxels; i++) out.putShort((short) (in.getShort(2 * i) ^ 0x8000));
-                break;
-            case FLOAT32:
-                for (int i = 0; i < voxels; i++) out.putFloat((float) (in.getFloat(4 * i) * floatScale));
-                break;
-            case FLOAT64:
-                for (int i = 0; i < voxels; i++) out.putFloat((float) (in.getDouble(8 * i) * floatScale));
-                break;
-            default:
-                throw new AssertionError(volume.type());
-        }
-    }
-
-    /** The stored integers as floats (exact for 8 and 16 bits and 32-bit values up to 2^24 in magnitude). */
-    private void encodeIntegersAsFloat(ByteBuffer in, int voxels, ByteBuffer out) {
-        switch (volume.type()) {
-            case UINT8:
-                for (int i = 0; i < voxels; i++) out.putFloat(in.get(i) & 0xFF);
-                break;
-            case INT8:
-                for (int i = 0; i < voxels; i++) out.putFloat(in.get(i));
-                break;
-            case UINT16:
-                for (int i = 0; i < voxels; i++) out.putFloat(in.getShort(2 * i) & 0xFFFF);
-                break;
-            case INT16:
-                for (int i = 0; i < voxels; i++) out.putFloat(in.getShort(2 * i));
-                break;
-            case INT32:
-                for (int i = 0; i < voxels; i++) out.putFloat(in.getInt(4 * i));
-                break;
-            case UINT32:
-                for (int i = 0; i < voxels; i++) out.putFloat(in.getInt(4 * i) & 0xFFFFFFFFL);
-                break;
-            default:
-                throw new AssertionError(volume.type());
         }
     }
 
@@ -194,34 +130,9 @@ public final class VolumeTexture implements GLResource {
      * @param range the normalization range
      * @return {scale, offset}
      */
+    @Override
     public float[] valueMapping(ValueRange range) {
-        double a, b;
-        switch (format == TextureFormat.R32F ? VoxelType.FLOAT32 : volume.type()) {
-            case UINT8:
-                a = 255;
-                b = 0;
-                break;
-            case INT8:
-                a = 255;
-                b = -128;
-                break;
-            case UINT16:
-                a = 65535;
-                b = 0;
-                break;
-            case INT16:
-                a = 65535;
-                b = -32768;
-                break;
-            default:
-                a = 1 / floatScale;
-                b = 0;
-        }
-        if (range.isEmpty()) return new float[] {0, 0};
-        double w = range.hi() - range.lo();
-        return new float[] {
-            (float) (volume.slope() * a / w), (float) ((volume.slope() * b + volume.intercept() - range.lo()) / w)
-        };
+        return encoding.valueMapping(range);
     }
 
     /** {@return the GL texture} */
@@ -229,12 +140,32 @@ public final class VolumeTexture implements GLResource {
         return texture;
     }
 
+    @Override
+    public boolean bricked() {
+        return false;
+    }
+
+    @Override
+    public void bindTo(Pass pass) {
+        pass.input("volume", texture);
+    }
+
+    @Override
+    public void setUniforms(Uniforms u) {}
+
+    @Override
+    public int readReach() {
+        return 0;
+    }
+
     /** {@return the volume it holds} */
+    @Override
     public Volume volume() {
         return volume;
     }
 
     /** {@return the bytes of texture memory held} */
+    @Override
     public long byteSize() {
         return texture.byteSize();
     }

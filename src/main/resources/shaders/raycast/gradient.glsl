@@ -24,7 +24,7 @@ float gradientMagnitude(vec3 p) {
 uniform float inverseMaxGradient; // 1 / gmax, or 0 when gmax = 0
 
 vec3 gradient(vec3 p) {
-    vec3 d = 1.0 / vec3(textureSize(volume, 0));
+    vec3 d = 1.0 / volumeSize();
     return vec3(sampleValue(p + vec3(d.x, 0.0, 0.0)) - sampleValue(p - vec3(d.x, 0.0, 0.0)),
                 sampleValue(p + vec3(0.0, d.y, 0.0)) - sampleValue(p - vec3(0.0, d.y, 0.0)),
                 sampleValue(p + vec3(0.0, 0.0, d.z)) - sampleValue(p - vec3(0.0, 0.0, d.z))) * 0.5;

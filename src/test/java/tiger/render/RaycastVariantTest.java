@@ -98,7 +98,7 @@ class RaycastVariantTest {
     void theStatisticsTargetIsWrittenOnlyWhenCounted() {
         RaycastVariant plain = RaycastVariant.of(COMPOSITE, false, 0, false);
         assertFalse(plain.defines().containsKey("RAY_STATISTICS"));
-        assertTrue(plain.withRendererInputs(false, true).defines().containsKey("RAY_STATISTICS"));
+        assertTrue(plain.withRendererInputs(false, true, false).defines().containsKey("RAY_STATISTICS"));
     }
 
     @Test
