@@ -32,9 +32,11 @@ import tiger.ui.VolumeView;
  * The interaction study's measuring process, which needs a display (the study starts it under Xvfb): the real
  * viewer on each dataset with its default TF and shading, the 3D view at {@value #SIZE}², scripted drags at
  * {@value #HZ} Hz, progressive refinement on and off. Writes one CSV row per drag:
- * {@code dataset,interaction,progressive,repetition,fps_during,first_frame_ms,settle_ms,edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames,view_oneshot_ms}:
+ * {@code dataset,interaction,progressive,repetition,fps_during,first_frame_ms,settle_ms,edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames,view_oneshot_ms,final_ms,after_last}:
  * {@code oneshot_ms} is {@link HeadlessRenderer#time} of the settled settings (the passes alone), {@code
- * view_oneshot_ms} the view's own one-shot, from a request into the idle view to its exact image on screen.
+ * view_oneshot_ms} the view's own one-shot, from a request into the idle view to its exact image on screen; {@code
+ * final_ms} the settled frame's time on the render thread (its passes and readback), {@code after_last} the stages
+ * of the frames shown after the last event, first letters ({@code IF}: an interactive frame, then the final).
  * <p>
  * Arguments: the output CSV, the repetitions, then the dataset names.
  */
@@ -43,7 +45,7 @@ public final class InteractionDriver {
     static final int EVENTS = 60;
     static final double HZ = 60;
     static final String HEADER = "dataset,interaction,progressive,repetition,fps_during,first_frame_ms,settle_ms,"
-            + "edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames,view_oneshot_ms";
+            + "edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames,view_oneshot_ms,final_ms,after_last";
     /** The view's one-shot is the median of this many. */
     private static final int VIEW_ONESHOTS = 3;
 
@@ -185,7 +187,12 @@ public final class InteractionDriver {
                 String.valueOf(equal),
                 Formats.fixed(oneShotMs, 1),
                 String.valueOf(during.size()),
-                Formats.fixed(viewOneShotMs, 1));
+                Formats.fixed(viewOneShotMs, 1),
+                Formats.fixed(settled.milliseconds(), 1),
+                during.stream()
+                        .filter(s -> s.at() > last)
+                        .map(s -> s.frame().stage().name().substring(0, 1))
+                        .collect(java.util.stream.Collectors.joining()));
     }
 
     /**

@@ -41,9 +41,10 @@ import tiger.volume.Volume;
  * <h2>Progressive refinement</h2>
  * On by default (docs/rendering.md section 9): while the camera, the transfer function, the step, the value range,
  * the crop box and clip planes or the iso-values change, frames are rendered with fewer pixels (then a longer step)
- * to hold a frame budget, default 50 ms ({@link #setFrameBudget}), and upsampled; once the input rests the view refines and settles on the
- * one-shot render of the same settings, bit for bit. Other changes (scheme, shading, ...) show their final image
- * at once.
+ * to hold a frame budget, default 50 ms ({@link #setFrameBudget}), and upsampled; once the input rests the view settles on the
+ * one-shot render of the same settings, bit for bit, rendered in bands of rows of about one budget that a newer
+ * request abandons unseen (so a view at rest is as quick to follow the input again as a moving one). Other changes
+ * (scheme, shading, ...) show their final image at once.
  * <h2>Opaque geometry</h2>
  * {@link #setGeometry} takes the host's meshes as a {@link GeometryPainter} (docs/rendering.md section 8). It is called
  * on the render thread, never the EDT, before each frame's ray pass, with the view's GL context current, a target of
