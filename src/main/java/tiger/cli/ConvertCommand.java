@@ -28,16 +28,21 @@ final class ConvertCommand implements Command {
         List<Volume> levels = OmeZarrWriter.write(source.read(), out);
         JsonObject o = new JsonObject();
         o.addProperty("out", out.toString());
-        JsonArray dims = new JsonArray();
-        for (Volume v : levels) {
-            JsonArray d = new JsonArray();
-            d.add(v.nx());
-            d.add(v.ny());
-            d.add(v.nz());
-            dims.add(d);
-        }
-        o.add("levels", dims);
+        o.add("levels", dims(levels.stream().map(OmeZarrWriter.Level::of).toList()));
         System.out.println(o);
         return 0;
+    }
+
+    /** The sizes of a pyramid's levels as JSON, {@code [[nx, ny, nz], ...]}, finest first. */
+    static JsonArray dims(List<OmeZarrWriter.Level> levels) {
+        JsonArray dims = new JsonArray();
+        for (OmeZarrWriter.Level l : levels) {
+            JsonArray d = new JsonArray();
+            d.add(l.nx());
+            d.add(l.ny());
+            d.add(l.nz());
+            dims.add(d);
+        }
+        return dims;
     }
 }

@@ -17,7 +17,8 @@ public final class Main {
             new PresetsCommand(),
             new BenchCommand(),
             new DemoCommand(),
-            new ConvertCommand());
+            new ConvertCommand(),
+            new GenerateLargeCommand());
 
     private Main() {}
 

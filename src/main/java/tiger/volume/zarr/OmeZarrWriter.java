@@ -12,6 +12,7 @@ import java.util.ArrayList;
 import java.util.List;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
+import tiger.volume.VoxelType;
 
 /**
  * Writes a volume as an OME-Zarr v2 pyramid (multiscales version 0.4): level 0 the volume as stored, each further
@@ -27,15 +28,68 @@ public final class OmeZarrWriter {
     private OmeZarrWriter() {}
 
     /**
+     * One level's grid and voxel size, for writing a pyramid chunk by chunk.
+     *
+     * @param nx the size along x, in voxels
+     * @param ny the size along y
+     * @param nz the size along z
+     * @param sx the voxel size along x
+     * @param sy along y
+     * @param sz along z
+     */
+    public record Level(int nx, int ny, int nz, double sx, double sy, double sz) {
+        /**
+         * {@return the grid of {@code v}}
+         *
+         * @param v a volume
+         */
+        public static Level of(Volume v) {
+            return new Level(v.nx(), v.ny(), v.nz(), v.sx(), v.sy(), v.sz());
+        }
+
+        /** {@return the next coarser level, as {@link Halving#halve} makes it} */
+        public Level halved() {
+            return new Level(
+                    Halving.halved(nx),
+                    Halving.halved(ny),
+                    Halving.halved(nz),
+                    nx == 1 ? sx : 2 * sx,
+                    ny == 1 ? sy : 2 * sy,
+                    nz == 1 ? sz : 2 * sz);
+        }
+
+        /** {@return the chunk size along x, y, z: {@link #CHUNK}, or less along a shorter axis} */
+        public int[] chunk() {
+            return new int[] {Math.min(CHUNK, nx), Math.min(CHUNK, ny), Math.min(CHUNK, nz)};
+        }
+
+        private int largestSide() {
+            return Math.max(nx, Math.max(ny, nz));
+        }
+    }
+
+    /**
+     * {@return the levels of a pyramid over {@code finest}: it, then halvings until the largest side is at most
+     * {@link #CHUNK}}
+     *
+     * @param finest level 0
+     */
+    public static List<Level> levels(Level finest) {
+        List<Level> levels = new ArrayList<>(List.of(finest));
+        for (Level l = finest; l.largestSide() > CHUNK; ) {
+            l = l.halved();
+            levels.add(l);
+        }
+        return levels;
+    }
+
+    /**
      * {@return the pyramid of {@code v}: {@code v} itself, then halvings until its largest side is at most {@link #CHUNK}}
      * @param v the finest level
      */
     public static List<Volume> pyramid(Volume v) {
         List<Volume> levels = new ArrayList<>(List.of(v));
-        for (Volume l = v; Math.max(l.nx(), Math.max(l.ny(), l.nz())) > CHUNK; ) {
-            l = Halving.halve(l);
-            levels.add(l);
-        }
+        for (int l = levels(Level.of(v)).size(); l > 1; l--) levels.add(Halving.halve(levels.get(levels.size() - 1)));
         return levels;
     }
 
@@ -47,20 +101,71 @@ public final class OmeZarrWriter {
      * @throws VolumeException when {@code out} exists or cannot be written
      */
     public static List<Volume> write(Volume v, Path out) throws VolumeException {
-        if (Files.exists(out)) throw new VolumeException(out, "exists already; give --out a new folder");
         List<Volume> levels = pyramid(v);
-        try {
-            Files.createDirectories(out);
-            write(out.resolve(".zgroup"), "{\"zarr_format\":2}");
-            write(out.resolve(".zattrs"), attributes(levels).toString());
-            for (int l = 0; l < levels.size(); l++) writeArray(levels.get(l), out.resolve(Integer.toString(l)));
-        } catch (IOException e) {
-            throw new VolumeException(out, "cannot write: " + e, e);
-        }
+        List<Level> grids = new ArrayList<>();
+        for (Volume l : levels) grids.add(Level.of(l));
+        writeMetadata(out, grids, v.type(), v.slope(), v.intercept());
+        for (int l = 0; l < levels.size(); l++) writeChunks(out, l, levels.get(l));
         return levels;
     }
 
-    private static JsonObject attributes(List<Volume> levels) {
+    /**
+     * Starts a pyramid to be written chunk by chunk: creates the folder {@code out}, which must not exist yet, with
+     * its group, its {@code multiscales} attributes and every level's {@code .zarray}; no chunk yet, so every
+     * chunk reads as the fill value 0 until {@link #writeChunk} writes it.
+     *
+     * @param out the store folder to create
+     * @param levels the levels, finest first, each the halving of the one before
+     * @param type the voxel type
+     * @param slope the rescale slope to physical values, kept in {@code tiger-rescale} unless 1
+     * @param intercept the rescale intercept, kept unless 0 (or the slope is not 1)
+     * @throws VolumeException when {@code out} exists or cannot be written
+     */
+    public static void writeMetadata(Path out, List<Level> levels, VoxelType type, double slope, double intercept)
+            throws VolumeException {
+        if (Files.exists(out)) throw new VolumeException(out, "exists already; give --out a new folder");
+        try {
+            Files.createDirectories(out);
+            write(out.resolve(".zgroup"), "{\"zarr_format\":2}");
+            write(out.resolve(".zattrs"), attributes(levels, slope, intercept).toString());
+            for (int l = 0; l < levels.size(); l++) {
+                Path dir = out.resolve(Integer.toString(l));
+                Files.createDirectories(dir);
+                write(dir.resolve(".zarray"), arrayMetadata(levels.get(l), type).toString());
+            }
+        } catch (IOException e) {
+            throw new VolumeException(out, "cannot write: " + e, e);
+        }
+    }
+
+    /**
+     * Writes one chunk of a level started by {@link #writeMetadata}, zlib-compressed; a chunk that is all zero is
+     * left out, as the fill value reads it back. Chunks may be written from several threads at once.
+     *
+     * @param out the store folder
+     * @param level the level
+     * @param kz the chunk's index along z
+     * @param ky along y
+     * @param kx along x
+     * @param chunk the chunk's voxels, whole (padding included at the far edges), little-endian, x fastest
+     * @return the bytes written, 0 for a chunk left out
+     * @throws VolumeException when the chunk cannot be written
+     */
+    public static long writeChunk(Path out, int level, int kz, int ky, int kx, byte[] chunk) throws VolumeException {
+        boolean zero = true;
+        for (byte b : chunk) zero &= b == 0;
+        if (zero) return 0;
+        Path file = out.resolve(level + "/" + kz + "." + ky + "." + kx);
+        byte[] stored = Codec.zlib(chunk);
+        try {
+            Files.write(file, stored);
+        } catch (IOException e) {
+            throw new VolumeException(file, "cannot write: " + e, e);
+        }
+        return stored.length;
+    }
+
+    private static JsonObject attributes(List<Level> levels, double slope, double intercept) {
         JsonObject ms = new JsonObject();
         ms.addProperty("version", "0.4");
         ms.addProperty("name", "tiger");
@@ -74,12 +179,11 @@ public final class OmeZarrWriter {
         }
         ms.add("axes", axes);
         JsonArray datasets = new JsonArray();
-        Volume finest = levels.get(0);
         double tx = 0, ty = 0, tz = 0;
         for (int l = 0; l < levels.size(); l++) {
-            Volume v = levels.get(l);
+            Level v = levels.get(l);
             if (l > 0) { // a coarse voxel's centre lies half a finer voxel beyond the finer block's first centre
-                Volume finer = levels.get(l - 1);
+                Level finer = levels.get(l - 1);
                 tx += v.nx() == finer.nx() ? 0 : finer.sx() / 2;
                 ty += v.ny() == finer.ny() ? 0 : finer.sy() / 2;
                 tz += v.nz() == finer.nz() ? 0 : finer.sz() / 2;
@@ -97,10 +201,10 @@ public final class OmeZarrWriter {
         all.add(ms);
         JsonObject root = new JsonObject();
         root.add("multiscales", all);
-        if (finest.slope() != 1 || finest.intercept() != 0) {
+        if (slope != 1 || intercept != 0) {
             JsonObject rescale = new JsonObject();
-            rescale.addProperty("slope", finest.slope());
-            rescale.addProperty("intercept", finest.intercept());
+            rescale.addProperty("slope", slope);
+            rescale.addProperty("intercept", intercept);
             root.add(OmeZarr.RESCALE, rescale);
         }
         return root;
@@ -117,16 +221,15 @@ public final class OmeZarrWriter {
         return t;
     }
 
-    private static void writeArray(Volume v, Path dir) throws IOException {
-        int cx = Math.min(CHUNK, v.nx()), cy = Math.min(CHUNK, v.ny()), cz = Math.min(CHUNK, v.nz());
+    private static JsonObject arrayMetadata(Level level, VoxelType type) {
+        int[] c = level.chunk();
         JsonObject a = new JsonObject();
         a.addProperty("zarr_format", 2);
-        a.add("shape", ints(v.nz(), v.ny(), v.nx()));
-        a.add("chunks", ints(cz, cy, cx));
-        int bytes = v.type().bytes();
+        a.add("shape", ints(level.nz(), level.ny(), level.nx()));
+        a.add("chunks", ints(c[2], c[1], c[0]));
+        int bytes = type.bytes();
         a.addProperty(
-                "dtype",
-                (bytes == 1 ? "|" : "<") + (v.type().isInteger() ? v.type().isSigned() ? "i" : "u" : "f") + bytes);
+                "dtype", (bytes == 1 ? "|" : "<") + (type.isInteger() ? type.isSigned() ? "i" : "u" : "f") + bytes);
         JsonObject zlib = new JsonObject();
         zlib.addProperty("id", "zlib");
         zlib.addProperty("level", 6);
@@ -134,8 +237,13 @@ public final class OmeZarrWriter {
         a.addProperty("fill_value", 0);
         a.addProperty("order", "C");
         a.add("filters", JsonNull.INSTANCE);
-        Files.createDirectories(dir);
-        write(dir.resolve(".zarray"), a.toString());
+        return a;
+    }
+
+    /** Writes every chunk of level {@code level}, the volume {@code v}. */
+    private static void writeChunks(Path out, int level, Volume v) throws VolumeException {
+        int[] c = Level.of(v).chunk();
+        int cx = c[0], cy = c[1], cz = c[2], bytes = v.type().bytes();
         ByteBuffer data = v.data();
         int gx = (v.nx() + cx - 1) / cx, gy = (v.ny() + cy - 1) / cy, gz = (v.nz() + cz - 1) / cz;
         for (int kz = 0; kz < gz; kz++) {
@@ -144,15 +252,13 @@ public final class OmeZarrWriter {
                     byte[] chunk = new byte[cx * cy * cz * bytes];
                     int x0 = kx * cx, y0 = ky * cy, z0 = kz * cz;
                     int w = Math.min(cx, v.nx() - x0), h = Math.min(cy, v.ny() - y0), d = Math.min(cz, v.nz() - z0);
-                    boolean zero = true;
                     for (int z = 0; z < d; z++) {
                         for (int y = 0; y < h; y++) {
                             int to = ((z * cy + y) * cx) * bytes;
                             data.get((int) (v.index(x0, y0 + y, z0 + z) * bytes), chunk, to, w * bytes);
                         }
                     }
-                    for (byte b : chunk) zero &= b == 0;
-                    if (!zero) Files.write(dir.resolve(kz + "." + ky + "." + kx), Codec.zlib(chunk));
+                    writeChunk(out, level, kz, ky, kx, chunk);
                 }
             }
         }
