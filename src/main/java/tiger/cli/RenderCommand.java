@@ -12,6 +12,7 @@ import tiger.math.Camera;
 import tiger.math.Rgb;
 import tiger.math.Rgba;
 import tiger.math.Vec3;
+import tiger.render.BrickedVolume;
 import tiger.render.ClipPlane;
 import tiger.render.Clipping;
 import tiger.render.CompositingMode;
@@ -46,12 +47,15 @@ final class RenderCommand implements Command {
                 + "           [--gradient shader|precomputed] --size W H [--azimuth A --elevation B --distance D]\n"
                 + "           [--fov DEG | --ortho HEIGHT] [--step S] [--ert T] [--jitter] [--shade] [--range LO HI]\n"
                 + "           [--background R G B] [--crop X0 X1 Y0 Y1 Z0 Z1] [--clip NX NY NZ E]... [--reference] [--frames N]\n"
+                + "           [--gpu-budget MIB]\n"
                 + "           --out FILE.png\n"
                 + "  --crop keeps the box X0..X1, Y0..Y1, Z0..Z1 of the volume (texture coordinates in [0, 1]); each --clip\n"
                 + "  keeps the half-space NX*x + NY*y + NZ*z <= E of the world (the box centred at 0, largest side 1), up to 6;\n"
                 + "  a volume whose file places it in the patient is shown there: x towards the patient's left, y superior,\n"
                 + "  z anterior, so azimuth 0 is the front view (the crop box still counts the file's voxels);\n"
-                + "  --mode iso shows up to 4 isosurfaces, each --iso at a normalized VALUE in [0, 1] with colour and opacity";
+                + "  --mode iso shows up to 4 isosurfaces, each --iso at a normalized VALUE in [0, 1] with colour and opacity;\n"
+                + "  a volume larger than GL_MAX_3D_TEXTURE_SIZE on an axis or than --gpu-budget (default 1024 MiB) renders\n"
+                + "  as bricks, of the finest level that fits";
     }
 
     @Override
@@ -61,6 +65,8 @@ final class RenderCommand implements Command {
         boolean reference = args.flag("reference");
         int frames = args.integer("frames", 1);
         if (frames < 1) throw new UsageException("--frames must be at least 1");
+        double budgetMib = args.number("gpu-budget", BrickedVolume.DEFAULT_GPU_BUDGET_BYTES / 1048576.0);
+        if (!(budgetMib > 0)) throw new UsageException("--gpu-budget must be a positive number of MiB");
         File out = new File(args.required("out"));
         args.rejectUnused();
         Volume volume = source.read();
@@ -81,7 +87,7 @@ final class RenderCommand implements Command {
             samples = r.samples();
             json.addProperty("renderer", "CPU reference (float64)");
         } else {
-            try (HeadlessRenderer gpu = HeadlessRenderer.open(volume)) {
+            try (HeadlessRenderer gpu = HeadlessRenderer.open(volume, false, (long) (budgetMib * 1048576))) {
                 if (settings.needsGradient() && settings.gradientSource() == GradientSource.PRECOMPUTED) {
                     gpu.setGradients(GradientVolume.compute(volume, settings.rangeFor(volume)));
                 }
@@ -91,6 +97,7 @@ final class RenderCommand implements Command {
                 json.addProperty("renderer", gpu.info().renderer());
                 json.addProperty("gl", gpu.info().version());
                 json.addProperty("route", gpu.info().route().name());
+                gpu.brickLevel().ifPresent(level -> json.addProperty("brick_level", level));
             }
             json.addProperty("timing", "glFinish + System.nanoTime, after one warm-up frame");
         }

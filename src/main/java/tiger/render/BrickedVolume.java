@@ -84,7 +84,7 @@ public final class BrickedVolume implements SampledVolume {
             int coarsest = layout.levelCount() - 1;
             throw new IllegalArgumentException(volume + " does not fit the GPU budget of " + mib(budget)
                     + " even as bricks: its coarsest level needs " + layout.brickCount(coarsest) + " bricks of "
-                    + mib(slot) + " each; raise the GPU budget");
+                    + mib(slot) + " each; raise the GPU budget (--gpu-budget MIB)");
         }
         upload(gl, l);
     }
@@ -126,7 +126,8 @@ public final class BrickedVolume implements SampledVolume {
     }
 
     /** {@return the level whose bricks are resident, -1 before an upload} */
-    public int residentLevel() {
+    @Override
+    public int level() {
         return level;
     }
 

@@ -31,14 +31,21 @@ public final class HeadlessRenderer implements AutoCloseable {
         private final OffscreenContext context;
         private final VolumeRenderer renderer;
         private final boolean eightBitAsR8;
-        private VolumeTexture texture; // GL thread only
+        private final long gpuBudget;
+        private SampledVolume texture; // GL thread only
         private volatile boolean closed;
 
-        Resources(OffscreenContext context, VolumeTexture texture, VolumeRenderer renderer, boolean eightBitAsR8) {
+        Resources(
+                OffscreenContext context,
+                SampledVolume texture,
+                VolumeRenderer renderer,
+                boolean eightBitAsR8,
+                long gpuBudget) {
             this.context = context;
             this.texture = texture;
             this.renderer = renderer;
             this.eightBitAsR8 = eightBitAsR8;
+            this.gpuBudget = gpuBudget;
         }
 
         @Override
@@ -64,19 +71,23 @@ public final class HeadlessRenderer implements AutoCloseable {
     }
 
     /**
-     * Uploads {@code volume} (8-bit data as R8 when {@code eightBitAsR8}) into a new offscreen context.
+     * Uploads {@code volume} (8-bit data as R8 when {@code eightBitAsR8}) into a new offscreen context: as one
+     * texture, or as bricks when it exceeds {@code GL_MAX_3D_TEXTURE_SIZE} on an axis or {@code gpuBudget}
+     * ({@link VolumeUpload}).
      * @param volume the volume to render
      * @param eightBitAsR8 whether 8-bit data is uploaded as R8 instead of the default format
+     * @param gpuBudget the GPU memory the volume may take, in bytes
      * @return the renderer; close it to free the context
      * @throws tiger.core.GLContextException when no GL context can be made
+     * @throws IllegalArgumentException when not even the volume's coarsest level of bricks fits {@code gpuBudget}
      */
-    public static HeadlessRenderer open(Volume volume, boolean eightBitAsR8) {
+    public static HeadlessRenderer open(Volume volume, boolean eightBitAsR8, long gpuBudget) {
         OffscreenContext context = OffscreenContext.create();
         try {
             return context.call(gl -> {
-                VolumeTexture texture = upload(gl, volume, eightBitAsR8);
+                SampledVolume texture = VolumeUpload.upload(gl, volume, eightBitAsR8, gpuBudget);
                 return new HeadlessRenderer(
-                        new Resources(context, texture, new VolumeRenderer(gl, texture), eightBitAsR8));
+                        new Resources(context, texture, new VolumeRenderer(gl, texture), eightBitAsR8, gpuBudget));
             });
         } catch (RuntimeException | Error e) {
             context.close();
@@ -85,7 +96,19 @@ public final class HeadlessRenderer implements AutoCloseable {
     }
 
     /**
-     * Uploads {@code volume} in its default format into a new offscreen context.
+     * Uploads {@code volume} (8-bit data as R8 when {@code eightBitAsR8}) into a new offscreen context, within the
+     * default GPU budget ({@link BrickedVolume#DEFAULT_GPU_BUDGET_BYTES}).
+     * @param volume the volume to render
+     * @param eightBitAsR8 whether 8-bit data is uploaded as R8 instead of the default format
+     * @return the renderer; close it to free the context
+     * @throws tiger.core.GLContextException when no GL context can be made
+     */
+    public static HeadlessRenderer open(Volume volume, boolean eightBitAsR8) {
+        return open(volume, eightBitAsR8, BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
+    }
+
+    /**
+     * Uploads {@code volume} in its default format into a new offscreen context, within the default GPU budget.
      * @param volume the volume to render
      * @return the renderer; close it to free the context
      * @throws tiger.core.GLContextException when no GL context can be made
@@ -94,15 +117,11 @@ public final class HeadlessRenderer implements AutoCloseable {
         return open(volume, false);
     }
 
-    private static VolumeTexture upload(com.jogamp.opengl.GL3ES3 gl, Volume volume, boolean eightBitAsR8) {
-        VolumeTexture texture = new VolumeTexture(volume, eightBitAsR8);
-        try {
-            texture.upload(gl);
-            return texture;
-        } catch (RuntimeException e) {
-            texture.dispose(gl);
-            throw e;
-        }
+    /** {@return the level of bricks rendered when the volume went as bricks ({@link VolumeUpload}), else empty} */
+    public java.util.OptionalInt brickLevel() {
+        return resources.context.call(gl -> resources.texture.bricked()
+                ? java.util.OptionalInt.of(resources.texture.level())
+                : java.util.OptionalInt.empty());
     }
 
     /** {@return the route, version and renderer of the context} */
@@ -117,7 +136,7 @@ public final class HeadlessRenderer implements AutoCloseable {
      */
     public void setVolume(Volume volume) {
         resources.context.run(gl -> {
-            VolumeTexture texture = upload(gl, volume, resources.eightBitAsR8);
+            SampledVolume texture = VolumeUpload.upload(gl, volume, resources.eightBitAsR8, resources.gpuBudget);
             resources.renderer.setVolume(gl, texture);
             resources.texture.dispose(gl);
             resources.texture = texture;

@@ -24,6 +24,9 @@ public interface SampledVolume extends GLResource {
     /** {@return whether the shader samples bricks through a page table ({@code BRICKED}) rather than one texture} */
     boolean bricked();
 
+    /** {@return the resolution level the shader samples: 0, the full grid, for one texture} */
+    int level();
+
     /**
      * Makes the volume's textures inputs of a ray-casting pass.
      * @param pass the pass

@@ -146,6 +146,11 @@ public final class VolumeTexture implements SampledVolume {
     }
 
     @Override
+    public int level() {
+        return 0;
+    }
+
+    @Override
     public void bindTo(Pass pass) {
         pass.input("volume", texture);
     }
