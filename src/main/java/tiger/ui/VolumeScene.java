@@ -4,12 +4,14 @@ import com.jogamp.opengl.GL3ES3;
 import java.awt.image.BufferedImage;
 import tiger.core.GLErrors;
 import tiger.core.GLResource;
+import tiger.render.BrickedVolume;
 import tiger.render.GeometryPainter;
 import tiger.render.OpaqueGeometry;
 import tiger.render.RenderSettings;
+import tiger.render.SampledVolume;
 import tiger.render.Upsampler;
 import tiger.render.VolumeRenderer;
-import tiger.render.VolumeTexture;
+import tiger.render.VolumeUpload;
 import tiger.volume.GradientVolume;
 import tiger.volume.Volume;
 
@@ -23,7 +25,7 @@ import tiger.volume.Volume;
 final class VolumeScene implements GLResource {
     private Volume uploaded;
     private GradientVolume gradients;
-    private VolumeTexture texture;
+    private SampledVolume texture;
     private VolumeRenderer renderer;
     private Upsampler upsampler;
     private OpaqueGeometry geometry;
@@ -32,8 +34,9 @@ final class VolumeScene implements GLResource {
     /** Renders {@code request} with {@code rendered} (its settings, or cheaper ones) and returns the image shown. */
     BufferedImage render(GL3ES3 gl, FrameRequest request, RenderSettings rendered) {
         if (request.volume() != uploaded) {
-            VolumeTexture next = new VolumeTexture(request.volume());
-            next.upload(gl);
+            // as one texture, or as bricks beyond GL_MAX_3D_TEXTURE_SIZE or the GPU budget
+            SampledVolume next =
+                    VolumeUpload.upload(gl, request.volume(), false, BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
             // one renderer for the scene's life: a new volume keeps its compiled shader variants
             if (renderer == null) renderer = new VolumeRenderer(gl, next);
             else renderer.setVolume(gl, next);
