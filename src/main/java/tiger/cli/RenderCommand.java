@@ -12,6 +12,7 @@ import tiger.math.Camera;
 import tiger.math.Rgb;
 import tiger.math.Rgba;
 import tiger.math.Vec3;
+import tiger.render.Classification;
 import tiger.render.ClipPlane;
 import tiger.render.Clipping;
 import tiger.render.CompositingMode;
@@ -45,13 +46,16 @@ final class RenderCommand implements Command {
                 + "           [--iso VALUE R G B A]...\n"
                 + "           [--gradient shader|precomputed] --size W H [--azimuth A --elevation B --distance D]\n"
                 + "           [--fov DEG | --ortho HEIGHT] [--step S] [--ert T] [--jitter] [--shade] [--range LO HI]\n"
+                + "           [--classification midpoint|preintegrated]\n"
                 + "           [--background R G B] [--crop X0 X1 Y0 Y1 Z0 Z1] [--clip NX NY NZ E]... [--reference] [--frames N]\n"
                 + "           --out FILE.png\n"
                 + "  --crop keeps the box X0..X1, Y0..Y1, Z0..Z1 of the volume (texture coordinates in [0, 1]); each --clip\n"
                 + "  keeps the half-space NX*x + NY*y + NZ*z <= E of the world (the box centred at 0, largest side 1), up to 6;\n"
                 + "  a volume whose file places it in the patient is shown there: x towards the patient's left, y superior,\n"
                 + "  z anterior, so azimuth 0 is the front view (the crop box still counts the file's voxels);\n"
-                + "  --mode iso shows up to 4 isosurfaces, each --iso at a normalized VALUE in [0, 1] with colour and opacity";
+                + "  --mode iso shows up to 4 isosurfaces, each --iso at a normalized VALUE in [0, 1] with colour and opacity;\n"
+                + "  --classification preintegrated (ftb, btf with a 1D TF, no --shade or --jitter) integrates each step's\n"
+                + "  colour and opacity between its two ends, more accurate than the midpoint rule at the same --step";
     }
 
     @Override
@@ -136,6 +140,7 @@ final class RenderCommand implements Command {
         b.step(args.number("step", RenderSettings.DEFAULT_STEP));
         b.ertThreshold(args.number("ert", RenderSettings.DEFAULT_ERT_THRESHOLD));
         b.jitter(args.flag("jitter"));
+        b.classification(Classification.parse(args.string("classification", "midpoint")));
         if (args.flag("shade")) b.shading(Shading.DEFAULT);
         List<String> range = args.values("range", 2, 2);
         if (range != null)
@@ -201,6 +206,7 @@ final class RenderCommand implements Command {
         o.addProperty("step", s.step());
         o.addProperty("ert", s.ertThreshold());
         o.addProperty("jitter", s.jitter());
+        o.addProperty("classification", s.classification().cliName());
         o.addProperty("shading", s.isShaded());
         o.addProperty("tf", s.transferFunction2D() != null ? "2D" : s.transferFunction1D() != null ? "1D" : "none");
         o.addProperty("gradient", s.gradientSource().cliName());

@@ -15,8 +15,8 @@ final class BackToFrontCompositor implements Compositor {
 
     @Override
     public void add(RayIntegrator.Samples samples, int k) {
-        Rgba c = samples.colour(k);
-        double alpha = samples.correctedOpacity(c.a());
+        Rgba c = samples.piece(k);
+        double alpha = c.a();
         r = (1 - alpha) * r + alpha * c.r();
         g = (1 - alpha) * g + alpha * c.g();
         b = (1 - alpha) * b + alpha * c.b();

@@ -2,7 +2,7 @@ package tiger.render;
 
 import tiger.math.Rgba;
 
-/** Front-to-back: the samples' corrected opacities composited from the eye outwards ({@link FrontToBackSum}). */
+/** Front-to-back: the pieces' colours and opacities ({@link RayIntegrator.Samples#piece}) composited from the eye outwards ({@link FrontToBackSum}). */
 final class FrontToBackCompositor implements Compositor {
     private final FrontToBackSum sum;
 
@@ -12,8 +12,8 @@ final class FrontToBackCompositor implements Compositor {
 
     @Override
     public void add(RayIntegrator.Samples samples, int k) {
-        Rgba c = samples.colour(k);
-        sum.add(c, samples.correctedOpacity(c.a()));
+        Rgba c = samples.piece(k);
+        sum.add(c, c.a());
     }
 
     @Override

@@ -54,6 +54,29 @@ public final class Occupancy {
     }
 
     /**
+     * Which blocks pre-integrated pieces can make visible under {@code tf}: a piece between two samples of one block
+     * reads the table at values in the block's range, which blends the entries of the nodes around that range, each
+     * integrated over the TF between its two nodes; so the block's range widens to those nodes (and by
+     * {@link #ROUNDING_MARGIN} for float32's values) before the TF's texels are tested.
+     * @param grid the volume's block ranges
+     * @param volume the volume
+     * @param range the normalization range
+     * @param tf the 1D transfer function
+     * @param table the table integrated for {@code tf}
+     * @return the occupancy
+     */
+    public static Occupancy ofPreIntegrated(
+            BlockGrid grid, Volume volume, ValueRange range, TransferFunctionImage tf, PreIntegrationTable table) {
+        BlockTest test = transferFunctionTest(tf, false, 0);
+        return new Occupancy(
+                grid,
+                volume,
+                range,
+                (vmin, vmax) -> test.occupied(
+                        table.nodeBelow(vmin - ROUNDING_MARGIN), table.nodeAbove(vmax + ROUNDING_MARGIN)));
+    }
+
+    /**
      * How far outside a block's normalized range a sample's value may fall in the shader, far above float32's
      * rounding of v: an iso-value this close still marks the block, and a projection's leap keeps this much clear.
      */

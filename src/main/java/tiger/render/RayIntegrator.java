@@ -11,7 +11,9 @@ import tiger.tf.TransferFunctionImage;
  * box, the crop box and the clip planes, end it at opaque geometry, cut the segment into
  * {@code n = min(ceil(L/Δ), N_max)} pieces of {@code Δ' = L/n} ({@link ReferenceRenderer#MAX_SAMPLES_PER_RAY}),
  * sample at {@code t_in + (k + j)·Δ'}, classify,
- * correct opacity by {@code α' = 1 − (1 − α)^(Δ'/δ)}. The walk is written once: it hands the samples, in the order the
+ * correct opacity by {@code α' = 1 − (1 − α)^(Δ'/δ)}; or, pre-integrated ({@link Classification}), take each piece's
+ * colour and opacity from a {@link PreIntegrationTable} of its own, in double, at the values sampled at the piece's two
+ * ends ({@code j = 0}, {@code n + 1} samples), as the GPU does from the same table in float. The walk is written once: it hands the samples, in the order the
  * scheme asks for, to the scheme's {@link Compositor} until that is done. The result is premultiplied colour and
  * opacity before the background, which the renderer adds. Immutable and safe to share between threads.
  */
@@ -26,6 +28,7 @@ final class RayIntegrator {
     private final VolumeField field;
     private final TransferFunctionImage tf1D, tf2D;
     private final double maxGradient;
+    private final PreIntegrationTable table; // null for the midpoint rule
 
     /** Prepares for the settings; with a 2D TF this scans the volume once for {@code gmax}. */
     RayIntegrator(RenderSettings settings, VolumeBox box, VolumeField field) {
@@ -35,11 +38,13 @@ final class RayIntegrator {
         this.tf1D = settings.transferFunction1D();
         this.tf2D = settings.transferFunction2D();
         this.maxGradient = settings.transferFunction2D() != null ? field.maxGradientMagnitude() : 0;
+        this.table = settings.isPreIntegrated() ? PreIntegrationTable.of(tf1D, settings.step()) : null;
     }
 
     /**
      * Composites the ray up to {@code tEnd} (where opaque geometry begins; infinite for none), its samples offset by
-     * {@code j ∈ [0, 1)} within their pieces (½ is the midpoint rule). A segment the geometry leaves no longer than
+     * {@code j ∈ [0, 1)} within their pieces (½ is the midpoint rule; pre-integration samples the pieces' ends
+     * instead, whatever {@code j}). A segment the geometry leaves no longer than
      * the grazing length shows the background, as one the box leaves so short does.
      */
     Composite integrate(Ray ray, double j, double tEnd) {
@@ -53,7 +58,7 @@ final class RayIntegrator {
         int n = (int) Math.min(
                 Math.ceil(segment.length() / (settings.step() * box.referenceStep())),
                 ReferenceRenderer.MAX_SAMPLES_PER_RAY);
-        Samples samples = new Samples(ray, segment.tIn(), segment.length() / n, j, n);
+        Samples samples = new Samples(ray, segment.tIn(), segment.length() / n, table != null ? 0 : j, n);
         Compositor compositor = settings.mode().compositor(settings);
         boolean backwards = compositor.walksBackwards();
         int taken = 0;
@@ -107,8 +112,18 @@ final class RayIntegrator {
             return shaded(c, field.gradient(p.x(), p.y(), p.z()), ray.direction());
         }
 
+        /**
+         * The colour (straight) and opacity piece {@code k} adds: the midpoint sample's TF colour with its opacity
+         * corrected to {@code Δ'}, or, pre-integrated, the table's piece from sample {@code k} to {@code k + 1}.
+         */
+        Rgba piece(int k) {
+            if (table != null) return table.piece(value(k), value(k + 1), exponent / settings.step());
+            Rgba c = colour(k);
+            return new Rgba(c.r(), c.g(), c.b(), correctedOpacity(c.a()));
+        }
+
         /** Opacity correction: the TF's {@code α} is per reference step {@code δ}; a piece is {@code Δ'}. */
-        double correctedOpacity(double alpha) {
+        private double correctedOpacity(double alpha) {
             return 1 - Math.pow(1 - alpha, exponent);
         }
 

@@ -14,6 +14,7 @@ import java.util.Map;
  *
  * @param tfPieces the composite's 1D TF as this many linear pieces ({@link #PIECE_COUNTS}), or 0 for its texture
  * @param oriented whether the volume's box is placed by its affine ({@link VolumeBox#oriented()})
+ * @param preIntegrated whether the composite reads its pieces from a {@link PreIntegrationTable} (no TF lookup)
  */
 record RaycastVariant(
         CompositingMode mode,
@@ -29,7 +30,8 @@ record RaycastVariant(
         boolean clipPlanes,
         boolean geometry,
         boolean statistics,
-        boolean oriented) {
+        boolean oriented,
+        boolean preIntegrated) {
     /**
      * The piece counts a shader is compiled for; a TF with fewer pieces pads to the next, so that dragging or
      * adding a control point rarely compiles a new variant. Beyond the last the texture fetch is cheaper. On
@@ -52,7 +54,7 @@ record RaycastVariant(
         boolean composite = !s.mode().isProjection();
         int padded = 0;
         int most = composite && skipEmptySpace ? MAX_PIECES_WHEN_SKIPPING : maxPieces();
-        if (composite && tfPieces > 0 && tfPieces <= most) {
+        if (composite && !s.isPreIntegrated() && tfPieces > 0 && tfPieces <= most) {
             for (int count : PIECE_COUNTS) {
                 if (tfPieces <= count) {
                     padded = count;
@@ -74,7 +76,8 @@ record RaycastVariant(
                 !s.clipping().planes().isEmpty(),
                 false,
                 false,
-                oriented);
+                oriented,
+                s.isPreIntegrated());
     }
 
     /**
@@ -96,7 +99,8 @@ record RaycastVariant(
                 clipPlanes,
                 geometry,
                 statistics,
-                oriented);
+                oriented,
+                preIntegrated);
     }
 
     /** The most pieces any variant evaluates. */
@@ -126,6 +130,7 @@ record RaycastVariant(
         if (geometry) d.put("GEOMETRY", "1");
         if (statistics) d.put("RAY_STATISTICS", "1");
         if (oriented) d.put("ORIENTED", "1");
+        if (preIntegrated) d.put("PREINTEGRATED", "1");
         return d;
     }
 }

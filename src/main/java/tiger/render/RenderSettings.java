@@ -37,6 +37,9 @@ import tiger.volume.Volume;
  * @param clipping          the crop box and clip planes of docs/rendering.md section 8, default {@link Clipping#NONE}
  * @param isoSurfaces       the surfaces of {@link CompositingMode#ISO}, one to {@link IsoSurface#MAX_SURFACES} of them
  *                          there (it takes no TF); other schemes ignore them
+ * @param classification    how the composite turns the volume into colour and opacity, default
+ *                          {@link Classification#MIDPOINT}; {@link Classification#PREINTEGRATED} needs front-to-back
+ *                          or back-to-front with a 1D TF, no shading and no jitter
  */
 public record RenderSettings(
         CompositingMode mode,
@@ -56,7 +59,8 @@ public record RenderSettings(
         boolean projectionEarlyExit,
         Shading shading,
         Clipping clipping,
-        List<IsoSurface> isoSurfaces) {
+        List<IsoSurface> isoSurfaces,
+        Classification classification) {
     /** The default sampling step {@code s}, in voxels. */
     public static final double DEFAULT_STEP = 0.5;
     /** The default early-termination threshold. */
@@ -82,9 +86,12 @@ public record RenderSettings(
      * @param shading the shading, or null for none
      * @param clipping the crop box and clip planes
      * @param isoSurfaces the surfaces of {@link CompositingMode#ISO}
-     * @throws NullPointerException when the mode, background, camera, gradient source or clipping is null
+     * @param classification the composite's classification
+     * @throws NullPointerException when the mode, background, camera, gradient source, clipping or classification is
+     *         null
      * @throws IllegalArgumentException when a number lies outside its range, both TFs are set, a composite scheme
-     *         has no TF, a projection has a 2D TF, or iso has no (or too many) surfaces
+     *         has no TF, a projection has a 2D TF, iso has no (or too many) surfaces, or pre-integration is asked
+     *         for where it is not defined
      */
     public RenderSettings {
         Objects.requireNonNull(mode, "mode");
@@ -92,6 +99,7 @@ public record RenderSettings(
         Objects.requireNonNull(camera, "camera");
         Objects.requireNonNull(gradientSource, "gradientSource");
         Objects.requireNonNull(clipping, "clipping");
+        Objects.requireNonNull(classification, "classification");
         isoSurfaces = List.copyOf(isoSurfaces);
         if (!(step > 0) || Double.isInfinite(step)) {
             throw new IllegalArgumentException("step must be positive and finite, got " + step);
@@ -120,6 +128,17 @@ public record RenderSettings(
         }
         if (mode.isProjection() && transferFunction2D != null) {
             throw new IllegalArgumentException(mode.cliName() + " takes no 2D transfer function (none or a 1D one)");
+        }
+        if (classification == Classification.PREINTEGRATED) {
+            // the table integrates a 1D TF over a linear value: a gradient, a jittered end or a projection has none
+            if (mode != CompositingMode.FRONT_TO_BACK && mode != CompositingMode.BACK_TO_FRONT) {
+                throw new IllegalArgumentException(
+                        "--classification preintegrated applies to --mode ftb and btf, not " + mode.cliName());
+            }
+            if (transferFunction1D == null || shading != null || jitter) {
+                throw new IllegalArgumentException("--classification preintegrated needs a 1D transfer function"
+                        + " (--tf), no --tf2d, --shade or --jitter");
+            }
         }
     }
 
@@ -164,6 +183,11 @@ public record RenderSettings(
         return shading != null && !mode.isProjection();
     }
 
+    /** {@return whether the composite is pre-integrated ({@link Classification#PREINTEGRATED})} */
+    public boolean isPreIntegrated() {
+        return classification == Classification.PREINTEGRATED;
+    }
+
     /** {@return whether front-to-back may stop early: the threshold is below 1} */
     public boolean earlyTermination() {
         return ertThreshold < 1;
@@ -187,6 +211,7 @@ public record RenderSettings(
         private Shading shading;
         private Clipping clipping = Clipping.NONE;
         private List<IsoSurface> isoSurfaces = List.of();
+        private Classification classification = Classification.MIDPOINT;
 
         private Builder(int width, int height) {
             this.width = width;
@@ -212,6 +237,7 @@ public record RenderSettings(
             shading = s.shading;
             clipping = s.clipping;
             isoSurfaces = s.isoSurfaces;
+            classification = s.classification;
         }
 
         /**
@@ -389,6 +415,16 @@ public record RenderSettings(
         }
 
         /**
+         * Sets the composite's classification.
+         * @param classification midpoint (the default) or pre-integrated
+         * @return this builder
+         */
+        public Builder classification(Classification classification) {
+            this.classification = classification;
+            return this;
+        }
+
+        /**
          * {@return the settings}
          * @throws IllegalArgumentException when they do not fit together (see the record's constructor)
          */
@@ -411,7 +447,8 @@ public record RenderSettings(
                     projectionEarlyExit,
                     shading,
                     clipping,
-                    isoSurfaces);
+                    isoSurfaces,
+                    classification);
         }
     }
 }

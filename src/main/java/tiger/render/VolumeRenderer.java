@@ -53,6 +53,10 @@ public final class VolumeRenderer implements GLResource {
     private final Geometry triangle = Geometry.fullScreenTriangle();
     private final Framebuffer image = new Framebuffer("image", false, TextureFormat.RGBA32F, TextureFormat.RGBA32F);
     private final Texture2D transferFunction = new Texture2D("transferFunction");
+    private final Texture2D preIntegrated = new Texture2D("preIntegrated");
+    private PreIntegrationTable table; // the last pre-integrated frame's, kept while its TF and step stay
+    private PreIntegrationTable uploadedTable;
+    private TransferFunctionImage tableTf;
     private final Map<RaycastVariant, ShaderProgram> programs = new HashMap<>();
     private final Map<RaycastVariant, Pass> raycastPasses = new HashMap<>();
     private ValueRange maxGradientRange;
@@ -168,6 +172,7 @@ public final class VolumeRenderer implements GLResource {
         boolean composite = !s.mode().isProjection();
         boolean leapInProjection =
                 projectionLeaps && s.skipEmptySpace() && s.mode().isExtremeProjection();
+        if (s.isPreIntegrated()) preIntegrationTable(s.transferFunction1D(), s.step());
         int occupancyUpdates = s.skipEmptySpace() && composite
                 ? updateOccupancy(gl, s, tf, range)
                 : leapInProjection ? updateLeapBounds(gl, s.mode(), range) : 0;
@@ -253,6 +258,14 @@ public final class VolumeRenderer implements GLResource {
             uploadedTf = tf;
             tfUploads = 1;
         }
+        if (variant.preIntegrated()) {
+            if (table != uploadedTable) {
+                preIntegrated.loadRgba(gl, table.size(), table.size(), TextureFormat.RGBA32F, table.texels());
+                uploadedTable = table;
+            }
+            raycast.uniforms().setFloat("preIntegratedSize", table.size()).setFloat("preIntegratedStep", (float)
+                    table.step());
+        }
         return new FrameAccount(
                 effect.render(gl),
                 tfUploads,
@@ -314,8 +327,17 @@ public final class VolumeRenderer implements GLResource {
         return maxGradient;
     }
 
+    /** The table for {@code tf} at {@code step}, integrated again only when either changed since the last one. */
+    private void preIntegrationTable(TransferFunctionImage tf, double step) {
+        if (table == null || !tf.equals(tableTf) || table.step() != step) {
+            table = PreIntegrationTable.of(tf, step);
+            tableTf = tf;
+        }
+    }
+
     /**
-     * Recomputes the occupancy grid when the TF, its kind or the value range changed, and uploads it.
+     * Recomputes the occupancy grid when the TF, its kind, the classification or the value range changed, and
+     * uploads it.
      * @return 1 if it was recomputed, else 0
      */
     private int updateOccupancy(GL3ES3 gl, RenderSettings s, TransferFunctionImage tf, ValueRange range) {
@@ -325,13 +347,16 @@ public final class VolumeRenderer implements GLResource {
                 .filter(i -> i.colour().a() > 0)
                 .mapToDouble(IsoSurface::value)
                 .toArray();
-        List<Object> key = iso ? List.of(s.isoSurfaces(), range) : List.of(tf, range, twoD);
+        boolean pieces = s.isPreIntegrated();
+        List<Object> key = iso ? List.of(s.isoSurfaces(), range) : List.of(tf, range, twoD, pieces);
         if (key.equals(occupancyKey)) return 0;
         int margin = twoD ? BlockGrid.GRADIENT_MARGIN : BlockGrid.VALUE_MARGIN;
         BlockGrid blocks = blockGrids.computeIfAbsent(margin, m -> new BlockGrid(volume.volume(), m));
         occupancy = iso
                 ? Occupancy.ofIsoValues(blocks, volume.volume(), range, isoValues)
-                : new Occupancy(blocks, volume.volume(), range, tf, twoD, twoD ? maxGradient(range) : 0);
+                : pieces
+                        ? Occupancy.ofPreIntegrated(blocks, volume.volume(), range, tf, table)
+                        : new Occupancy(blocks, volume.volume(), range, tf, twoD, twoD ? maxGradient(range) : 0);
         ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount());
         for (byte b : occupancy.occupied()) texels.put((byte) (b == 0 ? 0 : 255));
         texels.flip();
@@ -564,6 +589,7 @@ public final class VolumeRenderer implements GLResource {
                     .input("volume", volume.texture());
             if (v.tf1D() || v.tf2D()) pass.input("transferFunction", transferFunction);
             if (v.precomputedGradient()) pass.input("gradients", gradients);
+            if (v.preIntegrated()) pass.input("preIntegrated", preIntegrated);
             if (v.emptySpaceSkipping()) {
                 pass.input("occupancy", v.mode().isExtremeProjection() ? leapBoundsTexture : occupancyTexture);
             }
@@ -692,6 +718,10 @@ public final class VolumeRenderer implements GLResource {
     public void dispose(GL3ES3 gl) {
         image.dispose(gl);
         transferFunction.dispose(gl);
+        preIntegrated.dispose(gl);
+        table = null;
+        uploadedTable = null;
+        tableTf = null;
         occupancyTexture.dispose(gl);
         leapBoundsTexture.dispose(gl);
         gradients.dispose(gl);

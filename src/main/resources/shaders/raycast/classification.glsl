@@ -79,3 +79,6 @@ float correctOpacity(float alpha, float exponent) {
     if (alpha >= 1.0) return 1.0;
     return 1.0 - pow(1.0 - alpha, exponent);
 }
+#ifdef PREINTEGRATED
+#include "raycast/classification/preintegrated.glsl"
+#endif

@@ -38,7 +38,7 @@ struct Ray {
     vec3 end;        // texture coordinate where the ray leaves the box
     int n;           // number of equal pieces
     float exponent;  // Delta' / delta, for opacity correction
-    float offset;    // j: 0.5 (midpoint rule) or the pixel's jitter
+    float offset;    // j: 0.5 (midpoint rule), the pixel's jitter, or 0 (pre-integration's ends)
     vec3 direction;  // direction in the box's frame, of unit length in the world (t is in world units)
 };
 
@@ -51,7 +51,11 @@ bool setUpRay(out Ray r) {
     r.end = vec3(0.0);
     r.n = 0;
     r.exponent = 1.0;
+#ifdef PREINTEGRATED
+    r.offset = 0.0; // samples at the pieces' ends (raycast/classification/preintegrated.glsl)
+#else
     r.offset = 0.5;
+#endif
     r.direction = vec3(0.0, 0.0, -1.0);
     vec2 ndc = gl_FragCoord.xy / viewportSize * 2.0 - 1.0;
     // The ray is measured from where it crosses the plane through the look-at point, near the box: t values there

@@ -26,7 +26,9 @@ void main() {
         vec3 p = samplePoint(r, k);
 #ifdef EMPTY_SPACE_SKIPPING
         if (walkStep > 0 ? k >= lookAgain : k <= lookAgain) { // the occupancy is looked up once per block the ray enters
-#ifdef PROJECTION_LEAPS
+#if defined(PREINTEGRATED)
+            ivec2 go = pieceLeap(r, k, walkStep);
+#elif defined(PROJECTION_LEAPS)
             ivec2 go = leap(r, k, p, walkStep, leapBound(c)); // the projection's value so far decides
 #else
             ivec2 go = leap(r, k, p, walkStep);

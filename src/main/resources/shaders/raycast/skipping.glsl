@@ -60,3 +60,16 @@ ivec2 leap(Ray r, int k, vec3 p, int step) {
 #endif
     return ivec2(occupied ? k : past, past);
 }
+
+#ifdef PREINTEGRATED
+// The leap of pre-integrated piece k (from sample k to k + 1), decided at the end the walk enters it by (k forwards,
+// k + 1 backwards): the pieces with both ends in that end's empty block add nothing, since the value between their
+// ends stays within the block's range and the occupancy was widened to the table nodes around it; the piece that
+// leaves the block is taken. As leap: x the next piece to take, y the piece where the walk looks again.
+ivec2 pieceLeap(Ray r, int k, int step) {
+    int entry = step > 0 ? k : k + 1;
+    ivec2 go = leap(r, entry, samplePoint(r, entry), step);
+    int next = go.y - (step > 0 ? 1 : 0);
+    return ivec2(go.x == entry ? k : next, next + step);
+}
+#endif

@@ -34,6 +34,7 @@ class RenderSettingsTest {
         assertNull(s.valueRange());
         assertEquals(GradientSource.SHADER, s.gradientSource());
         assertFalse(s.needsGradient());
+        assertEquals(Classification.MIDPOINT, s.classification());
         assertEquals(256, s.width());
         assertEquals(128, s.height());
     }
@@ -67,6 +68,26 @@ class RenderSettingsTest {
                         .mode(CompositingMode.AIP)
                         .transferFunction2D(TF)
                         .build());
+    }
+
+    /** Pre-integration is defined for ftb and btf with a 1D TF only; elsewhere the error names the options. */
+    @Test
+    void preIntegrationIsRefusedWhereItIsNotDefined() {
+        RenderSettings.Builder b =
+                RenderSettings.builder(4, 4).transferFunction1D(TF).classification(Classification.PREINTEGRATED);
+        assertTrue(b.build().isPreIntegrated());
+        assertTrue(b.mode(CompositingMode.BACK_TO_FRONT).build().isPreIntegrated());
+        for (RenderSettings.Builder wrong : new RenderSettings.Builder[] {
+            b.build().toBuilder().mode(CompositingMode.MIP),
+            b.build().toBuilder().shading(Shading.DEFAULT),
+            b.build().toBuilder().jitter(true),
+            b.build().toBuilder().transferFunction2D(TF)
+        }) {
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class, wrong::build);
+            assertTrue(e.getMessage().contains("--classification preintegrated"), e.getMessage());
+        }
+        assertEquals(Classification.PREINTEGRATED, Classification.parse("PreIntegrated"));
+        assertThrows(IllegalArgumentException.class, () -> Classification.parse("exact"));
     }
 
     @Test

@@ -26,7 +26,7 @@ import tiger.volume.Volume;
  * A frame is never another setting's picture. The renderer keeps a cached pass per shader variant, all drawing into
  * one target; rendering A, then B, then A again must give A's image the third time, bit for bit in float, for every
  * ordered pair of settings that differ in what selects a variant or its state: the scheme, 1D/2D/no TF, the TF as
- * pieces or as a texture, shading, jitter, empty-space skipping, the gradient source, the image size and the camera;
+ * pieces or as a texture, the classification and its table's TF and step, shading, jitter, empty-space skipping, the gradient source, the image size and the camera;
  * and opaque geometry on, off and redrawn.
  * Before the toolkit's pass rule asked who drew into the target last, AIP–MIP–AIP returned the MIP image.
  */
@@ -238,6 +238,20 @@ class StaleFrameGLTest {
                 "ftb other camera",
                 base.build().toBuilder()
                         .camera(Camera.defaults().withOrbit(75, -10, 2.5))
+                        .build());
+        s.put(
+                "ftb preintegrated",
+                base.build().toBuilder()
+                        .classification(Classification.PREINTEGRATED)
+                        .build());
+        // another TF and step: the table must be integrated again, and again for the first on the way back
+        s.put(
+                "btf preintegrated band step 1.5",
+                base.build().toBuilder()
+                        .mode(CompositingMode.BACK_TO_FRONT)
+                        .transferFunction1D(TransferFunctionPresets.middleBand().bake(256))
+                        .step(1.5)
+                        .classification(Classification.PREINTEGRATED)
                         .build());
         s.put(
                 "ftb other size",

@@ -5,8 +5,13 @@
 const int walkStep = 1;
 
 void addSample(inout Composite c, Ray r, int k, vec3 p) {
+#ifdef PREINTEGRATED
+    vec4 s = classifyPiece(c.carried, r, k, p, walkStep);
+    under(c.colour, c.alpha, s.rgb, s.a);
+#else
     vec4 s = classify(p, r.direction);
     under(c.colour, c.alpha, s.rgb, correctOpacity(s.a, r.exponent));
+#endif
 }
 
 bool compositeDone(Composite c) { return terminates(c.alpha); }
