@@ -12,6 +12,7 @@ import java.util.List;
 import java.util.Map;
 import org.jfree.data.xy.XYSeries;
 import org.jfree.data.xy.XYSeriesCollection;
+import tiger.render.Classification;
 import tiger.render.CompositingMode;
 import tiger.render.GradientSource;
 import tiger.render.ReferenceRenderer;
@@ -21,9 +22,9 @@ import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 
 /**
- * Study 2, run time against error: each scheme on the Marschner–Lobb signal and on real data, sweeping the step
- * and, one at a time from full precision, the precision choices the renderer offers (jitter, an 8-bit texture, a
- * precomputed gradient for the 2D TF). The error is against the CPU reference at step 1/16 voxel with the same
+ * Study 2, run time against error: each scheme on the Marschner–Lobb signal and on real data with the thesis's four
+ * TFs, sweeping the step and, one at a time from full precision, the precision choices the renderer offers (jitter,
+ * an 8-bit texture, a precomputed gradient for the 2D TF) and pre-integrated classification for the 1D TFs. The error is against the CPU reference at step 1/16 voxel with the same
  * scheme and TF (docs/rendering.md section 6: the error against the continuous integral). That reference costs
  * seconds per image on two cores, so this study renders small images. It checks that the error falls as the
  * step shrinks, plots frame time against error with each case's Pareto front, and recommends the cheapest
@@ -45,7 +46,8 @@ final class ErrorStudy implements Study {
         FULL("full", "full-precision texture, gradient in the shader, no jitter"),
         JITTER("jitter", "jitter on"),
         EIGHT_BIT("8-bit", "8-bit texture"),
-        PRECOMPUTED("precomputed", "precomputed gradient texture");
+        PRECOMPUTED("precomputed", "precomputed gradient texture"),
+        PREINTEGRATED("preintegrated", "pre-integrated classification");
         final String id, description;
 
         Precision(String id, String description) {
@@ -54,7 +56,7 @@ final class ErrorStudy implements Study {
         }
 
         boolean appliesTo(BenchTransferFunction tf) {
-            return this != PRECOMPUTED || tf.twoD();
+            return this == PRECOMPUTED ? tf.twoD() : this != PREINTEGRATED || !tf.twoD();
         }
     }
 
@@ -68,6 +70,10 @@ final class ErrorStudy implements Study {
                     .jitter(precision == Precision.JITTER)
                     .gradientSource(
                             precision == Precision.PRECOMPUTED ? GradientSource.PRECOMPUTED : GradientSource.SHADER)
+                    .classification(
+                            precision == Precision.PREINTEGRATED
+                                    ? Classification.PREINTEGRATED
+                                    : Classification.MIDPOINT)
                     .build();
         }
 
@@ -95,9 +101,7 @@ final class ErrorStudy implements Study {
         boolean quick = run.profile().quick();
         int size = quick ? 64 : 128;
         Orbit orbit = Orbit.ring(quick ? 1 : 2);
-        List<BenchTransferFunction> tfs = List.of(
-                BenchTransferFunction.thesis().get(0),
-                BenchTransferFunction.thesis().get(3));
+        List<BenchTransferFunction> tfs = BenchTransferFunction.thesis();
         List<Dataset> datasets = new ArrayList<>(List.of(run.datasets().marschnerLobb()));
         datasets.addAll(run.datasets().real(quick ? List.of("engine") : List.of("engine", "cthead")));
 
@@ -106,7 +110,8 @@ final class ErrorStudy implements Study {
         report.paragraph("Images of " + size + "×" + size + " (small, because the CPU reference at step 1/16 takes "
                 + "seconds per image), " + orbit.size() + " camera position(s) for the error and the timing, "
                 + run.profile().repetitions() + " repetition(s). TFs: "
-                + tfs.get(0).title() + " and " + tfs.get(1).title()
+                + tfs.get(0).title() + ", " + tfs.get(1).title()
+                + ", " + tfs.get(2).title() + ", " + tfs.get(3).title()
                 + ". Precision choices, each alone from the first: "
                 + String.join(
                         "; ",
@@ -372,7 +377,8 @@ final class ErrorStudy implements Study {
                 // a label only where it cannot overlap the last one: 20% further in time or 50% lower in error
                 boolean apart =
                         r.ms.median() > LABEL_GAP_MS * labelledMs || r.error.rmse() * LABEL_GAP_ERROR < labelledRmse;
-                labels.add(apart ? r.c.scheme().cliName() + " " + r.c.step() : "");
+                String pre = r.c.precision() == Precision.PREINTEGRATED ? " pre" : "";
+                labels.add(apart ? r.c.scheme().cliName() + " " + r.c.step() + pre : "");
                 if (apart) {
                     labelledMs = r.ms.median();
                     labelledRmse = r.error.rmse();
@@ -389,6 +395,6 @@ final class ErrorStudy implements Study {
                         front,
                         labels),
                 dataset + ", " + tf.title() + ": every scheme × step × precision; the front's points are labelled "
-                        + "with scheme and step (voxels)");
+                        + "with scheme and step (voxels), \"pre\" where pre-integrated");
     }
 }

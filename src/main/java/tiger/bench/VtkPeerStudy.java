@@ -11,6 +11,8 @@ import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import javax.imageio.ImageIO;
+import tiger.bench.EqualErrorStep.Setting;
+import tiger.render.Classification;
 import tiger.render.CompositingMode;
 import tiger.render.ReferenceRenderer;
 import tiger.render.RenderSettings;
@@ -25,7 +27,8 @@ import tiger.volume.ValueRange;
  * Error first, once per scene: each VTK mapper's discretization error is its image at the study's step
  * ({@value #STEP} voxel) against its own image at step 1/16 (docs/rendering.md section 6, measured on VTK as on
  * Tiger); Tiger DVR's error at each step of a ladder is against the float64 reference at step 1/16, and Tiger DVR
- * is timed at the coarsest step within the fixed-point mapper's error ({@link EqualErrorStep}). The images at step
+ * is timed at the cheapest setting, classification × step, within the fixed-point mapper's error
+ * ({@link EqualErrorStep}). The images at step
  * 1/16 cost minutes on two cores, so they are made at a smaller size than the timed frames and kept in
  * {@value #CACHE} between runs ({@link ImageCache}), keyed by scene, size and TF.
  * <p>
@@ -65,23 +68,30 @@ final class VtkPeerStudy implements Study {
             return ValueRange.of(dataset.volume());
         }
 
-        RenderSettings settings(int size, double step) {
+        RenderSettings settings(int size, Setting setting) {
             return tf.applyTo(RenderSettings.builder(size, size))
                     .mode(CompositingMode.FRONT_TO_BACK)
-                    .step(step)
+                    .step(setting.step())
+                    .classification(setting.classification())
                     .valueRange(range())
                     .build();
         }
     }
 
     /**
-     * A scene's errors (in 1/255): each VTK mapper's at {@link #STEP}, Tiger DVR's per ladder step, and VTK's two
-     * images at step 1/16 against each other (how far apart the limits the mappers converge to are).
+     * A scene's errors (in 1/255): each VTK mapper's at {@link #STEP}, Tiger DVR's per classification and ladder
+     * step, and VTK's two images at step 1/16 against each other (how far apart the limits the mappers converge to
+     * are).
      */
-    private record Errors(Map<String, ImageError> vtk, Map<Double, ImageError> tiger, ImageError vtkLimits) {
+    private record Errors(Map<String, ImageError> vtk, Map<Setting, ImageError> tiger, ImageError vtkLimits) {
         Optional<EqualErrorStep.Choice> choice() {
-            return EqualErrorStep.coarsestWithin(tiger, vtk.get(FIXED));
+            return EqualErrorStep.cheapestWithin(tiger, vtk.get(FIXED));
         }
+    }
+
+    /** The midpoint rule at {@code step}, the contract's default classification. */
+    private static Setting midpoint(double step) {
+        return new Setting(Classification.MIDPOINT, step);
     }
 
     /**
@@ -191,7 +201,8 @@ final class VtkPeerStudy implements Study {
             Optional<EqualErrorStep.Choice> choice,
             Table frames)
             throws Exception {
-        double step = choice.map(EqualErrorStep.Choice::step).orElse(LADDER.get(0));
+        Setting setting = choice.map(EqualErrorStep.Choice::setting).orElse(midpoint(LADDER.get(0)));
+        double step = setting.step();
         List<PeerRound> rounds = new ArrayList<>();
         String peerMachine = "";
         for (int round = 0; round < plan.rounds(); round++) {
@@ -204,7 +215,7 @@ final class VtkPeerStudy implements Study {
                 Path picture = report.file(scene.id() + "-" + renderer + ".png");
                 List<Double> ms;
                 if (arm == 0) {
-                    ms = tiger(run, scene, plan, step, round == 0 ? picture : null);
+                    ms = tiger(run, scene, plan, setting, round == 0 ? picture : null);
                 } else {
                     VtkPeer.Request request =
                             new VtkPeer.Request(ARMS.get(arm), plan.timeSize(), STEP, plan.frames(), plan.warmUp());
@@ -224,7 +235,9 @@ final class VtkPeerStudy implements Study {
                             + result.get("gl_version").getAsString();
                 }
                 for (int f = 0; f < ms.size(); f++) {
-                    frames.row(scene.id(), round + 1, renderer, arm == 0 ? step : STEP, f, ms.get(f));
+                    String name =
+                            arm == 0 ? renderer + " " + setting.classification().cliName() : renderer;
+                    frames.row(scene.id(), round + 1, name, arm == 0 ? step : STEP, f, ms.get(f));
                 }
                 medians[arm] = Spread.of(
                                 ms.stream().mapToDouble(Double::doubleValue).toArray())
@@ -253,7 +266,7 @@ final class VtkPeerStudy implements Study {
         BufferedImage reference = cache.get(tag + "-reference", () -> {
             run.log("vtk: " + scene.title() + ", the CPU reference at step 1/16, " + size + "²");
             return new ReferenceRenderer(scene.dataset().volume())
-                    .render(scene.settings(size, REFERENCE_STEP))
+                    .render(scene.settings(size, midpoint(REFERENCE_STEP)))
                     .toImage();
         });
         Map<String, ImageError> vtk = new LinkedHashMap<>();
@@ -268,13 +281,16 @@ final class VtkPeerStudy implements Study {
             vtk.put(mapper, ImageError.between(coarse, fine));
             limits.put(mapper, fine);
         }
-        Map<Double, ImageError> tiger = run.onGl(gl -> {
+        Map<Setting, ImageError> tiger = run.onGl(gl -> {
             GpuScene gpu = GpuScene.upload(gl, scene.dataset().volume(), false);
             try {
-                Map<Double, ImageError> ladder = new LinkedHashMap<>();
-                for (double step : LADDER) {
-                    gpu.renderer().render(gl, scene.settings(size, step));
-                    ladder.put(step, ImageError.between(gpu.renderer().image(gl), reference));
+                Map<Setting, ImageError> ladder = new LinkedHashMap<>();
+                for (Classification c : Classification.values()) {
+                    for (double step : LADDER) {
+                        Setting setting = new Setting(c, step);
+                        gpu.renderer().render(gl, scene.settings(size, setting));
+                        ladder.put(setting, ImageError.between(gpu.renderer().image(gl), reference));
+                    }
                 }
                 return ladder;
             } finally {
@@ -297,11 +313,11 @@ final class VtkPeerStudy implements Study {
         return image;
     }
 
-    /** Tiger DVR's frame times over the orbit at {@code step}, writing the first position's picture if asked. */
-    private static List<Double> tiger(BenchRun run, Scene scene, Plan plan, double step, Path picture)
+    /** Tiger DVR's frame times over the orbit at {@code setting}, writing the first position's picture if asked. */
+    private static List<Double> tiger(BenchRun run, Scene scene, Plan plan, Setting setting, Path picture)
             throws Exception {
         Orbit orbit = Orbit.ring(plan.frames());
-        RenderSettings settings = scene.settings(plan.timeSize(), step);
+        RenderSettings settings = scene.settings(plan.timeSize(), setting);
         return run.onGl(gl -> {
             GpuScene gpu = GpuScene.upload(gl, scene.dataset().volume(), false);
             try {
@@ -324,10 +340,12 @@ final class VtkPeerStudy implements Study {
     private static String describe(List<Scene> scenes, Plan plan, String peerMachine) {
         return "Composite, the contract's camera (elevation 20°, distance 3 × the largest extent, 30° field of view). "
                 + "Errors at " + plan.errorSize() + "×" + plan.errorSize() + " at azimuth 30°: each VTK mapper's "
-                + "image at step " + STEP + " voxel against its own at step 1/16, Tiger DVR's at each step of "
-                + LADDER + " against the float64 CPU reference at step 1/16; Tiger DVR is timed at the coarsest "
-                + "step whose RMSE and max are both within the fixed-point mapper's (the finest step where none "
-                + "is); the images at step 1/16 come from " + CACHE + " where an earlier run left them. Times at "
+                + "image at step " + STEP + " voxel against its own at step 1/16, Tiger DVR's with each "
+                + "classification (midpoint, pre-integrated) at each step of " + LADDER + " against the float64 "
+                + "CPU reference at step 1/16; Tiger DVR is timed at the cheapest setting whose RMSE and max are "
+                + "both within the fixed-point mapper's: the coarsest step, the midpoint rule at a tie (the "
+                + "finest midpoint step where none is); the images at step 1/16 come from " + CACHE
+                + " where an earlier run left them. Times at "
                 + plan.timeSize() + "×" + plan.timeSize() + " over " + plan.frames() + " azimuths 360/"
                 + plan.frames() + "° apart after " + plan.warmUp() + " warm-up frame(s), in " + plan.rounds()
                 + " round(s) per scene, every other round in reverse order; wall clock to glFinish, median of the "
@@ -343,38 +361,41 @@ final class VtkPeerStudy implements Study {
                 "VTK fixed RMSE (max)",
                 "VTK GPU RMSE (max)",
                 "Tiger at step " + STEP,
-                "Tiger step chosen",
+                "Tiger setting chosen",
                 "Tiger there",
                 "VTK fixed vs GPU at 1/16");
         errors.forEach((scene, e) -> table.row(
                 scene.title(),
                 describe(e.vtk.get(FIXED)),
                 describe(e.vtk.get(GPU)),
-                describe(e.tiger.get(STEP)),
-                e.choice().map(c -> String.valueOf(c.step())).orElse("none within"),
+                describe(e.tiger.get(midpoint(STEP))),
+                e.choice().map(c -> c.setting().label()).orElse("none within"),
                 e.choice().map(c -> describe(c.error())).orElse(""),
                 describe(e.vtkLimits)));
         return table;
     }
 
-    /** Tiger DVR's error at every step of the ladder. */
+    /** Tiger DVR's error with each classification at every step of the ladder. */
     private static Table ladderTable(Map<Scene, Errors> errors) {
-        List<String> header = new ArrayList<>(List.of("scene"));
+        List<String> header = new ArrayList<>(List.of("scene", "classification"));
         LADDER.forEach(s -> header.add("step " + s));
         Table table = new Table(header.toArray(String[]::new));
         errors.forEach((scene, e) -> {
-            List<Object> row = new ArrayList<>(List.of(scene.title()));
-            LADDER.forEach(s -> row.add(describe(e.tiger.get(s))));
-            table.row(row.toArray());
+            for (Classification c : Classification.values()) {
+                List<Object> row = new ArrayList<>(List.of(scene.title(), c.cliName()));
+                LADDER.forEach(s -> row.add(describe(e.tiger.get(new Setting(c, s)))));
+                table.row(row.toArray());
+            }
         });
         return table;
     }
 
     private static Table errorCsv(Map<Scene, Errors> errors) {
-        Table csv = new Table("scene", "renderer", "step_voxels", "rmse_255", "max_255");
+        Table csv = new Table("scene", "renderer", "classification", "step_voxels", "rmse_255", "max_255");
         errors.forEach((scene, e) -> {
-            e.vtk.forEach((mapper, error) -> csv.row(scene.id(), "vtk-" + mapper, STEP, error.rmse(), error.max()));
-            e.tiger.forEach((step, error) -> csv.row(scene.id(), "tiger", step, error.rmse(), error.max()));
+            e.vtk.forEach((mapper, error) -> csv.row(scene.id(), "vtk-" + mapper, "", STEP, error.rmse(), error.max()));
+            e.tiger.forEach((s, error) ->
+                    csv.row(scene.id(), "tiger", s.classification().cliName(), s.step(), error.rmse(), error.max()));
         });
         return csv;
     }
