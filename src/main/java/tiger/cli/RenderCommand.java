@@ -13,6 +13,7 @@ import tiger.math.Rgb;
 import tiger.math.Rgba;
 import tiger.math.Vec3;
 import tiger.render.BrickedVolume;
+import tiger.render.Classification;
 import tiger.render.ClipPlane;
 import tiger.render.Clipping;
 import tiger.render.CompositingMode;
@@ -46,6 +47,7 @@ final class RenderCommand implements Command {
                 + "           [--iso VALUE R G B A]...\n"
                 + "           [--gradient shader|precomputed] --size W H [--azimuth A --elevation B --distance D]\n"
                 + "           [--fov DEG | --ortho HEIGHT] [--step S] [--ert T] [--jitter] [--shade] [--range LO HI]\n"
+                + "           [--classification midpoint|preintegrated]\n"
                 + "           [--background R G B] [--crop X0 X1 Y0 Y1 Z0 Z1] [--clip NX NY NZ E]... [--reference] [--frames N]\n"
                 + "           [--gpu-budget MIB]\n"
                 + "           --out FILE.png\n"
@@ -55,7 +57,9 @@ final class RenderCommand implements Command {
                 + "  z anterior, so azimuth 0 is the front view (the crop box still counts the file's voxels);\n"
                 + "  --mode iso shows up to 4 isosurfaces, each --iso at a normalized VALUE in [0, 1] with colour and opacity;\n"
                 + "  a volume larger than GL_MAX_3D_TEXTURE_SIZE on an axis or than --gpu-budget (default 1024 MiB) renders\n"
-                + "  as bricks, of the finest level that fits";
+                + "  as bricks, of the finest level that fits\n"
+                + "  --classification preintegrated (ftb, btf with a 1D TF, no --shade or --jitter) integrates each step's\n"
+                + "  colour and opacity between its two ends, more accurate than the midpoint rule at the same --step";
     }
 
     @Override
@@ -143,6 +147,7 @@ final class RenderCommand implements Command {
         b.step(args.number("step", RenderSettings.DEFAULT_STEP));
         b.ertThreshold(args.number("ert", RenderSettings.DEFAULT_ERT_THRESHOLD));
         b.jitter(args.flag("jitter"));
+        b.classification(Classification.parse(args.string("classification", "midpoint")));
         if (args.flag("shade")) b.shading(Shading.DEFAULT);
         List<String> range = args.values("range", 2, 2);
         if (range != null)
@@ -208,6 +213,7 @@ final class RenderCommand implements Command {
         o.addProperty("step", s.step());
         o.addProperty("ert", s.ertThreshold());
         o.addProperty("jitter", s.jitter());
+        o.addProperty("classification", s.classification().cliName());
         o.addProperty("shading", s.isShaded());
         o.addProperty("tf", s.transferFunction2D() != null ? "2D" : s.transferFunction1D() != null ? "1D" : "none");
         o.addProperty("gradient", s.gradientSource().cliName());

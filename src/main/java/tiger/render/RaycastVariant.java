@@ -15,6 +15,7 @@ import java.util.Map;
  * @param tfPieces the composite's 1D TF as this many linear pieces ({@link #PIECE_COUNTS}), or 0 for its texture
  * @param oriented whether the volume's box is placed by its affine ({@link VolumeBox#oriented()})
  * @param bricked whether the volume is sampled through bricks ({@link SampledVolume#bricked()})
+ * @param preIntegrated whether the composite reads its pieces from a {@link PreIntegrationTable} (no TF lookup)
  */
 record RaycastVariant(
         CompositingMode mode,
@@ -31,7 +32,8 @@ record RaycastVariant(
         boolean geometry,
         boolean statistics,
         boolean oriented,
-        boolean bricked) {
+        boolean bricked,
+        boolean preIntegrated) {
     /**
      * The piece counts a shader is compiled for; a TF with fewer pieces pads to the next, so that dragging or
      * adding a control point rarely compiles a new variant. Beyond the last the texture fetch is cheaper. On
@@ -54,7 +56,7 @@ record RaycastVariant(
         boolean composite = !s.mode().isProjection();
         int padded = 0;
         int most = composite && skipEmptySpace ? MAX_PIECES_WHEN_SKIPPING : maxPieces();
-        if (composite && tfPieces > 0 && tfPieces <= most) {
+        if (composite && !s.isPreIntegrated() && tfPieces > 0 && tfPieces <= most) {
             for (int count : PIECE_COUNTS) {
                 if (tfPieces <= count) {
                     padded = count;
@@ -77,7 +79,8 @@ record RaycastVariant(
                 false,
                 false,
                 oriented,
-                false);
+                false,
+                s.isPreIntegrated());
     }
 
     /**
@@ -101,7 +104,8 @@ record RaycastVariant(
                 geometry,
                 statistics,
                 oriented,
-                bricked);
+                bricked,
+                preIntegrated);
     }
 
     /** The most pieces any variant evaluates. */
@@ -132,6 +136,7 @@ record RaycastVariant(
         if (statistics) d.put("RAY_STATISTICS", "1");
         if (oriented) d.put("ORIENTED", "1");
         if (bricked) d.put("BRICKED", "1");
+        if (preIntegrated) d.put("PREINTEGRATED", "1");
         return d;
     }
 }
