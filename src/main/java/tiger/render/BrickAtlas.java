@@ -16,16 +16,14 @@ import tiger.volume.brick.BrickLayout;
  */
 final class BrickAtlas implements GLResource {
     private final BrickLayout layout;
-    private final TexelEncoding encoding;
-    private final int[] slots; // along each axis
+    private TexelEncoding encoding;
+    private int[] slots; // along each axis
     private final Texture3D texture = new Texture3D("brickAtlas");
     private ByteBuffer converted; // one slot's texels, reused
 
-    /** An atlas of at least {@code capacity} slots arranged as {@link #arrangement} says; {@link #allocate} makes it. */
-    BrickAtlas(BrickLayout layout, TexelEncoding encoding, int[] slots) {
+    /** An atlas of {@code layout}'s slots; {@link #allocate} makes its texture. */
+    BrickAtlas(BrickLayout layout) {
         this.layout = layout;
-        this.encoding = encoding;
-        this.slots = slots.clone();
     }
 
     /**
@@ -54,8 +52,14 @@ final class BrickAtlas implements GLResource {
         return (long) slots[0] * slots[1] * slots[2] * layout.slotTexels();
     }
 
-    /** Allocates the texture, its slots undefined until uploaded. */
-    void allocate(GL3ES3 gl) {
+    /**
+     * Allocates the texture (again: the same texture object, so passes reading it stay valid) for {@code slots}
+     * along each axis ({@link #arrangement}) in {@code encoding}, its slots undefined until uploaded.
+     */
+    void allocate(GL3ES3 gl, TexelEncoding encoding, int[] slots) {
+        if (encoding != this.encoding) converted = null;
+        this.encoding = encoding;
+        this.slots = slots.clone();
         texture.loadData(
                 gl,
                 slots[0] * layout.slotSize(0),
@@ -64,9 +68,9 @@ final class BrickAtlas implements GLResource {
                 encoding.format());
     }
 
-    /** {@return the number of slots} */
+    /** {@return the number of slots, 0 before {@link #allocate}} */
     int capacity() {
-        return slots[0] * slots[1] * slots[2];
+        return slots == null ? 0 : slots[0] * slots[1] * slots[2];
     }
 
     /**
@@ -115,5 +119,6 @@ final class BrickAtlas implements GLResource {
     @Override
     public void dispose(GL3ES3 gl) {
         texture.dispose(gl);
+        slots = null;
     }
 }

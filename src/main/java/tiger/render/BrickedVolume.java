@@ -2,23 +2,32 @@ package tiger.render;
 
 import com.jogamp.opengl.GL3ES3;
 import java.nio.ByteBuffer;
-import java.nio.ByteOrder;
+import java.util.List;
+import java.util.Locale;
 import tiger.core.Pass;
 import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
 import tiger.core.Uniforms;
+import tiger.math.Mat4;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
+import tiger.volume.VolumeException;
+import tiger.volume.VoxelType;
+import tiger.volume.brick.BrickFeed;
 import tiger.volume.brick.BrickKey;
 import tiger.volume.brick.BrickLayout;
+import tiger.volume.brick.SynchronousBrickFeed;
 import tiger.volume.brick.VolumeBrickSource;
 
 /**
  * A volume the ray caster samples as bricks ({@link BrickLayout}) from a {@link BrickAtlas} through a {@link
- * PageTable}, for volumes larger than {@code GL_MAX_3D_TEXTURE_SIZE} on an axis or than the GPU budget: the levels
- * of a {@link VolumeBrickSource}, every brick of one level resident, the finest level whose bricks fit the budget
- * and the texture size limit. At level 0 the image is the one-texture image up to the rounding of the atlas's
- * texture coordinates; at a coarser level it is the image of that level's grid. GL calls on the GL thread.
+ * PageTable}, for volumes larger than {@code GL_MAX_3D_TEXTURE_SIZE} on an axis or than the GPU budget. Two ways to
+ * fill it: {@link #upload} makes every brick of one level resident (the finest that fits, or the one asked for);
+ * {@link #stream} keeps the coarsest level resident and, before each frame ({@link #prepareFrame}), uploads the
+ * bricks the view needs ({@link BrickSelection}) from a {@link BrickFeed} within a byte budget per frame, each
+ * sample taking the level its footprint picks ({@link LevelOfDetail}) or the next coarser one resident. At level 0
+ * the image is the one-texture image up to the rounding of the atlas's texture coordinates; at a coarser level it
+ * is the image of that level's grid. GL calls on the GL thread.
  */
 public final class BrickedVolume implements SampledVolume {
     /** The GPU memory the bricks may take unless told otherwise: 1 GiB. */
@@ -30,13 +39,19 @@ public final class BrickedVolume implements SampledVolume {
     private final VolumeBrickSource source;
     private final BrickLayout layout;
     private final long budget;
-    private BrickAtlas atlas;
     private final PageTable pages;
-    private int level = -1; // the resident level
+    private final BrickAtlas atlas;
+    private int finest = -1, coarsest = -1; // the levels the shader may sample
+    private double levelBias = LevelOfDetail.FULL_DETAIL;
+    // streaming only
+    private BrickFeed feed;
+    private BrickResidency residency;
+    private long frameBytes;
+    private int pending;
 
     /**
      * Bricks of {@code payload} voxels an axis for {@code volume}, within {@code gpuBudgetBytes} of texture memory;
-     * {@link #upload} sends them.
+     * {@link #upload} or {@link #stream} sends them.
      * @param volume the volume
      * @param payload the bricks' payload {@code P} ({@link BrickLayout#DEFAULT_PAYLOAD})
      * @param gpuBudgetBytes the texture memory the bricks may take
@@ -51,6 +66,7 @@ public final class BrickedVolume implements SampledVolume {
         layout = BrickLayout.of(source, payload);
         budget = gpuBudgetBytes;
         pages = new PageTable(layout);
+        atlas = new BrickAtlas(layout);
     }
 
     /**
@@ -61,14 +77,19 @@ public final class BrickedVolume implements SampledVolume {
      * @param budget the texture memory the atlas may take
      * @param maxSize {@code GL_MAX_3D_TEXTURE_SIZE}
      */
-    static int finestLevelThatFits(BrickLayout layout, tiger.volume.VoxelType type, long budget, int maxSize) {
+    static int finestLevelThatFits(BrickLayout layout, VoxelType type, long budget, int maxSize) {
         for (int l = 0; l < layout.levelCount(); l++) {
-            int[] slots = BrickAtlas.arrangement(layout, layout.brickCount(l), maxSize);
-            if (slots == null) continue;
-            long texels = BrickAtlas.texels(layout, slots);
-            if (texels * VolumeTexture.defaultFormat(type, texels).bytesPerTexel() <= budget) return l;
+            if (bytesFor(layout, type, layout.brickCount(l), maxSize) <= budget) return l;
         }
         return -1;
+    }
+
+    /** The bytes an atlas of {@code count} slots takes, or MAX_VALUE when one texture cannot hold them. */
+    private static long bytesFor(BrickLayout layout, VoxelType type, long count, int maxSize) {
+        int[] slots = BrickAtlas.arrangement(layout, count, maxSize);
+        if (slots == null) return Long.MAX_VALUE;
+        long texels = BrickAtlas.texels(layout, slots);
+        return texels * VolumeTexture.defaultFormat(type, texels).bytesPerTexel();
     }
 
     /**
@@ -78,19 +99,21 @@ public final class BrickedVolume implements SampledVolume {
      */
     public void upload(GL3ES3 gl) {
         int l = finestLevelThatFits(layout, volume.type(), budget, Texture3D.maxSize(gl));
-        if (l < 0) {
-            long slot = layout.slotTexels()
-                    * VolumeTexture.defaultFormat(volume.type(), 1).bytesPerTexel();
-            int coarsest = layout.levelCount() - 1;
-            throw new IllegalArgumentException(volume + " does not fit the GPU budget of " + mib(budget)
-                    + " even as bricks: its coarsest level needs " + layout.brickCount(coarsest) + " bricks of "
-                    + mib(slot) + " each; raise the GPU budget (--gpu-budget MIB)");
-        }
+        if (l < 0) throw tooSmall();
         upload(gl, l);
     }
 
+    private IllegalArgumentException tooSmall() {
+        long slot = layout.slotTexels()
+                * VolumeTexture.defaultFormat(volume.type(), 1).bytesPerTexel();
+        int last = layout.levelCount() - 1;
+        return new IllegalArgumentException(volume + " does not fit the GPU budget of " + mib(budget)
+                + " even as bricks: its coarsest level needs " + layout.brickCount(last) + " bricks of " + mib(slot)
+                + " each; raise the GPU budget (--gpu-budget MIB)");
+    }
+
     private static String mib(long bytes) {
-        return String.format(java.util.Locale.ROOT, "%.1f MiB", bytes / 1048576.0);
+        return String.format(Locale.ROOT, "%.1f MiB", bytes / 1048576.0);
     }
 
     /**
@@ -100,35 +123,121 @@ public final class BrickedVolume implements SampledVolume {
      */
     public void upload(GL3ES3 gl, int level) {
         int count = layout.brickCount(level);
-        int[] slots = BrickAtlas.arrangement(layout, count, Texture3D.maxSize(gl));
-        if (slots == null) {
-            throw new IllegalArgumentException(
-                    "level " + level + " of " + volume + " has more bricks (" + count + ") than one 3D texture holds");
-        }
-        TextureFormat format = VolumeTexture.defaultFormat(volume.type(), BrickAtlas.texels(layout, slots));
-        if (atlas != null) atlas.dispose(gl);
-        pages.clear();
-        atlas = new BrickAtlas(layout, new TexelEncoding(volume, format), slots);
-        atlas.allocate(gl);
-        int[] size = layout.boxSize();
-        ByteBuffer box = ByteBuffer.allocateDirect(
-                        Math.toIntExact(layout.slotTexels() * volume.type().bytes()))
-                .order(ByteOrder.LITTLE_ENDIAN);
+        allocate(gl, count);
+        SynchronousBrickFeed all = new SynchronousBrickFeed(source, layout);
         for (int i = 0; i < count; i++) {
             BrickKey key = layout.key(level, i);
-            box.clear();
-            source.read(level, layout.origin(key), size, box);
-            atlas.upload(gl, i, box);
+            atlas.upload(gl, i, read(all, key));
             pages.set(key, i);
         }
         pages.upload(gl);
-        this.level = level;
+        finest = coarsest = level;
+        feed = null;
+        residency = null;
     }
 
-    /** {@return the level whose bricks are resident, -1 before an upload} */
+    /**
+     * Streams from now on: an atlas of as many slots as the budget holds (at most every brick of every level), the
+     * coarsest level uploaded now and kept, and before each frame the bricks the view needs, nearest first, taken
+     * from {@code feed} as far as {@code frameBytes} of uploads allow.
+     * @param gl the context's GL, current on this thread
+     * @param feed where brick data comes from; it must not block
+     * @param frameBytes the bytes of brick data one frame may upload (at least one brick goes each frame)
+     * @param bias the level-of-detail bias ({@link LevelOfDetail}); negative infinity keeps level 0 everywhere
+     * @throws IllegalArgumentException when the budget cannot hold the coarsest level
+     */
+    public void stream(GL3ES3 gl, BrickFeed feed, long frameBytes, double bias) {
+        int maxSize = Texture3D.maxSize(gl);
+        int last = layout.levelCount() - 1;
+        long all = 0;
+        for (int l = 0; l <= last; l++) all += layout.brickCount(l);
+        long count = all;
+        while (count > layout.brickCount(last) && bytesFor(layout, volume.type(), count, maxSize) > budget) {
+            count = Math.max(layout.brickCount(last), count * 7 / 8);
+        }
+        if (bytesFor(layout, volume.type(), count, maxSize) > budget) throw tooSmall();
+        allocate(gl, (int) count);
+        residency = new BrickResidency(atlas.capacity(), last);
+        residency.beginFrame(List.of());
+        for (int i = 0; i < layout.brickCount(last); i++) {
+            BrickKey key = layout.key(last, i);
+            int slot = residency.place(key).slot();
+            atlas.upload(gl, slot, read(new SynchronousBrickFeed(source, layout), key));
+            pages.set(key, slot);
+        }
+        pages.upload(gl);
+        this.feed = feed;
+        this.frameBytes = frameBytes;
+        levelBias = bias;
+        finest = 0;
+        coarsest = last;
+    }
+
+    private void allocate(GL3ES3 gl, int count) {
+        int[] slots = BrickAtlas.arrangement(layout, count, Texture3D.maxSize(gl));
+        if (slots == null) {
+            throw new IllegalArgumentException(volume + ": " + count + " bricks are more than one 3D texture holds");
+        }
+        TextureFormat format = VolumeTexture.defaultFormat(volume.type(), BrickAtlas.texels(layout, slots));
+        pages.clear();
+        atlas.allocate(gl, new TexelEncoding(volume, format), slots);
+    }
+
+    private static ByteBuffer read(BrickFeed feed, BrickKey key) {
+        try {
+            return feed.poll(key);
+        } catch (VolumeException e) {
+            throw new IllegalStateException(e.getMessage(), e);
+        }
+    }
+
+    /** Streaming: selects the bricks {@code s}'s view needs and uploads those at hand, within the frame's bytes. */
+    @Override
+    public void prepareFrame(GL3ES3 gl, RenderSettings s, Mat4 model) {
+        if (feed == null) return;
+        VolumeBox box = VolumeBox.of(volume);
+        LevelOfDetail lod = LevelOfDetail.of(s.camera(), s.height(), levelBias);
+        List<BrickKey> needed = BrickSelection.of(
+                layout,
+                box.halfSize(),
+                box.vectorToBox(model.inverse().transformPoint(s.camera().eye())),
+                box.referenceStep(),
+                lod,
+                residency.capacity());
+        residency.beginFrame(needed);
+        long sent = 0,
+                slotBytes = layout.slotTexels() * atlas.encoding().format().bytesPerTexel();
+        pending = 0;
+        for (BrickKey key : needed) {
+            if (residency.isResident(key)) continue;
+            ByteBuffer data = sent < frameBytes || sent == 0 ? read(feed, key) : null;
+            if (data == null) {
+                pending++;
+                continue;
+            }
+            BrickResidency.Placement p = residency.place(key);
+            if (p.evicted() != null) pages.set(p.evicted(), PageTable.NOT_RESIDENT);
+            atlas.upload(gl, p.slot(), data);
+            pages.set(key, p.slot());
+            sent += slotBytes;
+        }
+        pages.upload(gl);
+    }
+
+    /** {@return the bricks the last streamed frame needed but did not have: 0 once its image is the exact one} */
+    public int pending() {
+        return pending;
+    }
+
+    /** {@return the bricks resident now} */
+    public int residentCount() {
+        return residency != null ? residency.residentCount() : finest < 0 ? 0 : layout.brickCount(finest);
+    }
+
+    /** {@return the finest level the shader samples, -1 before an upload} */
     @Override
     public int level() {
-        return level;
+        return finest;
     }
 
     /** {@return the brick layout of the levels} */
@@ -164,33 +273,35 @@ public final class BrickedVolume implements SampledVolume {
     }
 
     private void requireUploaded() {
-        if (atlas == null) throw new IllegalStateException("the bricked volume " + volume + " was not uploaded");
+        if (atlas.capacity() == 0)
+            throw new IllegalStateException("the bricked volume " + volume + " was not uploaded");
     }
 
     @Override
     public void setUniforms(Uniforms u) {
         atlas.setUniforms(u);
         pages.setUniforms(u);
-        u.setInt("finestLevel", level).setInt("coarsestLevel", level);
+        u.setInt("finestLevel", finest).setInt("coarsestLevel", coarsest).setFloat("levelBias", (float)
+                Math.max(levelBias, -1e30));
     }
 
     /** A coarser level's read at {@code u_L = (u + ½)/2^L − ½} reaches {@code 3·2^L} voxels of the full grid past u. */
     @Override
     public int readReach() {
-        return level <= 0 ? 0 : (3 << level) - 1;
+        return coarsest <= 0 ? 0 : (3 << coarsest) - 1;
     }
 
     @Override
     public long byteSize() {
-        return (atlas == null ? 0 : atlas.texture().byteSize())
-                + pages.texture().byteSize();
+        return atlas.texture().byteSize() + pages.texture().byteSize();
     }
 
     @Override
     public void dispose(GL3ES3 gl) {
-        if (atlas != null) atlas.dispose(gl);
-        atlas = null;
+        atlas.dispose(gl);
         pages.dispose(gl);
-        level = -1;
+        finest = coarsest = -1;
+        feed = null;
+        residency = null;
     }
 }

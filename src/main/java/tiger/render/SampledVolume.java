@@ -1,8 +1,10 @@
 package tiger.render;
 
+import com.jogamp.opengl.GL3ES3;
 import tiger.core.GLResource;
 import tiger.core.Pass;
 import tiger.core.Uniforms;
+import tiger.math.Mat4;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 
@@ -32,6 +34,15 @@ public interface SampledVolume extends GLResource {
      * @param pass the pass
      */
     void bindTo(Pass pass);
+
+    /**
+     * Readies the volume for a frame of {@code s} before its uniforms are set: for streamed bricks, the uploads the
+     * view needs; nothing for one texture.
+     * @param gl the context's GL, current on this thread
+     * @param s the frame's settings
+     * @param model the box's model matrix
+     */
+    void prepareFrame(GL3ES3 gl, RenderSettings s, Mat4 model);
 
     /**
      * Sets what the sampling code reads besides the textures; before each frame.

@@ -170,6 +170,7 @@ public final class VolumeRenderer implements GLResource {
     public FrameAccount render(GL3ES3 gl, RenderSettings s) {
         int w = s.width(), h = s.height();
         image.resize(gl, w, h);
+        volume.prepareFrame(gl, s, model);
         ValueRange range = s.rangeFor(volume.volume());
         TransferFunctionImage tf = s.transferFunction2D() != null ? s.transferFunction2D() : s.transferFunction1D();
         boolean composite = !s.mode().isProjection();

@@ -7,6 +7,7 @@ import tiger.core.Pass;
 import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
 import tiger.core.Uniforms;
+import tiger.math.Mat4;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 import tiger.volume.VoxelType;
@@ -154,6 +155,9 @@ public final class VolumeTexture implements SampledVolume {
     public void bindTo(Pass pass) {
         pass.input("volume", texture);
     }
+
+    @Override
+    public void prepareFrame(GL3ES3 gl, RenderSettings s, Mat4 model) {}
 
     @Override
     public void setUniforms(Uniforms u) {}

@@ -13,6 +13,7 @@ import tiger.core.GLTestContext;
 import tiger.volume.SyntheticVolumes;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
+import tiger.volume.brick.SynchronousBrickFeed;
 
 /**
  * The bricked path (BrickedVolume: atlas, page table, raycast/bricked.glsl) against the one-texture path and the
@@ -119,6 +120,77 @@ class BrickedGLTest {
                     ImageDifference.of(atCoarsest.get(c), ofCoarse.get(c)).rmse() <= 0.2 && d.max() <= 1,
                     label + " against the coarse grid: " + d);
             assertTrue(f.rmse() > 1, label + ": the coarse level shows");
+        }
+    }
+
+    /**
+     * Streaming: while the feed has nothing at hand (a cache still loading), or with a bias that asks for the
+     * coarsest level everywhere, only the coarsest level is sampled and the image is that level's (as {@link
+     * #theCoarseLevelAloneRendersThatLevel}); with a feed that has every brick, a few bricks a frame, the frames
+     * converge to the full-resolution image (within the bricked tolerance of {@link #bricksRenderTheOneTextureImage}).
+     */
+    @Test
+    void streamedBricksConvergeToTheExactImage() throws Exception {
+        Volume v = SyntheticVolumes.marschnerLobb(48);
+        BrickedVolume bricks = new BrickedVolume(v, 14, 1L << 30);
+        int coarsest = bricks.layout().levelCount() - 1;
+        RenderSettings mip =
+                RenderSettings.builder(SIZE, SIZE).mode(CompositingMode.MIP).build();
+        RenderSettings ftb = RenderSettings.builder(SIZE, SIZE)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .build();
+        BufferedImage coarseMip = render(
+                        bricks.source().level(coarsest),
+                        List.of(mip.toBuilder()
+                                .step(mip.step() / 4)
+                                .valueRange(ValueRange.of(v))
+                                .build()),
+                        null)
+                .get(0);
+        List<BufferedImage> exact = render(v, List.of(mip, ftb), null);
+        long brickBytes = bricks.layout().slotTexels() * Float.BYTES;
+        int[] frames = new int[1];
+        List<BufferedImage> images = GLTestContext.get().call(gl -> {
+            VolumeRenderer renderer = null;
+            try {
+                List<BufferedImage> out = new ArrayList<>();
+                bricks.stream(gl, key -> null, 0, LevelOfDetail.FULL_DETAIL);
+                renderer = new VolumeRenderer(gl, bricks);
+                renderer.render(gl, mip);
+                out.add(renderer.image(gl));
+                assertEquals(bricks.layout().brickCount(0) + bricks.layout().brickCount(1), bricks.pending());
+                bricks.stream(gl, new SynchronousBrickFeed(bricks.source(), bricks.layout()), 0, 100);
+                renderer.render(gl, mip);
+                out.add(renderer.image(gl));
+                assertEquals(0, bricks.pending(), "the coarsest level is all a bias of 100 asks for");
+                bricks.stream(gl, new SynchronousBrickFeed(bricks.source(), bricks.layout()), 8 * brickBytes, -1e300);
+                do {
+                    renderer.render(gl, mip);
+                    frames[0]++;
+                } while (bricks.pending() > 0 && frames[0] < 100);
+                out.add(renderer.image(gl));
+                renderer.render(gl, ftb);
+                out.add(renderer.image(gl));
+                return out;
+            } finally {
+                if (renderer != null) renderer.dispose(gl);
+                bricks.dispose(gl);
+            }
+        });
+        boolean[] grazing = grazingOnTheCoarseGrid(bricks.source().level(coarsest), mip);
+        for (int i = 0; i < 2; i++) {
+            ImageDifference d = ImageDifference.of(images.get(i), coarseMip, grazing);
+            System.out.println("streamed, coarsest only (" + (i == 0 ? "nothing at hand" : "bias 100") + "): " + d);
+            assertTrue(d.max() <= 1, d.toString());
+        }
+        assertEquals(
+                (bricks.layout().brickCount(0) + bricks.layout().brickCount(1) + 7) / 8,
+                frames[0],
+                "8 bricks a frame: " + frames[0] + " frames");
+        for (int i = 0; i < 2; i++) {
+            ImageDifference d = ImageDifference.of(images.get(2 + i), exact.get(i));
+            System.out.println("streamed, after " + frames[0] + " frames, " + (i == 0 ? "mip" : "ftb") + ": " + d);
+            assertTrue(d.rmse() <= 0.05 && d.max() <= 1, d.toString());
         }
     }
 
