@@ -150,8 +150,13 @@ public final class VolumeRenderer implements GLResource {
      * reports progress and can be cancelled); the texture is the renderer's and is freed with it.
      * @param gl the context's GL, current on this thread
      * @param g the gradients of the current volume
+     * @throws IllegalArgumentException when the volume is rendered as bricks, whose gradients the shader computes
      */
     public void setGradients(GL3ES3 gl, GradientVolume g) {
+        if (volume.bricked()) {
+            throw new IllegalArgumentException(
+                    "a volume rendered as bricks takes its gradients in the shader: use --gradient shader");
+        }
         Volume v = volume.volume();
         if (g.nx() != v.nx() || g.ny() != v.ny() || g.nz() != v.nz()) {
             throw new IllegalArgumentException(

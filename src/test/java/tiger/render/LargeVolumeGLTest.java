@@ -10,7 +10,9 @@ import java.util.OptionalInt;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import tiger.math.Camera;
+import tiger.volume.GradientVolume;
 import tiger.volume.SyntheticVolumes;
+import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 
 /**
@@ -72,6 +74,9 @@ class LargeVolumeGLTest {
         // in bricks of 62 (64³ slots, 1 MiB as R32F): level 0 is 27 bricks, level 1 (65³) 8, level 2 (33³) one
         try (HeadlessRenderer gpu = HeadlessRenderer.open(v, false, 5_000_000)) {
             assertEquals(OptionalInt.of(2), gpu.brickLevel());
+            GradientVolume g = GradientVolume.compute(v, ValueRange.of(v));
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> gpu.setGradients(g));
+            assertTrue(e.getMessage().contains("--gradient shader"), e.getMessage());
         }
         IllegalArgumentException e =
                 assertThrows(IllegalArgumentException.class, () -> HeadlessRenderer.open(v, false, 1000));
