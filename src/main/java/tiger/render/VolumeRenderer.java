@@ -339,9 +339,10 @@ public final class VolumeRenderer implements GLResource {
                 .filter(i -> i.colour().a() > 0)
                 .mapToDouble(IsoSurface::value)
                 .toArray();
-        List<Object> key = iso ? List.of(s.isoSurfaces(), range) : List.of(tf, range, twoD);
-        if (key.equals(occupancyKey)) return 0;
+        // a coarser level's samples reach further: its blocks' margins grow (SampledVolume.readReach)
         int margin = (twoD ? BlockGrid.GRADIENT_MARGIN : BlockGrid.VALUE_MARGIN) + volume.readReach();
+        List<Object> key = iso ? List.of(s.isoSurfaces(), range, margin) : List.of(tf, range, twoD, margin);
+        if (key.equals(occupancyKey)) return 0;
         BlockGrid blocks = blockGrids.computeIfAbsent(margin, m -> new BlockGrid(volume.volume(), m));
         occupancy = iso
                 ? Occupancy.ofIsoValues(blocks, volume.volume(), range, isoValues)
@@ -366,10 +367,10 @@ public final class VolumeRenderer implements GLResource {
      * @return 1 if they were recomputed, else 0
      */
     private int updateLeapBounds(GL3ES3 gl, CompositingMode mode, ValueRange range) {
-        List<Object> key = List.of(mode, range);
+        int margin = BlockGrid.VALUE_MARGIN + volume.readReach();
+        List<Object> key = List.of(mode, range, margin);
         if (key.equals(leapBoundsKey)) return 0;
-        BlockGrid blocks = blockGrids.computeIfAbsent(
-                BlockGrid.VALUE_MARGIN + volume.readReach(), m -> new BlockGrid(volume.volume(), m));
+        BlockGrid blocks = blockGrids.computeIfAbsent(margin, m -> new BlockGrid(volume.volume(), m));
         float[] bounds = ProjectionLeapBounds.of(blocks, volume.volume(), range, mode == CompositingMode.MIP);
         FloatBuffer texels = ByteBuffer.allocateDirect(4 * bounds.length)
                 .order(ByteOrder.nativeOrder())

@@ -207,30 +207,35 @@ class BrickedGLTest {
                 .transferFunction1D(SkippingGLTest.narrowBand())
                 .build();
         RenderSettings off = on.toBuilder().skipEmptySpace(false).build();
-        for (int level = 1; level < bricks.layout().levelCount(); level++) {
-            int l = level;
-            RayStatistics[] counts = new RayStatistics[2];
-            List<BufferedImage> images = GLTestContext.get().call(gl -> {
-                VolumeRenderer renderer = null;
-                try {
-                    bricks.upload(gl, l);
-                    renderer = new VolumeRenderer(gl, bricks);
-                    List<BufferedImage> out = new ArrayList<>();
-                    for (int i = 0; i < 2; i++) {
-                        counts[i] = renderer.countedFrame(gl, i == 0 ? on : off);
-                        out.add(renderer.image(gl));
+        int levels = bricks.layout().levelCount();
+        List<BufferedImage> images = new ArrayList<>();
+        List<RayStatistics> counts = new ArrayList<>();
+        GLTestContext.get().call(gl -> {
+            VolumeRenderer renderer = null;
+            try {
+                // one renderer while the level changes under it, as a viewer's would: the occupancy follows
+                for (int level = 0; level < levels; level++) {
+                    bricks.upload(gl, level);
+                    if (renderer == null) renderer = new VolumeRenderer(gl, bricks);
+                    for (RenderSettings s : List.of(on, off)) {
+                        counts.add(renderer.countedFrame(gl, s));
+                        images.add(renderer.image(gl));
                     }
-                    return out;
-                } finally {
-                    if (renderer != null) renderer.dispose(gl);
-                    bricks.dispose(gl);
                 }
-            });
-            ImageDifference d = ImageDifference.of(images.get(0), images.get(1));
-            System.out.println("level " + l + ", skipping on against off: " + d + ", samples " + counts[0].samples()
-                    + " against " + counts[1].samples());
+                return null;
+            } finally {
+                if (renderer != null) renderer.dispose(gl);
+                bricks.dispose(gl);
+            }
+        });
+        for (int l = 0; l < levels; l++) {
+            ImageDifference d = ImageDifference.of(images.get(2 * l), images.get(2 * l + 1));
+            long leaping = counts.get(2 * l).samples(),
+                    walking = counts.get(2 * l + 1).samples();
+            System.out.println(
+                    "level " + l + ", skipping on against off: " + d + ", samples " + leaping + " against " + walking);
             assertEquals(0, d.max(), "level " + l + ": " + d);
-            assertTrue(counts[0].samples() < counts[1].samples(), "level " + l + ": skipping leaps");
+            assertTrue(leaping < walking, "level " + l + ": skipping leaps");
         }
     }
 
