@@ -12,9 +12,13 @@ import tiger.volume.brick.BrickLayout;
  * The cache texture of a bricked volume: one 3D texture of slots, each a brick's payload with its apron ({@link
  * BrickLayout#slotSize}), laid out x fastest, then y, then z, in the format and encoding of the volume's type
  * ({@link TexelEncoding}), so a filtered read inside a slot is the one-texture read of those voxels. Its size is
- * fixed when made: as many slots as asked for, within {@code GL_MAX_3D_TEXTURE_SIZE} per axis.
+ * fixed when made: as many slots as asked for, within {@code GL_MAX_3D_TEXTURE_SIZE} and {@link
+ * #MAX_SLOTS_PER_AXIS} per axis.
  */
 final class BrickAtlas implements GLResource {
+    /** The most slots along an axis: an entry packs each position in 10 bits. */
+    static final int MAX_SLOTS_PER_AXIS = 1023;
+
     private final BrickLayout layout;
     private TexelEncoding encoding;
     private int[] slots; // along each axis
@@ -32,7 +36,7 @@ final class BrickAtlas implements GLResource {
      */
     static int[] arrangement(BrickLayout layout, long wanted, int maxSize) {
         int[] most = new int[3];
-        for (int a = 0; a < 3; a++) most[a] = maxSize / layout.slotSize(a);
+        for (int a = 0; a < 3; a++) most[a] = Math.min(MAX_SLOTS_PER_AXIS, maxSize / layout.slotSize(a));
         if (most[0] < 1 || most[1] < 1 || wanted < 1) return null;
         long sx = Math.min(most[0], wanted);
         long sy = Math.min(most[1], ceilDiv(wanted, sx));
@@ -78,10 +82,8 @@ final class BrickAtlas implements GLResource {
      * slot}, converted to the atlas's texels.
      */
     void upload(GL3ES3 gl, int slot, ByteBuffer stored) {
-        int[] size = layout.boxSize();
-        int[] origin = {
-            slot % slots[0] * size[0], slot / slots[0] % slots[1] * size[1], slot / (slots[0] * slots[1]) * size[2]
-        };
+        int[] size = layout.boxSize(), at = position(slot);
+        int[] origin = {at[0] * size[0], at[1] * size[1], at[2] * size[2]};
         ByteBuffer in = stored.duplicate().order(ByteOrder.LITTLE_ENDIAN).rewind();
         if (encoding.isIdentity()) {
             texture.loadBox(gl, origin, size, in);
@@ -98,11 +100,24 @@ final class BrickAtlas implements GLResource {
         texture.loadBox(gl, origin, size, converted);
     }
 
+    /** The slot's position {@code {x, y, z}} among the slots, x fastest. */
+    private int[] position(int slot) {
+        return new int[] {slot % slots[0], slot / slots[0] % slots[1], slot / (slots[0] * slots[1])};
+    }
+
+    /**
+     * {@return the page-table entry of {@code slot}: its position packed as {@code x | y << 10 | z << 20}, which the
+     * shader unpacks with shifts ({@link #MAX_SLOTS_PER_AXIS})}
+     */
+    int entry(int slot) {
+        int[] at = position(slot);
+        return at[0] | at[1] << 10 | at[2] << 20;
+    }
+
     /** Sets the slots' arrangement for the shader. */
     void setUniforms(Uniforms u) {
         u.setFloat("brickPayload", layout.payload(0), layout.payload(1), layout.payload(2))
                 .setFloat("slotSize", layout.slotSize(0), layout.slotSize(1), layout.slotSize(2))
-                .setInt("atlasSlots", slots)
                 .setFloat("atlasSize", texture.nx(), texture.ny(), texture.nz());
     }
 

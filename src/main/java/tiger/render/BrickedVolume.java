@@ -128,7 +128,7 @@ public final class BrickedVolume implements SampledVolume {
         for (int i = 0; i < count; i++) {
             BrickKey key = layout.key(level, i);
             atlas.upload(gl, i, read(all, key));
-            pages.set(key, i);
+            pages.set(key, atlas.entry(i));
         }
         pages.upload(gl);
         finest = coarsest = level;
@@ -163,7 +163,7 @@ public final class BrickedVolume implements SampledVolume {
             BrickKey key = layout.key(last, i);
             int slot = residency.place(key).slot();
             atlas.upload(gl, slot, read(new SynchronousBrickFeed(source, layout), key));
-            pages.set(key, slot);
+            pages.set(key, atlas.entry(slot));
         }
         pages.upload(gl);
         this.feed = feed;
@@ -218,7 +218,7 @@ public final class BrickedVolume implements SampledVolume {
             BrickResidency.Placement p = residency.place(key);
             if (p.evicted() != null) pages.set(p.evicted(), PageTable.NOT_RESIDENT);
             atlas.upload(gl, p.slot(), data);
-            pages.set(key, p.slot());
+            pages.set(key, atlas.entry(p.slot()));
             sent += slotBytes;
         }
         pages.upload(gl);

@@ -14,8 +14,8 @@ import tiger.volume.brick.BrickLayout;
 
 /**
  * Where each brick of every level lives in a {@link BrickAtlas}: one integer 3D texture (R32I, read with {@code
- * texelFetch}) holding each level's brick grid, stacked along z from the level's offset, a texel the brick's slot or
- * {@value #NOT_RESIDENT}. Edited on the host; {@link #upload} sends what changed.
+ * texelFetch}) holding each level's brick grid, stacked along z from the level's offset, a texel the brick's slot
+ * ({@link BrickAtlas#entry}) or {@value #NOT_RESIDENT}. Edited on the host; {@link #upload} sends what changed.
  */
 final class PageTable implements GLResource {
     /** The entry of a brick that is not resident. */
@@ -51,15 +51,10 @@ final class PageTable implements GLResource {
         dirty = true;
     }
 
-    /** Points {@code key} at {@code slot}, or with {@link #NOT_RESIDENT} marks it absent. */
-    void set(BrickKey key, int slot) {
-        entries[at(key)] = slot;
+    /** Points {@code key} at a slot's entry, or with {@link #NOT_RESIDENT} marks it absent. */
+    void set(BrickKey key, int entry) {
+        entries[at(key)] = entry;
         dirty = true;
-    }
-
-    /** {@return the slot of {@code key}, or {@link #NOT_RESIDENT}} */
-    int slot(BrickKey key) {
-        return entries[at(key)];
     }
 
     private int at(BrickKey key) {

@@ -6,7 +6,8 @@
 // back to coarser levels where a brick is not resident.
 #define MAX_LEVELS 16
 uniform highp sampler3D brickAtlas;
-uniform highp isampler3D pageTable;   // each level's table stacked along z, from its pageOffset
+uniform highp isampler3D pageTable;   // each level's table stacked along z, from its pageOffset: the slot's
+                                      // position in the atlas as x | y << 10 | z << 20 (BrickAtlas.entry), or -1
 uniform vec3 levelSize[MAX_LEVELS];   // each level's grid size n
 uniform ivec3 levelBricks[MAX_LEVELS]; // each level's bricks along each axis
 uniform int pageOffset[MAX_LEVELS];
@@ -14,7 +15,6 @@ uniform int finestLevel;
 uniform int coarsestLevel;
 uniform vec3 brickPayload;            // P along each axis
 uniform vec3 slotSize;                // P + 2
-uniform ivec3 atlasSlots;             // slots along each axis of the atlas, x fastest
 uniform vec3 atlasSize;               // the atlas in texels
 uniform float levelBias;              // added to log2(footprint / delta); -1e30 keeps finestLevel
 
@@ -30,14 +30,16 @@ int levelAt(vec3 p) {
 }
 
 float sampleValue(vec3 p) {
-    for (int level = levelAt(p); level <= coarsestLevel; level++) {
+    // one level resident (BrickedVolume.upload): no footprint to work out
+    int first = finestLevel == coarsestLevel ? finestLevel : levelAt(p);
+    for (int level = first; level <= coarsestLevel; level++) {
         vec3 n = levelSize[level];
         // clamped to the edge voxels' centres' half-voxel border: clamp to edge, and never past the apron
         vec3 u = clamp(p * n - 0.5, vec3(-0.5), n - 0.5);
         ivec3 b = clamp(ivec3(floor((u + 0.5) / brickPayload)), ivec3(0), levelBricks[level] - 1);
-        int slot = texelFetch(pageTable, ivec3(b.xy, b.z + pageOffset[level]), 0).r;
-        if (slot < 0) continue;
-        ivec3 s = ivec3(slot % atlasSlots.x, (slot / atlasSlots.x) % atlasSlots.y, slot / (atlasSlots.x * atlasSlots.y));
+        int entry = texelFetch(pageTable, ivec3(b.xy, b.z + pageOffset[level]), 0).r;
+        if (entry < 0) continue;
+        ivec3 s = ivec3(entry & 1023, (entry >> 10) & 1023, entry >> 20); // shifts, no integer division a sample
         // texel t of the slot holds voxel b P - 1 + t; its centre is at t + 1/2
         vec3 t = u - (vec3(b) * brickPayload - 1.0);
         return normalizedValue(texture(brickAtlas, (vec3(s) * slotSize + t + 0.5) / atlasSize).r);
