@@ -154,8 +154,13 @@ public final class VolumeRenderer implements GLResource {
      * reports progress and can be cancelled); the texture is the renderer's and is freed with it.
      * @param gl the context's GL, current on this thread
      * @param g the gradients of the current volume
+     * @throws IllegalArgumentException when the volume is rendered as bricks, whose gradients the shader computes
      */
     public void setGradients(GL3ES3 gl, GradientVolume g) {
+        if (volume.bricked()) {
+            throw new IllegalArgumentException(
+                    "a volume rendered as bricks takes its gradients in the shader: use --gradient shader");
+        }
         Volume v = volume.volume();
         if (g.nx() != v.nx() || g.ny() != v.ny() || g.nz() != v.nz()) {
             throw new IllegalArgumentException(
@@ -187,6 +192,7 @@ public final class VolumeRenderer implements GLResource {
     public FrameAccount render(GL3ES3 gl, RenderSettings s, PixelRect tile) {
         int w = s.width(), h = s.height();
         image.resize(gl, w, h);
+        volume.prepareFrame(gl, s, model);
         ValueRange range = s.rangeFor(volume.volume());
         TransferFunctionImage tf = s.transferFunction2D() != null ? s.transferFunction2D() : s.transferFunction1D();
         boolean composite = !s.mode().isProjection();
@@ -370,9 +376,10 @@ public final class VolumeRenderer implements GLResource {
                 .mapToDouble(IsoSurface::value)
                 .toArray();
         boolean pieces = s.isPreIntegrated();
-        List<Object> key = iso ? List.of(s.isoSurfaces(), range) : List.of(tf, range, twoD, pieces);
-        if (key.equals(occupancyKey)) return 0;
+        // a coarser level's samples reach further: its blocks' margins grow (SampledVolume.readReach)
         int margin = (twoD ? BlockGrid.GRADIENT_MARGIN : BlockGrid.VALUE_MARGIN) + volume.readReach();
+        List<Object> key = iso ? List.of(s.isoSurfaces(), range, margin) : List.of(tf, range, twoD, pieces, margin);
+        if (key.equals(occupancyKey)) return 0;
         BlockGrid blocks = blockGrids.computeIfAbsent(margin, m -> new BlockGrid(volume.volume(), m));
         occupancy = iso
                 ? Occupancy.ofIsoValues(blocks, volume.volume(), range, isoValues)
@@ -399,10 +406,10 @@ public final class VolumeRenderer implements GLResource {
      * @return 1 if they were recomputed, else 0
      */
     private int updateLeapBounds(GL3ES3 gl, CompositingMode mode, ValueRange range) {
-        List<Object> key = List.of(mode, range);
+        int margin = BlockGrid.VALUE_MARGIN + volume.readReach();
+        List<Object> key = List.of(mode, range, margin);
         if (key.equals(leapBoundsKey)) return 0;
-        BlockGrid blocks = blockGrids.computeIfAbsent(
-                BlockGrid.VALUE_MARGIN + volume.readReach(), m -> new BlockGrid(volume.volume(), m));
+        BlockGrid blocks = blockGrids.computeIfAbsent(margin, m -> new BlockGrid(volume.volume(), m));
         float[] bounds = ProjectionLeapBounds.of(blocks, volume.volume(), range, mode == CompositingMode.MIP);
         FloatBuffer texels = ByteBuffer.allocateDirect(4 * bounds.length)
                 .order(ByteOrder.nativeOrder())
