@@ -12,7 +12,8 @@ import tiger.volume.zarr.ZarrStore;
 /**
  * The levels of an OME-Zarr image as a brick source: a box is assembled from the chunks it overlaps (up to 8 for a
  * brick with its apron), each read and decoded by its {@link ZarrArray}, so a missing chunk reads as the fill value
- * and a failing one names the store and the chunk's key. The levels are checked when the source is made: one voxel
+ * and a failing one names the store and the chunk's key. Decoded chunks are kept, up to a byte bound, for the
+ * neighbouring bricks that overlap them too (about 8 each), so each is fetched about once. The levels are checked when the source is made: one voxel
  * type throughout, and each level's grid, at its scale relative to level 0, spanning level 0's extent to within
  * one of its own voxels, so that a lying {@code multiscales} cannot misplace a level. Thread-safe, as the store is.
  */
@@ -21,17 +22,24 @@ public final class OmeZarrBrickSource implements BrickSource {
     private final String location;
     private final ZarrArray[] arrays;
     private final double[][] scales;
+    private final ChunkCache chunks;
+
+    /** The bytes of decoded chunks a source keeps by default: 128 chunks of 64³ uint16. */
+    public static final long DEFAULT_CHUNK_CACHE_BYTES = 64L << 20;
 
     /**
      * The source of {@code image}'s levels.
      *
      * @param image an opened image
      * @param location the store, for messages
+     * @param chunkCacheBytes the most bytes of decoded chunks kept for neighbouring bricks (more by one chunk per
+     *     thread reading), outside any brick cache's budget; 0 keeps none
      * @throws VolumeException naming the store and level when the levels disagree on type or extent
      */
-    public OmeZarrBrickSource(OmeZarr image, String location) throws VolumeException {
+    public OmeZarrBrickSource(OmeZarr image, String location, long chunkCacheBytes) throws VolumeException {
         this.image = image;
         this.location = location;
+        this.chunks = new ChunkCache(chunkCacheBytes);
         int n = image.levelCount();
         arrays = new ZarrArray[n];
         scales = new double[n][];
@@ -78,7 +86,12 @@ public final class OmeZarrBrickSource implements BrickSource {
      * @throws VolumeException naming the store, key and field when the metadata is missing or refused
      */
     public static OmeZarrBrickSource open(ZarrStore store) throws VolumeException {
-        return new OmeZarrBrickSource(OmeZarr.open(store), store.location());
+        return new OmeZarrBrickSource(OmeZarr.open(store), store.location(), DEFAULT_CHUNK_CACHE_BYTES);
+    }
+
+    /** {@return the chunks read from the store so far (each decoded chunk kept counts once)} */
+    public long chunkReads() {
+        return chunks.reads();
     }
 
     /** {@return the image, for its rescale and each level's translation} */
@@ -114,19 +127,19 @@ public final class OmeZarrBrickSource implements BrickSource {
 
     @Override
     public void read(int level, int[] origin, int[] size, ByteBuffer dst) throws VolumeException {
-        ZarrArray array = level >= 0 && level < arrays.length ? arrays[level] : null;
-        ClampedBox.read(this, level, origin, size, dst, (lo, n, out) -> assemble(array, lo, n, out));
+        ClampedBox.read(this, level, origin, size, dst, (lo, n, out) -> assemble(level, lo, n, out));
     }
 
     /** Copies the in-grid box {@code lo}, {@code n} from the chunks it overlaps, row by row of each chunk. */
-    private static void assemble(ZarrArray array, int[] lo, int[] n, ByteBuffer out) {
+    private void assemble(int level, int[] lo, int[] n, ByteBuffer out) {
+        ZarrArray array = arrays[level];
         ArrayMetadata m = array.metadata();
         int voxel = m.type().bytes(), base = out.position();
         int[] chunk = {m.cx(), m.cy(), m.cz()};
         for (int kz = lo[2] / chunk[2]; kz <= (lo[2] + n[2] - 1) / chunk[2]; kz++) {
             for (int ky = lo[1] / chunk[1]; ky <= (lo[1] + n[1] - 1) / chunk[1]; ky++) {
                 for (int kx = lo[0] / chunk[0]; kx <= (lo[0] + n[0] - 1) / chunk[0]; kx++) {
-                    ByteBuffer c = array.readChunk(kz, ky, kx);
+                    ByteBuffer c = chunks.get(array, level, kz, ky, kx);
                     int[] k = {kx, ky, kz}, from = new int[3], to = new int[3];
                     for (int a = 0; a < 3; a++) { // the overlap of chunk and box, in voxels of the level
                         from[a] = Math.max(lo[a], k[a] * chunk[a]);

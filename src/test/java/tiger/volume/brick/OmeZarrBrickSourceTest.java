@@ -21,12 +21,14 @@ import tiger.volume.Volume;
 import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
 import tiger.volume.zarr.LocalStore;
+import tiger.volume.zarr.OmeZarr;
 import tiger.volume.zarr.OmeZarrWriter;
 
 /**
  * Bricks read from an OME-Zarr pyramid equal the levels in memory, exactly: every brick (payload 62, apron 1, so
  * 64³ boxes from b·62 − 1, crossing the store's 64³ chunk borders and clamped at the faces) of every level, for
- * every voxel type, over odd dims. A missing chunk reads as the array's fill value; levels whose shape and scale
+ * every voxel type, over odd dims. Neighbouring bricks share their decoded chunks, from 4 threads at once, so each
+ * chunk is read once. A missing chunk reads as the array's fill value; levels whose shape and scale
  * disagree, and a corrupt chunk, are refused naming the store, the level or the chunk.
  */
 class OmeZarrBrickSourceTest {
@@ -56,6 +58,32 @@ class OmeZarrBrickSourceTest {
                         type + " level " + l + " brick at " + Arrays.toString(origin));
             }
         }
+    }
+
+    @Test
+    void neighbouringBricksShareTheirChunksWhichAreReadOnce() throws InterruptedException {
+        Path store = dir.resolve("n.ome.zarr");
+        Volume v = TestVolumes.random(131, 70, 67, VoxelType.UINT16, 1, 0);
+        OmeZarrWriter.write(v, store);
+        int[] size = {P + 2, P + 2, P + 2};
+        List<int[]> bricks = Boxes.brickOrigins(new int[] {131, 70, 67}, P); // 3×2×2 bricks, 3×2×2 chunks
+        OmeZarr image = OmeZarr.open(new LocalStore(store));
+        OmeZarrBrickSource uncached = new OmeZarrBrickSource(image, "n", 0);
+        for (int[] origin : bricks) Boxes.read(uncached, 0, origin, size);
+        // along x the bricks overlap chunks {0}, {0, 1}, {1, 2}; along y and z {0}, {0, 1}: 5·3·3 reads
+        assertEquals(45, uncached.chunkReads());
+        OmeZarrBrickSource cached = new OmeZarrBrickSource(image, "n", 64 << 20);
+        Thread[] threads = new Thread[4];
+        for (int t = 0; t < threads.length; t++) {
+            threads[t] = new Thread(() -> {
+                for (int[] origin : bricks) {
+                    assertArrayEquals(Boxes.clamped(v, origin, size), Boxes.read(cached, 0, origin, size));
+                }
+            });
+            threads[t].start();
+        }
+        for (Thread t : threads) t.join();
+        assertEquals(12, cached.chunkReads(), "4 threads reading every brick fetch each of the 12 chunks once");
     }
 
     @Test
