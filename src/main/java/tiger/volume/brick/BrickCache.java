@@ -23,7 +23,8 @@ import tiger.volume.VolumeException;
  * under a byte budget.
  *
  * <p>The renderer posts what a frame wants ({@link #want}: a list, most needed first), which replaces whatever
- * was still pending from earlier frames; loaders take the pending bricks in that order. It looks bricks up with
+ * was still pending from earlier frames (bricks already being read finish, and stay as any other); loaders take the
+ * pending bricks in that order. It looks bricks up with
  * {@link #resident}, which never waits for a load. A brick is the box of {@code (P + 2)³} voxels of its key, P the
  * payload: origin {@code b·P − 1} and size {@code P + 2} along each axis, read from the source with clamp to edge.
  *
