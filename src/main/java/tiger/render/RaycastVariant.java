@@ -14,6 +14,8 @@ import java.util.Map;
  *
  * @param tfPieces the composite's 1D TF as this many linear pieces ({@link #PIECE_COUNTS}), or 0 for its texture
  * @param oriented whether the volume's box is placed by its affine ({@link VolumeBox#oriented()})
+ * @param bricked whether the volume is sampled through bricks ({@link SampledVolume#bricked()})
+ * @param preIntegrated whether the composite reads its pieces from a {@link PreIntegrationTable} (no TF lookup)
  */
 record RaycastVariant(
         CompositingMode mode,
@@ -29,7 +31,9 @@ record RaycastVariant(
         boolean clipPlanes,
         boolean geometry,
         boolean statistics,
-        boolean oriented) {
+        boolean oriented,
+        boolean bricked,
+        boolean preIntegrated) {
     /**
      * The piece counts a shader is compiled for; a TF with fewer pieces pads to the next, so that dragging or
      * adding a control point rarely compiles a new variant. Beyond the last the texture fetch is cheaper. On
@@ -52,7 +56,7 @@ record RaycastVariant(
         boolean composite = !s.mode().isProjection();
         int padded = 0;
         int most = composite && skipEmptySpace ? MAX_PIECES_WHEN_SKIPPING : maxPieces();
-        if (composite && tfPieces > 0 && tfPieces <= most) {
+        if (composite && !s.isPreIntegrated() && tfPieces > 0 && tfPieces <= most) {
             for (int count : PIECE_COUNTS) {
                 if (tfPieces <= count) {
                     padded = count;
@@ -74,14 +78,17 @@ record RaycastVariant(
                 !s.clipping().planes().isEmpty(),
                 false,
                 false,
-                oriented);
+                oriented,
+                false,
+                s.isPreIntegrated());
     }
 
     /**
      * This variant with what the renderer decides rather than the settings: whether it reads opaque geometry's depth
-     * and colour, and whether it writes each ray's sample and leap counts into the statistics target.
+     * and colour, whether it writes each ray's sample and leap counts into the statistics target, and whether it
+     * samples bricks.
      */
-    RaycastVariant withRendererInputs(boolean geometry, boolean statistics) {
+    RaycastVariant withRendererInputs(boolean geometry, boolean statistics, boolean bricked) {
         return new RaycastVariant(
                 mode,
                 tf1D,
@@ -96,7 +103,9 @@ record RaycastVariant(
                 clipPlanes,
                 geometry,
                 statistics,
-                oriented);
+                oriented,
+                bricked,
+                preIntegrated);
     }
 
     /** The most pieces any variant evaluates. */
@@ -126,6 +135,8 @@ record RaycastVariant(
         if (geometry) d.put("GEOMETRY", "1");
         if (statistics) d.put("RAY_STATISTICS", "1");
         if (oriented) d.put("ORIENTED", "1");
+        if (bricked) d.put("BRICKED", "1");
+        if (preIntegrated) d.put("PREINTEGRATED", "1");
         return d;
     }
 }

@@ -48,11 +48,15 @@ public final class VolumeRenderer implements GLResource {
     /** Above this occupied fraction, leaping costs more than it saves and the variant without it is used. */
     private static final double DENSE = 0.9;
 
-    private VolumeTexture volume;
+    private SampledVolume volume;
     private VolumeBox box;
     private final Geometry triangle = Geometry.fullScreenTriangle();
     private final Framebuffer image = new Framebuffer("image", false, TextureFormat.RGBA32F, TextureFormat.RGBA32F);
     private final Texture2D transferFunction = new Texture2D("transferFunction");
+    private final Texture2D preIntegrated = new Texture2D("preIntegrated");
+    private PreIntegrationTable table; // the last pre-integrated frame's, kept while its TF and step stay
+    private PreIntegrationTable uploadedTable;
+    private TransferFunctionImage tableTf;
     private final Map<RaycastVariant, ShaderProgram> programs = new HashMap<>();
     private final Map<RaycastVariant, Pass> raycastPasses = new HashMap<>();
     private ValueRange maxGradientRange;
@@ -83,9 +87,9 @@ public final class VolumeRenderer implements GLResource {
     /**
      * A renderer of {@code volume}, which must be uploaded; call on the GL thread.
      * @param gl the context's GL, current on this thread
-     * @param volume the uploaded volume
+     * @param volume the uploaded volume: one texture or bricks
      */
-    public VolumeRenderer(GL3ES3 gl, VolumeTexture volume) {
+    public VolumeRenderer(GL3ES3 gl, SampledVolume volume) {
         this.volume = volume;
         this.box = VolumeBox.of(volume.volume());
         transferFunction.init(gl);
@@ -96,12 +100,19 @@ public final class VolumeRenderer implements GLResource {
      * renderer of it would: frees what belonged to the previous volume (its gradients and occupancy). The textures
      * are the caller's; free the previous one after this call.
      * @param gl the context's GL, current on this thread
-     * @param volume the uploaded volume
+     * @param volume the uploaded volume: one texture or bricks
      */
-    public void setVolume(GL3ES3 gl, VolumeTexture volume) {
+    public void setVolume(GL3ES3 gl, SampledVolume volume) {
         this.volume = volume;
         box = VolumeBox.of(volume.volume());
-        for (Pass p : raycastPasses.values()) p.input("volume", volume.texture());
+        // passes made for the other kind of volume read textures it has not: they are rebuilt when needed
+        raycastPasses.keySet().removeIf(v -> v.bricked() != volume.bricked());
+        programs.entrySet().removeIf(e -> {
+            boolean other = e.getKey().bricked() != volume.bricked();
+            if (other) e.getValue().dispose(gl);
+            return other;
+        });
+        for (Pass p : raycastPasses.values()) volume.bindTo(p);
         gradients.dispose(gl);
         gradientRange = null;
         occupancyTexture.dispose(gl);
@@ -161,6 +172,19 @@ public final class VolumeRenderer implements GLResource {
      * @return what ran and what was skipped
      */
     public FrameAccount render(GL3ES3 gl, RenderSettings s) {
+        return render(gl, s, null);
+    }
+
+    /**
+     * Renders the pixels of {@code tile} of {@code s}'s image and keeps the others the target holds: tiles that
+     * cover the image leave the picture one {@link #render} of {@code s} makes, bit for bit, since each pixel's ray
+     * is its own. A caller can so split a long frame into pieces and decide between them whether it is still wanted.
+     * @param gl the context's GL, current on this thread
+     * @param s the settings
+     * @param tile the pixels to render, in GL window coordinates (rows from the bottom), or null for all of them
+     * @return what ran and what was skipped
+     */
+    public FrameAccount render(GL3ES3 gl, RenderSettings s, PixelRect tile) {
         int w = s.width(), h = s.height();
         image.resize(gl, w, h);
         ValueRange range = s.rangeFor(volume.volume());
@@ -168,6 +192,7 @@ public final class VolumeRenderer implements GLResource {
         boolean composite = !s.mode().isProjection();
         boolean leapInProjection =
                 projectionLeaps && s.skipEmptySpace() && s.mode().isExtremeProjection();
+        if (s.isPreIntegrated()) preIntegrationTable(s.transferFunction1D(), s.step());
         int occupancyUpdates = s.skipEmptySpace() && composite
                 ? updateOccupancy(gl, s, tf, range)
                 : leapInProjection ? updateLeapBounds(gl, s.mode(), range) : 0;
@@ -180,7 +205,7 @@ public final class VolumeRenderer implements GLResource {
         selectVariant(
                 gl,
                 RaycastVariant.of(s, skip, composite ? piecesOf(s.transferFunction1D()) : 0, box.oriented())
-                        .withRendererInputs(geometry != null, countRays));
+                        .withRendererInputs(geometry != null, countRays, volume.bricked()));
         if (geometry != null) setGeometryUniforms(s);
         Camera camera = s.camera();
 
@@ -243,15 +268,25 @@ public final class VolumeRenderer implements GLResource {
                             (float) range.normalize(volume.volume().min()),
                             (float) range.normalize(volume.volume().max()));
         }
+        volume.setUniforms(raycast.uniforms());
         if (variant.emptySpaceSkipping()) setSkippingUniforms();
         if (s.mode() == CompositingMode.ISO) setIsoUniforms(s.isoSurfaces());
         if (variant.tfPieces() > 0) setPieceUniforms(pieces.orElseThrow(), variant.tfPieces());
         setFootprint(s, half);
+        raycast.region(tile);
         int tfUploads = 0;
         if (tf != null && !tf.equals(uploadedTf)) {
             transferFunction.loadRgba(gl, tf.width(), tf.height(), TextureFormat.RGBA32F, tf.texels());
             uploadedTf = tf;
             tfUploads = 1;
+        }
+        if (variant.preIntegrated()) {
+            if (table != uploadedTable) {
+                preIntegrated.loadRgba(gl, table.size(), table.size(), TextureFormat.RGBA32F, table.texels());
+                uploadedTable = table;
+            }
+            raycast.uniforms().setFloat("preIntegratedSize", table.size()).setFloat("preIntegratedStep", (float)
+                    table.step());
         }
         return new FrameAccount(
                 effect.render(gl),
@@ -314,8 +349,17 @@ public final class VolumeRenderer implements GLResource {
         return maxGradient;
     }
 
+    /** The table for {@code tf} at {@code step}, integrated again only when either changed since the last one. */
+    private void preIntegrationTable(TransferFunctionImage tf, double step) {
+        if (table == null || !tf.equals(tableTf) || table.step() != step) {
+            table = PreIntegrationTable.of(tf, step);
+            tableTf = tf;
+        }
+    }
+
     /**
-     * Recomputes the occupancy grid when the TF, its kind or the value range changed, and uploads it.
+     * Recomputes the occupancy grid when the TF, its kind, the classification or the value range changed, and
+     * uploads it.
      * @return 1 if it was recomputed, else 0
      */
     private int updateOccupancy(GL3ES3 gl, RenderSettings s, TransferFunctionImage tf, ValueRange range) {
@@ -325,13 +369,16 @@ public final class VolumeRenderer implements GLResource {
                 .filter(i -> i.colour().a() > 0)
                 .mapToDouble(IsoSurface::value)
                 .toArray();
-        List<Object> key = iso ? List.of(s.isoSurfaces(), range) : List.of(tf, range, twoD);
+        boolean pieces = s.isPreIntegrated();
+        List<Object> key = iso ? List.of(s.isoSurfaces(), range) : List.of(tf, range, twoD, pieces);
         if (key.equals(occupancyKey)) return 0;
-        int margin = twoD ? BlockGrid.GRADIENT_MARGIN : BlockGrid.VALUE_MARGIN;
+        int margin = (twoD ? BlockGrid.GRADIENT_MARGIN : BlockGrid.VALUE_MARGIN) + volume.readReach();
         BlockGrid blocks = blockGrids.computeIfAbsent(margin, m -> new BlockGrid(volume.volume(), m));
         occupancy = iso
                 ? Occupancy.ofIsoValues(blocks, volume.volume(), range, isoValues)
-                : new Occupancy(blocks, volume.volume(), range, tf, twoD, twoD ? maxGradient(range) : 0);
+                : pieces
+                        ? Occupancy.ofPreIntegrated(blocks, volume.volume(), range, tf, table)
+                        : new Occupancy(blocks, volume.volume(), range, tf, twoD, twoD ? maxGradient(range) : 0);
         ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount());
         for (byte b : occupancy.occupied()) texels.put((byte) (b == 0 ? 0 : 255));
         texels.flip();
@@ -354,7 +401,8 @@ public final class VolumeRenderer implements GLResource {
     private int updateLeapBounds(GL3ES3 gl, CompositingMode mode, ValueRange range) {
         List<Object> key = List.of(mode, range);
         if (key.equals(leapBoundsKey)) return 0;
-        BlockGrid blocks = blockGrids.computeIfAbsent(BlockGrid.VALUE_MARGIN, m -> new BlockGrid(volume.volume(), m));
+        BlockGrid blocks = blockGrids.computeIfAbsent(
+                BlockGrid.VALUE_MARGIN + volume.readReach(), m -> new BlockGrid(volume.volume(), m));
         float[] bounds = ProjectionLeapBounds.of(blocks, volume.volume(), range, mode == CompositingMode.MIP);
         FloatBuffer texels = ByteBuffer.allocateDirect(4 * bounds.length)
                 .order(ByteOrder.nativeOrder())
@@ -560,10 +608,11 @@ public final class VolumeRenderer implements GLResource {
         if (pass == null) {
             ShaderProgram program = ShaderProgram.load(gl, "common/fullscreen.vert", v.fragmentShader(), v.defines());
             programs.put(v, program);
-            pass = new Pass("raycast " + v.mode().cliName(), program, triangle, image)
-                    .input("volume", volume.texture());
+            pass = new Pass("raycast " + v.mode().cliName(), program, triangle, image);
+            volume.bindTo(pass);
             if (v.tf1D() || v.tf2D()) pass.input("transferFunction", transferFunction);
             if (v.precomputedGradient()) pass.input("gradients", gradients);
+            if (v.preIntegrated()) pass.input("preIntegrated", preIntegrated);
             if (v.emptySpaceSkipping()) {
                 pass.input("occupancy", v.mode().isExtremeProjection() ? leapBoundsTexture : occupancyTexture);
             }
@@ -692,6 +741,10 @@ public final class VolumeRenderer implements GLResource {
     public void dispose(GL3ES3 gl) {
         image.dispose(gl);
         transferFunction.dispose(gl);
+        preIntegrated.dispose(gl);
+        table = null;
+        uploadedTable = null;
+        tableTf = null;
         occupancyTexture.dispose(gl);
         leapBoundsTexture.dispose(gl);
         gradients.dispose(gl);
