@@ -18,6 +18,7 @@ import org.junit.jupiter.api.io.TempDir;
 import tiger.volume.VolumeException;
 import tiger.volume.brick.BrickCache;
 import tiger.volume.brick.BrickKey;
+import tiger.volume.brick.BrickLayout;
 import tiger.volume.brick.BrickSource;
 import tiger.volume.brick.OmeZarrBrickSource;
 import tiger.volume.zarr.HttpStore;
@@ -31,8 +32,6 @@ import tiger.volume.zarr.LocalStore;
  */
 @Timeout(value = 120, unit = TimeUnit.SECONDS)
 class StreamingOverHttpTest {
-    private static final int P = 62;
-
     @TempDir
     Path dir;
 
@@ -45,7 +44,8 @@ class StreamingOverHttpTest {
         try (StoreServer server = new StoreServer(out, 4)) {
             BrickSource remote = OmeZarrBrickSource.open(new HttpStore(server.uri(), HttpStore.Limits.defaults()));
             long brick = 64L * 64 * 64 * 2;
-            try (BrickCache cache = new BrickCache(remote, P, 6 * brick, 2, failures::add)) {
+            BrickLayout layout = BrickLayout.of(remote, BrickLayout.DEFAULT_PAYLOAD);
+            try (BrickCache cache = new BrickCache(remote, layout, 6 * brick, 2, failures::add)) {
                 List<BrickKey> wants = new ArrayList<>();
                 wants.add(new BrickKey(3, 0, 0, 0)); // 38×33×18: one brick
                 for (int y = 0; y < 2; y++) for (int x = 0; x < 2; x++) wants.add(new BrickKey(2, x, y, 0));
@@ -61,11 +61,7 @@ class StreamingOverHttpTest {
                 assertEquals(6 * brick, s.peakBytes());
                 for (BrickKey key : wants.subList(0, 6)) {
                     ByteBuffer expected = ByteBuffer.allocate((int) brick).order(ByteOrder.LITTLE_ENDIAN);
-                    local.read(
-                            key.level(),
-                            new int[] {key.x() * P - 1, key.y() * P - 1, key.z() * P - 1},
-                            new int[] {P + 2, P + 2, P + 2},
-                            expected);
+                    local.read(key.level(), layout.origin(key), layout.boxSize(), expected);
                     assertEquals(
                             expected.flip(), cache.resident(key).orElseThrow().data(), key.toString());
                 }

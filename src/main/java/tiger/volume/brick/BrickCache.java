@@ -3,6 +3,7 @@ package tiger.volume.brick;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.HashSet;
 import java.util.Iterator;
 import java.util.LinkedHashMap;
@@ -25,8 +26,8 @@ import tiger.volume.VolumeException;
  * <p>The renderer posts what a frame wants ({@link #want}: a list, most needed first), which replaces whatever
  * was still pending from earlier frames (bricks already being read finish, and stay as any other); loaders take the
  * pending bricks in that order. It looks bricks up with
- * {@link #resident}, which never waits for a load. A brick is the box of {@code (P + 2)³} voxels of its key, P the
- * payload: origin {@code b·P − 1} and size {@code P + 2} along each axis, read from the source with clamp to edge.
+ * {@link #resident}, which never waits for a load. A brick is the source box of its key that the {@link BrickLayout}
+ * gives (origin {@code b·P − 1}, size {@code P + 2} along each axis), read with clamp to edge.
  *
  * <p>The budget is never exceeded: a load reserves its brick's bytes before it starts, so resident and in-flight
  * bricks together stay within it. To make room a loader evicts the least recently used brick that the latest
@@ -45,7 +46,7 @@ public final class BrickCache implements AutoCloseable {
      * A resident brick.
      *
      * @param key its key
-     * @param data its {@code (P + 2)³} stored voxels, x fastest, little-endian, read-only
+     * @param data its {@link BrickLayout#boxSize} stored voxels, x fastest, little-endian, read-only, positioned at 0
      * @param min the smallest stored value of the brick, apron included (for empty-space skipping)
      * @param max the largest
      */
@@ -74,7 +75,7 @@ public final class BrickCache implements AutoCloseable {
             int failedBricks) {}
 
     private final BrickSource source;
-    private final int payload;
+    private final BrickLayout layout;
     private final long brickBytes, budgetBytes;
     private final Consumer<VolumeException> onFirstFailure;
     private final List<Thread> loaders = new ArrayList<>();
@@ -95,24 +96,33 @@ public final class BrickCache implements AutoCloseable {
      * A cache of {@code source}'s bricks, its loaders started.
      *
      * @param source where bricks are read
-     * @param payload the voxels of a brick's payload per axis, P (62 by default)
+     * @param layout how the source's levels are cut into bricks ({@link BrickLayout#of})
      * @param budgetBytes the most bytes of bricks held and being read at once, at least one brick's
      * @param threads the number of loader threads, at least 1
      * @param onFirstFailure told of the first failed read, once
+     * @throws IllegalArgumentException when the layout's levels are not the source's, or for a budget or thread
+     *     count out of range
      */
     public BrickCache(
-            BrickSource source, int payload, long budgetBytes, int threads, Consumer<VolumeException> onFirstFailure) {
-        if (payload < 1) throw new IllegalArgumentException("payload must be at least 1 voxel: " + payload);
-        long side = payload + 2L;
-        this.brickBytes = side * side * side * source.type().bytes();
-        if (brickBytes > Integer.MAX_VALUE) throw new IllegalArgumentException("payload " + payload + " is too large");
+            BrickSource source,
+            BrickLayout layout,
+            long budgetBytes,
+            int threads,
+            Consumer<VolumeException> onFirstFailure) {
+        boolean sameLevels = layout.levelCount() == source.levelCount();
+        for (int l = 0; sameLevels && l < layout.levelCount(); l++) {
+            sameLevels = Arrays.equals(layout.dimensions(l), source.dimensions(l));
+        }
+        if (!sameLevels) throw new IllegalArgumentException("the brick layout is not of " + source.location());
+        this.brickBytes = layout.slotTexels() * source.type().bytes();
+        if (brickBytes > Integer.MAX_VALUE) throw new IllegalArgumentException("bricks of " + brickBytes + " bytes");
         if (budgetBytes < brickBytes) {
             throw new IllegalArgumentException(
                     "a host budget of " + budgetBytes + " bytes holds no brick of " + brickBytes + " bytes");
         }
         if (threads < 1) throw new IllegalArgumentException("threads must be at least 1: " + threads);
         this.source = source;
-        this.payload = payload;
+        this.layout = layout;
         this.budgetBytes = budgetBytes;
         this.onFirstFailure = onFirstFailure;
         for (int t = 0; t < threads; t++) {
@@ -123,7 +133,7 @@ public final class BrickCache implements AutoCloseable {
         }
     }
 
-    /** {@return the bytes of one brick, {@code (P + 2)³} voxels} */
+    /** {@return the bytes of one brick, its layout's slot} */
     public long brickBytes() {
         return brickBytes;
     }
@@ -134,10 +144,10 @@ public final class BrickCache implements AutoCloseable {
      * first most recently.
      *
      * @param keys the bricks wanted, most needed first
-     * @throws IllegalArgumentException for a key outside the source's levels or its level's brick grid
+     * @throws IndexOutOfBoundsException for a key outside the layout's levels or its level's bricks
      */
     public void want(List<BrickKey> keys) {
-        for (BrickKey key : keys) check(key);
+        for (BrickKey key : keys) layout.origin(key);
         lock.lock();
         try {
             pending.clear();
@@ -276,29 +286,9 @@ public final class BrickCache implements AutoCloseable {
     }
 
     private Brick read(BrickKey key) {
-        int side = payload + 2;
         ByteBuffer data = ByteBuffer.allocateDirect((int) brickBytes).order(ByteOrder.LITTLE_ENDIAN);
-        source.read(
-                key.level(),
-                new int[] {key.x() * payload - 1, key.y() * payload - 1, key.z() * payload - 1},
-                new int[] {side, side, side},
-                data);
-        StoredRange range = StoredRange.scan(data, source.type(), 0, (long) side * side * side);
+        source.read(key.level(), layout.origin(key), layout.boxSize(), data);
+        StoredRange range = StoredRange.scan(data, source.type(), 0, layout.slotTexels());
         return new Brick(key, data.flip().asReadOnlyBuffer().order(ByteOrder.LITTLE_ENDIAN), range.lo(), range.hi());
-    }
-
-    private void check(BrickKey key) {
-        if (key.level() < 0 || key.level() >= source.levelCount()) {
-            throw new IllegalArgumentException(
-                    "brick " + key + ": " + source.location() + " has levels 0 to " + (source.levelCount() - 1));
-        }
-        int[] dims = source.dimensions(key.level());
-        int[] index = {key.x(), key.y(), key.z()};
-        for (int a = 0; a < 3; a++) {
-            if (index[a] < 0 || (long) index[a] * payload >= dims[a]) {
-                throw new IllegalArgumentException("brick " + key + " lies outside level " + key.level() + " of "
-                        + dims[0] + "x" + dims[1] + "x" + dims[2] + " voxels in bricks of " + payload);
-            }
-        }
     }
 }

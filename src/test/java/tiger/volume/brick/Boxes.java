@@ -42,14 +42,10 @@ final class Boxes {
         return out;
     }
 
-    /** The origins of every brick of payload {@code p} over {@code dims}: {@code b·p − 1} along each axis. */
-    static List<int[]> brickOrigins(int[] dims, int p) {
+    /** The origins of every brick of a level of {@code layout}. */
+    static List<int[]> brickOrigins(BrickLayout layout, int level) {
         List<int[]> origins = new ArrayList<>();
-        for (int z = 0; z * p < dims[2]; z++) {
-            for (int y = 0; y * p < dims[1]; y++) {
-                for (int x = 0; x * p < dims[0]; x++) origins.add(new int[] {x * p - 1, y * p - 1, z * p - 1});
-            }
-        }
+        for (int n = 0; n < layout.brickCount(level); n++) origins.add(layout.origin(layout.key(level, n)));
         return origins;
     }
 

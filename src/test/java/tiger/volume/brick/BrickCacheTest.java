@@ -18,8 +18,8 @@ import tiger.volume.VolumeException;
  * The host brick cache against fake sources that sleep, block or fail: the byte budget holds under concurrent
  * loads (sampled throughout, and as the peak), bricks hold the source's voxels and their true min/max, newer wants
  * replace older pending ones and load in their order, eviction is least recently used among unwanted bricks, a
- * failing source is reported once, and close stops loaders blocked in a read. Payload 6 (8³ uint16 bricks of
- * 1024 bytes) over a 48³ grid: 8×8×8 bricks.
+ * failing source is reported once, and close stops loaders blocked in a read. A layout of payload 6 (8³ uint16
+ * bricks of 1024 bytes) over a 48³ grid: 8×8×8 bricks; over a 48×20×1 grid, slots of 8×8×3.
  */
 @Timeout(value = 60, unit = TimeUnit.SECONDS)
 class BrickCacheTest {
@@ -31,7 +31,8 @@ class BrickCacheTest {
         FakeSource source = new FakeSource(DIMS, origin -> Thread.sleep(1));
         List<VolumeException> failures = new CopyOnWriteArrayList<>();
         long budget = 10L * BRICK;
-        try (BrickCache cache = new BrickCache(source, P, budget, 4, failures::add)) {
+        BrickLayout layout = BrickLayout.of(source, P);
+        try (BrickCache cache = new BrickCache(source, layout, budget, 4, failures::add)) {
             Random random = new Random(18);
             for (int frame = 0; frame < 60; frame++) {
                 List<BrickKey> keys = new ArrayList<>();
@@ -57,7 +58,7 @@ class BrickCacheTest {
                         var brick = cache.resident(new BrickKey(0, x, y, z));
                         if (brick.isEmpty()) continue;
                         checked++;
-                        assertBrickHoldsItsBox(brick.get());
+                        assertBrickHoldsItsBox(brick.get(), layout, DIMS);
                     }
                 }
             }
@@ -67,13 +68,29 @@ class BrickCacheTest {
     }
 
     @Test
+    void aThinVolumesBricksAreItsLayoutsSlots() throws InterruptedException {
+        int[] dims = {48, 20, 1}; // slots of 8×8×3: the layout's payload along z is the axis's one voxel
+        FakeSource source = new FakeSource(dims, origin -> {});
+        BrickLayout layout = BrickLayout.of(source, P);
+        try (BrickCache cache = new BrickCache(source, layout, 3L * 8 * 8 * 3 * 2, 1, e -> {})) {
+            assertEquals(8 * 8 * 3 * 2, cache.brickBytes());
+            cache.want(List.of(new BrickKey(0, 7, 3, 0), new BrickKey(0, 0, 0, 0), new BrickKey(0, 3, 1, 0)));
+            idle(cache);
+            assertEquals(3, cache.statistics().residentBricks(), "three slots fill the budget");
+            for (BrickKey k : List.of(new BrickKey(0, 7, 3, 0), new BrickKey(0, 0, 0, 0), new BrickKey(0, 3, 1, 0))) {
+                assertBrickHoldsItsBox(cache.resident(k).orElseThrow(), layout, dims);
+            }
+        }
+    }
+
+    @Test
     void newerWantsReplaceOlderPendingOnesAndLoadInTheirOrder() throws InterruptedException {
         CountDownLatch started = new CountDownLatch(1), release = new CountDownLatch(1);
         FakeSource source = new FakeSource(DIMS, origin -> {
             started.countDown();
             release.await();
         });
-        try (BrickCache cache = new BrickCache(source, P, 100L * BRICK, 1, e -> {})) {
+        try (BrickCache cache = new BrickCache(source, BrickLayout.of(source, P), 100L * BRICK, 1, e -> {})) {
             cache.want(List.of(key(0), key(1), key(2), key(3)));
             assertTrue(started.await(10, TimeUnit.SECONDS));
             cache.want(List.of(key(5), key(4), key(0)));
@@ -91,7 +108,7 @@ class BrickCacheTest {
     @Test
     void evictionTakesTheLeastRecentlyUsedUnwantedBrick() throws InterruptedException {
         FakeSource source = new FakeSource(DIMS, origin -> {});
-        try (BrickCache cache = new BrickCache(source, P, 3L * BRICK, 1, e -> {})) {
+        try (BrickCache cache = new BrickCache(source, BrickLayout.of(source, P), 3L * BRICK, 1, e -> {})) {
             cache.want(List.of(key(0), key(1), key(2)));
             idle(cache);
             cache.resident(key(0)); // used: 1 is now the least recent
@@ -119,7 +136,7 @@ class BrickCacheTest {
             if (origin[1] == -1) throw new VolumeException("http://127.0.0.1/s", "chunk '0/0.0.0' HTTP 403", null);
         });
         List<VolumeException> failures = new CopyOnWriteArrayList<>();
-        try (BrickCache cache = new BrickCache(source, P, 100L * BRICK, 2, failures::add)) {
+        try (BrickCache cache = new BrickCache(source, BrickLayout.of(source, P), 100L * BRICK, 2, failures::add)) {
             List<BrickKey> keys = new ArrayList<>();
             for (int x = 0; x < 8; x++) {
                 keys.add(new BrickKey(0, x, 0, 0)); // fails: y origin −1
@@ -147,7 +164,7 @@ class BrickCacheTest {
             blocked.countDown();
             Thread.sleep(600_000);
         });
-        BrickCache cache = new BrickCache(source, P, 100L * BRICK, 2, e -> {});
+        BrickCache cache = new BrickCache(source, BrickLayout.of(source, P), 100L * BRICK, 2, e -> {});
         cache.want(List.of(key(0), key(1), key(2)));
         assertTrue(blocked.await(10, TimeUnit.SECONDS));
         long start = System.nanoTime();
@@ -170,15 +187,17 @@ class BrickCacheTest {
         for (int x : xs) assertTrue(cache.resident(key(x)).isPresent(), "brick " + x + " is resident");
     }
 
-    /** The brick's voxels are those of its box b·P − 1, P + 2, clamped, and its min/max theirs. */
-    private static void assertBrickHoldsItsBox(BrickCache.Brick brick) {
+    /** The brick's voxels are those of its layout's box, clamped, and its min/max theirs. */
+    private static void assertBrickHoldsItsBox(BrickCache.Brick brick, BrickLayout layout, int[] dims) {
         BrickKey k = brick.key();
+        int[] o = layout.origin(k), size = layout.boxSize();
+        assertEquals(size[0] * size[1] * size[2] * 2, brick.data().remaining());
         int min = Integer.MAX_VALUE, max = Integer.MIN_VALUE, at = 0;
-        for (int z = 0; z < P + 2; z++) {
-            for (int y = 0; y < P + 2; y++) {
-                for (int x = 0; x < P + 2; x++) {
+        for (int z = 0; z < size[2]; z++) {
+            for (int y = 0; y < size[1]; y++) {
+                for (int x = 0; x < size[0]; x++) {
                     int v = FakeSource.value(
-                            clamp(k.x() * P - 1 + x), clamp(k.y() * P - 1 + y), clamp(k.z() * P - 1 + z));
+                            clamp(o[0] + x, dims[0]), clamp(o[1] + y, dims[1]), clamp(o[2] + z, dims[2]));
                     assertEquals(v, brick.data().getShort(at) & 0xFFFF, k + " voxel " + x + "," + y + "," + z);
                     at += 2;
                     min = Math.min(min, v);
@@ -190,8 +209,8 @@ class BrickCacheTest {
         assertEquals(max, brick.max(), k.toString());
     }
 
-    private static int clamp(int v) {
-        return Math.max(0, Math.min(DIMS[0] - 1, v));
+    private static int clamp(int v, int n) {
+        return Math.max(0, Math.min(n - 1, v));
     }
 
     /** Waits until nothing loads and nothing changes for 100 ms (every loader waits for work or for room). */

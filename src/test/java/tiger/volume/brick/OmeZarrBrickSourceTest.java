@@ -46,12 +46,12 @@ class OmeZarrBrickSourceTest {
         assertEquals(3, source.levelCount());
         assertEquals(type, source.type());
         assertArrayEquals(new double[] {4, 4, 4}, source.scale(2));
+        BrickLayout layout = BrickLayout.of(source, P);
+        int[] size = layout.boxSize();
         for (int l = 0; l < levels.size(); l++) {
             Volume level = levels.get(l);
-            int[] dims = {level.nx(), level.ny(), level.nz()};
-            assertArrayEquals(dims, source.dimensions(l));
-            int[] size = {P + 2, P + 2, P + 2};
-            for (int[] origin : Boxes.brickOrigins(dims, P)) {
+            assertArrayEquals(new int[] {level.nx(), level.ny(), level.nz()}, source.dimensions(l));
+            for (int[] origin : Boxes.brickOrigins(layout, l)) {
                 assertArrayEquals(
                         Boxes.clamped(level, origin, size),
                         Boxes.read(source, l, origin, size),
@@ -65,9 +65,10 @@ class OmeZarrBrickSourceTest {
         Path store = dir.resolve("n.ome.zarr");
         Volume v = TestVolumes.random(131, 70, 67, VoxelType.UINT16, 1, 0);
         OmeZarrWriter.write(v, store);
-        int[] size = {P + 2, P + 2, P + 2};
-        List<int[]> bricks = Boxes.brickOrigins(new int[] {131, 70, 67}, P); // 3×2×2 bricks, 3×2×2 chunks
         OmeZarr image = OmeZarr.open(new LocalStore(store));
+        BrickLayout layout = BrickLayout.of(new OmeZarrBrickSource(image, "n", 0), P);
+        int[] size = layout.boxSize();
+        List<int[]> bricks = Boxes.brickOrigins(layout, 0); // 3×2×2 bricks, 3×2×2 chunks
         OmeZarrBrickSource uncached = new OmeZarrBrickSource(image, "n", 0);
         for (int[] origin : bricks) Boxes.read(uncached, 0, origin, size);
         // along x the bricks overlap chunks {0}, {0, 1}, {1, 2}; along y and z {0}, {0, 1}: 5·3·3 reads
