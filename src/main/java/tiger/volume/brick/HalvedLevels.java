@@ -2,8 +2,6 @@ package tiger.volume.brick;
 
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
-import java.util.ArrayList;
-import java.util.List;
 import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
 import tiger.volume.zarr.Halving;
@@ -37,29 +35,15 @@ public final class HalvedLevels implements BrickSource {
 
     /** As the public constructor, reading at most {@code blockBytes} of a finer level at once: tests make it tiny. */
     HalvedLevels(BrickSource base, int coarsestSide, long blockBytes) {
-        if (coarsestSide < 1) throw new IllegalArgumentException("coarsestSide must be at least 1: " + coarsestSide);
         this.base = base;
         this.blockBytes = blockBytes;
-        List<int[]> d = new ArrayList<>();
-        List<double[]> s = new ArrayList<>();
-        int[] n = base.dimensions(0);
-        double[] scale = {1, 1, 1};
-        d.add(n);
-        s.add(scale);
-        while (Math.max(n[0], Math.max(n[1], n[2])) > coarsestSide) {
-            int[] finer = n;
-            double[] finerScale = scale;
-            n = new int[3];
-            scale = new double[3];
-            for (int a = 0; a < 3; a++) {
-                n[a] = Halving.halved(finer[a]);
-                scale[a] = finerScale[a] * (finer[a] == 1 ? 1 : 2);
-            }
-            d.add(n);
-            s.add(scale);
+        dims = Halving.levelSizes(base.dimensions(0), coarsestSide);
+        scales = new double[dims.length][];
+        scales[0] = new double[] {1, 1, 1};
+        for (int l = 1; l < dims.length; l++) {
+            scales[l] = new double[3];
+            for (int a = 0; a < 3; a++) scales[l][a] = scales[l - 1][a] * (dims[l - 1][a] == 1 ? 1 : 2);
         }
-        dims = d.toArray(new int[0][]);
-        scales = s.toArray(new double[0][]);
     }
 
     @Override

@@ -23,15 +23,7 @@ public final class VolumeBrickSource implements BrickSource {
      * @param location what the volume was read from, for messages
      */
     public VolumeBrickSource(Volume volume, int coarsestSide, String location) {
-        if (coarsestSide < 1) throw new IllegalArgumentException("coarsest side must be at least 1: " + coarsestSide);
-        int[] n = {volume.nx(), volume.ny(), volume.nz()};
-        java.util.List<int[]> sizes = new java.util.ArrayList<>();
-        sizes.add(n);
-        while (Math.max(n[0], Math.max(n[1], n[2])) > coarsestSide) {
-            n = new int[] {Halving.halved(n[0]), Halving.halved(n[1]), Halving.halved(n[2])};
-            sizes.add(n);
-        }
-        dims = sizes.toArray(new int[0][]);
+        dims = Halving.levelSizes(new int[] {volume.nx(), volume.ny(), volume.nz()}, coarsestSide);
         levels = new Volume[dims.length];
         levels[0] = volume;
         this.location = location;
@@ -80,33 +72,19 @@ public final class VolumeBrickSource implements BrickSource {
 
     @Override
     public void read(int level, int[] origin, int[] size, ByteBuffer dst) {
-        Volume v = level(level);
-        int bytes = v.type().bytes();
-        ByteBuffer src = v.data();
-        int nx = v.nx();
-        // the run of the box's x inside the grid, copied whole; the voxels left and right of it repeat the edge
-        int x0 = clamp(origin[0], nx), x1 = clamp(origin[0] + size[0] - 1, nx);
-        int before = Math.max(0, Math.min(size[0], -origin[0]));
-        int inside = origin[0] + size[0] <= 0 || origin[0] >= nx ? 0 : x1 - x0 + 1;
-        int after = size[0] - before - inside;
-        byte[] run = new byte[inside * bytes];
-        byte[] edge = new byte[bytes];
-        for (int z = 0; z < size[2]; z++) {
-            int k = clamp(origin[2] + z, v.nz());
-            for (int y = 0; y < size[1]; y++) {
-                int j = clamp(origin[1] + y, v.ny());
-                int row = Math.toIntExact(v.index(0, j, k) * bytes);
-                src.get(row + x0 * bytes, edge);
-                for (int i = 0; i < before; i++) dst.put(edge);
-                src.get(row + x0 * bytes, run);
-                dst.put(run);
-                src.get(row + x1 * bytes, edge);
-                for (int i = 0; i < after; i++) dst.put(edge);
-            }
-        }
+        ClampedBox.read(this, level, origin, size, dst, (lo, n, out) -> copyRows(level(level), lo, n, out));
     }
 
-    private static int clamp(int i, int n) {
-        return Math.max(0, Math.min(n - 1, i));
+    /** Copies the in-grid box {@code lo}, {@code n} of {@code v}, one row of voxels at a time. */
+    private static void copyRows(Volume v, int[] lo, int[] n, ByteBuffer out) {
+        int bytes = v.type().bytes(), run = n[0] * bytes, at = out.position();
+        ByteBuffer src = v.data();
+        for (int z = lo[2]; z < lo[2] + n[2]; z++) {
+            for (int y = lo[1]; y < lo[1] + n[1]; y++) {
+                out.put(at, src, Math.toIntExact(v.index(lo[0], y, z) * bytes), run);
+                at += run;
+            }
+        }
+        out.position(at);
     }
 }

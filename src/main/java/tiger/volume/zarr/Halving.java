@@ -2,6 +2,8 @@ package tiger.volume.zarr;
 
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.stream.IntStream;
 import tiger.volume.Volume;
 import tiger.volume.VoxelType;
@@ -34,6 +36,22 @@ public final class Halving {
      */
     public static int halved(int n) {
         return n == 1 ? 1 : (n + 1) / 2;
+    }
+
+    /**
+     * {@return the sizes of a pyramid's levels: {@code finest}, then its halvings until the largest side is at most
+     * {@code coarsestSide}}
+     *
+     * @param finest level 0's size {@code {nx, ny, nz}}
+     * @param coarsestSide the largest side the coarsest level may have, at least 1
+     */
+    public static int[][] levelSizes(int[] finest, int coarsestSide) {
+        if (coarsestSide < 1) throw new IllegalArgumentException("coarsest side must be at least 1: " + coarsestSide);
+        List<int[]> sizes = new ArrayList<>();
+        for (int[] n = finest.clone(); ; n = new int[] {halved(n[0]), halved(n[1]), halved(n[2])}) {
+            sizes.add(n);
+            if (Math.max(n[0], Math.max(n[1], n[2])) <= coarsestSide) return sizes.toArray(new int[0][]);
+        }
     }
 
     /**

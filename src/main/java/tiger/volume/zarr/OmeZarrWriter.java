@@ -62,10 +62,6 @@ public final class OmeZarrWriter {
         public int[] chunk() {
             return new int[] {Math.min(CHUNK, nx), Math.min(CHUNK, ny), Math.min(CHUNK, nz)};
         }
-
-        private int largestSide() {
-            return Math.max(nx, Math.max(ny, nz));
-        }
     }
 
     /**
@@ -76,10 +72,8 @@ public final class OmeZarrWriter {
      */
     public static List<Level> levels(Level finest) {
         List<Level> levels = new ArrayList<>(List.of(finest));
-        for (Level l = finest; l.largestSide() > CHUNK; ) {
-            l = l.halved();
-            levels.add(l);
-        }
+        int count = Halving.levelSizes(new int[] {finest.nx(), finest.ny(), finest.nz()}, CHUNK).length;
+        while (levels.size() < count) levels.add(levels.get(levels.size() - 1).halved());
         return levels;
     }
 
