@@ -6,6 +6,7 @@ import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.FloatBuffer;
 import java.util.HashMap;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
@@ -47,6 +48,8 @@ import tiger.volume.Volume;
 public final class VolumeRenderer implements GLResource {
     /** Above this occupied fraction, leaping costs more than it saves and the variant without it is used. */
     private static final double DENSE = 0.9;
+    /** Pre-integration tables kept (2 MB of doubles each at the default size). */
+    private static final int KEPT_TABLES = 4;
 
     private VolumeTexture volume;
     private VolumeBox box;
@@ -54,9 +57,16 @@ public final class VolumeRenderer implements GLResource {
     private final Framebuffer image = new Framebuffer("image", false, TextureFormat.RGBA32F, TextureFormat.RGBA32F);
     private final Texture2D transferFunction = new Texture2D("transferFunction");
     private final Texture2D preIntegrated = new Texture2D("preIntegrated");
-    private PreIntegrationTable table; // the last pre-integrated frame's, kept while its TF and step stay
+    /** Pre-integration tables by TF and step: a view's progressive refinement alternates two steps. */
+    private final Map<List<Object>, PreIntegrationTable> tables = new LinkedHashMap<>(8, 0.75f, true) {
+        @Override
+        protected boolean removeEldestEntry(Map.Entry<List<Object>, PreIntegrationTable> eldest) {
+            return size() > KEPT_TABLES;
+        }
+    };
+
+    private PreIntegrationTable table; // the frame's
     private PreIntegrationTable uploadedTable;
-    private TransferFunctionImage tableTf;
     private final Map<RaycastVariant, ShaderProgram> programs = new HashMap<>();
     private final Map<RaycastVariant, Pass> raycastPasses = new HashMap<>();
     private ValueRange maxGradientRange;
@@ -327,12 +337,9 @@ public final class VolumeRenderer implements GLResource {
         return maxGradient;
     }
 
-    /** The table for {@code tf} at {@code step}, integrated again only when either changed since the last one. */
+    /** The table for {@code tf} at {@code step}, integrated unless one of the last few frames had it. */
     private void preIntegrationTable(TransferFunctionImage tf, double step) {
-        if (table == null || !tf.equals(tableTf) || table.step() != step) {
-            table = PreIntegrationTable.of(tf, step);
-            tableTf = tf;
-        }
+        table = tables.computeIfAbsent(List.of(tf, step), k -> PreIntegrationTable.of(tf, step));
     }
 
     /**
@@ -719,9 +726,9 @@ public final class VolumeRenderer implements GLResource {
         image.dispose(gl);
         transferFunction.dispose(gl);
         preIntegrated.dispose(gl);
+        tables.clear();
         table = null;
         uploadedTable = null;
-        tableTf = null;
         occupancyTexture.dispose(gl);
         leapBoundsTexture.dispose(gl);
         gradients.dispose(gl);
