@@ -191,12 +191,6 @@ class CliGLTest {
                 bright.err());
     }
 
-    private static String[] concat(String[] a, String... b) {
-        String[] all = java.util.Arrays.copyOf(a, a.length + b.length);
-        System.arraycopy(b, 0, all, a.length, b.length);
-        return all;
-    }
-
     @Test
     void badCommandLinesSayWhatIsWrong() throws Exception {
         CliRun r = run("render", "--volume", "x.nrrd", "--mode", "sideways", "--size", "8", "8", "--out", "x.png");
@@ -206,6 +200,33 @@ class CliGLTest {
         assertEquals(1, missing.code());
         assertTrue(missing.err().contains("/no/such/file.nrrd"), missing.err());
         assertEquals(2, run("info", "--volume", "a", "--frobnicate").code());
+    }
+
+    /** --classification: pre-integrated where it is defined, its refusal naming the options elsewhere. */
+    @Test
+    void renderPreIntegratesOrSaysWhereItCannot(@TempDir Path dir) throws Exception {
+        String png = dir.resolve("p.png").toString(), engine = ENGINE.toString();
+        String[] volume = {
+            "render", "--volume", engine, "--raw", "256", "256", "128", "uint8", "le", "--size", "32", "32"
+        };
+        CliRun pre = run(concat(volume, "--mode", "btf", "--classification", "preintegrated", "--out", png));
+        assertEquals(0, pre.code(), pre.err());
+        JsonObject settings =
+                JsonParser.parseString(pre.out().strip()).getAsJsonObject().getAsJsonObject("settings");
+        assertEquals("preintegrated", settings.get("classification").getAsString());
+        CliRun mip = run(concat(volume, "--mode", "mip", "--classification", "preintegrated", "--out", png));
+        assertEquals(2, mip.code());
+        assertTrue(mip.err().contains("--classification preintegrated applies to --mode ftb and btf"), mip.err());
+        CliRun shaded =
+                run(concat(volume, "--mode", "ftb", "--shade", "--classification", "preintegrated", "--out", png));
+        assertEquals(2, shaded.code());
+        assertTrue(shaded.err().contains("--shade"), shaded.err());
+    }
+
+    private static String[] concat(String[] a, String... b) {
+        String[] all = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, all, a.length, b.length);
+        return all;
     }
 
     private static CliRun run(String... argv) {

@@ -52,6 +52,19 @@ class RaycastVariantTest {
         assertEquals(0, RaycastVariant.of(mip, false, 3, false).tfPieces());
     }
 
+    /** A pre-integrated composite reads its table, never the TF's pieces; the midpoint rule's variant is unchanged. */
+    @Test
+    void preIntegrationDefinesItsPieceAndTakesNoTfPieces() {
+        RenderSettings pre = COMPOSITE.toBuilder()
+                .classification(Classification.PREINTEGRATED)
+                .build();
+        RaycastVariant v = RaycastVariant.of(pre, true, 3, false);
+        assertEquals("1", v.defines().get("PREINTEGRATED"));
+        assertEquals(0, v.tfPieces());
+        assertTrue(v.emptySpaceSkipping());
+        assertFalse(RaycastVariant.of(COMPOSITE, true, 3, false).defines().containsKey("PREINTEGRATED"));
+    }
+
     /** Each scheme is its compositing file in the one ray loop, and the loop compiles it in (a new scheme adds only that). */
     @Test
     void everySchemeBringsItsCompositingFunctionsToTheOneLoop() {
