@@ -30,6 +30,11 @@ bool clipToOccupied(Ray r, out int first, out int last) {
     return first <= last;
 }
 
+// The block holding texture coordinate p, clamped to the grid.
+ivec3 blockOf(vec3 p) {
+    return clamp(ivec3(floor(p * blocksPerUnit)), ivec3(0), textureSize(occupancy, 0) - 1);
+}
+
 // Where the walk goes from sample k at p, forwards (step 1) or backwards (step -1): x is the next sample to take
 // (k itself when its block is occupied), y the first sample past k's block in that direction, where the walk
 // must look again. Samples between k and y lie in the same block up to rounding, and a sample that rounding puts
@@ -39,8 +44,7 @@ ivec2 leap(Ray r, int k, vec3 p, int step, float soFar) {
 #else
 ivec2 leap(Ray r, int k, vec3 p, int step) {
 #endif
-    ivec3 size = textureSize(occupancy, 0);
-    ivec3 b = clamp(ivec3(floor(p * blocksPerUnit)), ivec3(0), size - 1);
+    ivec3 b = blockOf(p);
     vec3 lo = vec3(b) / blocksPerUnit, hi = vec3(b + 1) / blocksPerUnit;
     vec3 d = (r.end - r.start) * float(step);
     float u = step > 0 ? 1e30 : -1e30;
@@ -64,12 +68,21 @@ ivec2 leap(Ray r, int k, vec3 p, int step) {
 #ifdef PREINTEGRATED
 // The leap of pre-integrated piece k (from sample k to k + 1), decided at the end the walk enters it by (k forwards,
 // k + 1 backwards): the pieces with both ends in that end's empty block add nothing, since the value between their
-// ends stays within the block's range and the occupancy was widened to the table nodes around it; the piece that
-// leaves the block is taken. As leap: x the next piece to take, y the piece where the walk looks again.
+// ends stays within the block's range and the occupancy was widened to the table nodes around it. The piece that
+// leaves the block is left out too when it ends in an empty block across a face: the piece then lies in the two
+// blocks, so every value between its ends is one of theirs. Otherwise it is taken. As leap: x the next piece to take,
+// y the piece where the walk looks again.
 ivec2 pieceLeap(Ray r, int k, int step) {
     int entry = step > 0 ? k : k + 1;
-    ivec2 go = leap(r, entry, samplePoint(r, entry), step);
-    int next = go.y - (step > 0 ? 1 : 0);
-    return ivec2(go.x == entry ? k : next, next + step);
+    vec3 p = samplePoint(r, entry);
+    ivec2 go = leap(r, entry, p, step);
+    int crossing = go.y - (step > 0 ? 1 : 0); // the piece from the last end in the block to the first past it
+    if (go.x == entry) return ivec2(k, crossing + step);
+    ivec3 from = blockOf(p), to = blockOf(samplePoint(r, go.y));
+    ivec3 apart = abs(to - from);
+    if (apart.x + apart.y + apart.z <= 1 && texelFetch(occupancy, to, 0).r <= 0.0) {
+        return ivec2(crossing + step, crossing + step);
+    }
+    return ivec2(crossing, crossing + step);
 }
 #endif
