@@ -2,6 +2,8 @@ package tiger.render;
 
 import com.jogamp.opengl.GL3ES3;
 import java.nio.ByteBuffer;
+import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import tiger.core.Pass;
@@ -16,6 +18,7 @@ import tiger.volume.VoxelType;
 import tiger.volume.brick.BrickFeed;
 import tiger.volume.brick.BrickKey;
 import tiger.volume.brick.BrickLayout;
+import tiger.volume.brick.BrickSource;
 import tiger.volume.brick.SynchronousBrickFeed;
 import tiger.volume.brick.VolumeBrickSource;
 
@@ -36,7 +39,7 @@ public final class BrickedVolume implements SampledVolume {
     static final int MAX_LEVELS = 16;
 
     private final Volume volume;
-    private final VolumeBrickSource source;
+    private final BrickSource source;
     private final BrickLayout layout;
     private final long budget;
     private final PageTable pages;
@@ -50,19 +53,44 @@ public final class BrickedVolume implements SampledVolume {
     private int pending;
 
     /**
-     * Bricks of {@code payload} voxels an axis for {@code volume}, within {@code gpuBudgetBytes} of texture memory;
-     * {@link #upload} or {@link #stream} sends them.
+     * Bricks of {@code payload} voxels an axis for {@code volume}, its coarser levels halved in memory ({@link
+     * VolumeBrickSource}), within {@code gpuBudgetBytes} of texture memory; {@link #upload} or {@link #stream} sends
+     * them.
      * @param volume the volume
      * @param payload the bricks' payload {@code P} ({@link BrickLayout#DEFAULT_PAYLOAD})
      * @param gpuBudgetBytes the texture memory the bricks may take
      */
     public BrickedVolume(Volume volume, int payload, long gpuBudgetBytes) {
-        this.volume = volume;
-        source = new VolumeBrickSource(volume, payload, volume.toString());
-        if (source.levelCount() > MAX_LEVELS) {
-            throw new IllegalArgumentException(volume + " needs " + source.levelCount() + " levels of bricks of "
-                    + payload + ", more than the " + MAX_LEVELS + " a shader reads: use larger bricks");
+        this(volume, new VolumeBrickSource(volume, payload, volume.toString()), payload, gpuBudgetBytes);
+    }
+
+    /**
+     * Bricks of {@code payload} voxels an axis read from {@code source}, whose level 0 holds {@code volume}'s
+     * stored values (a store's pyramid, say), within {@code gpuBudgetBytes} of texture memory; {@link #upload} or
+     * {@link #stream} sends them.
+     * @param volume the volume at full resolution, for its box, value range and occupancy
+     * @param source the levels the bricks are read from
+     * @param payload the bricks' payload {@code P} ({@link BrickLayout#DEFAULT_PAYLOAD})
+     * @param gpuBudgetBytes the texture memory the bricks may take
+     * @throws IllegalArgumentException when the source's level 0 is not the volume's grid and type, or it has more
+     *     levels than the shader reads
+     */
+    public BrickedVolume(Volume volume, BrickSource source, int payload, long gpuBudgetBytes) {
+        int[] n = {volume.nx(), volume.ny(), volume.nz()};
+        if (!Arrays.equals(source.dimensions(0), n) || source.type() != volume.type()) {
+            throw new IllegalArgumentException(source.location() + ": level 0 is "
+                    + Arrays.toString(source.dimensions(0)) + " voxels of "
+                    + source.type().label() + ", not "
+                    + volume + "'s " + Arrays.toString(n) + " of "
+                    + volume.type().label());
         }
+        if (source.levelCount() > MAX_LEVELS) {
+            throw new IllegalArgumentException(source.location() + " has " + source.levelCount()
+                    + " levels of bricks of " + payload + ", more than the " + MAX_LEVELS
+                    + " a shader reads: use larger bricks");
+        }
+        this.volume = volume;
+        this.source = source;
         layout = BrickLayout.of(source, payload);
         budget = gpuBudgetBytes;
         pages = new PageTable(layout);
@@ -205,11 +233,15 @@ public final class BrickedVolume implements SampledVolume {
                 lod,
                 residency.capacity());
         residency.beginFrame(needed);
+        List<BrickKey> missing = new ArrayList<>();
+        for (BrickKey key : needed) {
+            if (!residency.isResident(key)) missing.add(key);
+        }
+        feed.want(missing);
         long sent = 0,
                 slotBytes = layout.slotTexels() * atlas.encoding().format().bytesPerTexel();
         pending = 0;
-        for (BrickKey key : needed) {
-            if (residency.isResident(key)) continue;
+        for (BrickKey key : missing) {
             ByteBuffer data = sent < frameBytes || sent == 0 ? read(feed, key) : null;
             if (data == null) {
                 pending++;
@@ -246,7 +278,7 @@ public final class BrickedVolume implements SampledVolume {
     }
 
     /** {@return the levels the bricks are read from} */
-    public VolumeBrickSource source() {
+    public BrickSource source() {
         return source;
     }
 

@@ -14,6 +14,7 @@ import tiger.volume.SyntheticVolumes;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 import tiger.volume.brick.SynchronousBrickFeed;
+import tiger.volume.brick.VolumeBrickSource;
 
 /**
  * The bricked path (BrickedVolume: atlas, page table, raycast/bricked.glsl) against the one-texture path and the
@@ -82,9 +83,10 @@ class BrickedGLTest {
     @Test
     void theCoarseLevelAloneRendersThatLevel() throws Exception {
         Volume v = SyntheticVolumes.marschnerLobb(48);
-        BrickedVolume bricks = new BrickedVolume(v, 14, 1L << 30);
+        VolumeBrickSource levels = new VolumeBrickSource(v, 14, v.toString());
+        BrickedVolume bricks = new BrickedVolume(v, levels, 14, 1L << 30);
         int coarsest = bricks.layout().levelCount() - 1;
-        Volume coarse = bricks.source().level(coarsest);
+        Volume coarse = levels.level(coarsest);
         assertEquals(12, coarse.nx(), "48 → 24 → 12");
         List<RenderSettings> fine = List.of(
                 RenderSettings.builder(SIZE, SIZE).mode(CompositingMode.MIP).build(),
@@ -132,7 +134,8 @@ class BrickedGLTest {
     @Test
     void streamedBricksConvergeToTheExactImage() throws Exception {
         Volume v = SyntheticVolumes.marschnerLobb(48);
-        BrickedVolume bricks = new BrickedVolume(v, 14, 1L << 30);
+        VolumeBrickSource levels = new VolumeBrickSource(v, 14, v.toString());
+        BrickedVolume bricks = new BrickedVolume(v, levels, 14, 1L << 30);
         int coarsest = bricks.layout().levelCount() - 1;
         RenderSettings mip =
                 RenderSettings.builder(SIZE, SIZE).mode(CompositingMode.MIP).build();
@@ -140,7 +143,7 @@ class BrickedGLTest {
                 .transferFunction1D(TestTransferFunctions.ramp1D())
                 .build();
         BufferedImage coarseMip = render(
-                        bricks.source().level(coarsest),
+                        levels.level(coarsest),
                         List.of(mip.toBuilder()
                                 .step(mip.step() / 4)
                                 .valueRange(ValueRange.of(v))
@@ -177,7 +180,7 @@ class BrickedGLTest {
                 bricks.dispose(gl);
             }
         });
-        boolean[] grazing = grazingOnTheCoarseGrid(bricks.source().level(coarsest), mip);
+        boolean[] grazing = grazingOnTheCoarseGrid(levels.level(coarsest), mip);
         for (int i = 0; i < 2; i++) {
             ImageDifference d = ImageDifference.of(images.get(i), coarseMip, grazing);
             System.out.println("streamed, coarsest only (" + (i == 0 ? "nothing at hand" : "bias 100") + "): " + d);
