@@ -3,14 +3,17 @@ package tiger.render;
 import java.util.stream.IntStream;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
+import tiger.volume.brick.BrickLayout;
 
 /**
- * The value range of every block of {@value #BLOCK}³ voxels, over every voxel a sample inside the block can read.
+ * The value range of every block of voxels, over every voxel a sample inside the block can read: blocks of
+ * {@value #BLOCK}³ scanned from a volume in memory, or, out of core, blocks that are level 0's bricks, bounded by the
+ * ranges of the bricks read so far ({@link #BlockGrid(BrickLayout, float[], float[], int, double, double)}).
  * A sample at voxel coordinate {@code u} in {@code [bB, (b+1)B)} reads voxels {@code floor(u − ½)} and the next,
  * so a margin of one voxel on each side covers the trilinear footprint, with half a voxel to spare for float
  * rounding of which block a sample falls in; the gradient's central differences read one voxel further. Ranges are
- * of stored values ({@link Occupancy} normalizes them per value range). GL-free, computed once per volume and
- * margin, in parallel over slabs of blocks.
+ * of stored values, with the rescale that takes them to physical ones, so that {@link Occupancy} normalizes them per
+ * value range without the volume. GL-free, computed once per volume and margin, in parallel over slabs of blocks.
  */
 public final class BlockGrid {
     /** Edge of a block in voxels. */
@@ -21,7 +24,9 @@ public final class BlockGrid {
     public static final int GRADIENT_MARGIN = 2;
 
     private final int bx, by, bz;
+    private final int[] size; // a block's voxels along each axis
     private final float[] min, max; // block index x fastest
+    private final double slope, intercept;
 
     /**
      * Scans every block's range of stored values; GL-free, parallel over slabs.
@@ -29,9 +34,12 @@ public final class BlockGrid {
      * @param margin voxels read beyond each block's edge, {@link #VALUE_MARGIN} or {@link #GRADIENT_MARGIN}
      */
     public BlockGrid(Volume volume, int margin) {
+        size = new int[] {BLOCK, BLOCK, BLOCK};
         bx = blocks(volume.nx());
         by = blocks(volume.ny());
         bz = blocks(volume.nz());
+        slope = volume.slope();
+        intercept = volume.intercept();
         min = new float[bx * by * bz];
         max = new float[bx * by * bz];
         IntStream.range(0, bz).parallel().forEach(kb -> scanSlab(volume, kb, margin));
@@ -39,6 +47,55 @@ public final class BlockGrid {
 
     private static int blocks(int n) {
         return (n + BLOCK - 1) / BLOCK;
+    }
+
+    /**
+     * The blocks of a volume not in memory: one a brick of level 0, whose range is the union of the ranges of the
+     * bricks its samples can read, the block's plus those within {@code margin} voxels. A brick's range covers its
+     * apron, so this is a superset of the block's; a brick not read yet has the range {@code (−∞, +∞)}, so its
+     * blocks count as occupied until its values are known. (Coarser levels hold means, which bound no finer value.)
+     * @param layout the bricks
+     * @param brickMin the smallest stored value of each brick of level 0, by {@link BrickLayout#index}; −∞ when unknown
+     * @param brickMax the largest, +∞ when unknown
+     * @param margin voxels read beyond each block's edge
+     * @param slope the rescale's slope, stored to physical value
+     * @param intercept the rescale's intercept
+     */
+    public BlockGrid(
+            BrickLayout layout, float[] brickMin, float[] brickMax, int margin, double slope, double intercept) {
+        size = new int[] {layout.payload(0), layout.payload(1), layout.payload(2)};
+        bx = layout.bricks(0, 0);
+        by = layout.bricks(0, 1);
+        bz = layout.bricks(0, 2);
+        this.slope = slope;
+        this.intercept = intercept;
+        min = new float[bx * by * bz];
+        max = new float[bx * by * bz];
+        int[][] first = new int[3][], last = new int[3][];
+        int[] count = {bx, by, bz};
+        for (int axis = 0; axis < 3; axis++) { // the bricks each block's reads reach along the axis
+            first[axis] = new int[count[axis]];
+            last[axis] = new int[count[axis]];
+            for (int b = 0; b < count[axis]; b++) {
+                first[axis][b] = layout.brickAt(0, axis, (double) b * size[axis] - margin);
+                last[axis][b] = layout.brickAt(0, axis, (b + 1.0) * size[axis] - 1 + margin);
+            }
+        }
+        for (int b = 0; b < min.length; b++) {
+            int i = b % bx, j = (b / bx) % by, k = b / (bx * by);
+            float lo = Float.POSITIVE_INFINITY, hi = Float.NEGATIVE_INFINITY;
+            for (int z = first[2][k]; z <= last[2][k]; z++) {
+                for (int y = first[1][j]; y <= last[1][j]; y++) {
+                    for (int x = first[0][i]; x <= last[0][i]; x++) {
+                        int brick = x + bx * (y + by * z);
+                        lo = Math.min(lo, brickMin[brick]);
+                        hi = Math.max(hi, brickMax[brick]);
+                    }
+                }
+            }
+            min[b] = lo;
+            max[b] = hi;
+        }
     }
 
     /** Ranges of the blocks of slab {@code kb}, reading each block's voxels plus the margin, rows at a time. */
@@ -81,12 +138,20 @@ public final class BlockGrid {
      * Hands every block's range to {@code to}, in block order, as normalized values: the file's rescale, then
      * {@code range} (a negative slope swaps the ends).
      */
-    void forEachNormalized(Volume volume, ValueRange range, NormalizedRange to) {
+    void forEachNormalized(ValueRange range, NormalizedRange to) {
         for (int b = 0; b < min.length; b++) {
-            double a = range.normalize(volume.slope() * min[b] + volume.intercept());
-            double c = range.normalize(volume.slope() * max[b] + volume.intercept());
+            double a = range.normalize(slope * min[b] + intercept);
+            double c = range.normalize(slope * max[b] + intercept);
             to.block(b, Math.min(a, c), Math.max(a, c));
         }
+    }
+
+    /**
+     * {@return a block's voxels along {@code axis}}
+     * @param axis 0, 1 or 2 for x, y or z
+     */
+    public int blockSize(int axis) {
+        return size[axis];
     }
 
     /** {@return the number of blocks along x} */

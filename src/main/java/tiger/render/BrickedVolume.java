@@ -4,13 +4,18 @@ import com.jogamp.opengl.GL3ES3;
 import java.nio.ByteBuffer;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.HashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import tiger.core.Pass;
 import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
 import tiger.core.Uniforms;
 import tiger.math.Mat4;
+import tiger.volume.GradientVolume;
+import tiger.volume.StoredRange;
+import tiger.volume.TaskProgress;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
@@ -30,7 +35,9 @@ import tiger.volume.brick.VolumeBrickSource;
  * bricks the view needs ({@link BrickSelection}) from a {@link BrickFeed} within a byte budget per frame, each
  * sample taking the level its footprint picks ({@link LevelOfDetail}) or the next coarser one resident. At level 0
  * the image is the one-texture image up to the rounding of the atlas's texture coordinates; at a coarser level it
- * is the image of that level's grid. GL calls on the GL thread.
+ * is the image of that level's grid. Made from a {@link Volume}, it takes the volume's box, range and 8³ blocks; made
+ * from a source and its metadata alone (out of core), its blocks are level 0's bricks, bounded by the ranges of the
+ * bricks read so far. GL calls on the GL thread.
  */
 public final class BrickedVolume implements SampledVolume {
     /** The GPU memory the bricks may take unless told otherwise: 1 GiB. */
@@ -38,8 +45,13 @@ public final class BrickedVolume implements SampledVolume {
     /** The most levels the shader reads ({@code MAX_LEVELS} of raycast/bricked.glsl). */
     static final int MAX_LEVELS = 16;
 
-    private final Volume volume;
+    private final Volume volume; // null out of core
     private final BrickSource source;
+    private final VolumeBox box;
+    private final ValueRange valueRange;
+    private final double slope, intercept;
+    private final Map<Integer, BlockGrid> blockGrids = new HashMap<>(); // by margin, until a brick's range is known
+    private final float[] brickMin, brickMax; // level 0's, out of core only: ±∞ until read
     private final BrickLayout layout;
     private final long budget;
     private final PageTable pages;
@@ -76,6 +88,19 @@ public final class BrickedVolume implements SampledVolume {
      *     levels than the shader reads
      */
     public BrickedVolume(Volume volume, BrickSource source, int payload, long gpuBudgetBytes) {
+        this(
+                volume,
+                sourceOf(volume, source),
+                VolumeBox.of(volume),
+                ValueRange.of(volume),
+                volume.slope(),
+                volume.intercept(),
+                payload,
+                gpuBudgetBytes);
+    }
+
+    /** {@code source}, checked to hold {@code volume}'s grid and type at level 0. */
+    private static BrickSource sourceOf(Volume volume, BrickSource source) {
         int[] n = {volume.nx(), volume.ny(), volume.nz()};
         if (!Arrays.equals(source.dimensions(0), n) || source.type() != volume.type()) {
             throw new IllegalArgumentException(source.location() + ": level 0 is "
@@ -84,6 +109,36 @@ public final class BrickedVolume implements SampledVolume {
                     + volume + "'s " + Arrays.toString(n) + " of "
                     + volume.type().label());
         }
+        return source;
+    }
+
+    /**
+     * Bricks of {@code payload} voxels an axis read from {@code source} with no volume in memory, its stored values
+     * the physical ones, within {@code gpuBudgetBytes} of texture memory; {@link #upload} or {@link #stream} sends
+     * them. Empty-space skipping takes its blocks from the ranges of the level-0 bricks read so far ({@link
+     * BlockGrid#BlockGrid(BrickLayout, float[], float[], int, double, double)}); a 2D transfer function is refused,
+     * as its gradient axis needs the largest gradient over every voxel.
+     * @param source the levels the bricks are read from
+     * @param box the box of the source's level-0 grid (its spacing, and its affine where it has one)
+     * @param valueRange the range of the values (from the store's metadata or as the user gives it): the default
+     *     normalization, which an in-core render of the same data given the same range reproduces
+     * @param payload the bricks' payload {@code P} ({@link BrickLayout#DEFAULT_PAYLOAD})
+     * @param gpuBudgetBytes the texture memory the bricks may take
+     * @throws IllegalArgumentException when the source has more levels than the shader reads
+     */
+    public BrickedVolume(BrickSource source, VolumeBox box, ValueRange valueRange, int payload, long gpuBudgetBytes) {
+        this(null, source, box, valueRange, 1, 0, payload, gpuBudgetBytes);
+    }
+
+    private BrickedVolume(
+            Volume volume,
+            BrickSource source,
+            VolumeBox box,
+            ValueRange valueRange,
+            double slope,
+            double intercept,
+            int payload,
+            long gpuBudgetBytes) {
         if (source.levelCount() > MAX_LEVELS) {
             throw new IllegalArgumentException(source.location() + " has " + source.levelCount()
                     + " levels of bricks of " + payload + ", more than the " + MAX_LEVELS
@@ -91,10 +146,19 @@ public final class BrickedVolume implements SampledVolume {
         }
         this.volume = volume;
         this.source = source;
+        this.box = box;
+        this.valueRange = valueRange;
+        this.slope = slope;
+        this.intercept = intercept;
         layout = BrickLayout.of(source, payload);
         budget = gpuBudgetBytes;
         pages = new PageTable(layout);
         atlas = new BrickAtlas(layout);
+        int level0 = volume == null ? layout.brickCount(0) : 0;
+        brickMin = new float[level0];
+        brickMax = new float[level0];
+        Arrays.fill(brickMin, Float.NEGATIVE_INFINITY);
+        Arrays.fill(brickMax, Float.POSITIVE_INFINITY);
     }
 
     /**
@@ -126,16 +190,16 @@ public final class BrickedVolume implements SampledVolume {
      * @throws IllegalArgumentException when not even the coarsest level fits the budget
      */
     public void upload(GL3ES3 gl) {
-        int l = finestLevelThatFits(layout, volume.type(), budget, Texture3D.maxSize(gl));
+        int l = finestLevelThatFits(layout, source.type(), budget, Texture3D.maxSize(gl));
         if (l < 0) throw tooSmall();
         upload(gl, l);
     }
 
     private IllegalArgumentException tooSmall() {
         long slot = layout.slotTexels()
-                * VolumeTexture.defaultFormat(volume.type(), 1).bytesPerTexel();
+                * VolumeTexture.defaultFormat(source.type(), 1).bytesPerTexel();
         int last = layout.levelCount() - 1;
-        return new IllegalArgumentException(volume + " does not fit the GPU budget of " + mib(budget)
+        return new IllegalArgumentException(source.location() + " does not fit the GPU budget of " + mib(budget)
                 + " even as bricks: its coarsest level needs " + layout.brickCount(last) + " bricks of " + mib(slot)
                 + " each; raise the GPU budget (--gpu-budget MIB)");
     }
@@ -155,7 +219,7 @@ public final class BrickedVolume implements SampledVolume {
         SynchronousBrickFeed all = new SynchronousBrickFeed(source, layout);
         for (int i = 0; i < count; i++) {
             BrickKey key = layout.key(level, i);
-            atlas.upload(gl, i, read(all, key));
+            atlas.upload(gl, i, noteRange(key, read(all, key)));
             pages.set(key, atlas.entry(i));
         }
         pages.upload(gl);
@@ -180,17 +244,17 @@ public final class BrickedVolume implements SampledVolume {
         long all = 0;
         for (int l = 0; l <= last; l++) all += layout.brickCount(l);
         long count = all;
-        while (count > layout.brickCount(last) && bytesFor(layout, volume.type(), count, maxSize) > budget) {
+        while (count > layout.brickCount(last) && bytesFor(layout, source.type(), count, maxSize) > budget) {
             count = Math.max(layout.brickCount(last), count * 7 / 8);
         }
-        if (bytesFor(layout, volume.type(), count, maxSize) > budget) throw tooSmall();
+        if (bytesFor(layout, source.type(), count, maxSize) > budget) throw tooSmall();
         allocate(gl, (int) count);
         residency = new BrickResidency(atlas.capacity(), last);
         residency.beginFrame(List.of());
         for (int i = 0; i < layout.brickCount(last); i++) {
             BrickKey key = layout.key(last, i);
             int slot = residency.place(key).slot();
-            atlas.upload(gl, slot, read(new SynchronousBrickFeed(source, layout), key));
+            atlas.upload(gl, slot, noteRange(key, read(new SynchronousBrickFeed(source, layout), key)));
             pages.set(key, atlas.entry(slot));
         }
         pages.upload(gl);
@@ -204,11 +268,29 @@ public final class BrickedVolume implements SampledVolume {
     private void allocate(GL3ES3 gl, int count) {
         int[] slots = BrickAtlas.arrangement(layout, count, Texture3D.maxSize(gl));
         if (slots == null) {
-            throw new IllegalArgumentException(volume + ": " + count + " bricks are more than one 3D texture holds");
+            throw new IllegalArgumentException(
+                    source.location() + ": " + count + " bricks are more than one 3D texture holds");
         }
-        TextureFormat format = VolumeTexture.defaultFormat(volume.type(), BrickAtlas.texels(layout, slots));
+        TextureFormat format = VolumeTexture.defaultFormat(source.type(), BrickAtlas.texels(layout, slots));
         pages.clear();
-        atlas.allocate(gl, new TexelEncoding(volume, format), slots);
+        atlas.allocate(gl, new TexelEncoding(source.type(), slope, intercept, valueRange, format), slots);
+    }
+
+    /**
+     * Out of core, keeps the range of a level-0 brick's stored values for skipping; a new range makes the next
+     * {@link #blocks} a new grid. {@return the data}
+     */
+    private ByteBuffer noteRange(BrickKey key, ByteBuffer data) {
+        if (volume != null || key.level() != 0) return data;
+        int i = layout.index(key);
+        if (brickMin[i] == Float.NEGATIVE_INFINITY) {
+            StoredRange r = StoredRange.scan(data, source.type(), 0, layout.slotTexels());
+            float lo = (float) r.lo(), hi = (float) r.hi(); // rounded outwards, so that they still bound float64 data
+            brickMin[i] = lo > r.lo() ? Math.nextDown(lo) : lo;
+            brickMax[i] = hi < r.hi() ? Math.nextUp(hi) : hi;
+            blockGrids.clear();
+        }
+        return data;
     }
 
     private static ByteBuffer read(BrickFeed feed, BrickKey key) {
@@ -223,7 +305,7 @@ public final class BrickedVolume implements SampledVolume {
     @Override
     public void prepareFrame(GL3ES3 gl, RenderSettings s, Mat4 model) {
         if (feed == null) return;
-        VolumeBox box = VolumeBox.of(volume);
+        VolumeBox box = box();
         LevelOfDetail lod = LevelOfDetail.of(s.camera(), s.height(), levelBias);
         List<BrickKey> needed = BrickSelection.of(
                 layout,
@@ -249,7 +331,7 @@ public final class BrickedVolume implements SampledVolume {
             }
             BrickResidency.Placement p = residency.place(key);
             if (p.evicted() != null) pages.set(p.evicted(), PageTable.NOT_RESIDENT);
-            atlas.upload(gl, p.slot(), data);
+            atlas.upload(gl, p.slot(), noteRange(key, data));
             pages.set(key, atlas.entry(p.slot()));
             sent += slotBytes;
         }
@@ -283,8 +365,37 @@ public final class BrickedVolume implements SampledVolume {
     }
 
     @Override
-    public Volume volume() {
-        return volume;
+    public int[] dimensions() {
+        return source.dimensions(0);
+    }
+
+    @Override
+    public VolumeBox box() {
+        return box;
+    }
+
+    @Override
+    public ValueRange valueRange() {
+        return valueRange;
+    }
+
+    @Override
+    public BlockGrid blocks(int margin) {
+        return blockGrids.computeIfAbsent(
+                margin,
+                m -> volume != null
+                        ? new BlockGrid(volume, m)
+                        : new BlockGrid(layout, brickMin, brickMax, m, slope, intercept));
+    }
+
+    @Override
+    public double maxGradient(ValueRange range) {
+        if (volume == null) {
+            throw new IllegalArgumentException("a 2D transfer function scales gradients by their largest magnitude over"
+                    + " every voxel, which " + source.location() + " streamed out of core does not give:"
+                    + " use a 1D transfer function");
+        }
+        return GradientVolume.maxMagnitude(volume, range, TaskProgress.NONE);
     }
 
     @Override
@@ -306,7 +417,7 @@ public final class BrickedVolume implements SampledVolume {
 
     private void requireUploaded() {
         if (atlas.capacity() == 0)
-            throw new IllegalStateException("the bricked volume " + volume + " was not uploaded");
+            throw new IllegalStateException("the bricked volume of " + source.location() + " was not uploaded");
     }
 
     @Override

@@ -2,7 +2,6 @@ package tiger.render;
 
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.ValueRange;
-import tiger.volume.Volume;
 
 /**
  * Which blocks of a {@link BlockGrid} can contribute to a composite under a transfer function: a block is empty when
@@ -23,15 +22,13 @@ public final class Occupancy {
      * Which blocks {@code tf} can make visible: those where some value (and, with a 2D TF, gradient magnitude) a sample
      * can read there maps to a non-zero opacity.
      * @param grid the volume's block ranges
-     * @param volume the volume
      * @param range the normalization range
      * @param tf the transfer function
      * @param twoD whether {@code tf} is a 2D TF over (value, normalized gradient magnitude)
      * @param gmax the largest gradient magnitude over voxel centres (ignored without a 2D TF)
      */
-    public Occupancy(
-            BlockGrid grid, Volume volume, ValueRange range, TransferFunctionImage tf, boolean twoD, double gmax) {
-        this(grid, volume, range, transferFunctionTest(tf, twoD, gmax));
+    public Occupancy(BlockGrid grid, ValueRange range, TransferFunctionImage tf, boolean twoD, double gmax) {
+        this(grid, range, transferFunctionTest(tf, twoD, gmax));
     }
 
     /**
@@ -39,13 +36,12 @@ public final class Occupancy {
      * pair crosses {@code τ} only where the values on either side of it differ, so every block whose range lies
      * below {@code τ} or above it holds no hit; {@link #ROUNDING_MARGIN} covers float32's rounding of the values.
      * @param grid the volume's block ranges
-     * @param volume the volume
      * @param range the normalization range
      * @param values the iso-values {@code τ}, normalized
      * @return the occupancy
      */
-    public static Occupancy ofIsoValues(BlockGrid grid, Volume volume, ValueRange range, double[] values) {
-        return new Occupancy(grid, volume, range, (vmin, vmax) -> {
+    public static Occupancy ofIsoValues(BlockGrid grid, ValueRange range, double[] values) {
+        return new Occupancy(grid, range, (vmin, vmax) -> {
             for (double tau : values) {
                 if (vmin - ROUNDING_MARGIN <= tau && tau <= vmax + ROUNDING_MARGIN) return true;
             }
@@ -59,18 +55,16 @@ public final class Occupancy {
      * integrated over the TF between its two nodes; so the block's range widens to those nodes (and by
      * {@link #ROUNDING_MARGIN} for float32's values) before the TF's texels are tested.
      * @param grid the volume's block ranges
-     * @param volume the volume
      * @param range the normalization range
      * @param tf the 1D transfer function
      * @param table the table integrated for {@code tf}
      * @return the occupancy
      */
     public static Occupancy ofPreIntegrated(
-            BlockGrid grid, Volume volume, ValueRange range, TransferFunctionImage tf, PreIntegrationTable table) {
+            BlockGrid grid, ValueRange range, TransferFunctionImage tf, PreIntegrationTable table) {
         BlockTest test = transferFunctionTest(tf, false, 0);
         return new Occupancy(
                 grid,
-                volume,
                 range,
                 (vmin, vmax) -> test.occupied(
                         table.nodeBelow(vmin - ROUNDING_MARGIN), table.nodeAbove(vmax + ROUNDING_MARGIN)));
@@ -87,9 +81,9 @@ public final class Occupancy {
         boolean occupied(double vmin, double vmax);
     }
 
-    private Occupancy(BlockGrid grid, Volume volume, ValueRange range, BlockTest test) {
+    private Occupancy(BlockGrid grid, ValueRange range, BlockTest test) {
         occupied = new byte[grid.blockCount()];
-        grid.forEachNormalized(volume, range, (b, vmin, vmax) -> {
+        grid.forEachNormalized(range, (b, vmin, vmax) -> {
             if (test.occupied(vmin, vmax)) {
                 occupied[b] = 1;
                 include(0, b % grid.blocksX());

@@ -1,7 +1,6 @@
 package tiger.render;
 
 import tiger.volume.ValueRange;
-import tiger.volume.Volume;
 
 /**
  * Per block of a {@link BlockGrid}, how far the samples there can move a maximum (MIP) or minimum (MinIP)
@@ -17,11 +16,10 @@ final class ProjectionLeapBounds {
      * {@return one bound a block, block index x fastest}
      * @param maximum true for MIP, false for MinIP
      */
-    static float[] of(BlockGrid grid, Volume volume, ValueRange range, boolean maximum) {
+    static float[] of(BlockGrid grid, ValueRange range, boolean maximum) {
         float[] bounds = new float[grid.blockCount()];
         // the float nearest the widened end is within 6e-8 of it, far inside the margin
         grid.forEachNormalized(
-                volume,
                 range,
                 (b, vmin, vmax) -> bounds[b] =
                         (float) (maximum ? vmax + Occupancy.ROUNDING_MARGIN : -(vmin - Occupancy.ROUNDING_MARGIN)));

@@ -6,7 +6,6 @@ import tiger.core.Pass;
 import tiger.core.Uniforms;
 import tiger.math.Mat4;
 import tiger.volume.ValueRange;
-import tiger.volume.Volume;
 
 /**
  * A volume on the GPU as the ray caster samples it: one 3D texture ({@link VolumeTexture}), or bricks in an atlas
@@ -14,8 +13,31 @@ import tiger.volume.Volume;
  * contract's trilinear read of the volume, normalized by {@link #valueMapping}. GL calls on the GL thread.
  */
 public interface SampledVolume extends GLResource {
-    /** {@return the volume at full resolution, for the box, the occupancy and the gradients' maximum} */
-    Volume volume();
+    /** {@return the full-resolution grid's voxels along x, y and z} */
+    int[] dimensions();
+
+    /** {@return the box the volume fills, placed by its affine where it has one} */
+    VolumeBox box();
+
+    /**
+     * {@return the range of the volume's physical values: the contract's default normalization, and the bounds of a
+     * projection's early exit}
+     */
+    ValueRange valueRange();
+
+    /**
+     * {@return the value range of every block, over every voxel a sample inside it can read; the same instance until
+     * what is known of the ranges changes, so a caller may key what it derives by it}
+     * @param margin voxels read beyond each block's edge ({@link BlockGrid#VALUE_MARGIN}, {@link
+     *     BlockGrid#GRADIENT_MARGIN}, plus {@link #readReach})
+     */
+    BlockGrid blocks(int margin);
+
+    /**
+     * {@return the largest gradient magnitude over voxel centres, which normalizes a 2D TF's gradient axis}
+     * @param range the normalization range
+     */
+    double maxGradient(ValueRange range);
 
     /**
      * {@return the (scale, offset) that take a texture read to the normalized value for {@code range}}

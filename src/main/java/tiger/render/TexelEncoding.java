@@ -23,15 +23,24 @@ final class TexelEncoding {
      * @throws IllegalArgumentException when the volume's type does not fit {@code format}
      */
     TexelEncoding(Volume volume, TextureFormat format) {
-        type = volume.type();
+        this(volume.type(), volume.slope(), volume.intercept(), ValueRange.of(volume), format);
+    }
+
+    /**
+     * The encoding in {@code format} of values of {@code type} whose rescale is {@code slope·s + intercept} and
+     * whose physical values lie in {@code range} (which sets float data's power-of-two scale).
+     * @throws IllegalArgumentException when the type does not fit {@code format}
+     */
+    TexelEncoding(VoxelType type, double slope, double intercept, ValueRange range, TextureFormat format) {
+        this.type = type;
         boolean fits = format == TextureFormat.R32F
                 || (format == TextureFormat.R16 && type.isInteger() && type.bytes() <= 2)
                 || (format == TextureFormat.R8 && type.bytes() == 1);
         if (!fits) throw new IllegalArgumentException(type.label() + " data cannot be uploaded as " + format);
         this.format = format;
-        slope = volume.slope();
-        intercept = volume.intercept();
-        double largest = Math.max(Math.abs(volume.min() - intercept), Math.abs(volume.max() - intercept))
+        this.slope = slope;
+        this.intercept = intercept;
+        double largest = Math.max(Math.abs(range.lo() - intercept), Math.abs(range.hi() - intercept))
                 / Math.abs(slope); // the largest stored magnitude
         floatScale = !type.isInteger() && largest > 0 ? Math.scalb(1.0, -Math.getExponent(largest)) : 1;
     }

@@ -28,9 +28,7 @@ import tiger.math.Vec3;
 import tiger.tf.PiecewiseLinearLookup;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.GradientVolume;
-import tiger.volume.TaskProgress;
 import tiger.volume.ValueRange;
-import tiger.volume.Volume;
 
 /**
  * The GPU ray caster of docs/rendering.md sections 4–5 as a Tiger {@link Effect}: the scheme's ray-casting shader over
@@ -72,8 +70,8 @@ public final class VolumeRenderer implements GLResource {
     private ValueRange maxGradientRange;
     private double maxGradient;
     private final Texture3D occupancyTexture = new Texture3D("occupancy");
-    private final Map<Integer, BlockGrid> blockGrids = new HashMap<>(); // by margin
     private Occupancy occupancy;
+    private BlockGrid skippingBlocks; // the grid of the occupancy or leap bounds uploaded last
     private Object occupancyKey;
     private final Texture3D leapBoundsTexture = new Texture3D("projectionLeapBounds");
     private Object leapBoundsKey;
@@ -101,7 +99,7 @@ public final class VolumeRenderer implements GLResource {
      */
     public VolumeRenderer(GL3ES3 gl, SampledVolume volume) {
         this.volume = volume;
-        this.box = VolumeBox.of(volume.volume());
+        this.box = volume.box();
         transferFunction.init(gl);
     }
 
@@ -114,7 +112,7 @@ public final class VolumeRenderer implements GLResource {
      */
     public void setVolume(GL3ES3 gl, SampledVolume volume) {
         this.volume = volume;
-        box = VolumeBox.of(volume.volume());
+        box = volume.box();
         // passes made for the other kind of volume read textures it has not: they are rebuilt when needed
         raycastPasses.keySet().removeIf(v -> v.bricked() != volume.bricked());
         programs.entrySet().removeIf(e -> {
@@ -130,7 +128,6 @@ public final class VolumeRenderer implements GLResource {
         occupancyKey = null;
         leapBoundsTexture.dispose(gl);
         leapBoundsKey = null;
-        blockGrids.clear();
         maxGradientRange = null;
         variant = null; // the next frame checks its variant's inputs again
     }
@@ -171,10 +168,10 @@ public final class VolumeRenderer implements GLResource {
             throw new IllegalArgumentException(
                     "a volume rendered as bricks takes its gradients in the shader: use --gradient shader");
         }
-        Volume v = volume.volume();
-        if (g.nx() != v.nx() || g.ny() != v.ny() || g.nz() != v.nz()) {
-            throw new IllegalArgumentException(
-                    "gradients of " + g.nx() + "x" + g.ny() + "x" + g.nz() + " do not fit the volume " + v);
+        int[] n = volume.dimensions();
+        if (g.nx() != n[0] || g.ny() != n[1] || g.nz() != n[2]) {
+            throw new IllegalArgumentException("gradients of " + g.nx() + "x" + g.ny() + "x" + g.nz()
+                    + " do not fit the volume's " + n[0] + "x" + n[1] + "x" + n[2]);
         }
         gradients.loadData(gl, g.gridX(), g.gridY(), g.gridZ(), TextureFormat.RGBA16_SNORM, g.data());
         gradientRange = g.range();
@@ -203,7 +200,7 @@ public final class VolumeRenderer implements GLResource {
         int w = s.width(), h = s.height();
         image.resize(gl, w, h);
         volume.prepareFrame(gl, s, model);
-        ValueRange range = s.rangeFor(volume.volume());
+        ValueRange range = s.valueRange() != null ? s.valueRange() : volume.valueRange();
         TransferFunctionImage tf = s.transferFunction2D() != null ? s.transferFunction2D() : s.transferFunction1D();
         boolean composite = !s.mode().isProjection();
         boolean leapInProjection =
@@ -217,7 +214,7 @@ public final class VolumeRenderer implements GLResource {
                 || s.skipEmptySpace()
                         && composite
                         && occupancy.fraction() <= DENSE
-                        && (s.mode() != CompositingMode.ISO || s.step() <= BlockGrid.BLOCK);
+                        && (s.mode() != CompositingMode.ISO || s.step() <= smallestBlock());
         selectVariant(
                 gl,
                 RaycastVariant.of(s, skip, composite ? piecesOf(s.transferFunction1D()) : 0, box.oriented())
@@ -264,14 +261,14 @@ public final class VolumeRenderer implements GLResource {
         }
         if (variant.precomputedGradient()) {
             // the ghost layer's texel centres lie half a voxel outside the box: p maps to (p·n + 1)/(n + 2)
-            Volume v = volume.volume();
+            int[] n = volume.dimensions();
             raycast.uniforms()
                     .setFloat(
                             "gradientScale",
-                            (float) v.nx() / (v.nx() + 2),
-                            (float) v.ny() / (v.ny() + 2),
-                            (float) v.nz() / (v.nz() + 2))
-                    .setFloat("gradientOffset", 1f / (v.nx() + 2), 1f / (v.ny() + 2), 1f / (v.nz() + 2));
+                            (float) n[0] / (n[0] + 2),
+                            (float) n[1] / (n[1] + 2),
+                            (float) n[2] / (n[2] + 2))
+                    .setFloat("gradientOffset", 1f / (n[0] + 2), 1f / (n[1] + 2), 1f / (n[2] + 2));
         }
         if (variant.tf2D() && !variant.precomputedGradient()) {
             double gmax = maxGradient(range);
@@ -281,8 +278,8 @@ public final class VolumeRenderer implements GLResource {
             raycast.uniforms()
                     .setFloat(
                             "valueBounds",
-                            (float) range.normalize(volume.volume().min()),
-                            (float) range.normalize(volume.volume().max()));
+                            (float) range.normalize(volume.valueRange().lo()),
+                            (float) range.normalize(volume.valueRange().hi()));
         }
         volume.setUniforms(raycast.uniforms());
         if (variant.emptySpaceSkipping()) setSkippingUniforms();
@@ -359,7 +356,7 @@ public final class VolumeRenderer implements GLResource {
     /** gmax for {@code range}, kept for the last range only (a window/level drag changes it every frame). */
     private double maxGradient(ValueRange range) {
         if (!range.equals(maxGradientRange)) {
-            maxGradient = GradientVolume.maxMagnitude(volume.volume(), range, TaskProgress.NONE);
+            maxGradient = volume.maxGradient(range);
             maxGradientRange = range;
         }
         return maxGradient;
@@ -385,14 +382,14 @@ public final class VolumeRenderer implements GLResource {
         boolean pieces = s.isPreIntegrated();
         // a coarser level's samples reach further: its blocks' margins grow (SampledVolume.readReach)
         int margin = (twoD ? BlockGrid.GRADIENT_MARGIN : BlockGrid.VALUE_MARGIN) + volume.readReach();
-        List<Object> key = iso ? List.of(s.isoSurfaces(), range, margin) : List.of(tf, range, twoD, pieces, margin);
+        BlockGrid blocks = volume.blocks(margin);
+        List<Object> key = iso ? List.of(s.isoSurfaces(), range, blocks) : List.of(tf, range, twoD, pieces, blocks);
         if (key.equals(occupancyKey)) return 0;
-        BlockGrid blocks = blockGrids.computeIfAbsent(margin, m -> new BlockGrid(volume.volume(), m));
         occupancy = iso
-                ? Occupancy.ofIsoValues(blocks, volume.volume(), range, isoValues)
+                ? Occupancy.ofIsoValues(blocks, range, isoValues)
                 : pieces
-                        ? Occupancy.ofPreIntegrated(blocks, volume.volume(), range, tf, table)
-                        : new Occupancy(blocks, volume.volume(), range, tf, twoD, twoD ? maxGradient(range) : 0);
+                        ? Occupancy.ofPreIntegrated(blocks, range, tf, table)
+                        : new Occupancy(blocks, range, tf, twoD, twoD ? maxGradient(range) : 0);
         ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount());
         for (byte b : occupancy.occupied()) texels.put((byte) (b == 0 ? 0 : 255));
         texels.flip();
@@ -404,6 +401,7 @@ public final class VolumeRenderer implements GLResource {
             occupancyTexture.loadSlices(gl, 0, blocks.blocksZ(), texels);
         }
         occupancyKey = key;
+        skippingBlocks = blocks;
         return 1;
     }
 
@@ -414,10 +412,10 @@ public final class VolumeRenderer implements GLResource {
      */
     private int updateLeapBounds(GL3ES3 gl, CompositingMode mode, ValueRange range) {
         int margin = BlockGrid.VALUE_MARGIN + volume.readReach();
-        List<Object> key = List.of(mode, range, margin);
+        BlockGrid blocks = volume.blocks(margin);
+        List<Object> key = List.of(mode, range, blocks);
         if (key.equals(leapBoundsKey)) return 0;
-        BlockGrid blocks = blockGrids.computeIfAbsent(margin, m -> new BlockGrid(volume.volume(), m));
-        float[] bounds = ProjectionLeapBounds.of(blocks, volume.volume(), range, mode == CompositingMode.MIP);
+        float[] bounds = ProjectionLeapBounds.of(blocks, range, mode == CompositingMode.MIP);
         FloatBuffer texels = ByteBuffer.allocateDirect(4 * bounds.length)
                 .order(ByteOrder.nativeOrder())
                 .asFloatBuffer()
@@ -427,6 +425,7 @@ public final class VolumeRenderer implements GLResource {
                 gl, blocks.blocksX(), blocks.blocksY(), blocks.blocksZ(), TextureFormat.R32F, texels);
         leapBoundsTexture.setNearestFilter(gl);
         leapBoundsKey = key;
+        skippingBlocks = blocks;
         return 1;
     }
 
@@ -498,12 +497,16 @@ public final class VolumeRenderer implements GLResource {
         return drawnRect;
     }
 
+    /** The shortest edge of the occupancy's blocks, in voxels. */
+    private int smallestBlock() {
+        return Math.min(
+                skippingBlocks.blockSize(0), Math.min(skippingBlocks.blockSize(1), skippingBlocks.blockSize(2)));
+    }
+
     private void setSkippingUniforms() {
-        float[] perUnit = {
-            (float) volume.volume().nx() / BlockGrid.BLOCK,
-            (float) volume.volume().ny() / BlockGrid.BLOCK,
-            (float) volume.volume().nz() / BlockGrid.BLOCK
-        };
+        int[] n = volume.dimensions();
+        float[] perUnit = new float[3];
+        for (int axis = 0; axis < 3; axis++) perUnit[axis] = (float) n[axis] / skippingBlocks.blockSize(axis);
         float[][] occupied = occupiedBounds();
         raycast.uniforms()
                 .setFloat("blocksPerUnit", perUnit)
@@ -518,7 +521,7 @@ public final class VolumeRenderer implements GLResource {
      */
     private float[][] occupiedBounds() {
         float[] lo = new float[3], hi = new float[3];
-        int[] n = {volume.volume().nx(), volume.volume().ny(), volume.volume().nz()};
+        int[] n = volume.dimensions();
         for (int axis = 0; axis < 3; axis++) {
             if (variant.mode().isExtremeProjection()) {
                 hi[axis] = 1;
@@ -526,8 +529,9 @@ public final class VolumeRenderer implements GLResource {
                 lo[axis] = 2;
                 hi[axis] = 2;
             } else {
-                lo[axis] = (float) occupancy.boundsMin(axis) * BlockGrid.BLOCK / n[axis];
-                hi[axis] = Math.min(1f, (float) (occupancy.boundsMax(axis) + 1) * BlockGrid.BLOCK / n[axis]);
+                int block = skippingBlocks.blockSize(axis);
+                lo[axis] = (float) occupancy.boundsMin(axis) * block / n[axis];
+                hi[axis] = Math.min(1f, (float) (occupancy.boundsMax(axis) + 1) * block / n[axis]);
             }
         }
         return new float[][] {lo, hi};

@@ -3,11 +3,15 @@ package tiger.render;
 import com.jogamp.opengl.GL3ES3;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
+import java.util.HashMap;
+import java.util.Map;
 import tiger.core.Pass;
 import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
 import tiger.core.Uniforms;
 import tiger.math.Mat4;
+import tiger.volume.GradientVolume;
+import tiger.volume.TaskProgress;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 import tiger.volume.VoxelType;
@@ -36,6 +40,7 @@ public final class VolumeTexture implements SampledVolume {
 
     private final Texture3D texture = new Texture3D("volume");
     private final Volume volume;
+    private final Map<Integer, BlockGrid> blockGrids = new HashMap<>(); // by margin
     private final TextureFormat format;
     private final TexelEncoding encoding;
 
@@ -168,9 +173,33 @@ public final class VolumeTexture implements SampledVolume {
     }
 
     /** {@return the volume it holds} */
-    @Override
     public Volume volume() {
         return volume;
+    }
+
+    @Override
+    public int[] dimensions() {
+        return new int[] {volume.nx(), volume.ny(), volume.nz()};
+    }
+
+    @Override
+    public VolumeBox box() {
+        return VolumeBox.of(volume);
+    }
+
+    @Override
+    public ValueRange valueRange() {
+        return ValueRange.of(volume);
+    }
+
+    @Override
+    public BlockGrid blocks(int margin) {
+        return blockGrids.computeIfAbsent(margin, m -> new BlockGrid(volume, m));
+    }
+
+    @Override
+    public double maxGradient(ValueRange range) {
+        return GradientVolume.maxMagnitude(volume, range, TaskProgress.NONE);
     }
 
     /** {@return the bytes of texture memory held} */

@@ -50,7 +50,7 @@ class OccupancyOracleTest {
     private static void check(Volume v, TransferFunctionImage tf, boolean twoD, double gmax, String label) {
         BlockGrid g = new BlockGrid(v, twoD ? BlockGrid.GRADIENT_MARGIN : BlockGrid.VALUE_MARGIN);
         ValueRange range = ValueRange.of(v);
-        Occupancy o = new Occupancy(g, v, range, tf, twoD, gmax);
+        Occupancy o = new Occupancy(g, range, tf, twoD, gmax);
         int count = 0;
         int[] min = {Integer.MAX_VALUE, Integer.MAX_VALUE, Integer.MAX_VALUE}, max = {-1, -1, -1};
         for (int b = 0; b < g.blockCount(); b++) {
@@ -112,8 +112,7 @@ class OccupancyOracleTest {
     void theFractionOfAnEmptyGridIsZero() {
         Volume ml = SyntheticVolumes.marschnerLobb(17);
         BlockGrid g = new BlockGrid(ml, BlockGrid.VALUE_MARGIN);
-        Occupancy o =
-                new Occupancy(g, ml, ValueRange.of(ml), TransferFunctionImage.fromRgba(2, 1, new float[8]), false, 0);
+        Occupancy o = new Occupancy(g, ValueRange.of(ml), TransferFunctionImage.fromRgba(2, 1, new float[8]), false, 0);
         assertEquals(0, o.fraction(), 0);
         assertEquals(0, o.occupiedCount());
     }

@@ -39,7 +39,7 @@ class OccupancyTest {
         Volume bright = SyntheticVolumes.brightVoxel(24, 24, 24, 12, 12, 12);
         BlockGrid g = new BlockGrid(bright, BlockGrid.VALUE_MARGIN);
         TransferFunctionImage opaqueAbove = SkippingGLTest.brightOnly();
-        Occupancy o = new Occupancy(g, bright, ValueRange.of(bright), opaqueAbove, false, 0);
+        Occupancy o = new Occupancy(g, ValueRange.of(bright), opaqueAbove, false, 0);
         // voxel 12 lies in block 1 and within one voxel of no other block's edge: blocks (1,1,1) only
         assertEquals(1, o.occupiedCount());
         assertTrue(o.occupied()[(1 * 3 + 1) * 3 + 1] == 1);
@@ -47,7 +47,7 @@ class OccupancyTest {
         assertEquals(1, o.boundsMax(2));
         // a TF that is transparent everywhere empties everything
         TransferFunctionImage clear = TransferFunctionImage.fromRgba(4, 1, new float[16]);
-        assertTrue(new Occupancy(g, bright, ValueRange.of(bright), clear, false, 0).isEmpty());
+        assertTrue(new Occupancy(g, ValueRange.of(bright), clear, false, 0).isEmpty());
     }
 
     @Test
@@ -59,7 +59,7 @@ class OccupancyTest {
         for (int c = 0; c < 4; c++) t[4 * (3 * 4 + c) + 3] = 1;
         TransferFunctionImage highGradient = TransferFunctionImage.fromRgba(4, 4, t);
         double gmax = new VolumeField(ramp, ValueRange.of(ramp)).maxGradientMagnitude();
-        Occupancy o = new Occupancy(g, ramp, ValueRange.of(ramp), highGradient, true, gmax);
+        Occupancy o = new Occupancy(g, ValueRange.of(ramp), highGradient, true, gmax);
         assertEquals(g.blockCount(), o.occupiedCount(), "every block may reach the top row");
     }
 }

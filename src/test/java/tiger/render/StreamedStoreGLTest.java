@@ -28,15 +28,16 @@ import tiger.volume.zarr.OmeZarrWriter;
  */
 @Tag("gl")
 class StreamedStoreGLTest {
-    private static final int SIZE = 192, PAYLOAD = 30, BRICKS_A_FRAME = 16, HOST_BRICKS = 48;
-    private static final long WAIT_NS = 60_000_000_000L;
+    private static final int SIZE = 192;
+    /** Bricks, the bricks uploaded a frame and the host cache's bricks of the streamed tests. */
+    static final int PAYLOAD = 30, BRICKS_A_FRAME = 16, HOST_BRICKS = 48;
+    /** How long the streamed tests wait for every brick. */
+    static final long WAIT_NS = 60_000_000_000L;
 
     @Test
     void aStoreStreamedThroughTheCacheRendersTheInCoreImage(@TempDir Path dir) throws Exception {
         Volume v = RealDataGLTest.engine();
-        Path store = dir.resolve("engine.ome.zarr");
-        OmeZarrWriter.write(v, store);
-        OmeZarrBrickSource source = OmeZarrBrickSource.open(new LocalStore(store));
+        OmeZarrBrickSource source = storeOf(v, dir);
         assertTrue(source.levelCount() > 1, "a pyramid to fall back on");
         List<RenderSettings> cases = List.of(
                 RenderSettings.builder(SIZE, SIZE)
@@ -74,7 +75,7 @@ class StreamedStoreGLTest {
         }
         int level0 = bricks.layout().brickCount(0);
         BrickCache.Statistics s = stats.get(stats.size() - 1);
-        System.out.println("streamed " + v + " from " + store.getFileName() + ": " + level0 + " bricks of level 0, "
+        System.out.println("streamed " + v + " from " + source.location() + ": " + level0 + " bricks of level 0, "
                 + frames[0] + " then " + frames[1] + " frames, " + s);
         assertEquals(0, bricks.pending(), "every brick arrived within 60 s");
         assertTrue(frames[0] >= (level0 + BRICKS_A_FRAME - 1) / BRICKS_A_FRAME, "a few bricks a frame");
@@ -94,5 +95,12 @@ class StreamedStoreGLTest {
             assertTrue(d.rmse() <= 0.05 && d.max() <= 1, label + " against in core: " + d);
             assertTrue(r.rmse() <= 0.5 && r.max() <= 3, label + " against the reference: " + r);
         }
+    }
+
+    /** {@return {@code v} written as an OME-Zarr pyramid in {@code dir}, opened as a brick source} */
+    static OmeZarrBrickSource storeOf(Volume v, Path dir) throws Exception {
+        Path store = dir.resolve("engine.ome.zarr");
+        OmeZarrWriter.write(v, store);
+        return OmeZarrBrickSource.open(new LocalStore(store));
     }
 }
