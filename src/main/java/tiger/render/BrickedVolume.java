@@ -113,21 +113,39 @@ public final class BrickedVolume implements SampledVolume {
     }
 
     /**
-     * Bricks of {@code payload} voxels an axis read from {@code source} with no volume in memory, its stored values
-     * the physical ones, within {@code gpuBudgetBytes} of texture memory; {@link #upload} or {@link #stream} sends
-     * them. Empty-space skipping takes its blocks from the ranges of the level-0 bricks read so far ({@link
-     * BlockGrid#BlockGrid(BrickLayout, float[], float[], int, double, double)}); a 2D transfer function is refused,
-     * as its gradient axis needs the largest gradient over every voxel.
+     * Bricks of {@code payload} voxels an axis read from {@code source} with no volume in memory, within {@code
+     * gpuBudgetBytes} of texture memory; {@link #upload} or {@link #stream} sends them. Empty-space skipping takes
+     * its blocks from the ranges of the level-0 bricks read so far ({@link BlockGrid#BlockGrid(BrickLayout, float[],
+     * float[], int, double, double)}); a 2D transfer function is refused, as its gradient axis needs the largest
+     * gradient over every voxel.
      * @param source the levels the bricks are read from
      * @param box the box of the source's level-0 grid (its spacing, and its affine where it has one)
-     * @param valueRange the range of the values (from the store's metadata or as the user gives it): the default
-     *     normalization, which an in-core render of the same data given the same range reproduces
+     * @param slope the rescale from stored to physical values, {@code slope·s + intercept} (1 for none)
+     * @param intercept the rescale's intercept (0 for none)
+     * @param valueRange the range of the physical values (from the store's metadata or as the user gives it): the
+     *     default normalization, which an in-core render of the same data given the same range reproduces
      * @param payload the bricks' payload {@code P} ({@link BrickLayout#DEFAULT_PAYLOAD})
      * @param gpuBudgetBytes the texture memory the bricks may take
-     * @throws IllegalArgumentException when the source has more levels than the shader reads
+     * @throws IllegalArgumentException when the slope is 0 or not finite, or the source has more levels than the
+     *     shader reads
      */
-    public BrickedVolume(BrickSource source, VolumeBox box, ValueRange valueRange, int payload, long gpuBudgetBytes) {
-        this(null, source, box, valueRange, 1, 0, payload, gpuBudgetBytes);
+    public BrickedVolume(
+            BrickSource source,
+            VolumeBox box,
+            double slope,
+            double intercept,
+            ValueRange valueRange,
+            int payload,
+            long gpuBudgetBytes) {
+        this(null, source, box, valueRange, rescaleSlope(source, slope), intercept, payload, gpuBudgetBytes);
+    }
+
+    private static double rescaleSlope(BrickSource source, double slope) {
+        if (slope == 0 || !Double.isFinite(slope)) {
+            throw new IllegalArgumentException(source.location() + ": the rescale slope " + slope
+                    + " maps no stored value to a distinct physical one");
+        }
+        return slope;
     }
 
     private BrickedVolume(

@@ -36,10 +36,12 @@ class OutOfCoreGLTest {
         Volume v = RealDataGLTest.engine();
         OmeZarrBrickSource source = StreamedStoreGLTest.storeOf(v, dir);
         int[] n = source.dimensions(0);
-        // what a store's metadata gives: the grid, the spacing and a value range (here the data's, as in core)
+        // what a store's metadata gives: the grid, the spacing, the rescale and a value range (the data's, as in core)
         BrickedVolume bricks = new BrickedVolume(
                 source,
                 VolumeBox.of(n[0], n[1], n[2], v.sx(), v.sy(), v.sz()),
+                v.slope(),
+                v.intercept(),
                 ValueRange.of(v),
                 StreamedStoreGLTest.PAYLOAD,
                 1L << 30);
