@@ -20,8 +20,8 @@ import tiger.volume.brick.OmeZarrBrickSource;
 
 /**
  * A volume that is never in the renderer's memory: the engine written as an OME-Zarr pyramid, the {@link
- * BrickedVolume} made from the store's bricks, its box and a value range given explicitly, streamed through a {@link
- * CachedBrickFeed}. Once no brick is pending the image is the in-core one-texture image of the same data and range
+ * BrickedVolume} made from the store's bricks and metadata alone (grid, spacing, rescale, and the value range from
+ * omero's window, which the writer sets to the data's), streamed through a {@link CachedBrickFeed}. Once no brick is pending the image is the in-core one-texture image of the same data and range
  * within the bricked path's tolerance ({@link BrickedGLTest#bricksRenderTheOneTextureImage}: RMSE 0.05/255, max
  * 1/255, the float32 rounding of the atlas's texture coordinates), and empty-space skipping, whose blocks are level
  * 0's bricks bounded by the ranges of the bricks read, is exact: bit-identical to the frame without it, in fewer
@@ -36,13 +36,16 @@ class OutOfCoreGLTest {
         Volume v = RealDataGLTest.engine();
         OmeZarrBrickSource source = StreamedStoreGLTest.storeOf(v, dir);
         int[] n = source.dimensions(0);
-        // what a store's metadata gives: the grid, the spacing, the rescale and a value range (the data's, as in core)
+        double[] spacing = source.image().level(0).scale();
+        // all from the store's metadata: the grid, the spacing, the rescale and omero's window (the data's range)
+        ValueRange range = source.image().valueRange().orElseThrow();
+        assertEquals(ValueRange.of(v), range);
         BrickedVolume bricks = new BrickedVolume(
                 source,
-                VolumeBox.of(n[0], n[1], n[2], v.sx(), v.sy(), v.sz()),
-                v.slope(),
-                v.intercept(),
-                ValueRange.of(v),
+                VolumeBox.of(n[0], n[1], n[2], spacing[0], spacing[1], spacing[2]),
+                source.image().slope(),
+                source.image().intercept(),
+                range,
                 StreamedStoreGLTest.PAYLOAD,
                 1L << 30);
         List<RenderSettings> cases = List.of(

@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
+import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
 
@@ -22,6 +23,8 @@ public final class OmeZarr {
     public static final int MAX_LEVELS = 32;
     /** The key of the attribute where Tiger keeps the rescale to physical values (OME-Zarr has none). */
     static final String RESCALE = "tiger-rescale";
+    /** The field of OME-Zarr's rendering settings whose {@code min} and {@code max} are the data's stored range. */
+    static final String WINDOW = "omero.channels[0].window";
 
     /**
      * One resolution level.
@@ -35,12 +38,15 @@ public final class OmeZarr {
     private final ZarrStore store;
     private final List<Level> levels;
     private final double slope, intercept;
+    private final Optional<ValueRange> valueRange;
 
-    private OmeZarr(ZarrStore store, List<Level> levels, double slope, double intercept) {
+    private OmeZarr(
+            ZarrStore store, List<Level> levels, double slope, double intercept, Optional<ValueRange> valueRange) {
         this.store = store;
         this.levels = List.copyOf(levels);
         this.slope = slope;
         this.intercept = intercept;
+        this.valueRange = valueRange;
     }
 
     /**
@@ -60,10 +66,15 @@ public final class OmeZarr {
             intercept = j.real(j.required(r, RESCALE + ".intercept", "intercept"), RESCALE + ".intercept", false);
             if (slope == 0) throw j.bad(RESCALE + ".slope", "must not be 0");
         }
+        Optional<ValueRange> range = window(j, root, slope, intercept);
         if (!root.has("multiscales")) {
             ZarrArray only = ZarrArray.open(store, "");
             return new OmeZarr(
-                    store, List.of(new Level("", only, new double[] {1, 1, 1}, new double[3])), slope, intercept);
+                    store,
+                    List.of(new Level("", only, new double[] {1, 1, 1}, new double[3])),
+                    slope,
+                    intercept,
+                    range);
         }
         JsonArray all = j.array(root.get("multiscales"), "multiscales");
         if (all.isEmpty()) throw j.bad("multiscales", "is empty");
@@ -95,7 +106,33 @@ public final class OmeZarr {
             }
             levels.add(new Level(path, array, scale, translation));
         }
-        return new OmeZarr(store, levels, slope, intercept);
+        return new OmeZarr(store, levels, slope, intercept, range);
+    }
+
+    /** The physical range {@link #WINDOW}'s {@code min} and {@code max} state, rescaled; empty where they are absent. */
+    private static Optional<ValueRange> window(MetadataJson j, JsonObject root, double slope, double intercept)
+            throws VolumeException {
+        if (!root.has("omero")) return Optional.empty();
+        JsonObject omero = j.object(root.get("omero"), "omero");
+        if (!omero.has("channels")) return Optional.empty();
+        JsonArray channels = j.array(omero.get("channels"), "omero.channels");
+        if (channels.isEmpty()) return Optional.empty();
+        JsonObject channel = j.object(channels.get(0), "omero.channels[0]");
+        if (!channel.has("window")) return Optional.empty();
+        JsonObject w = j.object(channel.get("window"), WINDOW);
+        if (!w.has("min") || !w.has("max")) return Optional.empty();
+        double lo = j.real(w.get("min"), WINDOW + ".min", false), hi = j.real(w.get("max"), WINDOW + ".max", false);
+        if (hi < lo) throw j.bad(WINDOW, "has max " + hi + " below min " + lo);
+        double a = slope * lo + intercept, b = slope * hi + intercept;
+        return Optional.of(new ValueRange(Math.min(a, b), Math.max(a, b)));
+    }
+
+    /**
+     * {@return the range of the physical values the store states ({@code omero.channels[0].window}'s {@code min} and
+     * {@code max}, rescaled), or empty where it states none}
+     */
+    public Optional<ValueRange> valueRange() {
+        return valueRange;
     }
 
     /** {@return the rescale slope to physical values ({@code tiger-rescale}; 1 without one)} */

@@ -10,6 +10,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
@@ -98,7 +99,8 @@ public final class OmeZarrWriter {
         List<Volume> levels = pyramid(v);
         List<Level> grids = new ArrayList<>();
         for (Volume l : levels) grids.add(Level.of(l));
-        writeMetadata(out, grids, v.type(), v.slope(), v.intercept());
+        double a = (v.min() - v.intercept()) / v.slope(), b = (v.max() - v.intercept()) / v.slope();
+        writeMetadata(out, grids, v.type(), v.slope(), v.intercept(), new ValueRange(Math.min(a, b), Math.max(a, b)));
         for (int l = 0; l < levels.size(); l++) writeChunks(out, l, levels.get(l));
         return levels;
     }
@@ -117,11 +119,32 @@ public final class OmeZarrWriter {
      */
     public static void writeMetadata(Path out, List<Level> levels, VoxelType type, double slope, double intercept)
             throws VolumeException {
+        writeMetadata(out, levels, type, slope, intercept, null);
+    }
+
+    /**
+     * {@link #writeMetadata(Path, List, VoxelType, double, double)} for data whose range is known: the stored values'
+     * range is kept as {@code omero.channels[0].window}'s {@code min} and {@code max} (and its {@code start} and
+     * {@code end}), so that a reader streaming the store normalizes as the volume in memory would.
+     *
+     * @param out the store folder to create
+     * @param levels the levels, finest first, each the halving of the one before
+     * @param type the voxel type
+     * @param slope the rescale slope to physical values, kept in {@code tiger-rescale} unless 1
+     * @param intercept the rescale intercept, kept unless 0 (or the slope is not 1)
+     * @param stored the range of the stored values, or null where it is not known
+     * @throws VolumeException when {@code out} exists or cannot be written
+     */
+    public static void writeMetadata(
+            Path out, List<Level> levels, VoxelType type, double slope, double intercept, ValueRange stored)
+            throws VolumeException {
         if (Files.exists(out)) throw new VolumeException(out, "exists already; give --out a new folder");
         try {
             Files.createDirectories(out);
             write(out.resolve(".zgroup"), "{\"zarr_format\":2}");
-            write(out.resolve(".zattrs"), attributes(levels, slope, intercept).toString());
+            write(
+                    out.resolve(".zattrs"),
+                    attributes(levels, slope, intercept, stored).toString());
             for (int l = 0; l < levels.size(); l++) {
                 Path dir = out.resolve(Integer.toString(l));
                 Files.createDirectories(dir);
@@ -159,7 +182,7 @@ public final class OmeZarrWriter {
         return stored.length;
     }
 
-    private static JsonObject attributes(List<Level> levels, double slope, double intercept) {
+    private static JsonObject attributes(List<Level> levels, double slope, double intercept, ValueRange stored) {
         JsonObject ms = new JsonObject();
         ms.addProperty("version", "0.4");
         ms.addProperty("name", "tiger");
@@ -200,6 +223,20 @@ public final class OmeZarrWriter {
             rescale.addProperty("slope", slope);
             rescale.addProperty("intercept", intercept);
             root.add(OmeZarr.RESCALE, rescale);
+        }
+        if (stored != null) {
+            JsonObject window = new JsonObject();
+            window.addProperty("min", stored.lo());
+            window.addProperty("max", stored.hi());
+            window.addProperty("start", stored.lo());
+            window.addProperty("end", stored.hi());
+            JsonObject channel = new JsonObject();
+            channel.add("window", window);
+            JsonArray channels = new JsonArray();
+            channels.add(channel);
+            JsonObject omero = new JsonObject();
+            omero.add("channels", channels);
+            root.add("omero", omero);
         }
         return root;
     }

@@ -99,6 +99,8 @@ class MetadataRefusalTest {
                 "'type':'scale'|'type':'affine'|type' is 'affine', 'scale' expected here",
                 "'datasets':[|'datasets':[],'x':[|field 'multiscales[0].datasets' has 0 levels",
                 "'multiscales':[{|'multiscales':[],'y':[{|field 'multiscales' is empty",
+                "'multiscales':[{|'omero':{'channels':[{'window':{'min':5,'max':1}}]},'multiscales':[{|field 'omero.channels[0].window' has max 1.0 below min 5.0",
+                "'multiscales':[{|'omero':{'channels':[{'window':{'min':'a','max':1}}]},'multiscales':[{|omero.channels[0].window.min",
             })
     void aZattrsIsRefusedNamingTheField(String from, String to, String expected) {
         writeImage(ATTRS.replace(from, to));

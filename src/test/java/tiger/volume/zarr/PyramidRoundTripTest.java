@@ -9,6 +9,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
 import tiger.volume.TestVolumes;
+import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 import tiger.volume.VoxelType;
 
@@ -35,6 +36,10 @@ class PyramidRoundTripTest {
         assertEquals(v.data(), level0.data());
         assertEquals(2, level0.slope());
         assertEquals(-1024, level0.intercept());
+        ValueRange window =
+                image.valueRange().orElseThrow(); // omero's window, rescaled: exact up to the rescale's rounding
+        assertEquals(v.min(), window.lo(), 1e-12 * Math.max(1, Math.abs(v.min())));
+        assertEquals(v.max(), window.hi(), 1e-12 * Math.max(1, Math.abs(v.max())));
         Volume finer = level0;
         double[] centre = {0, 0, 0};
         for (int l = 1; l < image.levelCount(); l++) {
