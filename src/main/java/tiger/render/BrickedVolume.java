@@ -8,6 +8,7 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
 import tiger.core.Pass;
 import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
@@ -123,7 +124,8 @@ public final class BrickedVolume implements SampledVolume {
      * @param slope the rescale from stored to physical values, {@code slope·s + intercept} (1 for none)
      * @param intercept the rescale's intercept (0 for none)
      * @param valueRange the range of the physical values (from the store's metadata or as the user gives it): the
-     *     default normalization, which an in-core render of the same data given the same range reproduces
+     *     default normalization, which an in-core render of the same data given the same range reproduces; not
+     *     trusted to bound the values ({@link #valueBounds} comes from the bricks read)
      * @param payload the bricks' payload {@code P} ({@link BrickLayout#DEFAULT_PAYLOAD})
      * @param gpuBudgetBytes the texture memory the bricks may take
      * @throws IllegalArgumentException when the slope is 0 or not finite, or the source has more levels than the
@@ -397,6 +399,20 @@ public final class BrickedVolume implements SampledVolume {
         return valueRange;
     }
 
+    /** In core the volume's range; out of core the union of level 0's brick ranges, once every brick was read. */
+    @Override
+    public Optional<ValueRange> valueBounds() {
+        if (volume != null) return Optional.of(ValueRange.of(volume));
+        double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+        for (int i = 0; i < brickMin.length; i++) {
+            if (brickMin[i] == Float.NEGATIVE_INFINITY) return Optional.empty();
+            lo = Math.min(lo, brickMin[i]);
+            hi = Math.max(hi, brickMax[i]);
+        }
+        double a = slope * lo + intercept, b = slope * hi + intercept;
+        return Optional.of(new ValueRange(Math.min(a, b), Math.max(a, b)));
+    }
+
     @Override
     public BlockGrid blocks(int margin) {
         return blockGrids.computeIfAbsent(
@@ -411,7 +427,7 @@ public final class BrickedVolume implements SampledVolume {
         if (volume == null) {
             throw new IllegalArgumentException("a 2D transfer function scales gradients by their largest magnitude over"
                     + " every voxel, which " + source.location() + " streamed out of core does not give:"
-                    + " use a 1D transfer function");
+                    + " use a 1D transfer function (--tf)");
         }
         return GradientVolume.maxMagnitude(volume, range, TaskProgress.NONE);
     }

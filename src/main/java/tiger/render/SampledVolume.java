@@ -1,6 +1,7 @@
 package tiger.render;
 
 import com.jogamp.opengl.GL3ES3;
+import java.util.Optional;
 import tiger.core.GLResource;
 import tiger.core.Pass;
 import tiger.core.Uniforms;
@@ -19,11 +20,14 @@ public interface SampledVolume extends GLResource {
     /** {@return the box the volume fills, placed by its affine where it has one} */
     VolumeBox box();
 
-    /**
-     * {@return the range of the volume's physical values: the contract's default normalization, and the bounds of a
-     * projection's early exit}
-     */
+    /** {@return the range of the volume's physical values the contract normalizes by unless a frame gives one} */
     ValueRange valueRange();
+
+    /**
+     * {@return a range that holds every physical value of the volume, for a projection's early exit; empty while one
+     * is not known (out of core, until every brick of level 0 was read)}
+     */
+    Optional<ValueRange> valueBounds();
 
     /**
      * {@return the value range of every block, over every voxel a sample inside it can read; the same instance until

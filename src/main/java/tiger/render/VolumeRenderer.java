@@ -275,11 +275,10 @@ public final class VolumeRenderer implements GLResource {
             raycast.uniforms().setFloat("inverseMaxGradient", gmax > 0 ? (float) (1 / gmax) : 0f);
         }
         if (variant.projectionEarlyExit()) {
-            raycast.uniforms()
-                    .setFloat(
-                            "valueBounds",
-                            (float) range.normalize(volume.valueRange().lo()),
-                            (float) range.normalize(volume.valueRange().hi()));
+            // where no bounds are known, the frame's range: it normalizes to [0, 1], which holds every clamped value
+            ValueRange bounds = volume.valueBounds().orElse(range);
+            raycast.uniforms().setFloat("valueBounds", (float) range.normalize(bounds.lo()), (float)
+                    range.normalize(bounds.hi()));
         }
         volume.setUniforms(raycast.uniforms());
         if (variant.emptySpaceSkipping()) setSkippingUniforms();

@@ -5,6 +5,7 @@ import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.util.HashMap;
 import java.util.Map;
+import java.util.Optional;
 import tiger.core.Pass;
 import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
@@ -190,6 +191,11 @@ public final class VolumeTexture implements SampledVolume {
     @Override
     public ValueRange valueRange() {
         return ValueRange.of(volume);
+    }
+
+    @Override
+    public Optional<ValueRange> valueBounds() {
+        return Optional.of(ValueRange.of(volume));
     }
 
     @Override

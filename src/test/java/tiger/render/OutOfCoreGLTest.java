@@ -8,6 +8,7 @@ import java.awt.image.BufferedImage;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -64,6 +65,7 @@ class OutOfCoreGLTest {
             GLTestContext.get().call(gl -> {
                 VolumeRenderer renderer = null;
                 try {
+                    assertTrue(bricks.valueBounds().isEmpty(), "no bounds before a brick of level 0 is read");
                     bricks.stream(gl, feed, StreamedStoreGLTest.BRICKS_A_FRAME * brickBytes, -1e300);
                     renderer = new VolumeRenderer(gl, bricks);
                     renderer.countRays(true);
@@ -89,6 +91,7 @@ class OutOfCoreGLTest {
                         assertTrue(sa < sb, label + ": skipping takes fewer samples, " + sa + " vs " + sb);
                         streamed.add(a);
                     }
+                    assertEquals(Optional.of(ValueRange.of(v)), bricks.valueBounds(), "every brick read");
                     RenderSettings twoD = RenderSettings.builder(SIZE, SIZE)
                             .transferFunction2D(TestTransferFunctions.boundaries2D())
                             .build();
