@@ -304,7 +304,12 @@ public final class BrickedVolume implements SampledVolume {
         if (volume != null || key.level() != 0) return data;
         int i = layout.index(key);
         if (brickMin[i] == Float.NEGATIVE_INFINITY) {
-            StoredRange r = StoredRange.scan(data, source.type(), 0, layout.slotTexels());
+            StoredRange r;
+            try {
+                r = StoredRange.scan(data, source.type(), 0, layout.slotTexels());
+            } catch (IllegalArgumentException e) { // a NaN or infinite voxel, which no range bounds
+                throw new IllegalArgumentException(source.location() + ", brick " + key + ": " + e.getMessage(), e);
+            }
             float lo = (float) r.lo(), hi = (float) r.hi(); // rounded outwards, so that they still bound float64 data
             brickMin[i] = lo > r.lo() ? Math.nextDown(lo) : lo;
             brickMax[i] = hi < r.hi() ? Math.nextUp(hi) : hi;

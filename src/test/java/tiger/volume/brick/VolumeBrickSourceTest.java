@@ -2,10 +2,13 @@ package tiger.volume.brick;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import org.junit.jupiter.api.Test;
+import tiger.volume.StoredRange;
+import tiger.volume.TestVolumes;
 import tiger.volume.Volume;
 import tiger.volume.VoxelType;
 import tiger.volume.zarr.Halving;
@@ -19,6 +22,22 @@ class VolumeBrickSourceTest {
         for (int k = 0; k < 5; k++)
             for (int j = 0; j < 9; j++) for (int i = 0; i < 23; i++) d.putShort((short) (i + 100 * j + 1000 * k));
         return b.build();
+    }
+
+    /**
+     * A level's stored range read slab by slab (here 19.7 MB of uint8 in two slabs of 16 MiB) is the volume's; the
+     * coarsest level's, of means, lies within it.
+     */
+    @Test
+    void aLevelsStoredRangeIsReadSlabBySlab() throws Exception {
+        Volume v = TestVolumes.random(256, 256, 300, VoxelType.UINT8, 1, 0);
+        VolumeBrickSource s = new VolumeBrickSource(v, 62, "random");
+        StoredRange all = StoredRange.scan(v.data(), v.type(), 0, v.voxelCount());
+        StoredRange read = s.storedRange(0);
+        assertEquals(all.lo(), read.lo());
+        assertEquals(all.hi(), read.hi());
+        StoredRange coarsest = s.storedRange(s.levelCount() - 1);
+        assertTrue(all.lo() <= coarsest.lo() && coarsest.hi() <= all.hi(), coarsest + " within " + all);
     }
 
     @Test
