@@ -40,7 +40,7 @@ final class InteractionStudy implements Study {
         InteractionDriver.checkHeader(lines, raw);
         Map<String, List<String[]>> byConfig = new LinkedHashMap<>();
         for (String line : lines.subList(1, lines.size())) {
-            String[] cells = line.split(",");
+            String[] cells = line.split(",", -1); // keeps an empty last cell
             byConfig.computeIfAbsent(cells[0] + "," + cells[1] + "," + cells[2], k -> new ArrayList<>())
                     .add(cells);
         }
