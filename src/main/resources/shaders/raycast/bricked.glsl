@@ -32,7 +32,7 @@ int levelAt(vec3 p) {
 float sampleValue(vec3 p) {
     // one level resident (BrickedVolume.upload): no footprint to work out
     int first = finestLevel == coarsestLevel ? finestLevel : levelAt(p);
-    for (int level = first; level <= coarsestLevel; level++) {
+    for (int level = first; level <= coarsestLevel && level < MAX_LEVELS; level++) {
         vec3 n = levelSize[level];
         // clamped to the edge voxels' centres' half-voxel border: clamp to edge, and never past the apron
         vec3 u = clamp(p * n - 0.5, vec3(-0.5), n - 0.5);

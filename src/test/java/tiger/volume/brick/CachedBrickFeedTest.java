@@ -43,8 +43,10 @@ class CachedBrickFeedTest {
         BrickLayout layout = BrickLayout.of(source, 6);
         try (CachedBrickFeed feed = new CachedBrickFeed(source, layout, 8 * layout.slotTexels() * 2, 1)) {
             BrickKey good = new BrickKey(0, 1, 0, 0);
-            feed.want(List.of(good, new BrickKey(0, 0, 0, 0)));
+            // the good brick first on its own: once a read has failed, every poll reports it
+            feed.want(List.of(good));
             awaitBrick(feed, good);
+            feed.want(List.of(good, new BrickKey(0, 0, 0, 0)));
             while (feed.statistics().failedBricks() == 0) Thread.sleep(1);
             VolumeException e = assertThrows(VolumeException.class, () -> feed.poll(good));
             assertEquals("http://127.0.0.1/s: chunk '0/0.0.0' HTTP 403", e.getMessage());
