@@ -36,6 +36,8 @@ final class RenderCommand implements Command {
     /** The composite's TF when none is given: the thesis's band in the middle of the range. */
     static final TransferFunction DEFAULT_TF = TransferFunctionPresets.middleBand();
 
+    private static final String TIMING = "glFinish + System.nanoTime, after one warm-up frame";
+
     @Override
     public String name() {
         return "render";
@@ -49,7 +51,7 @@ final class RenderCommand implements Command {
                 + "           [--fov DEG | --ortho HEIGHT] [--step S] [--ert T] [--jitter] [--shade] [--range LO HI]\n"
                 + "           [--classification midpoint|preintegrated]\n"
                 + "           [--background R G B] [--crop X0 X1 Y0 Y1 Z0 Z1] [--clip NX NY NZ E]... [--reference] [--frames N]\n"
-                + "           [--gpu-budget MIB]\n"
+                + "           [--gpu-budget MIB] [--stream [--host-budget MIB]]\n"
                 + "           --out FILE.png\n"
                 + "  --crop keeps the box X0..X1, Y0..Y1, Z0..Z1 of the volume (texture coordinates in [0, 1]); each --clip\n"
                 + "  keeps the half-space NX*x + NY*y + NZ*z <= E of the world (the box centred at 0, largest side 1), up to 6;\n"
@@ -58,6 +60,8 @@ final class RenderCommand implements Command {
                 + "  --mode iso shows up to 4 isosurfaces, each --iso at a normalized VALUE in [0, 1] with colour and opacity;\n"
                 + "  a volume larger than GL_MAX_3D_TEXTURE_SIZE on an axis or than --gpu-budget (default 1024 MiB) renders\n"
                 + "  as bricks, of the finest level that fits\n"
+                + "  --stream renders an OME-Zarr folder or URL out of core: bricks read through a host cache of --host-budget\n"
+                + "  (default 1024 MiB), frames until every brick the view needs is in, a 1D TF and shader gradients only\n"
                 + "  --classification preintegrated (ftb, btf with a 1D TF, no --shade or --jitter) integrates each step's\n"
                 + "  colour and opacity between its two ends, more accurate than the midpoint rule at the same --step";
     }
@@ -71,14 +75,26 @@ final class RenderCommand implements Command {
         if (frames < 1) throw new UsageException("--frames must be at least 1");
         double budgetMib = args.number("gpu-budget", BrickedVolume.DEFAULT_GPU_BUDGET_BYTES / 1048576.0);
         if (!(budgetMib > 0)) throw new UsageException("--gpu-budget must be a positive number of MiB");
+        boolean stream = args.flag("stream");
+        double hostMib = args.number("host-budget", StreamedRender.DEFAULT_HOST_BUDGET_MIB);
+        if (!(hostMib > 0)) throw new UsageException("--host-budget must be a positive number of MiB");
+        if (args.has("host-budget") && !stream) throw new UsageException("--host-budget goes with --stream");
         File out = new File(args.required("out"));
         args.rejectUnused();
-        Volume volume = source.read();
         JsonObject json = new JsonObject();
         BufferedImage image;
         long samples;
         double[] ms;
-        if (reference) {
+        if (stream) {
+            StreamedRender.check(settings, reference);
+            StreamedRender.Result r = StreamedRender.render(
+                    source, settings, frames, (long) (hostMib * 1048576), (long) (budgetMib * 1048576), json);
+            ms = r.ms();
+            image = r.image();
+            samples = r.samples();
+            json.addProperty("timing", TIMING);
+        } else if (reference) {
+            Volume volume = source.read();
             ms = new double[frames];
             ReferenceRenderer cpu = new ReferenceRenderer(volume);
             ReferenceResult r = null;
@@ -91,6 +107,7 @@ final class RenderCommand implements Command {
             samples = r.samples();
             json.addProperty("renderer", "CPU reference (float64)");
         } else {
+            Volume volume = source.read();
             try (HeadlessRenderer gpu = HeadlessRenderer.open(volume, false, (long) (budgetMib * 1048576))) {
                 if (settings.needsGradient() && settings.gradientSource() == GradientSource.PRECOMPUTED) {
                     gpu.setGradients(GradientVolume.compute(volume, settings.rangeFor(volume)));
@@ -103,7 +120,7 @@ final class RenderCommand implements Command {
                 json.addProperty("route", gpu.info().route().name());
                 gpu.brickLevel().ifPresent(level -> json.addProperty("brick_level", level));
             }
-            json.addProperty("timing", "glFinish + System.nanoTime, after one warm-up frame");
+            json.addProperty("timing", TIMING);
         }
         SliceCommand.write(image, out);
         double[] sorted = ms.clone();
@@ -249,7 +266,7 @@ final class RenderCommand implements Command {
         return o;
     }
 
-    private static JsonArray numbers(double... values) {
+    static JsonArray numbers(double... values) {
         JsonArray a = new JsonArray();
         for (double v : values) a.add(v);
         return a;

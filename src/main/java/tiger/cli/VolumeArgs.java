@@ -12,6 +12,9 @@ import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
 import tiger.volume.io.ReadOptions;
 import tiger.volume.io.Volumes;
+import tiger.volume.zarr.HttpStore;
+import tiger.volume.zarr.LocalStore;
+import tiger.volume.zarr.ZarrStore;
 
 /**
  * How every subcommand takes a volume: {@code --volume PATH} for a self-describing file or a DICOM folder (or an
@@ -109,6 +112,28 @@ final class VolumeArgs {
         if (!isUrl()) return Volumes.read(Path.of(volume), options);
         try {
             return Volumes.read(new URI(volume), options);
+        } catch (URISyntaxException e) {
+            throw new UsageException("--volume: '" + volume + "' is no URL: " + e.getMessage());
+        }
+    }
+
+    /**
+     * {@return the OME-Zarr store the volume names, a folder or an http(s) URL, opened to be read brick by brick at
+     * every level} The options that pick what to read of a file, or one level, are refused.
+     */
+    ZarrStore store() throws VolumeException {
+        if (options.raw().isPresent()
+                || options.slices().isPresent()
+                || options.series().isPresent()
+                || options.nonFiniteReplacement().isPresent()
+                || options.frame() > 0
+                || options.level() > 0) {
+            throw new UsageException("--stream reads an OME-Zarr store at every level; --raw, --slices, --series,"
+                    + " --replace-nan, --frame and --level are for a volume read whole");
+        }
+        if (!isUrl()) return new LocalStore(Path.of(volume));
+        try {
+            return new HttpStore(new URI(volume), HttpStore.Limits.defaults());
         } catch (URISyntaxException e) {
             throw new UsageException("--volume: '" + volume + "' is no URL: " + e.getMessage());
         }

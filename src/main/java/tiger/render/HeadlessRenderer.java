@@ -4,10 +4,13 @@ import java.awt.image.BufferedImage;
 import java.lang.ref.Cleaner;
 import java.util.logging.Level;
 import java.util.logging.Logger;
+import java.util.stream.IntStream;
 import tiger.core.GLInfo;
 import tiger.core.OffscreenContext;
 import tiger.volume.GradientVolume;
 import tiger.volume.Volume;
+import tiger.volume.brick.BrickFeed;
+import tiger.volume.brick.BrickLayout;
 
 /**
  * A volume on the GPU with no window: an {@link OffscreenContext} with the volume uploaded and a
@@ -33,6 +36,7 @@ public final class HeadlessRenderer implements AutoCloseable {
         private final boolean eightBitAsR8;
         private final long gpuBudget;
         private SampledVolume texture; // GL thread only
+        private BrickedVolume streamed; // the texture while it streams, else null; GL thread only
         private volatile boolean closed;
 
         Resources(
@@ -96,6 +100,82 @@ public final class HeadlessRenderer implements AutoCloseable {
     }
 
     /**
+     * Streams {@code bricks} into a new offscreen context ({@link BrickedVolume#stream}, level 0 wherever a view
+     * needs it): the coarsest level now, before each frame the bricks its view needs that {@code feed} has at hand;
+     * {@link #settle} renders until none is missing. A later {@link #setVolume} uploads within the default GPU budget.
+     * @param bricks the bricks, not uploaded yet; the renderer frees them
+     * @param feed where brick data comes from, never blocking; the caller closes it after the renderer
+     * @param frameBytes the bytes of brick data one frame may upload
+     * @return the renderer; close it to free the context
+     * @throws tiger.core.GLContextException when no GL context can be made
+     * @throws IllegalArgumentException when the GPU budget of {@code bricks} cannot hold their coarsest level
+     */
+    public static HeadlessRenderer stream(BrickedVolume bricks, BrickFeed feed, long frameBytes) {
+        OffscreenContext context = OffscreenContext.create();
+        try {
+            return context.call(gl -> {
+                try {
+                    bricks.stream(gl, feed, frameBytes, Double.NEGATIVE_INFINITY);
+                    Resources r = new Resources(
+                            context,
+                            bricks,
+                            new VolumeRenderer(gl, bricks),
+                            false,
+                            BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
+                    r.streamed = bricks;
+                    return new HeadlessRenderer(r);
+                } catch (RuntimeException e) {
+                    bricks.dispose(gl);
+                    throw e;
+                }
+            });
+        } catch (RuntimeException | Error e) {
+            context.close();
+            throw e;
+        }
+    }
+
+    /**
+     * Renders {@code s} until no brick its view needs is missing, at most {@code maxFrames} frames and about {@code
+     * timeoutNanos}, pausing 2 ms between frames for the feed's loaders.
+     * @param s the settings
+     * @param maxFrames the most frames to render, at least 1
+     * @param timeoutNanos how long to keep rendering
+     * @return the frames rendered, the bricks still missing after the last (0 when it settled) and those resident
+     * @throws IllegalStateException when the renderer was not made by {@link #stream}
+     */
+    public Settling settle(RenderSettings s, int maxFrames, long timeoutNanos) {
+        return resources.context.call(gl -> {
+            BrickedVolume bricks = resources.streamed;
+            if (bricks == null) throw new IllegalStateException("only a streamed volume settles");
+            long deadline = System.nanoTime() + timeoutNanos;
+            int frames = 0;
+            while (true) {
+                resources.renderer.render(gl, s);
+                frames++;
+                if (bricks.pending() == 0 || frames >= maxFrames || System.nanoTime() >= deadline) {
+                    BrickLayout layout = bricks.layout();
+                    long total = IntStream.range(0, layout.levelCount())
+                            .mapToLong(layout::brickCount)
+                            .sum();
+                    return new Settling(frames, bricks.pending(), bricks.residentCount(), total);
+                }
+                Thread.sleep(2);
+            }
+        });
+    }
+
+    /**
+     * How {@link #settle} ended.
+     * @param frames the frames rendered
+     * @param pending the bricks the last frame needed and did not have: 0 once nothing more will arrive
+     * @param resident the bricks resident on the GPU
+     * @param total the bricks of every level; fewer resident means the GPU budget held only part of the pyramid and
+     *     samples fell back to coarser levels where finer bricks did not fit
+     */
+    public record Settling(int frames, int pending, int resident, long total) {}
+
+    /**
      * Uploads {@code volume} (8-bit data as R8 when {@code eightBitAsR8}) into a new offscreen context, within the
      * default GPU budget ({@link BrickedVolume#DEFAULT_GPU_BUDGET_BYTES}).
      * @param volume the volume to render
@@ -140,6 +220,7 @@ public final class HeadlessRenderer implements AutoCloseable {
             resources.renderer.setVolume(gl, texture);
             resources.texture.dispose(gl);
             resources.texture = texture;
+            resources.streamed = null;
             return null;
         });
     }

@@ -118,7 +118,7 @@ class CliGLTest {
             dir.resolve("c.png").toString()
         };
         CliRun whole = run(volume);
-        CliRun cut = run(concat(
+        CliRun cut = run(CliRun.concat(
                 volume, "--crop", "0", "0.5", "0.1", "0.9", "0", "1", "--clip", "0", "0", "1", "0.1", "--clip", "1",
                 "1", "0", "-0.05"));
         assertEquals(0, cut.code(), cut.err());
@@ -140,16 +140,17 @@ class CliGLTest {
         assertTrue(
                 samplesCut < samplesWhole / 2,
                 "the cut volume takes fewer samples: " + samplesCut + " of " + samplesWhole);
-        CliRun empty = run(concat(volume, "--crop", "0", "1", "0.6", "0.6", "0", "1"));
+        CliRun empty = run(CliRun.concat(volume, "--crop", "0", "1", "0.6", "0.6", "0", "1"));
         assertEquals(2, empty.code());
         assertTrue(empty.err().contains("--crop") && empty.err().contains("along Y"), empty.err());
-        CliRun flat = run(concat(volume, "--clip", "0", "0", "0", "1"));
+        CliRun flat = run(CliRun.concat(volume, "--clip", "0", "0", "0", "1"));
         assertEquals(2, flat.code());
         assertTrue(flat.err().contains("--clip") && flat.err().contains("non-zero normal"), flat.err());
-        CliRun tooFew = run(concat(volume, "--clip", "0", "1", "0.5"));
+        CliRun tooFew = run(CliRun.concat(volume, "--clip", "0", "1", "0.5"));
         assertTrue(tooFew.code() == 2 && tooFew.err().contains("--clip takes 4"), tooFew.err());
         assertTrue(
-                run(concat(volume, "--size", "8", "8")).err().contains("given twice"), "a single option given twice");
+                run(CliRun.concat(volume, "--size", "8", "8")).err().contains("given twice"),
+                "a single option given twice");
     }
 
     @Test
@@ -172,7 +173,7 @@ class CliGLTest {
             "--out",
             dir.resolve("i.png").toString()
         };
-        CliRun iso = run(concat(
+        CliRun iso = run(CliRun.concat(
                 volume, "--iso", "0.7", "1", "0.8", "0.6", "1", "--iso", "0.3", "0.4", "0.6", "1", "0.3", "--shade"));
         assertEquals(0, iso.code(), iso.err());
         JsonObject settings =
@@ -181,9 +182,9 @@ class CliGLTest {
         assertEquals("none", settings.get("tf").getAsString());
         CliRun none = run(volume);
         assertTrue(none.code() == 2 && none.err().contains("--iso VALUE R G B A"), none.err());
-        CliRun tooFew = run(concat(volume, "--iso", "0.5", "1", "1"));
+        CliRun tooFew = run(CliRun.concat(volume, "--iso", "0.5", "1", "1"));
         assertTrue(tooFew.code() == 2 && tooFew.err().contains("--iso takes 5"), tooFew.err());
-        CliRun bright = run(concat(volume, "--iso", "0.5", "1", "1", "1.5", "1"));
+        CliRun bright = run(CliRun.concat(volume, "--iso", "0.5", "1", "1", "1.5", "1"));
         assertTrue(
                 bright.code() == 2
                         && bright.err().contains("--iso")
@@ -209,24 +210,18 @@ class CliGLTest {
         String[] volume = {
             "render", "--volume", engine, "--raw", "256", "256", "128", "uint8", "le", "--size", "32", "32"
         };
-        CliRun pre = run(concat(volume, "--mode", "btf", "--classification", "preintegrated", "--out", png));
+        CliRun pre = run(CliRun.concat(volume, "--mode", "btf", "--classification", "preintegrated", "--out", png));
         assertEquals(0, pre.code(), pre.err());
         JsonObject settings =
                 JsonParser.parseString(pre.out().strip()).getAsJsonObject().getAsJsonObject("settings");
         assertEquals("preintegrated", settings.get("classification").getAsString());
-        CliRun mip = run(concat(volume, "--mode", "mip", "--classification", "preintegrated", "--out", png));
+        CliRun mip = run(CliRun.concat(volume, "--mode", "mip", "--classification", "preintegrated", "--out", png));
         assertEquals(2, mip.code());
         assertTrue(mip.err().contains("--classification preintegrated applies to --mode ftb and btf"), mip.err());
-        CliRun shaded =
-                run(concat(volume, "--mode", "ftb", "--shade", "--classification", "preintegrated", "--out", png));
+        CliRun shaded = run(
+                CliRun.concat(volume, "--mode", "ftb", "--shade", "--classification", "preintegrated", "--out", png));
         assertEquals(2, shaded.code());
         assertTrue(shaded.err().contains("--shade"), shaded.err());
-    }
-
-    private static String[] concat(String[] a, String... b) {
-        String[] all = java.util.Arrays.copyOf(a, a.length + b.length);
-        System.arraycopy(b, 0, all, a.length, b.length);
-        return all;
     }
 
     private static CliRun run(String... argv) {

@@ -6,6 +6,13 @@ import java.nio.charset.StandardCharsets;
 
 /** One command line run in-process, with what it printed. */
 record CliRun(int code, String out, String err) {
+    /** {@return {@code a} followed by {@code b}: a command line's common part and one run's options} */
+    static String[] concat(String[] a, String... b) {
+        String[] out = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, out, a.length, b.length);
+        return out;
+    }
+
     static CliRun of(String... argv) {
         PrintStream out = System.out, err = System.err;
         ByteArrayOutputStream o = new ByteArrayOutputStream(), e = new ByteArrayOutputStream();

@@ -32,7 +32,7 @@ class ConvertCommandTest {
         Path in = dir.resolve("v.raw"), out = dir.resolve("v.ome.zarr");
         Files.write(in, raw.array());
         String[] volume = {"--volume", in.toString(), "--raw", "150", "97", "71", "uint16", "be", "0.5", "0.7", "1.3"};
-        CliRun convert = CliRun.of(concat(new String[] {"convert", "--out", out.toString()}, volume));
+        CliRun convert = CliRun.of(CliRun.concat(new String[] {"convert", "--out", out.toString()}, volume));
         assertEquals(0, convert.code(), convert.err());
         JsonObject o = JsonParser.parseString(convert.out()).getAsJsonObject();
         assertEquals("[[150,97,71],[75,49,36],[38,25,18]]", o.get("levels").toString());
@@ -101,11 +101,5 @@ class ConvertCommandTest {
                 }
             }
         }
-    }
-
-    private static String[] concat(String[] a, String[] b) {
-        String[] all = java.util.Arrays.copyOf(a, a.length + b.length);
-        System.arraycopy(b, 0, all, a.length, b.length);
-        return all;
     }
 }

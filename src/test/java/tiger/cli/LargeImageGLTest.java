@@ -49,11 +49,12 @@ class LargeImageGLTest {
             "160",
             "128"
         };
-        CliRun gpu = CliRun.of(concat(common, "--out", dir.resolve("gpu.png").toString()));
+        CliRun gpu =
+                CliRun.of(CliRun.concat(common, "--out", dir.resolve("gpu.png").toString()));
         assertEquals(0, gpu.code(), gpu.err());
         assertTrue(gpu.out().contains("\"brick_level\":0"), gpu.out());
-        CliRun cpu = CliRun.of(
-                concat(common, "--reference", "--out", dir.resolve("cpu.png").toString()));
+        CliRun cpu = CliRun.of(CliRun.concat(
+                common, "--reference", "--out", dir.resolve("cpu.png").toString()));
         assertEquals(0, cpu.code(), cpu.err());
         BufferedImage a = ImageIO.read(dir.resolve("gpu.png").toFile()),
                 b = ImageIO.read(dir.resolve("cpu.png").toFile());
@@ -65,11 +66,5 @@ class LargeImageGLTest {
                                 .rmse()
                         > 10,
                 "it shows");
-    }
-
-    private static String[] concat(String[] a, String... b) {
-        String[] out = java.util.Arrays.copyOf(a, a.length + b.length);
-        System.arraycopy(b, 0, out, a.length, b.length);
-        return out;
     }
 }
