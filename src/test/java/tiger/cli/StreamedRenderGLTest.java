@@ -11,6 +11,7 @@ import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import tiger.bench.StoreServer;
 import tiger.render.ImageDifference;
 import tiger.volume.io.BundledDatasets;
 import tiger.volume.zarr.OmeZarrWriter;
@@ -20,7 +21,8 @@ import tiger.volume.zarr.OmeZarrWriter;
  * core through a host cache of 4 MiB, 16 of its 75 level-0 bricks of 62³ (64³ with the apron, 256 KiB), equals
  * {@code ./tiger render} of the same store read whole (one texture) within the bricked path's tolerance: RMSE
  * 0.05/255, max 1/255, the float32 rounding of the atlas's texture coordinates ({@code BrickedGLTest}). A host budget
- * too small for one brick and the precomputed gradients out of core cannot have are refused naming the option.
+ * too small for one brick and the precomputed gradients out of core cannot have are refused naming the option; the
+ * same store served over HTTP ({@link StoreServer}) streams to the same image within that tolerance.
  */
 @Tag("gl")
 class StreamedRenderGLTest {
@@ -59,6 +61,29 @@ class StreamedRenderGLTest {
                                     .rmse()
                             > 5,
                     "the engine shows");
+        }
+        try (StoreServer server = new StoreServer(store, 2)) {
+            Path overHttp = dir.resolve("mip-http.png");
+            CliRun http = CliRun.of(
+                    "render",
+                    "--volume",
+                    server.uri().toString(),
+                    "--mode",
+                    "mip",
+                    "--size",
+                    "160",
+                    "128",
+                    "--stream",
+                    "--host-budget",
+                    "4",
+                    "--out",
+                    overHttp.toString());
+            assertEquals(0, http.code(), http.err());
+            ImageDifference d = ImageDifference.of(
+                    ImageIO.read(overHttp.toFile()),
+                    ImageIO.read(dir.resolve("mip-in-core.png").toFile()));
+            System.out.println("mip streamed over HTTP (" + server.requests() + " requests) against in core: " + d);
+            assertTrue(d.rmse() <= 0.05 && d.max() <= 1, "over HTTP: " + d);
         }
         CliRun partial = CliRun.of(CliRun.concat(
                 new String[] {"render", "--volume", store.toString(), "--mode", "mip", "--size", "64", "64"},
