@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import com.google.gson.JsonObject;
 import com.google.gson.JsonParser;
 import java.awt.image.BufferedImage;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Tag;
@@ -109,5 +110,33 @@ class StreamedRenderGLTest {
                 dir.resolve("y.png").toString()));
         assertEquals(2, precomputed.code(), precomputed.out());
         assertTrue(precomputed.err().contains("--gradient shader"), precomputed.err());
+    }
+
+    @Test
+    void aStoreWithNoWindowTakesTheCoarsestLevelsRangeAndSaysSo(@TempDir Path dir) throws Exception {
+        Path store = dir.resolve("engine.ome.zarr");
+        OmeZarrWriter.write(BundledDatasets.engine(), store);
+        Path attributes = store.resolve(".zattrs");
+        JsonObject zattrs = JsonParser.parseString(Files.readString(attributes)).getAsJsonObject();
+        assertTrue(zattrs.remove("omero") != null, "the writer kept a window to remove");
+        Files.writeString(attributes, zattrs.toString());
+        String[] common = {"render", "--volume", store.toString(), "--mode", "mip", "--size", "96", "96"};
+        Path streamedPng = dir.resolve("streamed.png"), inCorePng = dir.resolve("in-core.png");
+        CliRun streamed = CliRun.of(CliRun.concat(common, "--stream", "--out", streamedPng.toString()));
+        assertEquals(0, streamed.code(), streamed.err());
+        assertTrue(streamed.err().contains("no omero window") && streamed.err().contains("--range"), streamed.err());
+        JsonObject json = JsonParser.parseString(streamed.out().trim()).getAsJsonObject();
+        assertEquals(
+                "coarsest level (an estimate)", json.get("value_range_from").getAsString());
+        double lo = json.getAsJsonArray("value_range").get(0).getAsDouble(),
+                hi = json.getAsJsonArray("value_range").get(1).getAsDouble();
+        // a level of means lies within the data's range, [0, 255]
+        assertTrue(0 <= lo && lo < hi && hi <= 255, lo + " .. " + hi);
+        CliRun inCore = CliRun.of(CliRun.concat(
+                common, "--range", Double.toString(lo), Double.toString(hi), "--out", inCorePng.toString()));
+        assertEquals(0, inCore.code(), inCore.err());
+        ImageDifference d = ImageDifference.of(ImageIO.read(streamedPng.toFile()), ImageIO.read(inCorePng.toFile()));
+        System.out.println("no window: range " + lo + " .. " + hi + ", against in core with that --range: " + d);
+        assertTrue(d.rmse() <= 0.05 && d.max() <= 1, d.toString());
     }
 }
