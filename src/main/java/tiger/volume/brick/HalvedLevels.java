@@ -21,7 +21,6 @@ public final class HalvedLevels implements BrickSource {
     private final BrickSource base;
     private final long blockBytes;
     private final int[][] dims;
-    private final double[][] scales;
 
     /**
      * Derives the levels of {@code base}'s level 0.
@@ -38,12 +37,6 @@ public final class HalvedLevels implements BrickSource {
         this.base = base;
         this.blockBytes = blockBytes;
         dims = Halving.levelSizes(base.dimensions(0), coarsestSide);
-        scales = new double[dims.length][];
-        scales[0] = new double[] {1, 1, 1};
-        for (int l = 1; l < dims.length; l++) {
-            scales[l] = new double[3];
-            for (int a = 0; a < 3; a++) scales[l][a] = scales[l - 1][a] * (dims[l - 1][a] == 1 ? 1 : 2);
-        }
     }
 
     @Override
@@ -58,7 +51,7 @@ public final class HalvedLevels implements BrickSource {
 
     @Override
     public double[] scale(int level) {
-        return scales[level].clone();
+        return Halving.levelScale(dims, level);
     }
 
     @Override

@@ -51,13 +51,7 @@ public final class VolumeBrickSource implements BrickSource {
 
     @Override
     public double[] scale(int level) {
-        double[] s = {1, 1, 1};
-        for (int l = 1; l <= level; l++) {
-            for (int a = 0; a < 3; a++) {
-                if (dims[l - 1][a] > 1) s[a] *= 2;
-            }
-        }
-        return s;
+        return Halving.levelScale(dims, level);
     }
 
     @Override

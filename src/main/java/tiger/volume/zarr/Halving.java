@@ -55,6 +55,21 @@ public final class Halving {
     }
 
     /**
+     * {@return the size of a voxel of {@code sizes[level]} in voxels of {@code sizes[0]}, per axis: doubled along each
+     * axis halved on the way there}
+     *
+     * @param sizes the grid sizes of a pyramid's levels, as {@link #levelSizes} gives them
+     * @param level the level, 0 the finest
+     */
+    public static double[] levelScale(int[][] sizes, int level) {
+        double[] s = {1, 1, 1};
+        for (int l = 1; l <= level; l++) {
+            for (int a = 0; a < 3; a++) s[a] *= factor(sizes[l - 1][a]);
+        }
+        return s;
+    }
+
+    /**
      * {@return {@code v} halved, its spacing doubled along each halved axis}
      *
      * @param v the finer level
