@@ -236,6 +236,17 @@ record DicomImage(
 
     /** Checks that the pixel data hold every frame the header promises, before anything is allocated from it. */
     private void checkPixelData() throws VolumeException {
+        if (pixels.isEncapsulated() != syntax.encapsulated()) {
+            // the readers choose their path by the syntax, so a mismatch would read fragments as voxels or voxels as
+            // fragments
+            throw new VolumeException(
+                    file,
+                    "Pixel Data are "
+                            + (pixels.isEncapsulated()
+                                    ? "encapsulated (undefined length)"
+                                    : "native (a defined length)")
+                            + ", which its transfer syntax, " + syntax.label + ", does not allow");
+        }
         if (pixels.isEncapsulated()) {
             if (pixels.fragments().size() < frames && !syntax.jpeg()) {
                 throw new VolumeException(

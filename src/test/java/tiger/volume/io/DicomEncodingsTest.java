@@ -161,6 +161,34 @@ class DicomEncodingsTest {
         assertTrue(e.getMessage().contains(".dcm") && e.getMessage().contains("RLE segment"), e.getMessage());
     }
 
+    /**
+     * A syntax that disagrees with how Pixel Data are stored is refused by name (the fuzzer found a native syntax
+     * over fragments reaching the native read with a negative offset): native declared over encapsulated data, and
+     * JPEG declared over a defined length.
+     */
+    @ParameterizedTest
+    @ValueSource(strings = {"1.2.840.10008.1.2.1", "1.2.840.10008.1.2.4.50"})
+    void pixelDataStoredAgainstTheSyntaxAreRefused(String uid) throws Exception {
+        Volume v = TestVolumes.random(8, 8, 2, VoxelType.UINT8, 1, 0);
+        boolean nativeSyntax = uid.endsWith(".1.2.1");
+        DicomWriter.series(
+                v,
+                dir,
+                uid,
+                DicomWriter.Syntax.EXPLICIT_LITTLE,
+                true,
+                nativeSyntax
+                        ? (data, vol, slice) -> data.encapsulated(jpeg(slice, vol.nx(), vol.ny()))
+                        : DicomWriter.NATIVE,
+                data -> {});
+        VolumeException e = assertThrows(VolumeException.class, () -> Volumes.read(dir));
+        assertTrue(
+                e.getMessage().contains(".dcm")
+                        && e.getMessage().contains(nativeSyntax ? "encapsulated" : "native")
+                        && e.getMessage().contains("transfer syntax"),
+                e.getMessage());
+    }
+
     /** An 8-bit grey baseline JPEG of the slice, at the JDK writer's default quality. */
     static byte[] jpeg(byte[] slice, int w, int h) {
         BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_BYTE_GRAY);
