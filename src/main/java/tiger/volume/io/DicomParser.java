@@ -27,6 +27,11 @@ import tiger.volume.VolumeException;
  */
 final class DicomParser {
     private static final int PREAMBLE_BYTES = 128;
+    /**
+     * Bytes read from the file at a time: a typical header in one read, and few of the voxels that follow it, which
+     * are read apart ({@link DicomSeriesReader}); elements skipped are seeked over, not read.
+     */
+    private static final int READ_BYTES = 8192;
     /** Value representations whose length takes four bytes (after two reserved ones) in explicit VR. */
     private static final Set<String> LONG_VRS =
             Set.of("OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC", "UN", "UR", "UT", "UV");
@@ -92,7 +97,7 @@ final class DicomParser {
      *                tell from a file that breaks off what it said before (its series)
      */
     static Optional<DicomFile> parse(Path file, Consumer<DicomElements> started) throws VolumeException {
-        try (InputStream raw = VolumeFiles.open(file)) {
+        try (InputStream raw = VolumeFiles.open(file, READ_BYTES)) {
             DicomParser parser = new DicomParser(file, raw);
             Start start = start(parser.peek(PREAMBLE_BYTES + 4));
             if (start == Start.NONE) return Optional.empty();
@@ -136,8 +141,6 @@ final class DicomParser {
             position = 0;
             Inflater inflater = new Inflater(true);
             in = new BufferedInputStream(new InflaterInputStream(in, inflater), 1 << 16);
-        } else if (!in.markSupported()) {
-            in = new BufferedInputStream(in, 1 << 16);
         }
     }
 
@@ -274,7 +277,6 @@ final class DicomParser {
 
     /** The first {@code n} bytes (fewer in a shorter file), not consumed. */
     private byte[] peek(int n) throws IOException {
-        if (!in.markSupported()) in = new BufferedInputStream(in, 1 << 16);
         in.mark(n);
         byte[] head = in.readNBytes(n);
         in.reset();

@@ -28,8 +28,16 @@ final class VolumeFiles {
 
     /** A buffered stream over the file from its first byte. */
     static InputStream open(Path file) throws VolumeException {
+        return open(file, BUFFER);
+    }
+
+    /**
+     * A stream over the file from its first byte, buffered by {@code bufferBytes}: a header parser that reads a few
+     * kilobytes of a file whose voxels are read apart asks for little, and so copies no voxels twice.
+     */
+    static InputStream open(Path file, int bufferBytes) throws VolumeException {
         try {
-            return new BufferedInputStream(Files.newInputStream(file), BUFFER);
+            return new BufferedInputStream(Files.newInputStream(file), bufferBytes);
         } catch (IOException e) {
             throw failure(file, e);
         }
