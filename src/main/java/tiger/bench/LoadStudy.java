@@ -11,17 +11,31 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.stream.Stream;
+import tiger.volume.StoredRange;
 import tiger.volume.Volume;
 import tiger.volume.io.Volumes;
 
 /**
- * Loading (issue 3): the 189 MB bunny slice series (gzip) and the 123 MB VHF DICOM head read with
- * {@link Volumes#read}, against reading the same files with {@code zcat} or {@code cat} into {@code /dev/null} in
- * the same run, and the peak Java heap and direct memory during the load against the voxel bytes. Goals: within
- * 1.5× of {@code cat}, peak heap under 1.5× the voxel bytes. Files come from the page cache after the first read,
- * so every arm is read once before it is timed.
+ * Loading (issues 3 and 13): the 189 MB bunny slice series (gzip) and the 61 MB VHF DICOM head read with
+ * {@link Volumes#read}, against reading the same files with {@code zcat} or {@code cat} into {@code /dev/null}, and
+ * the peak Java heap during the load against the voxel bytes. Goals: within 1.5× of {@code cat}, peak heap under
+ * 1.5× the voxel bytes.
+ *
+ * <p>Both arms read warm files: each is run {@link #WARM_UP} times first (the page cache, and the JIT for the load),
+ * then in rounds of one run each, the order reversed every other round ({@link RoundOrder}), so that the two see
+ * the same cache and the same machine. The check takes the median of the rounds' ratios: a round's two runs lie
+ * seconds apart, so others' load slows both alike. Beside them, two parts of the load timed alone explain where its
+ * time goes: allocating the voxels' fresh memory, which {@code cat} never does (it reuses one small buffer), and the
+ * range scan on one thread.
  */
 final class LoadStudy implements Study {
+    /** Runs of each arm before the timed rounds. */
+    private static final int WARM_UP = 2;
+    /** Wall time the timed rounds of one dataset may take, quick and full, and the rounds' bounds: as many as fit. */
+    private static final double QUICK_BUDGET_MS = 4000, FULL_BUDGET_MS = 20000;
+
+    private static final int MIN_ROUNDS_QUICK = 1, MIN_ROUNDS_FULL = 3, MAX_ROUNDS = 15;
+
     @Override
     public String name() {
         return "loading";
@@ -34,21 +48,37 @@ final class LoadStudy implements Study {
 
     @Override
     public void run(BenchRun run, StudyReport report) throws Exception {
-        int repetitions = run.profile().quick() ? 1 : 3;
+        boolean quick = run.profile().quick();
+        String loadBefore = Machine.loadAverage();
         Table table = new Table(
                 "dataset",
                 "files",
                 "bytes_read",
                 "voxel_bytes",
+                "rounds",
                 "tiger_ms",
-                "alloc_ms",
+                "tiger_q1_ms",
+                "tiger_q3_ms",
                 "tool",
                 "tool_ms",
+                "tool_q1_ms",
+                "tool_q3_ms",
                 "ratio",
+                "ratio_q1",
+                "ratio_q3",
+                "alloc_ms",
+                "scan_ms",
                 "peak_heap_bytes",
                 "heap_ratio");
-        Table summary =
-                new Table("dataset", "Tiger ms", "fresh memory alone ms", "cat ms", "ratio", "peak heap / voxels");
+        Table summary = new Table(
+                "dataset",
+                "rounds",
+                "Tiger ms",
+                "cat ms",
+                "ratio [IQR]",
+                "fresh memory alone ms",
+                "range scan alone ms",
+                "peak heap / voxels");
         List<String> missing = new ArrayList<>();
         for (String name : List.of("vhf_head_ct", "bunny_ct")) {
             BenchDatasets.Source source = run.datasets().source(name);
@@ -62,54 +92,101 @@ final class LoadStudy implements Study {
             String tool = gzip ? "zcat" : "cat";
             long bytesRead = 0;
             for (Path f : files) bytesRead += Files.size(f);
-            timeTool(tool, files); // warm the page cache
-            Volumes.read(path, source.options());
-            double[] tigerMs = new double[repetitions],
-                    toolMs = new double[repetitions],
-                    allocMs = new double[repetitions];
-            long peakHeap = 0, voxelBytes = 0;
-            for (int r = 0; r < repetitions; r++) {
-                toolMs[r] = timeTool(tool, files);
-                System.gc();
-                resetPeaks();
-                long heapBefore = heapUsed();
+            double roundMs = 0;
+            for (int w = 0; w < WARM_UP; w++) {
                 long t0 = System.nanoTime();
-                Volume v = Volumes.read(path, source.options());
-                tigerMs[r] = (System.nanoTime() - t0) / 1e6;
-                peakHeap = Math.max(peakHeap, peakHeap() - heapBefore);
-                voxelBytes = v.byteCount();
+                timeTool(tool, files);
+                Volumes.read(path, source.options());
+                roundMs = (System.nanoTime() - t0) / 1e6;
+            }
+            int rounds = (int) Math.max(
+                    quick ? MIN_ROUNDS_QUICK : MIN_ROUNDS_FULL,
+                    Math.min(MAX_ROUNDS, (quick ? QUICK_BUDGET_MS : FULL_BUDGET_MS) / roundMs));
+            double[] tigerMs = new double[rounds],
+                    toolMs = new double[rounds],
+                    ratios = new double[rounds],
+                    allocMs = new double[rounds],
+                    scanMs = new double[rounds];
+            long peakHeap = 0, voxelBytes = 0;
+            for (int r = 0; r < rounds; r++) {
+                for (int arm : RoundOrder.of(r, 2)) {
+                    System.gc();
+                    if (arm == 0) {
+                        toolMs[r] = timeTool(tool, files);
+                        continue;
+                    }
+                    resetPeaks();
+                    long heapBefore = heapUsed();
+                    long t0 = System.nanoTime();
+                    Volume v = Volumes.read(path, source.options());
+                    tigerMs[r] = (System.nanoTime() - t0) / 1e6;
+                    peakHeap = Math.max(peakHeap, peakHeap() - heapBefore);
+                    voxelBytes = v.byteCount();
+                    scanMs[r] = timeScan(v);
+                }
+                ratios[r] = tigerMs[r] / toolMs[r];
                 allocMs[r] = timeAllocation(voxelBytes);
             }
-            double tiger = Spread.of(tigerMs).median(), cat = Spread.of(toolMs).median();
-            double alloc = Spread.of(allocMs).median();
-            double ratio = tiger / cat, heapRatio = (double) peakHeap / voxelBytes;
+            Spread tiger = Spread.of(tigerMs), cat = Spread.of(toolMs), ratio = Spread.of(ratios);
+            double alloc = Spread.of(allocMs).median(), scan = Spread.of(scanMs).median();
+            double heapRatio = (double) peakHeap / voxelBytes;
             table.row(
                     name,
                     files.size(),
                     bytesRead,
                     voxelBytes,
-                    fmt(tiger),
-                    fmt(alloc),
+                    rounds,
+                    fmt(tiger.median()),
+                    fmt(tiger.q1()),
+                    fmt(tiger.q3()),
                     tool,
-                    fmt(cat),
-                    fmt(ratio),
+                    fmt(cat.median()),
+                    fmt(cat.q1()),
+                    fmt(cat.q3()),
+                    fmt(ratio.median()),
+                    fmt(ratio.q1()),
+                    fmt(ratio.q3()),
+                    fmt(alloc),
+                    fmt(scan),
                     peakHeap,
                     fmt(heapRatio));
-            summary.row(name, fmt(tiger), fmt(alloc), fmt(cat) + " (" + tool + ")", fmt(ratio), fmt(heapRatio));
+            summary.row(
+                    name,
+                    rounds,
+                    tiger.describe(1),
+                    cat.describe(1) + " (" + tool + ")",
+                    ratio.describe(2),
+                    fmt(alloc),
+                    fmt(scan),
+                    fmt(heapRatio));
             report.check(
-                    name + " loads within 1.5x of " + tool, ratio <= 1.5, String.format(Locale.ROOT, "%.2fx", ratio));
+                    name + " loads within 1.5x of " + tool,
+                    ratio.median() <= 1.5,
+                    String.format(
+                            Locale.ROOT,
+                            "%.2fx, the median of %d rounds' ratios (IQR %.2f-%.2f)",
+                            ratio.median(),
+                            rounds,
+                            ratio.q1(),
+                            ratio.q3()));
             report.check(
                     name + " peak heap under 1.5x the voxel bytes",
                     heapRatio < 1.5,
                     String.format(Locale.ROOT, "%.2fx", heapRatio));
         }
         report.heading(title());
-        report.paragraph(
-                "Each arm read once to warm the page cache, then " + repetitions + " timed repetition(s), medians. "
-                        + "Peak heap: the growth of the heap pools' peak usage over the load (the voxels themselves live in one "
-                        + "direct buffer, outside the heap; direct memory in use after the load: " + directBytes()
-                        + " bytes). Fresh memory: the time to allocate (and so fault in) a direct buffer of the voxel bytes "
-                        + "alone, which every load pays and cat does not (it reuses one small buffer).");
+        report.paragraph("Each arm run " + WARM_UP
+                + " times to warm the page cache and the JIT, then timed in rounds of "
+                + "one run each, the order reversed every other round; medians with the interquartile range, and the "
+                + "median of the rounds' ratios. Load average " + loadBefore + " before, " + Machine.loadAverage()
+                + " after, on " + Runtime.getRuntime().availableProcessors() + " cores. Huge pages for native memory "
+                + "(GLIBC_TUNABLES=glibc.malloc.hugetlb=1, which ./tiger sets): "
+                + (hugePages() ? "on" : "off") + ".");
+        report.paragraph("Peak heap: the growth of the heap pools' peak usage over the load (the voxels themselves "
+                + "live in one direct buffer, outside the heap; direct memory in use after the load: " + directBytes()
+                + " bytes; G1 counts its young generation by whole regions, so growth under one region reads 0). Fresh memory alone: the time to allocate (and so fault in and zero) a direct buffer of "
+                + "the voxel bytes, which every load pays and cat does not. Range scan alone: the stored range of "
+                + "the loaded voxels on one thread, which the load does file by file on its reading threads.");
         if (!missing.isEmpty()) report.paragraph("Skipped (not in the shared datasets): " + String.join(", ", missing));
         report.csv("results.csv", table).table(table).summary(summary);
     }
@@ -139,6 +216,20 @@ final class LoadStudy implements Study {
         if (p.waitFor() != 0)
             throw new IllegalStateException(tool + " failed on " + files.get(0).getParent());
         return (System.nanoTime() - t0) / 1e6;
+    }
+
+    /** Milliseconds to scan the volume's stored range on this thread, as the reader does file by file. */
+    private static double timeScan(Volume v) {
+        long t0 = System.nanoTime();
+        StoredRange range = StoredRange.scan(v.data(), v.type(), 0, v.voxelCount());
+        double ms = (System.nanoTime() - t0) / 1e6;
+        if (!(range.lo() <= range.hi())) throw new IllegalStateException("no range scanned");
+        return ms;
+    }
+
+    /** Whether glibc is asked to back large allocations with transparent huge pages. */
+    private static boolean hugePages() {
+        return System.getenv().getOrDefault("GLIBC_TUNABLES", "").contains("glibc.malloc.hugetlb=1");
     }
 
     /** Milliseconds to allocate a direct buffer of {@code bytes}: zeroing it faults in every page. */

@@ -40,6 +40,29 @@ class DicomEncodingsTest {
         assertEquals(v.data(), Volumes.read(dir.resolve("slice0.dcm")).data(), "one file names its series");
     }
 
+    /**
+     * The parser reads a file a few kilobytes at a time: a header of many reads, with a long element to skip, a
+     * sequence whose items cross read boundaries, and the rescale after them, reads as a short one does.
+     */
+    @ParameterizedTest
+    @EnumSource(DicomWriter.Syntax.class)
+    void headersLongerThanOneReadRead(DicomWriter.Syntax syntax) throws Exception {
+        Volume v = TestVolumes.random(NX, NY, NZ, VoxelType.INT16, 2, -5);
+        DicomBuilder[] items = new DicomBuilder[400];
+        for (int n = 0; n < items.length; n++)
+            items[n] = new DicomBuilder(syntax.explicit, syntax.order).text(0x00081150, "UI", "1.2.3." + n);
+        DicomWriter.series(
+                v,
+                dir,
+                syntax,
+                data -> data.element(0x00291010, "OB", new byte[3 * 8192 + 17]).sequence(0x00081115, items));
+        assertTrue(Files.size(dir.resolve("slice0.dcm")) > 4 * 8192 + v.nx() * v.ny() * 2, "headers of many reads");
+        Volume read = Volumes.read(dir);
+        assertEquals(v.data(), read.data());
+        assertEquals(2, read.slope());
+        assertEquals(-5, read.intercept());
+    }
+
     @Test
     void aBareDataSetWithoutMetaGroupIsImplicitLittleEndian() throws Exception {
         Volume v = TestVolumes.random(NX, NY, NZ, VoxelType.UINT16, 1, 0);
