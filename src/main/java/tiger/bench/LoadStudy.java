@@ -10,6 +10,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.stream.Collectors;
 import java.util.stream.Stream;
 import tiger.volume.StoredRange;
 import tiger.volume.Volume;
@@ -35,6 +36,8 @@ final class LoadStudy implements Study {
     private static final double QUICK_BUDGET_MS = 4000, FULL_BUDGET_MS = 20000;
 
     private static final int MIN_ROUNDS_QUICK = 1, MIN_ROUNDS_FULL = 3, MAX_ROUNDS = 15;
+    /** glibc's tunables variable, and the tunable in it that ./tiger sets: huge pages for large allocations. */
+    private static final String TUNABLES = "GLIBC_TUNABLES", HUGE_PAGES = "glibc.malloc.hugetlb=1";
 
     @Override
     public String name() {
@@ -180,8 +183,8 @@ final class LoadStudy implements Study {
                 + "one run each, the order reversed every other round; medians with the interquartile range, and the "
                 + "median of the rounds' ratios. Load average " + loadBefore + " before, " + Machine.loadAverage()
                 + " after, on " + Runtime.getRuntime().availableProcessors() + " cores. Huge pages for native memory "
-                + "(GLIBC_TUNABLES=glibc.malloc.hugetlb=1, which ./tiger sets): "
-                + (hugePages() ? "on" : "off") + ".");
+                + "(GLIBC_TUNABLES=glibc.malloc.hugetlb=1, which ./tiger sets) for the load: "
+                + (hugePages() ? "on" : "off") + "; cat and zcat run without them, as a shell runs them.");
         report.paragraph("Peak heap: the growth of the heap pools' peak usage over the load (the voxels themselves "
                 + "live in one direct buffer, outside the heap; direct memory in use after the load: " + directBytes()
                 + " bytes; G1 counts its young generation by whole regions, so growth under one region reads 0). Fresh memory alone: the time to allocate (and so fault in and zero) a direct buffer of "
@@ -203,16 +206,25 @@ final class LoadStudy implements Study {
         }
     }
 
-    /** Milliseconds for {@code tool files... > /dev/null}. */
+    /**
+     * Milliseconds for {@code tool files... > /dev/null}, the tool run as a shell runs it: without the huge-page
+     * tunable that ./tiger gives the JVM, which made cat itself twice as fast here (it would otherwise inherit it).
+     */
     private static double timeTool(String tool, List<Path> files) throws Exception {
         List<String> cmd = new ArrayList<>();
         cmd.add(tool);
         for (Path f : files) cmd.add(f.toString());
-        long t0 = System.nanoTime();
-        Process p = new ProcessBuilder(cmd)
+        ProcessBuilder builder = new ProcessBuilder(cmd)
                 .redirectOutput(ProcessBuilder.Redirect.DISCARD)
-                .redirectError(ProcessBuilder.Redirect.INHERIT)
-                .start();
+                .redirectError(ProcessBuilder.Redirect.INHERIT);
+        String others = Stream.of(
+                        builder.environment().getOrDefault(TUNABLES, "").split(":"))
+                .filter(t -> !t.isEmpty() && !t.equals(HUGE_PAGES))
+                .collect(Collectors.joining(":"));
+        if (others.isEmpty()) builder.environment().remove(TUNABLES);
+        else builder.environment().put(TUNABLES, others);
+        long t0 = System.nanoTime();
+        Process p = builder.start();
         if (p.waitFor() != 0)
             throw new IllegalStateException(tool + " failed on " + files.get(0).getParent());
         return (System.nanoTime() - t0) / 1e6;
@@ -227,9 +239,9 @@ final class LoadStudy implements Study {
         return ms;
     }
 
-    /** Whether glibc is asked to back large allocations with transparent huge pages. */
+    /** Whether glibc is asked to back this JVM's large allocations with transparent huge pages. */
     private static boolean hugePages() {
-        return System.getenv().getOrDefault("GLIBC_TUNABLES", "").contains("glibc.malloc.hugetlb=1");
+        return List.of(System.getenv().getOrDefault(TUNABLES, "").split(":")).contains(HUGE_PAGES);
     }
 
     /** Milliseconds to allocate a direct buffer of {@code bytes}: zeroing it faults in every page. */
