@@ -8,6 +8,7 @@ import java.nio.ByteBuffer;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.stream.Collectors;
@@ -22,7 +23,7 @@ import tiger.volume.io.Volumes;
  * the peak Java heap during the load against the voxel bytes. Goals: within 1.5× of {@code cat}, peak heap under
  * 1.5× the voxel bytes.
  *
- * <p>Both arms read warm files: each is run {@link #WARM_UP} times first (the page cache, and the JIT for the load),
+ * <p>Both arms read warm files: each is run once (quick) or twice first (the page cache, and the JIT for the load),
  * then in rounds of one run each, the order reversed every other round ({@link RoundOrder}), so that the two see
  * the same cache and the same machine. The check takes the median of the rounds' ratios: a round's two runs lie
  * seconds apart, so others' load slows both alike. Beside them, two parts of the load timed alone explain where its
@@ -30,10 +31,10 @@ import tiger.volume.io.Volumes;
  * range scan on one thread.
  */
 final class LoadStudy implements Study {
-    /** Runs of each arm before the timed rounds. */
-    private static final int WARM_UP = 2;
-    /** Wall time the timed rounds of one dataset may take, quick and full, and the rounds' bounds: as many as fit. */
-    private static final double QUICK_BUDGET_MS = 4000, FULL_BUDGET_MS = 20000;
+    /** Runs of each arm before the timed rounds, quick and full. */
+    private static final int WARM_UP_QUICK = 1, WARM_UP_FULL = 2;
+    /** Wall time after which no new round of a dataset starts, quick and full, and the rounds' bounds. */
+    private static final double QUICK_BUDGET_MS = 3000, FULL_BUDGET_MS = 20000;
 
     private static final int MIN_ROUNDS_QUICK = 1, MIN_ROUNDS_FULL = 3, MAX_ROUNDS = 15;
     /** glibc's tunables variable, and the tunable in it that ./tiger sets: huge pages for large allocations. */
@@ -52,6 +53,7 @@ final class LoadStudy implements Study {
     @Override
     public void run(BenchRun run, StudyReport report) throws Exception {
         boolean quick = run.profile().quick();
+        int warmUp = quick ? WARM_UP_QUICK : WARM_UP_FULL;
         String loadBefore = Machine.loadAverage();
         Table table = new Table(
                 "dataset",
@@ -95,23 +97,20 @@ final class LoadStudy implements Study {
             String tool = gzip ? "zcat" : "cat";
             long bytesRead = 0;
             for (Path f : files) bytesRead += Files.size(f);
-            double roundMs = 0;
-            for (int w = 0; w < WARM_UP; w++) {
-                long t0 = System.nanoTime();
+            for (int w = 0; w < warmUp; w++) {
                 timeTool(tool, files);
                 Volumes.read(path, source.options());
-                roundMs = (System.nanoTime() - t0) / 1e6;
             }
-            int rounds = (int) Math.max(
-                    quick ? MIN_ROUNDS_QUICK : MIN_ROUNDS_FULL,
-                    Math.min(MAX_ROUNDS, (quick ? QUICK_BUDGET_MS : FULL_BUDGET_MS) / roundMs));
-            double[] tigerMs = new double[rounds],
-                    toolMs = new double[rounds],
-                    ratios = new double[rounds],
-                    allocMs = new double[rounds],
-                    scanMs = new double[rounds];
+            double[] tigerMs = new double[MAX_ROUNDS],
+                    toolMs = new double[MAX_ROUNDS],
+                    ratios = new double[MAX_ROUNDS],
+                    allocMs = new double[MAX_ROUNDS],
+                    scanMs = new double[MAX_ROUNDS];
             long peakHeap = 0, voxelBytes = 0;
-            for (int r = 0; r < rounds; r++) {
+            int minRounds = quick ? MIN_ROUNDS_QUICK : MIN_ROUNDS_FULL, rounds = 0;
+            long start = System.nanoTime();
+            double budgetMs = quick ? QUICK_BUDGET_MS : FULL_BUDGET_MS;
+            for (int r = 0; r < MAX_ROUNDS && (r < minRounds || (System.nanoTime() - start) / 1e6 < budgetMs); r++) {
                 for (int arm : RoundOrder.of(r, 2)) {
                     System.gc();
                     if (arm == 0) {
@@ -129,7 +128,13 @@ final class LoadStudy implements Study {
                 }
                 ratios[r] = tigerMs[r] / toolMs[r];
                 allocMs[r] = timeAllocation(voxelBytes);
+                rounds = r + 1;
             }
+            tigerMs = Arrays.copyOf(tigerMs, rounds);
+            toolMs = Arrays.copyOf(toolMs, rounds);
+            ratios = Arrays.copyOf(ratios, rounds);
+            allocMs = Arrays.copyOf(allocMs, rounds);
+            scanMs = Arrays.copyOf(scanMs, rounds);
             Spread tiger = Spread.of(tigerMs), cat = Spread.of(toolMs), ratio = Spread.of(ratios);
             double alloc = Spread.of(allocMs).median(), scan = Spread.of(scanMs).median();
             double heapRatio = (double) peakHeap / voxelBytes;
@@ -178,8 +183,8 @@ final class LoadStudy implements Study {
                     String.format(Locale.ROOT, "%.2fx", heapRatio));
         }
         report.heading(title());
-        report.paragraph("Each arm run " + WARM_UP
-                + " times to warm the page cache and the JIT, then timed in rounds of "
+        report.paragraph("Each arm run " + warmUp
+                + " time(s) to warm the page cache and the JIT, then timed in rounds of "
                 + "one run each, the order reversed every other round; medians with the interquartile range, and the "
                 + "median of the rounds' ratios. Load average " + loadBefore + " before, " + Machine.loadAverage()
                 + " after, on " + Runtime.getRuntime().availableProcessors() + " cores. Huge pages for native memory "
