@@ -78,6 +78,14 @@ final class Args {
         return v == null ? fallback : parseDouble(name, v);
     }
 
+    /** {@code --name MIB}, a positive number of MiB, in bytes; {@code fallback} bytes when absent. */
+    long mebibytes(String name, long fallback) {
+        double mib = number(name, fallback / 1048576.0);
+        if (!(mib > 0) || Double.isInfinite(mib))
+            throw new UsageException("--" + name + " must be a positive number of MiB");
+        return (long) (mib * 1048576);
+    }
+
     int integer(String name, int fallback) {
         String v = string(name, null);
         return v == null ? fallback : parseInt(name, v);

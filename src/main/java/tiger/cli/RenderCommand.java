@@ -24,6 +24,7 @@ import tiger.render.ReferenceRenderer;
 import tiger.render.ReferenceResult;
 import tiger.render.RenderSettings;
 import tiger.render.Shading;
+import tiger.render.StreamedStore;
 import tiger.tf.TransferFunction;
 import tiger.tf.TransferFunctionImage;
 import tiger.tf.TransferFunctionPresets;
@@ -73,11 +74,9 @@ final class RenderCommand implements Command {
         boolean reference = args.flag("reference");
         int frames = args.integer("frames", 1);
         if (frames < 1) throw new UsageException("--frames must be at least 1");
-        double budgetMib = args.number("gpu-budget", BrickedVolume.DEFAULT_GPU_BUDGET_BYTES / 1048576.0);
-        if (!(budgetMib > 0)) throw new UsageException("--gpu-budget must be a positive number of MiB");
+        long gpuBudget = args.mebibytes("gpu-budget", BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
         boolean stream = args.flag("stream");
-        double hostMib = args.number("host-budget", StreamedRender.DEFAULT_HOST_BUDGET_MIB);
-        if (!(hostMib > 0)) throw new UsageException("--host-budget must be a positive number of MiB");
+        long hostBudget = args.mebibytes("host-budget", StreamedStore.DEFAULT_HOST_BUDGET_BYTES);
         if (args.has("host-budget") && !stream) throw new UsageException("--host-budget goes with --stream");
         File out = new File(args.required("out"));
         args.rejectUnused();
@@ -87,8 +86,7 @@ final class RenderCommand implements Command {
         double[] ms;
         if (stream) {
             StreamedRender.check(settings, reference);
-            StreamedRender.Result r = StreamedRender.render(
-                    source, settings, frames, (long) (hostMib * 1048576), (long) (budgetMib * 1048576), json);
+            StreamedRender.Result r = StreamedRender.render(source, settings, frames, hostBudget, gpuBudget, json);
             ms = r.ms();
             image = r.image();
             samples = r.samples();
@@ -108,7 +106,7 @@ final class RenderCommand implements Command {
             json.addProperty("renderer", "CPU reference (float64)");
         } else {
             Volume volume = source.read();
-            try (HeadlessRenderer gpu = HeadlessRenderer.open(volume, false, (long) (budgetMib * 1048576))) {
+            try (HeadlessRenderer gpu = HeadlessRenderer.open(volume, false, gpuBudget)) {
                 if (settings.needsGradient() && settings.gradientSource() == GradientSource.PRECOMPUTED) {
                     gpu.setGradients(GradientVolume.compute(volume, settings.rangeFor(volume)));
                 }

@@ -2,21 +2,15 @@ package tiger.cli;
 
 import com.google.gson.JsonObject;
 import java.awt.image.BufferedImage;
-import java.util.Locale;
-import java.util.Optional;
 import tiger.render.BrickedVolume;
 import tiger.render.GradientSource;
 import tiger.render.HeadlessRenderer;
 import tiger.render.RenderSettings;
-import tiger.render.VolumeBox;
-import tiger.volume.StoredRange;
+import tiger.render.StreamedStore;
 import tiger.volume.ValueRange;
 import tiger.volume.VolumeException;
 import tiger.volume.brick.BrickCache;
-import tiger.volume.brick.BrickLayout;
 import tiger.volume.brick.CachedBrickFeed;
-import tiger.volume.brick.OmeZarrBrickSource;
-import tiger.volume.zarr.OmeZarr;
 
 /**
  * {@code ./tiger render --stream}: an OME-Zarr store rendered out of core, with no volume in memory. Its bricks come
@@ -24,17 +18,10 @@ import tiger.volume.zarr.OmeZarr;
  * so the image is the in-core one of the same data and range.
  */
 final class StreamedRender {
-    /** The host cache's budget unless {@code --host-budget} gives one. */
-    static final double DEFAULT_HOST_BUDGET_MIB = 1024;
-
     /** Bounds on settling: a store that has not delivered every brick by then is refused. */
     private static final int MAX_FRAMES = 10_000;
 
     private static final long TIMEOUT_S = 300;
-    /** The brick data one frame uploads, and the host cache's loader threads. */
-    private static final long FRAME_BYTES = 64L << 20;
-
-    private static final int LOADERS = 2;
 
     /** What was rendered: the timed frames, the resting image and its samples. */
     record Result(double[] ms, BufferedImage image, long samples) {}
@@ -61,35 +48,21 @@ final class StreamedRender {
     static Result render(
             VolumeArgs volume, RenderSettings s, int frames, long hostBudget, long gpuBudget, JsonObject json)
             throws VolumeException {
-        OmeZarrBrickSource source = OmeZarrBrickSource.open(volume.store());
-        OmeZarr image = source.image();
-        ValueRange range = valueRange(source, s, json);
-        int[] n = source.dimensions(0);
-        double[] spacing = image.level(0).scale();
-        BrickedVolume bricks = new BrickedVolume(
-                source,
-                VolumeBox.of(n[0], n[1], n[2], spacing[0], spacing[1], spacing[2]),
-                image.slope(),
-                image.intercept(),
-                range,
-                BrickLayout.DEFAULT_PAYLOAD,
-                gpuBudget);
-        long brickBytes = bricks.layout().slotTexels() * source.type().bytes();
-        if (hostBudget < brickBytes) {
-            throw new UsageException(String.format(
-                    Locale.ROOT,
-                    "%s: a host budget of %.2f MiB holds no brick of %.2f MiB; raise --host-budget MIB",
-                    source.location(),
-                    hostBudget / 1048576.0,
-                    brickBytes / 1048576.0));
-        }
+        StreamedStore store = StreamedStore.open(volume.store(), s.valueRange(), hostBudget, gpuBudget);
+        store.rangeWarning()
+                .ifPresent(w -> System.err.println("tiger render: warning: " + w + " (give --range LO HI)"));
+        ValueRange range = store.valueRange();
+        json.add("value_range", RenderCommand.numbers(range.lo(), range.hi()));
+        json.addProperty("value_range_from", store.rangeOrigin().label());
+        BrickedVolume bricks = store.bricks();
+        long brickBytes = store.brickBytes();
         long t0 = System.nanoTime();
-        try (CachedBrickFeed feed = new CachedBrickFeed(source, bricks.layout(), hostBudget, LOADERS);
-                HeadlessRenderer gpu = HeadlessRenderer.stream(bricks, feed, FRAME_BYTES)) {
+        try (CachedBrickFeed feed = store.feed(bricks);
+                HeadlessRenderer gpu = HeadlessRenderer.stream(bricks, feed, StreamedStore.FRAME_BYTES)) {
             HeadlessRenderer.Settling settled = gpu.settle(s, MAX_FRAMES, TIMEOUT_S * 1_000_000_000L);
             if (settled.pending() > 0) {
                 throw new VolumeException(
-                        source.location(),
+                        store.location(),
                         "did not settle: " + settled.pending() + " bricks still missing after " + settled.frames()
                                 + " frames and " + Math.round((System.nanoTime() - t0) / 1e9) + " s (at most "
                                 + MAX_FRAMES + " frames or " + TIMEOUT_S + " s); a larger --host-budget or"
@@ -98,7 +71,7 @@ final class StreamedRender {
             }
             if (settled.resident() < settled.total()) {
                 System.err.println("tiger render: warning: the GPU budget holds " + settled.resident() + " of the "
-                        + settled.total() + " bricks of " + source.location() + "; where finer ones did not fit the"
+                        + settled.total() + " bricks of " + store.location() + "; where finer ones did not fit the"
                         + " image shows coarser levels (raise --gpu-budget MIB)");
             }
             BrickCache.Statistics st = feed.statistics();
@@ -120,36 +93,5 @@ final class StreamedRender {
             json.add("streamed", streamed);
             return r;
         }
-    }
-
-    /**
-     * The normalization: {@code --range}, else the store's omero window, else the coarsest level's range, an estimate
-     * (a level of means is narrower than the data), said in a warning; which one goes into {@code json}.
-     */
-    private static ValueRange valueRange(OmeZarrBrickSource source, RenderSettings s, JsonObject json)
-            throws VolumeException {
-        Optional<ValueRange> window = source.image().valueRange();
-        ValueRange range;
-        String from;
-        if (s.valueRange() != null) {
-            range = s.valueRange();
-            from = "--range";
-        } else if (window.isPresent()) {
-            range = window.get();
-            from = "omero window";
-        } else {
-            int last = source.levelCount() - 1;
-            StoredRange stored = source.storedRange(last);
-            double slope = source.image().slope(), intercept = source.image().intercept();
-            double a = slope * stored.lo() + intercept, b = slope * stored.hi() + intercept;
-            range = new ValueRange(Math.min(a, b), Math.max(a, b));
-            from = "coarsest level (an estimate)";
-            System.err.println("tiger render: warning: " + source.location() + " states no omero window; the range "
-                    + range.lo() + " .. " + range.hi() + " is level " + last + "'s, narrower than the data's, whose"
-                    + " values beyond it clamp (give --range LO HI)");
-        }
-        json.add("value_range", RenderCommand.numbers(range.lo(), range.hi()));
-        json.addProperty("value_range_from", from);
-        return range;
     }
 }

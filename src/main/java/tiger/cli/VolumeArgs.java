@@ -122,12 +122,7 @@ final class VolumeArgs {
      * every level} The options that pick what to read of a file, or one level, are refused.
      */
     ZarrStore store() throws VolumeException {
-        if (options.raw().isPresent()
-                || options.slices().isPresent()
-                || options.series().isPresent()
-                || options.nonFiniteReplacement().isPresent()
-                || options.frame() > 0
-                || options.level() > 0) {
+        if (readsWhole()) {
             throw new UsageException("--stream reads an OME-Zarr store at every level; --raw, --slices, --series,"
                     + " --replace-nan, --frame and --level are for a volume read whole");
         }
@@ -137,6 +132,24 @@ final class VolumeArgs {
         } catch (URISyntaxException e) {
             throw new UsageException("--volume: '" + volume + "' is no URL: " + e.getMessage());
         }
+    }
+
+    /**
+     * {@return whether an option picks what to read of a file, or one level of a store: a raw layout, slices, a
+     * series, NaN replacement, a time point or {@code --level}, which are for a volume read whole}
+     */
+    private boolean readsWhole() {
+        return options.raw().isPresent()
+                || options.slices().isPresent()
+                || options.series().isPresent()
+                || options.nonFiniteReplacement().isPresent()
+                || options.frame() > 0
+                || options.level() > 0;
+    }
+
+    /** {@return whether the volume is an OME-Zarr store (a URL or a Zarr folder) that no option reads whole} */
+    boolean streams() {
+        return (isUrl() || LocalStore.holdsZarr(Path.of(volume))) && !readsWhole();
     }
 
     private boolean isUrl() {

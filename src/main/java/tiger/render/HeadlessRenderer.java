@@ -4,13 +4,11 @@ import java.awt.image.BufferedImage;
 import java.lang.ref.Cleaner;
 import java.util.logging.Level;
 import java.util.logging.Logger;
-import java.util.stream.IntStream;
 import tiger.core.GLInfo;
 import tiger.core.OffscreenContext;
 import tiger.volume.GradientVolume;
 import tiger.volume.Volume;
 import tiger.volume.brick.BrickFeed;
-import tiger.volume.brick.BrickLayout;
 
 /**
  * A volume on the GPU with no window: an {@link OffscreenContext} with the volume uploaded and a
@@ -111,11 +109,26 @@ public final class HeadlessRenderer implements AutoCloseable {
      * @throws IllegalArgumentException when the GPU budget of {@code bricks} cannot hold their coarsest level
      */
     public static HeadlessRenderer stream(BrickedVolume bricks, BrickFeed feed, long frameBytes) {
+        return stream(bricks, feed, frameBytes, LevelOfDetail.FULL_DETAIL);
+    }
+
+    /**
+     * Streams {@code bricks} as {@link #stream(BrickedVolume, BrickFeed, long)} does, each sample at the level its
+     * footprint picks with {@code bias} ({@link BrickedVolume#stream}): the one-shot image of a view that streams so.
+     * @param bricks the bricks, not uploaded yet; the renderer frees them
+     * @param feed where brick data comes from, never blocking; the caller closes it after the renderer
+     * @param frameBytes the bytes of brick data one frame may upload
+     * @param bias the level-of-detail bias; negative infinity keeps level 0 everywhere
+     * @return the renderer; close it to free the context
+     * @throws tiger.core.GLContextException when no GL context can be made
+     * @throws IllegalArgumentException when the GPU budget of {@code bricks} cannot hold their coarsest level
+     */
+    public static HeadlessRenderer stream(BrickedVolume bricks, BrickFeed feed, long frameBytes, double bias) {
         OffscreenContext context = OffscreenContext.create();
         try {
             return context.call(gl -> {
                 try {
-                    bricks.stream(gl, feed, frameBytes, Double.NEGATIVE_INFINITY);
+                    bricks.stream(gl, feed, frameBytes, bias);
                     Resources r = new Resources(
                             context,
                             bricks,
@@ -154,11 +167,11 @@ public final class HeadlessRenderer implements AutoCloseable {
                 resources.renderer.render(gl, s);
                 frames++;
                 if (bricks.pending() == 0 || frames >= maxFrames || System.nanoTime() >= deadline) {
-                    BrickLayout layout = bricks.layout();
-                    long total = IntStream.range(0, layout.levelCount())
-                            .mapToLong(layout::brickCount)
-                            .sum();
-                    return new Settling(frames, bricks.pending(), bricks.residentCount(), total);
+                    return new Settling(
+                            frames,
+                            bricks.pending(),
+                            bricks.residentCount(),
+                            bricks.layout().pyramidBricks());
                 }
                 Thread.sleep(2);
             }

@@ -20,6 +20,10 @@ import tiger.render.RenderSettings;
  * the final one-shot image follows in bands of about one budget each, and a request posted meanwhile abandons it
  * at the next band; only where the final frame is far off ({@link FrameBudget#refining}) a refining stage comes
  * first. Every other request renders its final image in bands. Off, every request renders its final image whole.
+ * <p>
+ * A streamed store's frame that lacked bricks still on their way is shown as {@link FrameStage#REFINING} and
+ * rendered again, after a pause of {@link #REFINE_PAUSE_MS} for the loaders (cut short by a newer request), until a
+ * frame lacks none: that one is the final image of its settings (docs/rendering.md section 9).
  */
 final class FrameLoop {
     /** Hears the loop, on its thread. */
@@ -51,6 +55,11 @@ final class FrameLoop {
      * event thread delivers them back to back) say nothing of when the next comes; 60 Hz input comes every 17 ms.
      */
     static final long MIN_QUIET_NS = 20_000_000L;
+    /**
+     * The pause before a streamed frame is rendered again for the bricks it lacked: it leaves the processor to the
+     * loaders, and on a fast GPU keeps the loop from rendering frames that nothing new arrived for.
+     */
+    static final long REFINE_PAUSE_MS = 10;
     /** Requests further apart than this are not one stream of input (a drag's events come every few ms). */
     private static final long STREAM_GAP_NS = 250_000_000L;
 
@@ -109,6 +118,15 @@ final class FrameLoop {
         return pending != null || closed;
     }
 
+    /** Waits {@link #REFINE_PAUSE_MS} unless a newer request comes first; {@return whether none came} */
+    private synchronized boolean pauseForBricks() throws InterruptedException {
+        long end = System.nanoTime() + REFINE_PAUSE_MS * 1_000_000;
+        for (long left; !superseded() && (left = end - System.nanoTime()) > 0; ) {
+            wait(Math.max(1, left / 1_000_000));
+        }
+        return !superseded();
+    }
+
     private void run() {
         try (OffscreenContext context = OffscreenContext.create()) {
             context.run(gl -> {
@@ -133,8 +151,9 @@ final class FrameLoop {
                 FrameBudget b = budget;
                 RenderSettings full = r.settings();
                 if (!progressive) {
-                    show(gl, r, FrameStage.FINAL, full, b);
-                    lastFinal = r;
+                    do show(gl, r, FrameStage.FINAL, full, b);
+                    while (!scene.settled() && pauseForBricks());
+                    if (scene.settled()) lastFinal = r;
                     continue;
                 }
                 if (r.isInteractionAfter(previous)) {
@@ -149,7 +168,9 @@ final class FrameLoop {
                         if (superseded()) continue;
                     }
                 }
-                if (showTiled(gl, r, b)) lastFinal = r;
+                boolean shown = showTiled(gl, r, b);
+                while (shown && !scene.settled() && pauseForBricks()) shown = showTiled(gl, r, b);
+                if (shown && scene.settled()) lastFinal = r;
             } catch (RuntimeException e) {
                 scene.invalidate();
                 lastFinal = null;
@@ -158,17 +179,22 @@ final class FrameLoop {
         }
     }
 
+    /** A frame of {@code r} rendered with {@code rendered}; a final one that lacked bricks is shown as refining. */
     private void show(GL3ES3 gl, FrameRequest r, FrameStage stage, RenderSettings rendered, FrameBudget b) {
         long t0 = System.nanoTime();
-        hand(r, stage, rendered, scene.render(gl, r, rendered), t0, b);
+        BufferedImage image = scene.render(gl, r, rendered);
+        hand(r, stage == FrameStage.FINAL && !scene.settled() ? FrameStage.REFINING : stage, rendered, image, t0, b);
     }
 
-    /** The final frame of {@code r} in bands; false when a newer request abandoned it, and nothing was shown. */
+    /**
+     * The final frame of {@code r} in bands, shown as refining when it lacked bricks; false when a newer request
+     * abandoned it, and nothing was shown.
+     */
     private boolean showTiled(GL3ES3 gl, FrameRequest r, FrameBudget b) {
         long t0 = System.nanoTime();
         BufferedImage image = scene.renderTiled(gl, r, b, this::superseded);
         if (image == null) return false;
-        hand(r, FrameStage.FINAL, r.settings(), image, t0, b);
+        hand(r, scene.settled() ? FrameStage.FINAL : FrameStage.REFINING, r.settings(), image, t0, b);
         return true;
     }
 
@@ -178,7 +204,15 @@ final class FrameLoop {
         double ms = (System.nanoTime() - t0) / 1e6;
         b.measured(rendered, ms);
         lastError = null;
-        listener.shown(new ViewFrame(image, r.volume(), r.model(), r.settings(), rendered, stage, ms));
+        listener.shown(new ViewFrame(
+                image,
+                r.volume(),
+                r.model(),
+                r.settings(),
+                rendered,
+                stage,
+                ms,
+                scene.streamState(rendered, r.model())));
     }
 
     private void report(Throwable e) {

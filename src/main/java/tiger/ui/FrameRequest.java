@@ -3,6 +3,7 @@ package tiger.ui;
 import tiger.math.Mat4;
 import tiger.render.GeometryPainter;
 import tiger.render.RenderSettings;
+import tiger.render.StreamedStore;
 import tiger.volume.GradientVolume;
 import tiger.volume.Volume;
 
@@ -10,11 +11,14 @@ import tiger.volume.Volume;
  * A snapshot of what a {@link VolumeView} should show, posted from the EDT to its render thread: all of it
  * immutable, so the render thread reads no field the EDT may be changing. {@code settings} carry the view's size.
  *
+ * @param volume the volume in memory, or of a streamed store the small one its panels show (identifying the store)
+ * @param store the store streamed out of core instead of uploading {@code volume}, or null
  * @param geometry the host's opaque meshes, or null
  * @param geometryRevision counts the host's changes to its meshes, so that a request after one is a new request
  */
 record FrameRequest(
         Volume volume,
+        StreamedStore store,
         GradientVolume gradients,
         Mat4 model,
         RenderSettings settings,
@@ -29,6 +33,7 @@ record FrameRequest(
     boolean isInteractionAfter(FrameRequest previous) {
         if (previous == null
                 || volume != previous.volume
+                || store != previous.store
                 || gradients != previous.gradients
                 || geometry != previous.geometry
                 || geometryRevision != previous.geometryRevision) return false;

@@ -12,7 +12,14 @@ import tiger.volume.Volume;
  * the settings the ray caster actually ran ({@code rendered}: equal to {@code settings} for a {@link FrameStage#FINAL}
  * frame, smaller or with a longer step before). The image is the display's 8-bit RGB; do not modify it.
  *
+ * @param image the picture
+ * @param volume the volume shown (of a streamed store, the small volume of its coarsest level the panels show)
+ * @param model the box's model matrix
+ * @param settings the settings the frame shows, at the view's size
+ * @param rendered the settings the ray caster ran
+ * @param stage which image of a progressive view it is
  * @param milliseconds the frame's time on the render thread: ray casting, upsampling and readback
+ * @param streaming where a streamed store's bricks stood for this frame, or null for a volume in memory
  */
 public record ViewFrame(
         BufferedImage image,
@@ -21,7 +28,8 @@ public record ViewFrame(
         RenderSettings settings,
         RenderSettings rendered,
         FrameStage stage,
-        double milliseconds) {
+        double milliseconds,
+        StreamState streaming) {
     /** {@return the share of the shown pixels that were ray cast, in (0, 1]} */
     public double pixelFraction() {
         return (double) rendered.width() * rendered.height() / ((double) settings.width() * settings.height());

@@ -27,6 +27,7 @@ import tiger.render.CompositingMode;
 import tiger.render.GradientSource;
 import tiger.render.RenderSettings;
 import tiger.render.Shading;
+import tiger.render.StreamedStore;
 import tiger.tf.TransferFunction;
 import tiger.tf.TransferFunctionImage;
 import tiger.tf.TransferFunctionPresets;
@@ -40,7 +41,8 @@ import tiger.volume.Volume;
  * The interactive viewer: the 3D view and a slice view of the volume, its render controls, and the transfer-function
  * editor docked beside them; every edit is shown at once. Volumes open by file chooser or drag and drop, loading
  * in the background with progress and cancel ({@link VolumeLoader}). The status line shows each frame's stage and time in
- * milliseconds. A volume with an affine has its views labelled with the patient's directions and the 3D view carries an
+ * milliseconds, and for a streamed store its streaming state ({@link StreamState}); the histograms, slices and data
+ * values of a streamed store are those of its coarsest level, as the title says. A volume with an affine has its views labelled with the patient's directions and the 3D view carries an
  * orientation cube ({@link OrientationOverlay}). EDT only.
  *
  * @serial exclude
@@ -76,6 +78,22 @@ public final class ViewerFrame extends JFrame {
      * @param initial the TF the editor starts with
      */
     public ViewerFrame(Volume volume, String name, TransferFunction initial) {
+        this(volume, null, name, initial);
+    }
+
+    /**
+     * A viewer that streams {@code store} out of core, with {@code coarsest} (its coarsest level) in the panels that
+     * need voxels in memory and {@code initial} in the editor, not yet shown; on the EDT.
+     * @param store the store shown
+     * @param coarsest its coarsest level, read whole ({@link StreamedStore#readCoarsestLevel})
+     * @param name the store's name, for the title and the status line
+     * @param initial the TF the editor starts with
+     */
+    public ViewerFrame(StreamedStore store, Volume coarsest, String name, TransferFunction initial) {
+        this(coarsest, store, name, initial);
+    }
+
+    private ViewerFrame(Volume volume, StreamedStore store, String name, TransferFunction initial) {
         super("Tiger DVR");
         editor = new TransferFunctionEditor(initial);
         view = new VolumeView(
@@ -86,7 +104,8 @@ public final class ViewerFrame extends JFrame {
                         .build());
         slices = new SliceViewerPanel(volume);
         view.addFrameListener(f -> status.setText(
-                String.format(Locale.ROOT, "%s   last frame %.1f ms (%s)", this.name, f.milliseconds(), f.describe())));
+                String.format(Locale.ROOT, "%s   last frame %.1f ms (%s)", this.name, f.milliseconds(), f.describe())
+                        + (f.streaming() != null ? "   " + f.streaming().describe() : "")));
         editor.getModel().addChangeListener(e -> applySettings());
         JTabbedPane views = new JTabbedPane();
         views.addTab("3D", OrientationOverlay.over(view, orientation));
@@ -102,7 +121,8 @@ public final class ViewerFrame extends JFrame {
         setJMenuBar(menus());
         setTransferHandler(new VolumeDrop());
         setDefaultCloseOperation(JFrame.DISPOSE_ON_CLOSE);
-        showVolume(volume, name);
+        if (store != null) showStore(store, volume, name);
+        else showVolume(volume, name);
         pack();
     }
 
@@ -117,6 +137,24 @@ public final class ViewerFrame extends JFrame {
         SwingUtilities.invokeLater(() -> {
             LookAndFeels.install();
             ViewerFrame f = new ViewerFrame(volume, name, tf);
+            f.setDefaultCloseOperation(JFrame.EXIT_ON_CLOSE);
+            f.setLocationByPlatform(true);
+            f.setVisible(true);
+        });
+    }
+
+    /**
+     * Opens a viewer streaming {@code store}, with {@code coarsest} in the panels and {@code tf} in the editor;
+     * callable from any thread. Closing it exits the JVM.
+     * @param store the store shown
+     * @param coarsest its coarsest level, read whole
+     * @param name the store's name, for the title and the status line
+     * @param tf the TF the editor starts with
+     */
+    public static void open(StreamedStore store, Volume coarsest, String name, TransferFunction tf) {
+        SwingUtilities.invokeLater(() -> {
+            LookAndFeels.install();
+            ViewerFrame f = new ViewerFrame(store, coarsest, name, tf);
             f.setDefaultCloseOperation(JFrame.EXIT_ON_CLOSE);
             f.setLocationByPlatform(true);
             f.setVisible(true);
@@ -296,11 +334,36 @@ public final class ViewerFrame extends JFrame {
     }
 
     void showVolume(Volume v, String displayName) {
+        view.setVolume(v);
+        // DICOM Window Center/Width or VOI LUT: the range the file is meant for
+        show(v, displayName, v.window().orElse(null), "Tiger DVR - " + displayName + " (" + v + ")");
+    }
+
+    /** Streams {@code store}, its coarsest level {@code coarsest} in the panels, normalized by the store's range. */
+    void showStore(StreamedStore store, Volume coarsest, String displayName) {
+        view.setStore(store, coarsest);
+        int[] n = store.source().dimensions(0);
+        show(
+                coarsest,
+                displayName,
+                store.valueRange(),
+                String.format(
+                        Locale.ROOT,
+                        "Tiger DVR - %s (streamed, %dx%dx%d %s; histograms and slices of the coarsest level, %s)",
+                        displayName,
+                        n[0],
+                        n[1],
+                        n[2],
+                        store.source().type().label(),
+                        coarsest));
+    }
+
+    /** Points the panels at {@code v}, the view normalized by {@code normalization} (null: {@code v}'s own range). */
+    private void show(Volume v, String displayName, ValueRange normalization, String title) {
         name = displayName;
         gradients = null;
-        view.setVolume(v);
         slices.setVolume(v);
-        window = v.window().orElse(null); // DICOM Window Center/Width or VOI LUT: the range the file is meant for
+        window = normalization;
         ValueRange range = range(v);
         editor.setDataRange(range);
         long[] histogram = v.histogram(256, range);
@@ -314,7 +377,7 @@ public final class ViewerFrame extends JFrame {
                 counts -> {
                     if (counts != null && view.volume() == v) editor.setHistogram2D(counts);
                 });
-        setTitle("Tiger DVR - " + displayName + " (" + v + ")");
+        setTitle(title);
         view.resetView();
         applySettings();
     }

@@ -6,27 +6,50 @@ import java.util.function.BooleanSupplier;
 import tiger.core.GLErrors;
 import tiger.core.GLResource;
 import tiger.core.PixelRect;
+import tiger.math.Mat4;
 import tiger.render.BrickedVolume;
+import tiger.render.FootprintLevels;
 import tiger.render.GeometryPainter;
 import tiger.render.OpaqueGeometry;
 import tiger.render.RenderSettings;
 import tiger.render.SampledVolume;
+import tiger.render.StreamedStore;
 import tiger.render.Upsampler;
 import tiger.render.VolumeRenderer;
 import tiger.render.VolumeUpload;
 import tiger.volume.GradientVolume;
 import tiger.volume.Volume;
+import tiger.volume.brick.BrickCache;
+import tiger.volume.brick.CachedBrickFeed;
 
 /**
  * The GL side of a {@link VolumeView}, on its render thread: the volume uploaded into a {@link VolumeRenderer}
- * (uploaded again, in the same context and renderer, when a request names another volume), precomputed gradients,
+ * (uploaded again, in the same context and renderer, when a request names another volume), or a store streamed out
+ * of core, precomputed gradients,
  * the host's opaque meshes drawn into an {@link OpaqueGeometry} with each frame's settings, and an {@link Upsampler}
  * for reduced-resolution frames. A frame is an image: at the request's own size the renderer's
  * exact image, otherwise the reduced composite upsampled to it; a final frame may be rendered in bands that a newer
  * request can interrupt ({@link #renderTiled}).
+ * <p>
+ * A streamed store ({@link FrameRequest#store}) is an out-of-core {@link BrickedVolume} fed by a {@link
+ * CachedBrickFeed}, both the scene's: made when a request first names the store, and the feed closed (its loader
+ * threads stopped) and the atlas freed when another volume replaces it or the scene is disposed. Each frame takes
+ * the bricks at hand and asks for the rest; {@link #settled} says whether the last frame lacked none, so that its
+ * image is the exact one of its settings ({@link #streamState} for the status line).
  */
 final class VolumeScene implements GLResource {
+    /**
+     * The level-of-detail bias of a streamed store: 0, the footprint rule itself, where a sample takes the coarsest
+     * level whose voxel is no larger than its pixel. Level 0 everywhere (negative infinity) would fetch every brick of
+     * the store for a view whose pixels cover many voxels.
+     */
+    static final double STREAM_BIAS = 0;
+
     private Volume uploaded;
+    private StreamedStore streamedFrom; // the store streamed, with uploaded its small volume; else null
+    private BrickedVolume bricks; // the texture while a store streams, else null
+    private CachedBrickFeed feed;
+    private int framePending; // the bricks the last frame lacked
     private GradientVolume gradients;
     private SampledVolume texture;
     private VolumeRenderer renderer;
@@ -38,6 +61,7 @@ final class VolumeScene implements GLResource {
     BufferedImage render(GL3ES3 gl, FrameRequest request, RenderSettings rendered) {
         prepare(gl, request, rendered);
         renderer.render(gl, rendered);
+        framePending = bricks != null ? bricks.pending() : 0;
         GLErrors.check(gl, "the frame");
         RenderSettings shown = request.settings();
         if (rendered.width() == shown.width() && rendered.height() == shown.height()) return renderer.image(gl);
@@ -60,6 +84,8 @@ final class VolumeScene implements GLResource {
         while (top < h && !abandoned) {
             int n = Math.min(rows, h - top);
             renderer.render(gl, s, new PixelRect(0, h - top - n, w, n));
+            // once the first band lacks no brick, the later ones (the same view) upload none: the frame is one image
+            if (top == 0) framePending = bricks != null ? bricks.pending() : 0;
             gl.glFinish(); // the band is drawn: a newer request now waits one band at most
             top += n;
             abandoned = top < h && stop.getAsBoolean();
@@ -71,16 +97,33 @@ final class VolumeScene implements GLResource {
 
     /** Uploads what {@code request} names that is not uploaded yet and draws its meshes for {@code rendered}. */
     private void prepare(GL3ES3 gl, FrameRequest request, RenderSettings rendered) {
-        if (request.volume() != uploaded) {
-            // as one texture, or as bricks beyond GL_MAX_3D_TEXTURE_SIZE or the GPU budget
-            SampledVolume next =
-                    VolumeUpload.upload(gl, request.volume(), false, BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
+        if (request.volume() != uploaded || request.store() != streamedFrom) {
+            CachedBrickFeed nextFeed = null;
+            SampledVolume next;
+            if (request.store() != null) {
+                BrickedVolume b = request.store().bricks();
+                nextFeed = request.store().feed(b);
+                try {
+                    b.stream(gl, nextFeed, StreamedStore.FRAME_BYTES, STREAM_BIAS);
+                } catch (RuntimeException e) {
+                    nextFeed.close();
+                    b.dispose(gl);
+                    throw e;
+                }
+                next = b;
+            } else {
+                // as one texture, or as bricks beyond GL_MAX_3D_TEXTURE_SIZE or the GPU budget
+                next = VolumeUpload.upload(gl, request.volume(), false, BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
+            }
             // one renderer for the scene's life: a new volume keeps its compiled shader variants
             if (renderer == null) renderer = new VolumeRenderer(gl, next);
             else renderer.setVolume(gl, next);
-            if (texture != null) texture.dispose(gl);
+            freeVolume(gl);
             texture = next;
+            bricks = nextFeed != null ? (BrickedVolume) next : null;
+            feed = nextFeed;
             uploaded = request.volume();
+            streamedFrom = request.store();
             gradients = null; // setVolume freed the previous volume's
         }
         GradientVolume g = request.gradients();
@@ -109,6 +152,37 @@ final class VolumeScene implements GLResource {
         renderer.setGeometry(geometry);
     }
 
+    /** Stops the streamed store's loaders, if one streams, and frees the volume's textures. */
+    private void freeVolume(GL3ES3 gl) {
+        if (feed != null) feed.close();
+        if (texture != null) texture.dispose(gl);
+        feed = null;
+        bricks = null;
+        texture = null;
+    }
+
+    /** {@return whether the last frame lacked no brick (always, for a volume in memory)} */
+    boolean settled() {
+        return framePending == 0;
+    }
+
+    /**
+     * {@return where the streamed store's bricks stand after the last frame, rendered with {@code rendered} and
+     * {@code model}; null for a volume in memory}
+     */
+    StreamState streamState(RenderSettings rendered, Mat4 model) {
+        if (bricks == null) return null;
+        BrickCache.Statistics st = feed.statistics();
+        return new StreamState(
+                bricks.residentCount(),
+                bricks.layout().pyramidBricks(),
+                framePending,
+                FootprintLevels.of(bricks, rendered, model, STREAM_BIAS),
+                st.bytesFetched(),
+                st.residentBytes(),
+                st.budgetBytes());
+    }
+
     /** Makes the next frame draw every pass, after a frame failed half way. */
     void invalidate() {
         if (renderer != null) renderer.invalidate();
@@ -120,13 +194,14 @@ final class VolumeScene implements GLResource {
         if (geometry != null) geometry.dispose(gl);
         if (painter != null) painter.dispose(gl);
         if (renderer != null) renderer.dispose(gl);
-        if (texture != null) texture.dispose(gl);
+        freeVolume(gl);
         upsampler = null;
         geometry = null;
         painter = null;
         renderer = null;
-        texture = null;
         uploaded = null;
+        streamedFrom = null;
+        framePending = 0;
         gradients = null;
     }
 }

@@ -20,6 +20,7 @@ import tiger.math.Mat4;
 import tiger.math.Vec3;
 import tiger.render.GeometryPainter;
 import tiger.render.RenderSettings;
+import tiger.render.StreamedStore;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.GradientVolume;
 import tiger.volume.Volume;
@@ -45,6 +46,12 @@ import tiger.volume.Volume;
  * one-shot render of the same settings, bit for bit, rendered in bands of rows of about one budget that a newer
  * request abandons unseen (so a view at rest is as quick to follow the input again as a moving one). Other changes
  * (scheme, shading, ...) show their final image at once.
+ * <h2>Streaming</h2>
+ * {@link #setStore} shows an OME-Zarr store out of core ({@link StreamedStore}): the render thread streams its bricks
+ * through a host cache with loader threads of its own, each frame sampling the level its footprint asks for and a
+ * coarser one where a brick has not arrived, and renders again while bricks are on their way (as {@link
+ * FrameStage#REFINING} frames) until a frame lacks none, the final one. Each frame carries the streaming state
+ * ({@link ViewFrame#streaming}). Removing the view stops the loaders and frees the bricks.
  * <h2>Opaque geometry</h2>
  * {@link #setGeometry} takes the host's meshes as a {@link GeometryPainter} (docs/rendering.md section 8). It is called
  * on the render thread, never the EDT, before each frame's ray pass, with the view's GL context current, a target of
@@ -69,6 +76,7 @@ public final class VolumeView extends JPanel {
     private transient FrameLoop loop;
     private transient RenderSettings settings;
     private transient Volume volume;
+    private transient StreamedStore store;
     private transient GradientVolume gradients;
     private transient Mat4 model = Mat4.identity();
     private transient Vec3 pan = Vec3.ZERO;
@@ -146,8 +154,27 @@ public final class VolumeView extends JPanel {
      */
     public void setVolume(Volume v) {
         volume = v;
+        store = null;
         gradients = null;
         requestFrame();
+    }
+
+    /**
+     * Streams {@code s} out of core from the next frame on (see the class comment); {@link #volume()} is {@code small}
+     * from now on, for what needs voxels in memory.
+     * @param s the store
+     * @param small a small volume of the same data, its coarsest level say, which the view does not render
+     */
+    public void setStore(StreamedStore s, Volume small) {
+        volume = small;
+        store = s;
+        gradients = null;
+        requestFrame();
+    }
+
+    /** {@return the store streamed, or null when the view shows {@link #volume()}} */
+    public StreamedStore store() {
+        return store;
     }
 
     /**
@@ -305,7 +332,7 @@ public final class VolumeView extends JPanel {
         int w = panel.getWidth(), h = panel.getHeight();
         if (loop == null || w <= 0 || h <= 0) return;
         loop.post(new FrameRequest(
-                volume, gradients, model, settings.toBuilder().size(w, h).build(), geometry, geometryRevision));
+                volume, store, gradients, model, settings.toBuilder().size(w, h).build(), geometry, geometryRevision));
     }
 
     private void show(ViewFrame frame, Image uploaded, FrameLoop.Listener from) {

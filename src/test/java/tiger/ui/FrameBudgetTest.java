@@ -110,8 +110,8 @@ class FrameBudgetTest {
     void interactionsAreCameraTfStepAndRangeChanges() {
         Volume v = SyntheticVolumes.marschnerLobb(9);
         Mat4 m = Mat4.identity();
-        FrameRequest a = new FrameRequest(v, null, m, FULL, null, 0);
-        assertTrue(new FrameRequest(v, null, Mat4.translation(new tiger.math.Vec3(0.1, 0, 0)), FULL, null, 0)
+        FrameRequest a = new FrameRequest(v, null, null, m, FULL, null, 0);
+        assertTrue(new FrameRequest(v, null, null, Mat4.translation(new tiger.math.Vec3(0.1, 0, 0)), FULL, null, 0)
                 .isInteractionAfter(a));
         assertTrue(request(
                         v,
@@ -176,11 +176,11 @@ class FrameBudgetTest {
         RenderSettings cheap = FULL.toBuilder().size(320, 320).step(1).build();
         assertEquals(
                 "interactive, 25% of the pixels, step x2.0",
-                new ViewFrame(null, null, null, FULL, cheap, FrameStage.INTERACTIVE, 1).describe());
-        assertEquals("final", new ViewFrame(null, null, null, FULL, FULL, FrameStage.FINAL, 1).describe());
+                new ViewFrame(null, null, null, FULL, cheap, FrameStage.INTERACTIVE, 1, null).describe());
+        assertEquals("final", new ViewFrame(null, null, null, FULL, FULL, FrameStage.FINAL, 1, null).describe());
     }
 
     private static FrameRequest request(Volume v, RenderSettings s) {
-        return new FrameRequest(v, null, Mat4.identity(), s, null, 0);
+        return new FrameRequest(v, null, null, Mat4.identity(), s, null, 0);
     }
 }

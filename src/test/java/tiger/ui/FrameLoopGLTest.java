@@ -61,7 +61,7 @@ class FrameLoopGLTest {
                 FrameBudget.DEFAULT_MS);
 
         void post(RenderSettings s) {
-            loop.post(new FrameRequest(VOLUME, null, Mat4.identity(), s, null, 0));
+            loop.post(new FrameRequest(VOLUME, null, null, Mat4.identity(), s, null, 0));
         }
 
         ViewFrame next() throws InterruptedException {

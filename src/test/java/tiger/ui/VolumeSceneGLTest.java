@@ -77,7 +77,7 @@ class VolumeSceneGLTest {
                 .build();
         RenderSettings reduced = s.toBuilder().size(SIZE / 2, SIZE / 2).build();
         ColourCubeMesh cube = new ColourCubeMesh(new Vec3(0.05, 0, 0.1), new Vec3(0.2, 0.15, 0.1));
-        FrameRequest withCube = new FrameRequest(v, null, Mat4.identity(), s, cube, 1);
+        FrameRequest withCube = new FrameRequest(v, null, null, Mat4.identity(), s, cube, 1);
         BufferedImage[] images = GLTestContext.get().call(gl -> {
             GLObjectCounter counter = GLObjectCounter.of(gl);
             int before = counter.total();
@@ -170,6 +170,6 @@ class VolumeSceneGLTest {
     }
 
     private static FrameRequest request(Volume v, RenderSettings s) {
-        return new FrameRequest(v, null, Mat4.identity(), s, null, 0);
+        return new FrameRequest(v, null, null, Mat4.identity(), s, null, 0);
     }
 }

@@ -113,6 +113,13 @@ public final class BrickLayout {
         return bricks(level, 0) * bricks(level, 1) * bricks(level, 2);
     }
 
+    /** {@return the bricks of every level together: the pyramid a streamed volume may make resident} */
+    public long pyramidBricks() {
+        long all = 0;
+        for (int l = 0; l < dims.length; l++) all += brickCount(l);
+        return all;
+    }
+
     /**
      * {@return the brick of a level holding the voxel coordinate {@code u} (voxel centres at integers) along {@code
      * axis}: {@code floor((u + ½)/P)}, clamped to the level's bricks}

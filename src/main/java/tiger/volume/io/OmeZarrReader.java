@@ -1,6 +1,5 @@
 package tiger.volume.io;
 
-import java.nio.file.Files;
 import java.nio.file.Path;
 import tiger.volume.Volume;
 import tiger.volume.VolumeException;
@@ -17,8 +16,7 @@ import tiger.volume.zarr.ZarrStore;
 final class OmeZarrReader implements VolumeReader {
     @Override
     public boolean canRead(Path path, byte[] head, ReadOptions options) {
-        return Files.isDirectory(path)
-                && (Files.isRegularFile(path.resolve(".zattrs")) || Files.isRegularFile(path.resolve(".zarray")));
+        return LocalStore.holdsZarr(path);
     }
 
     @Override

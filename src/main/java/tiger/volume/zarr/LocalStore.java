@@ -29,6 +29,16 @@ public final class LocalStore implements ZarrStore {
         }
     }
 
+    /**
+     * {@return whether {@code path} is a folder holding a Zarr v2 store: an OME-Zarr image ({@code .zattrs}) or an
+     * array ({@code .zarray}) at its root}
+     * @param path a file or folder
+     */
+    public static boolean holdsZarr(Path path) {
+        return Files.isDirectory(path)
+                && (Files.isRegularFile(path.resolve(".zattrs")) || Files.isRegularFile(path.resolve(".zarray")));
+    }
+
     @Override
     public String location() {
         return root.toString();
