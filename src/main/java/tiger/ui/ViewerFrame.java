@@ -116,6 +116,7 @@ public final class ViewerFrame extends JFrame {
         side.add(editor, BorderLayout.CENTER);
         add(views, BorderLayout.CENTER); // the view takes what the window grows by
         add(side, BorderLayout.EAST);
+        status.setName("status");
         status.setBorder(BorderFactory.createEmptyBorder(2, 6, 2, 6));
         add(status, BorderLayout.SOUTH);
         setJMenuBar(menus());

@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.BlockingQueue;
@@ -12,12 +13,16 @@ import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 import tiger.math.Camera;
 import tiger.math.Mat4;
+import tiger.render.FootprintLevels;
 import tiger.render.HeadlessRenderer;
 import tiger.render.ImageDifference;
+import tiger.render.ImageEvidence;
 import tiger.render.RenderSettings;
 import tiger.render.Shading;
+import tiger.render.StreamedStore;
 import tiger.render.TestTransferFunctions;
 import tiger.volume.SyntheticVolumes;
 import tiger.volume.Volume;
@@ -27,7 +32,8 @@ import tiger.volume.Volume;
  * the final frame in flight between two bands, and that frame is never shown, as exact or otherwise; the last
  * request of a drag that waited long for the frame in flight (the input has rested) goes to its final frame at once,
  * without an interactive frame of its own. Frames are compared with {@link HeadlessRenderer}'s one-shot image of the
- * same settings, exactly: the same renderer code on the same driver and route.
+ * same settings, exactly: the same renderer code on the same driver and route. A streamed store refines until no
+ * brick is pending, and its final frame is the headless streamed render's.
  */
 @Tag("gl")
 class FrameLoopGLTest {
@@ -142,5 +148,68 @@ class FrameLoopGLTest {
                         "the one-shot render");
             }
         }
+    }
+
+    /**
+     * A streamed store ({@link StreamedEngine}, a host cache of 4 MiB: 16 of its 97 bricks) at 200×200, where the
+     * footprint rule takes level 0 near the eye and level 1 at the back: the loop shows refining frames, each with
+     * bricks pending, until one lacks none, the final frame, within 90 s; that image equals {@link
+     * HeadlessRenderer#stream} settled at the same bias within the bricked tolerance (RMSE 0.05/255, max 1/255: the
+     * atlas slots differ with the order bricks arrived in, and with them the float32 rounding of the atlas's texture
+     * coordinates, as in {@code OutOfCoreGLTest}), and differs from the level-0 image. A drag's interactive frame,
+     * an eighth of the side, takes coarser levels. Closing the loop ends the two loader threads.
+     */
+    @Test
+    void aStreamedStoreRefinesUntilNoBrickIsPendingAndStopsItsLoadersOnClose(@TempDir Path dir) throws Exception {
+        StreamedEngine.awaitNoLoaders();
+        StreamedStore store = StreamedEngine.open(dir, 4 << 20);
+        Volume coarsest = store.readCoarsestLevel();
+        RenderSettings s = RenderSettings.builder(200, 200)
+                .transferFunction1D(TestTransferFunctions.ramp1D())
+                .build();
+        int refining = 0;
+        ViewFrame settled, moving;
+        double seconds;
+        try (Loop l = new Loop()) {
+            long t0 = System.nanoTime();
+            l.loop.post(new FrameRequest(coarsest, store, null, Mat4.identity(), s, null, 0));
+            ViewFrame f = l.next();
+            for (; f.stage() != FrameStage.FINAL; f = l.next(), refining++) {
+                assertEquals(FrameStage.REFINING, f.stage(), "until it settles, the frames refine");
+                assertTrue(f.streaming().pendingBricks() > 0, "a refining frame lacked bricks: " + f.streaming());
+                assertTrue(
+                        System.nanoTime() - t0 < 90e9,
+                        "settled within 90 s: " + f.streaming().describe());
+            }
+            settled = f;
+            seconds = (System.nanoTime() - t0) / 1e9;
+            assertEquals(2, StreamedEngine.loaderThreads(), "the view's loaders run");
+            l.loop.setBudget(1e-3); // no frame holds it: the drag's frame is the smallest
+            RenderSettings turned =
+                    s.toBuilder().camera(Camera.defaults().withOrbit(40, 20, 3)).build();
+            l.loop.post(new FrameRequest(coarsest, store, null, Mat4.identity(), turned, null, 0));
+            moving = l.next();
+        }
+        StreamedEngine.awaitNoLoaders();
+        StreamState at = settled.streaming();
+        System.out.println("streamed view settled after " + refining + " refining frames in " + seconds + " s: "
+                + at.describe() + "; the drag's frame: " + moving.describe() + ", "
+                + moving.streaming().describe());
+        assertTrue(refining > 0, "the first frame had only the coarsest level");
+        assertEquals(0, at.pendingBricks());
+        assertEquals(StreamedEngine.PYRAMID_BRICKS, at.pyramidBricks());
+        assertEquals(new FootprintLevels(0, 1), at.levels(), "level 0 at the front, 1 at the back");
+        assertTrue(at.hostBytes() <= 4 << 20 && at.hostBudgetBytes() == 4 << 20, at.describe());
+        ImageDifference d = ImageEvidence.assertMatchesReference(
+                "streamed view against the headless stream",
+                settled.image(),
+                StreamedEngine.headless(store, s, VolumeScene.STREAM_BIAS),
+                null);
+        ImageDifference level0 =
+                ImageDifference.of(settled.image(), StreamedEngine.headless(store, s, Double.NEGATIVE_INFINITY));
+        System.out.println("against the headless stream at the same bias: " + d + "; at level 0 everywhere: " + level0);
+        assertTrue(level0.rmse() > 0, "level 1 at the back is not the level-0 image");
+        assertEquals(FrameStage.INTERACTIVE, moving.stage(), moving.describe());
+        assertTrue(moving.streaming().levels().finest() > 0, "coarser while moving: " + moving.streaming());
     }
 }

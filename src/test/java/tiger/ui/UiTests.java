@@ -26,4 +26,16 @@ final class UiTests {
     static <T extends Component> T find(Container root, Class<T> type) {
         return InputScript.find(root, type);
     }
+
+    /** The first component named {@code name} inside {@code root}, depth first, or null. */
+    static Component findNamed(Container root, String name) {
+        for (Component c : root.getComponents()) {
+            if (name.equals(c.getName())) return c;
+            if (c instanceof Container inner) {
+                Component found = findNamed(inner, name);
+                if (found != null) return found;
+            }
+        }
+        return null;
+    }
 }

@@ -5,7 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.Component;
-import java.awt.Container;
 import java.awt.image.BufferedImage;
 import java.io.File;
 import javax.imageio.ImageIO;
@@ -52,24 +51,13 @@ class ViewerUiTest {
         }
 
         <T extends Component> T named(Class<T> type, String name) throws Exception {
-            return FrameWatcher.onEdt(() -> type.cast(find(frame.getContentPane(), name)));
+            return FrameWatcher.onEdt(() -> type.cast(UiTests.findNamed(frame.getContentPane(), name)));
         }
 
         @Override
         public void close() throws Exception {
             SwingUtilities.invokeAndWait(frame::dispose);
         }
-    }
-
-    private static Component find(Container root, String name) {
-        for (Component c : root.getComponents()) {
-            if (name.equals(c.getName())) return c;
-            if (c instanceof Container inner) {
-                Component found = find(inner, name);
-                if (found != null) return found;
-            }
-        }
-        return null;
     }
 
     /**
