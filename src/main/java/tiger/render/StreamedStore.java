@@ -155,6 +155,11 @@ public final class StreamedStore {
         return hostBudget;
     }
 
+    /** {@return the bytes the GPU atlas may take} */
+    public long gpuBudgetBytes() {
+        return gpuBudget;
+    }
+
     /** {@return the bytes one brick takes in the host cache (its slot's voxels)} */
     public long brickBytes() {
         return brickBytes;

@@ -23,6 +23,7 @@ import javax.swing.JPanel;
 import javax.swing.JTabbedPane;
 import javax.swing.SwingUtilities;
 import javax.swing.TransferHandler;
+import tiger.render.BrickedVolume;
 import tiger.render.CompositingMode;
 import tiger.render.GradientSource;
 import tiger.render.RenderSettings;
@@ -36,11 +37,12 @@ import tiger.volume.JointHistogram;
 import tiger.volume.TaskProgress;
 import tiger.volume.ValueRange;
 import tiger.volume.Volume;
+import tiger.volume.zarr.LocalStore;
 
 /**
  * The interactive viewer: the 3D view and a slice view of the volume, its render controls, and the transfer-function
  * editor docked beside them; every edit is shown at once. Volumes open by file chooser or drag and drop, loading
- * in the background with progress and cancel ({@link VolumeLoader}). The status line shows each frame's stage and time in
+ * in the background with progress and cancel ({@link VolumeLoader}); an OME-Zarr folder streams out of core. The status line shows each frame's stage and time in
  * milliseconds, and for a streamed store its streaming state ({@link StreamState}); the histograms, slices and data
  * values of a streamed store are those of its coarsest level, as the title says. A volume with an affine has its views labelled with the patient's directions and the 3D view carries an
  * orientation cube ({@link OrientationOverlay}). EDT only.
@@ -391,13 +393,35 @@ public final class ViewerFrame extends JFrame {
     private void chooseVolume() {
         JFileChooser chooser = new JFileChooser();
         chooser.setFileSelectionMode(JFileChooser.FILES_AND_DIRECTORIES);
-        chooser.setDialogTitle("Open a volume (a file, or a DICOM folder)");
+        chooser.setDialogTitle("Open a volume (a file, or a DICOM or OME-Zarr folder)");
         if (chooser.showOpenDialog(this) == JFileChooser.APPROVE_OPTION)
             load(chooser.getSelectedFile().toPath());
     }
 
-    /** Loads {@code path} in the background with progress and cancel, then shows it. */
+    /**
+     * Loads {@code path} in the background with progress and cancel, then shows it; a Zarr folder streams, with the
+     * budgets of the store shown or the defaults.
+     */
     void load(Path path) {
+        if (LocalStore.holdsZarr(path)) {
+            StreamedStore shown = view.store();
+            long host = shown != null ? shown.hostBudgetBytes() : StreamedStore.DEFAULT_HOST_BUDGET_BYTES;
+            long gpu = shown != null ? shown.gpuBudgetBytes() : BrickedVolume.DEFAULT_GPU_BUDGET_BYTES;
+            record Opened(StreamedStore store, Volume coarsest) {}
+            VolumeLoader.run(
+                    this,
+                    "Opening " + path.getFileName(),
+                    (listener, cancelled) -> {
+                        StreamedStore store = StreamedStore.open(new LocalStore(path), null, host, gpu);
+                        return new Opened(store, store.readCoarsestLevel());
+                    },
+                    o -> {
+                        if (o != null)
+                            showStore(
+                                    o.store(), o.coarsest(), path.getFileName().toString());
+                    });
+            return;
+        }
         VolumeLoader.run(
                 this,
                 "Loading " + path.getFileName(),

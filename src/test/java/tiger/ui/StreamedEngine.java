@@ -24,9 +24,14 @@ final class StreamedEngine {
 
     private StreamedEngine() {}
 
+    /** {@return the store's folder under {@code dir}} */
+    static Path folder(Path dir) {
+        return dir.resolve("engine.ome.zarr");
+    }
+
     /** The engine written under {@code dir} and opened to stream through a host cache of {@code hostBudget} bytes. */
     static StreamedStore open(Path dir, long hostBudget) throws Exception {
-        Path folder = dir.resolve("engine.ome.zarr");
+        Path folder = folder(dir);
         OmeZarrWriter.write(BundledDatasets.engine(), folder);
         return StreamedStore.open(new LocalStore(folder), null, hostBudget, BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
     }

@@ -23,8 +23,9 @@ import tiger.volume.Volume;
  * pixels) the footprint rule takes level 0 everywhere, so that frame equals {@code HeadlessRenderer.stream} settled
  * with level 0 everywhere within the bricked tolerance (RMSE 0.05/255, max 1/255, as {@code OutOfCoreGLTest}: the
  * float32 rounding of atlas coordinates, whose slots differ with the order bricks arrived in). The status line shows
- * the resident bricks, the panels show the coarsest level (the title says so), and closing the window ends the loader
- * threads.
+ * the resident bricks, the panels show the coarsest level (the title says so). The same folder, opened as a dropped
+ * one is, streams as a new store within the shown one's budget, the first store's loaders stopped; closing the window
+ * ends the loader threads.
  */
 @Tag("ui")
 class StreamedViewerUiTest {
@@ -37,7 +38,7 @@ class StreamedViewerUiTest {
         ViewerFrame frame = FrameWatcher.onEdt(
                 () -> new ViewerFrame(store, coarsest, "engine", TransferFunctionPresets.middleBand()));
         FrameWatcher watcher = FrameWatcher.on(frame.volumeView());
-        ViewFrame settled;
+        ViewFrame settled, reopened;
         String status, title;
         long t0 = System.nanoTime();
         try {
@@ -52,6 +53,13 @@ class StreamedViewerUiTest {
             assertEquals(2, StreamedEngine.loaderThreads(), "the view's loaders run");
             System.out.println(
                     "the viewer settled in " + seconds + " s after " + watcher.frames.size() + " frames: " + status);
+            // the store opened again as a dropped folder is: a new store, streamed by new loaders, the old ones gone
+            SwingUtilities.invokeAndWait(() -> frame.load(StreamedEngine.folder(dir)));
+            VolumeView view = frame.volumeView();
+            reopened = watcher.await(
+                    f -> f.stage() == FrameStage.FINAL && view.store() != store && f.volume() == view.volume(),
+                    "the final frame of the store opened again");
+            assertEquals(2, StreamedEngine.loaderThreads(), "the first store's loaders ended with it");
         } finally {
             SwingUtilities.invokeAndWait(frame::dispose);
         }
@@ -74,6 +82,9 @@ class StreamedViewerUiTest {
                 settled.image(),
                 StreamedEngine.headless(store, settled.settings(), Double.NEGATIVE_INFINITY),
                 null);
+        assertEquals(
+                0, reopened.streaming().pendingBricks(), reopened.streaming().describe());
+        assertEquals(8 << 20, reopened.streaming().hostBudgetBytes(), "the shown store's budget");
         System.out.println(settled.settings().width() + "x" + settled.settings().height()
                 + " against the headless stream at level 0: " + d);
     }
