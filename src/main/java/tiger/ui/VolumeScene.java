@@ -8,7 +8,6 @@ import tiger.core.GLResource;
 import tiger.core.PixelRect;
 import tiger.math.Mat4;
 import tiger.render.BrickedVolume;
-import tiger.render.FootprintLevels;
 import tiger.render.GeometryPainter;
 import tiger.render.OpaqueGeometry;
 import tiger.render.RenderSettings;
@@ -19,8 +18,6 @@ import tiger.render.VolumeRenderer;
 import tiger.render.VolumeUpload;
 import tiger.volume.GradientVolume;
 import tiger.volume.Volume;
-import tiger.volume.brick.BrickCache;
-import tiger.volume.brick.CachedBrickFeed;
 
 /**
  * The GL side of a {@link VolumeView}, on its render thread: the volume uploaded into a {@link VolumeRenderer}
@@ -31,25 +28,15 @@ import tiger.volume.brick.CachedBrickFeed;
  * exact image, otherwise the reduced composite upsampled to it; a final frame may be rendered in bands that a newer
  * request can interrupt ({@link #renderTiled}).
  * <p>
- * A streamed store ({@link FrameRequest#store}) is an out-of-core {@link BrickedVolume} fed by a {@link
- * CachedBrickFeed}, both the scene's: made when a request first names the store, and the feed closed (its loader
- * threads stopped) and the atlas freed when another volume replaces it or the scene is disposed. Each frame takes
- * the bricks at hand and asks for the rest; {@link #settled} says whether the last frame lacked none, so that its
- * image is the exact one of its settings ({@link #streamState} for the status line).
+ * A streamed store ({@link FrameRequest#store}) is a {@link StoreStream}, made when a request first names the
+ * store and disposed (its loaders stopped, its atlas freed) when another volume replaces it or the scene is
+ * disposed; {@link #settled} says whether the last frame lacked no brick, so that its image is the exact one of its
+ * settings ({@link #streamState} for the status line).
  */
 final class VolumeScene implements GLResource {
-    /**
-     * The level-of-detail bias of a streamed store: 0, the footprint rule itself, where a sample takes the coarsest
-     * level whose voxel is no larger than its pixel. Level 0 everywhere (negative infinity) would fetch every brick of
-     * the store for a view whose pixels cover many voxels.
-     */
-    static final double STREAM_BIAS = 0;
-
     private Volume uploaded;
     private StreamedStore streamedFrom; // the store streamed, with uploaded its small volume; else null
-    private BrickedVolume bricks; // the texture while a store streams, else null
-    private CachedBrickFeed feed;
-    private int framePending; // the bricks the last frame lacked
+    private StoreStream stream; // while a store streams, its texture; else null
     private GradientVolume gradients;
     private SampledVolume texture;
     private VolumeRenderer renderer;
@@ -61,7 +48,7 @@ final class VolumeScene implements GLResource {
     BufferedImage render(GL3ES3 gl, FrameRequest request, RenderSettings rendered) {
         prepare(gl, request, rendered);
         renderer.render(gl, rendered);
-        framePending = bricks != null ? bricks.pending() : 0;
+        if (stream != null) stream.frameBegun();
         GLErrors.check(gl, "the frame");
         RenderSettings shown = request.settings();
         if (rendered.width() == shown.width() && rendered.height() == shown.height()) return renderer.image(gl);
@@ -84,8 +71,7 @@ final class VolumeScene implements GLResource {
         while (top < h && !abandoned) {
             int n = Math.min(rows, h - top);
             renderer.render(gl, s, new PixelRect(0, h - top - n, w, n));
-            // once the first band lacks no brick, the later ones (the same view) upload none: the frame is one image
-            if (top == 0) framePending = bricks != null ? bricks.pending() : 0;
+            if (top == 0 && stream != null) stream.frameBegun();
             gl.glFinish(); // the band is drawn: a newer request now waits one band at most
             top += n;
             abandoned = top < h && stop.getAsBoolean();
@@ -98,30 +84,17 @@ final class VolumeScene implements GLResource {
     /** Uploads what {@code request} names that is not uploaded yet and draws its meshes for {@code rendered}. */
     private void prepare(GL3ES3 gl, FrameRequest request, RenderSettings rendered) {
         if (request.volume() != uploaded || request.store() != streamedFrom) {
-            CachedBrickFeed nextFeed = null;
-            SampledVolume next;
-            if (request.store() != null) {
-                BrickedVolume b = request.store().bricks();
-                nextFeed = request.store().feed(b);
-                try {
-                    b.stream(gl, nextFeed, StreamedStore.FRAME_BYTES, STREAM_BIAS);
-                } catch (RuntimeException e) {
-                    nextFeed.close();
-                    b.dispose(gl);
-                    throw e;
-                }
-                next = b;
-            } else {
-                // as one texture, or as bricks beyond GL_MAX_3D_TEXTURE_SIZE or the GPU budget
-                next = VolumeUpload.upload(gl, request.volume(), false, BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
-            }
+            StoreStream nextStream = request.store() != null ? StoreStream.start(gl, request.store()) : null;
+            SampledVolume next = nextStream != null
+                    ? nextStream.bricks()
+                    // as one texture, or as bricks beyond GL_MAX_3D_TEXTURE_SIZE or the GPU budget
+                    : VolumeUpload.upload(gl, request.volume(), false, BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
             // one renderer for the scene's life: a new volume keeps its compiled shader variants
             if (renderer == null) renderer = new VolumeRenderer(gl, next);
             else renderer.setVolume(gl, next);
             freeVolume(gl);
             texture = next;
-            bricks = nextFeed != null ? (BrickedVolume) next : null;
-            feed = nextFeed;
+            stream = nextStream;
             uploaded = request.volume();
             streamedFrom = request.store();
             gradients = null; // setVolume freed the previous volume's
@@ -154,16 +127,15 @@ final class VolumeScene implements GLResource {
 
     /** Stops the streamed store's loaders, if one streams, and frees the volume's textures. */
     private void freeVolume(GL3ES3 gl) {
-        if (feed != null) feed.close();
-        if (texture != null) texture.dispose(gl);
-        feed = null;
-        bricks = null;
+        if (stream != null) stream.dispose(gl);
+        else if (texture != null) texture.dispose(gl);
+        stream = null;
         texture = null;
     }
 
     /** {@return whether the last frame lacked no brick (always, for a volume in memory)} */
     boolean settled() {
-        return framePending == 0;
+        return stream == null || stream.settled();
     }
 
     /**
@@ -171,16 +143,7 @@ final class VolumeScene implements GLResource {
      * {@code model}; null for a volume in memory}
      */
     StreamState streamState(RenderSettings rendered, Mat4 model) {
-        if (bricks == null) return null;
-        BrickCache.Statistics st = feed.statistics();
-        return new StreamState(
-                bricks.residentCount(),
-                bricks.layout().pyramidBricks(),
-                framePending,
-                FootprintLevels.of(bricks, rendered, model, STREAM_BIAS),
-                st.bytesFetched(),
-                st.residentBytes(),
-                st.budgetBytes());
+        return stream == null ? null : stream.state(rendered, model);
     }
 
     /** Makes the next frame draw every pass, after a frame failed half way. */
@@ -201,7 +164,6 @@ final class VolumeScene implements GLResource {
         renderer = null;
         uploaded = null;
         streamedFrom = null;
-        framePending = 0;
         gradients = null;
     }
 }

@@ -203,7 +203,7 @@ class FrameLoopGLTest {
         ImageDifference d = ImageEvidence.assertMatchesReference(
                 "streamed view against the headless stream",
                 settled.image(),
-                StreamedEngine.headless(store, s, VolumeScene.STREAM_BIAS),
+                StreamedEngine.headless(store, s, StoreStream.BIAS),
                 null);
         ImageDifference level0 =
                 ImageDifference.of(settled.image(), StreamedEngine.headless(store, s, Double.NEGATIVE_INFINITY));
