@@ -57,7 +57,7 @@ final class FrameLoop {
     static final long MIN_QUIET_NS = 20_000_000L;
     /**
      * The pause before a streamed frame is rendered again for the bricks it lacked: it leaves the processor to the
-     * loaders, and on a fast GPU keeps the loop from rendering frames that nothing new arrived for.
+     * loaders, and on a fast GPU bounds how often a frame is rendered while bricks are on their way.
      */
     static final long REFINE_PAUSE_MS = 10;
     /** Requests further apart than this are not one stream of input (a drag's events come every few ms). */

@@ -42,10 +42,11 @@ import tiger.volume.zarr.LocalStore;
 /**
  * The interactive viewer: the 3D view and a slice view of the volume, its render controls, and the transfer-function
  * editor docked beside them; every edit is shown at once. Volumes open by file chooser or drag and drop, loading
- * in the background with progress and cancel ({@link VolumeLoader}); an OME-Zarr folder streams out of core. The status line shows each frame's stage and time in
- * milliseconds, and for a streamed store its streaming state ({@link StreamState}); the histograms, slices and data
- * values of a streamed store are those of its coarsest level, as the title says. A volume with an affine has its views labelled with the patient's directions and the 3D view carries an
- * orientation cube ({@link OrientationOverlay}). EDT only.
+ * in the background with progress and cancel ({@link VolumeLoader}); an OME-Zarr folder streams out of core. The
+ * status line shows each frame's stage and time in milliseconds, and for a streamed store its streaming state ({@link
+ * StreamState}); the histograms and slices of a streamed store are those of its coarsest level, as the title says. A
+ * volume with an affine has its views labelled with the patient's directions and the 3D view carries an orientation
+ * cube ({@link OrientationOverlay}). EDT only.
  *
  * @serial exclude
  */
@@ -70,7 +71,10 @@ public final class ViewerFrame extends JFrame {
     private transient GradientVolume gradients;
     private boolean gradientsPending;
     private String name;
-    /** The file's suggested window, the value range the view normalizes by; null for the volume's own range. */
+    /**
+     * The file's suggested window or a streamed store's range: the value range the view normalizes by; null for the
+     * volume's own range.
+     */
     private transient ValueRange window;
 
     /**
