@@ -5,8 +5,8 @@ import java.awt.image.BufferedImage;
 import tiger.render.BrickedVolume;
 import tiger.render.GradientSource;
 import tiger.render.HeadlessRenderer;
+import tiger.render.OutOfCoreStore;
 import tiger.render.RenderSettings;
-import tiger.render.StreamedStore;
 import tiger.volume.ValueRange;
 import tiger.volume.VolumeException;
 import tiger.volume.brick.BrickCache;
@@ -48,7 +48,7 @@ final class StreamedRender {
     static Result render(
             VolumeArgs volume, RenderSettings s, int frames, long hostBudget, long gpuBudget, JsonObject json)
             throws VolumeException {
-        StreamedStore store = StreamedStore.open(volume.store(), s.valueRange(), hostBudget, gpuBudget);
+        OutOfCoreStore store = OutOfCoreStore.open(volume.store(), s.valueRange(), hostBudget, gpuBudget);
         store.rangeWarning()
                 .ifPresent(w -> System.err.println("tiger render: warning: " + w + " (give --range LO HI)"));
         ValueRange range = store.valueRange();
@@ -58,7 +58,7 @@ final class StreamedRender {
         long brickBytes = store.brickBytes();
         long t0 = System.nanoTime();
         try (CachedBrickFeed feed = store.feed(bricks);
-                HeadlessRenderer gpu = HeadlessRenderer.stream(bricks, feed, StreamedStore.FRAME_BYTES)) {
+                HeadlessRenderer gpu = HeadlessRenderer.stream(bricks, feed, OutOfCoreStore.FRAME_BYTES)) {
             HeadlessRenderer.Settling settled = gpu.settle(s, MAX_FRAMES, TIMEOUT_S * 1_000_000_000L);
             if (settled.pending() > 0) {
                 throw new VolumeException(

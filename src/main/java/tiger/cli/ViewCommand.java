@@ -3,7 +3,7 @@ package tiger.cli;
 import java.awt.GraphicsEnvironment;
 import java.util.List;
 import tiger.render.BrickedVolume;
-import tiger.render.StreamedStore;
+import tiger.render.OutOfCoreStore;
 import tiger.tf.TransferFunctionPresets;
 import tiger.ui.ViewerFrame;
 import tiger.volume.Volume;
@@ -33,7 +33,7 @@ final class ViewCommand implements Command {
         String source =
                 positional.isEmpty() ? (args.has("volume") ? args.required("volume") : null) : positional.get(0);
         VolumeArgs volume = source == null ? null : VolumeArgs.parse(args, source);
-        long hostBudget = args.mebibytes("host-budget", StreamedStore.DEFAULT_HOST_BUDGET_BYTES);
+        long hostBudget = args.mebibytes("host-budget", OutOfCoreStore.DEFAULT_HOST_BUDGET_BYTES);
         long gpuBudget = args.mebibytes("gpu-budget", BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
         boolean streams = volume != null && volume.streams();
         if (!streams && (args.has("host-budget") || args.has("gpu-budget"))) {
@@ -42,7 +42,7 @@ final class ViewCommand implements Command {
         }
         args.rejectUnused();
         if (streams) {
-            StreamedStore store = StreamedStore.open(volume.store(), null, hostBudget, gpuBudget);
+            OutOfCoreStore store = OutOfCoreStore.open(volume.store(), null, hostBudget, gpuBudget);
             store.rangeWarning().ifPresent(w -> System.err.println("tiger view: warning: " + w));
             Volume coarsest = store.readCoarsestLevel();
             requireDisplay();

@@ -2,8 +2,8 @@ package tiger.ui;
 
 import tiger.math.Mat4;
 import tiger.render.GeometryPainter;
+import tiger.render.OutOfCoreStore;
 import tiger.render.RenderSettings;
-import tiger.render.StreamedStore;
 import tiger.volume.GradientVolume;
 import tiger.volume.Volume;
 
@@ -18,7 +18,7 @@ import tiger.volume.Volume;
  */
 record FrameRequest(
         Volume volume,
-        StreamedStore store,
+        OutOfCoreStore store,
         GradientVolume gradients,
         Mat4 model,
         RenderSettings settings,

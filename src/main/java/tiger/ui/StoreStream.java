@@ -5,8 +5,8 @@ import tiger.core.GLResource;
 import tiger.math.Mat4;
 import tiger.render.BrickedVolume;
 import tiger.render.FootprintLevels;
+import tiger.render.OutOfCoreStore;
 import tiger.render.RenderSettings;
-import tiger.render.StreamedStore;
 import tiger.volume.brick.BrickCache;
 import tiger.volume.brick.CachedBrickFeed;
 
@@ -33,11 +33,11 @@ final class StoreStream implements GLResource {
     }
 
     /** Starts streaming {@code store}: its coarsest level uploaded now, the loaders started; on the GL thread. */
-    static StoreStream start(GL3ES3 gl, StreamedStore store) {
+    static StoreStream start(GL3ES3 gl, OutOfCoreStore store) {
         BrickedVolume bricks = store.bricks();
         CachedBrickFeed feed = store.feed(bricks);
         try {
-            bricks.stream(gl, feed, StreamedStore.FRAME_BYTES, BIAS);
+            bricks.stream(gl, feed, OutOfCoreStore.FRAME_BYTES, BIAS);
         } catch (RuntimeException e) {
             feed.close();
             bricks.dispose(gl);

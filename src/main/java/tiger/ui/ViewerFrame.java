@@ -26,9 +26,9 @@ import javax.swing.TransferHandler;
 import tiger.render.BrickedVolume;
 import tiger.render.CompositingMode;
 import tiger.render.GradientSource;
+import tiger.render.OutOfCoreStore;
 import tiger.render.RenderSettings;
 import tiger.render.Shading;
-import tiger.render.StreamedStore;
 import tiger.tf.TransferFunction;
 import tiger.tf.TransferFunctionImage;
 import tiger.tf.TransferFunctionPresets;
@@ -91,15 +91,15 @@ public final class ViewerFrame extends JFrame {
      * A viewer that streams {@code store} out of core, with {@code coarsest} (its coarsest level) in the panels that
      * need voxels in memory and {@code initial} in the editor, not yet shown; on the EDT.
      * @param store the store shown
-     * @param coarsest its coarsest level, read whole ({@link StreamedStore#readCoarsestLevel})
+     * @param coarsest its coarsest level, read whole ({@link OutOfCoreStore#readCoarsestLevel})
      * @param name the store's name, for the title and the status line
      * @param initial the TF the editor starts with
      */
-    public ViewerFrame(StreamedStore store, Volume coarsest, String name, TransferFunction initial) {
+    public ViewerFrame(OutOfCoreStore store, Volume coarsest, String name, TransferFunction initial) {
         this(coarsest, store, name, initial);
     }
 
-    private ViewerFrame(Volume volume, StreamedStore store, String name, TransferFunction initial) {
+    private ViewerFrame(Volume volume, OutOfCoreStore store, String name, TransferFunction initial) {
         super("Tiger DVR");
         editor = new TransferFunctionEditor(initial);
         view = new VolumeView(
@@ -158,7 +158,7 @@ public final class ViewerFrame extends JFrame {
      * @param name the store's name, for the title and the status line
      * @param tf the TF the editor starts with
      */
-    public static void open(StreamedStore store, Volume coarsest, String name, TransferFunction tf) {
+    public static void open(OutOfCoreStore store, Volume coarsest, String name, TransferFunction tf) {
         SwingUtilities.invokeLater(() -> {
             LookAndFeels.install();
             ViewerFrame f = new ViewerFrame(store, coarsest, name, tf);
@@ -347,7 +347,7 @@ public final class ViewerFrame extends JFrame {
     }
 
     /** Streams {@code store}, its coarsest level {@code coarsest} in the panels, normalized by the store's range. */
-    void showStore(StreamedStore store, Volume coarsest, String displayName) {
+    void showStore(OutOfCoreStore store, Volume coarsest, String displayName) {
         view.setStore(store, coarsest);
         int[] n = store.source().dimensions(0);
         show(
@@ -408,15 +408,15 @@ public final class ViewerFrame extends JFrame {
      */
     void load(Path path) {
         if (LocalStore.holdsZarr(path)) {
-            StreamedStore shown = view.store();
-            long host = shown != null ? shown.hostBudgetBytes() : StreamedStore.DEFAULT_HOST_BUDGET_BYTES;
+            OutOfCoreStore shown = view.store();
+            long host = shown != null ? shown.hostBudgetBytes() : OutOfCoreStore.DEFAULT_HOST_BUDGET_BYTES;
             long gpu = shown != null ? shown.gpuBudgetBytes() : BrickedVolume.DEFAULT_GPU_BUDGET_BYTES;
-            record Opened(StreamedStore store, Volume coarsest) {}
+            record Opened(OutOfCoreStore store, Volume coarsest) {}
             VolumeLoader.run(
                     this,
                     "Opening " + path.getFileName(),
                     (listener, cancelled) -> {
-                        StreamedStore store = StreamedStore.open(new LocalStore(path), null, host, gpu);
+                        OutOfCoreStore store = OutOfCoreStore.open(new LocalStore(path), null, host, gpu);
                         return new Opened(store, store.readCoarsestLevel());
                     },
                     o -> {

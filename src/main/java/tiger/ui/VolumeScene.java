@@ -10,9 +10,9 @@ import tiger.math.Mat4;
 import tiger.render.BrickedVolume;
 import tiger.render.GeometryPainter;
 import tiger.render.OpaqueGeometry;
+import tiger.render.OutOfCoreStore;
 import tiger.render.RenderSettings;
 import tiger.render.SampledVolume;
-import tiger.render.StreamedStore;
 import tiger.render.Upsampler;
 import tiger.render.VolumeRenderer;
 import tiger.render.VolumeUpload;
@@ -35,7 +35,7 @@ import tiger.volume.Volume;
  */
 final class VolumeScene implements GLResource {
     private Volume uploaded;
-    private StreamedStore streamedFrom; // the store streamed, with uploaded its small volume; else null
+    private OutOfCoreStore streamedFrom; // the store streamed, with uploaded its small volume; else null
     private StoreStream stream; // while a store streams, its texture; else null
     private GradientVolume gradients;
     private SampledVolume texture;

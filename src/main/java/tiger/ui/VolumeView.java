@@ -19,8 +19,8 @@ import tiger.math.Camera;
 import tiger.math.Mat4;
 import tiger.math.Vec3;
 import tiger.render.GeometryPainter;
+import tiger.render.OutOfCoreStore;
 import tiger.render.RenderSettings;
-import tiger.render.StreamedStore;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.GradientVolume;
 import tiger.volume.Volume;
@@ -47,7 +47,7 @@ import tiger.volume.Volume;
  * request abandons unseen (so a view at rest is as quick to follow the input again as a moving one). Other changes
  * (scheme, shading, ...) show their final image at once.
  * <h2>Streaming</h2>
- * {@link #setStore} shows an OME-Zarr store out of core ({@link StreamedStore}): the render thread streams its bricks
+ * {@link #setStore} shows an OME-Zarr store out of core ({@link OutOfCoreStore}): the render thread streams its bricks
  * through a host cache with loader threads of its own, each frame sampling the level its footprint asks for and a
  * coarser one where a brick has not arrived, and renders again while bricks are on their way (as {@link
  * FrameStage#REFINING} frames) until a frame lacks none, the final one. Each frame carries the streaming state
@@ -76,7 +76,7 @@ public final class VolumeView extends JPanel {
     private transient FrameLoop loop;
     private transient RenderSettings settings;
     private transient Volume volume;
-    private transient StreamedStore store;
+    private transient OutOfCoreStore store;
     private transient GradientVolume gradients;
     private transient Mat4 model = Mat4.identity();
     private transient Vec3 pan = Vec3.ZERO;
@@ -165,7 +165,7 @@ public final class VolumeView extends JPanel {
      * @param s the store
      * @param small a small volume of the same data, its coarsest level say, which the view does not render
      */
-    public void setStore(StreamedStore s, Volume small) {
+    public void setStore(OutOfCoreStore s, Volume small) {
         volume = small;
         store = s;
         gradients = null;
@@ -173,7 +173,7 @@ public final class VolumeView extends JPanel {
     }
 
     /** {@return the store streamed, or null when the view shows {@link #volume()}} */
-    public StreamedStore store() {
+    public OutOfCoreStore store() {
         return store;
     }
 

@@ -20,9 +20,9 @@ import tiger.render.FootprintLevels;
 import tiger.render.HeadlessRenderer;
 import tiger.render.ImageDifference;
 import tiger.render.ImageEvidence;
+import tiger.render.OutOfCoreStore;
 import tiger.render.RenderSettings;
 import tiger.render.Shading;
-import tiger.render.StreamedStore;
 import tiger.render.TestTransferFunctions;
 import tiger.volume.SyntheticVolumes;
 import tiger.volume.Volume;
@@ -162,7 +162,7 @@ class FrameLoopGLTest {
     @Test
     void aStreamedStoreRefinesUntilNoBrickIsPendingAndStopsItsLoadersOnClose(@TempDir Path dir) throws Exception {
         StreamedEngine.awaitNoLoaders();
-        StreamedStore store = StreamedEngine.open(dir, 4 << 20);
+        OutOfCoreStore store = StreamedEngine.open(dir, 4 << 20);
         Volume coarsest = store.readCoarsestLevel();
         RenderSettings s = RenderSettings.builder(200, 200)
                 .transferFunction1D(TestTransferFunctions.ramp1D())

@@ -6,8 +6,8 @@ import java.awt.image.BufferedImage;
 import java.nio.file.Path;
 import tiger.render.BrickedVolume;
 import tiger.render.HeadlessRenderer;
+import tiger.render.OutOfCoreStore;
 import tiger.render.RenderSettings;
-import tiger.render.StreamedStore;
 import tiger.volume.brick.CachedBrickFeed;
 import tiger.volume.io.BundledDatasets;
 import tiger.volume.zarr.LocalStore;
@@ -30,20 +30,20 @@ final class StreamedEngine {
     }
 
     /** The engine written under {@code dir} and opened to stream through a host cache of {@code hostBudget} bytes. */
-    static StreamedStore open(Path dir, long hostBudget) throws Exception {
+    static OutOfCoreStore open(Path dir, long hostBudget) throws Exception {
         Path folder = folder(dir);
         OmeZarrWriter.write(BundledDatasets.engine(), folder);
-        return StreamedStore.open(new LocalStore(folder), null, hostBudget, BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
+        return OutOfCoreStore.open(new LocalStore(folder), null, hostBudget, BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
     }
 
     /**
      * {@return the image {@link HeadlessRenderer#stream} settles on for {@code s} at level-of-detail {@code bias},
      * through a feed of its own}
      */
-    static BufferedImage headless(StreamedStore store, RenderSettings s, double bias) {
+    static BufferedImage headless(OutOfCoreStore store, RenderSettings s, double bias) {
         BrickedVolume bricks = store.bricks();
         try (CachedBrickFeed feed = store.feed(bricks);
-                HeadlessRenderer gpu = HeadlessRenderer.stream(bricks, feed, StreamedStore.FRAME_BYTES, bias)) {
+                HeadlessRenderer gpu = HeadlessRenderer.stream(bricks, feed, OutOfCoreStore.FRAME_BYTES, bias)) {
             HeadlessRenderer.Settling settled = gpu.settle(s, 10_000, 120_000_000_000L);
             assertEquals(0, settled.pending(), "the headless stream settles: " + settled);
             return gpu.image(s);

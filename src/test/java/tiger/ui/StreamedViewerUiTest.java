@@ -12,7 +12,7 @@ import org.junit.jupiter.api.io.TempDir;
 import tiger.render.FootprintLevels;
 import tiger.render.ImageDifference;
 import tiger.render.ImageEvidence;
-import tiger.render.StreamedStore;
+import tiger.render.OutOfCoreStore;
 import tiger.tf.TransferFunctionPresets;
 import tiger.volume.Volume;
 
@@ -33,7 +33,7 @@ class StreamedViewerUiTest {
     void theViewerStreamsAStoreSettlesOnTheHeadlessImageAndStopsItsLoaders(@TempDir Path dir) throws Exception {
         UiTests.assumeDisplay();
         StreamedEngine.awaitNoLoaders();
-        StreamedStore store = StreamedEngine.open(dir, 8 << 20);
+        OutOfCoreStore store = StreamedEngine.open(dir, 8 << 20);
         Volume coarsest = store.readCoarsestLevel();
         ViewerFrame frame = FrameWatcher.onEdt(
                 () -> new ViewerFrame(store, coarsest, "engine", TransferFunctionPresets.middleBand()));

@@ -19,7 +19,7 @@ import tiger.volume.zarr.ZarrStore;
  * BrickedVolume#stream}) and the {@link CachedBrickFeed} that reads its bricks (loader threads until closed). Immutable
  * and thread-safe; it holds no volume and no thread.
  */
-public final class StreamedStore {
+public final class OutOfCoreStore {
     /** The host cache's budget unless one is given: 1 GiB. */
     public static final long DEFAULT_HOST_BUDGET_BYTES = 1L << 30;
     /** The brick data one frame uploads: bricks arrive a few a frame, so that a frame never waits long for them. */
@@ -54,7 +54,7 @@ public final class StreamedStore {
     private final RangeOrigin rangeOrigin;
     private final long hostBudget, gpuBudget, brickBytes;
 
-    private StreamedStore(
+    private OutOfCoreStore(
             OmeZarrBrickSource source,
             ValueRange range,
             RangeOrigin rangeOrigin,
@@ -83,7 +83,7 @@ public final class StreamedStore {
      * @throws VolumeException naming the store when its metadata is refused or its coarsest level cannot be read
      * @throws IllegalArgumentException when the host budget holds no brick, naming {@code --host-budget}
      */
-    public static StreamedStore open(ZarrStore store, ValueRange given, long hostBudget, long gpuBudget)
+    public static OutOfCoreStore open(ZarrStore store, ValueRange given, long hostBudget, long gpuBudget)
             throws VolumeException {
         OmeZarrBrickSource source = OmeZarrBrickSource.open(store);
         long brickBytes = BrickLayout.of(source, BrickLayout.DEFAULT_PAYLOAD).slotTexels()
@@ -98,14 +98,14 @@ public final class StreamedStore {
         }
         Optional<ValueRange> window = source.image().valueRange();
         if (given != null)
-            return new StreamedStore(source, given, RangeOrigin.GIVEN, hostBudget, gpuBudget, brickBytes);
+            return new OutOfCoreStore(source, given, RangeOrigin.GIVEN, hostBudget, gpuBudget, brickBytes);
         if (window.isPresent()) {
-            return new StreamedStore(source, window.get(), RangeOrigin.WINDOW, hostBudget, gpuBudget, brickBytes);
+            return new OutOfCoreStore(source, window.get(), RangeOrigin.WINDOW, hostBudget, gpuBudget, brickBytes);
         }
         StoredRange stored = source.storedRange(source.levelCount() - 1);
         double slope = source.image().slope(), intercept = source.image().intercept();
         double a = slope * stored.lo() + intercept, b = slope * stored.hi() + intercept;
-        return new StreamedStore(
+        return new OutOfCoreStore(
                 source,
                 new ValueRange(Math.min(a, b), Math.max(a, b)),
                 RangeOrigin.COARSEST_LEVEL,
