@@ -53,7 +53,6 @@ final class LoadStudy implements Study {
     @Override
     public void run(BenchRun run, StudyReport report) throws Exception {
         boolean quick = run.profile().quick();
-        int warmUp = quick ? WARM_UP_QUICK : WARM_UP_FULL;
         String loadBefore = Machine.loadAverage();
         Table table = new Table(
                 "dataset",
@@ -97,46 +96,12 @@ final class LoadStudy implements Study {
             String tool = gzip ? "zcat" : "cat";
             long bytesRead = 0;
             for (Path f : files) bytesRead += Files.size(f);
-            for (int w = 0; w < warmUp; w++) {
-                timeTool(tool, files);
-                Volumes.read(path, source.options());
-            }
-            double[] tigerMs = new double[MAX_ROUNDS],
-                    toolMs = new double[MAX_ROUNDS],
-                    ratios = new double[MAX_ROUNDS],
-                    allocMs = new double[MAX_ROUNDS],
-                    scanMs = new double[MAX_ROUNDS];
-            long peakHeap = 0, voxelBytes = 0;
-            int minRounds = quick ? MIN_ROUNDS_QUICK : MIN_ROUNDS_FULL, rounds = 0;
-            long start = System.nanoTime();
-            double budgetMs = quick ? QUICK_BUDGET_MS : FULL_BUDGET_MS;
-            for (int r = 0; r < MAX_ROUNDS && (r < minRounds || (System.nanoTime() - start) / 1e6 < budgetMs); r++) {
-                for (int arm : RoundOrder.of(r, 2)) {
-                    System.gc();
-                    if (arm == 0) {
-                        toolMs[r] = timeTool(tool, files);
-                        continue;
-                    }
-                    resetPeaks();
-                    long heapBefore = heapUsed();
-                    long t0 = System.nanoTime();
-                    Volume v = Volumes.read(path, source.options());
-                    tigerMs[r] = (System.nanoTime() - t0) / 1e6;
-                    peakHeap = Math.max(peakHeap, peakHeap() - heapBefore);
-                    voxelBytes = v.byteCount();
-                    scanMs[r] = timeScan(v);
-                }
-                ratios[r] = tigerMs[r] / toolMs[r];
-                allocMs[r] = timeAllocation(voxelBytes);
-                rounds = r + 1;
-            }
-            tigerMs = Arrays.copyOf(tigerMs, rounds);
-            toolMs = Arrays.copyOf(toolMs, rounds);
-            ratios = Arrays.copyOf(ratios, rounds);
-            allocMs = Arrays.copyOf(allocMs, rounds);
-            scanMs = Arrays.copyOf(scanMs, rounds);
-            Spread tiger = Spread.of(tigerMs), cat = Spread.of(toolMs), ratio = Spread.of(ratios);
-            double alloc = Spread.of(allocMs).median(), scan = Spread.of(scanMs).median();
+            Rounds m = measure(path, source, tool, files, quick);
+            Spread tiger = Spread.of(m.tigerMs()), cat = Spread.of(m.toolMs()), ratio = Spread.of(m.ratios());
+            double alloc = Spread.of(m.allocMs()).median(),
+                    scan = Spread.of(m.scanMs()).median();
+            int rounds = m.ratios().length;
+            long peakHeap = m.peakHeap(), voxelBytes = m.voxelBytes();
             double heapRatio = (double) peakHeap / voxelBytes;
             table.row(
                     name,
@@ -183,7 +148,7 @@ final class LoadStudy implements Study {
                     String.format(Locale.ROOT, "%.2fx", heapRatio));
         }
         report.heading(title());
-        report.paragraph("Each arm run " + warmUp
+        report.paragraph("Each arm run " + (quick ? WARM_UP_QUICK : WARM_UP_FULL)
                 + " time(s) to warm the page cache and the JIT, then timed in rounds of "
                 + "one run each, the order reversed every other round; medians with the interquartile range, and the "
                 + "median of the rounds' ratios. Load average " + loadBefore + " before, " + Machine.loadAverage()
@@ -192,11 +157,72 @@ final class LoadStudy implements Study {
                 + (hugePages() ? "on" : "off") + "; cat and zcat run without them, as a shell runs them.");
         report.paragraph("Peak heap: the growth of the heap pools' peak usage over the load (the voxels themselves "
                 + "live in one direct buffer, outside the heap; direct memory in use after the load: " + directBytes()
-                + " bytes; G1 counts its young generation by whole regions, so growth under one region reads 0). Fresh memory alone: the time to allocate (and so fault in and zero) a direct buffer of "
-                + "the voxel bytes, which every load pays and cat does not. Range scan alone: the stored range of "
-                + "the loaded voxels on one thread, which the load does file by file on its reading threads.");
+                + " bytes; G1 counts its young generation by whole regions, so growth under one region reads 0). "
+                + "Fresh memory alone: the time to allocate (and so fault in and zero) a direct buffer of the voxel "
+                + "bytes, which every load pays and cat does not. Range scan alone: the stored range of the loaded "
+                + "voxels on one thread, which the load does file by file on its reading threads.");
         if (!missing.isEmpty()) report.paragraph("Skipped (not in the shared datasets): " + String.join(", ", missing));
         report.csv("results.csv", table).table(table).summary(summary);
+    }
+
+    /**
+     * One dataset's timed rounds, each array one entry a round.
+     * @param peakHeap   the largest growth of the heap over a load
+     * @param voxelBytes the volume's bytes
+     */
+    private record Rounds(
+            double[] tigerMs,
+            double[] toolMs,
+            double[] ratios,
+            double[] allocMs,
+            double[] scanMs,
+            long peakHeap,
+            long voxelBytes) {}
+
+    /** Warms both arms, then times rounds of {@code tool} and the load until the budget has passed. */
+    private static Rounds measure(Path path, BenchDatasets.Source source, String tool, List<Path> files, boolean quick)
+            throws Exception {
+        for (int w = 0; w < (quick ? WARM_UP_QUICK : WARM_UP_FULL); w++) {
+            timeTool(tool, files);
+            Volumes.read(path, source.options());
+        }
+        double[] tigerMs = new double[MAX_ROUNDS],
+                toolMs = new double[MAX_ROUNDS],
+                allocMs = new double[MAX_ROUNDS],
+                scanMs = new double[MAX_ROUNDS];
+        long peakHeap = 0, voxelBytes = 0;
+        int minRounds = quick ? MIN_ROUNDS_QUICK : MIN_ROUNDS_FULL, rounds = 0;
+        double budgetMs = quick ? QUICK_BUDGET_MS : FULL_BUDGET_MS;
+        long start = System.nanoTime();
+        while (rounds < MAX_ROUNDS && (rounds < minRounds || (System.nanoTime() - start) / 1e6 < budgetMs)) {
+            for (int arm : RoundOrder.of(rounds, 2)) {
+                System.gc();
+                if (arm == 0) {
+                    toolMs[rounds] = timeTool(tool, files);
+                    continue;
+                }
+                resetPeaks();
+                long heapBefore = heapUsed();
+                long t0 = System.nanoTime();
+                Volume v = Volumes.read(path, source.options());
+                tigerMs[rounds] = (System.nanoTime() - t0) / 1e6;
+                peakHeap = Math.max(peakHeap, peakHeap() - heapBefore);
+                voxelBytes = v.byteCount();
+                scanMs[rounds] = timeScan(v);
+            }
+            allocMs[rounds] = timeAllocation(voxelBytes);
+            rounds++;
+        }
+        double[] ratios = new double[rounds];
+        for (int r = 0; r < rounds; r++) ratios[r] = tigerMs[r] / toolMs[r];
+        return new Rounds(
+                Arrays.copyOf(tigerMs, rounds),
+                Arrays.copyOf(toolMs, rounds),
+                ratios,
+                Arrays.copyOf(allocMs, rounds),
+                Arrays.copyOf(scanMs, rounds),
+                peakHeap,
+                voxelBytes);
     }
 
     /** The files a dataset reads: a folder's files, or a slice pattern's matches. */
