@@ -42,9 +42,11 @@ final class VtkPeerStudy implements Study {
     private static final double STEP = 0.5, REFERENCE_STEP = 1.0 / 16;
     /**
      * Tiger DVR's steps to choose from, finest first: 0.25 for a peer more accurate than Tiger DVR at the study's
-     * step, up to 4 for one much less accurate.
+     * step, up to 4 for one much less accurate; 0.6 and 0.67 between 0.5 and 0.75, where pre-integration's error
+     * crosses the fixed-point mapper's on the band TFs, so that a setting just over the bound at 0.75 need not fall
+     * back to 0.5 (0.67 takes 1.12 times 0.75's pieces, 0.5 1.5 times).
      */
-    private static final List<Double> LADDER = List.of(0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0);
+    private static final List<Double> LADDER = List.of(0.25, 0.5, 0.6, 0.67, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0);
 
     private static final String GPU = "gpu", FIXED = "fixed";
     /** The renderers of a round in their unreversed order: arm 0 is Tiger DVR, then the VTK mappers. */

@@ -14,8 +14,9 @@ import tiger.tf.TransferFunctionImage;
  * exact {@code e^(−κ·length)}, which converges as the square of the cell width; a piece of constant value is
  * exact. The GPU renderer uploads {@link #texels} and filters them as {@link #piece} does; immutable.
  * <p>
- * A piece of another length {@code Δ' = r·Δ} (the ray's {@code Δ' = L/n}, {@code r ∈ (0, 1]}) keeps the table's
- * colour {@code C/A} and takes the opacity {@code 1 − (1 − A)^r}: exact for a constant value, and otherwise
+ * A ray's pieces are of the table's {@code Δ} but its last, which ends at the exit point. A piece of another length
+ * {@code Δ' = r·Δ} (the last, {@code r ∈ (0, 1]}, or every piece of a ray whose sample count was clamped) keeps the
+ * table's colour {@code C/A} and takes the opacity {@code 1 − (1 − A)^r}: exact for a constant value, and otherwise
  * an approximation whose error {@code PreIntegrationTableTest} measures. A piece whose values all map to zero
  * opacity is exactly zero, as empty-space skipping requires ({@link #nodeBelow}, {@link #nodeAbove}).
  */
@@ -110,6 +111,23 @@ public final class PreIntegrationTable {
         table[at + 1] = g;
         table[at + 2] = b;
         table[at + 3] = 1 - transmittance;
+    }
+
+    /**
+     * Refuses a step so fine that a ray through {@code box} could need more pieces than the reference's bound
+     * ({@link ReferenceRenderer#MAX_SAMPLES_PER_RAY}): pre-integration's pieces are the table's {@code Δ} long, so their
+     * count cannot be clamped as the midpoint rule's is; the GPU takes the diagonal's pieces plus one as its bound.
+     * @param box the volume's box
+     * @param step the sampling step {@code s} in voxels
+     * @throws IllegalArgumentException naming the finest {@code --step} the volume allows
+     */
+    static void requireFewEnoughPieces(VolumeBox box, double step) {
+        double diagonal = 2 * box.halfSize().length() / box.referenceStep(); // in voxels
+        if (Math.ceil(diagonal / step) + 1 <= ReferenceRenderer.MAX_SAMPLES_PER_RAY) return;
+        double finest = Math.ceil(diagonal / (ReferenceRenderer.MAX_SAMPLES_PER_RAY - 1) * 1e4) / 1e4;
+        throw new IllegalArgumentException("pre-integration at --step " + step + " would cut a ray through this "
+                + "volume into more than " + ReferenceRenderer.MAX_SAMPLES_PER_RAY + " pieces: use --step " + finest
+                + " or more, or --classification midpoint");
     }
 
     /** {@return the nodes per value axis} */

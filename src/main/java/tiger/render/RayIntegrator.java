@@ -13,7 +13,8 @@ import tiger.tf.TransferFunctionImage;
  * sample at {@code t_in + (k + j)·Δ'}, classify,
  * correct opacity by {@code α' = 1 − (1 − α)^(Δ'/δ)}; or, pre-integrated ({@link Classification}), take each piece's
  * colour and opacity from a {@link PreIntegrationTable} of its own, in double, at the values sampled at the piece's two
- * ends ({@code j = 0}, {@code n + 1} samples), as the GPU does from the same table in float. The walk is written once: it hands the samples, in the order the
+ * ends ({@code j = 0}, {@code n + 1} samples), the pieces of the table's {@code Δ} but the last, which ends at
+ * {@code t_out}, as the GPU does from the same table in float. The walk is written once: it hands the samples, in the order the
  * scheme asks for, to the scheme's {@link Compositor} until that is done. The result is premultiplied colour and
  * opacity before the background, which the renderer adds. Immutable and safe to share between threads.
  */
@@ -38,6 +39,7 @@ final class RayIntegrator {
         this.tf1D = settings.transferFunction1D();
         this.tf2D = settings.transferFunction2D();
         this.maxGradient = settings.transferFunction2D() != null ? field.maxGradientMagnitude() : 0;
+        if (settings.isPreIntegrated()) PreIntegrationTable.requireFewEnoughPieces(box, settings.step());
         this.table = settings.isPreIntegrated() ? PreIntegrationTable.of(tf1D, settings.step()) : null;
     }
 
@@ -55,10 +57,11 @@ final class RayIntegrator {
             if (!(tEnd - segment.tIn() > box.grazingLength())) return Composite.EMPTY;
             segment = new VolumeBox.Segment(segment.tIn(), tEnd);
         }
-        int n = (int) Math.min(
-                Math.ceil(segment.length() / (settings.step() * box.referenceStep())),
-                ReferenceRenderer.MAX_SAMPLES_PER_RAY);
-        Samples samples = new Samples(ray, segment.tIn(), segment.length() / n, table != null ? 0 : j, n);
+        double spacing = settings.step() * box.referenceStep(), length = segment.length();
+        int n = (int) Math.min(Math.ceil(length / spacing), ReferenceRenderer.MAX_SAMPLES_PER_RAY);
+        Samples samples = table != null
+                ? new Samples(ray, segment.tIn(), spacing, 0, n, length)
+                : new Samples(ray, segment.tIn(), length / n, j, n, length);
         Compositor compositor = settings.mode().compositor(settings);
         boolean backwards = compositor.walksBackwards();
         int taken = 0;
@@ -70,20 +73,22 @@ final class RayIntegrator {
     }
 
     /**
-     * The {@code count} samples {@code t_in + (k + offset)·piece} of one clipped ray, {@code k} from the eye, with what
-     * the compositors read at them.
+     * The {@code count} samples {@code t_in + (k + offset)·piece} of one clipped ray of {@code length}, {@code k} from
+     * the eye, sample {@code count} (pre-integration's last end) at its exit point, with what the compositors read
+     * at them.
      */
     final class Samples {
         private final Ray ray;
-        private final double tIn, piece, offset, exponent;
+        private final double tIn, piece, offset, exponent, length;
         private final int count;
 
-        private Samples(Ray ray, double tIn, double piece, double offset, int count) {
+        private Samples(Ray ray, double tIn, double piece, double offset, int count, double length) {
             this.ray = ray;
             this.tIn = tIn;
             this.piece = piece;
             this.offset = offset;
             this.count = count;
+            this.length = length;
             this.exponent = piece / box.referenceStep();
         }
 
@@ -114,10 +119,13 @@ final class RayIntegrator {
 
         /**
          * The colour (straight) and opacity piece {@code k} adds: the midpoint sample's TF colour with its opacity
-         * corrected to {@code Δ'}, or, pre-integrated, the table's piece from sample {@code k} to {@code k + 1}.
+         * corrected to {@code Δ'}, or, pre-integrated, the table's piece from sample {@code k} to {@code k + 1}
+         * (the last one ending at the exit point).
          */
         Rgba piece(int k) {
-            if (table != null) return table.piece(value(k), value(k + 1), exponent / settings.step());
+            if (table != null) {
+                return table.piece(value(k), value(k + 1), k == count - 1 ? length / piece - k : 1);
+            }
             Rgba c = colour(k);
             return new Rgba(c.r(), c.g(), c.b(), correctedOpacity(c.a()));
         }
@@ -128,7 +136,7 @@ final class RayIntegrator {
         }
 
         private Vec3 world(double k) {
-            return ray.at(tIn + (k + offset) * piece);
+            return ray.at(tIn + (k >= count ? length : (k + offset) * piece)); // pre-integration's last end: t_out
         }
     }
 

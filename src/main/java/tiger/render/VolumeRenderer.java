@@ -205,7 +205,10 @@ public final class VolumeRenderer implements GLResource {
         boolean composite = !s.mode().isProjection();
         boolean leapInProjection =
                 projectionLeaps && s.skipEmptySpace() && s.mode().isExtremeProjection();
-        if (s.isPreIntegrated()) preIntegrationTable(s.transferFunction1D(), s.step());
+        if (s.isPreIntegrated()) {
+            PreIntegrationTable.requireFewEnoughPieces(box, s.step());
+            preIntegrationTable(s.transferFunction1D(), s.step());
+        }
         int occupancyUpdates = s.skipEmptySpace() && composite
                 ? updateOccupancy(gl, s, tf, range)
                 : leapInProjection ? updateLeapBounds(gl, s.mode(), range) : 0;
@@ -297,8 +300,8 @@ public final class VolumeRenderer implements GLResource {
                 preIntegrated.loadRgba(gl, table.size(), table.size(), TextureFormat.RGBA32F, table.texels());
                 uploadedTable = table;
             }
-            raycast.uniforms().setFloat("preIntegratedSize", table.size()).setFloat("preIntegratedStep", (float)
-                    table.step());
+            float size = table.size();
+            raycast.uniforms().setFloat("preIntegratedNodes", (size - 1) / size, 0.5f / size);
         }
         return new FrameAccount(
                 effect.render(gl),

@@ -40,6 +40,13 @@ struct Ray {
     float exponent;  // Delta' / delta, for opacity correction
     float offset;    // j: 0.5 (midpoint rule), the pixel's jitter, or 0 (pre-integration's ends)
     vec3 direction;  // direction in the box's frame, of unit length in the world (t is in world units)
+#ifdef PREINTEGRATED
+    // Pre-integration's pieces are of the table's Delta but the last, which ends at the exit point: end lies past
+    // it, where n whole pieces would end, and the exit point is sample endIndex, in (n - 1, n]; the last piece is
+    // lastRatio = endIndex - (n - 1) of Delta.
+    float endIndex;
+    float lastRatio;
+#endif
 };
 
 // Fills r for this pixel; false when the ray misses or only grazes what is kept of the box (the pixel shows the
@@ -53,6 +60,8 @@ bool setUpRay(out Ray r) {
     r.exponent = 1.0;
 #ifdef PREINTEGRATED
     r.offset = 0.0; // samples at the pieces' ends (raycast/classification/preintegrated.glsl)
+    r.endIndex = 0.0;
+    r.lastRatio = 1.0;
 #else
     r.offset = 0.5;
 #endif
@@ -105,6 +114,12 @@ bool setUpRay(out Ray r) {
     r.end = (origin + tOut * direction) / (2.0 * halfSize) + 0.5;
     r.n = int(clamp(ceil(len / sampleSpacing), 1.0, float(maxSamples))); // clamped in float: no int overflow
     r.exponent = len / float(r.n) / referenceStep;
+#ifdef PREINTEGRATED
+    // n is never clamped here: tiger.render.PreIntegrationTable.requireFewEnoughPieces refuses such a step
+    r.endIndex = len / sampleSpacing;
+    r.end = mix(r.start, r.end, float(r.n) / r.endIndex);
+    r.lastRatio = r.endIndex - float(r.n - 1);
+#endif
 #ifdef JITTER
     // the contract counts rows from the top; gl_FragCoord from the bottom
     uvec2 topDown = uvec2(uint(pixel.x), uint(int(viewportSize.y) - 1 - pixel.y));
@@ -115,5 +130,9 @@ bool setUpRay(out Ray r) {
 
 // Sample k (0-based from the eye) of the ray.
 vec3 samplePoint(Ray r, int k) {
+#ifdef PREINTEGRATED
+    return mix(r.start, r.end, min(float(k), r.endIndex) / float(r.n));
+#else
     return mix(r.start, r.end, (float(k) + r.offset) / float(r.n));
+#endif
 }

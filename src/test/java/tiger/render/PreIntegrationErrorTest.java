@@ -15,8 +15,8 @@ import tiger.volume.Volume;
  * ray inside the box, with the thesis's narrow high band, which the midpoint rule steps over. The errors are RMSE
  * in 1/255 over the unquantized images, so that 8-bit rounding (about 0.3/255 between two images) does not hide
  * them, and without early termination, whose last piece's overshoot differs from step to step. With a linear value
- * pre-integration is exact up to its table, so its error stays at the table's floor (measured 0.045/255 at step 2,
- * 0.051 at 1, 0.066 at 0.5, growing a little with the pieces that each add the table's error; bound 0.1/255) while
+ * pre-integration is exact up to its table, so its error stays at the table's floor (measured 0.048/255 at step 2,
+ * 0.054 at 1, 0.067 at 0.5, growing a little with the pieces that each add the table's error; bound 0.1/255) while
  * the midpoint rule's falls with the step (0.75/255 at step 2, 0.26 at 1, 0.059 at 0.5): below a quarter of it at
  * steps 2 and 1.
  * Where the value bends between samples (the Marschner–Lobb signal at step 2) the linear value is the larger

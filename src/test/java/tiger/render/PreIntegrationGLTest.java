@@ -51,6 +51,42 @@ class PreIntegrationGLTest {
     }
 
     /**
+     * A constant medium, where pre-integration and the midpoint rule are both exact: the GPU's pre-integrated image is
+     * the reference's midpoint image at the same step, to the ray caster's rounding (llvmpipe's bound). Its pieces are
+     * the table's {@code Δ} but each ray's last, which ends at the exit point; composited at full length, that piece
+     * would add up to a piece too many a ray (measured without the shortening: RMSE 4.0/255, max 15 at step 3).
+     */
+    @Test
+    void aConstantMediumIsExactUpToTheExitPoint() throws Exception {
+        Volume cube = SyntheticVolumes.constant(32, 32, 32, 0);
+        ReferenceRenderer reference = new ReferenceRenderer(cube);
+        TransferFunctionImage medium = TestTransferFunctions.constant(1, 0.8f, 0.5f, 0.02f);
+        StringBuilder report = new StringBuilder();
+        WithRenderer.call(cube, (gl, renderer) -> {
+            for (CompositingMode mode :
+                    new CompositingMode[] {CompositingMode.FRONT_TO_BACK, CompositingMode.BACK_TO_FRONT}) {
+                for (double step : new double[] {3, 1.5}) {
+                    RenderSettings s =
+                            settings(medium, step).mode(mode).ertThreshold(1).build();
+                    renderer.render(gl, s);
+                    RenderSettings midpoint = s.toBuilder()
+                            .classification(Classification.MIDPOINT)
+                            .build();
+                    String label = "constant medium, preintegrated " + mode.cliName() + " step " + step;
+                    ImageDifference d = ImageEvidence.assertMatchesReference(
+                            label,
+                            renderer.image(gl),
+                            reference.render(midpoint).toImage(),
+                            IllConditionedRays.mask(cube, s));
+                    report.append(label).append(": ").append(d).append('\n');
+                }
+            }
+            return null;
+        });
+        System.out.print(report);
+    }
+
+    /**
      * Distance from the centre: the high band lies in the box's eight corners, which make the occupied box the whole
      * box, and leaves the blocks between them empty, so pieces leap; the picture is the one without leaps, bit for bit, in both walking directions and at a step that crosses
      * a block in a few pieces.

@@ -1,6 +1,7 @@
 package tiger.render;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Random;
@@ -8,6 +9,8 @@ import org.junit.jupiter.api.Test;
 import tiger.math.Rgba;
 import tiger.tf.TransferFunctionImage;
 import tiger.tf.TransferFunctionPresets;
+import tiger.volume.SyntheticVolumes;
+import tiger.volume.Volume;
 
 /** The pre-integration table against closed forms, against itself at finer resolution, and its exact zeros. */
 class PreIntegrationTableTest {
@@ -141,5 +144,24 @@ class PreIntegrationTableTest {
             assertEquals(new Rgba(0, 0, 0, 0), t.piece(f, b, random.nextDouble()));
         }
         assertTrue(t.piece(0, 0.9, 1).a() > 0, "a piece across the band is not clear");
+    }
+
+    /**
+     * Pre-integration's pieces are the table's {@code Δ} long, so their count cannot be clamped: a step that could cut
+     * a ray into more than the reference's 65 000 pieces is refused, by the reference as by the GPU, naming the finest
+     * step the volume allows (a 64³ cube's diagonal is 110.9 voxels: 0.0018).
+     */
+    @Test
+    void aStepTooFineForTheBoundOnPiecesIsRefusedNamingTheFinestOne() {
+        Volume cube = SyntheticVolumes.constant(64, 64, 64, 0);
+        RenderSettings tooFine = RenderSettings.builder(2, 2)
+                .transferFunction1D(BAND)
+                .step(0.001)
+                .classification(Classification.PREINTEGRATED)
+                .build();
+        IllegalArgumentException e =
+                assertThrows(IllegalArgumentException.class, () -> new ReferenceRenderer(cube).render(tooFine));
+        assertTrue(e.getMessage().contains("use --step 0.0018 or more, or --classification midpoint"), e.getMessage());
+        PreIntegrationTable.requireFewEnoughPieces(VolumeBox.of(cube), 0.0018);
     }
 }
