@@ -14,9 +14,9 @@ import tiger.tf.TransferFunctionImage;
  * exact {@code e^(−κ·length)}, which converges as the square of the cell width; a piece of constant value is
  * exact. The GPU renderer uploads {@link #texels} and filters them as {@link #piece} does; immutable.
  * <p>
- * A ray's pieces are of the table's {@code Δ} but its last, which ends at the exit point. A piece of another length
- * {@code Δ' = r·Δ} (the last, {@code r ∈ (0, 1]}, or every piece of a ray whose sample count was clamped) keeps the
- * table's colour {@code C/A} and takes the opacity {@code 1 − (1 − A)^r}: exact for a constant value, and otherwise
+ * A ray's pieces are of the table's {@code Δ} but its last, which ends at the exit point: that piece, of
+ * {@code Δ' = r·Δ} with {@code r ∈ (0, 1]}, keeps the table's colour {@code C/A} and takes the opacity
+ * {@code 1 − (1 − A)^r}: exact for a constant value, and otherwise
  * an approximation whose error {@code PreIntegrationTableTest} measures. A piece whose values all map to zero
  * opacity is exactly zero, as empty-space skipping requires ({@link #nodeBelow}, {@link #nodeAbove}).
  */

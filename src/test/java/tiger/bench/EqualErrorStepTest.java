@@ -74,6 +74,21 @@ class EqualErrorStepTest {
         assertEquals(pre(0.75), setting(ladder, 0.30, 4), "only the pre-integrated 0.75 and the finest are");
     }
 
+    /**
+     * The peer study's CThead TF 3 before the ladder had steps between 0.5 and 0.75: pre-integration at 0.75 just
+     * over the fixed-point mapper's 0.46 (27) sent the choice back to the midpoint rule at 0.5; a step of 0.67 within
+     * it is the cheaper choice, and 0.6 only where 0.67 is over too.
+     */
+    @Test
+    void aStepBetweenTheCoarserOneJustOverTheBoundAndTheFinerOneIsTaken() {
+        Map<Setting, ImageError> ladder = ladder();
+        ladder.put(pre(0.75), new ImageError(0.47, 31));
+        ladder.put(pre(0.67), new ImageError(0.41, 26));
+        ladder.put(pre(0.6), new ImageError(0.38, 24));
+        assertEquals(pre(0.67), setting(ladder, 0.46, 27));
+        assertEquals(pre(0.6), setting(ladder, 0.40, 25));
+    }
+
     @Test
     void noneWhenEveryStepIsLessAccurateThanThePeer() {
         assertTrue(EqualErrorStep.cheapestWithin(ladder(), new ImageError(0.19, 99))
