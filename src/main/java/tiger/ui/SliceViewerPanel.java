@@ -2,14 +2,11 @@ package tiger.ui;
 
 import com.jogamp.opengl.GL3ES3;
 import java.awt.BorderLayout;
-import java.awt.Component;
 import java.awt.FlowLayout;
 import java.util.List;
-import javax.swing.DefaultListCellRenderer;
 import javax.swing.JComboBox;
 import javax.swing.JLabel;
 import javax.swing.JLayer;
-import javax.swing.JList;
 import javax.swing.JPanel;
 import tiger.core.Framebuffer;
 import tiger.core.GLScene;
@@ -53,16 +50,7 @@ public final class SliceViewerPanel extends JPanel {
         JPanel controls = new JPanel(new FlowLayout(FlowLayout.LEFT));
         controls.add(new JLabel("Axis"));
         axis.setName("sliceAxis");
-        axis.setRenderer(new DefaultListCellRenderer() {
-            private static final long serialVersionUID = 1L;
-
-            @Override
-            public Component getListCellRendererComponent(
-                    JList<?> list, Object value, int index, boolean selected, boolean focus) {
-                String label = value instanceof SliceAxis a ? axisLabel(a) : String.valueOf(value);
-                return super.getListCellRendererComponent(list, label, index, selected, focus);
-            }
-        });
+        axis.setRenderer(new LabelRenderer<>(SliceAxis.class, this::axisLabel));
         controls.add(axis);
         controls.add(new JLabel("Slice"));
         position.setFractionDigits(1);

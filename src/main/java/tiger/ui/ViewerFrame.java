@@ -200,16 +200,7 @@ public final class ViewerFrame extends JFrame {
         p.setLayout(new BoxLayout(p, BoxLayout.Y_AXIS));
         p.setBorder(BorderFactory.createEmptyBorder(6, 6, 6, 6));
         mode.setName("mode");
-        mode.setRenderer(new javax.swing.DefaultListCellRenderer() {
-            private static final long serialVersionUID = 1L;
-
-            @Override
-            public Component getListCellRendererComponent(
-                    javax.swing.JList<?> list, Object value, int index, boolean selected, boolean focus) {
-                String label = value instanceof CompositingMode m ? m.label() : String.valueOf(value);
-                return super.getListCellRendererComponent(list, label, index, selected, focus);
-            }
-        });
+        mode.setRenderer(new LabelRenderer<>(CompositingMode.class, CompositingMode::label));
         step.setFractionDigits(3);
         step.setToolTipText("sampling step in voxels");
         ert.setFractionDigits(2);
@@ -217,16 +208,9 @@ public final class ViewerFrame extends JFrame {
         p.add(row("Scheme", mode));
         p.add(row("Step (voxels)", step));
         p.add(row("Early termination", ert));
-        gradient.setRenderer(new javax.swing.DefaultListCellRenderer() {
-            private static final long serialVersionUID = 1L;
-
-            @Override
-            public Component getListCellRendererComponent(
-                    javax.swing.JList<?> list, Object value, int index, boolean selected, boolean focus) {
-                String label = value == GradientSource.PRECOMPUTED ? "precomputed (CPU)" : "on the fly (shader)";
-                return super.getListCellRendererComponent(list, label, index, selected, focus);
-            }
-        });
+        gradient.setRenderer(new LabelRenderer<>(
+                GradientSource.class,
+                g -> g == GradientSource.PRECOMPUTED ? "precomputed (CPU)" : "on the fly (shader)"));
         gradient.setToolTipText("where a 2D transfer function's gradient magnitude comes from");
         p.add(row("Gradient", gradient));
         JPanel checks = new JPanel();
