@@ -24,6 +24,7 @@ import javax.swing.JTabbedPane;
 import javax.swing.SwingUtilities;
 import javax.swing.TransferHandler;
 import tiger.render.BrickedVolume;
+import tiger.render.Classification;
 import tiger.render.CompositingMode;
 import tiger.render.GradientSource;
 import tiger.render.OutOfCoreStore;
@@ -65,6 +66,7 @@ public final class ViewerFrame extends JFrame {
     private final JCheckBox shaded = new JCheckBox("Shading", true);
     private final JCheckBox progressive = new JCheckBox("Progressive", true);
     private final JComboBox<GradientSource> gradient = new JComboBox<>(GradientSource.values());
+    private final ClassificationChooser classification = new ClassificationChooser(this::applySettings);
     private final CropClipPanel cuts = new CropClipPanel();
     private final IsoSurfacePanel isos = new IsoSurfacePanel();
     private final OrientationOverlay orientation = new OrientationOverlay();
@@ -207,6 +209,7 @@ public final class ViewerFrame extends JFrame {
         ert.setToolTipText("front-to-back stops at this accumulated opacity; 1 disables early termination");
         p.add(row("Scheme", mode));
         p.add(row("Step (voxels)", step));
+        p.add(row("Classification", classification));
         p.add(row("Early termination", ert));
         gradient.setRenderer(new LabelRenderer<>(
                 GradientSource.class,
@@ -291,7 +294,8 @@ public final class ViewerFrame extends JFrame {
                 .gradientSource(g)
                 .shading(shaded.isSelected() ? Shading.DEFAULT : null)
                 .clipping(cuts.clipping(view.camera()))
-                .isoSurfaces(isos.isoSurfaces());
+                .isoSurfaces(isos.isoSurfaces())
+                .classification(Classification.MIDPOINT); // the chooser decides below, from the other settings
         TransferFunctionImage table = tf.bake(TransferFunction.DEFAULT_RESOLUTION);
         if (!tf.usesGradient()) {
             b.transferFunction1D(table);
@@ -300,6 +304,7 @@ public final class ViewerFrame extends JFrame {
         } else {
             b.transferFunction2D(table);
         }
+        b.classification(classification.choose(b.build()));
         if (b.build().needsGradient() && g == GradientSource.PRECOMPUTED && gradients == null) {
             computeGradients();
             b.gradientSource(GradientSource.SHADER); // until the precomputed ones arrive

@@ -1,17 +1,20 @@
 package tiger.ui;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.Component;
 import java.awt.image.BufferedImage;
 import java.io.File;
+import java.util.List;
 import javax.imageio.ImageIO;
 import javax.swing.AbstractButton;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
+import tiger.render.Classification;
 import tiger.render.CompositingMode;
 import tiger.render.HeadlessRenderer;
 import tiger.render.ImageDifference;
@@ -233,6 +236,76 @@ class ViewerUiTest {
             SwingUtilities.invokeAndWait(isoRemove::doClick);
             assertEquals(1, v.watcher.awaitFinal().settings().isoSurfaces().size(), "and removed again");
         }
+    }
+
+    /**
+     * The classification chooser (issue 13). Shading is on when the viewer opens, so the chooser is disabled and says
+     * why; with shading off, pre-integrated shows the one-shot render of its settings exactly (max 0/255, as the other
+     * viewer tests: same code and driver), a picture unlike the midpoint rule's, and midpoint shows the first picture
+     * again, bit for bit. Shading, jitter, a projection or a 2D TF turns it off with its reason and renders the
+     * midpoint rule, never an error; back where it applies, the pick renders again.
+     */
+    @Test
+    void theClassificationChooserPreIntegratesWhereItApplies() throws Exception {
+        try (Viewer v = new Viewer()) {
+            ClassificationChooser chooser = v.named(ClassificationChooser.class, "classification");
+            BufferedImage shadedMidpoint = v.after(() -> {});
+            assertDisabled(v, chooser, "Shading");
+            AbstractButton shading = v.named(AbstractButton.class, "shading");
+            BufferedImage midpoint = v.after(shading::doClick);
+            assertTrue(FrameWatcher.onEdt(chooser::isEnabled), "unshaded front-to-back with a 1D TF");
+            SwingUtilities.invokeAndWait(() -> chooser.setSelectedItem(Classification.PREINTEGRATED));
+            ViewFrame pre = v.watcher.awaitFinal();
+            assertEquals(Classification.PREINTEGRATED, pre.settings().classification());
+            try (HeadlessRenderer oneShot = HeadlessRenderer.open(pre.volume())) {
+                assertEquals(
+                        0,
+                        ImageDifference.of(oneShot.image(pre.settings()), pre.image())
+                                .max(),
+                        "the one-shot render of the pre-integrated settings");
+            }
+            assertTrue(differ(midpoint, pre.image()), "pre-integration changes the picture");
+            BufferedImage back = v.after(() -> chooser.setSelectedItem(Classification.MIDPOINT));
+            assertEquals(0, ImageDifference.of(midpoint, back).max(), "midpoint, pre-integrated, midpoint");
+            v.after(() -> chooser.setSelectedItem(Classification.PREINTEGRATED));
+            BufferedImage shaded = v.after(shading::doClick);
+            assertDisabled(v, chooser, "Shading");
+            assertEquals(0, ImageDifference.of(shadedMidpoint, shaded).max(), "shaded, the midpoint rule's picture");
+            assertPick(v, pre.image(), v.after(shading::doClick));
+            AbstractButton jitter = v.named(AbstractButton.class, "jitter");
+            v.after(jitter::doClick);
+            assertDisabled(v, chooser, "Jitter");
+            assertPick(v, pre.image(), v.after(jitter::doClick));
+            v.after(() -> v.frame.modeChooser().setSelectedItem(CompositingMode.MIP));
+            assertDisabled(v, chooser, CompositingMode.MIP.label());
+            assertPick(
+                    v,
+                    pre.image(),
+                    v.after(() -> v.frame.modeChooser().setSelectedItem(CompositingMode.FRONT_TO_BACK)));
+            v.after(() -> v.frame.editor().getModel().setValue(TransferFunctionPresets.gradientBoundaries()));
+            assertDisabled(v, chooser, "gradient");
+            assertPick(
+                    v,
+                    pre.image(),
+                    v.after(() -> v.frame.editor().getModel().setValue(TransferFunctionPresets.middleBand())));
+            assertEquals(List.of(), v.watcher.errors, "no frame refused");
+        }
+    }
+
+    /** Back where pre-integration applies, the user's pick renders again: the first pre-integrated picture. */
+    private static void assertPick(Viewer v, BufferedImage preIntegrated, BufferedImage shown) throws Exception {
+        assertEquals(
+                Classification.PREINTEGRATED, v.watcher.awaitFinal().settings().classification());
+        assertEquals(0, ImageDifference.of(preIntegrated, shown).max(), "the pick renders again");
+    }
+
+    /** The chooser is disabled with a tooltip naming {@code reason}, and the frame on screen is the midpoint rule's. */
+    private static void assertDisabled(Viewer v, ClassificationChooser chooser, String reason) throws Exception {
+        assertFalse(FrameWatcher.onEdt(chooser::isEnabled), reason + " allows no pre-integration");
+        String tip = FrameWatcher.onEdt(chooser::getToolTipText);
+        assertTrue(tip.contains(reason), "the tooltip says why: " + tip);
+        assertEquals(Classification.MIDPOINT, FrameWatcher.onEdt(chooser::getSelectedItem), "it shows what renders");
+        assertEquals(Classification.MIDPOINT, v.watcher.awaitFinal().settings().classification());
     }
 
     private static boolean nonBlank(BufferedImage img) {
