@@ -24,6 +24,7 @@ import javax.swing.JTabbedPane;
 import javax.swing.SwingUtilities;
 import javax.swing.TransferHandler;
 import tiger.render.BrickedVolume;
+import tiger.render.Classification;
 import tiger.render.CompositingMode;
 import tiger.render.GradientSource;
 import tiger.render.OutOfCoreStore;
@@ -65,6 +66,7 @@ public final class ViewerFrame extends JFrame {
     private final JCheckBox shaded = new JCheckBox("Shading", true);
     private final JCheckBox progressive = new JCheckBox("Progressive", true);
     private final JComboBox<GradientSource> gradient = new JComboBox<>(GradientSource.values());
+    private final ClassificationChooser classification = new ClassificationChooser(this::applySettings);
     private final CropClipPanel cuts = new CropClipPanel();
     private final IsoSurfacePanel isos = new IsoSurfacePanel();
     private final OrientationOverlay orientation = new OrientationOverlay();
@@ -200,33 +202,18 @@ public final class ViewerFrame extends JFrame {
         p.setLayout(new BoxLayout(p, BoxLayout.Y_AXIS));
         p.setBorder(BorderFactory.createEmptyBorder(6, 6, 6, 6));
         mode.setName("mode");
-        mode.setRenderer(new javax.swing.DefaultListCellRenderer() {
-            private static final long serialVersionUID = 1L;
-
-            @Override
-            public Component getListCellRendererComponent(
-                    javax.swing.JList<?> list, Object value, int index, boolean selected, boolean focus) {
-                String label = value instanceof CompositingMode m ? m.label() : String.valueOf(value);
-                return super.getListCellRendererComponent(list, label, index, selected, focus);
-            }
-        });
+        mode.setRenderer(new LabelRenderer<>(CompositingMode.class, CompositingMode::label));
         step.setFractionDigits(3);
         step.setToolTipText("sampling step in voxels");
         ert.setFractionDigits(2);
         ert.setToolTipText("front-to-back stops at this accumulated opacity; 1 disables early termination");
         p.add(row("Scheme", mode));
         p.add(row("Step (voxels)", step));
+        p.add(row("Classification", classification));
         p.add(row("Early termination", ert));
-        gradient.setRenderer(new javax.swing.DefaultListCellRenderer() {
-            private static final long serialVersionUID = 1L;
-
-            @Override
-            public Component getListCellRendererComponent(
-                    javax.swing.JList<?> list, Object value, int index, boolean selected, boolean focus) {
-                String label = value == GradientSource.PRECOMPUTED ? "precomputed (CPU)" : "on the fly (shader)";
-                return super.getListCellRendererComponent(list, label, index, selected, focus);
-            }
-        });
+        gradient.setRenderer(new LabelRenderer<>(
+                GradientSource.class,
+                g -> g == GradientSource.PRECOMPUTED ? "precomputed (CPU)" : "on the fly (shader)"));
         gradient.setToolTipText("where a 2D transfer function's gradient magnitude comes from");
         p.add(row("Gradient", gradient));
         JPanel checks = new JPanel();
@@ -307,7 +294,8 @@ public final class ViewerFrame extends JFrame {
                 .gradientSource(g)
                 .shading(shaded.isSelected() ? Shading.DEFAULT : null)
                 .clipping(cuts.clipping(view.camera()))
-                .isoSurfaces(isos.isoSurfaces());
+                .isoSurfaces(isos.isoSurfaces())
+                .classification(Classification.MIDPOINT); // the chooser decides below, from the other settings
         TransferFunctionImage table = tf.bake(TransferFunction.DEFAULT_RESOLUTION);
         if (!tf.usesGradient()) {
             b.transferFunction1D(table);
@@ -316,6 +304,7 @@ public final class ViewerFrame extends JFrame {
         } else {
             b.transferFunction2D(table);
         }
+        b.classification(classification.choose(b.build()));
         if (b.build().needsGradient() && g == GradientSource.PRECOMPUTED && gradients == null) {
             computeGradients();
             b.gradientSource(GradientSource.SHADER); // until the precomputed ones arrive
