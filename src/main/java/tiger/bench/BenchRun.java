@@ -6,20 +6,23 @@ import tiger.core.OffscreenContext;
 
 /**
  * What the studies of one run share: the offscreen GL context and its frame clock, the profile (quick or full),
- * the datasets, and a log line helper that stamps the time since the run began.
+ * the datasets, the large study's store and budgets, and a log line helper that stamps the time since the run began.
  */
 public final class BenchRun {
     private final OffscreenContext context;
     private final FrameClock clock;
     private final RunProfile profile;
     private final BenchDatasets datasets;
+    private final LargeStore large;
     private final long start = System.nanoTime();
 
-    public BenchRun(OffscreenContext context, FrameClock clock, RunProfile profile, BenchDatasets datasets) {
+    public BenchRun(
+            OffscreenContext context, FrameClock clock, RunProfile profile, BenchDatasets datasets, LargeStore large) {
         this.context = context;
         this.clock = clock;
         this.profile = profile;
         this.datasets = datasets;
+        this.large = large;
     }
 
     /** Runs {@code work} on the GL thread (see {@link OffscreenContext#call}). */
@@ -33,6 +36,11 @@ public final class BenchRun {
 
     public BenchDatasets datasets() {
         return datasets;
+    }
+
+    /** The store and budgets of the large-volume study ({@code --store}, {@code --host-budget}, {@code --gpu-budget}). */
+    public LargeStore large() {
+        return large;
     }
 
     public FrameClock clock() {

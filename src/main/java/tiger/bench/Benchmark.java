@@ -15,7 +15,7 @@ import tiger.core.OffscreenContext;
  * run could not start (no GL context, results folder not writable).
  */
 public final class Benchmark {
-    /** Every study, in the order a run without {@code --study} runs them. */
+    /** Every study, in the order a run without {@code --study} runs those it runs by default. */
     static final List<Study> STUDIES = List.of(
             new SchemeStudy(),
             new ErrorStudy(),
@@ -23,7 +23,8 @@ public final class Benchmark {
             new SkippingStudy(),
             new LoadStudy(),
             new VtkPeerStudy(),
-            new InteractionStudy());
+            new InteractionStudy(),
+            new LargeStudy());
 
     private Benchmark() {}
 
@@ -53,7 +54,8 @@ public final class Benchmark {
                         "results",
                         "bench-" + LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss")));
         try {
-            return measure(options.quick() ? RunProfile.quickRun() : RunProfile.fullRun(), studies, out);
+            return measure(
+                    options.quick() ? RunProfile.quickRun() : RunProfile.fullRun(), studies, out, options.large());
         } catch (Exception e) {
             System.err.println("bench: could not run: " + e);
             e.printStackTrace();
@@ -67,7 +69,7 @@ public final class Benchmark {
     }
 
     private static List<Study> select(List<String> names) {
-        if (names.isEmpty()) return STUDIES;
+        if (names.isEmpty()) return STUDIES.stream().filter(Study::byDefault).toList();
         List<Study> chosen = new ArrayList<>();
         for (String name : names) {
             chosen.add(STUDIES.stream()
@@ -78,14 +80,14 @@ public final class Benchmark {
         return chosen;
     }
 
-    private static int measure(RunProfile profile, List<Study> studies, Path out) throws Exception {
+    private static int measure(RunProfile profile, List<Study> studies, Path out, LargeStore large) throws Exception {
         Files.createDirectories(out);
         String loadBefore = Machine.loadAverage();
         long start = System.nanoTime();
         try (OffscreenContext context = OffscreenContext.create()) {
             FrameClock clock = context.call(FrameClock::detect);
             Machine machine = Machine.detect(context.info());
-            BenchRun run = new BenchRun(context, clock, profile, BenchDatasets.shared());
+            BenchRun run = new BenchRun(context, clock, profile, BenchDatasets.shared(), large);
             run.log("bench: " + machine.gl() + "; " + machine.cpu() + ", " + machine.cores() + " cores; load "
                     + loadBefore);
             run.log("bench: " + profile.describe() + "; frame time by " + clock.describe() + "; results in " + out);

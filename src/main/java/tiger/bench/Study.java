@@ -14,4 +14,9 @@ public interface Study {
     String title();
 
     void run(BenchRun run, StudyReport report) throws Exception;
+
+    /** Whether a run without {@code --study} includes it; a study that needs data made by hand says no. */
+    default boolean byDefault() {
+        return true;
+    }
 }

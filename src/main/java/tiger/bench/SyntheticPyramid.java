@@ -9,6 +9,7 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ForkJoinPool;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.stream.IntStream;
+import tiger.volume.ValueRange;
 import tiger.volume.VolumeException;
 import tiger.volume.VoxelType;
 import tiger.volume.brick.BrickSource;
@@ -26,11 +27,18 @@ import tiger.volume.zarr.OmeZarrWriter;
  * its background varying slowly, holding cells on a jittered 40-voxel lattice (three in four places), each a
  * bright membrane around a dimmer cytoplasm and a bright nucleus, with 5 bits of noise over the tissue. Level 0 is
  * {@link #value}; each further level is the halving of the one before ({@link HalvedLevels#readHalved}, the rule of
- * {@code ./tiger convert}), read back from the chunks just written, down to a largest side of 64.
+ * {@code ./tiger convert}), read back from the chunks just written, down to a largest side of 64. The metadata states
+ * the values' range ({@link #VALUE_RANGE}) as omero's window.
  */
 public final class SyntheticPyramid {
     /** The size of the benchmark's volume. */
     public static final int[] FULL_SIZE = {4096, 4096, 2048};
+
+    /**
+     * The stored values' range, known from {@link #value}: 0 outside the tissue, at most a nucleus's 2600 + 255 with
+     * 31 of noise. Written as the store's omero window, so a streamed render needs no range.
+     */
+    public static final ValueRange VALUE_RANGE = new ValueRange(0, 2600 + 255 + 31);
 
     private static final int CELL = 40;
 
@@ -111,7 +119,7 @@ public final class SyntheticPyramid {
         long start = System.nanoTime();
         List<OmeZarrWriter.Level> levels =
                 OmeZarrWriter.levels(new OmeZarrWriter.Level(size[0], size[1], size[2], 1, 1, 1));
-        OmeZarrWriter.writeMetadata(out, levels, VoxelType.UINT16, 1, 0);
+        OmeZarrWriter.writeMetadata(out, levels, VoxelType.UINT16, 1, 0, VALUE_RANGE);
         BrickSource written = OmeZarrBrickSource.open(new LocalStore(out));
         AtomicLong chunks = new AtomicLong(), omitted = new AtomicLong(), stored = new AtomicLong();
         long voxels = 0;

@@ -8,7 +8,6 @@ import tiger.render.BrickedVolume;
 import tiger.render.GradientSource;
 import tiger.render.HeadlessRenderer;
 import tiger.render.RenderSettings;
-import tiger.render.VolumeBox;
 import tiger.volume.StoredRange;
 import tiger.volume.ValueRange;
 import tiger.volume.VolumeException;
@@ -16,7 +15,6 @@ import tiger.volume.brick.BrickCache;
 import tiger.volume.brick.BrickLayout;
 import tiger.volume.brick.CachedBrickFeed;
 import tiger.volume.brick.OmeZarrBrickSource;
-import tiger.volume.zarr.OmeZarr;
 
 /**
  * {@code ./tiger render --stream}: an OME-Zarr store rendered out of core, with no volume in memory. Its bricks come
@@ -31,9 +29,7 @@ final class StreamedRender {
     private static final int MAX_FRAMES = 10_000;
 
     private static final long TIMEOUT_S = 300;
-    /** The brick data one frame uploads, and the host cache's loader threads. */
-    private static final long FRAME_BYTES = 64L << 20;
-
+    /** The host cache's loader threads. */
     private static final int LOADERS = 2;
 
     /** What was rendered: the timed frames, the resting image and its samples. */
@@ -62,18 +58,8 @@ final class StreamedRender {
             VolumeArgs volume, RenderSettings s, int frames, long hostBudget, long gpuBudget, JsonObject json)
             throws VolumeException {
         OmeZarrBrickSource source = OmeZarrBrickSource.open(volume.store());
-        OmeZarr image = source.image();
         ValueRange range = valueRange(source, s, json);
-        int[] n = source.dimensions(0);
-        double[] spacing = image.level(0).scale();
-        BrickedVolume bricks = new BrickedVolume(
-                source,
-                VolumeBox.of(n[0], n[1], n[2], spacing[0], spacing[1], spacing[2]),
-                image.slope(),
-                image.intercept(),
-                range,
-                BrickLayout.DEFAULT_PAYLOAD,
-                gpuBudget);
+        BrickedVolume bricks = BrickedVolume.of(source, range, BrickLayout.DEFAULT_PAYLOAD, gpuBudget);
         long brickBytes = bricks.layout().slotTexels() * source.type().bytes();
         if (hostBudget < brickBytes) {
             throw new UsageException(String.format(
@@ -85,7 +71,7 @@ final class StreamedRender {
         }
         long t0 = System.nanoTime();
         try (CachedBrickFeed feed = new CachedBrickFeed(source, bricks.layout(), hostBudget, LOADERS);
-                HeadlessRenderer gpu = HeadlessRenderer.stream(bricks, feed, FRAME_BYTES)) {
+                HeadlessRenderer gpu = HeadlessRenderer.stream(bricks, feed, BrickedVolume.DEFAULT_FRAME_BYTES)) {
             HeadlessRenderer.Settling settled = gpu.settle(s, MAX_FRAMES, TIMEOUT_S * 1_000_000_000L);
             if (settled.pending() > 0) {
                 throw new VolumeException(

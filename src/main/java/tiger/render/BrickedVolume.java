@@ -25,6 +25,7 @@ import tiger.volume.brick.BrickFeed;
 import tiger.volume.brick.BrickKey;
 import tiger.volume.brick.BrickLayout;
 import tiger.volume.brick.BrickSource;
+import tiger.volume.brick.OmeZarrBrickSource;
 import tiger.volume.brick.SynchronousBrickFeed;
 import tiger.volume.brick.VolumeBrickSource;
 
@@ -43,6 +44,8 @@ import tiger.volume.brick.VolumeBrickSource;
 public final class BrickedVolume implements SampledVolume {
     /** The GPU memory the bricks may take unless told otherwise: 1 GiB. */
     public static final long DEFAULT_GPU_BUDGET_BYTES = 1L << 30;
+    /** The brick data a streamed frame uploads unless told otherwise: 64 MiB. */
+    public static final long DEFAULT_FRAME_BYTES = 64L << 20;
     /** The most levels the shader reads ({@code MAX_LEVELS} of raycast/bricked.glsl). */
     static final int MAX_LEVELS = 16;
 
@@ -140,6 +143,27 @@ public final class BrickedVolume implements SampledVolume {
             int payload,
             long gpuBudgetBytes) {
         this(null, source, box, valueRange, rescaleSlope(source, slope), intercept, payload, gpuBudgetBytes);
+    }
+
+    /**
+     * {@return the bricks of an OME-Zarr store out of core, from its metadata: level 0's grid and scale for the box,
+     * its {@code tiger-rescale}, and {@code valueRange} (its omero window, say)}
+     * @param store the store's levels
+     * @param valueRange the range of the physical values, the default normalization
+     * @param payload the bricks' payload {@code P} ({@link BrickLayout#DEFAULT_PAYLOAD})
+     * @param gpuBudgetBytes the texture memory the bricks may take
+     */
+    public static BrickedVolume of(OmeZarrBrickSource store, ValueRange valueRange, int payload, long gpuBudgetBytes) {
+        int[] n = store.dimensions(0);
+        double[] spacing = store.image().level(0).scale();
+        return new BrickedVolume(
+                store,
+                VolumeBox.of(n[0], n[1], n[2], spacing[0], spacing[1], spacing[2]),
+                store.image().slope(),
+                store.image().intercept(),
+                valueRange,
+                payload,
+                gpuBudgetBytes);
     }
 
     private static double rescaleSlope(BrickSource source, double slope) {
@@ -371,6 +395,11 @@ public final class BrickedVolume implements SampledVolume {
     /** {@return the bricks resident now} */
     public int residentCount() {
         return residency != null ? residency.residentCount() : finest < 0 ? 0 : layout.brickCount(finest);
+    }
+
+    /** {@return the atlas's slots: the bricks the GPU budget holds at once} */
+    public int slots() {
+        return atlas.capacity();
     }
 
     /** {@return the finest level the shader samples, -1 before an upload} */

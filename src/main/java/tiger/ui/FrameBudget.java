@@ -11,11 +11,11 @@ import tiger.render.RenderSettings;
  * frame costs far more per pixel than a large one (CThead, 80² of a 640² view: 70–140 ms at twice the step, 18–30
  * ms at 8 times, on a loaded machine), which is why the step may grow 8-fold, and why final frames have a model of
  * their own: the rays of their bands of rows ({@link #tileRows}), whose cost also says whether a refining stage pays.
- * Render thread only.
+ * Render thread only; public so that a benchmark renders the view's frames without the view.
  */
-final class FrameBudget {
+public final class FrameBudget {
     /** The default budget on the CPU rasterizer: 20 frames per second. */
-    static final double DEFAULT_MS = 50;
+    public static final double DEFAULT_MS = 50;
 
     static final double MIN_SCALE = 1 / 8.0;
     static final double MAX_STEP_FACTOR = 8;
@@ -37,7 +37,12 @@ final class FrameBudget {
     private double msPerUnit = Double.NaN;
     private double finalMsPerUnit = Double.NaN; // the final frames' rays alone, measured band by band
 
-    FrameBudget(double budgetMs) {
+    /**
+     * A budget of {@code budgetMs} per frame, with nothing measured yet.
+     * @param budgetMs the milliseconds an interactive frame may take
+     * @throws IllegalArgumentException when it is not a positive, finite number
+     */
+    public FrameBudget(double budgetMs) {
         this.budgetMs = requireValid(budgetMs);
     }
 
@@ -53,8 +58,12 @@ final class FrameBudget {
         return budgetMs;
     }
 
-    /** The settings of an interactive frame of {@code full}: {@code full} itself when that already fits the budget. */
-    RenderSettings interactive(RenderSettings full) {
+    /**
+     * {@return the settings of an interactive frame of {@code full}: {@code full} itself when that already fits the
+     * budget}
+     * @param full the settings of the exact frame
+     */
+    public RenderSettings interactive(RenderSettings full) {
         if (Double.isNaN(msPerUnit)) return scaled(full, FIRST_SCALE, 1);
         double predicted = msPerUnit * units(full.width(), full.height(), full.step());
         if (predicted <= budgetMs) return full;
@@ -78,8 +87,9 @@ final class FrameBudget {
     /**
      * {@return the rows of a band of {@code full}'s final frame predicted to take one budget, from the final frames
      * measured (else the interactive ones'), {@link #MIN_TILE_ROWS} at least and the frame's height at most}
+     * @param full the settings of the final frame
      */
-    int tileRows(RenderSettings full) {
+    public int tileRows(RenderSettings full) {
         double perUnit = Double.isNaN(finalMsPerUnit) ? msPerUnit : finalMsPerUnit;
         double rows = Double.isNaN(perUnit)
                 ? Math.ceil(full.height() / (double) FIRST_TILES)
@@ -90,14 +100,21 @@ final class FrameBudget {
     /**
      * Takes into the model the time of a final frame's bands, {@code rows} rows of {@code full} together (their rays
      * only): a frame's whole, so that the sparse rows at its edges and the dense ones between weigh as in the next.
+     * @param full the settings of the final frame
+     * @param rows the rows rendered
+     * @param ms their time
      */
-    void measuredBands(RenderSettings full, int rows, double ms) {
+    public void measuredBands(RenderSettings full, int rows, double ms) {
         double unit = ms / units(full.width(), rows, full.step());
         finalMsPerUnit = Double.isNaN(finalMsPerUnit) ? unit : SMOOTHING * unit + (1 - SMOOTHING) * finalMsPerUnit;
     }
 
-    /** Takes the time of a frame rendered with {@code rendered} into the model. */
-    void measured(RenderSettings rendered, double ms) {
+    /**
+     * Takes the time of a frame rendered with {@code rendered} into the model.
+     * @param rendered the settings the frame was rendered with
+     * @param ms its time, to the image shown
+     */
+    public void measured(RenderSettings rendered, double ms) {
         double unit = ms / units(rendered.width(), rendered.height(), rendered.step());
         msPerUnit = Double.isNaN(msPerUnit) ? unit : SMOOTHING * unit + (1 - SMOOTHING) * msPerUnit;
     }

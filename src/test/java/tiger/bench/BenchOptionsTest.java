@@ -30,6 +30,28 @@ class BenchOptionsTest {
     }
 
     @Test
+    void theLargeStudyTakesItsStoreAndBudgetsAndRunsOnlyWhenNamed() {
+        BenchOptions o = BenchOptions.parse(new String[0]);
+        assertEquals(LargeStore.defaults(), o.large());
+        assertEquals(Path.of("..", "large", "cells.ome.zarr"), o.large().store());
+        assertEquals(4L << 30, o.large().hostBudgetBytes());
+        assertEquals(1L << 30, o.large().gpuBudgetBytes());
+        o = BenchOptions.parse(
+                new String[] {"--store", "/tmp/s.ome.zarr", "--host-budget", "512", "--gpu-budget", "64.5"});
+        assertEquals(new LargeStore(Path.of("/tmp/s.ome.zarr"), 512L << 20, 64L * 1048576 + 524288), o.large());
+        for (String bad : new String[] {"0", "-3", "lots", "NaN"}) {
+            IllegalArgumentException e = assertThrows(
+                    IllegalArgumentException.class, () -> BenchOptions.parse(new String[] {"--host-budget", bad}));
+            assertTrue(e.getMessage().contains("--host-budget"), e.getMessage());
+        }
+        Study large = Benchmark.STUDIES.stream()
+                .filter(s -> s.name().equals("large"))
+                .findFirst()
+                .orElseThrow();
+        assertFalse(large.byDefault(), "its store takes an hour to make");
+    }
+
+    @Test
     void refusesUnknownArgumentsAndMissingValues() {
         assertThrows(IllegalArgumentException.class, () -> BenchOptions.parse(new String[] {"--fast"}));
         assertThrows(IllegalArgumentException.class, () -> BenchOptions.parse(new String[] {"--out"}));

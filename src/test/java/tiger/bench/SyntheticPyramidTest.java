@@ -6,10 +6,12 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Optional;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
+import tiger.volume.ValueRange;
 import tiger.volume.Volume;
 import tiger.volume.zarr.Halving;
 import tiger.volume.zarr.HttpStore;
@@ -44,7 +46,12 @@ class SyntheticPyramidTest {
         try (StoreServer server = new StoreServer(out, 4)) {
             OmeZarr image = OmeZarr.open(new HttpStore(server.uri(), HttpStore.Limits.defaults()));
             assertEquals(4, image.levelCount());
+            assertEquals(Optional.of(SyntheticPyramid.VALUE_RANGE), image.valueRange(), "omero's window");
             Volume level = image.readVolume(0);
+            ValueRange data = ValueRange.of(level);
+            assertTrue(
+                    data.lo() >= SyntheticPyramid.VALUE_RANGE.lo() && data.hi() <= SyntheticPyramid.VALUE_RANGE.hi(),
+                    "the window bounds the data's " + data);
             for (int z = 0; z < size[2]; z++) {
                 for (int y = 0; y < size[1]; y++) {
                     for (int x = 0; x < size[0]; x++) {
