@@ -14,6 +14,7 @@ import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
 import tiger.core.Uniforms;
 import tiger.math.Mat4;
+import tiger.math.Vec3;
 import tiger.volume.GradientVolume;
 import tiger.volume.StoredRange;
 import tiger.volume.TaskProgress;
@@ -67,6 +68,11 @@ public final class BrickedVolume implements SampledVolume {
     private BrickResidency residency;
     private long frameBytes;
     private int pending;
+    private Selection selectedFor; // what the bricks selected were selected for
+    private List<BrickKey> selected;
+
+    /** What a selection depends on besides the layout and the atlas: the eye in the box's frame and the footprint. */
+    private record Selection(Vec3 eye, LevelOfDetail lod) {}
 
     /**
      * Bricks of {@code payload} voxels an axis for {@code volume}, its coarser levels halved in memory ({@link
@@ -304,6 +310,7 @@ public final class BrickedVolume implements SampledVolume {
         pages.upload(gl);
         this.feed = feed;
         this.frameBytes = frameBytes;
+        selectedFor = null;
         levelBias = bias;
         finest = 0;
         coarsest = last;
@@ -350,19 +357,24 @@ public final class BrickedVolume implements SampledVolume {
         }
     }
 
-    /** Streaming: selects the bricks {@code s}'s view needs and uploads those at hand, within the frame's bytes. */
+    /**
+     * Streaming: selects the bricks {@code s}'s view needs and uploads those at hand, within the frame's bytes. The
+     * bands of one frame, and frames of an unchanged view, share one selection: it depends only on the eye, the
+     * footprint and the atlas, and takes milliseconds for a large pyramid.
+     */
     @Override
     public void prepareFrame(GL3ES3 gl, RenderSettings s, Mat4 model) {
         if (feed == null) return;
         VolumeBox box = box();
-        LevelOfDetail lod = LevelOfDetail.of(s.camera(), s.height(), levelBias);
-        List<BrickKey> needed = BrickSelection.of(
-                layout,
-                box.halfSize(),
+        Selection view = new Selection(
                 box.vectorToBox(model.inverse().transformPoint(s.camera().eye())),
-                box.referenceStep(),
-                lod,
-                residency.capacity());
+                LevelOfDetail.of(s.camera(), s.height(), levelBias));
+        if (!view.equals(selectedFor)) {
+            selected = BrickSelection.of(
+                    layout, box.halfSize(), view.eye(), box.referenceStep(), view.lod(), residency.capacity());
+            selectedFor = view;
+        }
+        List<BrickKey> needed = selected;
         residency.beginFrame(needed);
         List<BrickKey> missing = new ArrayList<>();
         for (BrickKey key : needed) {
