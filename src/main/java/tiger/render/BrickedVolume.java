@@ -45,6 +45,8 @@ import tiger.volume.brick.VolumeBrickSource;
 public final class BrickedVolume implements SampledVolume {
     /** The GPU memory the bricks may take unless told otherwise: 1 GiB. */
     public static final long DEFAULT_GPU_BUDGET_BYTES = 1L << 30;
+    /** A streamed atlas that lacks slots grows to this many times the view's bricks, at most to the budget. */
+    private static final int GROWTH = 2;
     /** The brick data a streamed frame uploads unless told otherwise: 64 MiB. */
     public static final long DEFAULT_FRAME_BYTES = 64L << 20;
     /** The most levels the shader reads ({@code MAX_LEVELS} of raycast/bricked.glsl). */
@@ -68,6 +70,8 @@ public final class BrickedVolume implements SampledVolume {
     private BrickResidency residency;
     private long frameBytes;
     private int pending;
+    private int streamSlots; // the most the budget holds
+    private TextureFormat streamFormat; // that atlas's, kept as it grows
     private Selection selectedFor; // what the bricks selected were selected for
     private List<BrickKey> selected;
 
@@ -279,9 +283,10 @@ public final class BrickedVolume implements SampledVolume {
     }
 
     /**
-     * Streams from now on: an atlas of as many slots as the budget holds (at most every brick of every level), the
-     * coarsest level uploaded now and kept, and before each frame the bricks the view needs, nearest first, taken
-     * from {@code feed} as far as {@code frameBytes} of uploads allow.
+     * Streams from now on: the coarsest level uploaded now and kept, and before each frame the bricks the view needs,
+     * nearest first, taken from {@code feed} as far as {@code frameBytes} of uploads allow. The atlas holds the
+     * coarsest level at first and grows, when a view needs more, to {@value #GROWTH} times that view's bricks, at
+     * most as many slots as the budget holds (at most every brick of every level).
      * @param gl the context's GL, current on this thread
      * @param feed where brick data comes from; it must not block
      * @param frameBytes the bytes of brick data one frame may upload (at least one brick goes each frame)
@@ -298,16 +303,10 @@ public final class BrickedVolume implements SampledVolume {
             count = Math.max(layout.brickCount(last), count * 7 / 8);
         }
         if (bytesFor(layout, source.type(), count, maxSize) > budget) throw tooSmall();
-        allocate(gl, (int) count);
-        residency = new BrickResidency(atlas.capacity(), last);
-        residency.beginFrame(List.of());
-        for (int i = 0; i < layout.brickCount(last); i++) {
-            BrickKey key = layout.key(last, i);
-            int slot = residency.place(key).slot();
-            atlas.upload(gl, slot, noteRange(key, read(new SynchronousBrickFeed(source, layout), key)));
-            pages.set(key, atlas.entry(slot));
-        }
-        pages.upload(gl);
+        streamSlots = (int) count;
+        int[] most = BrickAtlas.arrangement(layout, count, maxSize);
+        streamFormat = VolumeTexture.defaultFormat(source.type(), BrickAtlas.texels(layout, most));
+        allocateStreaming(gl, layout.brickCount(last));
         this.feed = feed;
         this.frameBytes = frameBytes;
         selectedFor = null;
@@ -316,15 +315,45 @@ public final class BrickedVolume implements SampledVolume {
         coarsest = last;
     }
 
+    /**
+     * An atlas of at least {@code count} slots in the streaming format, holding the coarsest level only: what a
+     * previous atlas held is gone, and the bricks the next frames need are asked for again. The texture starts small
+     * and grows ({@link #prepareFrame}), since allocating one costs time in proportion to its size where GPU memory
+     * is host memory (llvmpipe zeroes it: about 3 ms per MiB on the development machine, 3 s for 1 GiB).
+     */
+    private void allocateStreaming(GL3ES3 gl, int count) {
+        int last = layout.levelCount() - 1;
+        allocate(gl, count, streamFormat);
+        residency = new BrickResidency(atlas.capacity(), last);
+        residency.beginFrame(List.of());
+        SynchronousBrickFeed now = new SynchronousBrickFeed(source, layout);
+        for (int i = 0; i < layout.brickCount(last); i++) {
+            BrickKey key = layout.key(last, i);
+            int slot = residency.place(key).slot();
+            atlas.upload(gl, slot, noteRange(key, read(now, key)));
+            pages.set(key, atlas.entry(slot));
+        }
+        pages.upload(gl);
+    }
+
     private void allocate(GL3ES3 gl, int count) {
+        int[] slots = arrangement(gl, count);
+        allocate(gl, count, VolumeTexture.defaultFormat(source.type(), BrickAtlas.texels(layout, slots)));
+    }
+
+    private void allocate(GL3ES3 gl, int count, TextureFormat format) {
+        pages.clear();
+        atlas.allocate(
+                gl, new TexelEncoding(source.type(), slope, intercept, valueRange, format), arrangement(gl, count));
+    }
+
+    private int[] arrangement(GL3ES3 gl, int count) {
         int[] slots = BrickAtlas.arrangement(layout, count, Texture3D.maxSize(gl));
         if (slots == null) {
             throw new IllegalArgumentException(
                     source.location() + ": " + count + " bricks are more than one 3D texture holds");
         }
-        TextureFormat format = VolumeTexture.defaultFormat(source.type(), BrickAtlas.texels(layout, slots));
-        pages.clear();
-        atlas.allocate(gl, new TexelEncoding(source.type(), slope, intercept, valueRange, format), slots);
+        return slots;
     }
 
     /**
@@ -370,9 +399,12 @@ public final class BrickedVolume implements SampledVolume {
                 box.vectorToBox(model.inverse().transformPoint(s.camera().eye())),
                 LevelOfDetail.of(s.camera(), s.height(), levelBias));
         if (!view.equals(selectedFor)) {
-            selected = BrickSelection.of(
-                    layout, box.halfSize(), view.eye(), box.referenceStep(), view.lod(), residency.capacity());
+            selected =
+                    BrickSelection.of(layout, box.halfSize(), view.eye(), box.referenceStep(), view.lod(), streamSlots);
             selectedFor = view;
+        }
+        if (selected.size() > residency.capacity()) {
+            allocateStreaming(gl, (int) Math.min(streamSlots, (long) GROWTH * selected.size()));
         }
         List<BrickKey> needed = selected;
         residency.beginFrame(needed);
