@@ -106,7 +106,6 @@ final class LargeStudy implements Study {
                 "exact_is_one_shot",
                 "bricks_resident",
                 "atlas_slots",
-                "bricks_fetched",
                 "brick_bytes_fetched",
                 "http_requests",
                 "http_bytes",
@@ -122,8 +121,7 @@ final class LargeStudy implements Study {
                 run.log("large: viewing " + (r + 1) + ": first image " + Formats.fixed(v.firstImageMs(), 0)
                         + " ms, orbit " + Formats.fixed(v.orbitFps(), 1) + " fps, exact after "
                         + Formats.fixed(v.settleMs(), 0) + " ms (" + v.settleFrames() + " frames), "
-                        + Formats.mebibytes(v.httpBytes()) + " over HTTP");
-                long brickBytes = v.cache().bytesFetched();
+                        + Formats.mebibytes(v.httpBytes()) + " MiB over HTTP");
                 runs.row(
                         r + 1,
                         Formats.fixed(v.openMs(), 1),
@@ -140,8 +138,7 @@ final class LargeStudy implements Study {
                         v.exactIsOneShot(),
                         v.bricksResident(),
                         v.atlasSlots(),
-                        v.cache().residentBricks() + v.cache().failedBricks(),
-                        brickBytes,
+                        v.cache().bytesFetched(),
                         v.httpRequests(),
                         v.httpBytes(),
                         v.cache().peakBytes(),
@@ -227,11 +224,22 @@ final class LargeStudy implements Study {
                 + " (RMSE " + IN_CORE_RMSE + ", max " + IN_CORE_MAX + ", the float32 rounding of the atlas's texture"
                 + " coordinates) and the contract's against the reference (RMSE " + REFERENCE_RMSE + ", max "
                 + REFERENCE_MAX + ").");
-        report.summary(new Table("renderer", "frame ms, median [quartiles]", "against in core", "against reference")
-                .row(inCore.arm().label(), inCore.spread().describe(1), "—", describe(r.inCoreVsReference()))
+        report.summary(new Table(
+                        "renderer",
+                        "frame ms, median [quartiles]",
+                        "samples per frame",
+                        "against in core",
+                        "against reference")
+                .row(
+                        inCore.arm().label(),
+                        inCore.spread().describe(1),
+                        Formats.significant(inCore.meanSamples()),
+                        "—",
+                        describe(r.inCoreVsReference()))
                 .row(
                         streamed.arm().label(),
                         streamed.spread().describe(1),
+                        Formats.significant(streamed.meanSamples()),
                         describe(r.streamedVsInCore()),
                         describe(r.streamedVsReference())));
         report.check(
