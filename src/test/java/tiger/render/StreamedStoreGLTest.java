@@ -54,6 +54,9 @@ class StreamedStoreGLTest {
                 VolumeRenderer renderer = null;
                 try {
                     bricks.stream(gl, feed, BRICKS_A_FRAME * brickBytes, -1e300);
+                    int coarsest = bricks.layout().brickCount(bricks.layout().levelCount() - 1);
+                    // llvmpipe zeroes a texture as it allocates it: the atlas grows as views need slots
+                    assertEquals(coarsest, bricks.slots(), "the atlas starts with the coarsest level");
                     renderer = new VolumeRenderer(gl, bricks);
                     List<BufferedImage> out = new ArrayList<>();
                     long deadline = System.nanoTime() + WAIT_NS;
@@ -66,6 +69,11 @@ class StreamedStoreGLTest {
                         out.add(renderer.image(gl));
                         stats.add(feed.statistics());
                     }
+                    int level0 = bricks.layout().brickCount(0);
+                    assertTrue(
+                            bricks.slots() >= bricks.residentCount() && bricks.residentCount() > level0,
+                            "the atlas grew to hold level 0 and its fallbacks: " + bricks.slots() + " slots, "
+                                    + bricks.residentCount() + " resident");
                     return out;
                 } finally {
                     if (renderer != null) renderer.dispose(gl);
