@@ -114,7 +114,7 @@ final class LargeStudy implements Study {
                 "gpu_bytes");
         StreamedViewing.Result[] results = new StreamedViewing.Result[repetitions];
         try (StoreServer server = new StoreServer(large.store(), 4)) {
-            StreamedViewing viewing = new StreamedViewing(server, range, large, view);
+            StreamedViewing viewing = new StreamedViewing(server, stated.isPresent() ? null : range, large, view);
             for (int r = 0; r < repetitions; r++) {
                 results[r] = run.onGl(gl -> viewing.run(gl, orbit));
                 StreamedViewing.Result v = results[r];

@@ -9,13 +9,12 @@ import java.util.List;
 import java.util.stream.Stream;
 import tiger.render.BrickedVolume;
 import tiger.render.ImageDifference;
+import tiger.render.OutOfCoreStore;
 import tiger.render.ReferenceRenderer;
 import tiger.render.RenderSettings;
 import tiger.render.VolumeRenderer;
 import tiger.volume.Volume;
-import tiger.volume.brick.BrickLayout;
 import tiger.volume.brick.CachedBrickFeed;
-import tiger.volume.brick.OmeZarrBrickSource;
 import tiger.volume.zarr.HttpStore;
 import tiger.volume.zarr.OmeZarrWriter;
 
@@ -54,15 +53,14 @@ final class StreamedEquality {
             Path folder = dir.resolve("store.ome.zarr");
             OmeZarrWriter.write(volume, folder);
             try (StoreServer server = new StoreServer(folder, 2)) {
-                OmeZarrBrickSource source =
-                        OmeZarrBrickSource.open(new HttpStore(server.uri(), HttpStore.Limits.defaults()));
-                BrickedVolume bricks = BrickedVolume.of(
-                        source,
-                        source.image().valueRange().orElseThrow(),
-                        BrickLayout.DEFAULT_PAYLOAD,
+                OutOfCoreStore store = OutOfCoreStore.open(
+                        new HttpStore(server.uri(), HttpStore.Limits.defaults()),
+                        null,
+                        HOST_BUDGET,
                         BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
+                BrickedVolume bricks = store.bricks();
                 Rendered r;
-                try (CachedBrickFeed feed = new CachedBrickFeed(source, bricks.layout(), HOST_BUDGET, 2)) {
+                try (CachedBrickFeed feed = store.feed(bricks)) {
                     r = run.onGl(gl -> render(gl, run, volume, bricks, feed, s));
                 }
                 BufferedImage exact = new ReferenceRenderer(volume).render(s).toImage();
@@ -90,7 +88,7 @@ final class StreamedEquality {
         GpuScene inCore = null;
         VolumeRenderer streamed = null;
         try {
-            bricks.stream(gl, feed, BrickedVolume.DEFAULT_FRAME_BYTES, Double.NEGATIVE_INFINITY);
+            bricks.stream(gl, feed, OutOfCoreStore.FRAME_BYTES, Double.NEGATIVE_INFINITY);
             streamed = new VolumeRenderer(gl, bricks);
             long deadline = System.nanoTime() + WAIT_NS;
             int frames = 0;

@@ -7,15 +7,14 @@ import java.util.List;
 import tiger.core.PixelRect;
 import tiger.render.BrickedVolume;
 import tiger.render.ImageDifference;
+import tiger.render.OutOfCoreStore;
 import tiger.render.RenderSettings;
 import tiger.render.Upsampler;
 import tiger.render.VolumeRenderer;
 import tiger.ui.FrameBudget;
 import tiger.volume.ValueRange;
 import tiger.volume.brick.BrickCache;
-import tiger.volume.brick.BrickLayout;
 import tiger.volume.brick.CachedBrickFeed;
-import tiger.volume.brick.OmeZarrBrickSource;
 import tiger.volume.zarr.HttpStore;
 
 /**
@@ -26,8 +25,6 @@ import tiger.volume.zarr.HttpStore;
  * exact image. Bricks stream through a host cache of the given budget into an atlas of the given GPU budget.
  */
 final class StreamedViewing {
-    /** The loader threads of the host cache, as {@code ./tiger render --stream} has them. */
-    private static final int LOADERS = 2;
     /** A store that has not settled by then fails the viewing. */
     private static final long SETTLE_TIMEOUT_NS = 120_000_000_000L;
 
@@ -83,19 +80,19 @@ final class StreamedViewing {
     }
 
     private final StoreServer server;
-    private final ValueRange fallbackRange;
+    private final ValueRange givenRange;
     private final LargeStore budgets;
     private final RenderSettings view;
 
     /**
      * @param server the store's server
-     * @param fallbackRange the normalization where the store states no omero window
+     * @param givenRange the normalization, or null for the store's omero window
      * @param budgets the host and GPU budgets
      * @param view the view's full settings (size, TF); the camera comes from the orbit
      */
-    StreamedViewing(StoreServer server, ValueRange fallbackRange, LargeStore budgets, RenderSettings view) {
+    StreamedViewing(StoreServer server, ValueRange givenRange, LargeStore budgets, RenderSettings view) {
         this.server = server;
-        this.fallbackRange = fallbackRange;
+        this.givenRange = givenRange;
         this.budgets = budgets;
         this.view = view;
     }
@@ -105,20 +102,18 @@ final class StreamedViewing {
         long requests0 = server.requests(), bytes0 = server.bytesServed();
         try (HeapPeak heap = new HeapPeak()) {
             long t0 = System.nanoTime();
-            OmeZarrBrickSource source =
-                    OmeZarrBrickSource.open(new HttpStore(server.uri(), HttpStore.Limits.defaults()));
-            BrickedVolume bricks = BrickedVolume.of(
-                    source,
-                    source.image().valueRange().orElse(fallbackRange),
-                    BrickLayout.DEFAULT_PAYLOAD,
+            OutOfCoreStore store = OutOfCoreStore.open(
+                    new HttpStore(server.uri(), HttpStore.Limits.defaults()),
+                    givenRange,
+                    budgets.hostBudgetBytes(),
                     budgets.gpuBudgetBytes());
+            BrickedVolume bricks = store.bricks();
             double openMs = (System.nanoTime() - t0) / 1e6;
-            try (CachedBrickFeed feed =
-                    new CachedBrickFeed(source, bricks.layout(), budgets.hostBudgetBytes(), LOADERS)) {
+            try (CachedBrickFeed feed = store.feed(bricks)) {
                 VolumeRenderer renderer = null;
                 Upsampler upsampler = null;
                 try {
-                    bricks.stream(gl, feed, BrickedVolume.DEFAULT_FRAME_BYTES, 0);
+                    bricks.stream(gl, feed, OutOfCoreStore.FRAME_BYTES, 0);
                     double coarsestMs = (System.nanoTime() - t0) / 1e6 - openMs;
                     renderer = new VolumeRenderer(gl, bricks);
                     upsampler = new Upsampler(gl, renderer.target());
@@ -149,7 +144,7 @@ final class StreamedViewing {
                         exact = finalFrame(gl, renderer, bricks, budget, rest);
                         finals.add((System.nanoTime() - f0) / 1e6);
                         if (!exact.complete() && System.nanoTime() - r0 > SETTLE_TIMEOUT_NS) {
-                            throw new IllegalStateException(source.location() + " did not settle: "
+                            throw new IllegalStateException(store.location() + " did not settle: "
                                     + bricks.pending() + " bricks still missing after " + finals.size()
                                     + " final frames and " + SETTLE_TIMEOUT_NS / 1_000_000_000L + " s");
                         }

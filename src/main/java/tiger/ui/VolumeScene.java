@@ -6,9 +6,11 @@ import java.util.function.BooleanSupplier;
 import tiger.core.GLErrors;
 import tiger.core.GLResource;
 import tiger.core.PixelRect;
+import tiger.math.Mat4;
 import tiger.render.BrickedVolume;
 import tiger.render.GeometryPainter;
 import tiger.render.OpaqueGeometry;
+import tiger.render.OutOfCoreStore;
 import tiger.render.RenderSettings;
 import tiger.render.SampledVolume;
 import tiger.render.Upsampler;
@@ -19,14 +21,22 @@ import tiger.volume.Volume;
 
 /**
  * The GL side of a {@link VolumeView}, on its render thread: the volume uploaded into a {@link VolumeRenderer}
- * (uploaded again, in the same context and renderer, when a request names another volume), precomputed gradients,
+ * (uploaded again, in the same context and renderer, when a request names another volume), or a store streamed out
+ * of core, precomputed gradients,
  * the host's opaque meshes drawn into an {@link OpaqueGeometry} with each frame's settings, and an {@link Upsampler}
  * for reduced-resolution frames. A frame is an image: at the request's own size the renderer's
  * exact image, otherwise the reduced composite upsampled to it; a final frame may be rendered in bands that a newer
  * request can interrupt ({@link #renderTiled}).
+ * <p>
+ * A streamed store ({@link FrameRequest#store}) is a {@link StoreStream}, made when a request first names the
+ * store and disposed (its loaders stopped, its atlas freed) when another volume replaces it or the scene is
+ * disposed; {@link #settled} says whether the last frame lacked no brick, so that its image is the exact one of its
+ * settings ({@link #streamState} for the status line).
  */
 final class VolumeScene implements GLResource {
     private Volume uploaded;
+    private OutOfCoreStore streamedFrom; // the store streamed, with uploaded its small volume; else null
+    private StoreStream stream; // while a store streams, its texture; else null
     private GradientVolume gradients;
     private SampledVolume texture;
     private VolumeRenderer renderer;
@@ -38,6 +48,7 @@ final class VolumeScene implements GLResource {
     BufferedImage render(GL3ES3 gl, FrameRequest request, RenderSettings rendered) {
         prepare(gl, request, rendered);
         renderer.render(gl, rendered);
+        if (stream != null) stream.frameBegun();
         GLErrors.check(gl, "the frame");
         RenderSettings shown = request.settings();
         if (rendered.width() == shown.width() && rendered.height() == shown.height()) return renderer.image(gl);
@@ -60,6 +71,7 @@ final class VolumeScene implements GLResource {
         while (top < h && !abandoned) {
             int n = Math.min(rows, h - top);
             renderer.render(gl, s, new PixelRect(0, h - top - n, w, n));
+            if (top == 0 && stream != null) stream.frameBegun();
             gl.glFinish(); // the band is drawn: a newer request now waits one band at most
             top += n;
             abandoned = top < h && stop.getAsBoolean();
@@ -71,16 +83,20 @@ final class VolumeScene implements GLResource {
 
     /** Uploads what {@code request} names that is not uploaded yet and draws its meshes for {@code rendered}. */
     private void prepare(GL3ES3 gl, FrameRequest request, RenderSettings rendered) {
-        if (request.volume() != uploaded) {
-            // as one texture, or as bricks beyond GL_MAX_3D_TEXTURE_SIZE or the GPU budget
-            SampledVolume next =
-                    VolumeUpload.upload(gl, request.volume(), false, BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
+        if (request.volume() != uploaded || request.store() != streamedFrom) {
+            StoreStream nextStream = request.store() != null ? StoreStream.start(gl, request.store()) : null;
+            SampledVolume next = nextStream != null
+                    ? nextStream.bricks()
+                    // as one texture, or as bricks beyond GL_MAX_3D_TEXTURE_SIZE or the GPU budget
+                    : VolumeUpload.upload(gl, request.volume(), false, BrickedVolume.DEFAULT_GPU_BUDGET_BYTES);
             // one renderer for the scene's life: a new volume keeps its compiled shader variants
             if (renderer == null) renderer = new VolumeRenderer(gl, next);
             else renderer.setVolume(gl, next);
-            if (texture != null) texture.dispose(gl);
+            freeVolume(gl);
             texture = next;
+            stream = nextStream;
             uploaded = request.volume();
+            streamedFrom = request.store();
             gradients = null; // setVolume freed the previous volume's
         }
         GradientVolume g = request.gradients();
@@ -109,6 +125,27 @@ final class VolumeScene implements GLResource {
         renderer.setGeometry(geometry);
     }
 
+    /** Stops the streamed store's loaders, if one streams, and frees the volume's textures. */
+    private void freeVolume(GL3ES3 gl) {
+        if (stream != null) stream.dispose(gl);
+        else if (texture != null) texture.dispose(gl);
+        stream = null;
+        texture = null;
+    }
+
+    /** {@return whether the last frame lacked no brick (always, for a volume in memory)} */
+    boolean settled() {
+        return stream == null || stream.settled();
+    }
+
+    /**
+     * {@return where the streamed store's bricks stand after the last frame, rendered with {@code rendered} and
+     * {@code model}; null for a volume in memory}
+     */
+    StreamState streamState(RenderSettings rendered, Mat4 model) {
+        return stream == null ? null : stream.state(rendered, model);
+    }
+
     /** Makes the next frame draw every pass, after a frame failed half way. */
     void invalidate() {
         if (renderer != null) renderer.invalidate();
@@ -120,13 +157,13 @@ final class VolumeScene implements GLResource {
         if (geometry != null) geometry.dispose(gl);
         if (painter != null) painter.dispose(gl);
         if (renderer != null) renderer.dispose(gl);
-        if (texture != null) texture.dispose(gl);
+        freeVolume(gl);
         upsampler = null;
         geometry = null;
         painter = null;
         renderer = null;
-        texture = null;
         uploaded = null;
+        streamedFrom = null;
         gradients = null;
     }
 }
