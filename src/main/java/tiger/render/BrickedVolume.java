@@ -14,6 +14,7 @@ import tiger.core.Texture3D;
 import tiger.core.TextureFormat;
 import tiger.core.Uniforms;
 import tiger.math.Mat4;
+import tiger.math.Vec3;
 import tiger.volume.GradientVolume;
 import tiger.volume.StoredRange;
 import tiger.volume.TaskProgress;
@@ -43,6 +44,8 @@ import tiger.volume.brick.VolumeBrickSource;
 public final class BrickedVolume implements SampledVolume {
     /** The GPU memory the bricks may take unless told otherwise: 1 GiB. */
     public static final long DEFAULT_GPU_BUDGET_BYTES = 1L << 30;
+    /** A streamed atlas that lacks slots grows to this many times the view's bricks, at most to the budget. */
+    private static final int GROWTH = 2;
     /** The most levels the shader reads ({@code MAX_LEVELS} of raycast/bricked.glsl). */
     static final int MAX_LEVELS = 16;
 
@@ -64,6 +67,13 @@ public final class BrickedVolume implements SampledVolume {
     private BrickResidency residency;
     private long frameBytes;
     private int pending;
+    private int streamSlots; // the most the budget holds
+    private TextureFormat streamFormat; // that atlas's, kept as it grows
+    private Selection selectedFor; // what the bricks selected were selected for
+    private List<BrickKey> selected;
+
+    /** What a selection depends on besides the layout and the atlas: the eye in the box's frame and the footprint. */
+    private record Selection(Vec3 eye, LevelOfDetail lod) {}
 
     /**
      * Bricks of {@code payload} voxels an axis for {@code volume}, its coarser levels halved in memory ({@link
@@ -249,9 +259,10 @@ public final class BrickedVolume implements SampledVolume {
     }
 
     /**
-     * Streams from now on: an atlas of as many slots as the budget holds (at most every brick of every level), the
-     * coarsest level uploaded now and kept, and before each frame the bricks the view needs, nearest first, taken
-     * from {@code feed} as far as {@code frameBytes} of uploads allow.
+     * Streams from now on: the coarsest level uploaded now and kept, and before each frame the bricks the view needs,
+     * nearest first, taken from {@code feed} as far as {@code frameBytes} of uploads allow. The atlas holds the
+     * coarsest level at first and grows, when a view needs more, to {@value #GROWTH} times that view's bricks, at
+     * most as many slots as the budget holds (at most every brick of every level).
      * @param gl the context's GL, current on this thread
      * @param feed where brick data comes from; it must not block
      * @param frameBytes the bytes of brick data one frame may upload (at least one brick goes each frame)
@@ -268,32 +279,57 @@ public final class BrickedVolume implements SampledVolume {
             count = Math.max(layout.brickCount(last), count * 7 / 8);
         }
         if (bytesFor(layout, source.type(), count, maxSize) > budget) throw tooSmall();
-        allocate(gl, (int) count);
-        residency = new BrickResidency(atlas.capacity(), last);
-        residency.beginFrame(List.of());
-        for (int i = 0; i < layout.brickCount(last); i++) {
-            BrickKey key = layout.key(last, i);
-            int slot = residency.place(key).slot();
-            atlas.upload(gl, slot, noteRange(key, read(new SynchronousBrickFeed(source, layout), key)));
-            pages.set(key, atlas.entry(slot));
-        }
-        pages.upload(gl);
+        streamSlots = (int) count;
+        int[] most = BrickAtlas.arrangement(layout, count, maxSize);
+        streamFormat = VolumeTexture.defaultFormat(source.type(), BrickAtlas.texels(layout, most));
+        allocateStreaming(gl, layout.brickCount(last));
         this.feed = feed;
         this.frameBytes = frameBytes;
+        selectedFor = null;
         levelBias = bias;
         finest = 0;
         coarsest = last;
     }
 
+    /**
+     * An atlas of at least {@code count} slots in the streaming format, holding the coarsest level only: what a
+     * previous atlas held is gone, and the bricks the next frames need are asked for again. The texture starts small
+     * and grows ({@link #prepareFrame}), since allocating one costs time in proportion to its size where GPU memory
+     * is host memory (llvmpipe zeroes it: about 3 ms per MiB on the development machine, 3 s for 1 GiB).
+     */
+    private void allocateStreaming(GL3ES3 gl, int count) {
+        int last = layout.levelCount() - 1;
+        allocate(gl, count, streamFormat);
+        residency = new BrickResidency(atlas.capacity(), last);
+        residency.beginFrame(List.of());
+        SynchronousBrickFeed now = new SynchronousBrickFeed(source, layout);
+        for (int i = 0; i < layout.brickCount(last); i++) {
+            BrickKey key = layout.key(last, i);
+            int slot = residency.place(key).slot();
+            atlas.upload(gl, slot, noteRange(key, read(now, key)));
+            pages.set(key, atlas.entry(slot));
+        }
+        pages.upload(gl);
+    }
+
     private void allocate(GL3ES3 gl, int count) {
+        int[] slots = arrangement(gl, count);
+        allocate(gl, count, VolumeTexture.defaultFormat(source.type(), BrickAtlas.texels(layout, slots)));
+    }
+
+    private void allocate(GL3ES3 gl, int count, TextureFormat format) {
+        pages.clear();
+        atlas.allocate(
+                gl, new TexelEncoding(source.type(), slope, intercept, valueRange, format), arrangement(gl, count));
+    }
+
+    private int[] arrangement(GL3ES3 gl, int count) {
         int[] slots = BrickAtlas.arrangement(layout, count, Texture3D.maxSize(gl));
         if (slots == null) {
             throw new IllegalArgumentException(
                     source.location() + ": " + count + " bricks are more than one 3D texture holds");
         }
-        TextureFormat format = VolumeTexture.defaultFormat(source.type(), BrickAtlas.texels(layout, slots));
-        pages.clear();
-        atlas.allocate(gl, new TexelEncoding(source.type(), slope, intercept, valueRange, format), slots);
+        return slots;
     }
 
     /**
@@ -326,19 +362,27 @@ public final class BrickedVolume implements SampledVolume {
         }
     }
 
-    /** Streaming: selects the bricks {@code s}'s view needs and uploads those at hand, within the frame's bytes. */
+    /**
+     * Streaming: selects the bricks {@code s}'s view needs and uploads those at hand, within the frame's bytes. The
+     * bands of one frame, and frames of an unchanged view, share one selection: it depends only on the eye, the
+     * footprint and the atlas, and takes milliseconds for a large pyramid.
+     */
     @Override
     public void prepareFrame(GL3ES3 gl, RenderSettings s, Mat4 model) {
         if (feed == null) return;
         VolumeBox box = box();
-        LevelOfDetail lod = LevelOfDetail.of(s.camera(), s.height(), levelBias);
-        List<BrickKey> needed = BrickSelection.of(
-                layout,
-                box.halfSize(),
+        Selection view = new Selection(
                 box.vectorToBox(model.inverse().transformPoint(s.camera().eye())),
-                box.referenceStep(),
-                lod,
-                residency.capacity());
+                LevelOfDetail.of(s.camera(), s.height(), levelBias));
+        if (!view.equals(selectedFor)) {
+            selected =
+                    BrickSelection.of(layout, box.halfSize(), view.eye(), box.referenceStep(), view.lod(), streamSlots);
+            selectedFor = view;
+        }
+        if (selected.size() > residency.capacity()) {
+            allocateStreaming(gl, (int) Math.min(streamSlots, (long) GROWTH * selected.size()));
+        }
+        List<BrickKey> needed = selected;
         residency.beginFrame(needed);
         List<BrickKey> missing = new ArrayList<>();
         for (BrickKey key : needed) {
@@ -371,6 +415,11 @@ public final class BrickedVolume implements SampledVolume {
     /** {@return the bricks resident now} */
     public int residentCount() {
         return residency != null ? residency.residentCount() : finest < 0 ? 0 : layout.brickCount(finest);
+    }
+
+    /** {@return the atlas's slots: the bricks the GPU budget holds at once} */
+    public int slots() {
+        return atlas.capacity();
     }
 
     /** {@return the finest level the shader samples, -1 before an upload} */
