@@ -76,7 +76,10 @@ class OutOfCoreGLTest {
                             renderer.render(gl, s);
                             if (bricks.pending() > 0) Thread.sleep(2);
                         } while (bricks.pending() > 0 && System.nanoTime() < deadline);
-                        assertEquals(0, bricks.pending(), "every brick arrived within 60 s");
+                        assertEquals(
+                                0,
+                                bricks.pending(),
+                                "every brick arrived within " + StreamedStoreGLTest.WAIT_NS / 1_000_000_000L + " s");
                         FrameAccount with = renderer.render(gl, s);
                         BufferedImage a = renderer.image(gl);
                         long sa = renderer.statistics(gl).samples();

@@ -31,8 +31,8 @@ class StreamedStoreGLTest {
     private static final int SIZE = 192;
     /** Bricks, the bricks uploaded a frame and the host cache's bricks of the streamed tests. */
     static final int PAYLOAD = 30, BRICKS_A_FRAME = 16, HOST_BRICKS = 48;
-    /** How long the streamed tests wait for every brick. */
-    static final long WAIT_NS = 60_000_000_000L;
+    /** How long the streamed tests wait for every brick: a bound against a hang, not a timing (they took 29-72 s under load 12). */
+    static final long WAIT_NS = 240_000_000_000L;
 
     @Test
     void aStoreStreamedThroughTheCacheRendersTheInCoreImage(@TempDir Path dir) throws Exception {
@@ -85,7 +85,7 @@ class StreamedStoreGLTest {
         BrickCache.Statistics s = stats.get(stats.size() - 1);
         System.out.println("streamed " + v + " from " + source.location() + ": " + level0 + " bricks of level 0, "
                 + frames[0] + " then " + frames[1] + " frames, " + s);
-        assertEquals(0, bricks.pending(), "every brick arrived within 60 s");
+        assertEquals(0, bricks.pending(), "every brick arrived within " + WAIT_NS / 1_000_000_000L + " s");
         assertTrue(frames[0] >= (level0 + BRICKS_A_FRAME - 1) / BRICKS_A_FRAME, "a few bricks a frame");
         assertEquals(1, frames[1], "the second view needs no new brick");
         assertTrue(s.peakBytes() <= s.budgetBytes() && s.failedBricks() == 0, s.toString());
