@@ -21,6 +21,7 @@ import tiger.render.RenderSettings;
  * at the next band; only where the final frame is far off ({@link FrameBudget#refining}) a refining stage comes
  * first. Every other request renders its final image in bands. Off, every request renders its final image whole.
  * <p>
+ * A streamed store just opened is first shown cheaply too, as an interaction is: its final frame waits for bricks.
  * A streamed store's frame that lacked bricks still on their way is shown as {@link FrameStage#REFINING} and
  * rendered again, after a pause of {@link #REFINE_PAUSE_MS} for the loaders (cut short by a newer request), until a
  * frame lacks none: that one is the final image of its settings (docs/rendering.md section 9).
@@ -156,9 +157,12 @@ final class FrameLoop {
                     if (scene.settled()) lastFinal = r;
                     continue;
                 }
-                if (r.isInteractionAfter(previous)) {
+                // a store just opened: its final frame waits for bricks, so a cheap frame of the coarsest shows it
+                // first
+                boolean opened = r.store() != null && (previous == null || r.store() != previous.store());
+                if (opened || r.isInteractionAfter(previous)) {
                     RenderSettings cheap = b.interactive(full);
-                    if (!t.rested() && !cheap.equals(full)) {
+                    if ((opened || !t.rested()) && !cheap.equals(full)) {
                         show(gl, r, FrameStage.INTERACTIVE, cheap, b);
                         if (superseded()) continue;
                     }

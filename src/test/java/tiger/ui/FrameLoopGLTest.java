@@ -153,7 +153,8 @@ class FrameLoopGLTest {
     /**
      * A streamed store ({@link StreamedEngine}, a host cache of 4 MiB: 16 of its 97 bricks) at 200×200, where the
      * footprint rule takes level 0 near the eye and level 1 at the back: the loop shows refining frames, each with
-     * bricks pending, until one lacks none, the final frame, within 90 s; that image equals {@link
+     * bricks pending, after a first cheap frame (a store just opened is shown as an interaction is), until one lacks
+     * none, the final frame, within 90 s; that image equals {@link
      * HeadlessRenderer#stream} settled at the same bias within the bricked tolerance (RMSE 0.05/255, max 1/255: the
      * atlas slots differ with the order bricks arrived in, and with them the float32 rounding of the atlas's texture
      * coordinates, as in {@code OutOfCoreGLTest}), and differs from the level-0 image. A drag's interactive frame,
@@ -173,6 +174,9 @@ class FrameLoopGLTest {
         try (Loop l = new Loop()) {
             long t0 = System.nanoTime();
             l.loop.post(new FrameRequest(coarsest, store, null, Mat4.identity(), s, null, 0));
+            ViewFrame first = l.next();
+            assertEquals(FrameStage.INTERACTIVE, first.stage(), "a store just opened shows a cheap frame first");
+            assertTrue(first.rendered().width() < s.width(), first.describe());
             ViewFrame f = l.next();
             for (; f.stage() != FrameStage.FINAL; f = l.next(), refining++) {
                 assertEquals(FrameStage.REFINING, f.stage(), "until it settles, the frames refine");
