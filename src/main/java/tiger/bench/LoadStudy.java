@@ -37,7 +37,7 @@ final class LoadStudy implements Study {
     private static final double QUICK_BUDGET_MS = 3000, FULL_BUDGET_MS = 20000;
 
     private static final int MIN_ROUNDS_QUICK = 1, MIN_ROUNDS_FULL = 3, MAX_ROUNDS = 15;
-    /** glibc's tunables variable, and the tunable in it that ./tiger sets: huge pages for large allocations. */
+    /** glibc's tunables variable, and the tunable in it for huge pages behind large allocations (an environment's choice; ./tiger does not set it). */
     private static final String TUNABLES = "GLIBC_TUNABLES", HUGE_PAGES = "glibc.malloc.hugetlb=1";
 
     @Override
@@ -153,7 +153,7 @@ final class LoadStudy implements Study {
                 + "one run each, the order reversed every other round; medians with the interquartile range, and the "
                 + "median of the rounds' ratios. Load average " + loadBefore + " before, " + Machine.loadAverage()
                 + " after, on " + Runtime.getRuntime().availableProcessors() + " cores. Huge pages for native memory "
-                + "(GLIBC_TUNABLES=glibc.malloc.hugetlb=1, which ./tiger sets) for the load: "
+                + "(GLIBC_TUNABLES=glibc.malloc.hugetlb=1 in the environment; ./tiger does not set it) for the load: "
                 + (hugePages() ? "on" : "off") + "; cat and zcat run without them, as a shell runs them.");
         report.paragraph("Peak heap: the growth of the heap pools' peak usage over the load (the voxels themselves "
                 + "live in one direct buffer, outside the heap; direct memory in use after the load: " + directBytes()
