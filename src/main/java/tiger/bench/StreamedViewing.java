@@ -4,11 +4,11 @@ import com.jogamp.opengl.GL3ES3;
 import java.awt.image.BufferedImage;
 import java.util.ArrayList;
 import java.util.List;
-import tiger.core.PixelRect;
 import tiger.render.BrickedVolume;
 import tiger.render.ImageDifference;
 import tiger.render.OutOfCoreStore;
 import tiger.render.RenderSettings;
+import tiger.render.RowBands;
 import tiger.render.Upsampler;
 import tiger.render.VolumeRenderer;
 import tiger.ui.FrameBudget;
@@ -210,17 +210,14 @@ final class StreamedViewing {
      */
     private static Frame finalFrame(
             GL3ES3 gl, VolumeRenderer renderer, BrickedVolume bricks, FrameBudget budget, RenderSettings s) {
-        int w = s.width(), h = s.height(), rows = budget.tileRows(s), top = 0;
-        boolean complete = false;
+        int rows = budget.tileRows(s);
+        boolean[] complete = {false};
         long t0 = System.nanoTime();
-        while (top < h) {
-            int n = Math.min(rows, h - top);
-            renderer.render(gl, s, new PixelRect(0, h - top - n, w, n));
-            gl.glFinish();
-            if (top == 0) complete = bricks.pending() == 0;
-            top += n;
-        }
-        budget.measuredBands(s, h, (System.nanoTime() - t0) / 1e6);
-        return new Frame(renderer.image(gl), complete);
+        RowBands.render(gl, renderer, s, rows, done -> {
+            if (done <= rows) complete[0] = bricks.pending() == 0; // after the first band
+            return true;
+        });
+        budget.measuredBands(s, s.height(), (System.nanoTime() - t0) / 1e6);
+        return new Frame(renderer.image(gl), complete[0]);
     }
 }

@@ -5,13 +5,13 @@ import java.awt.image.BufferedImage;
 import java.util.function.BooleanSupplier;
 import tiger.core.GLErrors;
 import tiger.core.GLResource;
-import tiger.core.PixelRect;
 import tiger.math.Mat4;
 import tiger.render.BrickedVolume;
 import tiger.render.GeometryPainter;
 import tiger.render.OpaqueGeometry;
 import tiger.render.OutOfCoreStore;
 import tiger.render.RenderSettings;
+import tiger.render.RowBands;
 import tiger.render.SampledVolume;
 import tiger.render.Upsampler;
 import tiger.render.VolumeRenderer;
@@ -65,17 +65,13 @@ final class VolumeScene implements GLResource {
     BufferedImage renderTiled(GL3ES3 gl, FrameRequest request, FrameBudget budget, BooleanSupplier stop) {
         RenderSettings s = request.settings();
         prepare(gl, request, s);
-        int w = s.width(), h = s.height(), rows = budget.tileRows(s), top = 0;
+        int h = s.height(), rows = budget.tileRows(s);
         long t0 = System.nanoTime();
-        boolean abandoned = false;
-        while (top < h && !abandoned) {
-            int n = Math.min(rows, h - top);
-            renderer.render(gl, s, new PixelRect(0, h - top - n, w, n));
-            if (top == 0 && stream != null) stream.frameBegun();
-            gl.glFinish(); // the band is drawn: a newer request now waits one band at most
-            top += n;
-            abandoned = top < h && stop.getAsBoolean();
-        }
+        int top = RowBands.render(gl, renderer, s, rows, done -> {
+            if (stream != null && done <= rows) stream.frameBegun(); // after the first band
+            return done == h || !stop.getAsBoolean();
+        });
+        boolean abandoned = top < h;
         budget.measuredBands(s, top, (System.nanoTime() - t0) / 1e6);
         GLErrors.check(gl, "the frame");
         return abandoned ? null : renderer.image(gl);
