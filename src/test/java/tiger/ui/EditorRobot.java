@@ -1,14 +1,18 @@
 package tiger.ui;
 
 import java.awt.Component;
+import java.awt.Dialog;
 import java.awt.Dimension;
 import java.awt.Point;
+import java.awt.Window;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import java.io.File;
+import java.util.Arrays;
 import java.util.concurrent.Callable;
 import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.stream.Collectors;
 import org.assertj.swing.core.BasicRobot;
 import org.assertj.swing.core.MouseButton;
 import org.assertj.swing.core.Robot;
@@ -110,19 +114,36 @@ final class EditorRobot implements AutoCloseable {
      */
     void open(File file) {
         window.menuItemWithPath("File", "Open…").click();
-        JFileChooserFixture chooser = window.fileChooser();
-        chooser.fileNameTextBox().setText(file.getAbsolutePath());
-        chooser.approve();
+        choose(window.fileChooser(), file);
         awaitFile(file, "open");
     }
 
     /** File ▸ Save As…, then the file chooser: {@code file}'s whole path typed in, the default resolution and depth kept. */
     void saveAs(File file) {
         window.menuItemWithPath("File", "Save As…").click();
-        JFileChooserFixture chooser = window.fileChooser();
-        chooser.fileNameTextBox().setText(file.getAbsolutePath());
-        chooser.approve();
+        choose(window.fileChooser(), file);
         awaitFile(file, "save");
+    }
+
+    /**
+     * Types {@code file}'s path and approves, again while the dialog stays open: on a loaded machine the chooser's
+     * late folder listing can clear the typed name, or the click land before the button is laid out, and the
+     * approval is then ignored (CI saw the editor never open the file).
+     */
+    private static void choose(JFileChooserFixture chooser, File file) {
+        for (int attempt = 1; ; attempt++) {
+            chooser.fileNameTextBox().setText(file.getAbsolutePath());
+            chooser.approve();
+            long deadline = System.nanoTime() + 3_000_000_000L;
+            while (onEdt(chooser.target()::isShowing) && System.nanoTime() < deadline) {
+                Pause.pause(50);
+            }
+            if (!onEdt(chooser.target()::isShowing)) return;
+            if (attempt == 3) {
+                throw new AssertionError("the file chooser stayed open after three approvals of " + file
+                        + "; its name box holds \"" + chooser.fileNameTextBox().text() + "\"");
+            }
+        }
     }
 
     /** Waits for the editor to have opened or saved {@code file}, as the dialog closes before that happens. */
@@ -134,8 +155,23 @@ final class EditorRobot implements AutoCloseable {
                         return file.toPath()
                                 .equals(onEdt(() -> frame.getEditor().getFile()));
                     }
+
+                    @Override
+                    protected String descriptionAddendum() {
+                        return "; windows showing: " + onEdt(EditorRobot::showingWindows);
+                    }
                 },
                 10_000);
+    }
+
+    /** The titles of the windows on screen, so a timed-out wait names the dialog (an error, say) in the way. */
+    private static String showingWindows() {
+        return Arrays.stream(Window.getWindows())
+                .filter(Window::isShowing)
+                .map(w -> w instanceof Dialog d
+                        ? "dialog \"" + d.getTitle() + "\""
+                        : w.getClass().getSimpleName())
+                .collect(Collectors.joining(", "));
     }
 
     @Override
