@@ -28,7 +28,51 @@ public final class Occupancy {
      * @param gmax the largest gradient magnitude over voxel centres (ignored without a 2D TF)
      */
     public Occupancy(BlockGrid grid, ValueRange range, TransferFunctionImage tf, boolean twoD, double gmax) {
-        this(grid, range, transferFunctionTest(tf, twoD, gmax));
+        this(
+                grid,
+                twoD
+                        ? tested(grid, range, transferFunctionTest(tf, true, gmax))
+                        : of1D(new TexelSpans(grid, range, tf.width()), tf));
+    }
+
+    /**
+     * Which blocks a 1D TF can make visible, the blocks of the public constructor's with {@code twoD} false, from
+     * the spans of texels their values blend, which a TF drag keeps.
+     * @param spans the texel spans of the grid's blocks under the normalization range, across {@code tf}'s width
+     * @param tf the 1D transfer function
+     * @return the occupancy
+     */
+    static Occupancy ofSpans(TexelSpans spans, TransferFunctionImage tf) {
+        return new Occupancy(spans.grid(), of1D(spans, tf));
+    }
+
+    private static byte[] of1D(TexelSpans spans, TransferFunctionImage tf) {
+        if (tf.width() != spans.width()) {
+            throw new IllegalArgumentException(
+                    "the spans are across " + spans.width() + " texels, the TF has " + tf.width());
+        }
+        int[] columns = columnsWithOpacity(tf);
+        byte[] occupied = new byte[spans.grid().blockCount()];
+        for (int b = 0; b < occupied.length; b++) {
+            if (columns[spans.last(b) + 1] > columns[spans.first(b)]) occupied[b] = 1;
+        }
+        return occupied;
+    }
+
+    /**
+     * Prefix counts over a 1D TF's columns of those with a non-zero opacity in the middle row or the one linear
+     * filtering blends with it: entry {@code c} counts columns {@code 0..c-1}.
+     */
+    private static int[] columnsWithOpacity(TransferFunctionImage tf) {
+        int w = tf.width(), h = tf.height();
+        int r0 = texel(0.5, h), r1 = Math.min(r0 + 1, h - 1);
+        float[] rgba = tf.texels();
+        int[] columns = new int[w + 1];
+        for (int c = 0; c < w; c++) {
+            boolean any = rgba[4 * (r0 * w + c) + 3] > 0 || rgba[4 * (r1 * w + c) + 3] > 0;
+            columns[c + 1] = columns[c] + (any ? 1 : 0);
+        }
+        return columns;
     }
 
     /**
@@ -41,12 +85,12 @@ public final class Occupancy {
      * @return the occupancy
      */
     public static Occupancy ofIsoValues(BlockGrid grid, ValueRange range, double[] values) {
-        return new Occupancy(grid, range, (vmin, vmax) -> {
+        return new Occupancy(grid, tested(grid, range, (vmin, vmax) -> {
             for (double tau : values) {
                 if (vmin - ROUNDING_MARGIN <= tau && tau <= vmax + ROUNDING_MARGIN) return true;
             }
             return false;
-        });
+        }));
     }
 
     /**
@@ -65,9 +109,11 @@ public final class Occupancy {
         BlockTest test = transferFunctionTest(tf, false, 0);
         return new Occupancy(
                 grid,
-                range,
-                (vmin, vmax) -> test.occupied(
-                        table.nodeBelow(vmin - ROUNDING_MARGIN), table.nodeAbove(vmax + ROUNDING_MARGIN)));
+                tested(
+                        grid,
+                        range,
+                        (vmin, vmax) -> test.occupied(
+                                table.nodeBelow(vmin - ROUNDING_MARGIN), table.nodeAbove(vmax + ROUNDING_MARGIN))));
     }
 
     /**
@@ -81,18 +127,29 @@ public final class Occupancy {
         boolean occupied(double vmin, double vmax);
     }
 
-    private Occupancy(BlockGrid grid, ValueRange range, BlockTest test) {
-        occupied = new byte[grid.blockCount()];
+    /** One byte a block, 1 where {@code test} holds of its normalized range. */
+    private static byte[] tested(BlockGrid grid, ValueRange range, BlockTest test) {
+        byte[] occupied = new byte[grid.blockCount()];
         grid.forEachNormalized(range, (b, vmin, vmax) -> {
-            if (test.occupied(vmin, vmax)) {
-                occupied[b] = 1;
-                include(0, b % grid.blocksX());
-                include(1, (b / grid.blocksX()) % grid.blocksY());
-                include(2, b / (grid.blocksX() * grid.blocksY()));
-            }
+            if (test.occupied(vmin, vmax)) occupied[b] = 1;
         });
+        return occupied;
+    }
+
+    private Occupancy(BlockGrid grid, byte[] occupied) {
+        this.occupied = occupied;
         int count = 0;
-        for (byte o : occupied) count += o;
+        for (int z = 0, b = 0; z < grid.blocksZ(); z++) {
+            for (int y = 0; y < grid.blocksY(); y++) {
+                for (int x = 0; x < grid.blocksX(); x++, b++) {
+                    if (occupied[b] == 0) continue;
+                    count++;
+                    include(0, x);
+                    include(1, y);
+                    include(2, z);
+                }
+            }
+        }
         occupiedCount = count;
     }
 
@@ -116,7 +173,7 @@ public final class Occupancy {
     }
 
     /** The lower of the two texels linear filtering blends at coordinate {@code x} across {@code n} texels. */
-    private static int texel(double x, int n) {
+    static int texel(double x, int n) {
         int k = (int) Math.floor(x * n - 0.5);
         return Math.max(0, Math.min(n - 1, k));
     }

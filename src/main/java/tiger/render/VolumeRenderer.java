@@ -71,6 +71,7 @@ public final class VolumeRenderer implements GLResource {
     private double maxGradient;
     private final Texture3D occupancyTexture = new Texture3D("occupancy");
     private Occupancy occupancy;
+    private TexelSpans texelSpans; // a 1D TF's occupancy reads these; a TF drag keeps them
     private BlockGrid skippingBlocks; // the grid of the occupancy or leap bounds uploaded last
     private Object occupancyKey;
     private final Texture3D leapBoundsTexture = new Texture3D("projectionLeapBounds");
@@ -126,6 +127,7 @@ public final class VolumeRenderer implements GLResource {
         occupancyTexture.dispose(gl);
         occupancy = null;
         occupancyKey = null;
+        texelSpans = null;
         leapBoundsTexture.dispose(gl);
         leapBoundsKey = null;
         maxGradientRange = null;
@@ -391,7 +393,9 @@ public final class VolumeRenderer implements GLResource {
                 ? Occupancy.ofIsoValues(blocks, range, isoValues)
                 : pieces
                         ? Occupancy.ofPreIntegrated(blocks, range, tf, table)
-                        : new Occupancy(blocks, range, tf, twoD, twoD ? maxGradient(range) : 0);
+                        : twoD
+                                ? new Occupancy(blocks, range, tf, true, maxGradient(range))
+                                : Occupancy.ofSpans(spans(blocks, range, tf.width()), tf);
         ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount());
         for (byte b : occupancy.occupied()) texels.put((byte) (b == 0 ? 0 : 255));
         texels.flip();
@@ -405,6 +409,14 @@ public final class VolumeRenderer implements GLResource {
         occupancyKey = key;
         skippingBlocks = blocks;
         return 1;
+    }
+
+    /** The texel spans of {@code blocks} under {@code range} across {@code width} texels, kept while they hold. */
+    private TexelSpans spans(BlockGrid blocks, ValueRange range, int width) {
+        if (texelSpans == null || !texelSpans.isFor(blocks, range, width)) {
+            texelSpans = new TexelSpans(blocks, range, width);
+        }
+        return texelSpans;
     }
 
     /**

@@ -5,13 +5,17 @@ import tiger.render.RenderSettings;
 /**
  * The cheaper settings of a progressive view's frames, adapted to measured frame times so that an interactive
  * frame holds a time budget: fewer pixels first (down to {@link #MIN_SCALE} of each side), then a longer step (up
- * to {@link #MAX_STEP_FACTOR} times). A frame's time is modelled as proportional to its pixels over its step, with
- * the factor smoothed over the frames measured, final ones included; the model is rough (empty space, early ray
- * termination and readback do not scale so), so each measurement corrects the next frame. On llvmpipe a small
- * frame costs far more per pixel than a large one (CThead, 80² of a 640² view: 70–140 ms at twice the step, 18–30
- * ms at 8 times, on a loaded machine), which is why the step may grow 8-fold, and why final frames have a model of
- * their own: the rays of their bands of rows ({@link #tileRows}), whose cost also says whether a refining stage pays.
- * Render thread only; public so that a benchmark renders the view's frames without the view.
+ * to {@link #MAX_STEP_FACTOR} times), then fewer pixels again (down to {@link #SMALLEST_SCALE}). An interactive frame's time is modelled as proportional to the square root of
+ * its pixels over its step, with the factor smoothed over the frames measured, final ones included. On llvmpipe a
+ * frame of fewer, sparser rays costs more per ray (its rays share fewer texture reads): measured on the engine,
+ * CThead and the bunny from 80² to 640², the time grew with pixels to the power 0.4–0.7 and fell with the step to
+ * the power 0.4–0.6. A model proportional to pixels over step shrank a frame too little, so its frames overran
+ * the budget for many frames of a drag, and it took a resting final frame for a cheap one (its first interactive
+ * frame after a rest overran 2–4-fold). A GPU's cost closer to proportional only makes the first shrink deeper
+ * than needed; each measurement corrects the next frame. Final frames have a model of their own: the rays of
+ * their bands of rows ({@link #tileRows}), at the full density, so in proportion to their rows; its cost also says
+ * whether a refining stage pays. Render thread only; public so that a benchmark renders the view's frames without
+ * the view.
  */
 public final class FrameBudget {
     /** The default budget on the CPU rasterizer: 20 frames per second. */
@@ -19,6 +23,12 @@ public final class FrameBudget {
 
     static final double MIN_SCALE = 1 / 8.0;
     static final double MAX_STEP_FACTOR = 8;
+    /**
+     * The side a frame shrinks to once the step is {@link #MAX_STEP_FACTOR} times as long: a volume as large as the
+     * bunny (512²×361) still took 55–100 ms a frame at 80² of a 640² view and 8 times the step, on the development
+     * machine during a TF drag.
+     */
+    static final double SMALLEST_SCALE = 1 / 16.0;
     /** The side of the first interactive frame, before any frame was measured. */
     private static final double FIRST_SCALE = 1 / 4.0;
     /** The weight of the newest measurement: a camera turn changes the cost within a few frames. */
@@ -65,13 +75,14 @@ public final class FrameBudget {
      */
     public RenderSettings interactive(RenderSettings full) {
         if (Double.isNaN(msPerUnit)) return scaled(full, FIRST_SCALE, 1);
-        double predicted = msPerUnit * units(full.width(), full.height(), full.step());
+        double predicted = msPerUnit * frameUnits(full.width(), full.height(), full.step());
         if (predicted <= budgetMs) return full;
-        double scale = Math.max(MIN_SCALE, Math.sqrt(budgetMs / predicted));
-        // a longer step only once the fewest pixels are not cheap enough
-        double stepFactor =
-                scale > MIN_SCALE ? 1 : Math.min(MAX_STEP_FACTOR, Math.max(1, predicted * scale * scale / budgetMs));
-        return scaled(full, scale, stepFactor);
+        double scale = budgetMs / predicted;
+        if (scale >= MIN_SCALE) return scaled(full, scale, 1);
+        // a longer step only once the fewest pixels are not cheap enough, and fewer again once it is the longest
+        double stepFactor = Math.min(MAX_STEP_FACTOR, Math.pow(predicted * MIN_SCALE / budgetMs, 2));
+        double side = Math.max(SMALLEST_SCALE, budgetMs * Math.sqrt(stepFactor) / predicted);
+        return scaled(full, Math.min(MIN_SCALE, side), stepFactor);
     }
 
     /**
@@ -80,7 +91,7 @@ public final class FrameBudget {
      * one).
      */
     RenderSettings refining(RenderSettings full) {
-        double predicted = finalMsPerUnit * units(full.width(), full.height(), full.step());
+        double predicted = finalMsPerUnit * rays(full.width(), full.height(), full.step());
         return predicted >= REFINE_AFTER_BUDGETS * budgetMs ? scaled(full, 0.5, 1) : null;
     }
 
@@ -90,10 +101,10 @@ public final class FrameBudget {
      * @param full the settings of the final frame
      */
     public int tileRows(RenderSettings full) {
-        double perUnit = Double.isNaN(finalMsPerUnit) ? msPerUnit : finalMsPerUnit;
-        double rows = Double.isNaN(perUnit)
-                ? Math.ceil(full.height() / (double) FIRST_TILES)
-                : budgetMs / (perUnit * units(full.width(), 1, full.step()));
+        double msPerRow = !Double.isNaN(finalMsPerUnit)
+                ? finalMsPerUnit * rays(full.width(), 1, full.step())
+                : msPerUnit * frameUnits(full.width(), full.height(), full.step()) / full.height();
+        double rows = Double.isNaN(msPerRow) ? Math.ceil(full.height() / (double) FIRST_TILES) : budgetMs / msPerRow;
         return (int) Math.max(MIN_TILE_ROWS, Math.min(full.height(), Math.floor(rows)));
     }
 
@@ -105,7 +116,7 @@ public final class FrameBudget {
      * @param ms their time
      */
     public void measuredBands(RenderSettings full, int rows, double ms) {
-        double unit = ms / units(full.width(), rows, full.step());
+        double unit = ms / rays(full.width(), rows, full.step());
         finalMsPerUnit = Double.isNaN(finalMsPerUnit) ? unit : SMOOTHING * unit + (1 - SMOOTHING) * finalMsPerUnit;
     }
 
@@ -115,11 +126,17 @@ public final class FrameBudget {
      * @param ms its time, to the image shown
      */
     public void measured(RenderSettings rendered, double ms) {
-        double unit = ms / units(rendered.width(), rendered.height(), rendered.step());
+        double unit = ms / frameUnits(rendered.width(), rendered.height(), rendered.step());
         msPerUnit = Double.isNaN(msPerUnit) ? unit : SMOOTHING * unit + (1 - SMOOTHING) * msPerUnit;
     }
 
-    private static double units(int width, int height, double step) {
+    /** The interactive model's measure of a frame: the square root of its pixels over its step. */
+    private static double frameUnits(int width, int height, double step) {
+        return Math.sqrt(width * (double) height / step);
+    }
+
+    /** The final model's measure of rows at the full density: their rays over the step. */
+    private static double rays(int width, int height, double step) {
         return (double) width * height / step;
     }
 

@@ -32,9 +32,9 @@ class FrameBudgetTest {
     @Test
     void fewerPixelsHoldTheBudget() {
         FrameBudget b = new FrameBudget(50);
-        b.measured(FULL, 400); // a full frame took 8 budgets: the side shrinks by √8
+        b.measured(FULL, 200); // a full frame took 4 budgets: the side shrinks 4-fold (time as the side, not the area)
         RenderSettings cheap = b.interactive(FULL);
-        assertEquals(Math.round(640 / Math.sqrt(8)), cheap.width());
+        assertEquals(160, cheap.width());
         assertEquals(cheap.width(), cheap.height());
         assertEquals(FULL.step(), cheap.step(), "the step stays while fewer pixels suffice");
         assertEquals(FULL, cheap.toBuilder().size(640, 640).build(), "nothing else changes");
@@ -43,16 +43,36 @@ class FrameBudgetTest {
     @Test
     void thenALongerStep() {
         FrameBudget b = new FrameBudget(50);
-        b.measured(FULL, 50 * 64 * 2); // twice what an eighth of the side can hold
+        b.measured(FULL, 50 * 8 * 2); // twice what an eighth of the side can hold
         RenderSettings cheap = b.interactive(FULL);
         assertEquals(80, cheap.width(), "an eighth of the side, the smallest");
-        assertEquals(2 * FULL.step(), cheap.step(), 1e-12);
+        assertEquals(4 * FULL.step(), cheap.step(), 1e-12, "time falls as the step's square root");
         b.measured(FULL, 1e9);
-        assertEquals(
-                FrameBudget.MAX_STEP_FACTOR * FULL.step(),
-                b.interactive(FULL).step(),
-                1e-12,
-                "the step grows 8x at most");
+        RenderSettings cheapest = b.interactive(FULL);
+        assertEquals(FrameBudget.MAX_STEP_FACTOR * FULL.step(), cheapest.step(), 1e-12, "the step grows 8x at most");
+        assertEquals(40, cheapest.width(), "then the side shrinks to a sixteenth");
+        FrameBudget c = new FrameBudget(50);
+        c.measured(cheapest, 35); // at a sixteenth of the side and 8 times the step, 0.7 budgets
+        RenderSettings between = c.interactive(FULL);
+        assertEquals(FrameBudget.MAX_STEP_FACTOR * FULL.step(), between.step(), 1e-12, "the longest step");
+        assertEquals(Math.round(40 / 0.7), between.width(), "and as many pixels as the budget holds");
+    }
+
+    /**
+     * A cost like llvmpipe's (in proportion to the square root of the rays: sparser rays share fewer texture reads),
+     * at the engine's 270 ms a final 640² frame: the interactive frame after a resting final one holds the budget.
+     * A model in proportion to the pixels predicted 275² there, which took 2.3 budgets.
+     */
+    @Test
+    void theFirstFrameAfterAFinalOneHoldsTheBudget() {
+        FrameBudget b = new FrameBudget(50);
+        b.measured(FULL, llvmpipeMs(FULL));
+        RenderSettings cheap = b.interactive(FULL);
+        assertEquals(1, llvmpipeMs(cheap) / 50, 0.01, cheap.width() + "x" + cheap.height());
+    }
+
+    private static double llvmpipeMs(RenderSettings s) {
+        return 0.3 * Math.sqrt(s.width() * (double) s.height() / s.step());
     }
 
     @Test
@@ -65,10 +85,9 @@ class FrameBudgetTest {
     @Test
     void measurementsAreSmoothed() {
         FrameBudget b = new FrameBudget(50);
-        b.measured(FULL, 400);
-        b.measured(FULL, 800); // the model halfway between: 600 ms for the full frame
-        assertEquals(
-                Math.round(640 * Math.sqrt(50.0 / 600)), b.interactive(FULL).width());
+        b.measured(FULL, 100);
+        b.measured(FULL, 300); // the model halfway between: 200 ms for the full frame
+        assertEquals(160, b.interactive(FULL).width());
     }
 
     @Test
@@ -88,8 +107,9 @@ class FrameBudgetTest {
     void finalBandsTakeOneBudgetEach() {
         FrameBudget b = new FrameBudget(50);
         assertEquals(160, b.tileRows(FULL), "a quarter of the frame before anything was measured");
-        b.measured(FULL.toBuilder().size(160, 160).build(), 50); // interactive frames only: their cost per pixel
-        assertEquals(40, b.tileRows(FULL));
+        // interactive frames only: a 160² one in half a budget predicts the full frame at 2 budgets
+        b.measured(FULL.toBuilder().size(160, 160).build(), 25);
+        assertEquals(320, b.tileRows(FULL));
         b.measuredBands(FULL, 640, 400); // a final frame's rays in 8 budgets: 80 rows a budget
         assertEquals(80, b.tileRows(FULL), "the final frames' own cost, not the interactive ones'");
         assertEquals(160, b.tileRows(FULL.toBuilder().step(2 * FULL.step()).build()), "twice the step, half the cost");
