@@ -44,13 +44,17 @@ final class ClassificationChooser extends JComboBox<Classification> {
     Classification choose(RenderSettings s) {
         String why = whyNot(s);
         Classification c = why == null ? chosen : Classification.MIDPOINT;
-        setEnabled(why == null);
-        setToolTipText(why == null ? TIP : why);
-        showing = true;
-        try {
-            setSelectedItem(c);
-        } finally {
-            showing = false;
+        // every TF drag event comes here: touch the combo box only where something changed, as each touch repaints it
+        if (isEnabled() != (why == null)) setEnabled(why == null);
+        String tip = why == null ? TIP : why;
+        if (!tip.equals(getToolTipText())) setToolTipText(tip);
+        if (getSelectedItem() != c) {
+            showing = true;
+            try {
+                setSelectedItem(c);
+            } finally {
+                showing = false;
+            }
         }
         return c;
     }

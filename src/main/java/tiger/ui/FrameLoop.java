@@ -4,6 +4,7 @@ import com.jogamp.opengl.GL3ES3;
 import java.awt.image.BufferedImage;
 import java.util.Objects;
 import tiger.core.OffscreenContext;
+import tiger.core.RasterizerThreads;
 import tiger.render.RenderSettings;
 
 /**
@@ -129,8 +130,10 @@ final class FrameLoop {
     }
 
     private void run() {
+        RasterizerThreads others = RasterizerThreads.snapshot();
         try (OffscreenContext context = OffscreenContext.create()) {
             context.run(gl -> {
+                others.lowerNew(); // on the CPU rasterizer the event thread comes first
                 try {
                     loop(gl);
                 } finally {

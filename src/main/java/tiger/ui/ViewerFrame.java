@@ -126,7 +126,7 @@ public final class ViewerFrame extends JFrame {
         add(side, BorderLayout.EAST);
         status.setName("status");
         status.setBorder(BorderFactory.createEmptyBorder(2, 6, 2, 6));
-        add(status, BorderLayout.SOUTH);
+        add(statusLine(status), BorderLayout.SOUTH);
         setJMenuBar(menus());
         setTransferHandler(new VolumeDrop());
         setDefaultCloseOperation(JFrame.DISPOSE_ON_CLOSE);
@@ -277,6 +277,23 @@ public final class ViewerFrame extends JFrame {
         bar.add(viewMenu);
         bar.add(presets);
         return bar;
+    }
+
+    /**
+     * The status line's holder: a validate root, so that the text each frame sets lays out this line alone, not the
+     * whole window (a drag shows 15-20 frames a second).
+     */
+    private static JPanel statusLine(JLabel label) {
+        JPanel line = new JPanel(new BorderLayout()) {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            public boolean isValidateRoot() {
+                return true;
+            }
+        };
+        line.add(label, BorderLayout.CENTER);
+        return line;
     }
 
     /** Rebuilds the render settings from the controls and the editor's TF. */

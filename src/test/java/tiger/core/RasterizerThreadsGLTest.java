@@ -1,0 +1,51 @@
+package tiger.core;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.Set;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+
+/** A new context's rasterizer threads, and the thread rendering with it, yield to the rest of the process. */
+@Tag("gl")
+class RasterizerThreadsGLTest {
+    @Test
+    void aNewContextsRasterizerThreadsAndItsGlThreadAreLowered() throws IOException {
+        assumeTrue(Files.isDirectory(Path.of("/proc/self/task")), "needs Linux's /proc");
+        String caller = selfTask();
+        RasterizerThreads before = RasterizerThreads.snapshot();
+        try (OffscreenContext context = OffscreenContext.create()) {
+            assumeTrue(context.info().renderer().contains("llvmpipe"), "needs Mesa's llvmpipe, not " + context.info());
+            String glThread = context.call(gl -> {
+                before.lowerNew();
+                return selfTask();
+            });
+            Set<String> started = new HashSet<>(RasterizerThreads.rasterizerTasks());
+            started.removeAll(before.rasterizerTasksSeen());
+            assertFalse(started.isEmpty(), "llvmpipe started threads for the context");
+            for (String task : started)
+                assertEquals(RasterizerThreads.NICENESS, niceness(task), "llvmpipe task " + task);
+            assertEquals(RasterizerThreads.NICENESS, niceness(glThread), "the GL thread");
+            assertEquals(0, niceness(caller), "the thread that asked is left as it was");
+        }
+    }
+
+    private static String selfTask() throws IOException {
+        return Files.readSymbolicLink(Path.of("/proc/thread-self"))
+                .getFileName()
+                .toString();
+    }
+
+    /** Field 19 of the task's stat line; the fields after the command name, which may hold spaces, start at 3. */
+    private static int niceness(String task) throws IOException {
+        String stat = Files.readString(Path.of("/proc/self/task", task, "stat"));
+        String[] fields = stat.substring(stat.lastIndexOf(')') + 2).split(" ");
+        return Integer.parseInt(fields[19 - 3]);
+    }
+}
