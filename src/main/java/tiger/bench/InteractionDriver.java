@@ -46,6 +46,13 @@ public final class InteractionDriver {
     static final double HZ = 60;
     static final String HEADER = "dataset,interaction,progressive,repetition,fps_during,first_frame_ms,settle_ms,"
             + "edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames,view_oneshot_ms,final_ms,after_last";
+    /**
+     * Untimed rounds of the four drags before the timed ones. The JIT compiles the editor's and Swing's painting over
+     * the first drags (HotSpot logged 1139, 622 and 916 compilations in the first three TF drags on the engine, 211
+     * in the fourth), and a drag it compiles through ran at 13-14 frames a second with event-thread stalls of 20-33
+     * ms, against 15-16 and 17 once compiled; the study measures a viewer in use, so it starts after those.
+     */
+    static final int WARM_UP_ROUNDS = 2;
     /** The view's one-shot is the median of this many. */
     private static final int VIEW_ONESHOTS = 3;
 
@@ -97,7 +104,11 @@ public final class InteractionDriver {
             driver.await(() -> Arrays.stream(viewer.getOwnedWindows()).noneMatch(Window::isShowing), "the histograms");
             // warm-up, untimed: every shader variant both drags reach compiled (a TF drag changes the TF's pieces),
             // the code they run compiled by the JIT, the frame budget's model measured
-            for (String interaction : List.of("orbit", "tf")) driver.run(interaction, true, oneShot);
+            for (int w = 0; w < WARM_UP_ROUNDS; w++) {
+                for (String interaction : List.of("orbit", "tf")) {
+                    for (boolean progressive : List.of(true, false)) driver.drag(interaction, progressive);
+                }
+            }
             for (int r = 1; r <= repetitions; r++) {
                 for (String interaction : List.of("orbit", "tf")) {
                     for (boolean progressive : List.of(true, false)) {
@@ -134,8 +145,25 @@ public final class InteractionDriver {
                 "could not size the view to " + SIZE + "x" + SIZE + ": " + onEdt(surface::getSize));
     }
 
-    /** One scripted drag from the viewer's start state; the CSV cells from fps_during on. */
-    private String run(String interaction, boolean progressive, HeadlessRenderer oneShot) throws Exception {
+    /** One scripted drag from the viewer's start state, untimed, to its settled frame. */
+    private void drag(String interaction, boolean progressive) throws Exception {
+        Point from = start(interaction, progressive);
+        InputScript.drag(target(interaction), from, dx(interaction), dy(interaction), EVENTS, HZ);
+        awaitFinal();
+    }
+
+    /** Pixels a drag moves per event, right: 4 on the view (an orbit), 2 on the TF thumb. */
+    private static int dx(String interaction) {
+        return interaction.equals("orbit") ? 4 : 2;
+    }
+
+    /** Pixels a drag moves per event, down: 1 on the view, none on the thumb. */
+    private static int dy(String interaction) {
+        return interaction.equals("orbit") ? 1 : 0;
+    }
+
+    /** Puts the viewer in its start state for a drag and waits for its final frame; {@return where the drag starts} */
+    private Point start(String interaction, boolean progressive) throws Exception {
         Point from = onEdt(() -> {
             view.setProgressive(progressive);
             viewer.editor().getModel().setValue(TransferFunctionPresets.middleBand());
@@ -143,8 +171,18 @@ public final class InteractionDriver {
             return interaction.equals("orbit") ? new Point(SIZE / 2, SIZE / 2) : InputScript.thumbPoint(viewer, 1);
         });
         awaitFinal();
-        Component target =
-                onEdt(() -> interaction.equals("orbit") ? InputScript.viewSurface(viewer) : InputScript.slider(viewer));
+        return from;
+    }
+
+    /** The component a drag of {@code interaction} works on. */
+    private Component target(String interaction) throws Exception {
+        return onEdt(() -> interaction.equals("orbit") ? InputScript.viewSurface(viewer) : InputScript.slider(viewer));
+    }
+
+    /** One scripted drag from the viewer's start state; the CSV cells from fps_during on. */
+    private String run(String interaction, boolean progressive, HeadlessRenderer oneShot) throws Exception {
+        Point from = start(interaction, progressive);
+        Component target = target(interaction);
         int before = onEdt(shown::size);
         RenderSettings start = onEdt(view::settings);
         long[] posted;
@@ -152,9 +190,7 @@ public final class InteractionDriver {
         ViewFrame settled;
         long settledAt;
         try (EdtProbe probe = new EdtProbe()) {
-            posted = interaction.equals("orbit")
-                    ? InputScript.drag(target, from, 4, 1, EVENTS, HZ)
-                    : InputScript.drag(target, from, 2, 0, EVENTS, HZ);
+            posted = InputScript.drag(target, from, dx(interaction), dy(interaction), EVENTS, HZ);
             settled = awaitFinal();
             settledAt = onEdt(() -> shown.get(shown.size() - 1).at());
             probe.close();

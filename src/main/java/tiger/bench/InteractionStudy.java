@@ -137,7 +137,8 @@ final class InteractionStudy implements Study {
                 + InteractionDriver.SIZE + "×" + InteractionDriver.SIZE + ", under Xvfb on desktop GL. Each drag is "
                 + InteractionDriver.EVENTS + " mouse events posted to the event queue at " + (int) InteractionDriver.HZ
                 + " Hz (orbit: 4 px right and 1 px down per event on the view; TF: the middle thumb 2 px right per event), "
-                + "after an untimed warm-up drag of each kind; " + repetitions
+                + "after " + InteractionDriver.WARM_UP_ROUNDS + " untimed rounds of the four drags (the JIT compiles "
+                + "the editor's painting over the first drags); " + repetitions
                 + " repetition(s) per row, medians with [quartiles] where there "
                 + "are several. fps during: frames shown while the events arrive over that time; first frame: from the "
                 + "first event to the first frame of a changed picture; settle: from the last event to the exact image "
