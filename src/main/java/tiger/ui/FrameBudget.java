@@ -38,10 +38,12 @@ public final class FrameBudget {
     /** The bands of a final frame before any was measured: the first final frame checks a few times too. */
     private static final int FIRST_TILES = 4;
     /**
-     * A refining stage is rendered when the final frame is predicted to take this many budgets (1 s at the default):
-     * the stage costs a quarter of the final's rays or more, which pays only where the exact image is far off.
+     * A refining stage is rendered when the final frame is predicted to take this many budgets (2 s at the default):
+     * the stage has a quarter of the final's rays, but on llvmpipe those sparser rays cost it 0.4-0.5 of the final
+     * (the bunny's 1.0-1.4 s finals: 1.56-1.83 s from the last event to the exact image with the stage, 1.07 s
+     * without), which pays only where the exact image is far off.
      */
-    static final double REFINE_AFTER_BUDGETS = 20;
+    static final double REFINE_AFTER_BUDGETS = 40;
 
     private final double budgetMs;
     private double msPerUnit = Double.NaN;

@@ -94,9 +94,9 @@ class FrameBudgetTest {
     void aRefiningStageOnlyWhereTheFinalFrameIsFarOff() {
         FrameBudget b = new FrameBudget(50);
         assertNull(b.refining(FULL), "no final frame measured yet");
-        b.measuredBands(FULL, 320, 50 * 19 / 2.0); // half the rows in 9.5 budgets: the frame takes 19
-        assertNull(b.refining(FULL), "19 budgets: the exact image comes soon enough");
-        b.measuredBands(FULL, 640, 50 * 21); // smoothed: 20 budgets
+        b.measuredBands(FULL, 320, 50 * 39 / 2.0); // half the rows in 19.5 budgets: the frame takes 39
+        assertNull(b.refining(FULL), "39 budgets: the exact image comes soon enough");
+        b.measuredBands(FULL, 640, 50 * 41); // smoothed: 40 budgets
         RenderSettings half = b.refining(FULL);
         assertEquals(320, half.width());
         assertEquals(320, half.height());
