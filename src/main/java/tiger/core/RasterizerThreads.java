@@ -20,6 +20,8 @@ import java.util.logging.Logger;
  * rasterizer's threads at a niceness of 8 it was 11-13 ms on the bunny (the development machine, 2 cores). The frames
  * take the processor the interface leaves. Linux only (it reads {@code /proc/self/task} and runs {@code renice});
  * elsewhere, or where that fails, it does nothing: a GPU's driver leaves the processor to the interface anyway.
+ * Mesa starts the rasterizer's threads once per screen: each context of a view under X has its own, while on EGL's
+ * surfaceless display the process's first context starts them, and a later context leaves them as they are.
  */
 public final class RasterizerThreads {
     private static final Logger LOG = Logger.getLogger(RasterizerThreads.class.getName());

@@ -84,8 +84,8 @@ final class IsoSurfacePanel extends JPanel {
     }
 
     /**
-     * Shows {@code counts}, the volume's histogram of normalized values, behind the thumbs.
-     * @param counts the histogram's bins over [0, 1]
+     * Shows {@code counts}, the volume's histogram of normalized values, behind the thumbs; null shows none.
+     * @param counts the histogram's bins over [0, 1], or null
      */
     void setHistogram(long[] counts) {
         values.setHistogram(counts);

@@ -111,9 +111,9 @@ final class IsoValueSlider extends JComponent {
         return adjusting;
     }
 
-    /** Shows {@code counts}, a histogram of normalized values over [0, 1], behind the thumbs. */
+    /** Shows {@code counts}, a histogram of normalized values over [0, 1], behind the thumbs; null shows none. */
     void setHistogram(long[] counts) {
-        histogram = new HistogramPainter(counts);
+        histogram = counts == null ? null : new HistogramPainter(counts);
         repaint();
     }
 

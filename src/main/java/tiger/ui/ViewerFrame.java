@@ -379,14 +379,21 @@ public final class ViewerFrame extends JFrame {
         window = normalization;
         ValueRange range = range(v);
         editor.setDataRange(range);
-        long[] histogram = v.histogram(256, range);
-        editor.setHistogram(histogram);
-        isos.setHistogram(histogram);
+        // both histograms scan every voxel (0.6 s for the 1D one of a 512²×361 volume, which ran on the EDT): off it
+        editor.setHistogram(null);
+        isos.setHistogram(null);
         VolumeLoader.run(
                 this,
-                "Histogram of value and gradient",
-                (listener, cancelled) ->
-                        JointHistogram.compute(v, range, 256, 128, new TaskProgress(listener, cancelled)),
+                "Histograms of value and gradient",
+                (listener, cancelled) -> {
+                    long[] values = v.histogram(256, range);
+                    SwingUtilities.invokeLater(() -> {
+                        if (view.volume() != v) return;
+                        editor.setHistogram(values);
+                        isos.setHistogram(values);
+                    });
+                    return JointHistogram.compute(v, range, 256, 128, new TaskProgress(listener, cancelled));
+                },
                 counts -> {
                     if (counts != null && view.volume() == v) editor.setHistogram2D(counts);
                 });

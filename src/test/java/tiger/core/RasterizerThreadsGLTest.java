@@ -1,18 +1,22 @@
 package tiger.core;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.HashMap;
 import java.util.HashSet;
+import java.util.Map;
 import java.util.Set;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
-/** A new context's rasterizer threads, and the thread rendering with it, yield to the rest of the process. */
+/**
+ * A new context's rasterizer threads, and the thread rendering with it, yield to the rest of the process. The GL
+ * thread is new with every context, so its niceness always shows that the lowering ran.
+ */
 @Tag("gl")
 class RasterizerThreadsGLTest {
     @Test
@@ -20,17 +24,29 @@ class RasterizerThreadsGLTest {
         assumeTrue(Files.isDirectory(Path.of("/proc/self/task")), "needs Linux's /proc");
         String caller = selfTask();
         RasterizerThreads before = RasterizerThreads.snapshot();
+        Map<String, Integer> earlier =
+                new HashMap<>(); // an earlier view may have lowered them: they keep what they have
+        for (String task : before.rasterizerTasksSeen()) earlier.put(task, niceness(task));
         try (OffscreenContext context = OffscreenContext.create()) {
             assumeTrue(context.info().renderer().contains("llvmpipe"), "needs Mesa's llvmpipe, not " + context.info());
             String glThread = context.call(gl -> {
                 before.lowerNew();
                 return selfTask();
             });
+            // the threads this context started; none where an earlier context of the process started them for its
+            // screen (EGL's one display: Mesa shares them), which are left as they are
             Set<String> started = new HashSet<>(RasterizerThreads.rasterizerTasks());
             started.removeAll(before.rasterizerTasksSeen());
-            assertFalse(started.isEmpty(), "llvmpipe started threads for the context");
-            for (String task : started)
+            for (String task : started) {
                 assertEquals(RasterizerThreads.NICENESS, niceness(task), "llvmpipe task " + task);
+            }
+            for (var task : earlier.entrySet()) {
+                if (!Files.exists(Path.of("/proc/self/task", task.getKey()))) continue; // its context closed since
+                assertEquals(
+                        task.getValue(),
+                        niceness(task.getKey()),
+                        "llvmpipe task " + task.getKey() + ", started before");
+            }
             assertEquals(RasterizerThreads.NICENESS, niceness(glThread), "the GL thread");
             assertEquals(0, niceness(caller), "the thread that asked is left as it was");
         }
