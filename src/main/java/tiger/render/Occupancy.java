@@ -31,7 +31,7 @@ public final class Occupancy {
         this(
                 grid,
                 twoD
-                        ? tested(grid, range, transferFunctionTest(tf, true, gmax))
+                        ? tested(grid, range, transferFunctionTest2D(tf, gmax))
                         : of1D(new TexelSpans(grid, range, tf.width()), tf));
     }
 
@@ -54,9 +54,24 @@ public final class Occupancy {
         int[] columns = columnsWithOpacity(tf);
         byte[] occupied = new byte[spans.grid().blockCount()];
         for (int b = 0; b < occupied.length; b++) {
-            if (columns[spans.last(b) + 1] > columns[spans.first(b)]) occupied[b] = 1;
+            if (anyOpacity(columns, spans.first(b), spans.last(b))) occupied[b] = 1;
         }
         return occupied;
+    }
+
+    /** Whether {@code columnsWithOpacity}'s counts have a column with opacity in {@code first..last}. */
+    private static boolean anyOpacity(int[] columns, int first, int last) {
+        return columns[last + 1] > columns[first];
+    }
+
+    /** The first of the texels across {@code w} that linear filtering can blend at values from {@code vmin} on. */
+    static int firstTexel(double vmin, int w) {
+        return texel(vmin, w);
+    }
+
+    /** The last of the texels across {@code w} that linear filtering can blend at values up to {@code vmax}. */
+    static int lastTexel(double vmax, int w) {
+        return Math.min(w - 1, texel(vmax, w) + 1);
     }
 
     /**
@@ -106,14 +121,17 @@ public final class Occupancy {
      */
     public static Occupancy ofPreIntegrated(
             BlockGrid grid, ValueRange range, TransferFunctionImage tf, PreIntegrationTable table) {
-        BlockTest test = transferFunctionTest(tf, false, 0);
+        int w = tf.width();
+        int[] columns = columnsWithOpacity(tf);
         return new Occupancy(
                 grid,
                 tested(
                         grid,
                         range,
-                        (vmin, vmax) -> test.occupied(
-                                table.nodeBelow(vmin - ROUNDING_MARGIN), table.nodeAbove(vmax + ROUNDING_MARGIN))));
+                        (vmin, vmax) -> anyOpacity(
+                                columns,
+                                firstTexel(table.nodeBelow(vmin - ROUNDING_MARGIN), w),
+                                lastTexel(table.nodeAbove(vmax + ROUNDING_MARGIN), w))));
     }
 
     /**
@@ -153,27 +171,18 @@ public final class Occupancy {
         occupiedCount = count;
     }
 
-    /** Whether the TF has any opacity over the texels a block's values (and, in 2D, gradient magnitudes) can blend. */
-    private static BlockTest transferFunctionTest(TransferFunctionImage tf, boolean twoD, double gmax) {
+    /** Whether a 2D TF has any opacity over the texels a block's values and gradient magnitudes can blend. */
+    private static BlockTest transferFunctionTest2D(TransferFunctionImage tf, double gmax) {
         int w = tf.width(), h = tf.height();
         int[] nonZero = summedNonZeroOpacity(tf);
         return (vmin, vmax) -> {
-            int c0 = texel(vmin, w), c1 = texel(vmax, w) + 1;
-            int r0, r1;
-            if (twoD) {
-                double ymax = gmax > 0 ? Math.sqrt(3) * (vmax - vmin) / 2 / gmax : 0;
-                r0 = 0;
-                r1 = texel(ymax, h) + 1;
-            } else {
-                r0 = texel(0.5, h); // the middle row, and the one linear filtering blends with it
-                r1 = r0 + 1;
-            }
-            return count(nonZero, w, h, c0, c1, r0, r1) > 0;
+            double ymax = gmax > 0 ? Math.sqrt(3) * (vmax - vmin) / 2 / gmax : 0;
+            return count(nonZero, w, h, texel(vmin, w), texel(vmax, w) + 1, 0, texel(ymax, h) + 1) > 0;
         };
     }
 
     /** The lower of the two texels linear filtering blends at coordinate {@code x} across {@code n} texels. */
-    static int texel(double x, int n) {
+    private static int texel(double x, int n) {
         int k = (int) Math.floor(x * n - 0.5);
         return Math.max(0, Math.min(n - 1, k));
     }

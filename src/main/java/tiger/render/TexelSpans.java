@@ -21,8 +21,8 @@ final class TexelSpans {
         first = new int[grid.blockCount()];
         last = new int[grid.blockCount()];
         grid.forEachNormalized(range, (b, vmin, vmax) -> {
-            first[b] = Occupancy.texel(vmin, width);
-            last[b] = Math.min(width - 1, Occupancy.texel(vmax, width) + 1);
+            first[b] = Occupancy.firstTexel(vmin, width);
+            last[b] = Occupancy.lastTexel(vmax, width);
         });
     }
 
