@@ -48,9 +48,11 @@ public final class InteractionDriver {
             + "edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames,view_oneshot_ms,final_ms,after_last";
     /**
      * Untimed rounds of the four drags before the timed ones. The JIT compiles the editor's and Swing's painting over
-     * the first drags (HotSpot logged 1139, 622 and 916 compilations in the first three TF drags on the engine, 211
-     * in the fourth), and a drag it compiles through ran at 13-14 frames a second with event-thread stalls of 20-33
-     * ms, against 15-16 and 17 once compiled; the study measures a viewer in use, so it starts after those.
+     * the first drags: HotSpot logged 1139, 622, 916 and then 211 compilations from the start of each of the engine's
+     * first four TF drags to the next drag. After one warm-up drag of each kind, the first timed TF drag ran at
+     * 13.2-14.2 frames a second (two runs), and the drags with progressive refinement off stalled the event thread
+     * 31-33 ms in the first two repetitions and 12.6 ms in the third; the study measures a viewer in use, so it starts
+     * after those.
      */
     static final int WARM_UP_ROUNDS = 2;
     /** The view's one-shot is the median of this many. */

@@ -16,8 +16,9 @@ import java.util.logging.Logger;
  * Lowers the scheduling priority of the threads Mesa's CPU rasterizer (llvmpipe) starts for a new OpenGL context,
  * and of the thread that renders with it, so that on a machine without a GPU the Swing event thread and the X
  * server that shows its paints get the processor first. Without it the rasterizer's threads, one per core, stretched
- * each paint of a TF drag: the event thread's longest stall was 21-27 ms on the engine and the bunny, with the
- * rasterizer's threads at a niceness of 8 it was 11-13 ms on the bunny (the development machine, 2 cores). The frames
+ * each paint of a TF drag: the event thread's longest stall had medians of 26-27 ms on the engine and the bunny;
+ * with the rasterizer's threads at a niceness of 8 it was 10.5-12.8 ms on the bunny (two drags, the development
+ * machine, 2 cores; the engine's stayed at 21-27 ms until its drags ran with the JIT's work done). The frames
  * take the processor the interface leaves. Linux only (it reads {@code /proc/self/task} and runs {@code renice});
  * elsewhere, or where that fails, it does nothing: a GPU's driver leaves the processor to the interface anyway.
  * Mesa starts the rasterizer's threads once per screen: each context of a view under X has its own, while on EGL's
@@ -47,11 +48,14 @@ public final class RasterizerThreads {
 
     /**
      * Lowers the priority of the rasterizer threads started since {@link #snapshot} and of the calling thread, which
-     * threads it starts later inherit. Call on the thread that created the context, once it is created.
+     * threads it starts later inherit, where the process has llvmpipe's threads at all. Call on the thread that
+     * created the context, once it is created.
      */
     public void lowerNew() {
+        Set<String> now = rasterizerTasks();
+        if (now.isEmpty()) return; // no CPU rasterizer in this process: nothing competes with the event thread
         List<String> ids = new ArrayList<>();
-        for (String id : rasterizerTasks()) {
+        for (String id : now) {
             if (!before.contains(id)) ids.add(id);
         }
         try {

@@ -5,17 +5,17 @@ import tiger.render.RenderSettings;
 /**
  * The cheaper settings of a progressive view's frames, adapted to measured frame times so that an interactive
  * frame holds a time budget: fewer pixels first (down to {@link #MIN_SCALE} of each side), then a longer step (up
- * to {@link #MAX_STEP_FACTOR} times), then fewer pixels again (down to {@link #SMALLEST_SCALE}). An interactive frame's time is modelled as proportional to the square root of
- * its pixels over its step, with the factor smoothed over the frames measured, final ones included. On llvmpipe a
- * frame of fewer, sparser rays costs more per ray (its rays share fewer texture reads): measured on the engine,
- * CThead and the bunny from 80² to 640², the time grew with pixels to the power 0.4–0.7 and fell with the step to
- * the power 0.4–0.6. A model proportional to pixels over step shrank a frame too little, so its frames overran
- * the budget for many frames of a drag, and it took a resting final frame for a cheap one (its first interactive
- * frame after a rest overran 2–4-fold). A GPU's cost closer to proportional only makes the first shrink deeper
- * than needed; each measurement corrects the next frame. Final frames have a model of their own: the rays of
- * their bands of rows ({@link #tileRows}), at the full density, so in proportion to their rows; its cost also says
- * whether a refining stage pays. Render thread only; public so that a benchmark renders the view's frames without
- * the view.
+ * to {@link #MAX_STEP_FACTOR} times), then fewer pixels again (down to {@link #SMALLEST_SCALE}). An interactive
+ * frame's time is modelled as proportional to the square root of its pixels over its step, with the factor smoothed
+ * over the frames measured, final ones included. On llvmpipe a frame of fewer, sparser rays costs more per ray (its
+ * rays share fewer texture reads): measured on the engine, CThead and the bunny from 16² to 640², the time grew with
+ * the pixels to the power 0.37–0.7 and fell with the step to the power 0.37–0.6. A model proportional to pixels over
+ * step shrank a frame too little, so its frames overran the budget for many frames of a drag, and it took a resting
+ * final frame for a cheap one (its first interactive frame after a rest overran 1.7–5-fold). A GPU's cost closer to
+ * proportional only makes the first shrink deeper than needed; each measurement corrects the next frame. Final frames
+ * have a model of their own: the rays of their bands of rows ({@link #tileRows}), at the full density, so in
+ * proportion to their rows; its cost also says whether a refining stage pays. Render thread only; public so that a
+ * benchmark renders the view's frames without the view.
  */
 public final class FrameBudget {
     /** The default budget on the CPU rasterizer: 20 frames per second. */
