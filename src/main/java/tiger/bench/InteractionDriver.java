@@ -48,13 +48,14 @@ public final class InteractionDriver {
             + "edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames,view_oneshot_ms,final_ms,after_last";
     /**
      * Untimed rounds of the four drags before the timed ones. The JIT compiles the editor's and Swing's painting over
-     * the first drags: HotSpot logged 1139, 622, 916 and then 211 compilations from the start of each of the engine's
-     * first four TF drags to the next drag. After one warm-up drag of each kind, the first timed TF drag ran at
-     * 13.2-14.2 frames a second (two runs), and the drags with progressive refinement off stalled the event thread
-     * 31-33 ms in the first two repetitions and 12.6 ms in the third; the study measures a viewer in use, so it starts
-     * after those.
+     * the first drags, and on two cores its compiler threads take the processor from the frames: in the first timed
+     * orbit after two warm-up rounds the compiler used 130-150 ms of CPU while the engine's view settled (300-425 ms,
+     * three runs), against 10-30 ms in the later repetitions, and that drag's settle ran 1.55-1.62 times the view's
+     * one-shot against 1.18-1.39. The JIT's compilation time over each progressive orbit of the engine (one run, ten
+     * rounds) was 1532, 213, 472, 56, 206, 152, 57, 73, 20 and 43 ms; over the TF drags it stays at 190-590 ms from the
+     * fifth round on (the editor's painting). The study measures a viewer in use, so it starts after four rounds.
      */
-    static final int WARM_UP_ROUNDS = 2;
+    static final int WARM_UP_ROUNDS = 4;
     /** The view's one-shot is the median of this many. */
     private static final int VIEW_ONESHOTS = 3;
 

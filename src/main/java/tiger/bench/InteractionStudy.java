@@ -33,7 +33,7 @@ final class InteractionStudy implements Study {
 
     @Override
     public void run(BenchRun run, StudyReport report) throws Exception {
-        int repetitions = run.profile().quick() ? 1 : 3;
+        int repetitions = run.profile().quick() ? 1 : 5;
         Path raw = report.file("runs.csv");
         runDriver(raw, repetitions);
         List<String> lines = Files.readAllLines(raw);
