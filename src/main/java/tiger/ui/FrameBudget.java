@@ -44,6 +44,15 @@ public final class FrameBudget {
      * without), which pays only where the exact image is far off.
      */
     static final double REFINE_AFTER_BUDGETS = 40;
+    /**
+     * The share of the budget that the first interactive frame after a final one is given. Its time is predicted from
+     * final frames, which ran alone, while the input that starts an interaction brings work of its own beside the
+     * frames: on the CPU rasterizer the editor's paints during a TF drag, which the event thread's higher priority
+     * puts first. The engine's first TF drag frames took 59-65 ms of a 50 ms budget (three drags), and in a slower
+     * hour they were on screen 101-149 ms after the first event in four drags of five. Later frames are predicted
+     * from the interaction's own.
+     */
+    static final double FIRST_FRAME_SHARE = 0.5;
 
     private final double budgetMs;
     private double msPerUnit = Double.NaN;
@@ -76,14 +85,27 @@ public final class FrameBudget {
      * @param full the settings of the exact frame
      */
     public RenderSettings interactive(RenderSettings full) {
+        return interactive(full, budgetMs);
+    }
+
+    /**
+     * {@return the settings of the first interactive frame after a final one: as {@link #interactive}, within
+     * {@link #FIRST_FRAME_SHARE} of the budget}
+     * @param full the settings of the exact frame
+     */
+    public RenderSettings firstInteractive(RenderSettings full) {
+        return interactive(full, FIRST_FRAME_SHARE * budgetMs);
+    }
+
+    private RenderSettings interactive(RenderSettings full, double ms) {
         if (Double.isNaN(msPerUnit)) return scaled(full, FIRST_SCALE, 1);
         double predicted = msPerUnit * frameUnits(full.width(), full.height(), full.step());
-        if (predicted <= budgetMs) return full;
-        double scale = budgetMs / predicted;
+        if (predicted <= ms) return full;
+        double scale = ms / predicted;
         if (scale >= MIN_SCALE) return scaled(full, scale, 1);
         // a longer step only once the fewest pixels are not cheap enough, and fewer again once it is the longest
-        double stepFactor = Math.min(MAX_STEP_FACTOR, Math.pow(predicted * MIN_SCALE / budgetMs, 2));
-        double side = Math.max(SMALLEST_SCALE, budgetMs * Math.sqrt(stepFactor) / predicted);
+        double stepFactor = Math.min(MAX_STEP_FACTOR, Math.pow(predicted * MIN_SCALE / ms, 2));
+        double side = Math.max(SMALLEST_SCALE, ms * Math.sqrt(stepFactor) / predicted);
         return scaled(full, Math.min(MIN_SCALE, side), stepFactor);
     }
 

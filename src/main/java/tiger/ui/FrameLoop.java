@@ -15,7 +15,8 @@ import tiger.render.RenderSettings;
  * abandoned unseen.
  * <p>
  * Progressive (docs/rendering.md section 9): a request that follows the previous one as an interaction does
- * ({@link FrameRequest#isInteractionAfter}) is first rendered cheaply to the {@link FrameBudget}, unless the input
+ * ({@link FrameRequest#isInteractionAfter}) is first rendered cheaply to the {@link FrameBudget} (the first such
+ * frame after a final one to a share of it: {@link FrameBudget#firstInteractive}), unless the input
  * has rested already (no newer request came in {@link #QUIET_INTERVALS} of the input's own interval between
  * requests, nor in {@link #MIN_QUIET_NS}: the last event of a drag that waited for the frame in flight). Then, when no newer request is waiting,
  * the final one-shot image follows in bands of about one budget each, and a request posted meanwhile abandons it
@@ -46,6 +47,7 @@ final class FrameLoop {
     private double postIntervalNs = Double.NaN; // smoothed, between requests of one stream of input
     private boolean closed;
     private String lastError;
+    private boolean finalShown; // whether the last frame handed was a final one: render thread only
 
     /**
      * How many of the input's intervals between requests a request may wait with nothing newer before the input
@@ -164,7 +166,7 @@ final class FrameLoop {
                 // first
                 boolean opened = r.store() != null && (previous == null || r.store() != previous.store());
                 if (opened || r.isInteractionAfter(previous)) {
-                    RenderSettings cheap = b.interactive(full);
+                    RenderSettings cheap = finalShown ? b.firstInteractive(full) : b.interactive(full);
                     if ((opened || !t.rested()) && !cheap.equals(full)) {
                         show(gl, r, FrameStage.INTERACTIVE, cheap, b);
                         if (superseded()) continue;
@@ -210,6 +212,7 @@ final class FrameLoop {
             FrameRequest r, FrameStage stage, RenderSettings rendered, BufferedImage image, long t0, FrameBudget b) {
         double ms = (System.nanoTime() - t0) / 1e6;
         b.measured(rendered, ms);
+        finalShown = stage == FrameStage.FINAL;
         lastError = null;
         listener.shown(new ViewFrame(
                 image,

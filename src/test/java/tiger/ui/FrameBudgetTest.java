@@ -71,6 +71,16 @@ class FrameBudgetTest {
         assertEquals(1, llvmpipeMs(cheap) / 50, 0.01, cheap.width() + "x" + cheap.height());
     }
 
+    /** The first interactive frame after a final one is given half the budget, with the same cost as above. */
+    @Test
+    void theFirstFrameOfAnInteractionHasAShareOfTheBudget() {
+        FrameBudget b = new FrameBudget(50);
+        b.measured(FULL, llvmpipeMs(FULL));
+        RenderSettings first = b.firstInteractive(FULL);
+        assertEquals(FrameBudget.FIRST_FRAME_SHARE, llvmpipeMs(first) / 50, 0.01, first.width() + "x" + first.height());
+        assertTrue(first.width() < b.interactive(FULL).width(), "fewer pixels than the later frames");
+    }
+
     private static double llvmpipeMs(RenderSettings s) {
         return 0.3 * Math.sqrt(s.width() * (double) s.height() / s.step());
     }

@@ -31,7 +31,8 @@ import tiger.volume.Volume;
  * The render loop's final frames in bands, with a listener on its own thread (no Swing): a newer request abandons
  * the final frame in flight between two bands, and that frame is never shown, as exact or otherwise; the last
  * request of a drag that waited long for the frame in flight (the input has rested) goes to its final frame at once,
- * without an interactive frame of its own. Frames are compared with {@link HeadlessRenderer}'s one-shot image of the
+ * without an interactive frame of its own; a drag's first frame after a final one is the budget's first interactive
+ * frame. Frames are compared with {@link HeadlessRenderer}'s one-shot image of the
  * same settings, exactly: the same renderer code on the same driver and route. A streamed store refines until no
  * brick is pending, and its final frame is the headless streamed render's.
  */
@@ -147,6 +148,28 @@ class FrameLoopGLTest {
                         ImageDifference.of(oneShot.image(last), settled.image()).max(),
                         "the one-shot render");
             }
+        }
+    }
+
+    /**
+     * A drag's first frame after a final one has the settings of {@link FrameBudget#firstInteractive}, predicted from
+     * that final frame's time: the loop's own budget, replayed here from the frame it showed.
+     */
+    @Test
+    void aDragsFirstFrameAfterAFinalOneHasAShareOfTheBudget() throws Exception {
+        try (Loop l = new Loop()) {
+            l.post(SLOW);
+            ViewFrame rest = l.next();
+            assertEquals(FrameStage.FINAL, rest.stage());
+            RenderSettings moved = SLOW.toBuilder()
+                    .camera(Camera.defaults().withOrbit(5, 2, 2.5))
+                    .build();
+            l.post(moved);
+            ViewFrame first = l.next();
+            assertEquals(FrameStage.INTERACTIVE, first.stage(), first.describe());
+            FrameBudget replayed = new FrameBudget(FrameBudget.DEFAULT_MS);
+            replayed.measured(SLOW, rest.milliseconds());
+            assertEquals(replayed.firstInteractive(moved), first.rendered(), first.describe());
         }
     }
 
