@@ -48,8 +48,8 @@ public final class FrameBudget {
      * The share of the budget that the first interactive frame after a final one is given. Its time is predicted from
      * final frames, which ran alone, while the input that starts an interaction brings work of its own beside the
      * frames: on the CPU rasterizer the editor's paints during a TF drag, which the event thread's higher priority
-     * puts first. The engine's first TF drag frames took 59-65 ms of a 50 ms budget (three drags), and in a slower
-     * hour they were on screen 101-149 ms after the first event in four drags of five. Later frames are predicted
+     * puts first. The engine's first TF drag frames took 65, 39 and 63 ms of a 50 ms budget (three drags), and in a
+     * slower hour they were on screen 101-149 ms after the first event in four drags of five. Later frames are predicted
      * from the interaction's own.
      */
     static final double FIRST_FRAME_SHARE = 0.5;
