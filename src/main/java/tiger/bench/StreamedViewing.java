@@ -119,7 +119,7 @@ final class StreamedViewing {
                     upsampler = new Upsampler(gl, renderer.target());
                     FrameBudget budget = new FrameBudget(FrameBudget.DEFAULT_MS);
                     RenderSettings first = at(orbit, 0);
-                    interactiveFrame(gl, renderer, upsampler, budget, first);
+                    interactiveFrame(gl, renderer, upsampler, budget, first, false);
                     double firstImageMs = (System.nanoTime() - t0) / 1e6;
                     finalFrame(gl, renderer, bricks, budget, first);
                     double firstFinalMs = (System.nanoTime() - t0) / 1e6;
@@ -129,7 +129,8 @@ final class StreamedViewing {
                     int[] sides = new int[frames];
                     for (int k = 0; k < frames; k++) {
                         long f0 = System.nanoTime();
-                        RenderSettings cheap = interactiveFrame(gl, renderer, upsampler, budget, at(orbit, k));
+                        // the first after a final frame, as in the view
+                        RenderSettings cheap = interactiveFrame(gl, renderer, upsampler, budget, at(orbit, k), k == 0);
                         orbitMs[k] = (System.nanoTime() - f0) / 1e6;
                         sides[k] = cheap.width();
                         steps[k] = cheap.step();
@@ -187,12 +188,18 @@ final class StreamedViewing {
     }
 
     /**
-     * The view's interactive frame of {@code full}: the cheaper settings {@code budget} gives, rendered, upsampled to
-     * the view's size and read back, its time into {@code budget}. {@return the settings rendered}
+     * The view's interactive frame of {@code full}: the cheaper settings {@code budget} gives ({@link
+     * FrameBudget#firstInteractive} when {@code afterFinal}), rendered, upsampled to the view's size and read back, its
+     * time into {@code budget}. {@return the settings rendered}
      */
     private static RenderSettings interactiveFrame(
-            GL3ES3 gl, VolumeRenderer renderer, Upsampler upsampler, FrameBudget budget, RenderSettings full) {
-        RenderSettings cheap = budget.interactive(full);
+            GL3ES3 gl,
+            VolumeRenderer renderer,
+            Upsampler upsampler,
+            FrameBudget budget,
+            RenderSettings full,
+            boolean afterFinal) {
+        RenderSettings cheap = afterFinal ? budget.firstInteractive(full) : budget.interactive(full);
         long t0 = System.nanoTime();
         renderer.render(gl, cheap);
         upsampler.image(gl, full.width(), full.height());
