@@ -51,9 +51,10 @@ public final class InteractionDriver {
      * the first drags, and on two cores its compiler threads take the processor from the frames: in the first timed
      * orbit after two warm-up rounds the compiler used 130 and 150 ms of CPU while the engine's view settled (411 and
      * 425 ms, two runs), against 0-30 ms in the later repetitions, and that drag's settle was 1.34-1.62 times the
-     * view's one-shot in four runs, three of them over 1.5. The JIT's compilation time over each progressive orbit of the engine (one run, ten
-     * rounds) was 1532, 213, 472, 56, 206, 152, 57, 73, 20 and 43 ms; over the TF drags it stays at 190-590 ms from the
-     * fifth round on (the editor's painting). The study measures a viewer in use, so it starts after four rounds.
+     * view's one-shot in four runs, three of them over 1.5. The JIT's compilation time over each progressive orbit
+     * of the engine (one run, ten rounds) was 1532, 213, 472, 56, 206, 152, 57, 73, 20 and 43 ms; over the TF drags
+     * it stays at 190-590 ms from the fifth round on (the editor's painting). The study measures a viewer in use, so
+     * it starts after four rounds.
      */
     static final int WARM_UP_ROUNDS = 4;
     /** The view's one-shot is the median of this many. */

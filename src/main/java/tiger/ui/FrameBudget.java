@@ -49,8 +49,8 @@ public final class FrameBudget {
      * final frames, which ran alone, while the input that starts an interaction brings work of its own beside the
      * frames: on the CPU rasterizer the editor's paints during a TF drag, which the event thread's higher priority
      * puts first. The engine's first TF drag frames took 65, 39 and 63 ms of a 50 ms budget (three drags), and in a
-     * slower hour they were on screen 101-149 ms after the first event in four drags of five. Later frames are predicted
-     * from the interaction's own.
+     * slower hour they were on screen 101-149 ms after the first event in four drags of five. Later frames are
+     * predicted from the interaction's own.
      */
     static final double FIRST_FRAME_SHARE = 0.5;
 
@@ -97,15 +97,15 @@ public final class FrameBudget {
         return interactive(full, FIRST_FRAME_SHARE * budgetMs);
     }
 
-    private RenderSettings interactive(RenderSettings full, double ms) {
+    private RenderSettings interactive(RenderSettings full, double withinMs) {
         if (Double.isNaN(msPerUnit)) return scaled(full, FIRST_SCALE, 1);
         double predicted = msPerUnit * frameUnits(full.width(), full.height(), full.step());
-        if (predicted <= ms) return full;
-        double scale = ms / predicted;
+        if (predicted <= withinMs) return full;
+        double scale = withinMs / predicted;
         if (scale >= MIN_SCALE) return scaled(full, scale, 1);
         // a longer step only once the fewest pixels are not cheap enough, and fewer again once it is the longest
-        double stepFactor = Math.min(MAX_STEP_FACTOR, Math.pow(predicted * MIN_SCALE / ms, 2));
-        double side = Math.max(SMALLEST_SCALE, ms * Math.sqrt(stepFactor) / predicted);
+        double stepFactor = Math.min(MAX_STEP_FACTOR, Math.pow(predicted * MIN_SCALE / withinMs, 2));
+        double side = Math.max(SMALLEST_SCALE, withinMs * Math.sqrt(stepFactor) / predicted);
         return scaled(full, Math.min(MIN_SCALE, side), stepFactor);
     }
 
