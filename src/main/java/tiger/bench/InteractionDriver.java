@@ -52,9 +52,9 @@ public final class InteractionDriver {
      * orbit after two warm-up rounds the compiler used 130 and 150 ms of CPU while the engine's view settled (411 and
      * 425 ms, two runs), against 0-30 ms in the later repetitions, and that drag's settle was 1.34-1.62 times the
      * view's one-shot in four runs, three of them over 1.5. The JIT's compilation time over each progressive orbit
-     * of the engine (one run, ten rounds) was 1532, 213, 472, 56, 206, 152, 57, 73, 20 and 43 ms; over the TF drags
-     * it stays at 190-590 ms from the fifth round on (the editor's painting). The study measures a viewer in use, so
-     * it starts after four rounds.
+     * of the engine (one run, ten rounds) was 1532, 213, 472, 56, 206, 152, 57, 73, 20 and 43 ms; over each TF drag
+     * it was still 101-586 ms in the sixth to tenth rounds (the editor's painting). The study measures a viewer in
+     * use, so it starts after four rounds.
      */
     static final int WARM_UP_ROUNDS = 4;
     /** The view's one-shot is the median of this many. */

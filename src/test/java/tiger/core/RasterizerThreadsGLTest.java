@@ -24,8 +24,8 @@ class RasterizerThreadsGLTest {
         assumeTrue(Files.isDirectory(Path.of("/proc/self/task")), "needs Linux's /proc");
         String caller = selfTask();
         RasterizerThreads before = RasterizerThreads.snapshot();
-        Map<String, Integer> earlier =
-                new HashMap<>(); // an earlier view may have lowered them: they keep what they have
+        // an earlier view may have lowered them: they keep what they have
+        Map<String, Integer> earlier = new HashMap<>();
         for (String task : before.rasterizerTasksSeen()) earlier.put(task, niceness(task));
         try (OffscreenContext context = OffscreenContext.create()) {
             assumeTrue(context.info().renderer().contains("llvmpipe"), "needs Mesa's llvmpipe, not " + context.info());
