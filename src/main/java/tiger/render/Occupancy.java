@@ -14,6 +14,7 @@ import tiger.volume.ValueRange;
  */
 public final class Occupancy {
     private final byte[] occupied;
+    private final byte[] clearance;
     private final int occupiedCount;
     private final int[] boundsMin = {Integer.MAX_VALUE, Integer.MAX_VALUE, Integer.MAX_VALUE};
     private final int[] boundsMax = {-1, -1, -1};
@@ -169,6 +170,43 @@ public final class Occupancy {
             }
         }
         occupiedCount = count;
+        clearance = clearance(grid, occupied);
+    }
+
+    /** The largest clearance a block records: a byte's. */
+    static final int MAX_CLEARANCE = 255;
+
+    /**
+     * Each block's chessboard distance to the nearest block that may contribute, 0 for such a block itself, capped at
+     * {@link #MAX_CLEARANCE} (which it also is where none does): two raster passes over the 26 neighbours, forwards
+     * and backwards, give this distance exactly (Rosenfeld and Pfaltz 1966).
+     */
+    private static byte[] clearance(BlockGrid grid, byte[] occupied) {
+        int nx = grid.blocksX(), ny = grid.blocksY(), nz = grid.blocksZ();
+        int[] d = new int[occupied.length];
+        for (int b = 0; b < d.length; b++) d[b] = occupied[b] != 0 ? 0 : MAX_CLEARANCE;
+        for (int pass = 0; pass < 2; pass++) {
+            int step = pass == 0 ? 1 : -1; // the raster order; the neighbours visited before a block lie behind it
+            for (int i = 0; i < d.length; i++) {
+                int b = step > 0 ? i : d.length - 1 - i;
+                if (d[b] == 0) continue;
+                int x = b % nx, y = b / nx % ny, z = b / nx / ny;
+                int best = d[b];
+                for (int dz = -1; dz <= 0; dz++) {
+                    for (int dy = -1; dy <= (dz < 0 ? 1 : 0); dy++) {
+                        for (int dx = -1; dx <= (dz < 0 || dy < 0 ? 1 : -1); dx++) {
+                            int qx = x + step * dx, qy = y + step * dy, qz = z + step * dz;
+                            if (qx < 0 || qy < 0 || qz < 0 || qx >= nx || qy >= ny || qz >= nz) continue;
+                            best = Math.min(best, d[(qz * ny + qy) * nx + qx] + 1);
+                        }
+                    }
+                }
+                d[b] = best;
+            }
+        }
+        byte[] out = new byte[d.length];
+        for (int b = 0; b < d.length; b++) out[b] = (byte) d[b];
+        return out;
     }
 
     /** Whether a 2D TF has any opacity over the texels a block's values and gradient magnitudes can blend. */
@@ -218,6 +256,15 @@ public final class Occupancy {
     /** {@return one byte a block, 1 where it may contribute, block index x fastest} */
     public byte[] occupied() {
         return occupied;
+    }
+
+    /**
+     * {@return one byte a block, block index x fastest, read unsigned: 0 where the block may contribute, else c ≥ 1
+     * such that no block within chessboard distance c − 1 of it may (at most {@link #MAX_CLEARANCE}), so that a ray
+     * can leap out of that whole cube of blocks at once}
+     */
+    public byte[] clearance() {
+        return clearance;
     }
 
     /** {@return how many blocks may contribute} */

@@ -396,9 +396,7 @@ public final class VolumeRenderer implements GLResource {
                         : twoD
                                 ? new Occupancy(blocks, range, tf, true, maxGradient(range))
                                 : Occupancy.ofSpans(spans(blocks, range, tf.width()), tf);
-        ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount());
-        for (byte b : occupancy.occupied()) texels.put((byte) (b == 0 ? 0 : 255));
-        texels.flip();
+        ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount()).put(occupancy.clearance()).flip();
         if (occupancyTexture.id() == 0) {
             occupancyTexture.loadData(
                     gl, blocks.blocksX(), blocks.blocksY(), blocks.blocksZ(), TextureFormat.R8, texels);

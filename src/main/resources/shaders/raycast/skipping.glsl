@@ -1,5 +1,6 @@
-// Empty-space skipping over the occupancy grid (tiger.render.Occupancy): one texel a block, 1 where the block can
-// contribute. Samples keep the positions the ray had without skipping (the same n, Delta' and offset); only the
+// Empty-space skipping over the occupancy grid (tiger.render.Occupancy): one texel a block, its clearance: 0 where the
+// block can contribute, else c/255, where no block within chessboard distance c - 1 of it can, so that a ray leaves
+// that whole cube of empty blocks in one leap (one loop iteration, where it took one a block). Samples keep the positions the ray had without skipping (the same n, Delta' and offset); only the
 // samples inside empty blocks are not taken, and those would have added exactly nothing.
 // With PROJECTION_LEAPS (MIP, MinIP) the texel is the block's bound (tiger.render.ProjectionLeapBounds), and the
 // block matters while its bound exceeds the ray's value so far (the scheme's leapBound).
@@ -36,16 +37,24 @@ ivec3 blockOf(vec3 p) {
 }
 
 // Where the walk goes from sample k at p, forwards (step 1) or backwards (step -1): x is the next sample to take
-// (k itself when its block is occupied), y the first sample past k's block in that direction, where the walk
-// must look again. Samples between k and y lie in the same block up to rounding, and a sample that rounding puts
-// in the next block is merely taken, never wrongly skipped.
+// (k itself when its block is occupied), y the first sample past k's block, or past the cube of empty blocks around
+// it, in that direction, where the walk must look again. Samples between k and y lie in that block or cube up to
+// rounding, which the blocks' margin of half a voxel covers (tiger.render.BlockGrid).
 #ifdef PROJECTION_LEAPS
 ivec2 leap(Ray r, int k, vec3 p, int step, float soFar) {
 #else
 ivec2 leap(Ray r, int k, vec3 p, int step) {
 #endif
     ivec3 b = blockOf(p);
-    vec3 lo = vec3(b) / blocksPerUnit, hi = vec3(b + 1) / blocksPerUnit;
+#ifdef PROJECTION_LEAPS
+    bool occupied = texelFetch(occupancy, b, 0).r > soFar;
+    int reach = 0;
+#else
+    float clearance = texelFetch(occupancy, b, 0).r * 255.0;
+    bool occupied = clearance < 0.5;
+    int reach = occupied ? 0 : int(clearance + 0.5) - 1; // empty blocks beyond b on every side
+#endif
+    vec3 lo = vec3(b - reach) / blocksPerUnit, hi = vec3(b + reach + 1) / blocksPerUnit;
     vec3 d = (r.end - r.start) * float(step);
     float u = step > 0 ? 1e30 : -1e30;
     for (int axis = 0; axis < 3; axis++) {
@@ -57,20 +66,16 @@ ivec2 leap(Ray r, int k, vec3 p, int step) {
     }
     float at = u * float(r.n) - r.offset; // fractional sample index of the block's far face
     int past = step > 0 ? max(k + 1, int(ceil(at))) : min(k - 1, int(floor(at)));
-#ifdef PROJECTION_LEAPS
-    bool occupied = texelFetch(occupancy, b, 0).r > soFar;
-#else
-    bool occupied = texelFetch(occupancy, b, 0).r > 0.0;
-#endif
     return ivec2(occupied ? k : past, past);
 }
 
 #ifdef PREINTEGRATED
 // The leap of pre-integrated piece k (from sample k to k + 1), decided at the end the walk enters it by (k forwards,
-// k + 1 backwards): the pieces with both ends in that end's empty block add nothing, since the value between their
-// ends stays within the block's range and the occupancy was widened to the table nodes around it. The piece that
-// leaves the block is left out too when it ends in an empty block across a face: the piece then lies in the two
-// blocks, so every value between its ends is one of theirs. Otherwise it is taken. As leap: x the next piece to take,
+// k + 1 backwards): the pieces with both ends in that end's empty block, or in the cube of empty blocks around it,
+// add nothing: the piece lies in the cube, so every value between its ends is taken in one of the cube's blocks and
+// lies in its range, and the occupancy was widened to the table nodes around those. The piece that leaves the block
+// or cube is left out too when it goes from its last end there into an empty block across a face: the piece then lies
+// in the two blocks. Otherwise it is taken. As leap: x the next piece to take,
 // y the piece where the walk looks again.
 ivec2 pieceLeap(Ray r, int k, int step) {
     int entry = step > 0 ? k : k + 1;
@@ -78,9 +83,9 @@ ivec2 pieceLeap(Ray r, int k, int step) {
     ivec2 go = leap(r, entry, p, step);
     int crossing = go.y - (step > 0 ? 1 : 0); // the piece from the last end in the block to the first past it
     if (go.x == entry) return ivec2(k, crossing + step);
-    ivec3 from = blockOf(p), to = blockOf(samplePoint(r, go.y));
+    ivec3 from = blockOf(samplePoint(r, go.y - step)), to = blockOf(samplePoint(r, go.y));
     ivec3 apart = abs(to - from);
-    if (apart.x + apart.y + apart.z <= 1 && texelFetch(occupancy, to, 0).r <= 0.0) {
+    if (apart.x + apart.y + apart.z <= 1 && texelFetch(occupancy, to, 0).r > 0.0) {
         return ivec2(crossing + step, crossing + step);
     }
     return ivec2(crossing, crossing + step);

@@ -14,7 +14,8 @@ import tiger.volume.Volume;
  * opacity lies among those linear filtering can blend over the block's value range (the texel below the lowest
  * value through the texel above the highest), in the middle two rows for a 1D TF and from row 0 through the row
  * above {@code √3·(vmax − vmin)/2 / gmax} for a 2D TF. The oracle scans those texels one by one, where Occupancy
- * uses prefix sums; random sparse TFs and a partial last block, for both. Also the grid's bounding box and fraction.
+ * uses prefix sums; random sparse TFs and a partial last block, for both. Also the grid's bounding box and fraction,
+ * and each block's clearance against the chessboard distance to every occupied block in turn.
  */
 class OccupancyOracleTest {
     private static int lower(double x, int n) {
@@ -68,12 +69,46 @@ class OccupancyOracleTest {
         assertEquals(count, o.occupiedCount(), label);
         assertEquals((double) count / g.blockCount(), o.fraction(), 0, label);
         assertEquals(count == 0, o.isEmpty(), label);
+        for (int b = 0; b < g.blockCount(); b++) {
+            assertEquals(clearance(g, o.occupied(), b), Byte.toUnsignedInt(o.clearance()[b]), label + ": clearance " + b);
+        }
         if (count > 0) {
             for (int axis = 0; axis < 3; axis++) {
                 assertEquals(min[axis], o.boundsMin(axis), label + " axis " + axis);
                 assertEquals(max[axis], o.boundsMax(axis), label + " axis " + axis);
             }
         }
+    }
+
+    /** The chessboard distance from block {@code b} to the nearest occupied block, capped as Occupancy caps it. */
+    private static int clearance(BlockGrid g, byte[] occupied, int b) {
+        int nx = g.blocksX(), ny = g.blocksY();
+        int best = Occupancy.MAX_CLEARANCE;
+        for (int q = 0; q < occupied.length; q++) {
+            if (occupied[q] == 0) continue;
+            int d = Math.max(
+                    Math.abs(b % nx - q % nx),
+                    Math.max(Math.abs(b / nx % ny - q / nx % ny), Math.abs(b / nx / ny - q / nx / ny)));
+            best = Math.min(best, d);
+        }
+        return best;
+    }
+
+    @Test
+    void clearanceIsTheChessboardDistanceToTheNearestOccupiedBlock() {
+        // one bright voxel in block (2, 7, 5) of 12 x 10 x 9, more than a voxel from that block's faces: distances up
+        // to 9 along x, and the cap where the TF is transparent everywhere
+        Volume bright = SyntheticVolumes.brightVoxel(96, 80, 72, 20, 60, 44);
+        BlockGrid g = new BlockGrid(bright, BlockGrid.VALUE_MARGIN);
+        Occupancy o = new Occupancy(g, ValueRange.of(bright), SkippingGLTest.brightOnly(), false, 0);
+        assertEquals(1, o.occupiedCount());
+        for (int b = 0; b < g.blockCount(); b++) {
+            int x = b % 12, y = b / 12 % 10, z = b / 120;
+            int want = Math.max(Math.abs(x - 2), Math.max(Math.abs(y - 7), Math.abs(z - 5)));
+            assertEquals(want, Byte.toUnsignedInt(o.clearance()[b]), "block (" + x + ", " + y + ", " + z + ")");
+        }
+        Occupancy none = new Occupancy(g, ValueRange.of(bright), TransferFunctionImage.fromRgba(2, 1, new float[8]), false, 0);
+        for (byte c : none.clearance()) assertEquals(Occupancy.MAX_CLEARANCE, Byte.toUnsignedInt(c));
     }
 
     @Test

@@ -22,6 +22,8 @@ import tiger.volume.Volume;
 @Tag("gl")
 class SkippingGLTest {
     private static final int SIZE = 160;
+    /** The most leaps {@link #aLeapCrossesTheCubeOfEmptyBlocksAroundItsBlock} allows. */
+    private static final long CUBE_LEAPS = 93_000;
 
     /** A TF whose only opaque band is narrower than any block's value range: [0.52, 0.54]. */
     static TransferFunctionImage narrowBand() {
@@ -104,6 +106,27 @@ class SkippingGLTest {
                     RenderSettings.builder(SIZE, SIZE).transferFunction1D(tf).build();
             assertSkips("engine", engine, s);
         }
+    }
+
+    /**
+     * A leap crosses the whole cube of empty blocks around the ray's block ({@link Occupancy#clearance}): with two bright
+     * voxels in opposite corner blocks of 16³, the occupied box is the whole grid and nearly all of it is empty. The
+     * picture is the one without skipping, bit for bit, and the leaps are few: at most {@value #CUBE_LEAPS} over the
+     * frame, a quarter of the 371 743 that leaping one block at a time took (measured before clearances); cubes take
+     * 43 797 on Mesa.
+     */
+    @Test
+    void aLeapCrossesTheCubeOfEmptyBlocksAroundItsBlock() throws Exception {
+        Volume corners = SyntheticVolumes.generate(
+                128, 128, 128, (i, j, k) -> (i == 12 && j == 12 && k == 12) || (i == 116 && j == 116 && k == 116) ? 1 : 0);
+        RenderSettings s = RenderSettings.builder(SIZE, SIZE)
+                .transferFunction1D(brightOnly())
+                .camera(tiger.math.Camera.defaults().withOrbit(30, 20, 2.2))
+                .build();
+        assertSkips("bright voxels in opposite corners", corners, s);
+        long leaps = WithRenderer.call(corners, (gl, renderer) -> renderer.countedFrame(gl, s).leaps());
+        System.out.println("bright voxels in opposite corners: " + leaps + " leaps");
+        assertTrue(leaps > 0 && leaps <= CUBE_LEAPS, leaps + " leaps");
     }
 
     /**
