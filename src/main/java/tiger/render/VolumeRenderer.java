@@ -396,7 +396,9 @@ public final class VolumeRenderer implements GLResource {
                         : twoD
                                 ? new Occupancy(blocks, range, tf, true, maxGradient(range))
                                 : Occupancy.ofSpans(spans(blocks, range, tf.width()), tf);
-        ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount()).put(occupancy.clearance()).flip();
+        ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount())
+                .put(occupancy.clearance())
+                .flip();
         if (occupancyTexture.id() == 0) {
             occupancyTexture.loadData(
                     gl, blocks.blocksX(), blocks.blocksY(), blocks.blocksZ(), TextureFormat.R8, texels);

@@ -70,7 +70,8 @@ class OccupancyOracleTest {
         assertEquals((double) count / g.blockCount(), o.fraction(), 0, label);
         assertEquals(count == 0, o.isEmpty(), label);
         for (int b = 0; b < g.blockCount(); b++) {
-            assertEquals(clearance(g, o.occupied(), b), Byte.toUnsignedInt(o.clearance()[b]), label + ": clearance " + b);
+            assertEquals(
+                    clearance(g, o.occupied(), b), Byte.toUnsignedInt(o.clearance()[b]), label + ": clearance " + b);
         }
         if (count > 0) {
             for (int axis = 0; axis < 3; axis++) {
@@ -107,7 +108,8 @@ class OccupancyOracleTest {
             int want = Math.max(Math.abs(x - 2), Math.max(Math.abs(y - 7), Math.abs(z - 5)));
             assertEquals(want, Byte.toUnsignedInt(o.clearance()[b]), "block (" + x + ", " + y + ", " + z + ")");
         }
-        Occupancy none = new Occupancy(g, ValueRange.of(bright), TransferFunctionImage.fromRgba(2, 1, new float[8]), false, 0);
+        Occupancy none =
+                new Occupancy(g, ValueRange.of(bright), TransferFunctionImage.fromRgba(2, 1, new float[8]), false, 0);
         for (byte c : none.clearance()) assertEquals(Occupancy.MAX_CLEARANCE, Byte.toUnsignedInt(c));
     }
 

@@ -118,13 +118,17 @@ class SkippingGLTest {
     @Test
     void aLeapCrossesTheCubeOfEmptyBlocksAroundItsBlock() throws Exception {
         Volume corners = SyntheticVolumes.generate(
-                128, 128, 128, (i, j, k) -> (i == 12 && j == 12 && k == 12) || (i == 116 && j == 116 && k == 116) ? 1 : 0);
+                128,
+                128,
+                128,
+                (i, j, k) -> (i == 12 && j == 12 && k == 12) || (i == 116 && j == 116 && k == 116) ? 1 : 0);
         RenderSettings s = RenderSettings.builder(SIZE, SIZE)
                 .transferFunction1D(brightOnly())
                 .camera(tiger.math.Camera.defaults().withOrbit(30, 20, 2.2))
                 .build();
         assertSkips("bright voxels in opposite corners", corners, s);
-        long leaps = WithRenderer.call(corners, (gl, renderer) -> renderer.countedFrame(gl, s).leaps());
+        long leaps = WithRenderer.call(
+                corners, (gl, renderer) -> renderer.countedFrame(gl, s).leaps());
         System.out.println("bright voxels in opposite corners: " + leaps + " leaps");
         assertTrue(leaps > 0 && leaps <= CUBE_LEAPS, leaps + " leaps");
     }
