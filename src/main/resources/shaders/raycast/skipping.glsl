@@ -1,7 +1,8 @@
 // Empty-space skipping over the occupancy grid (tiger.render.Occupancy): one texel a block, its clearance: 0 where the
 // block can contribute, else c/255, where no block within chessboard distance c - 1 of it can, so that a ray leaves
-// that whole cube of empty blocks in one leap (one loop iteration, where it took one a block). Samples keep the positions the ray had without skipping (the same n, Delta' and offset); only the
-// samples inside empty blocks are not taken, and those would have added exactly nothing.
+// that whole cube of empty blocks in one leap (one loop iteration, where it took one a block). Samples keep the
+// positions the ray had without skipping (the same n, Delta' and offset); only the samples inside empty blocks are
+// not taken, and those would have added exactly nothing.
 // With PROJECTION_LEAPS (MIP, MinIP) the texel is the block's bound (tiger.render.ProjectionLeapBounds), and the
 // block matters while its bound exceeds the ray's value so far (the scheme's leapBound).
 uniform highp sampler3D occupancy;
@@ -64,7 +65,7 @@ ivec2 leap(Ray r, int k, vec3 p, int step) {
             u = step > 0 ? min(u, t) : max(u, t);
         }
     }
-    float at = u * float(r.n) - r.offset; // fractional sample index of the block's far face
+    float at = u * float(r.n) - r.offset; // fractional sample index of the block's (or cube's) far face
     int past = step > 0 ? max(k + 1, int(ceil(at))) : min(k - 1, int(floor(at)));
     return ivec2(occupied ? k : past, past);
 }
