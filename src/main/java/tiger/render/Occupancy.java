@@ -1,5 +1,6 @@
 package tiger.render;
 
+import java.util.Arrays;
 import tiger.tf.TransferFunctionImage;
 import tiger.volume.ValueRange;
 
@@ -13,8 +14,9 @@ import tiger.volume.ValueRange;
  * opacities, so an update costs microseconds per block.
  */
 public final class Occupancy {
+    private final BlockGrid grid;
     private final byte[] occupied;
-    private final byte[] clearance;
+    private byte[] clearance; // computed on first use: a frame that runs no leaps never needs it
     private final int occupiedCount;
     private final int[] boundsMin = {Integer.MAX_VALUE, Integer.MAX_VALUE, Integer.MAX_VALUE};
     private final int[] boundsMax = {-1, -1, -1};
@@ -170,7 +172,7 @@ public final class Occupancy {
             }
         }
         occupiedCount = count;
-        clearance = clearance(grid, occupied);
+        this.grid = grid;
     }
 
     /** The largest clearance a block records: a byte's. */
@@ -179,33 +181,64 @@ public final class Occupancy {
     /**
      * Each block's chessboard distance to the nearest block that may contribute, 0 for such a block itself, capped at
      * {@link #MAX_CLEARANCE} (which it also is where none does): two raster passes over the 26 neighbours, forwards
-     * and backwards, give this distance exactly (Rosenfeld and Pfaltz 1966).
+     * and backwards, give this distance exactly (Rosenfeld and Pfaltz 1966). The passes run over the grid with a
+     * border of one block that stays at the cap, so that no neighbour needs a bounds test. A TF edit that leaves the
+     * scene sparse recomputes this: about 4 ms for 190,000 blocks (the bunny's) on this machine.
      */
-    private static byte[] clearance(BlockGrid grid, byte[] occupied) {
+    private static byte[] clearance(BlockGrid grid, byte[] occupied, int occupiedCount) {
+        byte[] out = new byte[occupied.length];
+        if (occupiedCount == 0) {
+            Arrays.fill(out, (byte) MAX_CLEARANCE);
+            return out;
+        }
+        if (occupiedCount == occupied.length) return out;
         int nx = grid.blocksX(), ny = grid.blocksY(), nz = grid.blocksZ();
-        int[] d = new int[occupied.length];
-        for (int b = 0; b < d.length; b++) d[b] = occupied[b] != 0 ? 0 : MAX_CLEARANCE;
-        for (int pass = 0; pass < 2; pass++) {
-            int step = pass == 0 ? 1 : -1; // the raster order; the neighbours visited before a block lie behind it
-            for (int i = 0; i < d.length; i++) {
-                int b = step > 0 ? i : d.length - 1 - i;
-                if (d[b] == 0) continue;
-                int x = b % nx, y = b / nx % ny, z = b / nx / ny;
-                int best = d[b];
-                for (int dz = -1; dz <= 0; dz++) {
-                    for (int dy = -1; dy <= (dz < 0 ? 1 : 0); dy++) {
-                        for (int dx = -1; dx <= (dz < 0 || dy < 0 ? 1 : -1); dx++) {
-                            int qx = x + step * dx, qy = y + step * dy, qz = z + step * dz;
-                            if (qx < 0 || qy < 0 || qz < 0 || qx >= nx || qy >= ny || qz >= nz) continue;
-                            best = Math.min(best, d[(qz * ny + qy) * nx + qx] + 1);
-                        }
-                    }
-                }
-                d[b] = best;
+        int px = nx + 2, plane = px * (ny + 2);
+        int[] d = new int[plane * (nz + 2)];
+        Arrays.fill(d, MAX_CLEARANCE);
+        for (int z = 0, b = 0; z < nz; z++) {
+            for (int y = 0; y < ny; y++) {
+                int row = (z + 1) * plane + (y + 1) * px + 1;
+                for (int x = 0; x < nx; x++, b++) if (occupied[b] != 0) d[row + x] = 0;
             }
         }
-        byte[] out = new byte[d.length];
-        for (int b = 0; b < d.length; b++) out[b] = (byte) d[b];
+        // the 13 neighbours a forward raster pass has visited before a block: the plane below, the row before, the
+        // block before; the backward pass takes the same offsets negated
+        int[] behind = new int[13];
+        int n = 0;
+        for (int dz = -1; dz <= 0; dz++) {
+            for (int dy = -1; dy <= 1; dy++) {
+                for (int dx = -1; dx <= 1; dx++) {
+                    if (dz < 0 || dy < 0 || (dy == 0 && dx < 0)) behind[n++] = dz * plane + dy * px + dx;
+                }
+            }
+        }
+        for (int z = 1; z <= nz; z++) {
+            for (int y = 1; y <= ny; y++) {
+                for (int x = 1, i = z * plane + y * px + 1; x <= nx; x++, i++) {
+                    if (d[i] == 0) continue;
+                    int best = d[i];
+                    for (int offset : behind) best = Math.min(best, d[i + offset] + 1);
+                    d[i] = best;
+                }
+            }
+        }
+        for (int z = nz; z >= 1; z--) {
+            for (int y = ny; y >= 1; y--) {
+                for (int x = nx, i = z * plane + y * px + nx; x >= 1; x--, i--) {
+                    if (d[i] == 0) continue;
+                    int best = d[i];
+                    for (int offset : behind) best = Math.min(best, d[i - offset] + 1);
+                    d[i] = best;
+                }
+            }
+        }
+        for (int z = 0, b = 0; z < nz; z++) {
+            for (int y = 0; y < ny; y++) {
+                int row = (z + 1) * plane + (y + 1) * px + 1;
+                for (int x = 0; x < nx; x++, b++) out[b] = (byte) d[row + x];
+            }
+        }
         return out;
     }
 
@@ -261,9 +294,10 @@ public final class Occupancy {
     /**
      * {@return one byte a block, block index x fastest, read unsigned: 0 where the block may contribute, else c ≥ 1
      * such that no block within chessboard distance c − 1 of it may (at most {@link #MAX_CLEARANCE}), so that a ray
-     * can leap out of that whole cube of blocks at once}
+     * can leap out of that whole cube of blocks at once; computed on the first call}
      */
-    public byte[] clearance() {
+    public synchronized byte[] clearance() {
+        if (clearance == null) clearance = clearance(grid, occupied, occupiedCount);
         return clearance;
     }
 

@@ -72,7 +72,7 @@ public final class VolumeRenderer implements GLResource {
     private final Texture3D occupancyTexture = new Texture3D("occupancy");
     private Occupancy occupancy;
     private TexelSpans texelSpans; // a 1D TF's occupancy reads these; a TF drag keeps them
-    private BlockGrid skippingBlocks; // the grid of the occupancy or leap bounds uploaded last
+    private BlockGrid skippingBlocks; // the grid of the occupancy or leap bounds last computed
     private Object occupancyKey;
     private final Texture3D leapBoundsTexture = new Texture3D("projectionLeapBounds");
     private Object leapBoundsKey;
@@ -396,6 +396,9 @@ public final class VolumeRenderer implements GLResource {
                         : twoD
                                 ? new Occupancy(blocks, range, tf, true, maxGradient(range))
                                 : Occupancy.ofSpans(spans(blocks, range, tf.width()), tf);
+        occupancyKey = key;
+        skippingBlocks = blocks;
+        if (occupancy.fraction() > DENSE) return 1; // a dense frame runs no leaps: nothing reads the clearance
         ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount())
                 .put(occupancy.clearance())
                 .flip();
@@ -406,8 +409,6 @@ public final class VolumeRenderer implements GLResource {
         } else {
             occupancyTexture.loadSlices(gl, 0, blocks.blocksZ(), texels);
         }
-        occupancyKey = key;
-        skippingBlocks = blocks;
         return 1;
     }
 
