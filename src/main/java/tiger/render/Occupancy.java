@@ -213,26 +213,8 @@ public final class Occupancy {
                 }
             }
         }
-        for (int z = 1; z <= nz; z++) {
-            for (int y = 1; y <= ny; y++) {
-                for (int x = 1, i = z * plane + y * px + 1; x <= nx; x++, i++) {
-                    if (d[i] == 0) continue;
-                    int best = d[i];
-                    for (int offset : behind) best = Math.min(best, d[i + offset] + 1);
-                    d[i] = best;
-                }
-            }
-        }
-        for (int z = nz; z >= 1; z--) {
-            for (int y = ny; y >= 1; y--) {
-                for (int x = nx, i = z * plane + y * px + nx; x >= 1; x--, i--) {
-                    if (d[i] == 0) continue;
-                    int best = d[i];
-                    for (int offset : behind) best = Math.min(best, d[i - offset] + 1);
-                    d[i] = best;
-                }
-            }
-        }
+        sweep(d, behind, 1, nx, ny, nz);
+        sweep(d, behind, -1, nx, ny, nz);
         for (int z = 0, b = 0; z < nz; z++) {
             for (int y = 0; y < ny; y++) {
                 int row = (z + 1) * plane + (y + 1) * px + 1;
@@ -240,6 +222,30 @@ public final class Occupancy {
             }
         }
         return out;
+    }
+
+    /**
+     * One raster pass of {@link #clearance} over the bordered grid {@code d} ({@code nx}×{@code ny}×{@code nz} inside
+     * a border of one block): forwards ({@code sign} 1) or backwards (−1), each block takes the least of its own
+     * distance and one more than each neighbour at {@code sign · behind[i]}, which the pass has already visited.
+     */
+    private static void sweep(int[] d, int[] behind, int sign, int nx, int ny, int nz) {
+        int px = nx + 2, plane = px * (ny + 2);
+        int[] visited = new int[behind.length];
+        for (int k = 0; k < behind.length; k++) visited[k] = sign * behind[k];
+        for (int zz = 1; zz <= nz; zz++) {
+            int z = sign > 0 ? zz : nz + 1 - zz;
+            for (int yy = 1; yy <= ny; yy++) {
+                int y = sign > 0 ? yy : ny + 1 - yy;
+                int i = z * plane + y * px + (sign > 0 ? 1 : nx);
+                for (int x = 1; x <= nx; x++, i += sign) {
+                    if (d[i] == 0) continue;
+                    int best = d[i];
+                    for (int offset : visited) best = Math.min(best, d[i + offset] + 1);
+                    d[i] = best;
+                }
+            }
+        }
     }
 
     /** Whether a 2D TF has any opacity over the texels a block's values and gradient magnitudes can blend. */

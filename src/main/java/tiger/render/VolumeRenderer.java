@@ -218,7 +218,7 @@ public final class VolumeRenderer implements GLResource {
         boolean skip = leapInProjection
                 || s.skipEmptySpace()
                         && composite
-                        && occupancy.fraction() <= DENSE
+                        && leapsPay()
                         && (s.mode() != CompositingMode.ISO || s.step() <= smallestBlock());
         selectVariant(
                 gl,
@@ -398,7 +398,7 @@ public final class VolumeRenderer implements GLResource {
                                 : Occupancy.ofSpans(spans(blocks, range, tf.width()), tf);
         occupancyKey = key;
         skippingBlocks = blocks;
-        if (occupancy.fraction() > DENSE) return 1; // a dense frame runs no leaps: nothing reads the clearance
+        if (!leapsPay()) return 1; // a dense frame runs no leaps: nothing reads the clearance
         ByteBuffer texels = ByteBuffer.allocateDirect(blocks.blockCount())
                 .put(occupancy.clearance())
                 .flip();
@@ -410,6 +410,11 @@ public final class VolumeRenderer implements GLResource {
             occupancyTexture.loadSlices(gl, 0, blocks.blocksZ(), texels);
         }
         return 1;
+    }
+
+    /** Whether the occupancy is sparse enough for leaps to pay: a denser scene runs the loop without skipping code. */
+    private boolean leapsPay() {
+        return occupancy.fraction() <= DENSE;
     }
 
     /** The texel spans of {@code blocks} under {@code range} across {@code width} texels, kept while they hold. */

@@ -126,9 +126,8 @@ class SkippingGLTest {
                 .transferFunction1D(brightOnly())
                 .camera(tiger.math.Camera.defaults().withOrbit(30, 20, 2.2))
                 .build();
-        assertSkips("bright voxels in opposite corners", corners, s);
-        long leaps = WithRenderer.call(
-                corners, (gl, renderer) -> renderer.countedFrame(gl, s).leaps());
+        long leaps =
+                assertSkips("bright voxels in opposite corners", corners, s).leaps();
         System.out.println("bright voxels in opposite corners: " + leaps + " leaps");
         assertTrue(leaps > 0 && leaps <= CUBE_LEAPS, leaps + " leaps");
     }
@@ -208,19 +207,20 @@ class SkippingGLTest {
 
     /**
      * Renders with and without empty-space skipping: the same image, skipping engaged, strictly fewer samples. MIP's
-     * and MinIP's leaps, off by default where they do not pay, are turned on.
+     * and MinIP's leaps, off by default where they do not pay, are turned on. Returns what it rendered.
      */
-    private static void assertSkips(String label, Volume v, RenderSettings s) throws Exception {
+    private static Rendered assertSkips(String label, Volume v, RenderSettings s) throws Exception {
         Rendered r = render(v, s, s.toBuilder().skipEmptySpace(false).build(), label);
         assertTrue(
                 r.with.emptySpaceSkipping(), label + ": skipping engaged (occupied " + r.with.occupiedFraction() + ")");
         assertTrue(
                 r.samples[0] < r.samples[1],
                 label + ": skipping takes fewer samples, " + r.samples[0] + " vs " + r.samples[1]);
+        return r;
     }
 
-    /** The sample counts {with, without} and what the frame with the skip did. */
-    private record Rendered(long[] samples, FrameAccount with) {}
+    /** The sample counts {with, without}, the leaps of the frame with the skip, and what that frame did. */
+    private record Rendered(long[] samples, long leaps, FrameAccount with) {}
 
     private static Rendered render(Volume v, RenderSettings with, RenderSettings without, String label)
             throws Exception {
@@ -229,7 +229,8 @@ class SkippingGLTest {
             renderer.useProjectionLeaps(true);
             FrameAccount account = renderer.render(gl, with);
             BufferedImage a = renderer.image(gl);
-            long sa = renderer.statistics(gl).samples();
+            RayStatistics withSkip = renderer.statistics(gl);
+            long sa = withSkip.samples();
             renderer.render(gl, without);
             BufferedImage b = renderer.image(gl);
             long sb = renderer.statistics(gl).samples();
@@ -239,7 +240,7 @@ class SkippingGLTest {
             if (with.mode() != CompositingMode.MINIP) {
                 assertTrue(VolumeRendererGLTest.nonBlank(b), label + ": the scene is not empty");
             }
-            return new Rendered(new long[] {sa, sb}, account);
+            return new Rendered(new long[] {sa, sb}, withSkip.leaps(), account);
         });
     }
 
