@@ -86,8 +86,8 @@ final class LargeStudy implements Study {
                 + ". Host budget " + Formats.mebibytes(large.hostBudgetBytes()) + ", GPU budget "
                 + Formats.mebibytes(large.gpuBudgetBytes()) + "; view " + WIDTH + "×" + HEIGHT + ", the middle-band"
                 + " TF, level-of-detail bias 0 (each sample's footprint level); " + repetitions + " viewing(s), each"
-                + " from a fresh open: the first image (the view's interactive frame before any was measured, a"
-                + " quarter of each side, upsampled), the first final image (the view's final frame in bands, with"
+                + " from a fresh open: the first image (the view's interactive frame before any was measured, an"
+                + " eighth of each side at 8 times the step, upsampled), the first final image (the view's final frame in bands, with"
                 + " the bricks at hand), an orbit of "
                 + orbit.size() + " interactive frames (`FrameBudget`, the viewer's, 50 ms), then final frames in"
                 + " bands at the last camera until one had every brick it needed.");

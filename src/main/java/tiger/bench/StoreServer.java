@@ -21,6 +21,13 @@ import tiger.volume.zarr.LocalStore;
  * omitted chunk), 400 for a refused key, 405 for anything but GET and HEAD. Counts requests and bytes served.
  */
 public final class StoreServer implements AutoCloseable {
+    static {
+        // The JDK server writes a response's headers and body apart; with Nagle's algorithm on, the body then waits
+        // for the client's delayed ACK, 40 ms a request on Linux (opening the 64 GiB store's 9 keys took 0.37 s, 0.06
+        // with this). Servers made for files (nginx, S3) send without that wait. Read once, as the first server starts.
+        System.setProperty("sun.net.httpserver.nodelay", "true");
+    }
+
     private final LocalStore store;
     private final HttpServer server;
     private final ExecutorService threads;

@@ -69,32 +69,44 @@ public final class BlockGrid {
         bz = layout.bricks(0, 2);
         this.slope = slope;
         this.intercept = intercept;
-        min = new float[bx * by * bz];
-        max = new float[bx * by * bz];
-        int[][] first = new int[3][], last = new int[3][];
+        min = brickMin.clone();
+        max = brickMax.clone();
         int[] count = {bx, by, bz};
-        for (int axis = 0; axis < 3; axis++) { // the bricks each block's reads reach along the axis
-            first[axis] = new int[count[axis]];
-            last[axis] = new int[count[axis]];
+        // the bricks a block's reads reach form a box, one interval an axis, so its union is taken an axis at a
+        // time: (2r + 1) bricks a pass and axis, not (2r + 1)³ (r = 3 at the coarsest margin of a 7-level store)
+        for (int axis = 0, stride = 1; axis < 3; stride *= count[axis], axis++) {
+            int[] first = new int[count[axis]], last = new int[count[axis]];
             for (int b = 0; b < count[axis]; b++) {
-                first[axis][b] = layout.brickAt(0, axis, (double) b * size[axis] - margin);
-                last[axis][b] = layout.brickAt(0, axis, (b + 1.0) * size[axis] - 1 + margin);
+                first[b] = layout.brickAt(0, axis, (double) b * size[axis] - margin);
+                last[b] = layout.brickAt(0, axis, (b + 1.0) * size[axis] - 1 + margin);
             }
+            unionAlong(stride, count[axis], first, last);
         }
-        for (int b = 0; b < min.length; b++) {
-            int i = b % bx, j = (b / bx) % by, k = b / (bx * by);
-            float lo = Float.POSITIVE_INFINITY, hi = Float.NEGATIVE_INFINITY;
-            for (int z = first[2][k]; z <= last[2][k]; z++) {
-                for (int y = first[1][j]; y <= last[1][j]; y++) {
-                    for (int x = first[0][i]; x <= last[0][i]; x++) {
-                        int brick = x + bx * (y + by * z);
-                        lo = Math.min(lo, brickMin[brick]);
-                        hi = Math.max(hi, brickMax[brick]);
+    }
+
+    /**
+     * Replaces each block's range by the union of the ranges of blocks {@code first[b]..last[b]} on its line along
+     * one axis, whose blocks lie {@code stride} apart and number {@code count}.
+     */
+    private void unionAlong(int stride, int count, int[] first, int[] last) {
+        float[] lineMin = new float[count], lineMax = new float[count];
+        for (int outer = 0; outer < min.length; outer += stride * count) {
+            for (int inner = 0; inner < stride; inner++) {
+                int start = outer + inner;
+                for (int b = 0; b < count; b++) {
+                    lineMin[b] = min[start + b * stride];
+                    lineMax[b] = max[start + b * stride];
+                }
+                for (int b = 0; b < count; b++) {
+                    float lo = Float.POSITIVE_INFINITY, hi = Float.NEGATIVE_INFINITY;
+                    for (int x = first[b]; x <= last[b]; x++) {
+                        lo = Math.min(lo, lineMin[x]);
+                        hi = Math.max(hi, lineMax[x]);
                     }
+                    min[start + b * stride] = lo;
+                    max[start + b * stride] = hi;
                 }
             }
-            min[b] = lo;
-            max[b] = hi;
         }
     }
 

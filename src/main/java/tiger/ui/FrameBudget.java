@@ -29,8 +29,6 @@ public final class FrameBudget {
      * machine during a TF drag.
      */
     static final double SMALLEST_SCALE = 1 / 16.0;
-    /** The side of the first interactive frame, before any frame was measured. */
-    private static final double FIRST_SCALE = 1 / 4.0;
     /** The weight of the newest measurement: a camera turn changes the cost within a few frames. */
     private static final double SMOOTHING = 0.5;
     /** A final frame's band has at least this many rows: each draw and wait has a cost of its own. */
@@ -98,7 +96,10 @@ public final class FrameBudget {
     }
 
     private RenderSettings interactive(RenderSettings full, double withinMs) {
-        if (Double.isNaN(msPerUnit)) return scaled(full, FIRST_SCALE, 1);
+        // nothing measured, so nothing known of the cost (a store just opened): the fewest pixels before the budget
+        // thins them further, at the longest step. A quarter of each side at the full step took 0.4-0.7 s on the
+        // 64 GiB store at 640x480; the next frame is sized from this one.
+        if (Double.isNaN(msPerUnit)) return scaled(full, MIN_SCALE, MAX_STEP_FACTOR);
         double predicted = msPerUnit * frameUnits(full.width(), full.height(), full.step());
         if (predicted <= withinMs) return full;
         double scale = withinMs / predicted;

@@ -3,6 +3,8 @@ package tiger.render;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.Arrays;
+import java.util.Random;
 import org.junit.jupiter.api.Test;
 import tiger.volume.SyntheticVolumes;
 import tiger.volume.Volume;
@@ -54,6 +56,49 @@ class BrickBlockGridTest {
             assertTrue(g.min(b) <= min && max <= g.max(b), "block " + b + " bounds its voxels");
             boolean readsBrick0 = first[0] <= 1 && first[1] <= 1 && first[2] <= 1;
             assertEquals(readsBrick0, g.min(b) == Float.NEGATIVE_INFINITY, "block " + b + " reads brick 0");
+        }
+    }
+
+    /**
+     * A block's range is the union of the ranges of every brick in the box its reads reach, each brick within
+     * {@code margin} voxels along every axis: checked brick by brick against that box, on uneven grids with margins
+     * from one voxel to several bricks (a coarse level's reach), where the union is taken an axis at a time.
+     */
+    @Test
+    void aBlocksRangeIsTheUnionOverTheBoxOfBricksItsReadsReach() {
+        Random random = new Random(18);
+        int[][] grids = {{100, 37, 61}, {13, 200, 9}, {64, 64, 64}};
+        for (int[] n : grids) {
+            BrickLayout layout = new BrickLayout(new int[][] {n}, 10);
+            int count = layout.brickCount(0);
+            float[] lo = new float[count], hi = new float[count];
+            for (int b = 0; b < count; b++) {
+                lo[b] = random.nextInt(8) == 0 ? Float.NEGATIVE_INFINITY : random.nextFloat() * 100;
+                hi[b] = lo[b] == Float.NEGATIVE_INFINITY ? Float.POSITIVE_INFINITY : lo[b] + random.nextFloat() * 50;
+            }
+            for (int margin : new int[] {1, 2, 10, 11, 35}) {
+                BlockGrid g = new BlockGrid(layout, lo, hi, margin, 1, 0);
+                int bx = g.blocksX(), by = g.blocksY();
+                for (int b = 0; b < g.blockCount(); b++) {
+                    int[] at = {b % bx, (b / bx) % by, b / (bx * by)}, first = new int[3], last = new int[3];
+                    for (int axis = 0; axis < 3; axis++) {
+                        first[axis] = layout.brickAt(0, axis, at[axis] * 10.0 - margin);
+                        last[axis] = layout.brickAt(0, axis, (at[axis] + 1) * 10.0 - 1 + margin);
+                    }
+                    float min = Float.POSITIVE_INFINITY, max = Float.NEGATIVE_INFINITY;
+                    for (int z = first[2]; z <= last[2]; z++) {
+                        for (int y = first[1]; y <= last[1]; y++) {
+                            for (int x = first[0]; x <= last[0]; x++) {
+                                min = Math.min(min, lo[x + bx * (y + by * z)]);
+                                max = Math.max(max, hi[x + bx * (y + by * z)]);
+                            }
+                        }
+                    }
+                    String where = Arrays.toString(n) + ", margin " + margin + ", block " + b;
+                    assertEquals(min, g.min(b), where);
+                    assertEquals(max, g.max(b), where);
+                }
+            }
         }
     }
 

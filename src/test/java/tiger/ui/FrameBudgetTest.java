@@ -29,6 +29,22 @@ class FrameBudgetTest {
             .transferFunction1D(TestTransferFunctions.ramp1D())
             .build();
 
+    /**
+     * Before any frame was measured its cost is unknown (a store just opened may cost seconds a full frame), so the
+     * first interactive frame is the cheapest before the pixels thin further: an eighth of each side at the longest
+     * step. The next is sized from its time.
+     */
+    @Test
+    void theFirstFrameOfAnUnmeasuredViewIsTheCheapestBeforeThePixelsThin() {
+        FrameBudget b = new FrameBudget(50);
+        RenderSettings first = b.interactive(FULL);
+        assertEquals(80, first.width());
+        assertEquals(80, first.height());
+        assertEquals(FrameBudget.MAX_STEP_FACTOR * FULL.step(), first.step(), 1e-12);
+        b.measured(first, 5); // a tenth of the budget
+        assertTrue(b.interactive(FULL).width() > first.width(), "the next frame takes what the budget holds");
+    }
+
     @Test
     void fewerPixelsHoldTheBudget() {
         FrameBudget b = new FrameBudget(50);
