@@ -17,6 +17,7 @@ import javax.swing.SwingUtilities;
 import tiger.math.Camera;
 import tiger.render.HeadlessRenderer;
 import tiger.render.ImageDifference;
+import tiger.render.OutOfCoreStore;
 import tiger.render.RenderSettings;
 import tiger.render.Shading;
 import tiger.tf.TransferFunctionPresets;
@@ -24,9 +25,14 @@ import tiger.ui.EdtProbe;
 import tiger.ui.FrameStage;
 import tiger.ui.InputScript;
 import tiger.ui.LookAndFeels;
+import tiger.ui.StreamState;
 import tiger.ui.ViewFrame;
 import tiger.ui.ViewerFrame;
 import tiger.ui.VolumeView;
+import tiger.volume.Volume;
+import tiger.volume.brick.OmeZarrBrickSource;
+import tiger.volume.zarr.HttpStore;
+import tiger.volume.zarr.LocalStore;
 
 /**
  * The interaction study's measuring process, which needs a display (the study starts it under Xvfb): the real
@@ -38,7 +44,9 @@ import tiger.ui.VolumeView;
  * final_ms} the settled frame's time on the render thread (its passes and readback), {@code after_last} the stages
  * of the frames shown after the last event, first letters ({@code IF}: an interactive frame, then the final).
  * <p>
- * Arguments: the output CSV, the repetitions, then the dataset names.
+ * Arguments: the output CSV, the repetitions, then the dataset names; or, for the large study, the output CSV, the
+ * repetitions, {@code --store FOLDER HOST_MIB GPU_MIB}: the viewer streaming that store over HTTP ({@link
+ * #STORE_HEADER}).
  */
 public final class InteractionDriver {
     static final int SIZE = 640;
@@ -46,6 +54,14 @@ public final class InteractionDriver {
     static final double HZ = 60;
     static final String HEADER = "dataset,interaction,progressive,repetition,fps_during,first_frame_ms,settle_ms,"
             + "edt_max_stall_ms,final_equals_oneshot,oneshot_ms,frames,view_oneshot_ms,final_ms,after_last";
+    /**
+     * The streamed mode's CSV: one row per orbit drag of the viewer on a store served over HTTP, progressive on, and
+     * where its bricks stood at the settled frame.
+     */
+    static final String STORE_HEADER =
+            "repetition,fps_during,first_frame_ms,settle_ms,edt_max_stall_ms,frames,resident_bricks,levels";
+    /** Untimed orbit drags of a streamed store before the timed ones: the JIT, and the frame budget's model. */
+    private static final int STORE_WARM_UP_DRAGS = 2;
     /**
      * Untimed rounds of the four drags before the timed ones. The JIT compiles the editor's and Swing's painting over
      * the first drags, and on two cores its compiler threads take the processor from the frames: in the first timed
@@ -77,6 +93,16 @@ public final class InteractionDriver {
     public static void main(String[] args) throws Exception {
         Path out = Path.of(args[0]);
         int repetitions = Integer.parseInt(args[1]);
+        if (args.length == 6 && args[2].equals("--store")) {
+            Files.write(
+                    out,
+                    measureStore(
+                            Path.of(args[3]),
+                            Long.parseLong(args[4]) << 20,
+                            Long.parseLong(args[5]) << 20,
+                            repetitions));
+            System.exit(0);
+        }
         BenchDatasets datasets = BenchDatasets.shared();
         List<String> rows = new ArrayList<>(List.of(HEADER));
         for (String name : Arrays.asList(args).subList(2, args.length)) {
@@ -132,6 +158,68 @@ public final class InteractionDriver {
         return rows;
     }
 
+    /**
+     * The viewer on the store in {@code folder}, served on 127.0.0.1 and opened by URL as a remote store is, within
+     * the given budgets: orbit drags, progressive on, each from the default camera's settled frame; the rows of
+     * {@link #STORE_HEADER}.
+     */
+    private static List<String> measureStore(Path folder, long hostBudget, long gpuBudget, int repetitions)
+            throws Exception {
+        List<String> rows = new ArrayList<>(List.of(STORE_HEADER));
+        OmeZarrBrickSource metadata = OmeZarrBrickSource.open(new LocalStore(folder));
+        try (StoreServer server = new StoreServer(folder, 4)) {
+            OutOfCoreStore store = OutOfCoreStore.open(
+                    new HttpStore(server.uri(), HttpStore.Limits.defaults()),
+                    LargeStudy.givenRange(metadata),
+                    hostBudget,
+                    gpuBudget);
+            Volume coarsest = store.readCoarsestLevel();
+            ViewerFrame viewer = onEdt(() -> {
+                LookAndFeels.install();
+                ViewerFrame f = new ViewerFrame(
+                        store, coarsest, folder.getFileName().toString(), TransferFunctionPresets.middleBand());
+                f.setVisible(true);
+                return f;
+            });
+            InteractionDriver driver = new InteractionDriver(viewer);
+            onEdt(() -> {
+                driver.view.addFrameListener(f -> driver.shown.add(new Shown(f, System.nanoTime())));
+                return null;
+            });
+            try {
+                driver.fitView();
+                // the study's view: no shading, whose six more reads a sample make a final frame several times longer
+                onEdt(() -> {
+                    InputScript.setToggle(viewer, "shading", false);
+                    return null;
+                });
+                for (int w = 0; w < STORE_WARM_UP_DRAGS; w++) driver.drag("orbit", true);
+                for (int r = 1; r <= repetitions; r++) {
+                    Drag d = driver.timedDrag("orbit", true);
+                    StreamState at = d.settled().streaming();
+                    String row = String.join(
+                            ",",
+                            String.valueOf(r),
+                            Formats.fixed(d.fps(), 1),
+                            Formats.fixed(d.firstFrameMs(), 1),
+                            Formats.fixed(d.settleMs(), 1),
+                            Formats.fixed(d.stallMs(), 1),
+                            String.valueOf(d.during().size()),
+                            String.valueOf(at.residentBricks()),
+                            at.levels().finest() + "-" + at.levels().coarsest());
+                    System.out.println("interaction: store " + row);
+                    rows.add(row);
+                }
+            } finally {
+                onEdt(() -> {
+                    viewer.dispose();
+                    return null;
+                });
+            }
+        }
+        return rows;
+    }
+
     /** Sizes the window so that the 3D view's surface is SIZE×SIZE. */
     private void fitView() throws Exception {
         Component surface = onEdt(() -> InputScript.viewSurface(viewer));
@@ -183,8 +271,22 @@ public final class InteractionDriver {
         return onEdt(() -> interaction.equals("orbit") ? InputScript.viewSurface(viewer) : InputScript.slider(viewer));
     }
 
-    /** One scripted drag from the viewer's start state; the CSV cells from fps_during on. */
-    private String run(String interaction, boolean progressive, HeadlessRenderer oneShot) throws Exception {
+    /**
+     * What one timed drag showed: frames per second while its events arrived, the first changed frame after its
+     * first event, the time from its last event to the exact image, the EDT's longest stall, the frame it settled on
+     * and every frame shown from its first event, and when its last event was posted.
+     */
+    private record Drag(
+            double fps,
+            double firstFrameMs,
+            double settleMs,
+            double stallMs,
+            ViewFrame settled,
+            List<Shown> during,
+            long lastEvent) {}
+
+    /** One scripted drag from the viewer's start state, timed to its settled frame. */
+    private Drag timedDrag(String interaction, boolean progressive) throws Exception {
         Point from = start(interaction, progressive);
         Component target = target(interaction);
         int before = onEdt(shown::size);
@@ -204,7 +306,6 @@ public final class InteractionDriver {
         long first = posted[0], last = posted[posted.length - 1];
         long inDrag =
                 during.stream().filter(s -> s.at() >= first && s.at() <= last).count();
-        double fps = inDrag / ((last - first) / 1e9);
         double firstFrameMs = during.stream()
                 .filter(s -> !s.frame()
                         .settings()
@@ -212,7 +313,14 @@ public final class InteractionDriver {
                 .mapToDouble(s -> (s.at() - first) / 1e6)
                 .min()
                 .orElse(Double.NaN);
-        double settleMs = (settledAt - last) / 1e6;
+        return new Drag(
+                inDrag / ((last - first) / 1e9), firstFrameMs, (settledAt - last) / 1e6, stall, settled, during, last);
+    }
+
+    /** One scripted drag from the viewer's start state; the CSV cells from fps_during on. */
+    private String run(String interaction, boolean progressive, HeadlessRenderer oneShot) throws Exception {
+        Drag d = timedDrag(interaction, progressive);
+        ViewFrame settled = d.settled();
         boolean equal = ImageDifference.of(oneShot.image(settled.settings()), settled.image())
                         .max()
                 == 0;
@@ -220,17 +328,17 @@ public final class InteractionDriver {
         double viewOneShotMs = viewOneShotMs(settled.settings());
         return String.join(
                 ",",
-                Formats.fixed(fps, 1),
-                Formats.fixed(firstFrameMs, 1),
-                Formats.fixed(settleMs, 1),
-                Formats.fixed(stall, 1),
+                Formats.fixed(d.fps(), 1),
+                Formats.fixed(d.firstFrameMs(), 1),
+                Formats.fixed(d.settleMs(), 1),
+                Formats.fixed(d.stallMs(), 1),
                 String.valueOf(equal),
                 Formats.fixed(oneShotMs, 1),
-                String.valueOf(during.size()),
+                String.valueOf(d.during().size()),
                 Formats.fixed(viewOneShotMs, 1),
                 Formats.fixed(settled.milliseconds(), 1),
-                during.stream()
-                        .filter(s -> s.at() > last)
+                d.during().stream()
+                        .filter(s -> s.at() > d.lastEvent())
                         .map(s -> s.frame().stage().name().substring(0, 1))
                         .collect(java.util.stream.Collectors.joining()));
     }

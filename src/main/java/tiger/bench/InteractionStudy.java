@@ -35,7 +35,7 @@ final class InteractionStudy implements Study {
     public void run(BenchRun run, StudyReport report) throws Exception {
         int repetitions = run.profile().quick() ? 1 : 5;
         Path raw = report.file("runs.csv");
-        runDriver(raw, repetitions);
+        runDriver(raw, repetitions, DATASETS);
         List<String> lines = Files.readAllLines(raw);
         InteractionDriver.checkHeader(lines, raw);
         Map<String, List<String[]>> byConfig = new LinkedHashMap<>();
@@ -173,8 +173,11 @@ final class InteractionStudy implements Study {
                 runs.stream().mapToDouble(r -> Double.parseDouble(r[index])).toArray());
     }
 
-    /** Runs {@link InteractionDriver} in a JVM of its own, on this display or under xvfb-run when there is none. */
-    private static void runDriver(Path out, int repetitions) throws Exception {
+    /**
+     * Runs {@link InteractionDriver} in a JVM of its own, on this display or under xvfb-run when there is none.
+     * @param what the datasets, or the large study's {@code --store} arguments
+     */
+    static void runDriver(Path out, int repetitions, List<String> what) throws Exception {
         List<String> cmd = new ArrayList<>();
         String display = System.getenv("DISPLAY");
         if (display == null || display.isEmpty()) cmd.addAll(List.of("xvfb-run", "-a", "-s", "-screen 0 1600x1000x24"));
@@ -187,7 +190,7 @@ final class InteractionStudy implements Study {
                 InteractionDriver.class.getName(),
                 out.toString(),
                 String.valueOf(repetitions)));
-        cmd.addAll(DATASETS);
+        cmd.addAll(what);
         ProcessBuilder pb = new ProcessBuilder(cmd).inheritIO();
         pb.environment().remove("EGL_PLATFORM"); // the driver renders on desktop GL under its display
         int status = pb.start().waitFor();

@@ -1,8 +1,10 @@
 package tiger.bench;
 
+import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
+import java.util.List;
 import java.util.Optional;
 import java.util.function.ToDoubleFunction;
 import java.util.function.ToLongFunction;
@@ -28,6 +30,8 @@ final class LargeStudy implements Study {
     private static final int EQUALITY_WIDTH = 320, EQUALITY_HEIGHT = 240;
 
     private static final double FIRST_IMAGE_GOAL_MS = 2000, ORBIT_GOAL_FPS = 10, EXACT_GOAL_MS = 30_000;
+    /** The interaction study's rules (issue 12), which hold in the viewer while bricks stream. */
+    private static final double DRAG_GOAL_FPS = 15, FIRST_FRAME_GOAL_MS = 100, EDT_STALL_GOAL_MS = 20;
     /** The bricked path's tolerance against one texture (BrickedGLTest) and the contract's against the reference. */
     private static final double IN_CORE_RMSE = 0.05, REFERENCE_RMSE = 0.5;
 
@@ -63,13 +67,14 @@ final class LargeStudy implements Study {
             return;
         }
         viewing(run, report, large);
+        viewerDrags(run, report, large);
     }
 
     /** The large store viewed {@code repetitions} times, each from a fresh open. */
     private static void viewing(BenchRun run, StudyReport report, LargeStore large) throws Exception {
         OmeZarrBrickSource metadata = OmeZarrBrickSource.open(new LocalStore(large.store()));
         Optional<ValueRange> stated = metadata.image().valueRange();
-        ValueRange range = stated.orElse(SyntheticPyramid.VALUE_RANGE);
+        ValueRange range = stated.orElse(givenRange(metadata));
         int[] n = metadata.dimensions(0);
         RenderSettings view = RenderSettings.builder(WIDTH, HEIGHT)
                 .transferFunction1D(TransferFunctionPresets.middleBand().bake(256))
@@ -114,7 +119,7 @@ final class LargeStudy implements Study {
                 "gpu_bytes");
         StreamedViewing.Result[] results = new StreamedViewing.Result[repetitions];
         try (StoreServer server = new StoreServer(large.store(), 4)) {
-            StreamedViewing viewing = new StreamedViewing(server, stated.isPresent() ? null : range, large, view);
+            StreamedViewing viewing = new StreamedViewing(server, givenRange(metadata), large, view);
             for (int r = 0; r < repetitions; r++) {
                 results[r] = run.onGl(gl -> viewing.run(gl, orbit));
                 StreamedViewing.Result v = results[r];
@@ -202,6 +207,64 @@ final class LargeStudy implements Study {
                 "GPU memory within the budget: atlas + page tables",
                 gpu <= large.gpuBudgetBytes(),
                 Formats.mebibytes(gpu) + " MiB, budget " + Formats.mebibytes(large.gpuBudgetBytes()) + " MiB");
+    }
+
+    /**
+     * The range a viewing gives the store: none for a store with an omero window, else the one {@code ./tiger
+     * generate-large} writes now, as the lead's 64 GiB store was written before it wrote one.
+     */
+    static ValueRange givenRange(OmeZarrBrickSource metadata) {
+        return metadata.image().valueRange().isPresent() ? null : SyntheticPyramid.VALUE_RANGE;
+    }
+
+    /**
+     * The real viewer on the store over HTTP, in a process with a display ({@link InteractionDriver}): orbit drags
+     * while bricks stream, checked against the interaction study's rules, and the exact image after the last event
+     * against the rest goal.
+     */
+    private static void viewerDrags(BenchRun run, StudyReport report, LargeStore large) throws Exception {
+        int repetitions = run.profile().quick() ? 1 : 3;
+        Path raw = report.file("viewer-runs.csv");
+        InteractionStudy.runDriver(
+                raw,
+                repetitions,
+                List.of(
+                        "--store",
+                        large.store().toString(),
+                        String.valueOf(large.hostBudgetBytes() >> 20),
+                        String.valueOf(large.gpuBudgetBytes() >> 20)));
+        List<String> lines = Files.readAllLines(raw);
+        if (lines.isEmpty() || !lines.get(0).equals(InteractionDriver.STORE_HEADER)) {
+            throw new IOException(raw + ": not the interaction driver's store output");
+        }
+        List<String[]> rows = lines.subList(1, lines.size()).stream()
+                .map(l -> l.split(",", -1))
+                .toList();
+        Spread fps = column(rows, 1), first = column(rows, 2), settle = column(rows, 3), stall = column(rows, 4);
+        report.paragraph("The viewer (`ViewerFrame`) on the same store over HTTP, in a process of its own under Xvfb"
+                + " (desktop GL), its 3D view at " + InteractionDriver.SIZE + "×" + InteractionDriver.SIZE + ", the"
+                + " middle-band TF, progressive on: orbit drags of " + InteractionDriver.EVENTS + " events at "
+                + (int) InteractionDriver.HZ + " Hz, measured as the interaction study measures them, after "
+                + "untimed ones; " + repetitions + " drag(s), each from the default camera's settled frame. Data: [`"
+                + raw.getFileName() + "`](" + raw.getFileName() + ").");
+        report.table(new Table("measure", "median [quartiles] over " + repetitions, "goal")
+                .row("fps during the drag", fps.describe(1), "≥ " + Formats.fixed(DRAG_GOAL_FPS, 0))
+                .row("first frame, ms", first.describe(0), "≤ " + Formats.fixed(FIRST_FRAME_GOAL_MS, 0))
+                .row("EDT's longest stall, ms", stall.describe(1), "≤ " + Formats.fixed(EDT_STALL_GOAL_MS, 0))
+                .row("last event to the exact image, ms", settle.describe(0), "≤ " + Formats.fixed(EXACT_GOAL_MS, 0)));
+        String at = "the viewer streaming the store, orbit drag: ";
+        report.check(at + "fps during the drag >= 15", fps.median() >= DRAG_GOAL_FPS, fps.describe(1));
+        report.check(at + "first frame <= 100 ms", first.median() <= FIRST_FRAME_GOAL_MS, first.describe(0) + " ms");
+        report.check(at + "EDT stall <= 20 ms", stall.median() <= EDT_STALL_GOAL_MS, stall.describe(1) + " ms");
+        report.check(
+                at + "exact image within 30 s of the last event",
+                settle.median() <= EXACT_GOAL_MS,
+                settle.describe(0) + " ms");
+    }
+
+    private static Spread column(List<String[]> rows, int index) {
+        return Spread.of(
+                rows.stream().mapToDouble(r -> Double.parseDouble(r[index])).toArray());
     }
 
     /** The engine streamed from a store of its own against its one-texture render and the reference. */

@@ -8,6 +8,8 @@ import java.awt.Toolkit;
 import java.awt.event.InputEvent;
 import java.awt.event.MouseEvent;
 import java.util.concurrent.locks.LockSupport;
+import javax.swing.AbstractButton;
+import javax.swing.AbstractButton;
 
 /**
  * Scripted mouse gestures for a {@link ViewerFrame}, posted to the system event queue at a fixed rate as a
@@ -87,6 +89,31 @@ public final class InputScript {
 
     private static MouseEvent mouse(Component target, int id, int modifiers, int x, int y, int button) {
         return new MouseEvent(target, id, System.currentTimeMillis(), modifiers, x, y, 1, false, button);
+    }
+
+    /**
+     * Clicks {@code viewer}'s toggle named {@code name} (as {@code "shading"}) if it is not in state {@code selected},
+     * as a person would; on the EDT.
+     * @param viewer the viewer
+     * @param name the toggle's component name
+     * @param selected the state it is left in
+     * @throws IllegalStateException when the viewer has no such toggle
+     */
+    public static void setToggle(ViewerFrame viewer, String name, boolean selected) {
+        AbstractButton toggle = named(viewer.getContentPane(), name);
+        if (toggle == null) throw new IllegalStateException("the viewer has no toggle named '" + name + "'");
+        if (toggle.isSelected() != selected) toggle.doClick();
+    }
+
+    private static AbstractButton named(Container root, String name) {
+        for (Component c : root.getComponents()) {
+            if (c instanceof AbstractButton b && name.equals(b.getName())) return b;
+            if (c instanceof Container inner) {
+                AbstractButton found = named(inner, name);
+                if (found != null) return found;
+            }
+        }
+        return null;
     }
 
     /** The first component of {@code type} inside {@code root}, depth first, or null. */
