@@ -243,7 +243,8 @@ final class LargeStudy implements Study {
         Spread fps = column(rows, 1), first = column(rows, 2), settle = column(rows, 3), stall = column(rows, 4);
         report.paragraph("The viewer (`ViewerFrame`) on the same store over HTTP, in a process of its own under Xvfb"
                 + " (desktop GL), its 3D view at " + InteractionDriver.SIZE + "×" + InteractionDriver.SIZE + ", the"
-                + " middle-band TF, progressive on: orbit drags of " + InteractionDriver.EVENTS + " events at "
+                + " middle-band TF with shading off as in the viewings above, progressive on: orbit drags of "
+                + InteractionDriver.EVENTS + " events at "
                 + (int) InteractionDriver.HZ + " Hz, measured as the interaction study measures them, after "
                 + "untimed ones; " + repetitions + " drag(s), each from the default camera's settled frame. Data: [`"
                 + raw.getFileName() + "`](" + raw.getFileName() + ").");

@@ -9,7 +9,6 @@ import java.awt.event.InputEvent;
 import java.awt.event.MouseEvent;
 import java.util.concurrent.locks.LockSupport;
 import javax.swing.AbstractButton;
-import javax.swing.AbstractButton;
 
 /**
  * Scripted mouse gestures for a {@link ViewerFrame}, posted to the system event queue at a fixed rate as a
