@@ -8,6 +8,7 @@ import java.awt.Toolkit;
 import java.awt.event.InputEvent;
 import java.awt.event.MouseEvent;
 import java.util.concurrent.locks.LockSupport;
+import java.util.function.Predicate;
 import javax.swing.AbstractButton;
 
 /**
@@ -99,28 +100,22 @@ public final class InputScript {
      * @throws IllegalStateException when the viewer has no such toggle
      */
     public static void setToggle(ViewerFrame viewer, String name, boolean selected) {
-        AbstractButton toggle = named(viewer.getContentPane(), name);
+        AbstractButton toggle = find(viewer.getContentPane(), AbstractButton.class, b -> name.equals(b.getName()));
         if (toggle == null) throw new IllegalStateException("the viewer has no toggle named '" + name + "'");
         if (toggle.isSelected() != selected) toggle.doClick();
     }
 
-    private static AbstractButton named(Container root, String name) {
-        for (Component c : root.getComponents()) {
-            if (c instanceof AbstractButton b && name.equals(b.getName())) return b;
-            if (c instanceof Container inner) {
-                AbstractButton found = named(inner, name);
-                if (found != null) return found;
-            }
-        }
-        return null;
-    }
-
     /** The first component of {@code type} inside {@code root}, depth first, or null. */
     static <T extends Component> T find(Container root, Class<T> type) {
+        return find(root, type, c -> true);
+    }
+
+    /** The first component of {@code type} inside {@code root} that {@code which} accepts, depth first, or null. */
+    static <T extends Component> T find(Container root, Class<T> type, Predicate<? super T> which) {
         for (Component c : root.getComponents()) {
-            if (type.isInstance(c)) return type.cast(c);
+            if (type.isInstance(c) && which.test(type.cast(c))) return type.cast(c);
             if (c instanceof Container inner) {
-                T found = find(inner, type);
+                T found = find(inner, type, which);
                 if (found != null) return found;
             }
         }

@@ -29,13 +29,6 @@ final class UiTests {
 
     /** The first component named {@code name} inside {@code root}, depth first, or null. */
     static Component findNamed(Container root, String name) {
-        for (Component c : root.getComponents()) {
-            if (name.equals(c.getName())) return c;
-            if (c instanceof Container inner) {
-                Component found = findNamed(inner, name);
-                if (found != null) return found;
-            }
-        }
-        return null;
+        return InputScript.find(root, Component.class, c -> name.equals(c.getName()));
     }
 }

@@ -3,6 +3,9 @@ package tiger.ui;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.Component;
@@ -171,6 +174,26 @@ class ViewerUiTest {
             BufferedImage back =
                     v.after(() -> v.frame.editor().getModel().setValue(TransferFunctionPresets.middleBand()));
             assertEquals(0, ImageDifference.of(first, back).max(), "a TF, another, and the first again");
+        }
+    }
+
+    /**
+     * A scripted toggle ({@link InputScript#setToggle}, as the large study's viewer drags turn shading off) clicks only
+     * when the state differs, and a name the viewer lacks is refused.
+     */
+    @Test
+    void aScriptedToggleClicksOnlyToChangeItsState() throws Exception {
+        try (Viewer v = new Viewer()) {
+            assertNotNull(v.watcher.awaitFinal().settings().shading(), "the viewer starts shaded");
+            v.after(() -> InputScript.setToggle(v.frame, "shading", false));
+            assertNull(v.watcher.awaitFinal().settings().shading(), "unshaded");
+            SwingUtilities.invokeAndWait(() -> InputScript.setToggle(v.frame, "shading", false));
+            AbstractButton box = v.named(AbstractButton.class, "shading");
+            assertFalse(FrameWatcher.onEdt(box::isSelected), "still off");
+            FrameWatcher.onEdt(() -> {
+                assertThrows(IllegalStateException.class, () -> InputScript.setToggle(v.frame, "no such", true));
+                return null;
+            });
         }
     }
 
