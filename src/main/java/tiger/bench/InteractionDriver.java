@@ -48,7 +48,7 @@ import tiger.volume.zarr.LocalStore;
  * repetitions, {@code --store FOLDER HOST_MIB GPU_MIB}: the viewer streaming that store over HTTP ({@link
  * #STORE_HEADER}).
  */
-public final class InteractionDriver {
+public final class InteractionDriver implements AutoCloseable {
     static final int SIZE = 640;
     static final int EVENTS = 60;
     static final double HZ = 60;
@@ -117,19 +117,11 @@ public final class InteractionDriver {
     }
 
     private static List<String> measure(Dataset d, int repetitions) throws Exception {
-        ViewerFrame viewer = onEdt(() -> {
-            LookAndFeels.install();
-            ViewerFrame f = new ViewerFrame(d.volume(), d.name(), TransferFunctionPresets.middleBand());
-            f.setVisible(true);
-            return f;
-        });
-        InteractionDriver driver = new InteractionDriver(viewer);
-        onEdt(() -> {
-            driver.view.addFrameListener(f -> driver.shown.add(new Shown(f, System.nanoTime())));
-            return null;
-        });
         List<String> rows = new ArrayList<>();
-        try (HeadlessRenderer oneShot = HeadlessRenderer.open(d.volume())) {
+        try (InteractionDriver driver =
+                        show(() -> new ViewerFrame(d.volume(), d.name(), TransferFunctionPresets.middleBand()));
+                HeadlessRenderer oneShot = HeadlessRenderer.open(d.volume())) {
+            ViewerFrame viewer = driver.viewer;
             driver.fitView();
             driver.await(() -> Arrays.stream(viewer.getOwnedWindows()).noneMatch(Window::isShowing), "the histograms");
             // warm-up, untimed: every shader variant both drags reach compiled (a TF drag changes the TF's pieces),
@@ -149,11 +141,6 @@ public final class InteractionDriver {
                     }
                 }
             }
-        } finally {
-            onEdt(() -> {
-                viewer.dispose();
-                return null;
-            });
         }
         return rows;
     }
@@ -174,19 +161,9 @@ public final class InteractionDriver {
                     hostBudget,
                     gpuBudget);
             Volume coarsest = store.readCoarsestLevel();
-            ViewerFrame viewer = onEdt(() -> {
-                LookAndFeels.install();
-                ViewerFrame f = new ViewerFrame(
-                        store, coarsest, folder.getFileName().toString(), TransferFunctionPresets.middleBand());
-                f.setVisible(true);
-                return f;
-            });
-            InteractionDriver driver = new InteractionDriver(viewer);
-            onEdt(() -> {
-                driver.view.addFrameListener(f -> driver.shown.add(new Shown(f, System.nanoTime())));
-                return null;
-            });
-            try {
+            try (InteractionDriver driver = show(() -> new ViewerFrame(
+                    store, coarsest, folder.getFileName().toString(), TransferFunctionPresets.middleBand()))) {
+                ViewerFrame viewer = driver.viewer;
                 driver.fitView();
                 // the study's view: no shading, whose six more reads a sample make a final frame several times longer
                 onEdt(() -> {
@@ -210,14 +187,33 @@ public final class InteractionDriver {
                     System.out.println("interaction: store " + row);
                     rows.add(row);
                 }
-            } finally {
-                onEdt(() -> {
-                    viewer.dispose();
-                    return null;
-                });
             }
         }
         return rows;
+    }
+
+    /** A driver of the viewer {@code make} makes on the EDT, shown, that notes each frame as it goes on screen. */
+    private static InteractionDriver show(Callable<ViewerFrame> make) throws Exception {
+        InteractionDriver driver = new InteractionDriver(onEdt(() -> {
+            LookAndFeels.install();
+            ViewerFrame f = make.call();
+            f.setVisible(true);
+            return f;
+        }));
+        onEdt(() -> {
+            driver.view.addFrameListener(f -> driver.shown.add(new Shown(f, System.nanoTime())));
+            return null;
+        });
+        return driver;
+    }
+
+    /** Disposes of the viewer, on the EDT. */
+    @Override
+    public void close() throws Exception {
+        onEdt(() -> {
+            viewer.dispose();
+            return null;
+        });
     }
 
     /** Sizes the window so that the 3D view's surface is SIZE×SIZE. */
