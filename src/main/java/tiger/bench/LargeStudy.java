@@ -254,11 +254,20 @@ final class LargeStudy implements Study {
                 .row("EDT's longest stall, ms", stall.describe(1), "≤ " + Formats.fixed(EDT_STALL_GOAL_MS, 0))
                 .row("last event to the exact image, ms", settle.describe(0), "≤ " + Formats.fixed(EXACT_GOAL_MS, 0)));
         String at = "the viewer streaming the store, orbit drag: ";
-        report.check(at + "fps during the drag >= 15", fps.median() >= DRAG_GOAL_FPS, fps.describe(1));
-        report.check(at + "first frame <= 100 ms", first.median() <= FIRST_FRAME_GOAL_MS, first.describe(0) + " ms");
-        report.check(at + "EDT stall <= 20 ms", stall.median() <= EDT_STALL_GOAL_MS, stall.describe(1) + " ms");
         report.check(
-                at + "exact image within 30 s of the last event",
+                at + "fps during the drag >= " + Formats.fixed(DRAG_GOAL_FPS, 0),
+                fps.median() >= DRAG_GOAL_FPS,
+                fps.describe(1));
+        report.check(
+                at + "first frame <= " + Formats.fixed(FIRST_FRAME_GOAL_MS, 0) + " ms",
+                first.median() <= FIRST_FRAME_GOAL_MS,
+                first.describe(0) + " ms");
+        report.check(
+                at + "EDT stall <= " + Formats.fixed(EDT_STALL_GOAL_MS, 0) + " ms",
+                stall.median() <= EDT_STALL_GOAL_MS,
+                stall.describe(1) + " ms");
+        report.check(
+                at + "exact image within " + Formats.fixed(EXACT_GOAL_MS / 1000, 0) + " s of the last event",
                 settle.median() <= EXACT_GOAL_MS,
                 settle.describe(0) + " ms");
     }
