@@ -411,8 +411,9 @@ public final class InteractionDriver implements AutoCloseable {
         return task.get();
     }
 
-    static void checkHeader(List<String> lines, Path file) throws IOException {
-        if (lines.isEmpty() || !lines.get(0).equals(HEADER))
+    /** Refuses {@code file}'s {@code lines} unless they start with {@code header}, one of the driver's. */
+    static void checkHeader(List<String> lines, Path file, String header) throws IOException {
+        if (lines.isEmpty() || !lines.get(0).equals(header))
             throw new IOException(file + ": not the interaction driver's output");
     }
 }

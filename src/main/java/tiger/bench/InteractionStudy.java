@@ -37,7 +37,7 @@ final class InteractionStudy implements Study {
         Path raw = report.file("runs.csv");
         runDriver(raw, repetitions, DATASETS);
         List<String> lines = Files.readAllLines(raw);
-        InteractionDriver.checkHeader(lines, raw);
+        InteractionDriver.checkHeader(lines, raw, InteractionDriver.HEADER);
         Map<String, List<String[]>> byConfig = new LinkedHashMap<>();
         for (String line : lines.subList(1, lines.size())) {
             String[] cells = line.split(",", -1); // keeps an empty last cell
@@ -168,7 +168,8 @@ final class InteractionStudy implements Study {
                 "Settle time over the view's one-shot frame time (goal: 1.5)");
     }
 
-    private static Spread column(List<String[]> runs, int index) {
+    /** {@return the spread of column {@code index} over the driver's rows} */
+    static Spread column(List<String[]> runs, int index) {
         return Spread.of(
                 runs.stream().mapToDouble(r -> Double.parseDouble(r[index])).toArray());
     }

@@ -1,6 +1,5 @@
 package tiger.bench;
 
-import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
@@ -234,13 +233,14 @@ final class LargeStudy implements Study {
                         String.valueOf(large.hostBudgetBytes() >> 20),
                         String.valueOf(large.gpuBudgetBytes() >> 20)));
         List<String> lines = Files.readAllLines(raw);
-        if (lines.isEmpty() || !lines.get(0).equals(InteractionDriver.STORE_HEADER)) {
-            throw new IOException(raw + ": not the interaction driver's store output");
-        }
+        InteractionDriver.checkHeader(lines, raw, InteractionDriver.STORE_HEADER);
         List<String[]> rows = lines.subList(1, lines.size()).stream()
                 .map(l -> l.split(",", -1))
                 .toList();
-        Spread fps = column(rows, 1), first = column(rows, 2), settle = column(rows, 3), stall = column(rows, 4);
+        Spread fps = InteractionStudy.column(rows, 1),
+                first = InteractionStudy.column(rows, 2),
+                settle = InteractionStudy.column(rows, 3),
+                stall = InteractionStudy.column(rows, 4);
         report.paragraph("The viewer (`ViewerFrame`) on the same store over HTTP, in a process of its own under Xvfb"
                 + " (desktop GL), its 3D view at " + InteractionDriver.SIZE + "×" + InteractionDriver.SIZE + ", the"
                 + " middle-band TF with shading off as in the viewings above, progressive on: orbit drags of "
@@ -270,11 +270,6 @@ final class LargeStudy implements Study {
                 at + "exact image within " + Formats.fixed(EXACT_GOAL_MS / 1000, 0) + " s of the last event",
                 settle.median() <= EXACT_GOAL_MS,
                 settle.describe(0) + " ms");
-    }
-
-    private static Spread column(List<String[]> rows, int index) {
-        return Spread.of(
-                rows.stream().mapToDouble(r -> Double.parseDouble(r[index])).toArray());
     }
 
     /** The engine streamed from a store of its own against its one-texture render and the reference. */
