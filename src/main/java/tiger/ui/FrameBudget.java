@@ -97,7 +97,7 @@ public final class FrameBudget {
 
     private RenderSettings interactive(RenderSettings full, double withinMs) {
         // nothing measured, so nothing known of the cost (a store just opened): the fewest pixels before the budget
-        // thins them further, at the longest step. A quarter of each side at the full step took 0.4-0.7 s on the
+        // thins them further, at the longest step. A quarter of each side at the full step took 0.36-0.71 s on the
         // 64 GiB store at 640x480; the next frame is sized from this one.
         if (Double.isNaN(msPerUnit)) return scaled(full, MIN_SCALE, MAX_STEP_FACTOR);
         double predicted = msPerUnit * frameUnits(full.width(), full.height(), full.step());
