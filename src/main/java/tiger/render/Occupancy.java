@@ -39,6 +39,18 @@ public final class Occupancy {
     }
 
     /**
+     * No block: the occupancy of a TF without opacity anywhere ({@link TransferFunctionImage#isTransparent}), or of
+     * isosurfaces none of which is visible, made without a pass over the blocks' ranges (which took 7 ms on the
+     * bunny's 188,416 blocks for a transparent TF after another, most of it normalizing values for texel spans of
+     * the new width).
+     * @param grid the volume's block ranges
+     * @return the empty occupancy
+     */
+    public static Occupancy none(BlockGrid grid) {
+        return new Occupancy(grid, new byte[grid.blockCount()]);
+    }
+
+    /**
      * Which blocks a 1D TF can make visible, the blocks of the public constructor's with {@code twoD} false, from
      * the spans of texels their values blend, which a TF drag keeps.
      * @param spans the texel spans of the grid's blocks under the normalization range, across {@code tf}'s width

@@ -389,13 +389,7 @@ public final class VolumeRenderer implements GLResource {
         BlockGrid blocks = volume.blocks(margin);
         List<Object> key = iso ? List.of(s.isoSurfaces(), range, blocks) : List.of(tf, range, twoD, pieces, blocks);
         if (key.equals(occupancyKey)) return 0;
-        occupancy = iso
-                ? Occupancy.ofIsoValues(blocks, range, isoValues)
-                : pieces
-                        ? Occupancy.ofPreIntegrated(blocks, range, tf, table)
-                        : twoD
-                                ? new Occupancy(blocks, range, tf, true, maxGradient(range))
-                                : Occupancy.ofSpans(spans(blocks, range, tf.width()), tf);
+        occupancy = occupancyOf(blocks, range, tf, iso, isoValues, pieces, twoD);
         occupancyKey = key;
         skippingBlocks = blocks;
         if (!leapsPay()) return 1; // a dense frame runs no leaps: nothing reads the clearance
@@ -410,6 +404,22 @@ public final class VolumeRenderer implements GLResource {
             occupancyTexture.loadSlices(gl, 0, blocks.blocksZ(), texels);
         }
         return 1;
+    }
+
+    /** The blocks that can contribute; none, without a pass over the blocks' ranges, where nothing is visible. */
+    private Occupancy occupancyOf(
+            BlockGrid blocks,
+            ValueRange range,
+            TransferFunctionImage tf,
+            boolean iso,
+            double[] isoValues,
+            boolean pieces,
+            boolean twoD) {
+        if (iso ? isoValues.length == 0 : tf.isTransparent()) return Occupancy.none(blocks);
+        if (iso) return Occupancy.ofIsoValues(blocks, range, isoValues);
+        if (pieces) return Occupancy.ofPreIntegrated(blocks, range, tf, table);
+        if (twoD) return new Occupancy(blocks, range, tf, true, maxGradient(range));
+        return Occupancy.ofSpans(spans(blocks, range, tf.width()), tf);
     }
 
     /** Whether the occupancy is sparse enough for leaps to pay: a denser scene runs the loop without skipping code. */

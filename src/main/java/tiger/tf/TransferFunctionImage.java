@@ -251,6 +251,14 @@ public final class TransferFunctionImage {
         return height;
     }
 
+    /** {@return whether every texel's opacity is zero: whatever it classifies adds nothing to a composite} */
+    public boolean isTransparent() {
+        for (int i = 3; i < rgba.length; i += 4) {
+            if (rgba[i] > 0) return false;
+        }
+        return true;
+    }
+
     /**
      * {@return the texel in column {@code x} and table row {@code row} (0 = the image's bottom row)}
      * @param x the column, from 0

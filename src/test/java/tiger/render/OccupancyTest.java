@@ -1,5 +1,6 @@
 package tiger.render;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -48,6 +49,20 @@ class OccupancyTest {
         // a TF that is transparent everywhere empties everything
         TransferFunctionImage clear = TransferFunctionImage.fromRgba(4, 1, new float[16]);
         assertTrue(new Occupancy(g, ValueRange.of(bright), clear, false, 0).isEmpty());
+    }
+
+    @Test
+    void theEmptyOccupancyIsWhatATransparentTfGives() {
+        Volume bright = SyntheticVolumes.brightVoxel(24, 24, 24, 12, 12, 12);
+        BlockGrid g = new BlockGrid(bright, BlockGrid.VALUE_MARGIN);
+        Occupancy none = Occupancy.none(g);
+        Occupancy clear =
+                new Occupancy(g, ValueRange.of(bright), TransferFunctionImage.fromRgba(4, 1, new float[16]), false, 0);
+        assertTrue(none.isEmpty());
+        assertEquals(0, none.fraction());
+        assertArrayEquals(clear.occupied(), none.occupied());
+        assertArrayEquals(clear.clearance(), none.clearance());
+        for (byte c : none.clearance()) assertEquals(Occupancy.MAX_CLEARANCE, c & 0xFF);
     }
 
     @Test

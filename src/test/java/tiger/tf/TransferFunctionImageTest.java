@@ -2,6 +2,7 @@ package tiger.tf;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -142,6 +143,15 @@ class TransferFunctionImageTest {
         float[] rgba = new float[w * h * 4];
         for (int i = 0; i < rgba.length; i++) rgba[i] = random.nextFloat();
         return TransferFunctionImage.fromRgba(w, h, rgba);
+    }
+
+    @Test
+    void aTableIsTransparentOnlyWhileNoTexelHasOpacity() {
+        float[] rgba = new float[3 * 2 * 4];
+        for (int i = 0; i < rgba.length; i++) rgba[i] = i % 4 == 3 ? 0 : 1; // white, opacity 0
+        assertTrue(TransferFunctionImage.fromRgba(3, 2, rgba).isTransparent());
+        rgba[rgba.length - 1] = Float.MIN_VALUE; // the top row's last texel, which a 1D lookup never reads
+        assertFalse(TransferFunctionImage.fromRgba(3, 2, rgba).isTransparent());
     }
 
     @Test
