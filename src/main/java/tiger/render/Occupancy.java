@@ -195,7 +195,7 @@ public final class Occupancy {
      * {@link #MAX_CLEARANCE} (which it also is where none does): two raster passes over the 26 neighbours, forwards
      * and backwards, give this distance exactly (Rosenfeld and Pfaltz 1966). The passes run over the grid with a
      * border of one block that stays at the cap, so that no neighbour needs a bounds test. A TF edit that leaves the
-     * scene sparse recomputes this: about 4 ms for 190,000 blocks (the bunny's) on this machine.
+     * scene sparse recomputes this (every frame of a TF drag).
      */
     private static byte[] clearance(BlockGrid grid, byte[] occupied, int occupiedCount) {
         byte[] out = new byte[occupied.length];
@@ -214,19 +214,8 @@ public final class Occupancy {
                 for (int x = 0; x < nx; x++, b++) if (occupied[b] != 0) d[row + x] = 0;
             }
         }
-        // the 13 neighbours a forward raster pass has visited before a block: the plane below, the row before, the
-        // block before; the backward pass takes the same offsets negated
-        int[] behind = new int[13];
-        int n = 0;
-        for (int dz = -1; dz <= 0; dz++) {
-            for (int dy = -1; dy <= 1; dy++) {
-                for (int dx = -1; dx <= 1; dx++) {
-                    if (dz < 0 || dy < 0 || (dy == 0 && dx < 0)) behind[n++] = dz * plane + dy * px + dx;
-                }
-            }
-        }
-        sweep(d, behind, 1, nx, ny, nz);
-        sweep(d, behind, -1, nx, ny, nz);
+        sweep(d, 1, nx, ny, nz);
+        sweep(d, -1, nx, ny, nz);
         for (int z = 0, b = 0; z < nz; z++) {
             for (int y = 0; y < ny; y++) {
                 int row = (z + 1) * plane + (y + 1) * px + 1;
@@ -239,23 +228,34 @@ public final class Occupancy {
     /**
      * One raster pass of {@link #clearance} over the bordered grid {@code d} ({@code nx}×{@code ny}×{@code nz} inside
      * a border of one block): forwards ({@code sign} 1) or backwards (−1), each block takes the least of its own
-     * distance and one more than each neighbour at {@code sign · behind[i]}, which the pass has already visited.
+     * distance and one more than each of the 13 neighbours the pass has visited before it: the 3×3 of the plane it
+     * left last, the 3 of the row it left last and the block just before. The least of the 3×3 and of the 3 are taken
+     * once per plane and per row, which share them among their blocks, instead of once per block (the same minima,
+     * so the same distances, in about half the time).
      */
-    private static void sweep(int[] d, int[] behind, int sign, int nx, int ny, int nz) {
+    private static void sweep(int[] d, int sign, int nx, int ny, int nz) {
         int px = nx + 2, plane = px * (ny + 2);
-        int[] visited = new int[behind.length];
-        for (int k = 0; k < behind.length; k++) visited[k] = sign * behind[k];
+        int[] square = new int[plane]; // at (x, y): the least over the 3×3 around it in the plane left last
+        int[] across = new int[plane]; // at (x, y): the least of (x - 1, x, x + 1), for the rows passed in this plane
+        Arrays.fill(square, MAX_CLEARANCE); // before the first plane: the border
+        Arrays.fill(across, MAX_CLEARANCE); // its border rows, y = 0 and ny + 1, are never written
         for (int zz = 1; zz <= nz; zz++) {
             int z = sign > 0 ? zz : nz + 1 - zz;
             for (int yy = 1; yy <= ny; yy++) {
                 int y = sign > 0 ? yy : ny + 1 - yy;
-                int i = z * plane + y * px + (sign > 0 ? 1 : nx);
-                for (int x = 1; x <= nx; x++, i += sign) {
+                // the row left last: this plane's, or at the plane's first row the border
+                int at = z * plane + y * px, in = y * px, last = in - sign * px;
+                for (int xx = 1; xx <= nx; xx++) {
+                    int x = sign > 0 ? xx : nx + 1 - xx, i = at + x;
                     if (d[i] == 0) continue;
-                    int best = d[i];
-                    for (int offset : visited) best = Math.min(best, d[i + offset] + 1);
-                    d[i] = best;
+                    d[i] = Math.min(d[i], Math.min(Math.min(square[in + x], across[last + x]), d[i - sign]) + 1);
                 }
+                for (int x = 1; x <= nx; x++) {
+                    across[in + x] = Math.min(Math.min(d[at + x - 1], d[at + x]), d[at + x + 1]);
+                }
+            }
+            for (int j = px + 1; j < plane - px; j++) {
+                square[j] = Math.min(Math.min(across[j - px], across[j]), across[j + px]);
             }
         }
     }
