@@ -6,9 +6,10 @@ import tiger.volume.Volume;
 import tiger.volume.brick.BrickLayout;
 
 /**
- * The value range of every block of voxels, over every voxel a sample inside the block can read: blocks of
- * {@value #BLOCK}³ scanned from a volume in memory, or, out of core, blocks that are level 0's bricks, bounded by the
- * ranges of the bricks read so far ({@link #BlockGrid(BrickLayout, float[], float[], int, double, double)}).
+ * The value range of every block of voxels, over every voxel a sample inside the block can read: cubes scanned from a
+ * volume in memory, the finest edge of {@link #EDGES} whose blocks number at most {@link #BLOCK_BUDGET} ({@link
+ * #edgeFor}), or, out of core, blocks that are level 0's bricks, bounded by the ranges of the bricks read so far
+ * ({@link #BlockGrid(BrickLayout, float[], float[], int, double, double)}).
  * A sample at voxel coordinate {@code u} in {@code [bB, (b+1)B)} reads voxels {@code floor(u − ½)} and the next,
  * so a margin of one voxel on each side covers the trilinear footprint, with half a voxel to spare for float
  * rounding of which block a sample falls in; the gradient's central differences read one voxel further. Ranges are
@@ -16,8 +17,19 @@ import tiger.volume.brick.BrickLayout;
  * value range without the volume. GL-free, computed once per volume and margin, in parallel over slabs of blocks.
  */
 public final class BlockGrid {
-    /** Edge of a block in voxels. */
-    public static final int BLOCK = 8;
+    /**
+     * The edges a block in memory may have, in voxels, finest first. A finer block's range spans fewer voxels, so with
+     * a band TF more blocks are empty and a ray takes fewer samples: the peer study's band scenes took 0.67 to 0.74 of
+     * their samples with edge 4 against 8, and 0.79 to 0.92 of their frame time (docs/benchmarks.md). The images do
+     * not depend on the edge.
+     */
+    static final int[] EDGES = {2, 4, 8};
+    /**
+     * The most blocks a volume in memory is cut into, unless even the coarsest edge gives more: what a TF edit costs
+     * grows with the blocks, about 10 ns a block for a 1D TF's occupancy and its clearance and 35 ns pre-integrated
+     * on the development machine, so 2^18 blocks keep an edit within a few milliseconds.
+     */
+    static final int BLOCK_BUDGET = 1 << 18;
     /** Margin for samples that read only the value. */
     public static final int VALUE_MARGIN = 1;
     /** Margin for samples that also read the gradient by central differences. */
@@ -34,10 +46,15 @@ public final class BlockGrid {
      * @param margin voxels read beyond each block's edge, {@link #VALUE_MARGIN} or {@link #GRADIENT_MARGIN}
      */
     public BlockGrid(Volume volume, int margin) {
-        size = new int[] {BLOCK, BLOCK, BLOCK};
-        bx = blocks(volume.nx());
-        by = blocks(volume.ny());
-        bz = blocks(volume.nz());
+        this(volume, margin, edgeFor(volume.nx(), volume.ny(), volume.nz()));
+    }
+
+    /** The blocks of {@code volume} as cubes of {@code edge} voxels, scanned as the public constructor does. */
+    BlockGrid(Volume volume, int margin, int edge) {
+        size = new int[] {edge, edge, edge};
+        bx = blocks(volume.nx(), edge);
+        by = blocks(volume.ny(), edge);
+        bz = blocks(volume.nz(), edge);
         slope = volume.slope();
         intercept = volume.intercept();
         min = new float[bx * by * bz];
@@ -45,8 +62,19 @@ public final class BlockGrid {
         IntStream.range(0, bz).parallel().forEach(kb -> scanSlab(volume, kb, margin));
     }
 
-    private static int blocks(int n) {
-        return (n + BLOCK - 1) / BLOCK;
+    private static int blocks(int n, int edge) {
+        return (n + edge - 1) / edge;
+    }
+
+    /**
+     * {@return the edge of the blocks of an {@code nx}×{@code ny}×{@code nz} volume in memory: the finest of {@link
+     * #EDGES} whose blocks number at most {@link #BLOCK_BUDGET}, else the coarsest}
+     */
+    static int edgeFor(int nx, int ny, int nz) {
+        for (int edge : EDGES) {
+            if ((long) blocks(nx, edge) * blocks(ny, edge) * blocks(nz, edge) <= BLOCK_BUDGET) return edge;
+        }
+        return EDGES[EDGES.length - 1];
     }
 
     /**
@@ -114,9 +142,10 @@ public final class BlockGrid {
     private void scanSlab(Volume volume, int kb, int margin) {
         int nx = volume.nx(), ny = volume.ny(), nz = volume.nz();
         float[] row = new float[nx];
-        int k0 = Math.max(0, kb * BLOCK - margin), k1 = Math.min(nz - 1, (kb + 1) * BLOCK - 1 + margin);
+        int e = size[0];
+        int k0 = Math.max(0, kb * e - margin), k1 = Math.min(nz - 1, (kb + 1) * e - 1 + margin);
         for (int jb = 0; jb < by; jb++) {
-            int j0 = Math.max(0, jb * BLOCK - margin), j1 = Math.min(ny - 1, (jb + 1) * BLOCK - 1 + margin);
+            int j0 = Math.max(0, jb * e - margin), j1 = Math.min(ny - 1, (jb + 1) * e - 1 + margin);
             int base = (kb * by + jb) * bx;
             for (int ib = 0; ib < bx; ib++) {
                 min[base + ib] = Float.POSITIVE_INFINITY;
@@ -126,7 +155,7 @@ public final class BlockGrid {
                 for (int j = j0; j <= j1; j++) {
                     volume.storedValues(volume.index(0, j, k), row, nx);
                     for (int ib = 0; ib < bx; ib++) {
-                        int i0 = Math.max(0, ib * BLOCK - margin), i1 = Math.min(nx - 1, (ib + 1) * BLOCK - 1 + margin);
+                        int i0 = Math.max(0, ib * e - margin), i1 = Math.min(nx - 1, (ib + 1) * e - 1 + margin);
                         float lo = min[base + ib], hi = max[base + ib];
                         for (int i = i0; i <= i1; i++) {
                             float s = row[i];

@@ -37,7 +37,7 @@ import tiger.volume.brick.VolumeBrickSource;
  * bricks the view needs ({@link BrickSelection}) from a {@link BrickFeed} within a byte budget per frame, each
  * sample taking the level its footprint picks ({@link LevelOfDetail}) or the next coarser one resident. At level 0
  * the image is the one-texture image up to the rounding of the atlas's texture coordinates; at a coarser level it
- * is the image of that level's grid. Made from a {@link Volume}, it takes the volume's box, range and 8³ blocks; made
+ * is the image of that level's grid. Made from a {@link Volume}, it takes the volume's box, range and blocks; made
  * from a source and its metadata alone (out of core), its blocks are level 0's bricks, bounded by the ranges of the
  * bricks read so far. GL calls on the GL thread.
  */

@@ -6,7 +6,7 @@
 // With PROJECTION_LEAPS (MIP, MinIP) the texel is the block's bound (tiger.render.ProjectionLeapBounds), and the
 // block matters while its bound exceeds the ray's value so far (the scheme's leapBound).
 uniform highp sampler3D occupancy;
-uniform vec3 blocksPerUnit;   // blocks per unit of texture coordinate along each axis: n / BLOCK
+uniform vec3 blocksPerUnit;   // blocks per unit of texture coordinate along each axis: n / the block edge
 uniform vec3 occupiedMin;     // texture-coordinate box of the occupied blocks
 uniform vec3 occupiedMax;
 

@@ -100,7 +100,7 @@ class OccupancyOracleTest {
         // one bright voxel in block (2, 7, 5) of 12 x 10 x 9, more than a voxel from that block's faces: distances up
         // to 9 along x, and the cap where the TF is transparent everywhere
         Volume bright = SyntheticVolumes.brightVoxel(96, 80, 72, 20, 60, 44);
-        BlockGrid g = new BlockGrid(bright, BlockGrid.VALUE_MARGIN);
+        BlockGrid g = new BlockGrid(bright, BlockGrid.VALUE_MARGIN, 8);
         Occupancy o = new Occupancy(g, ValueRange.of(bright), SkippingGLTest.brightOnly(), false, 0);
         assertEquals(1, o.occupiedCount());
         for (int b = 0; b < g.blockCount(); b++) {

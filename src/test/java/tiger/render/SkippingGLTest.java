@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
+import java.util.Arrays;
 import java.util.List;
 import java.util.concurrent.Callable;
 import org.junit.jupiter.api.Tag;
@@ -94,6 +95,30 @@ class SkippingGLTest {
                     b = c.twoD ? b.transferFunction2D(c.tf) : b.transferFunction1D(c.tf);
                     assertSkips(c.name + " " + mode.cliName() + " az " + azimuth, c.volume, b.build());
                 }
+            }
+        }
+    }
+
+    /**
+     * A volume's blocks are as fine as their budget allows ({@link BlockGrid#edgeFor}): the skip changes nothing at
+     * each edge, for a bright plane of voxels on the near face of a block and one on a block's far face (a plane,
+     * since in the larger volumes a single voxel falls between the pixels' rays).
+     */
+    @Test
+    void emptySpaceSkippingChangesNothingAtEveryBlockEdge() throws Exception {
+        int[][] dims = {{33, 29, 27}, {130, 128, 128}, {258, 256, 256}};
+        for (int e = 0; e < dims.length; e++) {
+            int[] n = dims[e];
+            int edge = BlockGrid.EDGES[e];
+            assertEquals(edge, BlockGrid.edgeFor(n[0], n[1], n[2]), "the blocks of " + Arrays.toString(n));
+            int far = 3 * edge - 1; // the last voxel of the third block along each axis
+            for (int at : new int[] {2 * edge, far}) {
+                Volume v = SyntheticVolumes.generate(n[0], n[1], n[2], (i, j, k) -> i == at ? 1 : 0);
+                RenderSettings s = RenderSettings.builder(SIZE, SIZE)
+                        .transferFunction1D(brightOnly())
+                        .camera(tiger.math.Camera.defaults().withOrbit(30, 20, 2.2))
+                        .build();
+                assertSkips("blocks of " + edge + ", bright plane x = " + at, v, s);
             }
         }
     }
