@@ -17,8 +17,9 @@ import tiger.render.RenderSettings;
  * Progressive (docs/rendering.md section 9): a request that follows the previous one as an interaction does
  * ({@link FrameRequest#isInteractionAfter}) is first rendered cheaply to the {@link FrameBudget} (the first such
  * frame after a final one to a share of it: {@link FrameBudget#firstInteractive}), unless the input
- * has rested already (no newer request came in {@link #QUIET_INTERVALS} of the input's own interval between
- * requests, nor in {@link #MIN_QUIET_NS}: the last event of a drag that waited for the frame in flight). Then, when no newer request is waiting,
+ * has rested (no newer request came in {@link #QUIET_INTERVALS} of the input's own interval between requests, nor
+ * in {@link #MIN_QUIET_NS}); a request of a drag's stream of input waits out that quiet time before it is rendered,
+ * so the drag's last goes to its final frame without an interactive frame of its own. Then, when no newer request is waiting,
  * the final one-shot image follows in bands of about one budget each, and a request posted meanwhile abandons it
  * at the next band; only where the final frame is far off ({@link FrameBudget#refining}) a refining stage comes
  * first. Every other request renders its final image in bands. Off, every request renders its final image whole.
@@ -45,6 +46,7 @@ final class FrameLoop {
     private FrameRequest pending;
     private long pendingAt; // System.nanoTime when posted
     private double postIntervalNs = Double.NaN; // smoothed, between requests of one stream of input
+    private boolean streaming; // whether the pending request came within a stream of input (STREAM_GAP_NS)
     private boolean closed;
     private String lastError;
     private boolean finalShown; // whether the last frame handed was a final one: render thread only
@@ -64,6 +66,11 @@ final class FrameLoop {
      * loaders, and on a fast GPU bounds how often a frame is rendered while bricks are on their way.
      */
     static final long REFINE_PAUSE_MS = 10;
+    /**
+     * The longest quiet time a request waits out before it is rendered: input that comes this seldom (two requests
+     * 33 ms or more apart) is not a drag's, and each of its requests shows an interactive frame at once.
+     */
+    static final long MAX_QUIET_WAIT_NS = 50_000_000L;
     /** Requests further apart than this are not one stream of input (a drag's events come every few ms). */
     private static final long STREAM_GAP_NS = 250_000_000L;
 
@@ -95,7 +102,8 @@ final class FrameLoop {
     /** Asks for {@code r}, replacing a request not yet started; returns at once. */
     synchronized void post(FrameRequest r) {
         long now = System.nanoTime(), gap = now - pendingAt;
-        if (pendingAt != 0 && gap < STREAM_GAP_NS) {
+        streaming = pendingAt != 0 && gap < STREAM_GAP_NS;
+        if (streaming) {
             postIntervalNs = Double.isNaN(postIntervalNs) ? gap : 0.5 * gap + 0.5 * postIntervalNs;
         }
         pending = r;
@@ -109,11 +117,26 @@ final class FrameLoop {
         notifyAll();
     }
 
+    /**
+     * The pending request, once there is one. A request of a drag's stream of input that has not rested yet waits out
+     * the rest of its quiet time first (at most {@link #MAX_QUIET_WAIT_NS}): if nothing newer comes, it is the stream's last and goes to its final frame without
+     * an interactive one (which cost the settle a whole interactive frame, a third of the engine's final one); if a
+     * newer one comes, that one is taken at once, so a drag's frames wait at most one input interval each.
+     */
     private synchronized Taken take() throws InterruptedException {
         while (pending == null && !closed) wait();
         if (closed) return null;
+        double quietNs = Math.max(MIN_QUIET_NS, QUIET_INTERVALS * postIntervalNs);
+        FrameRequest first = pending;
+        long end = pendingAt + (long) quietNs;
+        if (streaming && quietNs <= MAX_QUIET_WAIT_NS) {
+            for (long left; pending == first && !closed && (left = end - System.nanoTime()) > 0; ) {
+                wait(Math.max(1, left / 1_000_000));
+            }
+            if (closed) return null;
+        }
         long waited = System.nanoTime() - pendingAt;
-        Taken t = new Taken(pending, waited > MIN_QUIET_NS && waited > QUIET_INTERVALS * postIntervalNs);
+        Taken t = new Taken(pending, waited > quietNs);
         pending = null;
         return t;
     }

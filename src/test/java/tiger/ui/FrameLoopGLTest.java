@@ -152,6 +152,39 @@ class FrameLoopGLTest {
     }
 
     /**
+     * The last request of a drag that came just as the frame in flight ended (it had not rested yet) waits out its
+     * quiet time instead of showing an interactive frame of its own: nothing newer comes, so its final frame is next.
+     */
+    @Test
+    void aDragsLastRequestWaitsOutItsQuietTimeAndGoesToItsFinalFrame() throws Exception {
+        try (Loop l = new Loop()) {
+            l.warmUp(SLOW);
+            CountDownLatch posted = new CountDownLatch(1);
+            l.onShown = f -> {
+                try {
+                    posted.await(60, TimeUnit.SECONDS); // the drag's first frame ends as its last request comes
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            };
+            RenderSettings last = null;
+            for (int i = 1; i <= 5; i++) { // 10 ms apart: the input's interval
+                last = SLOW.toBuilder()
+                        .camera(Camera.defaults().withOrbit(2 * i, i, 2.5))
+                        .build();
+                l.post(last);
+                if (i < 5) Thread.sleep(10);
+            }
+            l.onShown = f -> {};
+            posted.countDown();
+            ViewFrame first = l.next(), settled = l.next();
+            assertEquals(FrameStage.INTERACTIVE, first.stage(), "the drag's first frame is cheap");
+            assertEquals(last, settled.settings(), "then the last request");
+            assertEquals(FrameStage.FINAL, settled.stage(), "its final frame, no interactive one first");
+        }
+    }
+
+    /**
      * A drag's first frame after a final one has the settings of {@link FrameBudget#firstInteractive}, predicted from
      * that final frame's time: the loop's own budget, replayed here from the frame it showed.
      */
