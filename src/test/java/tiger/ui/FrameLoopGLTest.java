@@ -71,6 +71,32 @@ class FrameLoopGLTest {
             loop.post(new FrameRequest(VOLUME, null, null, Mat4.identity(), s, null, 0));
         }
 
+        /**
+         * Holds every frame shown until {@code released} counts down and {@code thenMs} more, then posts a drag of
+         * five requests 10 ms apart (the input's interval), sleeping after the last too when {@code sleepAfterLast};
+         * {@return the last request's settings}
+         */
+        RenderSettings dragWhileTheFirstFrameWaits(CountDownLatch released, long thenMs, boolean sleepAfterLast)
+                throws InterruptedException {
+            onShown = f -> {
+                try {
+                    released.await(60, TimeUnit.SECONDS);
+                    Thread.sleep(thenMs);
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            };
+            RenderSettings last = null;
+            for (int i = 1; i <= 5; i++) {
+                last = SLOW.toBuilder()
+                        .camera(Camera.defaults().withOrbit(2 * i, i, 2.5))
+                        .build();
+                post(last);
+                if (i < 5 || sleepAfterLast) Thread.sleep(10);
+            }
+            return last;
+        }
+
         ViewFrame next() throws InterruptedException {
             ViewFrame f = frames.poll(120, TimeUnit.SECONDS);
             assertTrue(f != null, "a frame within 2 minutes; errors: " + errors);
@@ -120,22 +146,7 @@ class FrameLoopGLTest {
             l.warmUp(SLOW);
             CountDownLatch posted = new CountDownLatch(1);
             // the drag's first frame waits until the drag is over and 100 ms more: the last request waits for it
-            l.onShown = f -> {
-                try {
-                    posted.await(60, TimeUnit.SECONDS);
-                    Thread.sleep(100);
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                }
-            };
-            RenderSettings last = null;
-            for (int i = 1; i <= 5; i++) { // 10 ms apart: the input's interval
-                last = SLOW.toBuilder()
-                        .camera(Camera.defaults().withOrbit(2 * i, i, 2.5))
-                        .build();
-                l.post(last);
-                Thread.sleep(10);
-            }
+            RenderSettings last = l.dragWhileTheFirstFrameWaits(posted, 100, true);
             posted.countDown();
             ViewFrame first = l.next(), settled = l.next();
             assertEquals(FrameStage.INTERACTIVE, first.stage(), "the drag's first frame is cheap");
@@ -160,22 +171,8 @@ class FrameLoopGLTest {
         try (Loop l = new Loop()) {
             l.warmUp(SLOW);
             CountDownLatch posted = new CountDownLatch(1);
-            l.onShown = f -> {
-                try {
-                    posted.await(60, TimeUnit.SECONDS); // the drag's first frame ends as its last request comes
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                }
-            };
-            RenderSettings last = null;
-            for (int i = 1; i <= 5; i++) { // 10 ms apart: the input's interval
-                last = SLOW.toBuilder()
-                        .camera(Camera.defaults().withOrbit(2 * i, i, 2.5))
-                        .build();
-                l.post(last);
-                if (i < 5) Thread.sleep(10);
-            }
-            l.onShown = f -> {};
+            // the drag's first frame ends as its last request comes
+            RenderSettings last = l.dragWhileTheFirstFrameWaits(posted, 0, false);
             posted.countDown();
             ViewFrame first = l.next(), settled = l.next();
             assertEquals(FrameStage.INTERACTIVE, first.stage(), "the drag's first frame is cheap");
