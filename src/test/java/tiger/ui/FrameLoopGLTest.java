@@ -121,11 +121,13 @@ class FrameLoopGLTest {
     @Test
     void aNewerRequestAbandonsTheFinalFrameInFlightUnseen() throws Exception {
         try (Loop l = new Loop()) {
-            double ms = l.warmUp(SLOW);
+            // half SLOW's step: SLOW's final frame took 192 ms on desktop GL here once, too quick to interrupt
+            RenderSettings slower = SLOW.toBuilder().step(0.05).build();
+            double ms = l.warmUp(slower);
             assumeTrue(ms > 200, "a final frame of " + ms + " ms is too quick to interrupt reliably");
             // a new seed makes new requests of the same cost (no jitter: the same picture), and no interaction
-            RenderSettings abandoned = SLOW.toBuilder().seed(2).build(),
-                    newer = SLOW.toBuilder().seed(3).build();
+            RenderSettings abandoned = slower.toBuilder().seed(2).build(),
+                    newer = slower.toBuilder().seed(3).build();
             l.post(abandoned);
             Thread.sleep((long) (ms / 4)); // into its bands of a tenth of the frame each
             l.post(newer);
