@@ -118,21 +118,19 @@ final class FrameLoop {
     }
 
     /**
-     * The pending request, once there is one. A request of a drag's stream of input that has not rested yet waits out
-     * the rest of its quiet time first (at most {@link #MAX_QUIET_WAIT_NS}): if nothing newer comes, it is the stream's last and goes to its final frame without
-     * an interactive one (which cost the settle a whole interactive frame, a third of the engine's final one); if a
-     * newer one comes, that one is taken at once, so a drag's frames wait at most one input interval each.
+     * The pending request, once there is one. A request of a drag's stream of input that has not rested yet waits
+     * out the rest of its quiet time first (at most {@link #MAX_QUIET_WAIT_NS}): if nothing newer comes, it is the
+     * stream's last and goes to its final frame without an interactive one (which cost the settle a whole
+     * interactive frame, a third of the engine's final one); if a newer one comes, that one is taken at once, so a
+     * drag's frames wait at most one input interval each.
      */
     private synchronized Taken take() throws InterruptedException {
         while (pending == null && !closed) wait();
         if (closed) return null;
+        // NaN until a stream has an interval: such a request never counts as rested, and does not wait
         double quietNs = Math.max(MIN_QUIET_NS, QUIET_INTERVALS * postIntervalNs);
-        FrameRequest first = pending;
-        long end = pendingAt + (long) quietNs;
         if (streaming && quietNs <= MAX_QUIET_WAIT_NS) {
-            for (long left; pending == first && !closed && (left = end - System.nanoTime()) > 0; ) {
-                wait(Math.max(1, left / 1_000_000));
-            }
+            awaitNone(pending, pendingAt + (long) quietNs);
             if (closed) return null;
         }
         long waited = System.nanoTime() - pendingAt;
@@ -147,11 +145,18 @@ final class FrameLoop {
 
     /** Waits {@link #REFINE_PAUSE_MS} unless a newer request comes first; {@return whether none came} */
     private synchronized boolean pauseForBricks() throws InterruptedException {
-        long end = System.nanoTime() + REFINE_PAUSE_MS * 1_000_000;
-        for (long left; !superseded() && (left = end - System.nanoTime()) > 0; ) {
+        return awaitNone(null, System.nanoTime() + REFINE_PAUSE_MS * 1_000_000);
+    }
+
+    /**
+     * Waits until {@code endNs} (System.nanoTime) while the pending request is still {@code seen} and the loop open;
+     * {@return whether it still is}
+     */
+    private synchronized boolean awaitNone(FrameRequest seen, long endNs) throws InterruptedException {
+        for (long left; pending == seen && !closed && (left = endNs - System.nanoTime()) > 0; ) {
             wait(Math.max(1, left / 1_000_000));
         }
-        return !superseded();
+        return pending == seen && !closed;
     }
 
     private void run() {

@@ -72,12 +72,12 @@ class FrameLoopGLTest {
         }
 
         /**
-         * Holds every frame shown until {@code released} counts down and {@code thenMs} more, then posts a drag of
-         * five requests 10 ms apart (the input's interval), sleeping after the last too when {@code sleepAfterLast};
-         * {@return the last request's settings}
+         * Holds the frames shown until a drag of five requests 10 ms apart (the input's interval) is posted, and
+         * {@code thenMs} more, sleeping after the last request too when {@code sleepAfterLast}; {@return the last
+         * request's settings}
          */
-        RenderSettings dragWhileTheFirstFrameWaits(CountDownLatch released, long thenMs, boolean sleepAfterLast)
-                throws InterruptedException {
+        RenderSettings dragWhileTheFirstFrameWaits(long thenMs, boolean sleepAfterLast) throws InterruptedException {
+            CountDownLatch released = new CountDownLatch(1);
             onShown = f -> {
                 try {
                     released.await(60, TimeUnit.SECONDS);
@@ -94,6 +94,7 @@ class FrameLoopGLTest {
                 post(last);
                 if (i < 5 || sleepAfterLast) Thread.sleep(10);
             }
+            released.countDown();
             return last;
         }
 
@@ -146,10 +147,8 @@ class FrameLoopGLTest {
     void aRestedDragGoesToItsFinalFrameAtOnce() throws Exception {
         try (Loop l = new Loop()) {
             l.warmUp(SLOW);
-            CountDownLatch posted = new CountDownLatch(1);
             // the drag's first frame waits until the drag is over and 100 ms more: the last request waits for it
-            RenderSettings last = l.dragWhileTheFirstFrameWaits(posted, 100, true);
-            posted.countDown();
+            RenderSettings last = l.dragWhileTheFirstFrameWaits(100, true);
             ViewFrame first = l.next(), settled = l.next();
             assertEquals(FrameStage.INTERACTIVE, first.stage(), "the drag's first frame is cheap");
             assertTrue(first.pixelFraction() < 1, first.describe());
@@ -172,10 +171,8 @@ class FrameLoopGLTest {
     void aDragsLastRequestWaitsOutItsQuietTimeAndGoesToItsFinalFrame() throws Exception {
         try (Loop l = new Loop()) {
             l.warmUp(SLOW);
-            CountDownLatch posted = new CountDownLatch(1);
             // the drag's first frame ends as its last request comes
-            RenderSettings last = l.dragWhileTheFirstFrameWaits(posted, 0, false);
-            posted.countDown();
+            RenderSettings last = l.dragWhileTheFirstFrameWaits(0, false);
             ViewFrame first = l.next(), settled = l.next();
             assertEquals(FrameStage.INTERACTIVE, first.stage(), "the drag's first frame is cheap");
             assertEquals(last, settled.settings(), "then the last request");
